@@ -1,0 +1,27 @@
+# madem_add_gtest(NAME name SOURCES ... LIBS ... LABELS ... [THREADS 1 2])
+# Registers one CTest test per thread count (OMP_NUM_THREADS), prefixed by the
+# label set so that `ctest -L unit` selects the fast subset.
+function(madem_add_gtest)
+  cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS;THREADS" ${ARGN})
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  madem_warnings(${T_NAME})
+  target_compile_definitions(${T_NAME} PRIVATE
+    MADEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MADEM_TEST_FIXTURES="${PROJECT_SOURCE_DIR}/tests/fixtures")
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  if(NOT T_THREADS)
+    set(T_THREADS 1)
+  endif()
+  foreach(n ${T_THREADS})
+    set(test_name ${T_NAME})
+    list(LENGTH T_THREADS n_thread_variants)
+    if(n_thread_variants GREATER 1)
+      set(test_name ${T_NAME}.omp${n})
+    endif()
+    add_test(NAME ${test_name} COMMAND ${T_NAME})
+    set_tests_properties(${test_name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
+      ENVIRONMENT "OMP_NUM_THREADS=${n}" WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  endforeach()
+endfunction()

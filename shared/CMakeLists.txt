@@ -1,0 +1,25 @@
+# shared/: the project's common library (no deal.II, no OpenMP).
+set(MADEM_SHARED_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/contact_theory/jkr.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/contact_theory/maugis_dugdale.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/hdf5/h5.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/table/contact_table.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/table/branch_builder.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/table/table_io.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/table/interpolator.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/table/analytic_table.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/config/schema.cpp
+  CACHE INTERNAL "shared sources (also compiled by the fe_contact sub-build)")
+
+add_library(madem_shared STATIC ${MADEM_SHARED_SOURCES})
+add_library(madem::shared ALIAS madem_shared)
+target_include_directories(madem_shared PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(madem_shared SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS})
+target_link_libraries(madem_shared PUBLIC ${HDF5_C_LIBRARIES} yaml-cpp)
+target_compile_definitions(madem_shared PRIVATE
+  MADEM_VERSION_STRING="${PROJECT_VERSION}" MADEM_GIT_COMMIT_STRING="${MADEM_GIT_COMMIT}")
+madem_warnings(madem_shared)
+
+add_executable(madem-table apps/madem_table.cpp)
+target_link_libraries(madem-table PRIVATE madem_shared CLI11::CLI11)
+madem_warnings(madem-table)

@@ -1,0 +1,101 @@
+// madem-table: write an analytic contact table, summarise or check any table.
+//   madem-table write SPEC.yaml [-o OUT.h5]   build a JKR/DMT/Maugis–Dugdale/Hertz table
+//   madem-table check SPEC.yaml               validate a specification only
+//   madem-table summary TABLE.h5              print provenance, pairs, jump points
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "madem/config/schema.hpp"
+#include "madem/contact_theory/jkr.hpp"
+#include "madem/contact_theory/maugis_dugdale.hpp"
+#include "madem/table/analytic_table.hpp"
+#include "madem/table/interpolator.hpp"
+#include "madem/table/table_io.hpp"
+#include "madem/units.hpp"
+
+namespace {
+using namespace madem;
+
+int summarise(const std::string& path) {
+  const table::ContactTable t = table::read_table(path);
+  const table::TableInterpolator interp(t, path);
+  const auto& pv = t.provenance;
+  std::printf("%s\n  format %d.%d, created %s by %s %s (git %s)\n  source: %s\n", path.c_str(),
+              t.format_version_major, t.format_version_minor, pv.created_utc.c_str(), pv.creator.c_str(),
+              pv.creator_version.c_str(), pv.git_commit.c_str(), pv.source.c_str());
+  if (!pv.description.empty()) std::printf("  %s\n", pv.description.c_str());
+  for (const auto& p : t.pairs) {
+    std::printf("\npair %s: %s (E=%g GPa, nu=%g) / %s (E=%g GPa, nu=%g)\n", p.name.c_str(), p.body1.name.c_str(),
+                p.body1.youngs_modulus_GPa, p.body1.poisson_ratio, p.body2.name.c_str(), p.body2.youngs_modulus_GPa,
+                p.body2.poisson_ratio);
+    std::printf("  E* = %.4g GPa, w = %.5g J/m^2, z0 = %.4g nm, model %s, %zu radii %.4g..%.4g nm\n",
+                p.effective_modulus_GPa, p.work_of_adhesion, p.equilibrium_gap_nm, p.normal_model.c_str(),
+                p.radii.size(), p.radii.front().radius_nm, p.radii.back().radius_nm);
+    std::printf("  %8s %7s %7s %11s %11s %11s %11s %9s %10s %11s\n", "R*[nm]", "Tabor", "Maugis", "d_in[nm]",
+                "F_in[nN]", "d_off[nN]", "F_off[nN]", "F_off/piwR", "d_max[nm]", "F_max[nN]");
+    for (const auto& r : p.radii) {
+      const double scale = units::pi * p.work_of_adhesion * r.radius_nm;
+      const double f_min_retraction = *std::min_element(r.retraction.force_nN.begin(), r.retraction.force_nN.end());
+      std::printf("  %8.4g %7.3f %7.3f %11.4g %11.4g %11.4g %11.4g %9.4f %10.4g %11.5g\n", r.radius_nm,
+                  r.tabor_parameter, r.maugis_parameter, r.jump_in.approach_nm, r.jump_in.force_after_nN,
+                  r.pull_off.approach_nm, r.pull_off.force_before_nN,
+                  scale > 0 ? f_min_retraction / scale : 0.0, r.loading.approach_nm.back(), r.loading.force_nN.back());
+    }
+    // One off-grid evaluation, to show the interpolator at work.
+    const auto& pi_ = interp.pair(p.name);
+    const double rm = std::sqrt(p.radii.front().radius_nm * p.radii[1].radius_nm);
+    const auto resp = pi_.evaluate(rm, 0.0, table::Branch::retraction);
+    std::printf("  interpolated at R* = %.4g nm, delta = 0 (retraction): F = %.5g nN, dF/dd = %.5g nN/nm, "
+                "energy = %.5g aJ, a = %.4g nm\n",
+                rm, resp.force_nN, resp.stiffness_nN_per_nm, resp.energy_aJ, resp.contact_radius_nm);
+    std::printf("  hysteresis loss per cycle at R* = %.4g nm: %.5g aJ\n", p.radii.front().radius_nm,
+                (p.radii.front().jump_in.energy_before_aJ - p.radii.front().jump_in.energy_after_aJ) +
+                    (p.radii.front().pull_off.energy_before_aJ - p.radii.front().pull_off.energy_after_aJ));
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"madem-table: analytic contact tables (JKR, DMT, Maugis-Dugdale, Hertz) in the MADEM HDF5 format"};
+  app.require_subcommand(1);
+  std::string spec_path, out_path, table_path;
+  auto* write = app.add_subcommand("write", "build an analytic table from a YAML specification");
+  write->add_option("spec", spec_path, "YAML table specification")->required();
+  write->add_option("-o,--output", out_path, "output HDF5 file (default: the spec's 'output' key)");
+  auto* check = app.add_subcommand("check", "validate a YAML table specification without writing anything");
+  check->add_option("spec", spec_path, "YAML table specification")->required();
+  auto* summary = app.add_subcommand("summary", "print the contents of a contact table");
+  summary->add_option("table", table_path, "HDF5 contact table")->required();
+  app.footer("Specification keys:\n" + config::describe(table::analytic_table_schema(), 2));
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    if (*summary) return summarise(table_path);
+    config::Document doc = config::Document::load_file(spec_path, table::analytic_table_schema());
+    const table::AnalyticTableSpec spec = table::analytic_table_spec_from(doc);
+    if (*check) {
+      std::printf("%s: valid (%zu pairs, law %s)\n", spec_path.c_str(), spec.pairs.size(),
+                  table::analytic_law_name(spec.law));
+      return 0;
+    }
+    if (out_path.empty()) out_path = config::string(doc.root(), "output");
+    if (out_path.empty()) throw Error(spec_path + ": no output file: give -o or the 'output' key");
+    const auto parent = std::filesystem::path(out_path).parent_path();
+    if (!parent.empty() && !std::filesystem::is_directory(parent))
+      throw Error(out_path + ": output directory '" + parent.string() + "' does not exist");
+    std::printf("building %s table from %s ...\n", table::analytic_law_name(spec.law), spec_path.c_str());
+    const table::ContactTable t = table::make_analytic_table(spec, doc.resolved_yaml());
+    table::write_table(t, out_path);
+    std::printf("wrote %s\n", out_path.c_str());
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "madem-table: %s\n", e.what());
+    return 1;
+  }
+}

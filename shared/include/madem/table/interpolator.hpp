@@ -1,0 +1,130 @@
+#pragma once
+// Fast, shape-preserving evaluation of a contact table for the DEM inner loop.
+//
+// In δ: per radius and branch, monotone piecewise-cubic Hermite interpolation of the force
+// with Steffen's slopes (Steffen 1990, A&A 239:443) — no overshoot near the pull-off well;
+// the stiffness is its exact derivative. The stored energy is a cubic Hermite with the force
+// as its exact slope (dΠ/dδ = F). A branch's jump (duplicated node) splits it into two smooth
+// pieces; interpolation never crosses a jump.
+// Across radii: linear in ln R* between neighbouring radii, in the normalised variables of
+// scales.hpp (F̄ = F/πwR*, Δ̄ = δ/(π²w²R*/K²)^{1/3}), which makes JKR and DMT tables exact
+// between radii and Maugis–Dugdale/FE tables smooth. Jump positions are blended the same way.
+// Cost: O(1) per call (bucketed interval lookup), no allocation, const and thread-safe.
+// Out of range: R* outside the tabulated radii or δ beyond the tabulated compression throws
+// OutOfTableRange. Below the separated end (the cutoff) the force is zero by definition.
+#include <limits>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "madem/table/contact_table.hpp"
+#include "madem/table/scales.hpp"
+
+namespace madem::table {
+
+struct NormalResponse {
+  double force_nN = 0.0;             // > 0 repulsive
+  double stiffness_nN_per_nm = 0.0;  // dF/dδ along the branch
+  double energy_aJ = 0.0;            // stored energy Π of the state (0 when separated)
+  double contact_radius_nm = 0.0;    // 0 if the table has none
+};
+
+/// Sorted-axis lookup in O(1): uniform buckets point at the interval holding their start.
+class IntervalLocator {
+ public:
+  IntervalLocator() = default;
+  explicit IntervalLocator(const std::vector<double>& axis);
+  /// Index i with axis[i] <= x < axis[i+1], clamped to [0, n−2].
+  std::size_t locate(double x) const;
+
+ private:
+  const double* axis_ = nullptr;
+  std::size_t n_ = 0;
+  double x0_ = 0.0, inv_h_ = 0.0;
+  std::vector<unsigned> bucket_;
+};
+
+/// One smooth piece of a branch at one radius, in normalised variables.
+class HermiteSegment {
+ public:
+  HermiteSegment() = default;
+  HermiteSegment(std::vector<double> x, std::vector<double> y, std::vector<double> e, std::vector<double> a);
+  HermiteSegment(const HermiteSegment&) = delete;             // the locator points into x_
+  HermiteSegment& operator=(const HermiteSegment&) = delete;
+  HermiteSegment(HermiteSegment&&) = default;
+  HermiteSegment& operator=(HermiteSegment&&) = default;
+  bool empty() const { return x_.empty(); }
+  double x_front() const { return x_.front(); }
+  double x_back() const { return x_.back(); }
+  /// Evaluates at x; outside [x_front, x_back] the end cubic is continued (used only next
+  /// to a jump, where neighbouring radii disagree slightly on its position).
+  void evaluate(double x, double& y, double& dy, double& e, double& a) const;
+
+ private:
+  std::vector<double> x_, y_, dy_, e_, a_, da_;
+  IntervalLocator locator_;
+};
+
+class PairInterpolator {
+ public:
+  PairInterpolator(const PairTable& pair, std::string origin);
+  PairInterpolator(const PairInterpolator&) = delete;
+  PairInterpolator(PairInterpolator&&) = default;
+
+  NormalResponse evaluate(double radius_nm, double approach_nm, Branch branch) const;
+
+  const std::string& name() const { return name_; }
+  double min_radius_nm() const { return radius_.front(); }
+  double max_radius_nm() const { return radius_.back(); }
+  /// Jump-in approach (bond forms when δ ≥ this on the loading branch).
+  double jump_in_approach_nm(double radius_nm) const;
+  /// Pull-off approach (bond breaks when δ < this on the retraction branch).
+  double pull_off_approach_nm(double radius_nm) const;
+  /// Largest tabulated compression at this radius.
+  double max_approach_nm(double radius_nm) const;
+  /// Separated end of the table (most negative δ with possible interaction).
+  double cutoff_approach_nm(double radius_nm) const;
+  bool has_contact_radius() const { return has_contact_radius_; }
+  double effective_modulus_GPa() const { return modulus_; }
+  double work_of_adhesion() const { return work_; }
+
+ private:
+  struct BranchPieces {
+    HermiteSegment before, after;  // before/after the jump; `before` empty if no jump
+    double x_jump = -std::numeric_limits<double>::infinity();
+  };
+  struct Radius {
+    BranchPieces loading, retraction;
+    double x_min = 0.0, x_max = 0.0;
+    double x_jump_in = 0.0, x_pull_off = 0.0;
+  };
+  struct Bracket {
+    std::size_t i;
+    double t;
+    Scales s;
+  };
+  Bracket bracket(double radius_nm) const;
+  void evaluate_radius(const Radius& r, Branch b, double x, bool after_jump, double& y, double& dy, double& e,
+                       double& a) const;
+  [[noreturn]] void out_of_range(const std::string& what) const;
+
+  std::string name_, origin_;
+  double modulus_ = 0.0, work_ = 0.0;
+  bool has_contact_radius_ = false;
+  std::vector<double> radius_, log_radius_;
+  IntervalLocator radius_locator_;
+  std::vector<Radius> curves_;
+};
+
+/// All pairs of one table file.
+class TableInterpolator {
+ public:
+  TableInterpolator(const ContactTable& table, const std::string& origin);
+  const PairInterpolator& pair(const std::string& name) const;
+
+ private:
+  std::string origin_;
+  std::unordered_map<std::string, PairInterpolator> pairs_;
+};
+
+}  // namespace madem::table

@@ -1,0 +1,239 @@
+#include "madem/hdf5/h5.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <system_error>
+
+#include "madem/error.hpp"
+
+namespace madem::h5 {
+namespace {
+
+// Silence HDF5's automatic error-stack printing once per process.
+void quiet_hdf5() {
+  static const bool done = [] {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    return true;
+  }();
+  (void)done;
+}
+
+herr_t iterate_names(hid_t, const char* name, const H5L_info_t*, void* out) {
+  static_cast<std::vector<std::string>*>(out)->emplace_back(name);
+  return 0;
+}
+
+}  // namespace
+
+Handle& Handle::operator=(Handle&& o) noexcept {
+  if (this != &o) {
+    if (valid() && closer_) closer_(id_);
+    id_ = o.id_;
+    closer_ = o.closer_;
+    o.id_ = H5I_INVALID_HID;
+  }
+  return *this;
+}
+Handle::~Handle() {
+  if (valid() && closer_) closer_(id_);
+}
+
+void Group::fail(const std::string& object, const std::string& what) const {
+  throw TableError(file_ + ": " + object + ": " + what);
+}
+
+Group Group::create_group(const std::string& name) const {
+  hid_t g = H5Gcreate2(id(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (g < 0) fail(child_path(name), "cannot create group");
+  return Group(Handle(g, H5Gclose), file_, child_path(name));
+}
+
+Group Group::open_group(const std::string& name) const {
+  if (!has_child(name)) fail(child_path(name), "missing group");
+  hid_t g = H5Gopen2(id(), name.c_str(), H5P_DEFAULT);
+  if (g < 0) fail(child_path(name), "cannot open group (not a group, or file corrupt)");
+  return Group(Handle(g, H5Gclose), file_, child_path(name));
+}
+
+bool Group::has_child(const std::string& name) const {
+  const htri_t r = H5Lexists(id(), name.c_str(), H5P_DEFAULT);
+  if (r < 0) fail(child_path(name), "cannot query link (file corrupt?)");
+  return r > 0;
+}
+
+std::vector<std::string> Group::child_names() const {
+  std::vector<std::string> names;
+  hsize_t idx = 0;
+  if (H5Literate(id(), H5_INDEX_NAME, H5_ITER_INC, &idx, iterate_names, &names) < 0)
+    fail(path_, "cannot list members (file corrupt?)");
+  return names;
+}
+
+bool Group::has_attribute(const std::string& name) const {
+  const htri_t r = H5Aexists(id(), name.c_str());
+  if (r < 0) fail(path_, "cannot query attribute '" + name + "'");
+  return r > 0;
+}
+
+namespace {
+void write_scalar_attribute(const Group& g, const std::string& name, hid_t file_type, hid_t mem_type,
+                            const void* value) {
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  if (!space.valid()) g.fail(g.path(), "cannot create dataspace for attribute '" + name + "'");
+  Handle attr(H5Acreate2(g.id(), name.c_str(), file_type, space.id(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  if (!attr.valid()) g.fail(g.path(), "cannot create attribute '" + name + "'");
+  if (H5Awrite(attr.id(), mem_type, value) < 0) g.fail(g.path(), "cannot write attribute '" + name + "'");
+}
+
+Handle open_attribute(const Group& g, const std::string& name) {
+  if (!g.has_attribute(name)) g.fail(g.path(), "missing attribute '" + name + "'");
+  Handle a(H5Aopen(g.id(), name.c_str(), H5P_DEFAULT), H5Aclose);
+  if (!a.valid()) g.fail(g.path(), "cannot open attribute '" + name + "'");
+  return a;
+}
+
+H5T_class_t attribute_class(const Group& g, const Handle& a, const std::string& name) {
+  Handle t(H5Aget_type(a.id()), H5Tclose);
+  if (!t.valid()) g.fail(g.path(), "cannot read type of attribute '" + name + "'");
+  return H5Tget_class(t.id());
+}
+}  // namespace
+
+void Group::write_attribute(const std::string& name, double value) const {
+  write_scalar_attribute(*this, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &value);
+}
+void Group::write_attribute(const std::string& name, std::int64_t value) const {
+  write_scalar_attribute(*this, name, H5T_STD_I64LE, H5T_NATIVE_INT64, &value);
+}
+void Group::write_attribute(const std::string& name, const std::string& value) const {
+  Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+  if (!type.valid() || H5Tset_size(type.id(), value.empty() ? 1 : value.size()) < 0 ||
+      H5Tset_cset(type.id(), H5T_CSET_UTF8) < 0 || H5Tset_strpad(type.id(), H5T_STR_NULLPAD) < 0)
+    fail(path_, "cannot make string type for attribute '" + name + "'");
+  const std::string padded = value.empty() ? std::string(1, '\0') : value;
+  write_scalar_attribute(*this, name, type.id(), type.id(), padded.data());
+}
+
+double Group::read_double_attribute(const std::string& name) const {
+  Handle a = open_attribute(*this, name);
+  if (attribute_class(*this, a, name) != H5T_FLOAT) fail(path_, "attribute '" + name + "' is not a float");
+  double v = 0.0;
+  if (H5Aread(a.id(), H5T_NATIVE_DOUBLE, &v) < 0) fail(path_, "cannot read attribute '" + name + "'");
+  return v;
+}
+std::int64_t Group::read_int_attribute(const std::string& name) const {
+  Handle a = open_attribute(*this, name);
+  if (attribute_class(*this, a, name) != H5T_INTEGER) fail(path_, "attribute '" + name + "' is not an integer");
+  std::int64_t v = 0;
+  if (H5Aread(a.id(), H5T_NATIVE_INT64, &v) < 0) fail(path_, "cannot read attribute '" + name + "'");
+  return v;
+}
+std::string Group::read_string_attribute(const std::string& name) const {
+  Handle a = open_attribute(*this, name);
+  if (attribute_class(*this, a, name) != H5T_STRING) fail(path_, "attribute '" + name + "' is not a string");
+  Handle t(H5Aget_type(a.id()), H5Tclose);
+  if (H5Tis_variable_str(t.id()) > 0) {
+    char* s = nullptr;
+    Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(mem.id(), H5T_VARIABLE);
+    if (H5Aread(a.id(), mem.id(), &s) < 0) fail(path_, "cannot read attribute '" + name + "'");
+    std::string out = s ? s : "";
+    H5free_memory(s);
+    return out;
+  }
+  const std::size_t n = H5Tget_size(t.id());
+  std::string buf(n, '\0');
+  if (H5Aread(a.id(), t.id(), buf.data()) < 0) fail(path_, "cannot read attribute '" + name + "'");
+  const auto end = buf.find('\0');
+  if (end != std::string::npos) buf.resize(end);
+  return buf;
+}
+
+void Group::write_dataset(const std::string& name, const std::vector<double>& values, const std::string& unit) const {
+  const std::string where = child_path(name);
+  const hsize_t n = values.size();
+  Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
+  if (!space.valid()) fail(where, "cannot create dataspace");
+  Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  // Compact files: chunked + shuffle + deflate for anything but tiny arrays.
+  if (n >= 64) {
+    const hsize_t chunk = n;
+    if (H5Pset_chunk(dcpl.id(), 1, &chunk) < 0 || H5Pset_shuffle(dcpl.id()) < 0 || H5Pset_deflate(dcpl.id(), 6) < 0)
+      fail(where, "cannot set compression");
+  }
+  Handle ds(H5Dcreate2(id(), name.c_str(), H5T_IEEE_F64LE, space.id(), H5P_DEFAULT, dcpl.id(), H5P_DEFAULT), H5Dclose);
+  if (!ds.valid()) fail(where, "cannot create dataset");
+  if (n > 0 && H5Dwrite(ds.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
+    fail(where, "cannot write dataset");
+  Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(type.id(), unit.size());
+  H5Tset_strpad(type.id(), H5T_STR_NULLPAD);
+  Handle aspace(H5Screate(H5S_SCALAR), H5Sclose);
+  Handle attr(H5Acreate2(ds.id(), "unit", type.id(), aspace.id(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  if (!attr.valid() || H5Awrite(attr.id(), type.id(), unit.data()) < 0) fail(where, "cannot write unit attribute");
+}
+
+std::vector<double> Group::read_dataset(const std::string& name, const std::string& expected_unit) const {
+  const std::string where = child_path(name);
+  if (!has_child(name)) fail(where, "missing dataset");
+  Handle ds(H5Dopen2(id(), name.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!ds.valid()) fail(where, "cannot open dataset (not a dataset, or file corrupt)");
+  Handle type(H5Dget_type(ds.id()), H5Tclose);
+  if (!type.valid() || H5Tget_class(type.id()) != H5T_FLOAT) fail(where, "dataset is not floating point");
+  Handle space(H5Dget_space(ds.id()), H5Sclose);
+  if (!space.valid() || H5Sget_simple_extent_ndims(space.id()) != 1) fail(where, "dataset is not 1-D");
+  hsize_t n = 0;
+  H5Sget_simple_extent_dims(space.id(), &n, nullptr);
+  std::vector<double> out(n);
+  if (n > 0 && H5Dread(ds.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
+    fail(where, "cannot read data (file truncated or corrupt?)");
+  // unit attribute
+  if (H5Aexists(ds.id(), "unit") <= 0) fail(where, "missing 'unit' attribute");
+  Handle attr(H5Aopen(ds.id(), "unit", H5P_DEFAULT), H5Aclose);
+  Handle atype(H5Aget_type(attr.id()), H5Tclose);
+  if (!attr.valid() || !atype.valid() || H5Tget_class(atype.id()) != H5T_STRING) fail(where, "bad 'unit' attribute");
+  std::string unit(H5Tget_size(atype.id()), '\0');
+  if (H5Aread(attr.id(), atype.id(), unit.data()) < 0) fail(where, "cannot read 'unit' attribute");
+  if (const auto e = unit.find('\0'); e != std::string::npos) unit.resize(e);
+  if (unit != expected_unit) fail(where, "unit is '" + unit + "', expected '" + expected_unit + "'");
+  return out;
+}
+
+File File::create(const std::string& path) {
+  quiet_hdf5();
+  const std::string tmp = path + ".tmp";
+  hid_t f = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (f < 0) throw TableError(path + ": cannot create file (directory missing or not writable?)");
+  return File(Group(Handle(f, H5Fclose), path, "/"), path, tmp);
+}
+
+File File::open_read_only(const std::string& path) {
+  quiet_hdf5();
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw TableError(path + ": file not found");
+  const htri_t is_h5 = H5Fis_hdf5(path.c_str());
+  if (is_h5 <= 0) throw TableError(path + ": not an HDF5 file (or truncated/corrupt)");
+  hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) throw TableError(path + ": cannot open HDF5 file (truncated or corrupt?)");
+  return File(Group(Handle(f, H5Fclose), path, "/"), path, "");
+}
+
+void File::commit() {
+  if (tmp_path_.empty() || committed_) return;
+  if (H5Fflush(root_.id(), H5F_SCOPE_GLOBAL) < 0) throw TableError(final_path_ + ": flush failed");
+  root_ = Group(Handle(), final_path_, "/");  // closes the file
+  std::error_code ec;
+  std::filesystem::rename(tmp_path_, final_path_, ec);
+  if (ec) throw TableError(final_path_ + ": cannot move finished file into place: " + ec.message());
+  committed_ = true;
+}
+
+File::~File() {
+  if (!tmp_path_.empty() && !committed_) {
+    root_ = Group(Handle(), final_path_, "/");
+    std::error_code ec;
+    std::filesystem::remove(tmp_path_, ec);  // never leave partial output behind
+  }
+}
+
+}  // namespace madem::h5

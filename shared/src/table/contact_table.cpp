@@ -1,0 +1,92 @@
+#include "madem/table/contact_table.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "madem/error.hpp"
+#include "madem/table/scales.hpp"
+
+namespace madem::table {
+
+const PairTable& ContactTable::pair(const std::string& name) const {
+  for (const auto& p : pairs)
+    if (p.name == name) return p;
+  std::string known;
+  for (const auto& p : pairs) known += (known.empty() ? "" : ", ") + p.name;
+  throw TableError("contact table has no pair '" + name + "' (it has: " + known + ")");
+}
+
+namespace {
+
+[[noreturn]] void fail(const std::string& where, const std::string& what) {
+  throw TableError(where + ": " + what);
+}
+
+bool all_finite(const std::vector<double>& v) {
+  for (double x : v)
+    if (!std::isfinite(x)) return false;
+  return true;
+}
+
+void validate_branch(const BranchCurve& b, const JumpPoint& jump, const std::string& where,
+                     double force_scale) {
+  const std::size_t n = b.size();
+  if (n < 4) fail(where, "needs at least 4 samples, has " + std::to_string(n));
+  if (b.force_nN.size() != n || b.energy_aJ.size() != n)
+    fail(where, "approach, force and energy must have the same length");
+  if (b.has_contact_radius() && b.contact_radius_nm.size() != n)
+    fail(where, "contact_radius must have the same length as approach");
+  if (!all_finite(b.approach_nm) || !all_finite(b.force_nN) || !all_finite(b.energy_aJ) ||
+      !all_finite(b.contact_radius_nm))
+    fail(where, "contains non-finite values");
+  std::size_t n_duplicates = 0;
+  for (std::size_t i = 1; i < n; ++i) {
+    if (b.approach_nm[i] < b.approach_nm[i - 1])
+      fail(where, "approach must be non-decreasing (sample " + std::to_string(i) + ")");
+    if (b.approach_nm[i] == b.approach_nm[i - 1]) {
+      ++n_duplicates;
+      if (i < 2 || i + 1 >= n) fail(where, "a jump may not sit at either end of the branch");
+      if (!jump.present || b.approach_nm[i] != jump.approach_nm)
+        fail(where, "duplicated approach node at sample " + std::to_string(i) +
+                        " does not match the recorded jump point");
+    }
+  }
+  if (n_duplicates > 1) fail(where, "more than one jump on one branch");
+  if (jump.present && n_duplicates == 0) fail(where, "jump recorded but no duplicated approach node");
+  if (std::fabs(b.force_nN.front()) > cutoff_force_tolerance * force_scale)
+    fail(where, "force at the separated end (the cutoff) is not ~0: |F| = " +
+                    std::to_string(std::fabs(b.force_nN.front())) + " nN");
+}
+
+}  // namespace
+
+void validate(const ContactTable& table, const std::string& origin) {
+  if (table.format_version_major != format_major)
+    fail(origin, "unsupported format_version major " + std::to_string(table.format_version_major) +
+                     " (this reader supports " + std::to_string(format_major) + ".x)");
+  if (table.pairs.empty()) fail(origin, "no material pairs");
+  for (const auto& p : table.pairs) {
+    const std::string pw = origin + ": pair '" + p.name + "'";
+    if (p.name.empty() || p.name.find('/') != std::string::npos) fail(pw, "invalid pair name");
+    if (!(p.effective_modulus_GPa > 0.0)) fail(pw, "effective modulus must be > 0");
+    if (!(p.work_of_adhesion >= 0.0)) fail(pw, "work of adhesion must be >= 0");
+    if (p.radii.size() < 2) fail(pw, "needs at least 2 radii");
+    for (std::size_t i = 0; i < p.radii.size(); ++i) {
+      const auto& r = p.radii[i];
+      std::ostringstream w;
+      w << pw << ", radius " << r.radius_nm << " nm";
+      if (!(r.radius_nm > 0.0)) fail(w.str(), "radius must be > 0");
+      if (i > 0 && !(r.radius_nm > p.radii[i - 1].radius_nm)) fail(w.str(), "radii must increase strictly");
+      const double fs = scales_for(p, r.radius_nm).force_nN;
+      validate_branch(r.loading, r.jump_in, w.str() + ", loading", fs);
+      validate_branch(r.retraction, r.pull_off, w.str() + ", retraction", fs);
+      if (r.loading.approach_nm.front() != r.retraction.approach_nm.front() ||
+          r.loading.approach_nm.back() != r.retraction.approach_nm.back())
+        fail(w.str(), "loading and retraction must span the same approach range");
+      if (r.pull_off.approach_nm > r.jump_in.approach_nm)
+        fail(w.str(), "pull-off approach must not exceed the jump-in approach");
+    }
+  }
+}
+
+}  // namespace madem::table

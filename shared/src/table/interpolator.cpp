@@ -1,0 +1,257 @@
+#include "madem/table/interpolator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "madem/error.hpp"
+
+namespace madem::table {
+
+// ---------------------------------------------------------------- IntervalLocator
+IntervalLocator::IntervalLocator(const std::vector<double>& axis) : axis_(axis.data()), n_(axis.size()) {
+  if (n_ < 2) throw TableError("interpolation axis needs at least 2 points");
+  x0_ = axis.front();
+  const double span = axis.back() - x0_;
+  const std::size_t n_buckets = 4 * n_;
+  inv_h_ = span > 0.0 ? static_cast<double>(n_buckets) / span : 0.0;
+  bucket_.resize(n_buckets + 1);
+  std::size_t i = 0;
+  for (std::size_t k = 0; k <= n_buckets; ++k) {
+    const double xk = x0_ + static_cast<double>(k) / inv_h_;
+    while (i + 2 < n_ && axis[i + 1] <= xk) ++i;
+    bucket_[k] = static_cast<unsigned>(i);
+  }
+}
+
+std::size_t IntervalLocator::locate(double x) const {
+  double u = (x - x0_) * inv_h_;
+  if (!(u > 0.0)) return 0;  // also catches NaN
+  const std::size_t last_bucket = bucket_.size() - 1;
+  std::size_t k = u >= static_cast<double>(last_bucket) ? last_bucket : static_cast<std::size_t>(u);
+  std::size_t i = bucket_[k];
+  while (i + 2 < n_ && axis_[i + 1] <= x) ++i;
+  return i;
+}
+
+// ---------------------------------------------------------------- HermiteSegment
+namespace {
+double sign(double v) { return (v > 0.0) - (v < 0.0); }
+
+// Steffen (1990) slopes: monotone between data points, third-order accurate elsewhere.
+std::vector<double> steffen_slopes(const std::vector<double>& x, const std::vector<double>& y) {
+  const std::size_t n = x.size();
+  std::vector<double> d(n, 0.0);
+  if (n < 2) return d;
+  std::vector<double> h(n - 1), s(n - 1);
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    h[i] = x[i + 1] - x[i];
+    s[i] = (y[i + 1] - y[i]) / h[i];
+  }
+  if (n == 2) {
+    d[0] = d[1] = s[0];
+    return d;
+  }
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const double p = (s[i - 1] * h[i] + s[i] * h[i - 1]) / (h[i - 1] + h[i]);
+    d[i] = (sign(s[i - 1]) + sign(s[i])) * std::min({std::fabs(s[i - 1]), std::fabs(s[i]), 0.5 * std::fabs(p)});
+  }
+  auto end_slope = [](double s0, double s1, double h0, double h1) {
+    const double p = s0 * (1.0 + h0 / (h0 + h1)) - s1 * h0 / (h0 + h1);
+    if (p * s0 <= 0.0) return 0.0;
+    if (std::fabs(p) > 2.0 * std::fabs(s0)) return 2.0 * s0;
+    return p;
+  };
+  d[0] = end_slope(s[0], s[1], h[0], h[1]);
+  d[n - 1] = end_slope(s[n - 2], s[n - 3], h[n - 2], h[n - 3]);
+  return d;
+}
+
+// Cubic Hermite on [x0, x1] with values v0, v1 and slopes m0, m1: value and derivative at x.
+inline void hermite(double x, double x0, double x1, double v0, double v1, double m0, double m1, double& v,
+                    double& dv) {
+  const double h = x1 - x0;
+  const double t = (x - x0) / h;
+  const double t2 = t * t, t3 = t2 * t;
+  const double h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + t, h01 = -2 * t3 + 3 * t2, h11 = t3 - t2;
+  v = h00 * v0 + h10 * h * m0 + h01 * v1 + h11 * h * m1;
+  const double d00 = 6 * t2 - 6 * t, d10 = 3 * t2 - 4 * t + 1, d01 = -6 * t2 + 6 * t, d11 = 3 * t2 - 2 * t;
+  dv = (d00 * v0 + d01 * v1) / h + d10 * m0 + d11 * m1;
+}
+}  // namespace
+
+HermiteSegment::HermiteSegment(std::vector<double> x, std::vector<double> y, std::vector<double> e,
+                               std::vector<double> a)
+    : x_(std::move(x)), y_(std::move(y)), e_(std::move(e)), a_(std::move(a)) {
+  for (std::size_t i = 1; i < x_.size(); ++i)
+    if (!(x_[i] > x_[i - 1])) throw TableError("interpolation segment: approach not strictly increasing");
+  dy_ = steffen_slopes(x_, y_);
+  if (!a_.empty()) da_ = steffen_slopes(x_, a_);
+  locator_ = IntervalLocator(x_);
+}
+
+void HermiteSegment::evaluate(double x, double& y, double& dy, double& e, double& a) const {
+  const std::size_t i = locator_.locate(x);
+  hermite(x, x_[i], x_[i + 1], y_[i], y_[i + 1], dy_[i], dy_[i + 1], y, dy);
+  double de_unused;
+  hermite(x, x_[i], x_[i + 1], e_[i], e_[i + 1], y_[i], y_[i + 1], e, de_unused);
+  if (a_.empty()) {
+    a = 0.0;
+  } else {
+    double da_unused;
+    hermite(x, x_[i], x_[i + 1], a_[i], a_[i + 1], da_[i], da_[i + 1], a, da_unused);
+    a = std::max(a, 0.0);
+  }
+}
+
+// ---------------------------------------------------------------- PairInterpolator
+namespace {
+// Splits a branch at its duplicated node and normalises it.
+void make_pieces(const BranchCurve& c, const JumpPoint& jump, const Scales& sc, HermiteSegment& before,
+                 HermiteSegment& after, double& x_jump) {
+  const std::size_t n = c.size();
+  std::size_t split = 0;
+  if (jump.present)
+    for (std::size_t i = 1; i < n; ++i)
+      if (c.approach_nm[i] == c.approach_nm[i - 1]) { split = i; break; }
+  auto piece = [&](std::size_t first, std::size_t last) {
+    std::vector<double> x, y, e, a;
+    for (std::size_t i = first; i < last; ++i) {
+      x.push_back(c.approach_nm[i] / sc.approach_nm);
+      y.push_back(c.force_nN[i] / sc.force_nN);
+      e.push_back(c.energy_aJ[i] / sc.energy_aJ());
+      if (c.has_contact_radius()) a.push_back(c.contact_radius_nm[i] / sc.contact_radius_nm);
+    }
+    return HermiteSegment(std::move(x), std::move(y), std::move(e), std::move(a));
+  };
+  if (split > 0) {
+    before = piece(0, split);
+    after = piece(split, n);
+    x_jump = jump.approach_nm / sc.approach_nm;
+  } else {
+    after = piece(0, n);
+    x_jump = -std::numeric_limits<double>::infinity();
+  }
+}
+}  // namespace
+
+PairInterpolator::PairInterpolator(const PairTable& p, std::string origin)
+    : name_(p.name), origin_(std::move(origin)), modulus_(p.effective_modulus_GPa), work_(p.work_of_adhesion) {
+  has_contact_radius_ = true;
+  for (const auto& r : p.radii) {
+    radius_.push_back(r.radius_nm);
+    log_radius_.push_back(std::log(r.radius_nm));
+    has_contact_radius_ = has_contact_radius_ && r.loading.has_contact_radius() && r.retraction.has_contact_radius();
+  }
+  radius_locator_ = IntervalLocator(log_radius_);
+  curves_.resize(p.radii.size());
+  for (std::size_t i = 0; i < p.radii.size(); ++i) {
+    const auto& r = p.radii[i];
+    const Scales sc = scales_for(p, r.radius_nm);
+    Radius& n = curves_[i];
+    make_pieces(r.loading, r.jump_in, sc, n.loading.before, n.loading.after, n.loading.x_jump);
+    make_pieces(r.retraction, r.pull_off, sc, n.retraction.before, n.retraction.after, n.retraction.x_jump);
+    n.x_min = r.loading.approach_nm.front() / sc.approach_nm;
+    n.x_max = std::min(r.loading.approach_nm.back(), r.retraction.approach_nm.back()) / sc.approach_nm;
+    n.x_jump_in = r.jump_in.approach_nm / sc.approach_nm;
+    n.x_pull_off = r.pull_off.approach_nm / sc.approach_nm;
+  }
+}
+
+void PairInterpolator::out_of_range(const std::string& what) const {
+  throw OutOfTableRange(origin_ + ": pair '" + name_ + "': " + what);
+}
+
+PairInterpolator::Bracket PairInterpolator::bracket(double radius_nm) const {
+  if (!(radius_nm >= radius_.front() && radius_nm <= radius_.back())) {
+    std::ostringstream m;
+    m << "effective radius " << radius_nm << " nm outside the tabulated range [" << radius_.front() << ", "
+      << radius_.back() << "] nm";
+    out_of_range(m.str());
+  }
+  const double lr = std::log(radius_nm);
+  const std::size_t i = radius_locator_.locate(lr);
+  double t = (lr - log_radius_[i]) / (log_radius_[i + 1] - log_radius_[i]);
+  if (radius_nm == radius_[i]) t = 0.0;
+  if (radius_nm == radius_[i + 1]) t = 1.0;
+  return {i, t, scales_for(modulus_, work_, radius_nm)};
+}
+
+void PairInterpolator::evaluate_radius(const Radius& r, Branch b, double x, bool after_jump, double& y, double& dy,
+                                       double& e, double& a) const {
+  if (x < r.x_min) {  // beyond the cutoff: no interaction
+    y = dy = e = a = 0.0;
+    return;
+  }
+  const BranchPieces& p = b == Branch::loading ? r.loading : r.retraction;
+  const HermiteSegment& seg = (after_jump || p.before.empty()) ? p.after : p.before;
+  seg.evaluate(x, y, dy, e, a);
+}
+
+NormalResponse PairInterpolator::evaluate(double radius_nm, double approach_nm, Branch branch) const {
+  const Bracket br = bracket(radius_nm);
+  const double x = approach_nm / br.s.approach_nm;
+  const Radius& r0 = curves_[br.i];
+  const Radius& r1 = curves_[br.i + 1];
+  const double w1 = br.t, w0 = 1.0 - br.t;
+  const double x_max = w1 == 0.0 ? r0.x_max : (w0 == 0.0 ? r1.x_max : std::min(r0.x_max, r1.x_max));
+  if (!(x <= x_max)) {
+    std::ostringstream m;
+    m << "approach " << approach_nm << " nm beyond the tabulated compression " << x_max * br.s.approach_nm
+      << " nm at R* = " << radius_nm << " nm";
+    out_of_range(m.str());
+  }
+  const auto& j0 = branch == Branch::loading ? r0.loading : r0.retraction;
+  const auto& j1 = branch == Branch::loading ? r1.loading : r1.retraction;
+  // Side of the jump, decided once with the blended jump position (finite ones only).
+  double xj;
+  if (std::isfinite(j0.x_jump) && std::isfinite(j1.x_jump)) xj = w0 * j0.x_jump + w1 * j1.x_jump;
+  else xj = std::isfinite(j0.x_jump) ? j0.x_jump : j1.x_jump;
+  const bool after_jump = !(x < xj);
+
+  NormalResponse out;
+  double y = 0, dy = 0, e = 0, a = 0;
+  if (w0 > 0.0) {
+    evaluate_radius(r0, branch, x, after_jump, y, dy, e, a);
+    out.force_nN += w0 * y; out.stiffness_nN_per_nm += w0 * dy; out.energy_aJ += w0 * e; out.contact_radius_nm += w0 * a;
+  }
+  if (w1 > 0.0) {
+    evaluate_radius(r1, branch, x, after_jump, y, dy, e, a);
+    out.force_nN += w1 * y; out.stiffness_nN_per_nm += w1 * dy; out.energy_aJ += w1 * e; out.contact_radius_nm += w1 * a;
+  }
+  out.force_nN *= br.s.force_nN;
+  out.stiffness_nN_per_nm *= br.s.force_nN / br.s.approach_nm;
+  out.energy_aJ *= br.s.energy_aJ();
+  out.contact_radius_nm *= br.s.contact_radius_nm;
+  return out;
+}
+
+double PairInterpolator::jump_in_approach_nm(double radius_nm) const {
+  const Bracket b = bracket(radius_nm);
+  return ((1.0 - b.t) * curves_[b.i].x_jump_in + b.t * curves_[b.i + 1].x_jump_in) * b.s.approach_nm;
+}
+double PairInterpolator::pull_off_approach_nm(double radius_nm) const {
+  const Bracket b = bracket(radius_nm);
+  return ((1.0 - b.t) * curves_[b.i].x_pull_off + b.t * curves_[b.i + 1].x_pull_off) * b.s.approach_nm;
+}
+double PairInterpolator::max_approach_nm(double radius_nm) const {
+  const Bracket b = bracket(radius_nm);
+  const double x0 = curves_[b.i].x_max, x1 = curves_[b.i + 1].x_max;
+  return (b.t == 0.0 ? x0 : b.t == 1.0 ? x1 : std::min(x0, x1)) * b.s.approach_nm;
+}
+double PairInterpolator::cutoff_approach_nm(double radius_nm) const {
+  const Bracket b = bracket(radius_nm);
+  return std::min(curves_[b.i].x_min, curves_[b.i + 1].x_min) * b.s.approach_nm;
+}
+
+// ---------------------------------------------------------------- TableInterpolator
+TableInterpolator::TableInterpolator(const ContactTable& table, const std::string& origin) : origin_(origin) {
+  for (const auto& p : table.pairs) pairs_.emplace(p.name, PairInterpolator(p, origin));
+}
+const PairInterpolator& TableInterpolator::pair(const std::string& name) const {
+  const auto it = pairs_.find(name);
+  if (it == pairs_.end()) throw TableError(origin_ + ": no pair '" + name + "' in the table");
+  return it->second;
+}
+
+}  // namespace madem::table
