@@ -5,6 +5,7 @@ function(madem_add_gtest)
   cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS;THREADS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${T_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   madem_warnings(${T_NAME})
   target_compile_definitions(${T_NAME} PRIVATE
     MADEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MADEM_TEST_FIXTURES="${PROJECT_SOURCE_DIR}/tests/fixtures")

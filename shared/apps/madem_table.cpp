@@ -36,7 +36,7 @@ int summarise(const std::string& path) {
                 p.effective_modulus_GPa, p.work_of_adhesion, p.equilibrium_gap_nm, p.normal_model.c_str(),
                 p.radii.size(), p.radii.front().radius_nm, p.radii.back().radius_nm);
     std::printf("  %8s %7s %7s %11s %11s %11s %11s %9s %10s %11s\n", "R*[nm]", "Tabor", "Maugis", "d_in[nm]",
-                "F_in[nN]", "d_off[nN]", "F_off[nN]", "F_off/piwR", "d_max[nm]", "F_max[nN]");
+                "F_in[nN]", "d_off[nm]", "F_off[nN]", "F_off/piwR", "d_max[nm]", "F_max[nN]");
     for (const auto& r : p.radii) {
       const double scale = units::pi * p.work_of_adhesion * r.radius_nm;
       const double f_min_retraction = *std::min_element(r.retraction.force_nN.begin(), r.retraction.force_nN.end());

@@ -55,7 +55,9 @@ const config::Schema& analytic_table_schema() {
                             required_string("body1", "material name (key of 'materials')"),
                             required_string("body2", "material name (key of 'materials'), or 'rigid'"),
                             required_section("radius_nm", radius_range, "effective radii R* = R1R2/(R1+R2)"),
-                            optional_real("max_force_nN", 4000.0, 0.0, 1e7, "tabulate compression up to this load", true)}};
+                            optional_real("max_force_nN", 2000.0, 0.0, 1e7, "tabulate compression up to this load", true),
+                            optional_real("max_approach_over_radius", 0.6, 0.0, 2.0,
+                                          "and at most up to this approach/R* (small-strain laws lose meaning beyond)", true)}};
   static const Schema sampling{"sampling",
                                {optional_integer("samples_per_branch", 400, 16, 100000, "samples stored per branch"),
                                 optional_integer("path_points", 6000, 200, 10000000, "points of the dense equilibrium path")}};
@@ -116,6 +118,7 @@ AnalyticTableSpec analytic_table_spec_from(config::Document& doc) {
     for (long i = 0; i < n; ++i)
       ps.radii_nm.push_back(lo * std::pow(hi / lo, static_cast<double>(i) / static_cast<double>(n - 1)));
     ps.max_force_nN = config::real(p, "max_force_nN");
+    ps.max_approach_over_radius = config::real(p, "max_approach_over_radius");
     s.pairs.push_back(std::move(ps));
   }
   doc.throw_if_any();
@@ -177,7 +180,8 @@ PathAndOnset md_path(const ct::AdhesivePair& p, double lambda, double max_force,
 }  // namespace
 
 RadiusCurves analytic_radius_curves(AnalyticLaw law, const PairTable& pair, double radius_nm, double max_force_nN,
-                                    std::size_t samples_per_branch, std::size_t path_points) {
+                                    double max_approach_over_radius, std::size_t samples_per_branch,
+                                    std::size_t path_points) {
   const ct::AdhesivePair p = pair.adhesive_pair(radius_nm);
   RadiusCurves rc;
   rc.radius_nm = radius_nm;
@@ -192,6 +196,15 @@ RadiusCurves analytic_radius_curves(AnalyticLaw law, const PairTable& pair, doub
     case AnalyticLaw::jkr: po = jkr_path(p, max_force_nN, path_points); break;
     case AnalyticLaw::maugis_dugdale: po = md_path(p, rc.maugis_parameter, max_force_nN, path_points); break;
   }
+  // Stop the path at the first point beyond the compression limit (the path's δ is
+  // monotone there, past every fold).
+  const double d_limit = max_approach_over_radius * radius_nm;
+  for (std::size_t k = 1; k < po.path.size(); ++k)
+    if (po.path[k].approach_nm > d_limit &&
+        po.path[k].force_nN > 0.0) {
+      po.path.resize(k + 1);
+      break;
+    }
   const Scales sc = scales_for(pair, radius_nm);
   BranchBuildOptions opt;
   opt.samples_per_branch = samples_per_branch;
@@ -233,7 +246,8 @@ ContactTable make_analytic_table(const AnalyticTableSpec& spec, const std::strin
        << spec.path_points << "-point equilibrium path";
     p.mesh_info = mi.str();
     for (double r : ps.radii_nm)
-      p.radii.push_back(analytic_radius_curves(spec.law, p, r, ps.max_force_nN, spec.samples_per_branch, spec.path_points));
+      p.radii.push_back(analytic_radius_curves(spec.law, p, r, ps.max_force_nN, ps.max_approach_over_radius,
+                                              spec.samples_per_branch, spec.path_points));
     t.pairs.push_back(std::move(p));
   }
   return t;

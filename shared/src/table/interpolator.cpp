@@ -195,7 +195,7 @@ NormalResponse PairInterpolator::evaluate(double radius_nm, double approach_nm, 
   const Radius& r1 = curves_[br.i + 1];
   const double w1 = br.t, w0 = 1.0 - br.t;
   const double x_max = w1 == 0.0 ? r0.x_max : (w0 == 0.0 ? r1.x_max : std::min(r0.x_max, r1.x_max));
-  if (!(x <= x_max)) {
+  if (!(approach_nm <= x_max * br.s.approach_nm)) {  // same product as max_approach_nm()
     std::ostringstream m;
     m << "approach " << approach_nm << " nm beyond the tabulated compression " << x_max * br.s.approach_nm
       << " nm at R* = " << radius_nm << " nm";

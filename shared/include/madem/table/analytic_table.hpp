@@ -19,7 +19,8 @@ struct AnalyticPairSpec {
   std::string name;
   contact_theory::ElasticMaterial body1, body2;
   std::vector<double> radii_nm;  // effective radii R*
-  double max_force_nN;           // tabulate the compression up to this load
+  double max_force_nN;             // tabulate the compression up to this load ...
+  double max_approach_over_radius; // ... and at most to δ = this × R*
 };
 
 struct AnalyticTableSpec {
@@ -42,6 +43,7 @@ ContactTable make_analytic_table(const AnalyticTableSpec& spec, const std::strin
 
 /// One radius of one pair (used by tests and by make_analytic_table).
 RadiusCurves analytic_radius_curves(AnalyticLaw law, const PairTable& pair, double radius_nm, double max_force_nN,
-                                    std::size_t samples_per_branch, std::size_t path_points);
+                                    double max_approach_over_radius, std::size_t samples_per_branch,
+                                    std::size_t path_points);
 
 }  // namespace madem::table
