@@ -1,3 +1,34 @@
 madem_add_gtest(NAME test_contact_theory SOURCES unit/test_contact_theory.cpp LIBS madem_shared LABELS "unit;physics")
 madem_add_gtest(NAME test_interpolator SOURCES unit/test_interpolator.cpp LIBS madem_shared LABELS "unit;table")
 madem_add_gtest(NAME test_branch_builder SOURCES unit/test_branch_builder.cpp LIBS madem_shared LABELS "unit;table;physics")
+madem_add_gtest(NAME test_table_io SOURCES io/test_table_io.cpp LIBS madem_shared LABELS "unit;io")
+madem_add_gtest(NAME test_config SOURCES unit/test_config.cpp LIBS madem_shared LABELS "unit;config")
+
+# Command-line behaviour of madem-table: bad input → clear message and non-zero exit, no output.
+set(bad ${PROJECT_SOURCE_DIR}/tests/fixtures/bad_config)
+foreach(kind unknown_key missing_key wrong_type out_of_range invalid_choice unsupported_version syntax duplicate_key invalid_reference)
+  # the error text must name file:line:column and the code; the exit status must be non-zero
+  add_test(NAME cli.madem_table.rejects_${kind}
+           COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:madem-table> -DARGS=check^${bad}/${kind}.yaml
+                   -DEXPECT_RC=1 "-DEXPECT_REGEX=${kind}.yaml:[0-9]+:[0-9]+: error: .*\\[${kind}\\]"
+                   -P ${PROJECT_SOURCE_DIR}/tests/run_expect.cmake)
+  set_tests_properties(cli.madem_table.rejects_${kind} PROPERTIES LABELS "unit;cli")
+endforeach()
+add_test(NAME cli.madem_table.no_partial_output
+         COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:madem-table>
+                 -DARGS=write^${PROJECT_SOURCE_DIR}/tests/fixtures/good_config/silica_md_w7.yaml^-o^${CMAKE_CURRENT_BINARY_DIR}/no_such_dir/out.h5
+                 -DEXPECT_RC=1 "-DEXPECT_REGEX=output directory .*no_such_dir' does not exist"
+                 -DEXPECT_ABSENT=${CMAKE_CURRENT_BINARY_DIR}/no_such_dir/out.h5
+                 -P ${PROJECT_SOURCE_DIR}/tests/run_expect.cmake)
+add_test(NAME cli.madem_table.write_and_summary
+         COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:madem-table>
+                 -DARGS=write^${PROJECT_SOURCE_DIR}/tests/fixtures/good_config/silica_md_w7.yaml^-o^${CMAKE_CURRENT_BINARY_DIR}/cli_table.h5
+                 -DTHEN=summary^${CMAKE_CURRENT_BINARY_DIR}/cli_table.h5
+                 -DEXPECT_RC=0 "-DEXPECT_REGEX=pair particle-substrate: silica .* silicon"
+                 -P ${PROJECT_SOURCE_DIR}/tests/run_expect.cmake)
+set_tests_properties(cli.madem_table.no_partial_output cli.madem_table.write_and_summary PROPERTIES LABELS "unit;cli")
+add_test(NAME cli.madem_table.bad_table
+         COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:madem-table> -DARGS=summary^${bad}/syntax.yaml
+                 -DEXPECT_RC=1 "-DEXPECT_REGEX=syntax.yaml: not an HDF5 file"
+                 -P ${PROJECT_SOURCE_DIR}/tests/run_expect.cmake)
+set_tests_properties(cli.madem_table.bad_table PROPERTIES LABELS "unit;cli")

@@ -48,11 +48,15 @@ bool ConfigError::has(ErrorCode c) const {
 
 // ------------------------------------------------------------------ key helpers
 namespace {
+// Shortest decimal text that reads back to exactly v.
 std::string number_text(double v) {
-  std::ostringstream o;
-  o.precision(17);
-  o << v;
-  return o.str();
+  for (int digits = 6; digits <= 17; ++digits) {
+    std::ostringstream o;
+    o.precision(digits);
+    o << v;
+    if (std::stod(o.str()) == v) return o.str();
+  }
+  return std::to_string(v);
 }
 Key make(std::string name, Kind k, bool req, std::string help) {
   Key key;
@@ -226,7 +230,8 @@ class Validator {
         }
         if (k.name == "version" && !(static_cast<double>(v) >= k.min && static_cast<double>(v) <= k.max)) {
           error(n, ErrorCode::unsupported_version,
-                "unsupported version " + n.Scalar() + " (this program reads version " + range_text(k) + ")");
+                "unsupported version " + n.Scalar() + " (this program reads version " +
+                    (k.min == k.max ? number_text(k.min) : range_text(k)) + ")");
           return;
         }
         check_range(n, k, path, static_cast<double>(v));

@@ -1,0 +1,21 @@
+# Runs CMD with ^-separated ARGS (then optionally THEN as a second invocation), and checks the
+# exit code (EXPECT_RC), the combined output against EXPECT_REGEX, and that EXPECT_ABSENT does
+# not exist afterwards (no partial output).
+string(REPLACE "^" ";" args "${ARGS}")
+execute_process(COMMAND ${CMD} ${args} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+set(all "${out}${err}")
+if(DEFINED THEN AND rc EQUAL 0)
+  string(REPLACE "^" ";" then_args "${THEN}")
+  execute_process(COMMAND ${CMD} ${then_args} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  set(all "${all}${out}${err}")
+endif()
+message("${all}")
+if(NOT rc EQUAL EXPECT_RC)
+  message(FATAL_ERROR "exit code ${rc}, expected ${EXPECT_RC}")
+endif()
+if(NOT all MATCHES "${EXPECT_REGEX}")
+  message(FATAL_ERROR "output does not match: ${EXPECT_REGEX}")
+endif()
+if(DEFINED EXPECT_ABSENT AND EXISTS "${EXPECT_ABSENT}")
+  message(FATAL_ERROR "partial output left behind: ${EXPECT_ABSENT}")
+endif()
