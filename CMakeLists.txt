@@ -45,5 +45,5 @@ find_package(GTest REQUIRED)
 
 add_subdirectory(shared)
 add_subdirectory(dem)
-add_subdirectory(tests)
 add_subdirectory(fe_contact/cmake_bridge)
+add_subdirectory(tests)

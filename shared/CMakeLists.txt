@@ -1,15 +1,5 @@
 # shared/: the project's common library (no deal.II, no OpenMP).
-set(MADEM_SHARED_SOURCES
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/contact_theory/jkr.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/contact_theory/maugis_dugdale.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/hdf5/h5.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/table/contact_table.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/table/branch_builder.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/table/table_io.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/table/interpolator.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/table/analytic_table.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/config/schema.cpp
-  CACHE INTERNAL "shared sources (also compiled by the fe_contact sub-build)")
+include(${CMAKE_CURRENT_SOURCE_DIR}/sources.cmake)
 
 add_library(madem_shared STATIC ${MADEM_SHARED_SOURCES})
 add_library(madem::shared ALIAS madem_shared)

@@ -32,3 +32,9 @@ add_test(NAME cli.madem_table.bad_table
                  -DEXPECT_RC=1 "-DEXPECT_REGEX=syntax.yaml: not an HDF5 file"
                  -P ${PROJECT_SOURCE_DIR}/tests/run_expect.cmake)
 set_tests_properties(cli.madem_table.bad_table PROPERTIES LABELS "unit;cli")
+
+if(MADEM_HAVE_FE_CONTACT)
+  madem_add_gtest(NAME test_fe_table_exchange SOURCES io/test_fe_table_exchange.cpp LIBS madem_shared LABELS "unit;io;fe")
+  target_compile_definitions(test_fe_table_exchange PRIVATE MADEM_FE_TABLE="${MADEM_FE_BINARY_DIR}/fe_written_table.h5")
+  set_tests_properties(test_fe_table_exchange PROPERTIES FIXTURES_REQUIRED fe_written_table)
+endif()

@@ -1,0 +1,56 @@
+# fe_contact/: stage 1, the deal.II finite-element contact calibrator.
+#
+# A separately configured project: deal.II 9.4's old-style macros set the compiler and build
+# type for everything in the project that calls them, so they are confined here. The
+# top-level build runs this as an ExternalProject (fe_contact/cmake_bridge) and includes its
+# tests in the top-level CTest run; it can also be configured on its own:
+#   cmake -S fe_contact -B build-fe -DMADEM_SOURCE_DIR=$PWD && cmake --build build-fe
+#
+# HDF5: deal.II links Debian's MPI HDF5 (libhdf5-openmpi). Linking the serial HDF5 as well
+# would give two copies of every H5* symbol, so the shared/ sources are compiled once more
+# here against deal.II's HDF5. The file format is the same; the test table_exchange checks a
+# table written by each side is read by the other.
+cmake_minimum_required(VERSION 3.13.4)
+
+find_package(deal.II 9.4 REQUIRED HINTS ${deal.II_DIR} ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
+if(NOT DEAL_II_WITH_PETSC OR NOT DEAL_II_WITH_HDF5)
+  message(FATAL_ERROR "fe_contact needs deal.II with PETSc and HDF5 (Debian libdeal.ii-dev has both)")
+endif()
+deal_ii_initialize_cached_variables()
+project(madem_fe_contact CXX)
+
+get_filename_component(_default_src "${CMAKE_CURRENT_SOURCE_DIR}/.." ABSOLUTE)
+set(MADEM_SOURCE_DIR "${_default_src}" CACHE PATH "MADEM source tree")
+set(MADEM_GIT_COMMIT "unknown" CACHE STRING "git commit for provenance")
+set(MADEM_VERSION "0.1.0" CACHE STRING "MADEM version")
+
+find_package(yaml-cpp REQUIRED)
+find_package(GTest REQUIRED)
+enable_testing()
+
+# shared/ compiled against deal.II's (MPI) HDF5
+include(${MADEM_SOURCE_DIR}/shared/sources.cmake)
+add_library(madem_shared_fe STATIC ${MADEM_SHARED_SOURCES})
+target_include_directories(madem_shared_fe PUBLIC ${MADEM_SOURCE_DIR}/shared/include)
+target_link_libraries(madem_shared_fe yaml-cpp)  # plain signature: deal_ii_setup_target uses it
+target_compile_definitions(madem_shared_fe PRIVATE
+  MADEM_VERSION_STRING="${MADEM_VERSION}" MADEM_GIT_COMMIT_STRING="${MADEM_GIT_COMMIT}")
+deal_ii_setup_target(madem_shared_fe)
+
+add_library(madem_fe INTERFACE)
+target_include_directories(madem_fe INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+
+# Tests (GoogleTest), labelled like the top-level ones.
+function(fe_test name)
+  add_executable(${name} tests/${name}.cc)
+  target_link_libraries(${name} madem_fe madem_shared_fe GTest::gtest GTest::gtest_main)
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  target_compile_definitions(${name} PRIVATE MADEM_SOURCE_DIR="${MADEM_SOURCE_DIR}")
+  deal_ii_setup_target(${name})
+  add_test(NAME fe.${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(fe.${name} PROPERTIES LABELS "${ARGN}" TIMEOUT 600)
+endfunction()
+fe_test(test_lj_half_space unit fe physics)
+fe_test(test_neo_hookean unit fe physics)
+fe_test(test_table_exchange unit fe io)
+set_tests_properties(fe.test_table_exchange PROPERTIES FIXTURES_SETUP fe_written_table)
