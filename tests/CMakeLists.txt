@@ -38,3 +38,7 @@ if(MADEM_HAVE_FE_CONTACT)
   target_compile_definitions(test_fe_table_exchange PRIVATE MADEM_FE_TABLE="${MADEM_FE_BINARY_DIR}/fe_written_table.h5")
   set_tests_properties(test_fe_table_exchange PROPERTIES FIXTURES_REQUIRED fe_written_table)
 endif()
+
+# DEM engine
+madem_add_gtest(NAME test_neighbor_list SOURCES dem/test_neighbor_list.cpp LIBS madem_dem LABELS "unit;dem")
+madem_add_gtest(NAME test_contact_laws SOURCES dem/test_contact_laws.cpp LIBS madem_dem LABELS "unit;dem;physics")

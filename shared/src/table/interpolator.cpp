@@ -155,6 +155,9 @@ PairInterpolator::PairInterpolator(const PairTable& p, std::string origin)
     n.x_max = std::min(r.loading.approach_nm.back(), r.retraction.approach_nm.back()) / sc.approach_nm;
     n.x_jump_in = r.jump_in.approach_nm / sc.approach_nm;
     n.x_pull_off = r.pull_off.approach_nm / sc.approach_nm;
+    n.y_min = *std::min_element(r.retraction.force_nN.begin(), r.retraction.force_nN.end()) / sc.force_nN;
+    n.e_loss_in = (r.jump_in.energy_before_aJ - r.jump_in.energy_after_aJ) / sc.energy_aJ();
+    n.e_loss_off = (r.pull_off.energy_before_aJ - r.pull_off.energy_after_aJ) / sc.energy_aJ();
   }
 }
 
@@ -242,6 +245,21 @@ double PairInterpolator::max_approach_nm(double radius_nm) const {
 double PairInterpolator::cutoff_approach_nm(double radius_nm) const {
   const Bracket b = bracket(radius_nm);
   return std::min(curves_[b.i].x_min, curves_[b.i + 1].x_min) * b.s.approach_nm;
+}
+
+double PairInterpolator::blend(double radius_nm, double Radius::*field, bool energy) const {
+  const Bracket b = bracket(radius_nm);
+  const double v = (1.0 - b.t) * (curves_[b.i].*field) + b.t * (curves_[b.i + 1].*field);
+  return v * (energy ? b.s.energy_aJ() : b.s.force_nN);
+}
+double PairInterpolator::pull_off_force_nN(double radius_nm) const {
+  return std::max(0.0, -blend(radius_nm, &Radius::y_min, false));
+}
+double PairInterpolator::jump_in_loss_aJ(double radius_nm) const {
+  return std::max(0.0, blend(radius_nm, &Radius::e_loss_in, true));
+}
+double PairInterpolator::pull_off_loss_aJ(double radius_nm) const {
+  return std::max(0.0, blend(radius_nm, &Radius::e_loss_off, true));
 }
 
 // ---------------------------------------------------------------- TableInterpolator

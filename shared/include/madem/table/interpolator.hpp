@@ -84,6 +84,11 @@ class PairInterpolator {
   double max_approach_nm(double radius_nm) const;
   /// Separated end of the table (most negative δ with possible interaction).
   double cutoff_approach_nm(double radius_nm) const;
+  /// Magnitude of the most tensile force on the retraction branch (load-controlled pull-off).
+  double pull_off_force_nN(double radius_nm) const;
+  /// Energy dissipated by the jump-in / pull-off jump (Π before − Π after), ≥ 0.
+  double jump_in_loss_aJ(double radius_nm) const;
+  double pull_off_loss_aJ(double radius_nm) const;
   bool has_contact_radius() const { return has_contact_radius_; }
   double effective_modulus_GPa() const { return modulus_; }
   double work_of_adhesion() const { return work_; }
@@ -97,7 +102,10 @@ class PairInterpolator {
     BranchPieces loading, retraction;
     double x_min = 0.0, x_max = 0.0;
     double x_jump_in = 0.0, x_pull_off = 0.0;
+    double y_min = 0.0;                    // most tensile normalised retraction force
+    double e_loss_in = 0.0, e_loss_off = 0.0;  // normalised jump losses
   };
+  double blend(double radius_nm, double Radius::*field, bool energy) const;
   struct Bracket {
     std::size_t i;
     double t;

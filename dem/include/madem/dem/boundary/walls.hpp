@@ -1,0 +1,28 @@
+#pragma once
+// Rigid boundaries that touch particles through their own contact model: a flat substrate
+// z = height (normal +z) and a spherical indenter moving at a prescribed velocity. Each keeps
+// one contact history per particle.
+#include <memory>
+#include <vector>
+
+#include "madem/dem/contact/contact_model.hpp"
+#include "madem/dem/types.hpp"
+
+namespace madem::dem {
+
+struct Substrate {
+  double height_nm = 0.0;
+  std::shared_ptr<const ContactModel> model;
+  std::vector<ContactHistory> history;  // per particle
+};
+
+struct SphericalIndenter {
+  Vec3 center_nm = Vec3::Zero();
+  double radius_nm = 8.0;
+  Vec3 velocity = Vec3::Zero();        // m/s = nm/ns, prescribed
+  std::shared_ptr<const ContactModel> model;
+  std::vector<ContactHistory> history;  // per particle
+  Vec3 force_on_indenter_nN = Vec3::Zero();  // reaction: minus the sum of forces on particles
+};
+
+}  // namespace madem::dem

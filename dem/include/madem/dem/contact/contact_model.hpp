@@ -1,0 +1,56 @@
+#pragma once
+// One contact model per material pair (particle–particle, particle–substrate,
+// particle–indenter), assembled from sub-models as in LAMMPS GRANULAR: a normal law, optional
+// viscoelastic normal damping, and sliding, rolling and twisting laws.
+#include <memory>
+#include <string>
+
+#include "madem/dem/contact/friction_laws.hpp"
+#include "madem/dem/contact/geometry.hpp"
+#include "madem/dem/contact/normal_law.hpp"
+
+namespace madem::dem {
+
+struct ContactModelSpec {
+  NormalLawSpec normal;
+  std::string sliding = "mindlin", rolling = "sds", twisting = "marshall";
+  FrictionParams friction;
+  /// Viscoelastic normal damping (LAMMPS "viscoelastic"): F_d = −η0 m* a v_n, η0 in
+  /// 1/(ns·nm). Default 0: undamped contacts (relaxation uses global damping instead).
+  double normal_damping_coefficient = 0.0;
+};
+
+/// Everything one contact contributes in one step.
+struct ContactResult {
+  Vec3 force_on_i_nN = Vec3::Zero();
+  Vec3 torque_on_i_aJ = Vec3::Zero();
+  Vec3 torque_on_j_aJ = Vec3::Zero();
+  double normal_force_nN = 0.0;   // total normal force (elastic + damping), > 0 repulsive
+  double sliding_force_nN = 0.0;  // |tangential force|
+  bool in_contact = false, slipping = false;
+  BondEvent event = BondEvent::none;
+  bool sign_switch = false, slip_switch = false;
+  // energy (aJ): stored state and this step's dissipation by channel
+  double stored_normal = 0.0, stored_sliding = 0.0, stored_rolling = 0.0, stored_twisting = 0.0;
+  double dissipated_sliding = 0.0, dissipated_rolling = 0.0, dissipated_twisting = 0.0;
+  double dissipated_hysteresis = 0.0, dissipated_damping = 0.0;
+};
+
+class ContactModel {
+ public:
+  explicit ContactModel(const ContactModelSpec& spec);
+  ContactResult evaluate(const ContactGeometry& g, ContactHistory& h, double dt_ns) const;
+  const NormalLaw& normal_law() const { return *normal_; }
+  const ContactModelSpec& spec() const { return spec_; }
+  /// Largest centre-gap beyond Ri + Rj (or R for walls) at which this model can act.
+  double interaction_range_nm(double radius_nm) const { return normal_->interaction_range_nm(radius_nm); }
+
+ private:
+  ContactModelSpec spec_;
+  std::unique_ptr<NormalLaw> normal_;
+  std::unique_ptr<SlidingLaw> sliding_;
+  std::unique_ptr<RollingLaw> rolling_;
+  std::unique_ptr<TwistingLaw> twisting_;
+};
+
+}  // namespace madem::dem

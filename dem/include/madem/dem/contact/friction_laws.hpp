@@ -1,0 +1,78 @@
+#pragma once
+// Tangential sub-models: sliding, rolling, twisting (one class each) and their registries.
+// Each is a spring–dashpot–slider acting on the history of one contact, with the Coulomb-type
+// limit scaled by F_n0 (= |F_ne + 2F_po| for cohesive normal laws; Thornton 1991, Marshall 2009
+// eq. 43). Each reports its stored elastic energy and the work it dissipated this step:
+// dissipated = work put into the spring by the relative motion − change of stored energy,
+// which is the slip work when the limit is reached (and zero while sticking at constant k).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "madem/dem/contact/geometry.hpp"
+
+namespace madem::dem {
+
+struct FrictionParams {
+  double sliding_friction = 0.3;        // μs
+  double rolling_friction = 0.0;        // μr (dimensionless, × R* → rolling moment arm)
+  double twisting_friction = -1.0;      // μt; < 0: Marshall/LAMMPS (2/3) a μs
+  double shear_modulus_GPa = 0.0;       // G* for Mindlin k_t = 8G*a
+  double rolling_stiffness_nN_per_nm = 0.0;  // k_roll (SDS)
+  double rolling_damping = 0.0;         // γ_roll [nN ns/nm]
+  double tangential_damping_ratio = 0.0;// η_t / η_n
+};
+
+struct TangentialInput {
+  const ContactGeometry& geometry;
+  double contact_radius_nm;
+  double fn0_nN;         // scale of the friction limits
+  double normal_damping; // η_n (nN ns/nm) for the tangential dashpot η_t = ratio × η_n
+  double dt_ns;
+};
+
+struct TangentialOutput {
+  Vec3 force_nN = Vec3::Zero();     // on body i (from sliding), at the contact point
+  Vec3 torque_i_aJ = Vec3::Zero();  // rolling/twisting torques on i
+  Vec3 torque_j_aJ = Vec3::Zero();
+  double dissipated_aJ = 0.0;       // plastic (slip) work this step
+  double damping_aJ = 0.0;          // viscous work this step
+  bool slipping = false;
+};
+
+class SlidingLaw {
+ public:
+  virtual ~SlidingLaw() = default;
+  virtual TangentialOutput apply(const TangentialInput& in, const FrictionParams& p, ContactHistory& h) const = 0;
+  virtual const char* name() const = 0;
+};
+class RollingLaw {
+ public:
+  virtual ~RollingLaw() = default;
+  virtual TangentialOutput apply(const TangentialInput& in, const FrictionParams& p, ContactHistory& h) const = 0;
+  virtual const char* name() const = 0;
+};
+class TwistingLaw {
+ public:
+  virtual ~TwistingLaw() = default;
+  virtual TangentialOutput apply(const TangentialInput& in, const FrictionParams& p, ContactHistory& h) const = 0;
+  virtual const char* name() const = 0;
+};
+
+std::unique_ptr<SlidingLaw> make_sliding_law(const std::string& name);    // "mindlin", "none"
+std::unique_ptr<RollingLaw> make_rolling_law(const std::string& name);    // "sds", "none"
+std::unique_ptr<TwistingLaw> make_twisting_law(const std::string& name);  // "marshall", "none"
+std::vector<std::string> sliding_law_names();
+std::vector<std::string> rolling_law_names();
+std::vector<std::string> twisting_law_names();
+
+/// Rotates a history vector onto the plane normal to n and restores its length
+/// (Luding 2008, Granular Matter 10:235, eq. 17).
+inline Vec3 rotate_onto_plane(const Vec3& v, const Vec3& n) {
+  const double len = v.norm();
+  Vec3 t = v - v.dot(n) * n;
+  const double lt = t.norm();
+  return lt > 0.0 ? Vec3(t * (len / lt)) : Vec3::Zero();
+}
+
+}  // namespace madem::dem

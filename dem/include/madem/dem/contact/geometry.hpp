@@ -1,0 +1,60 @@
+#pragma once
+// Kinematics of one contact, computed once and handed to every sub-model (LAMMPS GRANULAR
+// granular_model.cpp conventions): n points from body j to body i, δ = Ri + Rj − d,
+// slip velocity at the contact point v_t,rel = v_t − (Ri ωi + Rj ωj) × n, twist rate
+// Ω = (ωi − ωj)·n, rolling velocity v_roll = R* (ωi − ωj) × n (Wang et al. 2015 eq. 31).
+#include <limits>
+
+#include "madem/dem/types.hpp"
+
+namespace madem::dem {
+
+struct ContactGeometry {
+  Vec3 normal = Vec3::UnitZ();   // unit, from j to i
+  double approach_nm = 0.0;      // δ (> 0 overlap)
+  double radius_nm = 0.0;        // R*
+  double effective_mass_ag = 0.0;
+  double normal_velocity = 0.0;  // (vi − vj)·n, < 0 approaching
+  Vec3 slip_velocity = Vec3::Zero();
+  Vec3 rolling_velocity = Vec3::Zero();
+  double twist_rate = 0.0;       // rad/ns
+  double lever_i_nm = 0.0, lever_j_nm = 0.0;  // centre → contact point (torque arms)
+};
+
+/// Body j may be a wall: radius_j = ∞ (plane) or a rigid sphere; mass_j = ∞ for walls.
+inline ContactGeometry make_contact_geometry(const Vec3& d_ij, const Vec3& v_i, const Vec3& v_j, const Vec3& w_i,
+                                             const Vec3& w_j, double radius_i, double radius_j, double mass_i,
+                                             double mass_j) {
+  ContactGeometry g;
+  const double dist = d_ij.norm();
+  g.normal = d_ij / dist;
+  const bool plane = radius_j == std::numeric_limits<double>::infinity();
+  g.approach_nm = plane ? radius_i - dist : radius_i + radius_j - dist;
+  g.radius_nm = plane ? radius_i : radius_i * radius_j / (radius_i + radius_j);
+  g.effective_mass_ag = std::isinf(mass_j) ? mass_i : mass_i * mass_j / (mass_i + mass_j);
+  const Vec3 v_rel = v_i - v_j;
+  g.normal_velocity = v_rel.dot(g.normal);
+  const Vec3 v_t = v_rel - g.normal_velocity * g.normal;
+  const double rj = plane ? 0.0 : radius_j;
+  g.slip_velocity = v_t - (radius_i * w_i + rj * w_j).cross(g.normal);
+  const Vec3 rel_rot = w_i - w_j;
+  g.rolling_velocity = g.radius_nm * rel_rot.cross(g.normal);
+  g.twist_rate = rel_rot.dot(g.normal);
+  // LAMMPS: lever arm R − δ/2 for pairs, R for walls
+  g.lever_i_nm = plane || std::isinf(mass_j) ? radius_i : radius_i - 0.5 * g.approach_nm;
+  g.lever_j_nm = plane ? 0.0 : radius_j - 0.5 * g.approach_nm;
+  return g;
+}
+
+/// Per-contact history (lives across steps and neighbour rebuilds, keyed by particle ids).
+struct ContactHistory {
+  bool bonded = false;          // normal-law contact state (adhesive hysteresis)
+  bool slipping = false;        // sliding spring at its Coulomb limit last step
+  bool compressive = false;     // sign of the normal force last step
+  Vec3 sliding_force = Vec3::Zero();     // elastic tangential force (Mindlin, incremental)
+  Vec3 rolling_displacement = Vec3::Zero();
+  double twist_angle = 0.0;
+  double stored_sliding = 0.0, stored_rolling = 0.0, stored_twisting = 0.0;  // aJ
+};
+
+}  // namespace madem::dem

@@ -1,0 +1,51 @@
+#pragma once
+// Normal contact laws (one class each) and their registry. A law maps (R*, δ, bond state) to
+// the elastic normal force and the quantities the friction models and the energy budget need.
+// The bond state is the adhesive hysteresis: a law decides when a contact forms and breaks.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "madem/table/interpolator.hpp"
+
+namespace madem::dem {
+
+enum class BondEvent { none = 0, formed = 1, broken = -1 };
+
+struct NormalResponse {
+  double force_nN = 0.0;          // elastic normal force F_ne (> 0 repulsive)
+  double pull_off_force_nN = 0.0; // F_po ≥ 0, for F_n0 = |F_ne + 2 F_po| (Thornton 1991; Marshall 2009 eq. 43)
+  double contact_radius_nm = 0.0;
+  double stiffness_nN_per_nm = 0.0;
+  double stored_energy_aJ = 0.0;  // Π of the state (zero at infinite separation)
+  double hysteresis_loss_aJ = 0.0;// energy dissipated by a jump this step
+  bool in_contact = false;        // friction acts only in contact
+  BondEvent event = BondEvent::none;
+};
+
+class NormalLaw {
+ public:
+  virtual ~NormalLaw() = default;
+  /// `bonded` is the contact's history flag, updated by the law.
+  virtual NormalResponse evaluate(double radius_nm, double approach_nm, bool& bonded) const = 0;
+  /// Largest separation (−δ) at which the law can still act at this R* (neighbour cutoff).
+  virtual double interaction_range_nm(double radius_nm) const = 0;
+  virtual const char* name() const = 0;
+  /// True if F_n0 = |F_ne + 2F_po| (cohesive laws); false: F_n0 = |F_n|.
+  virtual bool cohesive() const = 0;
+};
+
+/// What a law may need. Materials give E*; adhesive laws w; `table` the tabulated law.
+struct NormalLawSpec {
+  std::string name;                  // registry key
+  double effective_modulus_GPa = 0;  // E*
+  double work_of_adhesion = 0;       // w [J/m²]
+  std::shared_ptr<const table::TableInterpolator> table;
+  std::string table_pair;            // pair group in the table
+};
+
+/// Registry: name → factory. Adding a law = one class + one line in normal_law.cpp.
+std::unique_ptr<NormalLaw> make_normal_law(const NormalLawSpec& spec);
+std::vector<std::string> normal_law_names();
+
+}  // namespace madem::dem

@@ -1,0 +1,99 @@
+#pragma once
+// The DEM engine: particles, periodic box, neighbour list, contact models, walls, velocity
+// Verlet for translation and rotation, the energy budget and the bond-event log.
+// Results are bitwise independent of the number of OpenMP threads: each pair is evaluated
+// once into its own slot, then each particle sums its pairs in a fixed (ascending) order.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "madem/dem/boundary/walls.hpp"
+#include "madem/dem/box.hpp"
+#include "madem/dem/contact/contact_model.hpp"
+#include "madem/dem/energy.hpp"
+#include "madem/dem/neighbor/neighbor_list.hpp"
+
+namespace madem::dem {
+
+struct EngineSettings {
+  double time_step_ns = 1e-3;            // 1 ps
+  double skin_nm = 0.5;
+  double viscous_damping_per_ns = 0.0;   // global F = −γ m v (relaxation)
+  double cundall_damping = 0.0;          // non-viscous F_k = −α |F_k| sgn v_k (Cundall 1987), α ∈ [0, 1)
+  Vec3 body_acceleration = Vec3::Zero(); // nm/ns² (compaction body force)
+};
+
+struct BondEventRecord {
+  enum class Kind { formed, broken, sign_switch, stick_to_slip, slip_to_stick };
+  std::int64_t step;
+  double time_ns;
+  Kind kind;
+  ParticleId id_i, id_j;  // id_j = −1 substrate, −2 indenter
+  double normal_force_nN, sliding_force_nN;
+};
+
+struct PairForce {  // last evaluation of a listed pair (force chains)
+  double normal_force_nN = 0.0, sliding_force_nN = 0.0;
+  bool in_contact = false;
+};
+
+class Engine {
+ public:
+  Engine(Particles particles, Box box, std::shared_ptr<const ContactModel> pair_model, EngineSettings settings);
+
+  void set_substrate(double height_nm, std::shared_ptr<const ContactModel> model);
+  void set_indenter(const Vec3& center_nm, double radius_nm, const Vec3& velocity,
+                    std::shared_ptr<const ContactModel> model);
+  void set_indenter_velocity(const Vec3& v);
+  void remove_indenter();
+
+  /// Advances n steps of velocity Verlet.
+  void run(std::int64_t n_steps);
+  void step();
+
+  const Particles& particles() const { return p_; }
+  /// Direct access for setting initial states (velocities); call before run().
+  Particles& particles_for_setup() { return p_; }
+  const Box& box() const { return box_; }
+  const EnergyBudget& energy() const { return energy_; }
+  const std::vector<BondEventRecord>& events() const { return events_; }
+  const NeighborList& neighbors() const { return neighbors_; }
+  const std::vector<PairForce>& pair_forces() const { return pair_forces_; }
+  const std::optional<SphericalIndenter>& indenter() const { return indenter_; }
+  const std::optional<Substrate>& substrate() const { return substrate_; }
+  double time_ns() const { return time_ns_; }
+  std::int64_t step_count() const { return step_; }
+  const EngineSettings& settings() const { return settings_; }
+
+  /// Shortest contact time scale: π √(m*/k) with the normal stiffness k at δ = 5 % of R*
+  /// for the lightest particle (pair with an equal particle, substrate, indenter). The first
+  /// step refuses a time step above a tenth of it.
+  double contact_time_scale_ns() const;
+
+ private:
+  void compute_forces();
+  void rebuild_neighbors();
+  void update_kinetic();
+  void log_event(const ContactResult& r, ParticleId a, ParticleId b);
+
+  Particles p_;
+  Box box_;
+  std::shared_ptr<const ContactModel> pair_model_;
+  EngineSettings settings_;
+  NeighborList neighbors_;
+  std::vector<ContactHistory> pair_history_;  // aligned with neighbors_.pairs()
+  std::vector<ContactResult> pair_results_;
+  std::vector<PairForce> pair_forces_;
+  std::optional<Substrate> substrate_;
+  std::optional<SphericalIndenter> indenter_;
+  std::vector<ContactResult> wall_results_;   // per particle: substrate then indenter
+  std::vector<double> particle_damping_;      // per particle global-damping work this step
+  EnergyBudget energy_;
+  std::vector<BondEventRecord> events_;
+  double time_ns_ = 0.0;
+  std::int64_t step_ = 0;
+  bool forces_valid_ = false;
+};
+
+}  // namespace madem::dem

@@ -1,0 +1,66 @@
+#include "madem/dem/contact/contact_model.hpp"
+
+#include <cmath>
+
+namespace madem::dem {
+
+ContactModel::ContactModel(const ContactModelSpec& spec)
+    : spec_(spec),
+      normal_(make_normal_law(spec.normal)),
+      sliding_(make_sliding_law(spec.sliding)),
+      rolling_(make_rolling_law(spec.rolling)),
+      twisting_(make_twisting_law(spec.twisting)) {}
+
+ContactResult ContactModel::evaluate(const ContactGeometry& g, ContactHistory& h, double dt) const {
+  ContactResult r;
+  const NormalResponse n = normal_->evaluate(g.radius_nm, g.approach_nm, h.bonded);
+  r.event = n.event;
+  r.in_contact = n.in_contact;
+  r.stored_normal = n.stored_energy_aJ;
+  r.dissipated_hysteresis = n.hysteresis_loss_aJ;
+
+  // Viscoelastic normal damping, only in contact.
+  const double eta_n = n.in_contact ? spec_.normal_damping_coefficient * g.effective_mass_ag * n.contact_radius_nm : 0.0;
+  const double f_damp = -eta_n * g.normal_velocity;
+  r.dissipated_damping += eta_n * g.normal_velocity * g.normal_velocity * dt;
+  r.normal_force_nN = n.force_nN + f_damp;
+  r.force_on_i_nN = r.normal_force_nN * g.normal;
+
+  if (n.in_contact) {
+    const double fn0 = normal_->cohesive() ? std::fabs(n.force_nN + 2.0 * n.pull_off_force_nN) : std::fabs(r.normal_force_nN);
+    const TangentialInput in{g, n.contact_radius_nm, fn0, eta_n, dt};
+    const TangentialOutput s = sliding_->apply(in, spec_.friction, h);
+    const TangentialOutput ro = rolling_->apply(in, spec_.friction, h);
+    const TangentialOutput tw = twisting_->apply(in, spec_.friction, h);
+    r.force_on_i_nN += s.force_nN;
+    r.sliding_force_nN = s.force_nN.norm();
+    // torque of the tangential force about each centre: contact point at −ℓ_i n from i, +ℓ_j n from j
+    r.torque_on_i_aJ = -g.lever_i_nm * g.normal.cross(s.force_nN) + ro.torque_i_aJ + tw.torque_i_aJ;
+    r.torque_on_j_aJ = -g.lever_j_nm * g.normal.cross(s.force_nN) + ro.torque_j_aJ + tw.torque_j_aJ;
+    r.dissipated_sliding = s.dissipated_aJ;
+    r.dissipated_rolling = ro.dissipated_aJ;
+    r.dissipated_twisting = tw.dissipated_aJ;
+    r.dissipated_damping += s.damping_aJ + ro.damping_aJ + tw.damping_aJ;
+    r.slipping = s.slipping;
+  } else {
+    // Out of contact: friction springs released, their stored energy counts as dissipated.
+    r.dissipated_sliding = h.stored_sliding;
+    r.dissipated_rolling = h.stored_rolling;
+    r.dissipated_twisting = h.stored_twisting;
+    h.sliding_force = Vec3::Zero();
+    h.rolling_displacement = Vec3::Zero();
+    h.twist_angle = 0.0;
+    h.stored_sliding = h.stored_rolling = h.stored_twisting = 0.0;
+  }
+  r.stored_sliding = h.stored_sliding;
+  r.stored_rolling = h.stored_rolling;
+  r.stored_twisting = h.stored_twisting;
+  const bool compressive = r.normal_force_nN > 0.0;
+  r.sign_switch = n.in_contact && compressive != h.compressive && r.event == BondEvent::none;
+  r.slip_switch = n.in_contact && r.slipping != h.slipping;
+  h.compressive = compressive;
+  h.slipping = r.slipping;
+  return r;
+}
+
+}  // namespace madem::dem

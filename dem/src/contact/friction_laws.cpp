@@ -1,0 +1,170 @@
+#include "madem/dem/contact/friction_laws.hpp"
+
+#include <cmath>
+#include <functional>
+#include <map>
+
+#include "madem/error.hpp"
+
+namespace madem::dem {
+namespace {
+
+// ------------------------------------------------------------- sliding: Mindlin, incremental force
+// k_t = 8 G* a (Mindlin 1949; LAMMPS "mindlin/force"): the elastic force F is the history,
+// rotated onto the current tangent plane, incremented by −k_t v_slip dt (so a change of a
+// changes the stiffness, not the stored force), and capped at μs F_n0 (Coulomb; the spring
+// is reset to the capped elastic force, Luding 2008 eqs. 20–21). Stored energy ½|F|²/k_t.
+// Viscous dashpot −η_t v_slip acts in parallel, outside the slider.
+class MindlinSliding final : public SlidingLaw {
+ public:
+  TangentialOutput apply(const TangentialInput& in, const FrictionParams& p, ContactHistory& h) const override {
+    TangentialOutput out;
+    const ContactGeometry& g = in.geometry;
+    const double k = 8.0 * p.shear_modulus_GPa * in.contact_radius_nm;
+    const Vec3 f_old = rotate_onto_plane(h.sliding_force, g.normal);
+    const Vec3 ds = g.slip_velocity * in.dt_ns;
+    Vec3 f = f_old - k * ds;
+    const double f_crit = p.sliding_friction * in.fn0_nN;
+    const double mag = f.norm();
+    if (mag > f_crit) {
+      f *= mag > 0.0 ? f_crit / mag : 0.0;
+      out.slipping = true;
+    }
+    const double work_in = -0.5 * (f_old + (f_old - k * ds)).dot(ds);
+    const double stored = k > 0.0 ? 0.5 * f.squaredNorm() / k : 0.0;
+    out.dissipated_aJ = work_in - (stored - h.stored_sliding);
+    h.sliding_force = f;
+    h.stored_sliding = stored;
+    const double eta_t = p.tangential_damping_ratio * in.normal_damping;
+    const Vec3 f_damp = -eta_t * g.slip_velocity;
+    out.damping_aJ = eta_t * g.slip_velocity.squaredNorm() * in.dt_ns;
+    out.force_nN = f + f_damp;
+    return out;
+  }
+  const char* name() const override { return "mindlin"; }
+};
+
+// ------------------------------------------------------------- rolling: spring–dashpot–slider
+// LAMMPS "rolling sds" (Luding 2008; Wang et al. 2015): ξ_r += v_roll dt on the tangent plane,
+// F_r = −k_roll ξ_r capped at μr F_n0 (ξ_r reset to the capped force), torque on i
+// τ = R* n × F_r, on j −τ. Critical rolling moment M_r = μr F_n0 R*. Stored ½k_roll|ξ_r|².
+class SDSRolling final : public RollingLaw {
+ public:
+  TangentialOutput apply(const TangentialInput& in, const FrictionParams& p, ContactHistory& h) const override {
+    TangentialOutput out;
+    const ContactGeometry& g = in.geometry;
+    const double k = p.rolling_stiffness_nN_per_nm;
+    const Vec3 xi_old = rotate_onto_plane(h.rolling_displacement, g.normal);
+    const Vec3 ds = g.rolling_velocity * in.dt_ns;
+    Vec3 xi = xi_old + ds;
+    Vec3 f = -k * xi;
+    const double f_crit = p.rolling_friction * in.fn0_nN;
+    if (f.norm() > f_crit) {
+      f *= f_crit / f.norm();
+      xi = -f / k;
+      out.slipping = true;
+    }
+    const double work_in = k * (xi_old + 0.5 * ds).dot(ds);
+    const double stored = 0.5 * k * xi.squaredNorm();
+    out.dissipated_aJ = work_in - (stored - h.stored_rolling);
+    h.rolling_displacement = xi;
+    h.stored_rolling = stored;
+    const Vec3 f_damp = -p.rolling_damping * g.rolling_velocity;
+    out.damping_aJ = p.rolling_damping * g.rolling_velocity.squaredNorm() * in.dt_ns;
+    out.torque_i_aJ = g.radius_nm * g.normal.cross(f + f_damp);
+    out.torque_j_aJ = -out.torque_i_aJ;
+    return out;
+  }
+  const char* name() const override { return "sds"; }
+};
+
+// ------------------------------------------------------------- twisting: Marshall 2009
+// Marshall 2009 (J. Comput. Phys. 228:1541) eqs. 32–33 as in LAMMPS "twisting marshall":
+// k_tw = ½ k_t a² with k_t = 8G*a (the Mindlin stiffness; LAMMPS uses the coefficient 8G*
+// here, which is not dimensionally a stiffness), η_tw = ½ η_t a², limit M_crit = μt F_n0
+// with μt = (2/3) a μs unless given. ξ_tw += Ω dt, M = −k_tw ξ_tw, torque on i M n.
+class MarshallTwisting final : public TwistingLaw {
+ public:
+  TangentialOutput apply(const TangentialInput& in, const FrictionParams& p, ContactHistory& h) const override {
+    TangentialOutput out;
+    const ContactGeometry& g = in.geometry;
+    const double a = in.contact_radius_nm;
+    const double k = 0.5 * 8.0 * p.shear_modulus_GPa * a * a * a;
+    if (!(k > 0.0)) {
+      out.dissipated_aJ = h.stored_twisting;  // contact area vanished: stored energy released
+      h.twist_angle = 0.0;
+      h.stored_twisting = 0.0;
+      return out;
+    }
+    const double dth = g.twist_rate * in.dt_ns;
+    const double th_old = h.twist_angle;
+    double th = th_old + dth;
+    double m = -k * th;
+    const double mu_t = p.twisting_friction >= 0.0 ? p.twisting_friction : 2.0 / 3.0 * a * p.sliding_friction;
+    const double m_crit = mu_t * in.fn0_nN;
+    if (std::fabs(m) > m_crit) {
+      m = m > 0.0 ? m_crit : -m_crit;
+      th = -m / k;
+      out.slipping = true;
+    }
+    const double work_in = k * (th_old + 0.5 * dth) * dth;
+    const double stored = 0.5 * k * th * th;
+    out.dissipated_aJ = work_in - (stored - h.stored_twisting);
+    h.twist_angle = th;
+    h.stored_twisting = stored;
+    const double eta_tw = 0.5 * p.tangential_damping_ratio * in.normal_damping * a * a;
+    out.damping_aJ = eta_tw * g.twist_rate * g.twist_rate * in.dt_ns;
+    out.torque_i_aJ = (m - eta_tw * g.twist_rate) * g.normal;
+    out.torque_j_aJ = -out.torque_i_aJ;
+    return out;
+  }
+  const char* name() const override { return "marshall"; }
+};
+
+template <class Base>
+class NoFriction final : public Base {
+ public:
+  TangentialOutput apply(const TangentialInput&, const FrictionParams&, ContactHistory&) const override { return {}; }
+  const char* name() const override { return "none"; }
+};
+
+template <class Base>
+using Registry = std::map<std::string, std::function<std::unique_ptr<Base>()>>;
+
+template <class Base>
+std::unique_ptr<Base> make_from(const Registry<Base>& r, const std::string& name, const char* what) {
+  const auto it = r.find(name);
+  if (it == r.end()) {
+    std::string known;
+    for (const auto& [n, f] : r) known += (known.empty() ? "" : ", ") + n;
+    throw Error(std::string("unknown ") + what + " law '" + name + "' (known: " + known + ")");
+  }
+  return it->second();
+}
+template <class Base>
+std::vector<std::string> names_of(const Registry<Base>& r) {
+  std::vector<std::string> n;
+  for (const auto& [name, f] : r) n.push_back(name);
+  return n;
+}
+
+const Registry<SlidingLaw> sliding_registry{
+    {"mindlin", [] { return std::make_unique<MindlinSliding>(); }},
+    {"none", [] { return std::make_unique<NoFriction<SlidingLaw>>(); }}};
+const Registry<RollingLaw> rolling_registry{
+    {"sds", [] { return std::make_unique<SDSRolling>(); }},
+    {"none", [] { return std::make_unique<NoFriction<RollingLaw>>(); }}};
+const Registry<TwistingLaw> twisting_registry{
+    {"marshall", [] { return std::make_unique<MarshallTwisting>(); }},
+    {"none", [] { return std::make_unique<NoFriction<TwistingLaw>>(); }}};
+
+}  // namespace
+
+std::unique_ptr<SlidingLaw> make_sliding_law(const std::string& n) { return make_from(sliding_registry, n, "sliding"); }
+std::unique_ptr<RollingLaw> make_rolling_law(const std::string& n) { return make_from(rolling_registry, n, "rolling"); }
+std::unique_ptr<TwistingLaw> make_twisting_law(const std::string& n) { return make_from(twisting_registry, n, "twisting"); }
+std::vector<std::string> sliding_law_names() { return names_of(sliding_registry); }
+std::vector<std::string> rolling_law_names() { return names_of(rolling_registry); }
+std::vector<std::string> twisting_law_names() { return names_of(twisting_registry); }
+
+}  // namespace madem::dem

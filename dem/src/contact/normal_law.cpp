@@ -1,0 +1,185 @@
+// Normal laws and their registry.
+#include "madem/dem/contact/normal_law.hpp"
+
+#include <cmath>
+#include <functional>
+#include <map>
+
+#include "madem/contact_theory/dmt.hpp"
+#include "madem/contact_theory/hertz.hpp"
+#include "madem/contact_theory/jkr.hpp"
+#include "madem/error.hpp"
+
+namespace madem::dem {
+namespace ct = madem::contact_theory;
+using units::pi;
+
+namespace {
+
+// ------------------------------------------------------------- tabulated (FE or analytic tables)
+// Hysteresis from the table (tables/FORMAT.md): an unbonded pair follows the loading branch and
+// bonds when δ ≥ δ_jump-in(R*); a bonded pair follows the retraction branch and breaks when
+// δ < δ_pull-off(R*). Each jump dissipates the table's Π_before − Π_after. F_po is the most
+// tensile retraction force (load-controlled pull-off) at R*.
+class TabulatedNormal final : public NormalLaw {
+ public:
+  TabulatedNormal(std::shared_ptr<const table::TableInterpolator> t, const std::string& pair)
+      : table_(std::move(t)), pair_(&table_->pair(pair)) {}
+  NormalResponse evaluate(double R, double delta, bool& bonded) const override {
+    NormalResponse r;
+    if (bonded && delta < pair_->pull_off_approach_nm(R)) {
+      bonded = false;
+      r.event = BondEvent::broken;
+      r.hysteresis_loss_aJ = pair_->pull_off_loss_aJ(R);
+    } else if (!bonded && delta >= pair_->jump_in_approach_nm(R)) {
+      bonded = true;
+      r.event = BondEvent::formed;
+      r.hysteresis_loss_aJ = pair_->jump_in_loss_aJ(R);
+    }
+    if (delta < pair_->cutoff_approach_nm(R) && !bonded) return r;  // beyond the interaction range
+    const auto t = pair_->evaluate(R, delta, bonded ? table::Branch::retraction : table::Branch::loading);
+    r.force_nN = t.force_nN;
+    r.stiffness_nN_per_nm = t.stiffness_nN_per_nm;
+    r.stored_energy_aJ = t.energy_aJ;
+    r.contact_radius_nm = bonded ? t.contact_radius_nm : 0.0;
+    r.pull_off_force_nN = pair_->pull_off_force_nN(R);
+    r.in_contact = bonded;
+    return r;
+  }
+  double interaction_range_nm(double R) const override { return -pair_->cutoff_approach_nm(R); }
+  const char* name() const override { return "tabulated"; }
+  bool cohesive() const override { return true; }
+
+ private:
+  std::shared_ptr<const table::TableInterpolator> table_;
+  const table::PairInterpolator* pair_;
+};
+
+// ------------------------------------------------------------- Hertz (LAMMPS "hertz/material")
+// F = (4/3) E* √R* δ^{3/2} for δ > 0 (Johnson eq. 4.23).
+class HertzNormal final : public NormalLaw {
+ public:
+  explicit HertzNormal(double E) : E_(E) {}
+  NormalResponse evaluate(double R, double delta, bool& bonded) const override {
+    NormalResponse r;
+    bonded = delta > 0.0;
+    if (!bonded) return r;
+    r.force_nN = ct::hertz::force_nN(R, E_, delta);
+    r.stiffness_nN_per_nm = ct::hertz::stiffness_nN_per_nm(R, E_, delta);
+    r.stored_energy_aJ = ct::hertz::energy_aJ(R, E_, delta);
+    r.contact_radius_nm = ct::hertz::contact_radius_nm(R, delta);
+    r.in_contact = true;
+    return r;
+  }
+  double interaction_range_nm(double) const override { return 0.0; }
+  const char* name() const override { return "hertz"; }
+  bool cohesive() const override { return false; }
+
+ private:
+  double E_;
+};
+
+// ------------------------------------------------------------- DMT (LAMMPS "dmt")
+// F = (4/3)E*√R* δ^{3/2} − 2πwR* for δ ≥ 0, zero otherwise; F_po = 2πwR*.
+class DMTNormal final : public NormalLaw {
+ public:
+  DMTNormal(double E, double w) : E_(E), w_(w) {}
+  NormalResponse evaluate(double R, double delta, bool& bonded) const override {
+    NormalResponse r;
+    const bool touching = delta >= 0.0;
+    if (touching != bonded) r.event = touching ? BondEvent::formed : BondEvent::broken;
+    bonded = touching;
+    if (!touching) return r;
+    const ct::AdhesivePair p{R, E_, w_};
+    r.force_nN = ct::dmt::force_nN(p, delta);
+    r.stiffness_nN_per_nm = ct::hertz::stiffness_nN_per_nm(R, E_, delta);
+    r.stored_energy_aJ = ct::dmt::energy_aJ(p, delta);
+    r.contact_radius_nm = ct::hertz::contact_radius_nm(R, delta);
+    r.pull_off_force_nN = -ct::dmt::pull_off_force_nN(p);
+    r.in_contact = true;
+    return r;
+  }
+  double interaction_range_nm(double) const override { return 0.0; }
+  const char* name() const override { return "dmt"; }
+  bool cohesive() const override { return true; }
+
+ private:
+  double E_, w_;
+};
+
+// ------------------------------------------------------------- JKR (LAMMPS "jkr")
+// Contact forms at δ ≥ 0 (jump-in onto the JKR curve, dissipating −Π(a_jump)); it persists
+// while δ > −δ_po with LAMMPS's pull-off distance δ_po = (3π²/16)^{1/3}(R*γ²/E*²)^{1/3},
+// γ = w/2, which is the load-controlled pull-off point (F = −1.5πwR*, a³ = 9πwR*²/8E*).
+// F = 4E*a³/(3R*) − √(8πwE*a³) with a from δ = a²/R* − √(2πwa/E*) (Johnson eq. 5.3).
+class JKRNormal final : public NormalLaw {
+ public:
+  JKRNormal(double E, double w) : E_(E), w_(w) {}
+  double pull_off_distance(double R) const {
+    const double gamma = 0.5 * w_;
+    return std::cbrt(3.0 * pi * pi / 16.0) * std::cbrt(R * gamma * gamma / (E_ * E_));
+  }
+  NormalResponse evaluate(double R, double delta, bool& bonded) const override {
+    NormalResponse r;
+    const ct::AdhesivePair p{R, E_, w_};
+    if (bonded && delta <= -pull_off_distance(R)) {
+      bonded = false;
+      r.event = BondEvent::broken;
+      const double a = ct::jkr::contact_radius_from_approach_nm(p, -pull_off_distance(R));
+      r.hysteresis_loss_aJ = ct::jkr::energy_from_contact_radius_aJ(p, a);  // Π_contact − Π_free(0)
+    } else if (!bonded && delta >= 0.0) {
+      bonded = true;
+      r.event = BondEvent::formed;
+      r.hysteresis_loss_aJ = -ct::jkr::energy_from_contact_radius_aJ(p, ct::jkr::jump_in_contact_radius_nm(p));
+    }
+    if (!bonded) return r;
+    const double a = ct::jkr::contact_radius_from_approach_nm(p, delta);
+    r.force_nN = ct::jkr::force_from_contact_radius_nN(p, a);
+    r.stiffness_nN_per_nm = ct::jkr::dforce_dcontact_radius(p, a) / ct::jkr::dapproach_dcontact_radius(p, a);
+    r.stored_energy_aJ = ct::jkr::energy_from_contact_radius_aJ(p, a);
+    r.contact_radius_nm = a;
+    r.pull_off_force_nN = -ct::jkr::pull_off_force_load_control_nN(p);
+    r.in_contact = true;
+    return r;
+  }
+  double interaction_range_nm(double R) const override { return pull_off_distance(R); }
+  const char* name() const override { return "jkr"; }
+  bool cohesive() const override { return true; }
+
+ private:
+  double E_, w_;
+};
+
+using Factory = std::function<std::unique_ptr<NormalLaw>(const NormalLawSpec&)>;
+const std::map<std::string, Factory>& registry() {
+  static const std::map<std::string, Factory> r{
+      {"tabulated", [](const NormalLawSpec& s) -> std::unique_ptr<NormalLaw> {
+         if (!s.table) throw Error("normal law 'tabulated' needs a contact table");
+         return std::make_unique<TabulatedNormal>(s.table, s.table_pair);
+       }},
+      {"hertz", [](const NormalLawSpec& s) -> std::unique_ptr<NormalLaw> { return std::make_unique<HertzNormal>(s.effective_modulus_GPa); }},
+      {"dmt", [](const NormalLawSpec& s) -> std::unique_ptr<NormalLaw> { return std::make_unique<DMTNormal>(s.effective_modulus_GPa, s.work_of_adhesion); }},
+      {"jkr", [](const NormalLawSpec& s) -> std::unique_ptr<NormalLaw> { return std::make_unique<JKRNormal>(s.effective_modulus_GPa, s.work_of_adhesion); }},
+  };
+  return r;
+}
+
+}  // namespace
+
+std::unique_ptr<NormalLaw> make_normal_law(const NormalLawSpec& spec) {
+  const auto it = registry().find(spec.name);
+  if (it == registry().end()) {
+    std::string known;
+    for (const auto& [n, f] : registry()) known += (known.empty() ? "" : ", ") + n;
+    throw Error("unknown normal law '" + spec.name + "' (known: " + known + ")");
+  }
+  return it->second(spec);
+}
+
+std::vector<std::string> normal_law_names() {
+  std::vector<std::string> n;
+  for (const auto& [name, f] : registry()) n.push_back(name);
+  return n;
+}
+
+}  // namespace madem::dem

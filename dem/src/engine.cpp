@@ -1,0 +1,293 @@
+#include "madem/dem/engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "madem/error.hpp"
+
+namespace madem::dem {
+namespace {
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+double max_pair_range(const Particles& p, const ContactModel& m) {
+  double r = 0.0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    // largest R* of a pair containing k is at most R_k·R_max/(R_k+R_max); R_max/2 ≤ R* ≤ R_k
+    r = std::max(r, m.interaction_range_nm(p.radius_nm[k]));
+  }
+  return r;
+}
+
+void add_energy(EnergyBudget& e, const ContactResult& r) {
+  e.normal_stored += r.stored_normal;
+  e.sliding_stored += r.stored_sliding;
+  e.rolling_stored += r.stored_rolling;
+  e.twisting_stored += r.stored_twisting;
+  e.sliding_dissipated += r.dissipated_sliding;
+  e.rolling_dissipated += r.dissipated_rolling;
+  e.twisting_dissipated += r.dissipated_twisting;
+  e.hysteresis_dissipated += r.dissipated_hysteresis;
+  e.contact_damping_dissipated += r.dissipated_damping;
+}
+}  // namespace
+
+Engine::Engine(Particles particles, Box box, std::shared_ptr<const ContactModel> pair_model, EngineSettings settings)
+    : p_(std::move(particles)),
+      box_(box),
+      pair_model_(std::move(pair_model)),
+      settings_(settings),
+      neighbors_(0.0, settings.skin_nm) {
+  if (!(settings_.time_step_ns > 0.0)) throw Error("engine: time step must be > 0");
+  if (!(settings_.skin_nm > 0.0)) throw Error("engine: neighbour skin must be > 0");
+  if (settings_.cundall_damping < 0.0 || settings_.cundall_damping >= 1.0)
+    throw Error("engine: Cundall damping must be in [0, 1)");
+  neighbors_ = NeighborList(max_pair_range(p_, *pair_model_), settings_.skin_nm);
+  wall_results_.resize(2 * p_.size());
+  rebuild_neighbors();
+}
+
+void Engine::set_substrate(double height_nm, std::shared_ptr<const ContactModel> model) {
+  substrate_ = Substrate{height_nm, std::move(model), std::vector<ContactHistory>(p_.size())};
+  forces_valid_ = false;
+}
+void Engine::set_indenter(const Vec3& c, double radius_nm, const Vec3& v, std::shared_ptr<const ContactModel> model) {
+  indenter_ = SphericalIndenter{c, radius_nm, v, std::move(model), std::vector<ContactHistory>(p_.size()), Vec3::Zero()};
+  forces_valid_ = false;
+}
+void Engine::set_indenter_velocity(const Vec3& v) {
+  if (indenter_) indenter_->velocity = v;
+}
+void Engine::remove_indenter() {
+  indenter_.reset();
+  forces_valid_ = false;
+}
+
+void Engine::rebuild_neighbors() {
+  const std::vector<PairIndex> old_pairs = neighbors_.pairs();
+  std::vector<ContactHistory> old_history;
+  old_history.swap(pair_history_);
+  neighbors_.build(p_, box_);
+  const auto& pairs = neighbors_.pairs();
+  pair_history_.assign(pairs.size(), ContactHistory{});
+  // carry histories over by pair key (indices are stable, both lists sorted)
+  std::size_t a = 0;
+  for (std::size_t b = 0; b < pairs.size() && a < old_pairs.size(); ++b) {
+    while (a < old_pairs.size() && old_pairs[a] < pairs[b]) ++a;
+    if (a < old_pairs.size() && old_pairs[a] == pairs[b]) pair_history_[b] = old_history[a];
+  }
+  // a pair dropped from the list is out of range: its stored friction energy is released
+  // (cannot happen for a contact: the list covers the interaction range plus skin)
+  pair_results_.assign(pairs.size(), ContactResult{});
+  pair_forces_.assign(pairs.size(), PairForce{});
+}
+
+double Engine::contact_time_scale_ns() const {
+  double t = inf;
+  if (p_.size() == 0) return t;
+  std::size_t k_min = 0;
+  for (std::size_t k = 1; k < p_.size(); ++k)
+    if (p_.mass_ag[k] < p_.mass_ag[k_min]) k_min = k;
+  const double R = p_.radius_nm[k_min], m = p_.mass_ag[k_min];
+  auto scale = [&](const ContactModel& model, double r_eff, double m_eff) {
+    bool bonded = true;
+    try {
+      const double k = model.normal_law().evaluate(r_eff, 0.05 * r_eff, bonded).stiffness_nN_per_nm;
+      if (k > 0.0) t = std::min(t, units::pi * std::sqrt(m_eff / k));
+    } catch (const OutOfTableRange&) {
+    }
+  };
+  scale(*pair_model_, 0.5 * R, 0.5 * m);
+  if (substrate_) scale(*substrate_->model, R, m);
+  if (indenter_) scale(*indenter_->model, R * indenter_->radius_nm / (R + indenter_->radius_nm), m);
+  return t;
+}
+
+void Engine::log_event(const ContactResult& r, ParticleId a, ParticleId b) {
+  auto rec = [&](BondEventRecord::Kind k) {
+    events_.push_back({step_, time_ns_, k, a, b, r.normal_force_nN, r.sliding_force_nN});
+  };
+  if (r.event == BondEvent::formed) rec(BondEventRecord::Kind::formed);
+  if (r.event == BondEvent::broken) rec(BondEventRecord::Kind::broken);
+  if (r.sign_switch) rec(BondEventRecord::Kind::sign_switch);
+  if (r.slip_switch) rec(r.slipping ? BondEventRecord::Kind::stick_to_slip : BondEventRecord::Kind::slip_to_stick);
+}
+
+void Engine::compute_forces() {
+  const double dt = settings_.time_step_ns;
+  const auto& pairs = neighbors_.pairs();
+  const std::ptrdiff_t n_pairs = static_cast<std::ptrdiff_t>(pairs.size());
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p_.size());
+
+  // 1. every listed pair once, into its own slot
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t q = 0; q < n_pairs; ++q) {
+    const std::uint32_t i = pairs[q].i, j = pairs[q].j;
+    const Vec3 d = box_.separation(p_.position_nm[i], p_.position_nm[j]);
+    const ContactGeometry g = make_contact_geometry(d, p_.velocity[i], p_.velocity[j], p_.angular_velocity[i],
+                                                    p_.angular_velocity[j], p_.radius_nm[i], p_.radius_nm[j],
+                                                    p_.mass_ag[i], p_.mass_ag[j]);
+    pair_results_[q] = pair_model_->evaluate(g, pair_history_[q], dt);
+  }
+
+  // 2. walls, one slot per particle and wall
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t k = 0; k < n; ++k) {
+    ContactResult& rs = wall_results_[2 * k];
+    ContactResult& ri = wall_results_[2 * k + 1];
+    rs = ContactResult{};
+    ri = ContactResult{};
+    const Vec3& x = p_.position_nm[k];
+    const double R = p_.radius_nm[k];
+    if (substrate_) {
+      ContactHistory& h = substrate_->history[k];
+      const double gap = x.z() - substrate_->height_nm - R;
+      if (gap < substrate_->model->interaction_range_nm(R) || h.bonded) {
+        const ContactGeometry g = make_contact_geometry(Vec3(0.0, 0.0, x.z() - substrate_->height_nm), p_.velocity[k],
+                                                        Vec3::Zero(), p_.angular_velocity[k], Vec3::Zero(), R, inf,
+                                                        p_.mass_ag[k], inf);
+        rs = substrate_->model->evaluate(g, h, dt);
+      }
+    }
+    if (indenter_) {
+      ContactHistory& h = indenter_->history[k];
+      const Vec3 d = box_.separation(x, indenter_->center_nm);
+      const double R_eff = R * indenter_->radius_nm / (R + indenter_->radius_nm);
+      const double gap = d.norm() - R - indenter_->radius_nm;
+      if (gap < indenter_->model->interaction_range_nm(R_eff) || h.bonded) {
+        const ContactGeometry g = make_contact_geometry(d, p_.velocity[k], indenter_->velocity, p_.angular_velocity[k],
+                                                        Vec3::Zero(), R, indenter_->radius_nm, p_.mass_ag[k], inf);
+        ri = indenter_->model->evaluate(g, h, dt);
+      }
+    }
+  }
+
+  // 3. each particle sums its pairs in ascending pair order (deterministic), plus walls,
+  //    body force and global damping
+  const double gamma = settings_.viscous_damping_per_ns, alpha = settings_.cundall_damping;
+  particle_damping_.resize(p_.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t k = 0; k < n; ++k) {
+    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+    for (const std::uint32_t* q = neighbors_.incident_begin(k); q != neighbors_.incident_end(k); ++q) {
+      const ContactResult& r = pair_results_[*q];
+      if (pairs[*q].i == static_cast<std::uint32_t>(k)) {
+        f += r.force_on_i_nN;
+        t += r.torque_on_i_aJ;
+      } else {
+        f -= r.force_on_i_nN;
+        t += r.torque_on_j_aJ;
+      }
+    }
+    f += wall_results_[2 * k].force_on_i_nN + wall_results_[2 * k + 1].force_on_i_nN;
+    t += wall_results_[2 * k].torque_on_i_aJ + wall_results_[2 * k + 1].torque_on_i_aJ;
+    f += p_.mass_ag[k] * settings_.body_acceleration;
+    const Vec3& v = p_.velocity[k];
+    const Vec3& w = p_.angular_velocity[k];
+    double diss = 0.0;
+    if (gamma > 0.0) {
+      f -= gamma * p_.mass_ag[k] * v;
+      t -= gamma * p_.inertia[k] * w;
+      diss += gamma * (p_.mass_ag[k] * v.squaredNorm() + p_.inertia[k] * w.squaredNorm()) * dt;
+    }
+    if (alpha > 0.0) {
+      for (int c = 0; c < 3; ++c) {
+        const double fd = -alpha * std::fabs(f[c]) * (v[c] > 0.0 ? 1.0 : (v[c] < 0.0 ? -1.0 : 0.0));
+        const double td = -alpha * std::fabs(t[c]) * (w[c] > 0.0 ? 1.0 : (w[c] < 0.0 ? -1.0 : 0.0));
+        diss -= (fd * v[c] + td * w[c]) * dt;
+        f[c] += fd;
+        t[c] += td;
+      }
+    }
+    particle_damping_[k] = diss;
+    p_.force_nN[k] = f;
+    p_.torque_aJ[k] = t;
+  }
+  // 4. checks, energies and events, serially in a fixed order
+  for (std::ptrdiff_t k = 0; k < n; ++k)
+    if (!p_.force_nN[k].allFinite() || !p_.torque_aJ[k].allFinite()) {
+      std::ostringstream m;
+      m << "non-finite force on particle id " << p_.id[k] << " at step " << step_ << " (t = " << time_ns_
+        << " ns): the time step is probably too large or particles overlap far beyond the contact table";
+      throw Error(m.str());
+    }
+  energy_.normal_stored = energy_.sliding_stored = energy_.rolling_stored = energy_.twisting_stored = 0.0;
+  for (std::ptrdiff_t q = 0; q < n_pairs; ++q) {
+    const ContactResult& r = pair_results_[q];
+    add_energy(energy_, r);
+    pair_forces_[q] = PairForce{r.normal_force_nN, r.sliding_force_nN, r.in_contact};
+    if (r.event != BondEvent::none || r.sign_switch || r.slip_switch)
+      log_event(r, p_.id[pairs[q].i], p_.id[pairs[q].j]);
+  }
+  Vec3 f_indenter = Vec3::Zero();
+  for (std::ptrdiff_t k = 0; k < n; ++k) {
+    for (int w = 0; w < 2; ++w) {
+      const ContactResult& r = wall_results_[2 * k + w];
+      add_energy(energy_, r);
+      if (r.event != BondEvent::none || r.sign_switch || r.slip_switch) log_event(r, p_.id[k], w == 0 ? -1 : -2);
+    }
+    f_indenter -= wall_results_[2 * k + 1].force_on_i_nN;
+  }
+  if (indenter_) indenter_->force_on_indenter_nN = f_indenter;
+  for (std::ptrdiff_t k = 0; k < n; ++k) energy_.global_damping_dissipated += particle_damping_[k];
+}
+
+void Engine::update_kinetic() {
+  energy_.kinetic_translational = energy_.kinetic_rotational = 0.0;
+  for (std::size_t k = 0; k < p_.size(); ++k) {
+    energy_.kinetic_translational += 0.5 * p_.mass_ag[k] * p_.velocity[k].squaredNorm();
+    energy_.kinetic_rotational += 0.5 * p_.inertia[k] * p_.angular_velocity[k].squaredNorm();
+  }
+}
+
+void Engine::step() {
+  const double dt = settings_.time_step_ns;
+  if (!forces_valid_) {
+    if (step_ == 0) {
+      const double tc = contact_time_scale_ns();
+      if (dt > 0.1 * tc) {
+        std::ostringstream m;
+        m << "time step " << dt * 1e3 << " ps exceeds a tenth of the shortest contact time scale " << tc * 1e3
+          << " ps (pi sqrt(m*/k) for the lightest particle): reduce time_step";
+        throw Error(m.str());
+      }
+    }
+    compute_forces();
+    update_kinetic();
+    if (step_ == 0) energy_.initial_content = energy_.kinetic() + energy_.stored();
+    forces_valid_ = true;
+  }
+  const std::size_t n = p_.size();
+  // half kick + drift
+  for (std::size_t k = 0; k < n; ++k) {
+    p_.velocity[k] += 0.5 * dt / p_.mass_ag[k] * p_.force_nN[k];
+    p_.angular_velocity[k] += 0.5 * dt / p_.inertia[k] * p_.torque_aJ[k];
+    const Vec3 dx = dt * p_.velocity[k];
+    energy_.body_force_work += p_.mass_ag[k] * settings_.body_acceleration.dot(dx);
+    p_.position_nm[k] += dx;
+    box_.wrap(p_.position_nm[k], p_.image[k]);
+  }
+  Vec3 f_ind_old = Vec3::Zero();
+  if (indenter_) {
+    f_ind_old = indenter_->force_on_indenter_nN;
+    indenter_->center_nm += dt * indenter_->velocity;
+  }
+  time_ns_ += dt;
+  ++step_;
+  if (neighbors_.needs_rebuild(p_, box_)) rebuild_neighbors();
+  compute_forces();
+  if (indenter_)  // work done by the indenter on the particles, trapezoidal in time
+    energy_.indenter_work -= 0.5 * (f_ind_old + indenter_->force_on_indenter_nN).dot(dt * indenter_->velocity);
+  for (std::size_t k = 0; k < n; ++k) {
+    p_.velocity[k] += 0.5 * dt / p_.mass_ag[k] * p_.force_nN[k];
+    p_.angular_velocity[k] += 0.5 * dt / p_.inertia[k] * p_.torque_aJ[k];
+  }
+  update_kinetic();
+}
+
+void Engine::run(std::int64_t n_steps) {
+  for (std::int64_t s = 0; s < n_steps; ++s) step();
+}
+
+}  // namespace madem::dem

@@ -1,0 +1,204 @@
+// Contact sub-models under prescribed motion (displacement control): normal hysteresis from
+// the table and from LAMMPS's JKR, Coulomb saturation of sliding, rolling and twisting, and
+// the elastic/plastic energy split.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "madem/contact_theory/jkr.hpp"
+#include "support/dem_fixtures.hpp"
+
+using namespace madem;
+using namespace madem::dem;
+namespace ct = madem::contact_theory;
+using units::pi;
+
+namespace {
+// Two spheres of radius R on the x axis at centre distance d, j at rest, i moving with v.
+ContactGeometry pair_geometry(double R, double d, const Vec3& v_i = Vec3::Zero(), const Vec3& w_i = Vec3::Zero(),
+                              const Vec3& w_j = Vec3::Zero()) {
+  const double m = test::silica_density * 4.0 / 3.0 * pi * R * R * R;
+  return make_contact_geometry(Vec3(d, 0, 0), v_i, Vec3::Zero(), w_i, w_j, R, R, m, m);
+}
+
+struct Sweep {
+  std::vector<double> delta, force;
+  double hysteresis = 0.0;
+  double last_bonded_delta = 0.0;
+  int formed = 0, broken = 0;
+};
+
+// δ from −0.6 nm to +0.8 nm and back to −0.6 nm in steps of h (displacement control).
+Sweep sweep(const ContactModel& m, double R, double h) {
+  Sweep s;
+  ContactHistory hist;
+  auto visit = [&](double delta) {
+    const ContactResult r = m.evaluate(pair_geometry(R, 2 * R - delta), hist, 1e-3);
+    s.delta.push_back(delta);
+    s.force.push_back(r.normal_force_nN);
+    s.hysteresis += r.dissipated_hysteresis;
+    if (r.event == BondEvent::formed) ++s.formed;
+    if (r.event == BondEvent::broken) ++s.broken;
+    if (hist.bonded) s.last_bonded_delta = delta;
+  };
+  for (double d = -0.6; d <= 0.8; d += h) visit(d);
+  for (double d = 0.8; d >= -0.6; d -= h) visit(d);
+  return s;
+}
+
+double loop_area(const Sweep& s) {
+  double a = 0.0;
+  for (std::size_t k = 1; k < s.delta.size(); ++k) a += 0.5 * (s.force[k] + s.force[k - 1]) * (s.delta[k] - s.delta[k - 1]);
+  return a;
+}
+}  // namespace
+
+TEST(NormalHysteresis, TabulatedJKRFollowsBothBranches) {
+  const ContactModel m(test::silica_spec("tabulated", 0.0));
+  const double R = 10.0, R_eff = 5.0;
+  const ct::AdhesivePair p{R_eff, m.spec().normal.effective_modulus_GPa, m.spec().normal.work_of_adhesion};
+  const double fs = pi * p.work_of_adhesion * R_eff;
+  const Sweep s = sweep(m, R, 1e-4);
+  EXPECT_EQ(s.formed, 1);
+  EXPECT_EQ(s.broken, 1);
+  const std::size_t half = s.delta.size() / 2;
+  for (std::size_t k = 0; k < s.delta.size(); ++k) {
+    const double d = s.delta[k];
+    const bool approaching = k < half;
+    if (approaching && d < -1e-9) {
+      EXPECT_EQ(s.force[k], 0.0) << d;  // free branch: no force before jump-in at δ = 0
+    } else if (d > 1e-3 && (approaching || d > ct::jkr::pull_off_approach_nm(p) + 0.02)) {
+      const double ref = ct::jkr::force_from_approach_nN(p, d);
+      EXPECT_NEAR(s.force[k], ref, 2e-3 * std::fabs(ref) + 2e-4 * fs) << d;
+    }
+  }
+  // load-controlled minimum −1.5πwR* on the way, break at the displacement-controlled δ_c
+  const double f_min = *std::min_element(s.force.begin(), s.force.end());
+  EXPECT_NEAR(f_min, -1.5 * fs, 5e-3 * fs);
+  EXPECT_NEAR(s.last_bonded_delta, ct::jkr::pull_off_approach_nm(p), 2e-3 * ct::maugis_length_scale_nm(p) + 1e-4);
+  // the energy lost in the two jumps is the area of the loop
+  EXPECT_NEAR(s.hysteresis, loop_area(s), 1e-2 * s.hysteresis);
+}
+
+TEST(NormalHysteresis, LammpsJKRBreaksAtItsPullOffDistance) {
+  const ContactModel m(test::silica_spec("jkr", 0.0));
+  const double R = 10.0, R_eff = 5.0;
+  const double E = m.spec().normal.effective_modulus_GPa, w = m.spec().normal.work_of_adhesion;
+  const double fs = pi * w * R_eff;
+  const Sweep s = sweep(m, R, 1e-4);
+  EXPECT_EQ(s.broken, 1);
+  // LAMMPS: δ_po = (3π²/16)^{1/3} (R* γ²/E*²)^{1/3}, γ = w/2 — the load-controlled pull-off point
+  const double d_po = std::cbrt(3 * pi * pi / 16) * std::cbrt(R_eff * 0.25 * w * w / (E * E));
+  EXPECT_NEAR(s.last_bonded_delta, -d_po, 2e-4);
+  const double f_min = *std::min_element(s.force.begin(), s.force.end());
+  EXPECT_NEAR(f_min, -1.5 * fs, 1e-3 * fs);
+}
+
+TEST(Sliding, SaturatesAtCoulombLimitAndDissipatesForceTimesSlip) {
+  const double mu = 0.3;
+  const ContactModel m(test::silica_spec("jkr", mu));
+  const double R = 10.0, d = 2 * R - 0.3, v = 1.0, dt = 1e-4;  // slip at 1 m/s along y
+  ContactHistory h;
+  ContactResult r;
+  const int n = 20000;
+  double dissipated = 0.0;
+  for (int k = 0; k < n; ++k) {
+    r = m.evaluate(pair_geometry(R, d, Vec3(0, v, 0)), h, dt);
+    dissipated += r.dissipated_sliding;
+  }
+  const ct::AdhesivePair p{5.0, m.spec().normal.effective_modulus_GPa, m.spec().normal.work_of_adhesion};
+  const double a = ct::jkr::contact_radius_from_approach_nm(p, 0.3);
+  const double f_ne = ct::jkr::force_from_contact_radius_nN(p, a);
+  const double f_crit = mu * std::fabs(f_ne + 2.0 * 1.5 * pi * p.work_of_adhesion * 5.0);
+  EXPECT_NEAR(r.sliding_force_nN, f_crit, 1e-12 * f_crit);
+  EXPECT_NEAR(-r.force_on_i_nN.y(), f_crit, 1e-12 * f_crit);  // opposes the slip
+  EXPECT_TRUE(h.slipping);
+  // dissipated = F_crit × (total slip − elastic spring displacement), within 0.1 %
+  const double k_t = 8.0 * m.spec().friction.shear_modulus_GPa * a;
+  const double slip = n * v * dt - f_crit / k_t;
+  EXPECT_NEAR(dissipated, f_crit * slip, 1e-3 * f_crit * slip);
+  EXPECT_NEAR(r.stored_sliding, 0.5 * f_crit * f_crit / k_t, 1e-12 * r.stored_sliding);
+}
+
+TEST(Rolling, SaturatesAtCriticalMomentAndRecoversBelowIt) {
+  const double mu_r = 0.05;
+  const ContactModel m(test::silica_spec("jkr", 0.3, mu_r));
+  const double R = 10.0, d = 2 * R - 0.3, dt = 1e-4, w = 0.05;  // rad/ns about z → rolling along y
+  const ct::AdhesivePair p{5.0, m.spec().normal.effective_modulus_GPa, m.spec().normal.work_of_adhesion};
+  const double a = ct::jkr::contact_radius_from_approach_nm(p, 0.3);
+  const double fn0 = std::fabs(ct::jkr::force_from_contact_radius_nN(p, a) + 3.0 * pi * p.work_of_adhesion * 5.0);
+  const double m_crit = mu_r * fn0 * 5.0;  // μr F_n0 R*
+  // pure rolling (no slip at the contact point): ω_i = −ω_j about z, v_roll = 2R*ω along y
+  const Vec3 wi(0, 0, w), wj(0, 0, -w);
+  {  // below the limit: forward then back, stored energy returns to zero with no dissipation
+    ContactHistory h;
+    double diss = 0.0, peak = 0.0;
+    ContactResult r;
+    for (int k = 0; k < 200; ++k) {
+      r = m.evaluate(pair_geometry(R, d, Vec3::Zero(), wi, wj), h, dt);
+      diss += r.dissipated_rolling;
+      peak = std::max(peak, r.stored_rolling);
+    }
+    EXPECT_EQ(r.sliding_force_nN, 0.0);
+    EXPECT_LT(r.torque_on_i_aJ.norm(), m_crit);
+    for (int k = 0; k < 200; ++k) {
+      r = m.evaluate(pair_geometry(R, d, Vec3::Zero(), -wi, -wj), h, dt);
+      diss += r.dissipated_rolling;
+    }
+    EXPECT_GT(peak, 0.0);
+    EXPECT_NEAR(r.stored_rolling, 0.0, 1e-12 * peak);
+    EXPECT_NEAR(diss, 0.0, 1e-10 * peak);
+  }
+  // beyond it: the rolling moment saturates at μr F_n0 R*, the excess rolling is dissipated
+  ContactHistory h;
+  ContactResult r;
+  double diss = 0.0;
+  const int n = 100000;
+  for (int k = 0; k < n; ++k) {
+    r = m.evaluate(pair_geometry(R, d, Vec3::Zero(), wi, wj), h, dt);
+    diss += r.dissipated_rolling;
+  }
+  EXPECT_NEAR(r.torque_on_i_aJ.norm(), m_crit, 1e-12 * m_crit);
+  const double k_r = m.spec().friction.rolling_stiffness_nN_per_nm;
+  const double rolled = n * 2.0 * 5.0 * w * dt;
+  EXPECT_NEAR(diss, (m_crit / 5.0) * (rolled - m_crit / 5.0 / k_r), 1e-3 * (m_crit / 5.0) * rolled);
+}
+
+TEST(Twisting, SaturatesAtMarshallMomentAndRecoversBelowIt) {
+  const double mu = 0.3;
+  const ContactModel m(test::silica_spec("jkr", mu));
+  const double R = 10.0, d = 2 * R - 0.3, dt = 1e-4, w = 0.5;  // twist about the normal x
+  const ct::AdhesivePair p{5.0, m.spec().normal.effective_modulus_GPa, m.spec().normal.work_of_adhesion};
+  const double a = ct::jkr::contact_radius_from_approach_nm(p, 0.3);
+  const double fn0 = std::fabs(ct::jkr::force_from_contact_radius_nN(p, a) + 3.0 * pi * p.work_of_adhesion * 5.0);
+  const double m_crit = 2.0 / 3.0 * a * mu * fn0;
+  {
+    ContactHistory h;
+    ContactResult r;
+    double diss = 0.0, peak = 0.0;
+    for (int k = 0; k < 10; ++k) {
+      r = m.evaluate(pair_geometry(R, d, Vec3::Zero(), Vec3(w, 0, 0)), h, dt);
+      diss += r.dissipated_twisting;
+      peak = std::max(peak, r.stored_twisting);
+    }
+    EXPECT_LT(std::fabs(r.torque_on_i_aJ.x()), m_crit);
+    for (int k = 0; k < 10; ++k) {
+      r = m.evaluate(pair_geometry(R, d, Vec3::Zero(), Vec3(-w, 0, 0)), h, dt);
+      diss += r.dissipated_twisting;
+    }
+    EXPECT_GT(peak, 0.0);
+    EXPECT_NEAR(r.stored_twisting, 0.0, 1e-12 * peak);
+    EXPECT_NEAR(diss, 0.0, 1e-10 * peak);
+  }
+  ContactHistory h;
+  ContactResult r;
+  double diss = 0.0;
+  const int n = 20000;
+  for (int k = 0; k < n; ++k) {
+    r = m.evaluate(pair_geometry(R, d, Vec3::Zero(), Vec3(w, 0, 0)), h, dt);
+    diss += r.dissipated_twisting;
+  }
+  EXPECT_NEAR(-r.torque_on_i_aJ.x(), m_crit, 1e-12 * m_crit);
+  const double k_tw = 4.0 * m.spec().friction.shear_modulus_GPa * a * a * a;
+  EXPECT_NEAR(diss, m_crit * (n * w * dt - m_crit / k_tw), 1e-3 * m_crit * n * w * dt);
+}
