@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <sstream>
 
@@ -10,6 +11,26 @@
 namespace madem::dem {
 namespace {
 constexpr double inf = std::numeric_limits<double>::infinity();
+
+// Exceptions may not leave an OpenMP region: keep the one of the lowest index (so the
+// message does not depend on the thread count) and rethrow after the loop.
+class FirstError {
+ public:
+  void capture(std::ptrdiff_t index) {
+#pragma omp critical(madem_first_error)
+    if (!error_ || index < index_) {
+      error_ = std::current_exception();
+      index_ = index;
+    }
+  }
+  void rethrow() const {
+    if (error_) std::rethrow_exception(error_);
+  }
+
+ private:
+  std::exception_ptr error_;
+  std::ptrdiff_t index_ = 0;
+};
 
 double max_pair_range(const Particles& p, const ContactModel& m) {
   double r = 0.0;
@@ -121,19 +142,23 @@ void Engine::compute_forces() {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p_.size());
 
   // 1. every listed pair once, into its own slot
+  FirstError pair_error, wall_error;
 #pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t q = 0; q < n_pairs; ++q) {
+  for (std::ptrdiff_t q = 0; q < n_pairs; ++q) try {
     const std::uint32_t i = pairs[q].i, j = pairs[q].j;
     const Vec3 d = box_.separation(p_.position_nm[i], p_.position_nm[j]);
     const ContactGeometry g = make_contact_geometry(d, p_.velocity[i], p_.velocity[j], p_.angular_velocity[i],
                                                     p_.angular_velocity[j], p_.radius_nm[i], p_.radius_nm[j],
                                                     p_.mass_ag[i], p_.mass_ag[j]);
     pair_results_[q] = pair_model_->evaluate(g, pair_history_[q], dt);
+  } catch (...) {
+    pair_error.capture(q);
   }
+  pair_error.rethrow();
 
   // 2. walls, one slot per particle and wall
 #pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t k = 0; k < n; ++k) {
+  for (std::ptrdiff_t k = 0; k < n; ++k) try {
     ContactResult& rs = wall_results_[2 * k];
     ContactResult& ri = wall_results_[2 * k + 1];
     rs = ContactResult{};
@@ -161,7 +186,10 @@ void Engine::compute_forces() {
         ri = indenter_->model->evaluate(g, h, dt);
       }
     }
+  } catch (...) {
+    wall_error.capture(k);
   }
+  wall_error.rethrow();
 
   // 3. each particle sums its pairs in ascending pair order (deterministic), plus walls,
   //    body force and global damping

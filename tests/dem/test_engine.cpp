@@ -1,0 +1,212 @@
+// Engine-level invariants: Hertz collision (restitution, contact time), energy conservation
+// and time reversibility without dissipation, momentum conservation, periodic images, the
+// energy budget with dissipation, the time-step guard, and thread-count independence.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include "madem/contact_theory/hertz.hpp"
+#include "madem/error.hpp"
+#include "support/dem_fixtures.hpp"
+
+using namespace madem;
+using namespace madem::dem;
+using units::pi;
+
+namespace {
+std::shared_ptr<const ContactModel> model(const std::string& normal, double mu_s = 0.3, double mu_r = 0.0,
+                                          const std::string& sliding = "mindlin", const std::string& twisting = "marshall") {
+  ContactModelSpec s = test::silica_spec(normal, mu_s, mu_r);
+  s.sliding = sliding;
+  s.twisting = twisting;
+  return std::make_shared<const ContactModel>(s);
+}
+EngineSettings settings(double dt_ns) {
+  EngineSettings s;
+  s.time_step_ns = dt_ns;
+  s.skin_nm = 0.5;
+  return s;
+}
+double total_energy(const Engine& e) { return e.energy().kinetic() + e.energy().stored(); }
+}  // namespace
+
+TEST(Engine, HertzHeadOnCollision) {
+  Particles p;
+  const double R = 10.0, v0 = 5.0;  // m/s each, towards each other
+  p.add(1, Vec3(100.0, 100.0, 50.0), R, test::silica_density);
+  p.add(2, Vec3(100.0 + 2 * R + 0.2, 100.0, 50.0), R, test::silica_density);
+  p.velocity[0] = Vec3(v0, 0, 0);
+  p.velocity[1] = Vec3(-v0, 0, 0);
+  const double m = p.mass_ag[0];
+  const auto hertz = model("hertz", 0.0, 0.0, "none", "none");
+  Engine e(p, Box{400.0, 400.0}, hertz, settings(2e-5));
+  double t_start = -1, t_end = -1;
+  for (int k = 0; k < 200000 && t_end < 0; ++k) {
+    e.step();
+    const double d = (e.particles().position_nm[1] - e.particles().position_nm[0]).norm();
+    if (t_start < 0 && d < 2 * R) t_start = e.time_ns();
+    if (t_start >= 0 && d >= 2 * R) t_end = e.time_ns();
+  }
+  ASSERT_GT(t_end, 0.0);
+  e.run(100);
+  const double v_after = e.particles().velocity[1].x() - e.particles().velocity[0].x();
+  EXPECT_NEAR(v_after / (2 * v0), 1.0, 1e-6);  // restitution 1
+  const double E = hertz->spec().normal.effective_modulus_GPa;
+  const double t_hertz = contact_theory::hertz::collision_time(0.5 * m, 0.5 * R, E, 2 * v0);
+  EXPECT_NEAR(t_end - t_start, t_hertz, 1e-2 * t_hertz);
+}
+
+TEST(Engine, EnergyConservedAndTimeReversibleWithoutDissipation) {
+  // Hertz contacts only: a conservative system (friction springs that break on separation
+  // release their energy, so they are not).
+  Particles p = test::random_packing(40, 90.0, 90.0, 40.0, 5, -0.6);
+  for (int k = 0; k < static_cast<int>(p.size()); ++k) {
+    p.velocity[k] = Vec3(std::sin(1.3 * k), std::cos(0.7 * k), std::sin(2.1 * k + 1));
+    p.angular_velocity[k] = 0.05 * Vec3(std::cos(k), std::sin(3.0 * k), 0.5);
+  }
+  const auto conservative = model("hertz", 0.0, 0.0, "none", "none");
+  Engine e(p, Box{90.0, 90.0}, conservative, settings(2e-4));
+  e.run(1);
+  const double e_start = total_energy(e);
+  double window_first = 0, window_last = 0, max_stored = 0;
+  const int n = 100000, w = 5000;
+  for (int k = 0; k < n; ++k) {
+    e.step();
+    if (k < w) window_first += total_energy(e) / w;
+    if (k >= n - w) window_last += total_energy(e) / w;
+    max_stored = std::max(max_stored, e.energy().normal_stored);
+  }
+  EXPECT_GT(max_stored, 1e-3 * e_start);  // contacts did happen
+  // drift: mean energy of the last 5000 steps against the first 5000 (VV oscillation averages out)
+  EXPECT_NEAR(window_last, window_first, 1e-6 * e_start) << "secular drift over 1e5 steps";
+  EXPECT_NEAR(e.energy().imbalance(), 0.0, 1e-4 * e_start);
+}
+
+TEST(Engine, TimeReversible) {
+  Particles p = test::random_packing(30, 80.0, 80.0, 30.0, 9, -0.8);
+  for (int k = 0; k < static_cast<int>(p.size()); ++k) p.velocity[k] = Vec3(std::sin(1.1 * k), std::cos(0.3 * k), -0.5);
+  const std::vector<Vec3> x0 = p.position_nm;
+  Engine e(p, Box{80.0, 80.0}, model("hertz", 0.0, 0.0, "none", "none"), settings(2e-4));
+  e.run(5000);
+  Engine back(e.particles(), e.box(), model("hertz", 0.0, 0.0, "none", "none"), settings(2e-4));
+  for (auto& v : back.particles_for_setup().velocity) v = -v;
+  back.run(5000);
+  double max_err = 0.0;
+  for (std::size_t k = 0; k < x0.size(); ++k)
+    max_err = std::max(max_err, e.box().separation(back.particles().position_nm[k], x0[k]).norm());
+  EXPECT_LT(max_err, 1e-8);  // nm, after 5000 steps forward and back
+}
+
+TEST(Engine, MomentumConservedWithoutWalls) {
+  Particles p = test::random_packing(60, 100.0, 100.0, 40.0, 13, -1.0);
+  for (int k = 0; k < static_cast<int>(p.size()); ++k) {
+    p.velocity[k] = Vec3(std::sin(2.0 * k), std::cos(k), std::sin(0.5 * k));
+    p.angular_velocity[k] = Vec3(0.1 * std::cos(k), 0.0, 0.1);
+  }
+  auto momentum = [](const Particles& q) {
+    Vec3 s = Vec3::Zero();
+    double scale = 0;
+    for (std::size_t k = 0; k < q.size(); ++k) {
+      s += q.mass_ag[k] * q.velocity[k];
+      scale += q.mass_ag[k] * q.velocity[k].norm();
+    }
+    return std::make_pair(s, scale);
+  };
+  Engine e(p, Box{100.0, 100.0}, model("tabulated", 0.3, 0.05), settings(5e-4));
+  const auto [p0, scale] = momentum(e.particles());
+  e.run(4000);
+  EXPECT_GT(e.energy().sliding_dissipated + e.energy().hysteresis_dissipated, 0.0);
+  EXPECT_LT((momentum(e.particles()).first - p0).norm(), 1e-12 * scale);
+}
+
+TEST(Engine, PairAcrossPeriodicBoundaryMatchesBulk) {
+  auto force_for = [](double x1) {
+    Particles p;
+    p.add(1, Vec3(x1, 50.0, 30.0), 10.0, test::silica_density);
+    const double x2 = std::fmod(x1 + 18.8 + 200.0, 200.0);
+    p.add(2, Vec3(x2, 50.4, 30.3), 9.0, test::silica_density);
+    p.velocity[0] = Vec3(0.3, 0.1, 0);
+    p.angular_velocity[1] = Vec3(0, 0.02, 0.01);
+    Engine e(p, Box{200.0, 200.0}, model("tabulated", 0.3, 0.05), settings(5e-4));
+    e.run(50);
+    return std::make_pair(e.particles().force_nN[0], e.particles().torque_aJ[1]);
+  };
+  const auto bulk = force_for(90.0), wrapped = force_for(190.0);  // partner lies across x = 200
+  EXPECT_GT(bulk.first.norm(), 0.0);
+  EXPECT_NEAR((bulk.first - wrapped.first).norm(), 0.0, 1e-9 * bulk.first.norm());
+  EXPECT_NEAR((bulk.second - wrapped.second).norm(), 0.0, 1e-9 * bulk.second.norm() + 1e-15);
+}
+
+class Budget : public ::testing::TestWithParam<bool> {};
+
+TEST_P(Budget, ClosesWithDissipation) {
+  // Adhesive frictional particles dropped on the substrate and pushed by the indenter, with
+  // viscous (false) or Cundall non-viscous (true) global damping.
+  Particles p = test::random_packing(80, 110.0, 110.0, 50.0, 21, 0.2);
+  ContactModelSpec spec = test::silica_spec("tabulated", 0.3, 0.05);
+  spec.normal_damping_coefficient = 0.5;
+  const auto pair_model = std::make_shared<const ContactModel>(spec);
+  EngineSettings s = settings(5e-4);
+  s.body_acceleration = Vec3(0, 0, -2.0);  // nm/ns², compaction
+  if (GetParam()) s.cundall_damping = 0.3;
+  else s.viscous_damping_per_ns = 0.5;
+  Engine e(p, Box{110.0, 110.0}, pair_model, s);
+  e.set_substrate(0.0, pair_model);
+  e.set_indenter(Vec3(55.0, 55.0, 80.0), 8.0, Vec3(0, 0, -10.0), pair_model);
+  e.run(6000);
+  const EnergyBudget& b = e.energy();
+  EXPECT_GT(b.sliding_dissipated, 0.0);
+  EXPECT_GT(b.hysteresis_dissipated, 0.0);
+  EXPECT_GT(b.global_damping_dissipated, 0.0);
+  EXPECT_GT(std::fabs(b.body_force_work), 0.0);
+  const double scale = b.dissipated() + std::fabs(b.input());
+  std::printf("budget: input %.6g aJ (indenter %.6g, body %.6g), dissipated %.6g (sliding %.4g, rolling %.4g, "
+              "twisting %.4g, hysteresis %.4g, contact damping %.4g, global %.4g), stored %.6g, kinetic %.6g, "
+              "initial %.6g, imbalance %.3g (%.2g of scale)\n",
+              b.input(), b.indenter_work, b.body_force_work, b.dissipated(), b.sliding_dissipated, b.rolling_dissipated,
+              b.twisting_dissipated, b.hysteresis_dissipated, b.contact_damping_dissipated, b.global_damping_dissipated,
+              b.stored(), b.kinetic(), b.initial_content, b.imbalance(), b.imbalance() / scale);
+  EXPECT_GT(b.indenter_work, 0.0);
+  EXPECT_LT(std::fabs(b.imbalance()), 5e-3 * scale)
+      << "imbalance " << b.imbalance() << " aJ of " << scale << " aJ; dissipated " << b.dissipated() << ", input " << b.input();
+}
+
+INSTANTIATE_TEST_SUITE_P(GlobalDamping, Budget, ::testing::Values(false, true));
+
+TEST(Engine, RefusesTooLargeTimeStep) {
+  Particles p = test::random_packing(10, 100.0, 100.0, 30.0, 3);
+  Engine e(p, Box{100.0, 100.0}, model("hertz"), settings(0.5));  // 500 ps
+  try {
+    e.step();
+    FAIL() << "accepted a 500 ps step";
+  } catch (const Error& err) {
+    EXPECT_NE(std::string(err.what()).find("exceeds a tenth of the shortest contact time scale"), std::string::npos);
+  }
+}
+
+TEST(Engine, BitwiseIdenticalAtOneAndTwoThreads) {
+  auto run = [](int threads) {
+    omp_set_num_threads(threads);
+    Particles p = test::random_packing(1000, 250.0, 250.0, 120.0, 77, 0.1);
+    for (int k = 0; k < static_cast<int>(p.size()); ++k) p.velocity[k] = Vec3(std::sin(1.7 * k), std::cos(0.9 * k), -1.0);
+    const auto m = model("tabulated", 0.3, 0.05);
+    EngineSettings s = settings(5e-4);
+    s.body_acceleration = Vec3(0, 0, -5.0);
+    Engine e(p, Box{250.0, 250.0}, m, s);
+    e.set_substrate(0.0, m);
+    e.run(600);
+    return std::make_pair(e.particles(), e.energy());
+  };
+  const auto [a, ea] = run(1);
+  const auto [b, eb] = run(2);
+  omp_set_num_threads(omp_get_num_procs());
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    ASSERT_EQ(std::memcmp(a.position_nm[k].data(), b.position_nm[k].data(), sizeof(double) * 3), 0) << k;
+    ASSERT_EQ(std::memcmp(a.angular_velocity[k].data(), b.angular_velocity[k].data(), sizeof(double) * 3), 0) << k;
+  }
+  EXPECT_EQ(std::memcmp(&ea, &eb, sizeof(EnergyBudget)), 0);
+}
