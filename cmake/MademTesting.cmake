@@ -1,8 +1,8 @@
-# madem_add_gtest(NAME name SOURCES ... LIBS ... LABELS ... [THREADS 1 2])
+# madem_add_gtest(NAME name SOURCES ... LIBS ... LABELS ... [THREADS 1 2] [WRAPPER script])
 # Registers one CTest test per thread count (OMP_NUM_THREADS), prefixed by the
 # label set so that `ctest -L unit` selects the fast subset.
 function(madem_add_gtest)
-  cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS;THREADS" ${ARGN})
+  cmake_parse_arguments(T "" "NAME;TIMEOUT;WRAPPER" "SOURCES;LIBS;LABELS;THREADS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_include_directories(${T_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
@@ -21,7 +21,7 @@ function(madem_add_gtest)
     if(n_thread_variants GREATER 1)
       set(test_name ${T_NAME}.omp${n})
     endif()
-    add_test(NAME ${test_name} COMMAND ${T_NAME})
+    add_test(NAME ${test_name} COMMAND ${T_WRAPPER} $<TARGET_FILE:${T_NAME}>)
     set_tests_properties(${test_name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
       ENVIRONMENT "OMP_NUM_THREADS=${n}" WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
   endforeach()

@@ -43,3 +43,7 @@ endif()
 madem_add_gtest(NAME test_neighbor_list SOURCES dem/test_neighbor_list.cpp LIBS madem_dem LABELS "unit;dem")
 madem_add_gtest(NAME test_contact_laws SOURCES dem/test_contact_laws.cpp LIBS madem_dem LABELS "unit;dem;physics")
 madem_add_gtest(NAME test_engine SOURCES dem/test_engine.cpp LIBS madem_dem LABELS "unit;dem;physics" THREADS 1 2)
+
+# Cross-check against Debian's LAMMPS (installed by the wrapper if missing; label `lammps`).
+madem_add_gtest(NAME test_lammps_crosscheck SOURCES lammps/test_lammps_crosscheck.cpp LIBS madem_dem
+                LABELS "lammps;dem;physics" WRAPPER ${CMAKE_CURRENT_SOURCE_DIR}/lammps/ensure_lammps.sh)

@@ -80,13 +80,13 @@ class HertzNormal final : public NormalLaw {
 };
 
 // ------------------------------------------------------------- DMT (LAMMPS "dmt")
-// F = (4/3)E*√R* δ^{3/2} − 2πwR* for δ ≥ 0, zero otherwise; F_po = 2πwR*.
+// F = (4/3)E*√R* δ^{3/2} − 2πwR* for δ > 0, zero otherwise; F_po = 2πwR*.
 class DMTNormal final : public NormalLaw {
  public:
   DMTNormal(double E, double w) : E_(E), w_(w) {}
   NormalResponse evaluate(double R, double delta, bool& bonded) const override {
     NormalResponse r;
-    const bool touching = delta >= 0.0;
+    const bool touching = delta > 0.0;  // LAMMPS: r < Ri + Rj
     if (touching != bonded) r.event = touching ? BondEvent::formed : BondEvent::broken;
     bonded = touching;
     if (!touching) return r;
@@ -108,7 +108,7 @@ class DMTNormal final : public NormalLaw {
 };
 
 // ------------------------------------------------------------- JKR (LAMMPS "jkr")
-// Contact forms at δ ≥ 0 (jump-in onto the JKR curve, dissipating −Π(a_jump)); it persists
+// Contact forms at δ > 0 (jump-in onto the JKR curve, dissipating −Π(a_jump)); it persists
 // while δ > −δ_po with LAMMPS's pull-off distance δ_po = (3π²/16)^{1/3}(R*γ²/E*²)^{1/3},
 // γ = w/2, which is the load-controlled pull-off point (F = −1.5πwR*, a³ = 9πwR*²/8E*).
 // F = 4E*a³/(3R*) − √(8πwE*a³) with a from δ = a²/R* − √(2πwa/E*) (Johnson eq. 5.3).
@@ -127,7 +127,7 @@ class JKRNormal final : public NormalLaw {
       r.event = BondEvent::broken;
       const double a = ct::jkr::contact_radius_from_approach_nm(p, -pull_off_distance(R));
       r.hysteresis_loss_aJ = ct::jkr::energy_from_contact_radius_aJ(p, a);  // Π_contact − Π_free(0)
-    } else if (!bonded && delta >= 0.0) {
+    } else if (!bonded && delta > 0.0) {  // LAMMPS: r < Ri + Rj
       bonded = true;
       r.event = BondEvent::formed;
       r.hysteresis_loss_aJ = -ct::jkr::energy_from_contact_radius_aJ(p, ct::jkr::jump_in_contact_radius_nm(p));
