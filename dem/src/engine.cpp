@@ -65,12 +65,23 @@ Engine::Engine(Particles particles, Box box, std::shared_ptr<const ContactModel>
   if (settings_.cundall_damping < 0.0 || settings_.cundall_damping >= 1.0)
     throw Error("engine: Cundall damping must be in [0, 1)");
   neighbors_ = NeighborList(max_pair_range(p_, *pair_model_), settings_.skin_nm);
-  wall_results_.resize(2 * p_.size());
+  wall_results_.resize(n_walls * p_.size());
   rebuild_neighbors();
 }
 
 void Engine::set_substrate(double height_nm, std::shared_ptr<const ContactModel> model) {
-  substrate_ = Substrate{height_nm, std::move(model), std::vector<ContactHistory>(p_.size())};
+  substrate_ = PlaneWall{height_nm, true, 0.0, std::move(model), std::vector<ContactHistory>(p_.size()), 0.0};
+  forces_valid_ = false;
+}
+void Engine::set_top_wall(double height_nm, double velocity_z, std::shared_ptr<const ContactModel> model) {
+  top_wall_ = PlaneWall{height_nm, false, velocity_z, std::move(model), std::vector<ContactHistory>(p_.size()), 0.0};
+  forces_valid_ = false;
+}
+void Engine::set_top_wall_velocity(double v) {
+  if (top_wall_) top_wall_->velocity_z = v;
+}
+void Engine::remove_top_wall() {
+  top_wall_.reset();
   forces_valid_ = false;
 }
 void Engine::set_indenter(const Vec3& c, double radius_nm, const Vec3& v, std::shared_ptr<const ContactModel> model) {
@@ -121,6 +132,7 @@ double Engine::contact_time_scale_ns() const {
   };
   scale(*pair_model_, 0.5 * R, 0.5 * m);
   if (substrate_) scale(*substrate_->model, R, m);
+  if (top_wall_) scale(*top_wall_->model, R, m);
   if (indenter_) scale(*indenter_->model, R * indenter_->radius_nm / (R + indenter_->radius_nm), m);
   return t;
 }
@@ -157,33 +169,33 @@ void Engine::compute_forces() {
   pair_error.rethrow();
 
   // 2. walls, one slot per particle and wall
+  auto plane_contact = [&](PlaneWall& w, std::ptrdiff_t k, ContactResult& out) {
+    ContactHistory& h = w.history[k];
+    const double R = p_.radius_nm[k];
+    const double dz = w.facing_up ? p_.position_nm[k].z() - w.height_nm : w.height_nm - p_.position_nm[k].z();
+    if (dz - R < w.model->interaction_range_nm(R) || h.bonded) {
+      const Vec3 d(0.0, 0.0, w.facing_up ? dz : -dz);
+      const ContactGeometry g = make_contact_geometry(d, p_.velocity[k], Vec3(0.0, 0.0, w.velocity_z),
+                                                      p_.angular_velocity[k], Vec3::Zero(), R, inf, p_.mass_ag[k], inf);
+      out = w.model->evaluate(g, h, dt);
+    }
+  };
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t k = 0; k < n; ++k) try {
-    ContactResult& rs = wall_results_[2 * k];
-    ContactResult& ri = wall_results_[2 * k + 1];
-    rs = ContactResult{};
-    ri = ContactResult{};
-    const Vec3& x = p_.position_nm[k];
-    const double R = p_.radius_nm[k];
-    if (substrate_) {
-      ContactHistory& h = substrate_->history[k];
-      const double gap = x.z() - substrate_->height_nm - R;
-      if (gap < substrate_->model->interaction_range_nm(R) || h.bonded) {
-        const ContactGeometry g = make_contact_geometry(Vec3(0.0, 0.0, x.z() - substrate_->height_nm), p_.velocity[k],
-                                                        Vec3::Zero(), p_.angular_velocity[k], Vec3::Zero(), R, inf,
-                                                        p_.mass_ag[k], inf);
-        rs = substrate_->model->evaluate(g, h, dt);
-      }
-    }
+    ContactResult* slot = &wall_results_[n_walls * k];
+    for (int w = 0; w < n_walls; ++w) slot[w] = ContactResult{};
+    if (substrate_) plane_contact(*substrate_, k, slot[0]);
+    if (top_wall_) plane_contact(*top_wall_, k, slot[1]);
     if (indenter_) {
       ContactHistory& h = indenter_->history[k];
-      const Vec3 d = box_.separation(x, indenter_->center_nm);
+      const double R = p_.radius_nm[k];
+      const Vec3 d = box_.separation(p_.position_nm[k], indenter_->center_nm);
       const double R_eff = R * indenter_->radius_nm / (R + indenter_->radius_nm);
       const double gap = d.norm() - R - indenter_->radius_nm;
       if (gap < indenter_->model->interaction_range_nm(R_eff) || h.bonded) {
         const ContactGeometry g = make_contact_geometry(d, p_.velocity[k], indenter_->velocity, p_.angular_velocity[k],
                                                         Vec3::Zero(), R, indenter_->radius_nm, p_.mass_ag[k], inf);
-        ri = indenter_->model->evaluate(g, h, dt);
+        slot[2] = indenter_->model->evaluate(g, h, dt);
       }
     }
   } catch (...) {
@@ -208,8 +220,10 @@ void Engine::compute_forces() {
         t += r.torque_on_j_aJ;
       }
     }
-    f += wall_results_[2 * k].force_on_i_nN + wall_results_[2 * k + 1].force_on_i_nN;
-    t += wall_results_[2 * k].torque_on_i_aJ + wall_results_[2 * k + 1].torque_on_i_aJ;
+    for (int w = 0; w < n_walls; ++w) {
+      f += wall_results_[n_walls * k + w].force_on_i_nN;
+      t += wall_results_[n_walls * k + w].torque_on_i_aJ;
+    }
     f += p_.mass_ag[k] * settings_.body_acceleration;
     const Vec3& v = p_.velocity[k];
     const Vec3& w = p_.angular_velocity[k];
@@ -249,14 +263,19 @@ void Engine::compute_forces() {
       log_event(r, p_.id[pairs[q].i], p_.id[pairs[q].j]);
   }
   Vec3 f_indenter = Vec3::Zero();
+  double f_substrate = 0.0, f_top = 0.0;
   for (std::ptrdiff_t k = 0; k < n; ++k) {
-    for (int w = 0; w < 2; ++w) {
-      const ContactResult& r = wall_results_[2 * k + w];
+    for (int w = 0; w < n_walls; ++w) {
+      const ContactResult& r = wall_results_[n_walls * k + w];
       add_energy(energy_, r);
-      if (r.event != BondEvent::none || r.sign_switch || r.slip_switch) log_event(r, p_.id[k], w == 0 ? -1 : -2);
+      if (r.event != BondEvent::none || r.sign_switch || r.slip_switch) log_event(r, p_.id[k], -1 - w);
     }
-    f_indenter -= wall_results_[2 * k + 1].force_on_i_nN;
+    f_substrate -= wall_results_[n_walls * k].force_on_i_nN.z();
+    f_top -= wall_results_[n_walls * k + 1].force_on_i_nN.z();
+    f_indenter -= wall_results_[n_walls * k + 2].force_on_i_nN;
   }
+  if (substrate_) substrate_->force_on_wall_z_nN = f_substrate;
+  if (top_wall_) top_wall_->force_on_wall_z_nN = f_top;
   if (indenter_) indenter_->force_on_indenter_nN = f_indenter;
   for (std::ptrdiff_t k = 0; k < n; ++k) energy_.global_damping_dissipated += particle_damping_[k];
 }
@@ -297,9 +316,14 @@ void Engine::step() {
     box_.wrap(p_.position_nm[k], p_.image[k]);
   }
   Vec3 f_ind_old = Vec3::Zero();
+  double f_top_old = 0.0;
   if (indenter_) {
     f_ind_old = indenter_->force_on_indenter_nN;
     indenter_->center_nm += dt * indenter_->velocity;
+  }
+  if (top_wall_) {
+    f_top_old = top_wall_->force_on_wall_z_nN;
+    top_wall_->height_nm += dt * top_wall_->velocity_z;
   }
   time_ns_ += dt;
   ++step_;
@@ -307,6 +331,7 @@ void Engine::step() {
   compute_forces();
   if (indenter_)  // work done by the indenter on the particles, trapezoidal in time
     energy_.indenter_work -= 0.5 * (f_ind_old + indenter_->force_on_indenter_nN).dot(dt * indenter_->velocity);
+  if (top_wall_) energy_.wall_work -= 0.5 * (f_top_old + top_wall_->force_on_wall_z_nN) * dt * top_wall_->velocity_z;
   for (std::size_t k = 0; k < n; ++k) {
     p_.velocity[k] += 0.5 * dt / p_.mass_ag[k] * p_.force_nN[k];
     p_.angular_velocity[k] += 0.5 * dt / p_.inertia[k] * p_.torque_aJ[k];

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "madem/contact_theory/jkr.hpp"
 #include "support/dem_fixtures.hpp"
@@ -201,4 +202,34 @@ TEST(Twisting, SaturatesAtMarshallMomentAndRecoversBelowIt) {
   EXPECT_NEAR(-r.torque_on_i_aJ.x(), m_crit, 1e-12 * m_crit);
   const double k_tw = 4.0 * m.spec().friction.shear_modulus_GPa * a * a * a;
   EXPECT_NEAR(diss, m_crit * (n * w * dt - m_crit / k_tw), 1e-3 * m_crit * n * w * dt);
+}
+
+TEST(Sliding, OnTheSubstrateSaturatesWithWallGeometry) {
+  // flat wall (R_j = ∞): R* = R, lever arm R; tabulated JKR table, F_po from the table
+  ContactModelSpec spec = test::silica_spec("tabulated", 0.3);
+  spec.normal.table_pair = "particle-substrate";
+  const ContactModel m(spec);
+  const double R = 10.0, dt = 1e-4, v = 2.0, mass = 1.0;
+  ContactHistory h;
+  ContactResult r;
+  const Vec3 d(0, 0, R - 0.3);  // particle above the plane, 0.3 nm approach
+  double dissipated = 0.0;
+  const int n = 20000;
+  for (int k = 0; k < n; ++k) {
+    const ContactGeometry g = make_contact_geometry(d, Vec3(v, 0, 0), Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), R,
+                                                    std::numeric_limits<double>::infinity(), mass,
+                                                    std::numeric_limits<double>::infinity());
+    EXPECT_DOUBLE_EQ(g.radius_nm, R);
+    r = m.evaluate(g, h, dt);
+    dissipated += r.dissipated_sliding;
+  }
+  const auto& ip = spec.normal.table->pair("particle-substrate");
+  const auto t = ip.evaluate(R, 0.3, table::Branch::retraction);
+  const double f_crit = 0.3 * std::fabs(t.force_nN + 2.0 * ip.pull_off_force_nN(R));
+  EXPECT_NEAR(r.sliding_force_nN, f_crit, 1e-12 * f_crit);
+  const double k_t = 8.0 * spec.friction.shear_modulus_GPa * t.contact_radius_nm;
+  const double slip = n * v * dt - f_crit / k_t;
+  EXPECT_NEAR(dissipated, f_crit * slip, 1e-3 * f_crit * slip);
+  // torque of the friction force about the particle centre, lever arm R
+  EXPECT_NEAR(r.torque_on_i_aJ.norm(), R * f_crit, 1e-9 * R * f_crit);
 }

@@ -176,6 +176,22 @@ TEST_P(Budget, ClosesWithDissipation) {
 
 INSTANTIATE_TEST_SUITE_P(GlobalDamping, Budget, ::testing::Values(false, true));
 
+TEST(Engine, CompactionByTopWallBudgetCloses) {
+  Particles p = test::random_packing(80, 110.0, 110.0, 50.0, 31, 0.2);
+  const auto m = model("tabulated", 0.3, 0.05);
+  EngineSettings s = settings(5e-4);
+  s.viscous_damping_per_ns = 1.0;
+  Engine e(p, Box{110.0, 110.0}, m, s);
+  e.set_substrate(0.0, m);
+  e.set_top_wall(80.0, -10.0, m);  // lid descends at 10 m/s
+  e.run(6000);
+  const EnergyBudget& b = e.energy();
+  EXPECT_GT(b.wall_work, 0.0);
+  EXPECT_GT(e.top_wall()->force_on_wall_z_nN, 0.0);  // particles push the lid up
+  const double scale = b.dissipated() + std::fabs(b.input());
+  EXPECT_LT(std::fabs(b.imbalance()), 5e-3 * scale) << "imbalance " << b.imbalance() << " of " << scale;
+}
+
 TEST(Engine, RefusesTooLargeTimeStep) {
   Particles p = test::random_packing(10, 100.0, 100.0, 30.0, 3);
   Engine e(p, Box{100.0, 100.0}, model("hertz"), settings(0.5));  // 500 ps

@@ -29,7 +29,7 @@ struct BondEventRecord {
   std::int64_t step;
   double time_ns;
   Kind kind;
-  ParticleId id_i, id_j;  // id_j = −1 substrate, −2 indenter
+  ParticleId id_i, id_j;  // id_j = −1 substrate, −2 top wall, −3 indenter
   double normal_force_nN, sliding_force_nN;
 };
 
@@ -43,6 +43,10 @@ class Engine {
   Engine(Particles particles, Box box, std::shared_ptr<const ContactModel> pair_model, EngineSettings settings);
 
   void set_substrate(double height_nm, std::shared_ptr<const ContactModel> model);
+  /// Compaction lid facing down at `height_nm`, moving at `velocity_z` (< 0: down).
+  void set_top_wall(double height_nm, double velocity_z, std::shared_ptr<const ContactModel> model);
+  void set_top_wall_velocity(double velocity_z);
+  void remove_top_wall();
   void set_indenter(const Vec3& center_nm, double radius_nm, const Vec3& velocity,
                     std::shared_ptr<const ContactModel> model);
   void set_indenter_velocity(const Vec3& v);
@@ -61,7 +65,8 @@ class Engine {
   const NeighborList& neighbors() const { return neighbors_; }
   const std::vector<PairForce>& pair_forces() const { return pair_forces_; }
   const std::optional<SphericalIndenter>& indenter() const { return indenter_; }
-  const std::optional<Substrate>& substrate() const { return substrate_; }
+  const std::optional<PlaneWall>& substrate() const { return substrate_; }
+  const std::optional<PlaneWall>& top_wall() const { return top_wall_; }
   double time_ns() const { return time_ns_; }
   std::int64_t step_count() const { return step_; }
   const EngineSettings& settings() const { return settings_; }
@@ -85,9 +90,10 @@ class Engine {
   std::vector<ContactHistory> pair_history_;  // aligned with neighbors_.pairs()
   std::vector<ContactResult> pair_results_;
   std::vector<PairForce> pair_forces_;
-  std::optional<Substrate> substrate_;
+  std::optional<PlaneWall> substrate_, top_wall_;
   std::optional<SphericalIndenter> indenter_;
-  std::vector<ContactResult> wall_results_;   // per particle: substrate then indenter
+  static constexpr int n_walls = 3;           // substrate, top wall, indenter
+  std::vector<ContactResult> wall_results_;   // per particle, n_walls slots
   std::vector<double> particle_damping_;      // per particle global-damping work this step
   EnergyBudget energy_;
   std::vector<BondEventRecord> events_;

@@ -10,11 +10,17 @@
 
 namespace madem::dem {
 
-struct Substrate {
+/// A flat rigid wall z = height_nm facing +z (`facing_up`: the substrate) or −z (a
+/// compaction lid), moving along z at `velocity_z` (the substrate stays at rest).
+struct PlaneWall {
   double height_nm = 0.0;
+  bool facing_up = true;
+  double velocity_z = 0.0;
   std::shared_ptr<const ContactModel> model;
   std::vector<ContactHistory> history;  // per particle
+  double force_on_wall_z_nN = 0.0;      // reaction
 };
+using Substrate = PlaneWall;
 
 struct SphericalIndenter {
   Vec3 center_nm = Vec3::Zero();
