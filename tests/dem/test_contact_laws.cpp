@@ -233,3 +233,21 @@ TEST(Sliding, OnTheSubstrateSaturatesWithWallGeometry) {
   // torque of the friction force about the particle centre, lever arm R
   EXPECT_NEAR(r.torque_on_i_aJ.norm(), R * f_crit, 1e-9 * R * f_crit);
 }
+
+TEST(Rolling, MarshallAdhesiveStiffnessAndCriticalMoment) {
+  ContactModelSpec spec = test::silica_spec("jkr", 0.3, 0.0);
+  spec.rolling = "marshall";
+  spec.friction.critical_rolling_displacement_nm = 0.2;
+  const ContactModel m(spec);
+  const double R = 10.0, d = 2 * R - 0.3, dt = 1e-4, w = 0.05;
+  const ct::AdhesivePair p{5.0, spec.normal.effective_modulus_GPa, spec.normal.work_of_adhesion};
+  const double a = ct::jkr::contact_radius_from_approach_nm(p, 0.3);
+  const double k_R = 4.0 * 1.5 * pi * p.work_of_adhesion * 5.0 * std::pow(a / ct::jkr::zero_load_contact_radius_nm(p), 1.5);
+  const Vec3 wi(0, 0, w), wj(0, 0, -w);  // pure rolling, v_roll = 2R*ω
+  ContactHistory h;
+  ContactResult r = m.evaluate(pair_geometry(R, d, Vec3::Zero(), wi, wj), h, dt);
+  // elastic: moment = k_R ξ with ξ = 2R*ω dt after one step
+  EXPECT_NEAR(r.torque_on_i_aJ.norm(), k_R * 2.0 * 5.0 * w * dt, 1e-9 * k_R * 10.0 * w * dt);
+  for (int k = 0; k < 20000; ++k) r = m.evaluate(pair_geometry(R, d, Vec3::Zero(), wi, wj), h, dt);
+  EXPECT_NEAR(r.torque_on_i_aJ.norm(), k_R * 0.2, 1e-9 * k_R * 0.2);  // M_crit = k_R ξ_crit
+}

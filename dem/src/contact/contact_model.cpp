@@ -28,7 +28,7 @@ ContactResult ContactModel::evaluate(const ContactGeometry& g, ContactHistory& h
 
   if (n.in_contact) {
     const double fn0 = normal_->cohesive() ? std::fabs(n.force_nN + 2.0 * n.pull_off_force_nN) : std::fabs(r.normal_force_nN);
-    const TangentialInput in{g, n.contact_radius_nm, fn0, eta_n, dt};
+    const TangentialInput in{g, n.contact_radius_nm, fn0, n.pull_off_force_nN, n.zero_load_contact_radius_nm, eta_n, dt};
     const TangentialOutput s = sliding_->apply(in, spec_.friction, h);
     const TangentialOutput ro = rolling_->apply(in, spec_.friction, h);
     const TangentialOutput tw = twisting_->apply(in, spec_.friction, h);

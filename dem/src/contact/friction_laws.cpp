@@ -45,37 +45,65 @@ class MindlinSliding final : public SlidingLaw {
 };
 
 // ------------------------------------------------------------- rolling: spring–dashpot–slider
-// LAMMPS "rolling sds" (Luding 2008; Wang et al. 2015): ξ_r += v_roll dt on the tangent plane,
-// F_r = −k_roll ξ_r capped at μr F_n0 (ξ_r reset to the capped force), torque on i
-// τ = R* n × F_r, on j −τ. Critical rolling moment M_r = μr F_n0 R*. Stored ½k_roll|ξ_r|².
+// Rolling spring on the rolling displacement ξ_r (ξ_r += v_roll dt on the tangent plane,
+// v_roll = R*(ωi − ωj) × n, Wang et al. 2015 eq. 31), force F_r = −k ξ_r capped at f_crit
+// (ξ_r reset to the capped force), torque on i τ = R* n × F_r, on j −τ. Stored ½k|ξ_r|².
+TangentialOutput rolling_spring(const TangentialInput& in, double k, double f_crit, double damping, ContactHistory& h) {
+  TangentialOutput out;
+  const ContactGeometry& g = in.geometry;
+  if (!(k > 0.0)) {
+    out.dissipated_aJ = h.stored_rolling;
+    h.rolling_displacement = Vec3::Zero();
+    h.stored_rolling = 0.0;
+    return out;
+  }
+  const Vec3 xi_old = rotate_onto_plane(h.rolling_displacement, g.normal);
+  const Vec3 ds = g.rolling_velocity * in.dt_ns;
+  Vec3 xi = xi_old + ds;
+  Vec3 f = -k * xi;
+  if (f.norm() > f_crit) {
+    f *= f_crit / f.norm();
+    xi = -f / k;
+    out.slipping = true;
+  }
+  const double work_in = k * (xi_old + 0.5 * ds).dot(ds);
+  const double stored = 0.5 * k * xi.squaredNorm();
+  out.dissipated_aJ = work_in - (stored - h.stored_rolling);
+  h.rolling_displacement = xi;
+  h.stored_rolling = stored;
+  const Vec3 f_damp = -damping * g.rolling_velocity;
+  out.damping_aJ = damping * g.rolling_velocity.squaredNorm() * in.dt_ns;
+  out.torque_i_aJ = g.radius_nm * g.normal.cross(f + f_damp);
+  out.torque_j_aJ = -out.torque_i_aJ;
+  return out;
+}
+
+// LAMMPS "rolling sds" (Luding 2008): constant k_roll, limit μr F_n0 — critical rolling
+// moment M_r = μr F_n0 R* (adhesion enters through F_n0 = |F_ne + 2F_po|).
 class SDSRolling final : public RollingLaw {
  public:
   TangentialOutput apply(const TangentialInput& in, const FrictionParams& p, ContactHistory& h) const override {
-    TangentialOutput out;
-    const ContactGeometry& g = in.geometry;
-    const double k = p.rolling_stiffness_nN_per_nm;
-    const Vec3 xi_old = rotate_onto_plane(h.rolling_displacement, g.normal);
-    const Vec3 ds = g.rolling_velocity * in.dt_ns;
-    Vec3 xi = xi_old + ds;
-    Vec3 f = -k * xi;
-    const double f_crit = p.rolling_friction * in.fn0_nN;
-    if (f.norm() > f_crit) {
-      f *= f_crit / f.norm();
-      xi = -f / k;
-      out.slipping = true;
-    }
-    const double work_in = k * (xi_old + 0.5 * ds).dot(ds);
-    const double stored = 0.5 * k * xi.squaredNorm();
-    out.dissipated_aJ = work_in - (stored - h.stored_rolling);
-    h.rolling_displacement = xi;
-    h.stored_rolling = stored;
-    const Vec3 f_damp = -p.rolling_damping * g.rolling_velocity;
-    out.damping_aJ = p.rolling_damping * g.rolling_velocity.squaredNorm() * in.dt_ns;
-    out.torque_i_aJ = g.radius_nm * g.normal.cross(f + f_damp);
-    out.torque_j_aJ = -out.torque_i_aJ;
-    return out;
+    return rolling_spring(in, p.rolling_stiffness_nN_per_nm, p.rolling_friction * in.fn0_nN, p.rolling_damping, h);
   }
   const char* name() const override { return "sds"; }
+};
+
+// Adhesive rolling resistance of Dominik & Tielens (1995, Phil. Mag. A 72:783) in the form
+// used by Marshall 2009 (J. Comput. Phys. 228:1541) and Li, Marshall, Liu & Yao 2011 (Prog.
+// Energy Combust. Sci. 37:633): rolling moment M = −k_R ξ_r with k_R = 4 F_C (a/a0)^{3/2}
+// (F_C pull-off force, a0 zero-load contact radius of the normal law), limited at the
+// critical rolling displacement ξ_crit: M_crit = k_R ξ_crit. Written as the rolling spring
+// above with k = k_R/R* and f_crit = k_R ξ_crit/R*. (Expressions as recalled from those
+// papers; the originals were not available to check — see ARCHITECTURE.md.)
+class MarshallRolling final : public RollingLaw {
+ public:
+  TangentialOutput apply(const TangentialInput& in, const FrictionParams& p, ContactHistory& h) const override {
+    const double a0 = in.zero_load_contact_radius_nm;
+    const double k_R = a0 > 0.0 ? 4.0 * in.pull_off_force_nN * std::pow(in.contact_radius_nm / a0, 1.5) : 0.0;
+    const double R = in.geometry.radius_nm;
+    return rolling_spring(in, k_R / R, k_R * p.critical_rolling_displacement_nm / R, p.rolling_damping, h);
+  }
+  const char* name() const override { return "marshall"; }
 };
 
 // ------------------------------------------------------------- twisting: Marshall 2009
@@ -153,6 +181,7 @@ const Registry<SlidingLaw> sliding_registry{
     {"none", [] { return std::make_unique<NoFriction<SlidingLaw>>(); }}};
 const Registry<RollingLaw> rolling_registry{
     {"sds", [] { return std::make_unique<SDSRolling>(); }},
+    {"marshall", [] { return std::make_unique<MarshallRolling>(); }},
     {"none", [] { return std::make_unique<NoFriction<RollingLaw>>(); }}};
 const Registry<TwistingLaw> twisting_registry{
     {"marshall", [] { return std::make_unique<MarshallTwisting>(); }},

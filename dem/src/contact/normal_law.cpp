@@ -43,6 +43,7 @@ class TabulatedNormal final : public NormalLaw {
     r.stored_energy_aJ = t.energy_aJ;
     r.contact_radius_nm = bonded ? t.contact_radius_nm : 0.0;
     r.pull_off_force_nN = pair_->pull_off_force_nN(R);
+    r.zero_load_contact_radius_nm = pair_->zero_load_contact_radius_nm(R);
     r.in_contact = bonded;
     return r;
   }
@@ -96,6 +97,7 @@ class DMTNormal final : public NormalLaw {
     r.stored_energy_aJ = ct::dmt::energy_aJ(p, delta);
     r.contact_radius_nm = ct::hertz::contact_radius_nm(R, delta);
     r.pull_off_force_nN = -ct::dmt::pull_off_force_nN(p);
+    r.zero_load_contact_radius_nm = ct::dmt::contact_radius_from_force_nm(p, 0.0);
     r.in_contact = true;
     return r;
   }
@@ -139,6 +141,7 @@ class JKRNormal final : public NormalLaw {
     r.stored_energy_aJ = ct::jkr::energy_from_contact_radius_aJ(p, a);
     r.contact_radius_nm = a;
     r.pull_off_force_nN = -ct::jkr::pull_off_force_load_control_nN(p);
+    r.zero_load_contact_radius_nm = ct::jkr::zero_load_contact_radius_nm(p);
     r.in_contact = true;
     return r;
   }

@@ -158,6 +158,16 @@ PairInterpolator::PairInterpolator(const PairTable& p, std::string origin)
     n.y_min = *std::min_element(r.retraction.force_nN.begin(), r.retraction.force_nN.end()) / sc.force_nN;
     n.e_loss_in = (r.jump_in.energy_before_aJ - r.jump_in.energy_after_aJ) / sc.energy_aJ();
     n.e_loss_off = (r.pull_off.energy_before_aJ - r.pull_off.energy_after_aJ) / sc.energy_aJ();
+    // first sign change − → + of the force on the retraction branch, in contact (a > 0)
+    const auto& c = r.retraction;
+    if (c.has_contact_radius())
+      for (std::size_t k = 1; k < c.size(); ++k)
+        if (c.force_nN[k - 1] < 0.0 && c.force_nN[k] >= 0.0 && c.contact_radius_nm[k] > 0.0) {
+          const double t = -c.force_nN[k - 1] / (c.force_nN[k] - c.force_nN[k - 1]);
+          n.a_zero_load = (c.contact_radius_nm[k - 1] + t * (c.contact_radius_nm[k] - c.contact_radius_nm[k - 1])) /
+                          sc.contact_radius_nm;
+          break;
+        }
   }
 }
 
@@ -247,19 +257,22 @@ double PairInterpolator::cutoff_approach_nm(double radius_nm) const {
   return std::min(curves_[b.i].x_min, curves_[b.i + 1].x_min) * b.s.approach_nm;
 }
 
-double PairInterpolator::blend(double radius_nm, double Radius::*field, bool energy) const {
+double PairInterpolator::blend(double radius_nm, double Radius::*field, double Scales::*scale) const {
   const Bracket b = bracket(radius_nm);
   const double v = (1.0 - b.t) * (curves_[b.i].*field) + b.t * (curves_[b.i + 1].*field);
-  return v * (energy ? b.s.energy_aJ() : b.s.force_nN);
+  return v * (scale ? b.s.*scale : b.s.energy_aJ());
 }
 double PairInterpolator::pull_off_force_nN(double radius_nm) const {
-  return std::max(0.0, -blend(radius_nm, &Radius::y_min, false));
+  return std::max(0.0, -blend(radius_nm, &Radius::y_min, &Scales::force_nN));
 }
 double PairInterpolator::jump_in_loss_aJ(double radius_nm) const {
-  return std::max(0.0, blend(radius_nm, &Radius::e_loss_in, true));
+  return std::max(0.0, blend(radius_nm, &Radius::e_loss_in, nullptr));
 }
 double PairInterpolator::pull_off_loss_aJ(double radius_nm) const {
-  return std::max(0.0, blend(radius_nm, &Radius::e_loss_off, true));
+  return std::max(0.0, blend(radius_nm, &Radius::e_loss_off, nullptr));
+}
+double PairInterpolator::zero_load_contact_radius_nm(double radius_nm) const {
+  return blend(radius_nm, &Radius::a_zero_load, &Scales::contact_radius_nm);
 }
 
 // ---------------------------------------------------------------- TableInterpolator

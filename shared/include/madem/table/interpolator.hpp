@@ -88,6 +88,8 @@ class PairInterpolator {
   double pull_off_force_nN(double radius_nm) const;
   /// Energy dissipated by the jump-in / pull-off jump (Π before − Π after), ≥ 0.
   double jump_in_loss_aJ(double radius_nm) const;
+  /// Contact radius where the retraction (contact) branch carries zero force (0 if none).
+  double zero_load_contact_radius_nm(double radius_nm) const;
   double pull_off_loss_aJ(double radius_nm) const;
   bool has_contact_radius() const { return has_contact_radius_; }
   double effective_modulus_GPa() const { return modulus_; }
@@ -104,8 +106,9 @@ class PairInterpolator {
     double x_jump_in = 0.0, x_pull_off = 0.0;
     double y_min = 0.0;                    // most tensile normalised retraction force
     double e_loss_in = 0.0, e_loss_off = 0.0;  // normalised jump losses
+    double a_zero_load = 0.0;                  // normalised contact radius at F = 0
   };
-  double blend(double radius_nm, double Radius::*field, bool energy) const;
+  double blend(double radius_nm, double Radius::*field, double Scales::*scale) const;
   struct Bracket {
     std::size_t i;
     double t;

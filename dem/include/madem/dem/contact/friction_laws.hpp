@@ -20,6 +20,7 @@ struct FrictionParams {
   double shear_modulus_GPa = 0.0;       // G* for Mindlin k_t = 8G*a
   double rolling_stiffness_nN_per_nm = 0.0;  // k_roll (SDS)
   double rolling_damping = 0.0;         // γ_roll [nN ns/nm]
+  double critical_rolling_displacement_nm = 0.3;  // ξ_crit (Marshall/Dominik–Tielens rolling)
   double tangential_damping_ratio = 0.0;// η_t / η_n
 };
 
@@ -27,6 +28,8 @@ struct TangentialInput {
   const ContactGeometry& geometry;
   double contact_radius_nm;
   double fn0_nN;         // scale of the friction limits
+  double pull_off_force_nN;           // F_C of the normal law
+  double zero_load_contact_radius_nm; // a0 of the normal law
   double normal_damping; // η_n (nN ns/nm) for the tangential dashpot η_t = ratio × η_n
   double dt_ns;
 };
@@ -60,7 +63,7 @@ class TwistingLaw {
 };
 
 std::unique_ptr<SlidingLaw> make_sliding_law(const std::string& name);    // "mindlin", "none"
-std::unique_ptr<RollingLaw> make_rolling_law(const std::string& name);    // "sds", "none"
+std::unique_ptr<RollingLaw> make_rolling_law(const std::string& name);    // "sds", "marshall", "none"
 std::unique_ptr<TwistingLaw> make_twisting_law(const std::string& name);  // "marshall", "none"
 std::vector<std::string> sliding_law_names();
 std::vector<std::string> rolling_law_names();

@@ -16,6 +16,7 @@ struct NormalResponse {
   double force_nN = 0.0;          // elastic normal force F_ne (> 0 repulsive)
   double pull_off_force_nN = 0.0; // F_po ≥ 0, for F_n0 = |F_ne + 2 F_po| (Thornton 1991; Marshall 2009 eq. 43)
   double contact_radius_nm = 0.0;
+  double zero_load_contact_radius_nm = 0.0;  // a0 at F = 0 (adhesive rolling stiffness)
   double stiffness_nN_per_nm = 0.0;
   double stored_energy_aJ = 0.0;  // Π of the state (zero at infinite separation)
   double hysteresis_loss_aJ = 0.0;// energy dissipated by a jump this step
