@@ -1,12 +1,22 @@
-# dem/: the OpenMP DEM engine. OpenMP::OpenMP_CXX is linked on DEM targets only.
+# dem/: the OpenMP DEM engine and runner. OpenMP::OpenMP_CXX is linked on DEM targets only.
 add_library(madem_dem STATIC
   src/particles.cpp
   src/neighbor/neighbor_list.cpp
   src/contact/normal_law.cpp
   src/contact/friction_laws.cpp
   src/contact/contact_model.cpp
-  src/engine.cpp)
+  src/engine.cpp
+  src/config/run_config.cpp
+  src/io/packing_io.cpp
+  src/io/sha256.cpp
+  src/protocols/protocol_schemas.cpp
+  src/protocols/prepare.cpp
+  src/protocols/indent.cpp)
 add_library(madem::dem ALIAS madem_dem)
 target_include_directories(madem_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(madem_dem PUBLIC madem_shared Eigen3::Eigen OpenMP::OpenMP_CXX)
 madem_warnings(madem_dem)
+
+add_executable(madem-dem apps/madem_dem.cpp)
+target_link_libraries(madem-dem PRIVATE madem_dem CLI11::CLI11)
+madem_warnings(madem-dem)

@@ -5,6 +5,7 @@
 #include <exception>
 #include <limits>
 #include <sstream>
+#include <unordered_map>
 
 #include "madem/error.hpp"
 
@@ -32,11 +33,15 @@ class FirstError {
   std::ptrdiff_t index_ = 0;
 };
 
+// Largest interaction range over the pairs that can occur: R* runs from R_min/2 to R_max/2
+// (R* = RiRj/(Ri+Rj) is monotone in each radius), sampled at both ends and in between.
 double max_pair_range(const Particles& p, const ContactModel& m) {
+  if (p.size() == 0) return 0.0;
+  const auto [lo, hi] = std::minmax_element(p.radius_nm.begin(), p.radius_nm.end());
   double r = 0.0;
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    // largest R* of a pair containing k is at most R_k·R_max/(R_k+R_max); R_max/2 ≤ R* ≤ R_k
-    r = std::max(r, m.interaction_range_nm(p.radius_nm[k]));
+  for (int k = 0; k <= 8; ++k) {
+    const double R = 0.5 * (*lo + (*hi - *lo) * k / 8.0);
+    r = std::max(r, m.interaction_range_nm(R));
   }
   return r;
 }
@@ -70,10 +75,12 @@ Engine::Engine(Particles particles, Box box, std::shared_ptr<const ContactModel>
 }
 
 void Engine::set_substrate(double height_nm, std::shared_ptr<const ContactModel> model) {
+  require_not_started("set_substrate");
   substrate_ = PlaneWall{height_nm, true, 0.0, std::move(model), std::vector<ContactHistory>(p_.size()), 0.0};
   forces_valid_ = false;
 }
 void Engine::set_top_wall(double height_nm, double velocity_z, std::shared_ptr<const ContactModel> model) {
+  require_not_started("set_top_wall");
   top_wall_ = PlaneWall{height_nm, false, velocity_z, std::move(model), std::vector<ContactHistory>(p_.size()), 0.0};
   forces_valid_ = false;
 }
@@ -81,19 +88,77 @@ void Engine::set_top_wall_velocity(double v) {
   if (top_wall_) top_wall_->velocity_z = v;
 }
 void Engine::remove_top_wall() {
+  require_not_started("remove_top_wall");
   top_wall_.reset();
   forces_valid_ = false;
 }
 void Engine::set_indenter(const Vec3& c, double radius_nm, const Vec3& v, std::shared_ptr<const ContactModel> model) {
+  require_not_started("set_indenter");
   indenter_ = SphericalIndenter{c, radius_nm, v, std::move(model), std::vector<ContactHistory>(p_.size()), Vec3::Zero()};
   forces_valid_ = false;
 }
 void Engine::set_indenter_velocity(const Vec3& v) {
   if (indenter_) indenter_->velocity = v;
 }
+void Engine::set_global_damping(double viscous, double cundall) {
+  if (viscous < 0.0 || cundall < 0.0 || cundall >= 1.0) throw Error("engine: damping out of range");
+  settings_.viscous_damping_per_ns = viscous;
+  settings_.cundall_damping = cundall;
+}
+void Engine::set_body_acceleration(const Vec3& g) {
+  if (forces_valid_)
+    for (std::size_t k = 0; k < p_.size(); ++k) p_.force_nN[k] += p_.mass_ag[k] * (g - settings_.body_acceleration);
+  settings_.body_acceleration = g;
+}
+// Boundaries and histories change the forces; recomputing them mid-run would advance the
+// friction histories twice, so they are set before the first step.
+void Engine::require_not_started(const char* what) const {
+  if (step_ > 0) throw Error(std::string("engine: ") + what + " must be called before the first step");
+}
 void Engine::remove_indenter() {
+  require_not_started("remove_indenter");
   indenter_.reset();
   forces_valid_ = false;
+}
+
+std::vector<PairHistoryRecord> Engine::pair_history_records() const {
+  std::vector<PairHistoryRecord> out;
+  const auto& pairs = neighbors_.pairs();
+  for (std::size_t q = 0; q < pairs.size(); ++q) {
+    const ContactHistory& h = pair_history_[q];
+    if (h.bonded || h.stored_sliding != 0.0 || h.stored_rolling != 0.0 || h.stored_twisting != 0.0)
+      out.push_back({p_.id[pairs[q].i], p_.id[pairs[q].j], h});
+  }
+  return out;
+}
+
+void Engine::restore_pair_histories(const std::vector<PairHistoryRecord>& records) {
+  require_not_started("restore_pair_histories");
+  std::unordered_map<ParticleId, std::uint32_t> index;
+  for (std::size_t k = 0; k < p_.size(); ++k) index[p_.id[k]] = static_cast<std::uint32_t>(k);
+  const auto& pairs = neighbors_.pairs();
+  for (const auto& r : records) {
+    const auto a = index.find(r.id_i), b = index.find(r.id_j);
+    if (a == index.end() || b == index.end())
+      throw Error("contact history refers to unknown particle id " + std::to_string(a == index.end() ? r.id_i : r.id_j));
+    PairIndex key{std::min(a->second, b->second), std::max(a->second, b->second)};
+    const auto it = std::lower_bound(pairs.begin(), pairs.end(), key);
+    if (it == pairs.end() || !(*it == key))
+      throw Error("contact history for particles " + std::to_string(r.id_i) + "–" + std::to_string(r.id_j) +
+                  " but they are not within contact range");
+    ContactHistory h = r.history;
+    // stored from the other side: the force on i flips; rolling displacement R*(ωi−ωj)×n and
+    // twist (ωi−ωj)·n do not (both factors change sign)
+    if (a->second > b->second) h.sliding_force = -h.sliding_force;
+    pair_history_[static_cast<std::size_t>(it - pairs.begin())] = h;
+  }
+  forces_valid_ = false;
+}
+
+std::size_t Engine::contact_count() const {
+  std::size_t n = 0;
+  for (const auto& f : pair_forces_) n += f.in_contact ? 1 : 0;
+  return n;
 }
 
 void Engine::rebuild_neighbors() {

@@ -149,53 +149,96 @@ std::string Group::read_string_attribute(const std::string& name) const {
   return buf;
 }
 
-void Group::write_dataset(const std::string& name, const std::vector<double>& values, const std::string& unit) const {
-  const std::string where = child_path(name);
-  const hsize_t n = values.size();
-  Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
-  if (!space.valid()) fail(where, "cannot create dataspace");
+namespace {
+// Creates and writes a dataset of rank 1 (cols == 0) or 2, compressed when not tiny, with a
+// `unit` attribute.
+void write_array(const Group& g, const std::string& name, const void* data, std::size_t n_values, std::size_t cols,
+                 hid_t file_type, hid_t mem_type, const std::string& unit) {
+  const std::string where = g.child_path(name);
+  const int rank = cols == 0 ? 1 : 2;
+  if (cols != 0 && n_values % cols != 0) g.fail(where, "data size is not a multiple of the column count");
+  const hsize_t dims[2] = {cols == 0 ? n_values : n_values / cols, cols};
+  Handle space(H5Screate_simple(rank, dims, nullptr), H5Sclose);
+  if (!space.valid()) g.fail(where, "cannot create dataspace");
   Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
-  // Compact files: chunked + shuffle + deflate for anything but tiny arrays.
-  if (n >= 64) {
-    const hsize_t chunk = n;
-    if (H5Pset_chunk(dcpl.id(), 1, &chunk) < 0 || H5Pset_shuffle(dcpl.id()) < 0 || H5Pset_deflate(dcpl.id(), 6) < 0)
-      fail(where, "cannot set compression");
+  if (n_values >= 64 && dims[0] > 0) {  // compact files: chunked + shuffle + deflate
+    if (H5Pset_chunk(dcpl.id(), rank, dims) < 0 || H5Pset_shuffle(dcpl.id()) < 0 || H5Pset_deflate(dcpl.id(), 6) < 0)
+      g.fail(where, "cannot set compression");
   }
-  Handle ds(H5Dcreate2(id(), name.c_str(), H5T_IEEE_F64LE, space.id(), H5P_DEFAULT, dcpl.id(), H5P_DEFAULT), H5Dclose);
-  if (!ds.valid()) fail(where, "cannot create dataset");
-  if (n > 0 && H5Dwrite(ds.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
-    fail(where, "cannot write dataset");
+  Handle ds(H5Dcreate2(g.id(), name.c_str(), file_type, space.id(), H5P_DEFAULT, dcpl.id(), H5P_DEFAULT), H5Dclose);
+  if (!ds.valid()) g.fail(where, "cannot create dataset");
+  if (n_values > 0 && H5Dwrite(ds.id(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+    g.fail(where, "cannot write dataset");
   Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
   H5Tset_size(type.id(), unit.size());
   H5Tset_strpad(type.id(), H5T_STR_NULLPAD);
   Handle aspace(H5Screate(H5S_SCALAR), H5Sclose);
   Handle attr(H5Acreate2(ds.id(), "unit", type.id(), aspace.id(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-  if (!attr.valid() || H5Awrite(attr.id(), type.id(), unit.data()) < 0) fail(where, "cannot write unit attribute");
+  if (!attr.valid() || H5Awrite(attr.id(), type.id(), unit.data()) < 0) g.fail(where, "cannot write unit attribute");
 }
 
-std::vector<double> Group::read_dataset(const std::string& name, const std::string& expected_unit) const {
-  const std::string where = child_path(name);
-  if (!has_child(name)) fail(where, "missing dataset");
-  Handle ds(H5Dopen2(id(), name.c_str(), H5P_DEFAULT), H5Dclose);
-  if (!ds.valid()) fail(where, "cannot open dataset (not a dataset, or file corrupt)");
+// Opens a dataset, checks class, rank, column count and unit, returns its row count.
+Handle open_array(const Group& g, const std::string& name, H5T_class_t cls, std::size_t cols,
+                  const std::string& expected_unit, hsize_t& rows) {
+  const std::string where = g.child_path(name);
+  if (!g.has_child(name)) g.fail(where, "missing dataset");
+  Handle ds(H5Dopen2(g.id(), name.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!ds.valid()) g.fail(where, "cannot open dataset (not a dataset, or file corrupt)");
   Handle type(H5Dget_type(ds.id()), H5Tclose);
-  if (!type.valid() || H5Tget_class(type.id()) != H5T_FLOAT) fail(where, "dataset is not floating point");
+  if (!type.valid() || H5Tget_class(type.id()) != cls)
+    g.fail(where, cls == H5T_FLOAT ? "dataset is not floating point" : "dataset is not integer");
   Handle space(H5Dget_space(ds.id()), H5Sclose);
-  if (!space.valid() || H5Sget_simple_extent_ndims(space.id()) != 1) fail(where, "dataset is not 1-D");
-  hsize_t n = 0;
-  H5Sget_simple_extent_dims(space.id(), &n, nullptr);
-  std::vector<double> out(n);
-  if (n > 0 && H5Dread(ds.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
-    fail(where, "cannot read data (file truncated or corrupt?)");
-  // unit attribute
-  if (H5Aexists(ds.id(), "unit") <= 0) fail(where, "missing 'unit' attribute");
+  const int rank = cols == 0 ? 1 : 2;
+  if (!space.valid() || H5Sget_simple_extent_ndims(space.id()) != rank)
+    g.fail(where, "dataset is not " + std::to_string(rank) + "-D");
+  hsize_t dims[2] = {0, 0};
+  H5Sget_simple_extent_dims(space.id(), dims, nullptr);
+  if (cols != 0 && dims[1] != cols) g.fail(where, "dataset has " + std::to_string(dims[1]) + " columns, expected " + std::to_string(cols));
+  rows = dims[0];
+  if (H5Aexists(ds.id(), "unit") <= 0) g.fail(where, "missing 'unit' attribute");
   Handle attr(H5Aopen(ds.id(), "unit", H5P_DEFAULT), H5Aclose);
   Handle atype(H5Aget_type(attr.id()), H5Tclose);
-  if (!attr.valid() || !atype.valid() || H5Tget_class(atype.id()) != H5T_STRING) fail(where, "bad 'unit' attribute");
+  if (!attr.valid() || !atype.valid() || H5Tget_class(atype.id()) != H5T_STRING) g.fail(where, "bad 'unit' attribute");
   std::string unit(H5Tget_size(atype.id()), '\0');
-  if (H5Aread(attr.id(), atype.id(), unit.data()) < 0) fail(where, "cannot read 'unit' attribute");
+  if (H5Aread(attr.id(), atype.id(), unit.data()) < 0) g.fail(where, "cannot read 'unit' attribute");
   if (const auto e = unit.find('\0'); e != std::string::npos) unit.resize(e);
-  if (unit != expected_unit) fail(where, "unit is '" + unit + "', expected '" + expected_unit + "'");
+  if (unit != expected_unit) g.fail(where, "unit is '" + unit + "', expected '" + expected_unit + "'");
+  return ds;
+}
+}  // namespace
+
+void Group::write_matrix(const std::string& name, const std::vector<double>& flat, std::size_t cols, const std::string& unit) const {
+  write_array(*this, name, flat.data(), flat.size(), cols, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, unit);
+}
+std::vector<double> Group::read_matrix(const std::string& name, std::size_t cols, const std::string& unit) const {
+  hsize_t rows = 0;
+  Handle ds = open_array(*this, name, H5T_FLOAT, cols, unit, rows);
+  std::vector<double> out(rows * cols);
+  if (!out.empty() && H5Dread(ds.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
+    fail(child_path(name), "cannot read data (file truncated or corrupt?)");
+  return out;
+}
+void Group::write_int_dataset(const std::string& name, const std::vector<std::int64_t>& v, const std::string& unit) const {
+  write_array(*this, name, v.data(), v.size(), 0, H5T_STD_I64LE, H5T_NATIVE_INT64, unit);
+}
+std::vector<std::int64_t> Group::read_int_dataset(const std::string& name, const std::string& unit) const {
+  hsize_t rows = 0;
+  Handle ds = open_array(*this, name, H5T_INTEGER, 0, unit, rows);
+  std::vector<std::int64_t> out(rows);
+  if (!out.empty() && H5Dread(ds.id(), H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
+    fail(child_path(name), "cannot read data (file truncated or corrupt?)");
+  return out;
+}
+
+void Group::write_dataset(const std::string& name, const std::vector<double>& values, const std::string& unit) const {
+  write_array(*this, name, values.data(), values.size(), 0, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, unit);
+}
+std::vector<double> Group::read_dataset(const std::string& name, const std::string& expected_unit) const {
+  hsize_t rows = 0;
+  Handle ds = open_array(*this, name, H5T_FLOAT, 0, expected_unit, rows);
+  std::vector<double> out(rows);
+  if (!out.empty() && H5Dread(ds.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
+    fail(child_path(name), "cannot read data (file truncated or corrupt?)");
   return out;
 }
 

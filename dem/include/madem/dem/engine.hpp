@@ -33,6 +33,12 @@ struct BondEventRecord {
   double normal_force_nN, sliding_force_nN;
 };
 
+/// Contact history of a pair, keyed by particle ids (for packing files and restarts).
+struct PairHistoryRecord {
+  ParticleId id_i, id_j;
+  ContactHistory history;
+};
+
 struct PairForce {  // last evaluation of a listed pair (force chains)
   double normal_force_nN = 0.0, sliding_force_nN = 0.0;
   bool in_contact = false;
@@ -50,6 +56,10 @@ class Engine {
   void set_indenter(const Vec3& center_nm, double radius_nm, const Vec3& velocity,
                     std::shared_ptr<const ContactModel> model);
   void set_indenter_velocity(const Vec3& v);
+  /// Changes the body force from now on (the current forces are corrected in place).
+  void set_body_acceleration(const Vec3& g);
+  /// Changes global damping from the next force evaluation on.
+  void set_global_damping(double viscous_per_ns, double cundall);
   void remove_indenter();
 
   /// Advances n steps of velocity Verlet.
@@ -71,6 +81,14 @@ class Engine {
   std::int64_t step_count() const { return step_; }
   const EngineSettings& settings() const { return settings_; }
 
+  /// Histories of listed pairs that carry state (bonded or loaded springs).
+  std::vector<PairHistoryRecord> pair_history_records() const;
+  /// Restores pair histories by ids (pairs must be within neighbour range).
+  void restore_pair_histories(const std::vector<PairHistoryRecord>& records);
+  std::vector<ContactHistory>* substrate_histories() { return substrate_ ? &substrate_->history : nullptr; }
+  /// Number of pairs in contact and mean coordination (pair contacts per particle).
+  std::size_t contact_count() const;
+
   /// Shortest contact time scale: π √(m*/k) with the normal stiffness k at δ = 5 % of R*
   /// for the lightest particle (pair with an equal particle, substrate, indenter). The first
   /// step refuses a time step above a tenth of it.
@@ -81,6 +99,7 @@ class Engine {
   void rebuild_neighbors();
   void update_kinetic();
   void log_event(const ContactResult& r, ParticleId a, ParticleId b);
+  void require_not_started(const char* what) const;
 
   Particles p_;
   Box box_;

@@ -60,6 +60,13 @@ class Group {
   /// Reads a 1-D double dataset; checks its `unit` attribute equals `expected_unit`.
   std::vector<double> read_dataset(const std::string& name, const std::string& expected_unit) const;
 
+  /// 2-D row-major double dataset [rows][cols] from a flat array (e.g. n×3 positions).
+  void write_matrix(const std::string& name, const std::vector<double>& flat, std::size_t cols, const std::string& unit) const;
+  std::vector<double> read_matrix(const std::string& name, std::size_t cols, const std::string& expected_unit) const;
+  /// 1-D int64 dataset (ids, flags).
+  void write_int_dataset(const std::string& name, const std::vector<std::int64_t>& values, const std::string& unit) const;
+  std::vector<std::int64_t> read_int_dataset(const std::string& name, const std::string& expected_unit) const;
+
   [[noreturn]] void fail(const std::string& object, const std::string& what) const;
 
  private:

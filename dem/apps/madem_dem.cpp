@@ -1,0 +1,51 @@
+// madem-dem: the DEM runner.
+//   madem-dem prepare RUN.yaml [--check]   packing preparation → packing HDF5
+//   madem-dem indent  RUN.yaml [--check]   nanoindentation → load curve, energies, bond events
+#include <CLI/CLI.hpp>
+#include <omp.h>
+
+#include <cstdio>
+
+#include "madem/dem/config/run_config.hpp"
+#include "madem/dem/protocols/protocols.hpp"
+
+int main(int argc, char** argv) {
+  using namespace madem;
+  CLI::App app{"madem-dem: adhesive frictional DEM (tabulated FE or analytic contact laws)"};
+  app.require_subcommand(1);
+  std::string config_path;
+  bool check = false, quiet = false;
+  struct Sub {
+    const char* name;
+    const char* help;
+    int (*run)(const dem::RunConfig&, const dem::ProtocolOptions&);
+  };
+  const Sub subs[] = {{"prepare", "prepare a packing: insertion, compaction, relaxation", dem::run_prepare},
+                      {"indent", "indent a packing with a spherical indenter", dem::run_indent}};
+  std::vector<CLI::App*> apps;
+  for (const Sub& s : subs) {
+    CLI::App* a = app.add_subcommand(s.name, s.help);
+    a->add_option("config", config_path, "YAML run configuration")->required();
+    a->add_flag("--check", check, "validate the configuration (and the files it names) without running");
+    a->add_flag("--quiet", quiet, "no progress lines");
+    a->footer("Configuration keys:\n" + config::describe(dem::run_schema(s.name), 2));
+    apps.push_back(a);
+  }
+  CLI11_PARSE(app, argc, argv);
+  for (std::size_t k = 0; k < apps.size(); ++k) {
+    if (!*apps[k]) continue;
+    try {
+      const dem::RunConfig rc = dem::load_run_config(config_path, subs[k].name);
+      if (check) {
+        std::printf("%s: valid %s configuration\n", config_path.c_str(), subs[k].name);
+        return 0;
+      }
+      if (rc.threads > 0) omp_set_num_threads(rc.threads);
+      return subs[k].run(rc, dem::ProtocolOptions{!quiet});
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "madem-dem %s: %s\n", subs[k].name, e.what());
+      return 1;
+    }
+  }
+  return 1;
+}

@@ -1,0 +1,39 @@
+#pragma once
+// YAML configuration of a DEM run (schema in run_config.cpp; every key carries its unit).
+// Sections: version, table, particles, substrate, indenter, contacts.{particle_particle,
+// particle_substrate, particle_indenter}, integration, and one protocol section
+// (prepare | indent | export) read by the protocol itself.
+#include <memory>
+#include <string>
+
+#include "madem/config/schema.hpp"
+#include "madem/dem/contact/contact_model.hpp"
+#include "madem/dem/engine.hpp"
+#include "madem/table/interpolator.hpp"
+
+namespace madem::dem {
+
+struct RunConfig {
+  std::string file;                  // the YAML file
+  std::string resolved_yaml;         // with defaults filled in (provenance)
+  std::string table_file;
+  std::shared_ptr<const table::TableInterpolator> table;
+  contact_theory::ElasticMaterial particle_material, substrate_material, indenter_material;
+  double particle_density = 0.0;     // ag/nm³
+  ContactModelSpec particle_particle, particle_substrate, particle_indenter;
+  EngineSettings engine;
+  int threads = 0;                   // 0: OpenMP default
+  YAML::Node root;                   // validated tree, for protocol sections
+};
+
+/// Schema of one protocol section (registry in protocols/protocol_schemas.cpp).
+const config::Schema& protocol_schema(const std::string& protocol_key);
+
+/// The schema, with `protocol_key` ("prepare", "indent", "export") as the one protocol section.
+const config::Schema& run_schema(const std::string& protocol_key);
+
+/// Loads, validates (schema, cross-references, table file) and builds the contact models.
+/// Throws config::ConfigError / TableError with file and line.
+RunConfig load_run_config(const std::string& path, const std::string& protocol_key);
+
+}  // namespace madem::dem

@@ -1,0 +1,38 @@
+#pragma once
+// Packing files (HDF5): particles, box, substrate, contact histories and bond states, so an
+// indentation starts from the relaxed, bonded state. Layout:
+//   /            format "madem-packing", format_version "1.0", creator, creator_version,
+//                git_commit, created_utc, input_config (resolved YAML), table_file, table_sha256
+//   /box         attributes length_x_nm, length_y_nm, substrate_height_nm
+//   /particles   id (1), radius (nm), position (nm, n×3), velocity (m/s, n×3),
+//                angular_velocity (rad ns-1, n×3), image (1, n×3)
+//   /contacts    id_i, id_j (1), bonded (1), sliding_force (nN, n×3),
+//                rolling_displacement (nm, n×3), twist_angle (rad), stored (aJ, n×3)
+//   /substrate_contacts  same per particle (id_j = −1)
+//   /statistics  attributes of the preparation (packing fraction, coordination, …)
+#include <map>
+#include <string>
+#include <vector>
+
+#include "madem/dem/engine.hpp"
+
+namespace madem::dem {
+
+struct PackingFile {
+  Particles particles;
+  Box box;
+  double substrate_height_nm = 0.0;
+  std::vector<PairHistoryRecord> pair_histories;
+  std::vector<ContactHistory> substrate_histories;  // per particle (may be empty)
+  std::string input_config, table_file, table_sha256, created_utc, git_commit, creator;
+  std::map<std::string, double> statistics;
+};
+
+void write_packing(const PackingFile& p, const std::string& path);
+/// Reads and checks a packing; density sets masses (ag/nm³).
+PackingFile read_packing(const std::string& path, double density);
+
+/// SHA-256 of a file, hex (provenance of tables used).
+std::string sha256_of_file(const std::string& path);
+
+}  // namespace madem::dem

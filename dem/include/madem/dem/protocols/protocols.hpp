@@ -1,0 +1,33 @@
+#pragma once
+// Protocols of the DEM runner: packing preparation and nanoindentation.
+#include <string>
+
+#include "madem/dem/config/run_config.hpp"
+
+namespace madem::dem {
+
+struct ProtocolOptions {
+  bool progress_on_terminal = true;  // carriage-return progress line with rate and ETA
+};
+
+/// `prepare`: random insertion, compaction onto the substrate, release, relaxation; writes the
+/// packing (HDF5) and prints its statistics. Returns 0 on success.
+int run_prepare(const RunConfig& rc, const ProtocolOptions& opt);
+/// `indent`: indentation cycles at one location; writes load curve, energy budget and bond events.
+int run_indent(const RunConfig& rc, const ProtocolOptions& opt);
+
+/// Statistics of a packing on a substrate.
+struct PackingStatistics {
+  double packing_fraction = 0.0;     // in the slab [substrate + 2 d, surface − 2 d]
+  double slab_bottom_nm = 0.0, slab_top_nm = 0.0;
+  double thickness_nm = 0.0;         // 95th percentile of particle tops above the substrate
+  double coordination = 0.0;         // 2 × (pair contacts) / N
+  double kinetic_energy_per_particle_aJ = 0.0;
+  double unbalanced_force_ratio = 0.0;  // mean |F_net| / mean |F_n| over contacts
+};
+PackingStatistics packing_statistics(const Engine& e, double substrate_height_nm);
+
+/// Volume of a sphere (centre z = c, radius R) between the planes z1 < z2.
+double sphere_slab_volume(double c, double R, double z1, double z2);
+
+}  // namespace madem::dem

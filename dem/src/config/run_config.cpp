@@ -1,0 +1,166 @@
+#include "madem/dem/config/run_config.hpp"
+
+#include <filesystem>
+
+#include "madem/error.hpp"
+#include "madem/table/table_io.hpp"
+#include "madem/units.hpp"
+
+namespace madem::dem {
+namespace {
+using namespace madem::config;
+
+const Schema& material_schema() {
+  static const Schema s{"material",
+                        {required_string("name", "material name"),
+                         required_real("youngs_modulus_GPa", 0.0, 1e5, "Young's modulus E", true),
+                         required_real("poisson_ratio", -1.0, 0.5, "Poisson's ratio", true)}};
+  return s;
+}
+
+const Schema& contact_schema() {
+  static const Schema s{
+      "contact model",
+      {required_choice("normal", normal_law_names(), "normal law (tabulated: from the table)"),
+       optional_string("table_pair", "", "pair group in the table (default: the section name with '-')"),
+       optional_real("work_of_adhesion_mJ_per_m2", 0.0, 0.0, 1e4, "w for analytic laws (dmt, jkr)"),
+       optional_choice("sliding", "mindlin", sliding_law_names(), "sliding law"),
+       optional_real("sliding_friction", 0.3, 0.0, 10.0, "μs"),
+       optional_choice("rolling", "sds", rolling_law_names(), "rolling law"),
+       optional_real("rolling_friction", 0.05, 0.0, 10.0, "μr (sds: moment limit μr F_n0 R*)"),
+       optional_real("rolling_stiffness_nN_per_nm", 20.0, 0.0, 1e6, "k_roll (sds)"),
+       optional_real("critical_rolling_displacement_nm", 0.3, 0.0, 100.0, "ξ_crit (marshall rolling)"),
+       optional_choice("twisting", "marshall", twisting_law_names(), "twisting law"),
+       optional_real("twisting_friction", -1.0, -1.0, 10.0, "μt in nm (-1: (2/3) a μs)"),
+       optional_real("normal_damping_per_ns_nm", 0.0, 0.0, 1e6, "η0 of F = −η0 m* a v_n (0: undamped)"),
+       optional_real("tangential_damping_ratio", 0.0, 0.0, 10.0, "η_t/η_n")}};
+  return s;
+}
+
+const Schema& integration_schema() {
+  static const Schema s{"integration",
+                        {optional_real("time_step_ps", 1.0, 0.0, 1e3, "velocity Verlet step", true),
+                         optional_real("skin_nm", 0.5, 0.0, 100.0, "Verlet skin", true),
+                         optional_integer("threads", 0, 0, 1024, "OpenMP threads (0: OMP_NUM_THREADS)")}};
+  return s;
+}
+
+const Schema& particles_schema() {
+  static const Schema s{"particles",
+                        {optional_real("density_kg_per_m3", 2200.0, 0.0, 1e5, "mass density", true),
+                         optional_real("youngs_modulus_GPa", 72.0, 0.0, 1e5, "particle Young's modulus", true),
+                         optional_real("poisson_ratio", 0.17, -1.0, 0.5, "particle Poisson's ratio", true)}};
+  return s;
+}
+
+ContactModelSpec contact_spec(Document& doc, const YAML::Node& n, const std::string& section, const RunConfig& rc,
+                              const contact_theory::ElasticMaterial& other) {
+  ContactModelSpec s;
+  s.normal.name = config::string(n, "normal");
+  s.normal.effective_modulus_GPa = contact_theory::effective_modulus_GPa(rc.particle_material, other);
+  s.normal.work_of_adhesion = config::real(n, "work_of_adhesion_mJ_per_m2") * units::mJ_per_m2;
+  std::string pair = config::string(n, "table_pair");
+  if (pair.empty()) {
+    pair = section;
+    for (auto& c : pair)
+      if (c == '_') c = '-';
+  }
+  s.normal.table_pair = pair;
+  if (s.normal.name == "tabulated") {
+    if (!rc.table) {
+      doc.add_error(n["normal"], ErrorCode::invalid_reference, "normal law 'tabulated' needs the top-level key 'table'");
+    } else {
+      try {
+        (void)rc.table->pair(pair);
+        s.normal.table = rc.table;
+        const double w_table = rc.table->pair(pair).work_of_adhesion();
+        s.normal.work_of_adhesion = w_table;
+        const double e_table = rc.table->pair(pair).effective_modulus_GPa();
+        if (std::fabs(e_table - s.normal.effective_modulus_GPa) > 1e-3 * e_table)
+          doc.add_error(n["normal"], ErrorCode::invalid_reference,
+                        "table pair '" + pair + "' has E* = " + std::to_string(e_table) +
+                            " GPa but the materials here give " + std::to_string(s.normal.effective_modulus_GPa) + " GPa");
+      } catch (const TableError& e) {
+        doc.add_error(n["table_pair"].IsDefined() ? n["table_pair"] : n["normal"], ErrorCode::invalid_reference, e.what());
+      }
+    }
+  } else if ((s.normal.name == "jkr" || s.normal.name == "dmt") && !(s.normal.work_of_adhesion > 0.0)) {
+    doc.add_error(n["normal"], ErrorCode::missing_key, "normal law '" + s.normal.name + "' needs work_of_adhesion_mJ_per_m2 > 0");
+  }
+  s.sliding = config::string(n, "sliding");
+  s.rolling = config::string(n, "rolling");
+  s.twisting = config::string(n, "twisting");
+  s.friction.sliding_friction = config::real(n, "sliding_friction");
+  s.friction.rolling_friction = config::real(n, "rolling_friction");
+  s.friction.rolling_stiffness_nN_per_nm = config::real(n, "rolling_stiffness_nN_per_nm");
+  s.friction.critical_rolling_displacement_nm = config::real(n, "critical_rolling_displacement_nm");
+  s.friction.twisting_friction = config::real(n, "twisting_friction");
+  s.friction.tangential_damping_ratio = config::real(n, "tangential_damping_ratio");
+  s.friction.shear_modulus_GPa = contact_theory::effective_shear_modulus_GPa(rc.particle_material, other);
+  s.normal_damping_coefficient = config::real(n, "normal_damping_per_ns_nm");
+  return s;
+}
+
+}  // namespace
+
+const config::Schema& run_schema(const std::string& protocol_key) {
+  static std::map<std::string, Schema> cache;
+  auto it = cache.find(protocol_key);
+  if (it != cache.end()) return it->second;
+  static const Schema contacts{"contacts",
+                               {required_section("particle_particle", contact_schema(), "particle–particle contacts"),
+                                required_section("particle_substrate", contact_schema(), "particle–substrate contacts"),
+                                required_section("particle_indenter", contact_schema(), "particle–indenter contacts")}};
+  Schema s{"DEM run",
+           {required_integer("version", 1, 1, "input format version"),
+            optional_string("table", "", "contact table (HDF5, tables/FORMAT.md), relative to this file"),
+            optional_section("particles", particles_schema(), "particle material"),
+            required_section("substrate", material_schema(), "substrate material (flat, rigid geometry)"),
+            required_section("indenter", material_schema(), "indenter material"),
+            required_section("contacts", contacts, "contact models per pair"),
+            optional_section("integration", integration_schema(), "time integration")}};
+  s.keys.push_back(required_section(protocol_key, protocol_schema(protocol_key), protocol_key + " protocol"));
+  return cache.emplace(protocol_key, std::move(s)).first->second;
+}
+
+RunConfig load_run_config(const std::string& path, const std::string& protocol_key) {
+  Document doc = Document::load_file(path, run_schema(protocol_key));
+  const YAML::Node& r = doc.root();
+  RunConfig rc;
+  rc.file = path;
+  rc.root = r;
+  rc.resolved_yaml = doc.resolved_yaml();
+  const YAML::Node& p = r["particles"];
+  rc.particle_material = {"particle", config::real(p, "youngs_modulus_GPa"), config::real(p, "poisson_ratio")};
+  rc.particle_density = config::real(p, "density_kg_per_m3") * units::kg_per_m3;
+  auto material = [&](const YAML::Node& n) {
+    return contact_theory::ElasticMaterial{config::string(n, "name"), config::real(n, "youngs_modulus_GPa"),
+                                           config::real(n, "poisson_ratio")};
+  };
+  rc.substrate_material = material(r["substrate"]);
+  rc.indenter_material = material(r["indenter"]);
+  const std::string table = config::string(r, "table");
+  if (!table.empty()) {
+    namespace fs = std::filesystem;
+    fs::path tp(table);
+    if (tp.is_relative()) tp = fs::path(path).parent_path() / tp;
+    rc.table_file = tp.lexically_normal().string();
+    try {
+      rc.table = std::make_shared<const table::TableInterpolator>(table::read_table(rc.table_file), rc.table_file);
+    } catch (const TableError& e) {
+      doc.add_error(r["table"], ErrorCode::invalid_reference, e.what());
+    }
+  }
+  const YAML::Node& c = r["contacts"];
+  rc.particle_particle = contact_spec(doc, c["particle_particle"], "particle_particle", rc, rc.particle_material);
+  rc.particle_substrate = contact_spec(doc, c["particle_substrate"], "particle_substrate", rc, rc.substrate_material);
+  rc.particle_indenter = contact_spec(doc, c["particle_indenter"], "particle_indenter", rc, rc.indenter_material);
+  const YAML::Node& in = r["integration"];
+  rc.engine.time_step_ns = config::real(in, "time_step_ps") * units::ps;
+  rc.engine.skin_nm = config::real(in, "skin_nm");
+  rc.threads = static_cast<int>(config::integer(in, "threads"));
+  doc.throw_if_any();
+  return rc;
+}
+
+}  // namespace madem::dem

@@ -1,0 +1,243 @@
+// Packing preparation: random insertion at low density, compaction onto the substrate by a
+// downward body force with global damping — by default with frictionless, non-adhesive Hertz
+// contacts, so the particles settle into a dense random packing (weights of a few pN could
+// never break nN adhesive bonds) — then the configured adhesive, frictional laws are switched
+// on, the body force is released, and the packing relaxes until the kinetic energy and the
+// unbalanced-force ratio are below their thresholds. Adhesion then pulls the particles into
+// its equilibrium overlaps, so the packing fraction rises with w.
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <random>
+#include <sstream>
+
+#include "madem/dem/io/packing_io.hpp"
+#include "madem/dem/protocols/protocols.hpp"
+#include "madem/error.hpp"
+#include "progress.hpp"
+
+namespace madem::dem {
+namespace {
+
+// Portable uniform [0, 1) from a 64-bit Mersenne twister (independent of the C++ library's
+// distribution implementation, so a seed gives the same packing everywhere).
+struct Uniform {
+  std::mt19937_64 rng;
+  explicit Uniform(std::uint64_t seed) : rng(seed) {}
+  double operator()() { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+};
+
+// Random sequential insertion without overlap in [0, Lx) × [0, Ly) × [z0, z0 + H), with a
+// uniform grid for the overlap test (O(N)).
+Particles insert_particles(std::size_t n, double d_mean, double d_half, double lx, double ly, double phi,
+                           std::uint64_t seed, double density, double z0) {
+  Uniform u(seed);
+  std::vector<double> radius(n);
+  double volume = 0.0;
+  for (auto& r : radius) {
+    r = 0.5 * (d_mean - d_half + 2.0 * d_half * u());
+    volume += 4.0 / 3.0 * units::pi * r * r * r;
+  }
+  const double r_max = 0.5 * (d_mean + d_half);
+  const double height = volume / (phi * lx * ly);
+  const double cell = 2.0 * r_max;
+  const int nx = std::max(1, static_cast<int>(lx / cell)), ny = std::max(1, static_cast<int>(ly / cell));
+  const int nz = std::max(1, static_cast<int>(height / cell) + 1);
+  std::vector<std::vector<std::uint32_t>> grid(static_cast<std::size_t>(nx) * ny * nz);
+  const Box box{lx, ly};
+  Particles p;
+  for (std::size_t k = 0; k < n; ++k) {
+    bool placed = false;
+    for (int attempt = 0; attempt < 10000 && !placed; ++attempt) {
+      const Vec3 x(lx * u(), ly * u(), z0 + radius[k] + (height - 2 * radius[k]) * u());
+      const int cx = std::min(nx - 1, static_cast<int>(x.x() / (lx / nx)));
+      const int cy = std::min(ny - 1, static_cast<int>(x.y() / (ly / ny)));
+      const int cz = std::min(nz - 1, std::max(0, static_cast<int>((x.z() - z0) / (height / nz))));
+      bool ok = true;
+      for (int dz = -1; dz <= 1 && ok; ++dz)
+        for (int dy = -1; dy <= 1 && ok; ++dy)
+          for (int dx = -1; dx <= 1 && ok; ++dx) {
+            const int kz = cz + dz;
+            if (kz < 0 || kz >= nz) continue;
+            const int kx = (cx + dx + nx) % nx, ky = (cy + dy + ny) % ny;
+            for (std::uint32_t j : grid[(static_cast<std::size_t>(kz) * ny + ky) * nx + kx])
+              if (box.separation(x, p.position_nm[j]).norm() < radius[k] + p.radius_nm[j] + 0.5) {
+                ok = false;
+                break;
+              }
+          }
+      if (ok) {
+        grid[(static_cast<std::size_t>(cz) * ny + cy) * nx + cx].push_back(static_cast<std::uint32_t>(p.size()));
+        p.add(static_cast<ParticleId>(k + 1), x, radius[k], density);
+        placed = true;
+      }
+    }
+    if (!placed)
+      throw Error("prepare: could not insert particle " + std::to_string(k + 1) +
+                  " without overlap; lower insertion_volume_fraction");
+  }
+  return p;
+}
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
+}
+
+}  // namespace
+
+double sphere_slab_volume(double c, double R, double z1, double z2) {
+  const double lo = std::max(z1, c - R) - c, hi = std::min(z2, c + R) - c;
+  if (!(hi > lo)) return 0.0;
+  auto F = [R](double u) { return units::pi * (R * R * u - u * u * u / 3.0); };
+  return F(hi) - F(lo);
+}
+
+PackingStatistics packing_statistics(const Engine& e, double substrate_height) {
+  const Particles& p = e.particles();
+  PackingStatistics s;
+  std::vector<double> tops;
+  double d_mean = 0.0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    tops.push_back(p.position_nm[k].z() + p.radius_nm[k] - substrate_height);
+    d_mean += 2.0 * p.radius_nm[k] / static_cast<double>(p.size());
+  }
+  s.thickness_nm = quantile(tops, 0.95);
+  s.slab_bottom_nm = substrate_height + 2.0 * d_mean;
+  s.slab_top_nm = substrate_height + s.thickness_nm - 2.0 * d_mean;
+  if (s.slab_top_nm > s.slab_bottom_nm) {
+    double v = 0.0;
+    for (std::size_t k = 0; k < p.size(); ++k)
+      v += sphere_slab_volume(p.position_nm[k].z(), p.radius_nm[k], s.slab_bottom_nm, s.slab_top_nm);
+    s.packing_fraction = v / (e.box().length_x_nm * e.box().length_y_nm * (s.slab_top_nm - s.slab_bottom_nm));
+  } else {
+    s.packing_fraction = std::nan("");
+  }
+  s.coordination = 2.0 * static_cast<double>(e.contact_count()) / static_cast<double>(p.size());
+  s.kinetic_energy_per_particle_aJ = e.energy().kinetic() / static_cast<double>(p.size());
+  double f_net = 0.0, f_contact = 0.0;
+  std::size_t n_contact = 0;
+  for (std::size_t k = 0; k < p.size(); ++k) f_net += p.force_nN[k].norm();
+  for (const auto& f : e.pair_forces())
+    if (f.in_contact) {
+      f_contact += std::fabs(f.normal_force_nN);
+      ++n_contact;
+    }
+  s.unbalanced_force_ratio =
+      n_contact > 0 && f_contact > 0 ? (f_net / static_cast<double>(p.size())) / (f_contact / static_cast<double>(n_contact)) : 1.0;
+  return s;
+}
+
+int run_prepare(const RunConfig& rc, const ProtocolOptions& opt) {
+  const YAML::Node& c = rc.root["prepare"];
+  namespace fs = std::filesystem;
+  fs::path out(config::string(c, "output"));
+  if (out.is_relative()) out = fs::path(rc.file).parent_path() / out;
+  if (!out.parent_path().empty() && !fs::is_directory(out.parent_path()))
+    throw Error(rc.file + ": prepare.output: directory '" + out.parent_path().string() + "' does not exist");
+  const double substrate = 0.0;
+  Particles p = insert_particles(static_cast<std::size_t>(config::integer(c, "count")), config::real(c, "diameter_mean_nm"),
+                                 config::real(c, "diameter_half_width_nm"), config::real(c, "box_x_nm"),
+                                 config::real(c, "box_y_nm"), config::real(c, "insertion_volume_fraction"),
+                                 static_cast<std::uint64_t>(config::integer(c, "seed")), rc.particle_density, substrate);
+  EngineSettings es = rc.engine;
+  es.viscous_damping_per_ns = config::real(c, "viscous_damping_per_ns");
+  es.cundall_damping = config::real(c, "cundall_damping");
+  es.body_acceleration = Vec3(0.0, 0.0, -config::real(c, "compaction_acceleration_nm_per_ns2"));
+  const Box box{config::real(c, "box_x_nm"), config::real(c, "box_y_nm")};
+  const bool frictionless = config::string(c, "compaction_contacts") == "frictionless_hertz";
+  auto compaction_model = [&](const ContactModelSpec& configured) {
+    if (!frictionless) return std::make_shared<const ContactModel>(configured);
+    ContactModelSpec s;
+    s.normal.name = "hertz";
+    s.normal.effective_modulus_GPa = configured.normal.effective_modulus_GPa;
+    s.sliding = s.rolling = s.twisting = "none";
+    return std::make_shared<const ContactModel>(s);
+  };
+  Engine compaction(std::move(p), box, compaction_model(rc.particle_particle), es);
+  compaction.set_substrate(substrate, compaction_model(rc.particle_substrate));
+  std::fprintf(stderr, "prepare: %zu particles in %.0f x %.0f nm, dt = %.3g ps, contact time scale %.3g ps\n",
+               compaction.particles().size(), box.length_x_nm, box.length_y_nm, es.time_step_ns * 1e3,
+               compaction.contact_time_scale_ns() * 1e3);
+
+  const double dt = es.time_step_ns;
+  const auto compaction_steps = static_cast<std::int64_t>(config::real(c, "compaction_time_ns") / dt);
+  Progress progress("compaction [ns]", static_cast<double>(compaction_steps) * dt, opt.progress_on_terminal);
+  const std::int64_t chunk = 1000;
+  for (std::int64_t s = 0; s < compaction_steps; s += chunk) {
+    compaction.run(std::min(chunk, compaction_steps - s));
+    const auto st = packing_statistics(compaction, substrate);
+    std::ostringstream extra;
+    extra << "KE/N " << st.kinetic_energy_per_particle_aJ << " aJ, thickness " << st.thickness_nm << " nm";
+    progress.update(compaction.time_ns(), extra.str());
+  }
+  progress.finish();
+  const double t_compaction = compaction.time_ns();
+
+  // release and relax with the configured laws: no body force, damping kept
+  es.body_acceleration = Vec3::Zero();
+  Particles settled = compaction.particles();
+  for (auto& v : settled.velocity) v = Vec3::Zero();
+  for (auto& w : settled.angular_velocity) w = Vec3::Zero();
+  Engine relaxed(settled, box, std::make_shared<const ContactModel>(rc.particle_particle), es);
+  relaxed.set_substrate(substrate, std::make_shared<const ContactModel>(rc.particle_substrate));
+  if (!frictionless) {
+    relaxed.restore_pair_histories(compaction.pair_history_records());
+    *relaxed.substrate_histories() = compaction.substrate()->history;
+  }
+  const double ke_max = config::real(c, "kinetic_energy_per_particle_aJ");
+  const double ufr_max = config::real(c, "unbalanced_force_ratio");
+  const auto relax_steps = static_cast<std::int64_t>(config::real(c, "relaxation_max_time_ns") / dt);
+  Progress relax_progress("relaxation [ns]", static_cast<double>(relax_steps) * dt, opt.progress_on_terminal);
+  PackingStatistics st;
+  bool relaxed_ok = false;
+  for (std::int64_t s = 0; s < relax_steps; s += chunk) {
+    relaxed.run(std::min(chunk, relax_steps - s));
+    st = packing_statistics(relaxed, substrate);
+    std::ostringstream extra;
+    extra << "KE/N " << st.kinetic_energy_per_particle_aJ << " aJ, unbalanced " << st.unbalanced_force_ratio;
+    relax_progress.update(relaxed.time_ns(), extra.str());
+    if (st.kinetic_energy_per_particle_aJ < ke_max && st.unbalanced_force_ratio < ufr_max) {
+      relaxed_ok = true;
+      break;
+    }
+  }
+  relax_progress.finish();
+  if (!relaxed_ok)
+    throw Error("prepare: not relaxed after " + std::to_string(relaxed.time_ns()) + " ns of relaxation (KE/N " +
+                std::to_string(st.kinetic_energy_per_particle_aJ) + " aJ, unbalanced-force ratio " +
+                std::to_string(st.unbalanced_force_ratio) + "); raise relaxation_max_time_ns or the thresholds");
+
+  PackingFile pf;
+  pf.particles = relaxed.particles();
+  pf.box = box;
+  pf.substrate_height_nm = substrate;
+  pf.pair_histories = relaxed.pair_history_records();
+  pf.substrate_histories = relaxed.substrate()->history;
+  pf.input_config = rc.resolved_yaml;
+  pf.table_file = rc.table_file;
+  pf.table_sha256 = rc.table_file.empty() ? "" : sha256_of_file(rc.table_file);
+  pf.creator = "madem-dem prepare";
+  pf.statistics = {{"packing_fraction", st.packing_fraction},
+                   {"slab_bottom_nm", st.slab_bottom_nm},
+                   {"slab_top_nm", st.slab_top_nm},
+                   {"thickness_nm", st.thickness_nm},
+                   {"coordination", st.coordination},
+                   {"kinetic_energy_per_particle_aJ", st.kinetic_energy_per_particle_aJ},
+                   {"unbalanced_force_ratio", st.unbalanced_force_ratio},
+                   {"compaction_time_ns", t_compaction},
+                   {"relaxation_time_ns", relaxed.time_ns()}};
+  write_packing(pf, out.string());
+  std::printf("packing: %zu particles, thickness %.2f nm, packing fraction %.4f (slab %.1f–%.1f nm), "
+              "coordination %.3f, KE/N %.3g aJ, unbalanced-force ratio %.3g\nwrote %s\n",
+              pf.particles.size(), st.thickness_nm, st.packing_fraction, st.slab_bottom_nm, st.slab_top_nm,
+              st.coordination, st.kinetic_energy_per_particle_aJ, st.unbalanced_force_ratio, out.string().c_str());
+  return 0;
+}
+
+}  // namespace madem::dem

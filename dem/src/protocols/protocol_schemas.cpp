@@ -1,0 +1,67 @@
+// Schemas of the protocol sections (one per protocol; registry by key).
+#include <map>
+#include <stdexcept>
+
+#include "madem/dem/config/run_config.hpp"
+
+namespace madem::dem {
+namespace {
+using namespace madem::config;
+
+const Schema& prepare_schema() {
+  static const Schema s{
+      "prepare",
+      {optional_integer("count", 4000, 1, 10000000, "number of particles"),
+       optional_choice("diameter_distribution", "uniform", {"uniform"}, "particle diameter distribution"),
+       optional_real("diameter_mean_nm", 20.0, 0.0, 1e4, "mean diameter", true),
+       optional_real("diameter_half_width_nm", 4.8, 0.0, 1e4, "uniform: diameters in mean ± half width"),
+       optional_integer("seed", 1, 0, 4294967295L, "random seed"),
+       optional_real("box_x_nm", 370.0, 0.0, 1e6, "periodic length in x", true),
+       optional_real("box_y_nm", 370.0, 0.0, 1e6, "periodic length in y", true),
+       optional_real("insertion_volume_fraction", 0.25, 0.0, 0.4, "solid fraction of the loose random insertion", true),
+       optional_choice("compaction_contacts", "frictionless_hertz", {"frictionless_hertz", "configured"},
+                       "contact laws while compacting: non-adhesive frictionless Hertz (dense random packing), "
+                       "or the configured ones"),
+       optional_real("compaction_acceleration_nm_per_ns2", 50.0, 0.0, 1e6, "downward body acceleration during compaction"),
+       optional_real("compaction_time_ns", 40.0, 0.0, 1e6, "duration of the compaction stage"),
+       optional_real("viscous_damping_per_ns", 1.0, 0.0, 1e3, "global viscous damping during preparation"),
+       optional_real("cundall_damping", 0.1, 0.0, 0.99, "global non-viscous damping during preparation"),
+       optional_real("relaxation_max_time_ns", 40.0, 0.0, 1e6, "upper bound of the relaxation stage"),
+       optional_real("kinetic_energy_per_particle_aJ", 1e-5, 0.0, 1e6, "relaxed when KE/N is below this ...", true),
+       optional_real("unbalanced_force_ratio", 1e-2, 0.0, 1.0, "... and mean|F_net|/mean|F_contact| below this", true),
+       required_string("output", "packing file to write (HDF5)")}};
+  return s;
+}
+
+const Schema& indent_schema() {
+  static const Schema s{
+      "indent",
+      {required_string("packing", "packing file (from `prepare`), relative to this file"),
+       optional_real("radius_nm", 8.0, 0.0, 1e4, "indenter radius", true),
+       optional_integer("particle_id", 0, 0, 1000000000000L, "indent above this particle (0: nearest surface particle to x, y)"),
+       optional_real("x_nm", -1.0, -1.0, 1e6, "lateral position (-1: box centre)"),
+       optional_real("y_nm", -1.0, -1.0, 1e6, "lateral position (-1: box centre)"),
+       optional_real("velocity_m_per_s", 0.1, 0.0, 1e4, "approach and withdrawal speed", true),
+       optional_real("start_gap_nm", 1.0, 0.0, 1e3, "initial gap between indenter and particle surfaces"),
+       optional_real("max_load_nN", 800.0, 0.0, 1e7, "load limit of each cycle", true),
+       optional_real("max_depth_nm", 0.0, 0.0, 1e4, "depth limit of each cycle (0: none)"),
+       optional_real("hold_ns", 0.0, 0.0, 1e6, "hold at the turning point"),
+       optional_integer("cycles", 1, 1, 1000, "repeated indents at the same spot"),
+       optional_real("viscous_damping_per_ns", 0.0, 0.0, 1e3, "global viscous damping during indentation"),
+       optional_integer("output_every_steps", 100, 1, 100000000, "sampling of curves and energies"),
+       optional_real("max_time_ns", 1e5, 0.0, 1e9, "abort if a cycle has not ended by then", true),
+       required_string("output_dir", "directory for the results (created)")}};
+  return s;
+}
+
+}  // namespace
+
+const config::Schema& protocol_schema(const std::string& key) {
+  static const std::map<std::string, const Schema*> registry{{"prepare", &prepare_schema()},
+                                                             {"indent", &indent_schema()}};
+  const auto it = registry.find(key);
+  if (it == registry.end()) throw std::invalid_argument("unknown protocol '" + key + "'");
+  return *it->second;
+}
+
+}  // namespace madem::dem
