@@ -47,3 +47,25 @@ madem_add_gtest(NAME test_engine SOURCES dem/test_engine.cpp LIBS madem_dem LABE
 # Cross-check against Debian's LAMMPS (installed by the wrapper if missing; label `lammps`).
 madem_add_gtest(NAME test_lammps_crosscheck SOURCES lammps/test_lammps_crosscheck.cpp LIBS madem_dem
                 LABELS "lammps;dem;physics" WRAPPER ${CMAKE_CURRENT_SOURCE_DIR}/lammps/ensure_lammps.sh)
+madem_add_gtest(NAME test_protocols SOURCES dem/test_protocols.cpp LIBS madem_dem LABELS "dem;protocol")
+
+# madem-dem bad input: each fixture gives its message and a non-zero exit
+set(dembad ${PROJECT_SOURCE_DIR}/tests/fixtures/dem)
+foreach(case "bad_unknown_key:unknown key 'stiffness'" "bad_missing_table:no_such_table.h5: file not found"
+              "bad_table_pair:no pair 'particle-glass'" "bad_modulus_mismatch:has E. = 69.6.* GPa but the materials here give"
+              "bad_out_of_range:out of range" "bad_invalid_choice:invalid value 'johnson'"
+              "bad_missing_section:missing required key 'substrate'")
+  string(REPLACE ":" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 regex)
+  add_test(NAME cli.madem_dem.${name}
+           COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:madem-dem> -DARGS=prepare^${dembad}/${name}.yaml^--check
+                   -DEXPECT_RC=1 "-DEXPECT_REGEX=${name}.yaml:[0-9]+:[0-9]+: error: .*${regex}"
+                   -P ${PROJECT_SOURCE_DIR}/tests/run_expect.cmake)
+  set_tests_properties(cli.madem_dem.${name} PROPERTIES LABELS "unit;cli;dem")
+endforeach()
+add_test(NAME cli.madem_dem.bad_packing
+         COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:madem-dem> -DARGS=indent^${dembad}/bad_packing.yaml^--check
+                 -DEXPECT_RC=1 "-DEXPECT_REGEX=small_prepare.yaml: not an HDF5 file"
+                 -P ${PROJECT_SOURCE_DIR}/tests/run_expect.cmake)
+set_tests_properties(cli.madem_dem.bad_packing PROPERTIES LABELS "unit;cli;dem")

@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
     try {
       const dem::RunConfig rc = dem::load_run_config(config_path, subs[k].name);
       if (check) {
+        dem::check_protocol_inputs(rc, subs[k].name);
         std::printf("%s: valid %s configuration\n", config_path.c_str(), subs[k].name);
         return 0;
       }

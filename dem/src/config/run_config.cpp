@@ -68,7 +68,8 @@ ContactModelSpec contact_spec(Document& doc, const YAML::Node& n, const std::str
   s.normal.table_pair = pair;
   if (s.normal.name == "tabulated") {
     if (!rc.table) {
-      doc.add_error(n["normal"], ErrorCode::invalid_reference, "normal law 'tabulated' needs the top-level key 'table'");
+      if (rc.table_file.empty())  // (a table that failed to load is reported once, at 'table')
+        doc.add_error(n["normal"], ErrorCode::invalid_reference, "normal law 'tabulated' needs the top-level key 'table'");
     } else {
       try {
         (void)rc.table->pair(pair);

@@ -30,7 +30,9 @@ class MindlinSliding final : public SlidingLaw {
       f *= mag > 0.0 ? f_crit / mag : 0.0;
       out.slipping = true;
     }
-    const double work_in = -0.5 * (f_old + (f_old - k * ds)).dot(ds);
+    // work done on the spring–slider by the relative motion, with the force applied at the
+    // start (f_old) and end (f, capped) of the step — as the integrator applies them
+    const double work_in = -0.5 * (f_old + f).dot(ds);
     const double stored = k > 0.0 ? 0.5 * f.squaredNorm() / k : 0.0;
     out.dissipated_aJ = work_in - (stored - h.stored_sliding);
     h.sliding_force = f;
@@ -66,7 +68,7 @@ TangentialOutput rolling_spring(const TangentialInput& in, double k, double f_cr
     xi = -f / k;
     out.slipping = true;
   }
-  const double work_in = k * (xi_old + 0.5 * ds).dot(ds);
+  const double work_in = 0.5 * k * (xi_old + xi).dot(ds);  // −½(F_old + F_new)·ds, as for sliding
   const double stored = 0.5 * k * xi.squaredNorm();
   out.dissipated_aJ = work_in - (stored - h.stored_rolling);
   h.rolling_displacement = xi;
@@ -135,7 +137,7 @@ class MarshallTwisting final : public TwistingLaw {
       th = -m / k;
       out.slipping = true;
     }
-    const double work_in = k * (th_old + 0.5 * dth) * dth;
+    const double work_in = 0.5 * k * (th_old + th) * dth;  // −½(M_old + M_new)·dθ
     const double stored = 0.5 * k * th * th;
     out.dissipated_aJ = work_in - (stored - h.stored_twisting);
     h.twist_angle = th;

@@ -1,9 +1,11 @@
 // Nanoindentation: a rigid spherical indenter placed above a surface particle approaches at
 // constant speed, loads until the load (or depth) limit, optionally holds, and withdraws until
 // it is free of particles; repeated `cycles` times at the same spot.
-// Depth is the indenter displacement from its position at first contact (the first step with
-// a particle–indenter contact in cycle 1); load is the z component of the force the particles
-// exert on the indenter (> 0 pushing it back).
+// The indenter axis passes through the centre of the chosen surface particle; it starts
+// start_gap above the highest particle under its footprint. Depth is the indenter displacement
+// from its position at first contact (the first step with a particle–indenter contact in
+// cycle 1); load is the z component of the force the particles exert on the indenter
+// (> 0 pushing it back).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -83,6 +85,21 @@ bool indenter_in_contact(const Engine& e) {
 
 }  // namespace
 
+void check_protocol_inputs(const RunConfig& rc, const std::string& key) {
+  const YAML::Node& c = rc.root[key];
+  auto resolve = [&](const std::string& f) {
+    fs::path p(f);
+    return (p.is_relative() ? fs::path(rc.file).parent_path() / p : p).lexically_normal();
+  };
+  if (key == "indent") {
+    (void)read_packing(resolve(config::string(c, "packing")).string(), rc.particle_density);
+  } else if (key == "prepare") {
+    const fs::path out = resolve(config::string(c, "output"));
+    if (!out.parent_path().empty() && !fs::is_directory(out.parent_path()))
+      throw Error(rc.file + ": prepare.output: directory '" + out.parent_path().string() + "' does not exist");
+  }
+}
+
 int run_indent(const RunConfig& rc, const ProtocolOptions& opt) {
   const YAML::Node& c = rc.root["indent"];
   fs::path packing_path(config::string(c, "packing"));
@@ -116,7 +133,17 @@ int run_indent(const RunConfig& rc, const ProtocolOptions& opt) {
   }
   const double R_ind = config::real(c, "radius_nm");
   const double v = config::real(c, "velocity_m_per_s");
-  const Vec3 start = p.position_nm[target] + Vec3(0, 0, p.radius_nm[target] + R_ind + config::real(c, "start_gap_nm"));
+  // Start `start_gap_nm` above the highest particle under the indenter's footprint (the axis
+  // passes through the target particle's centre; a neighbour may stand higher off-axis).
+  Vec3 start = p.position_nm[target];
+  double z_clear = -std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    Vec3 lateral = pf.box.separation(p.position_nm[k], start);
+    lateral.z() = 0.0;
+    const double reach = p.radius_nm[k] + R_ind, rho = lateral.norm();
+    if (rho < reach) z_clear = std::max(z_clear, p.position_nm[k].z() + std::sqrt(reach * reach - rho * rho));
+  }
+  start.z() = z_clear + config::real(c, "start_gap_nm");
   e.set_indenter(start, R_ind, Vec3(0, 0, -v), std::make_shared<const ContactModel>(rc.particle_indenter));
   std::fprintf(stderr, "indent: above particle %lld at (%.2f, %.2f, %.2f) nm, R = %.3g nm, v = %.3g m/s, dt = %.3g ps\n",
                static_cast<long long>(p.id[target]), start.x(), start.y(), start.z(), R_ind, v, es.time_step_ns * 1e3);
@@ -177,6 +204,7 @@ int run_indent(const RunConfig& rc, const ProtocolOptions& opt) {
       const double depth = std::isnan(z_contact) ? 0.0 : z_contact - z;
       cycle_max_depth = std::max(cycle_max_depth, depth);
       cycle_max_load = std::max(cycle_max_load, load);
+      const Phase phase_before = phase;
       if (phase == loading && (load >= max_load || (max_depth > 0 && depth >= max_depth))) {
         phase = hold > 0 ? holding : unloading;
         hold_until = e.time_ns() + hold;
@@ -186,8 +214,8 @@ int run_indent(const RunConfig& rc, const ProtocolOptions& opt) {
         e.set_indenter_velocity(Vec3(0, 0, v));
       }
       const bool done = phase == unloading && !touching && load == 0.0;
-      if (s % every == 0 || done) {
-        curve.stream() << cycle << ',' << phase_name[phase] << ',' << e.time_ns() << ',' << z << ',' << depth << ','
+      if (s % every == 0 || done || phase != phase_before) {  // turning points always recorded
+        curve.stream() << cycle << ',' << phase_name[phase_before] << ',' << e.time_ns() << ',' << z << ',' << depth << ','
                        << load << '\n';
         write_energy();
         flush_events();

@@ -11,11 +11,13 @@ namespace madem::dem {
 
 class Progress {
  public:
-  Progress(std::string stage, double total, bool terminal_allowed, double period_s = 10.0)
-      : stage_(std::move(stage)), total_(total), tty_(terminal_allowed && isatty(fileno(stderr))), period_(period_s),
-        start_(clock::now()), last_(start_) {}
+  /// `enabled` false: silent (--quiet).
+  Progress(std::string stage, double total, bool enabled, double period_s = 10.0)
+      : stage_(std::move(stage)), total_(total), enabled_(enabled), tty_(enabled && isatty(fileno(stderr))),
+        period_(period_s), start_(clock::now()), last_(start_) {}
   /// `done` in the same unit as total (e.g. ns); `extra` is appended to the line.
   void update(double done, const std::string& extra = "", bool force = false) {
+    if (!enabled_) return;
     const auto now = clock::now();
     const double since = std::chrono::duration<double>(now - last_).count();
     if (!force && since < (tty_ ? 0.5 : period_)) return;
@@ -36,7 +38,7 @@ class Progress {
   using clock = std::chrono::steady_clock;
   std::string stage_;
   double total_;
-  bool tty_;
+  bool enabled_, tty_;
   double period_;
   clock::time_point start_, last_;
 };

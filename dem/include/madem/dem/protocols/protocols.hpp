@@ -7,7 +7,7 @@
 namespace madem::dem {
 
 struct ProtocolOptions {
-  bool progress_on_terminal = true;  // carriage-return progress line with rate and ETA
+  bool progress_on_terminal = true;  // progress: a line with rate and ETA (terminal), plain periodic lines (log); false: none
 };
 
 /// `prepare`: random insertion, compaction onto the substrate, release, relaxation; writes the
@@ -15,6 +15,10 @@ struct ProtocolOptions {
 int run_prepare(const RunConfig& rc, const ProtocolOptions& opt);
 /// `indent`: indentation cycles at one location; writes load curve, energy budget and bond events.
 int run_indent(const RunConfig& rc, const ProtocolOptions& opt);
+
+/// Checks the files a protocol section names (packing readable, output directory usable)
+/// without running: what `--check` adds to the schema validation. Throws with file names.
+void check_protocol_inputs(const RunConfig& rc, const std::string& protocol_key);
 
 /// Statistics of a packing on a substrate.
 struct PackingStatistics {

@@ -1,0 +1,135 @@
+// Protocols on a small packing: preparation reaches its relaxation criteria with a packing
+// fraction near random close packing; indentation reaches the load limit, unloads to
+// separation, and its energy budget closes within 0.5 %.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "madem/dem/config/run_config.hpp"
+#include "madem/dem/io/packing_io.hpp"
+#include "madem/dem/protocols/protocols.hpp"
+#include "madem/units.hpp"
+
+using namespace madem;
+using namespace madem::dem;
+namespace fs = std::filesystem;
+
+namespace {
+const fs::path fixtures = fs::path(MADEM_TEST_FIXTURES) / "dem";
+
+// Writes a run file into a fresh temporary directory from the small fixture, with the
+// protocol section replaced.
+fs::path make_run(const std::string& name, const std::string& protocol_section) {
+  const fs::path dir = fs::temp_directory_path() / ("madem_protocol_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ifstream in(fixtures / "small_prepare.yaml");
+  std::stringstream text;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("prepare:", 0) == 0) break;
+    if (line.rfind("table:", 0) == 0) line = "table: " + (fs::path(MADEM_SOURCE_DIR) / "tables/silica_md_w7.h5").string();
+    text << line << '\n';
+  }
+  text << protocol_section;
+  std::ofstream(dir / "run.yaml") << text.str();
+  return dir / "run.yaml";
+}
+
+const fs::path& small_packing() {
+  static const fs::path path = [] {
+    const fs::path run = make_run("prepare", "prepare:\n  count: 150\n  box_x_nm: 100\n  box_y_nm: 100\n"
+                                             "  compaction_time_ns: 15\n  output: packing.h5\n");
+    const RunConfig rc = load_run_config(run.string(), "prepare");
+    EXPECT_EQ(run_prepare(rc, ProtocolOptions{false}), 0);
+    return run.parent_path() / "packing.h5";
+  }();
+  return path;
+}
+
+std::vector<std::vector<std::string>> read_csv(const fs::path& p) {
+  std::ifstream in(p);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    std::string c;
+    while (std::getline(ss, c, ',')) cells.push_back(c);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+}  // namespace
+
+TEST(Protocols, SphereSlabVolume) {
+  const double R = 3.0, V = 4.0 / 3.0 * units::pi * R * R * R;
+  EXPECT_NEAR(sphere_slab_volume(0.0, R, -10, 10), V, 1e-12 * V);
+  EXPECT_NEAR(sphere_slab_volume(0.0, R, 0, 10), 0.5 * V, 1e-12 * V);
+  EXPECT_EQ(sphere_slab_volume(0.0, R, 5, 10), 0.0);
+  // cap of height h: π h² (3R − h)/3
+  const double h = 1.0;
+  EXPECT_NEAR(sphere_slab_volume(0.0, R, R - h, 10), units::pi * h * h * (3 * R - h) / 3, 1e-12 * V);
+}
+
+TEST(Protocols, PrepareReachesRelaxationCriteriaNearRandomClosePacking) {
+  const PackingFile p = read_packing(small_packing().string(), 2200 * 1e-9);
+  ASSERT_EQ(p.particles.size(), 150u);
+  EXPECT_FALSE(p.pair_histories.empty());
+  int bonded = 0;
+  for (const auto& h : p.pair_histories) bonded += h.history.bonded;
+  EXPECT_GT(bonded, 150);  // an adhesive, bonded network
+  // statistics are written as attributes; recompute independently from the particles here
+  for (std::size_t k = 0; k < p.particles.size(); ++k) {
+    EXPECT_GT(p.particles.position_nm[k].z() - p.particles.radius_nm[k], -0.5);  // on or above the substrate
+    EXPECT_LT(p.particles.velocity[k].norm(), 0.05);                           // at rest (m/s)
+  }
+  double v = 0.0, z_top = 0.0;
+  for (std::size_t k = 0; k < p.particles.size(); ++k) {
+    v += 4.0 / 3.0 * units::pi * std::pow(p.particles.radius_nm[k], 3);
+    z_top = std::max(z_top, p.particles.position_nm[k].z() + p.particles.radius_nm[k]);
+  }
+  // bulk estimate over the whole film (surface roughness lowers it): between 0.45 and 0.72
+  const double phi_film = v / (100.0 * 100.0 * z_top);
+  EXPECT_GT(phi_film, 0.45);
+  EXPECT_LT(phi_film, 0.72);
+}
+
+TEST(Protocols, IndentReachesLoadUnloadsAndBudgetCloses) {
+  const fs::path run = make_run("indent", "indent:\n  packing: " + small_packing().string() +
+                                              "\n  velocity_m_per_s: 2.0\n  max_load_nN: 150\n"
+                                              "  output_every_steps: 50\n  output_dir: out\n");
+  const RunConfig rc = load_run_config(run.string(), "indent");
+  ASSERT_EQ(run_indent(rc, ProtocolOptions{false}), 0);
+  const fs::path out = run.parent_path() / "out";
+  const auto curve = read_csv(out / "load_curve.csv");
+  ASSERT_GT(curve.size(), 10u);
+  double max_load = 0.0;
+  for (std::size_t k = 1; k < curve.size(); ++k) max_load = std::max(max_load, std::stod(curve[k][5]));
+  EXPECT_GE(max_load, 150.0);
+  EXPECT_LT(max_load, 150.0 * 1.05);
+  EXPECT_EQ(curve.back()[1], "unloading");
+  EXPECT_EQ(std::stod(curve.back()[5]), 0.0);  // free of the packing at the end
+  const auto energy = read_csv(out / "energy.csv");
+  const auto& last = energy.back();
+  const auto& header = energy.front();
+  auto col = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    EXPECT_NE(it, header.end()) << name;
+    return std::stod(last[static_cast<std::size_t>(it - header.begin())]);
+  };
+  const double input = col("indenter_work"), imbalance = col("imbalance");
+  const double dissipated = col("sliding_dissipated") + col("rolling_dissipated") + col("twisting_dissipated") +
+                            col("hysteresis_dissipated") + col("contact_damping_dissipated") + col("global_damping_dissipated");
+  EXPECT_GT(input, 0.0);
+  EXPECT_GT(col("sliding_dissipated"), 0.0);
+  EXPECT_LT(std::fabs(imbalance), 5e-3 * (std::fabs(input) + dissipated)) << "imbalance " << imbalance;
+  for (const char* f : {"load_curve.csv", "energy.csv", "bond_events.csv", "summary.txt"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+    EXPECT_FALSE(fs::exists(out / (std::string(f) + ".tmp"))) << f;
+  }
+}
