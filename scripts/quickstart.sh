@@ -1,21 +1,26 @@
 #!/usr/bin/env bash
 # Quick start, step 1: install dependencies, configure, build (Release), run the main job.
-# Main job (for now): build the analytic Maugis–Dugdale contact table of the paper's silica
-# system at w = 7 w0 from tables/silica_md_w7.yaml and summarise it.
+# Main job: one 800 nN nanoindentation (diamond tip R = 8 nm, 0.1 m/s, then withdrawn) of the
+# shipped default packing (4000 silica particles, μs = 0.3, w = 7 w0, analytic Maugis–Dugdale
+# contact table), with its load curve, energy budget and bond events, and plots.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 BUILD_DIR=${BUILD_DIR:-build}
 cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DMADEM_WERROR=ON
 cmake --build "$BUILD_DIR" -j "$(nproc)"
-mkdir -p out/tables
-"$BUILD_DIR"/shared/madem-table write tables/silica_md_w7.yaml -o out/tables/silica_md_w7.h5
-"$BUILD_DIR"/shared/madem-table summary out/tables/silica_md_w7.h5 | tee out/tables/silica_md_w7.summary.txt
+OUT=out/indent_default
+"$BUILD_DIR"/dem/madem-dem indent pipelines/configs/silica_w7_indent.yaml -o "$OUT"
+/usr/bin/python3 pipelines/scripts/plot_indent.py "$OUT"
+cat "$OUT/summary.txt"
 cat <<MSG
 
-Main job done.
-  table:    out/tables/silica_md_w7.h5   (HDF5, layout in tables/FORMAT.md; h5dump -A shows provenance)
-  summary:  out/tables/silica_md_w7.summary.txt
-  programs: $BUILD_DIR/shared/madem-table (write|check|summary --help)
+Main job done. Results in $OUT/:
+  load_curve.csv, load_curve.png   load–depth curve (depth from first contact, load on the indenter)
+  energy.csv, energy.png           energy budget over time (aJ; stored, dissipated by channel, work)
+  bond_events.csv                  bond formation/breakage, f_n sign switches, stick/slip switches
+  summary.txt                      maximum and residual depth, energy totals, provenance
+Inputs: pipelines/configs/silica_w7_indent.yaml, tables/default_packing_silica_w7_mu0.3.h5,
+        tables/silica_md_w7.h5 (analytic stand-in until the FE tables land).
 Run the test suite with: scripts/run-tests.sh
 MSG

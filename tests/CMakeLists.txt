@@ -69,3 +69,15 @@ add_test(NAME cli.madem_dem.bad_packing
                  -DEXPECT_RC=1 "-DEXPECT_REGEX=small_prepare.yaml: not an HDF5 file"
                  -P ${PROJECT_SOURCE_DIR}/tests/run_expect.cmake)
 set_tests_properties(cli.madem_dem.bad_packing PROPERTIES LABELS "unit;cli;dem")
+
+# End to end on the shipped small packing: madem-dem indent, then the plotting script.
+add_test(NAME cli.madem_dem.indent_small
+         COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:madem-dem>
+                 -DARGS=indent^${dembad}/small_indent.yaml^--quiet^-o^${CMAKE_CURRENT_BINARY_DIR}/small_indent_out
+                 -DEXPECT_RC=0 "-DEXPECT_REGEX=indent: 2 cycle\\(s\\); cycle 1 max depth [0-9.]+ nm at 15[0-9.]+ nN"
+                 -P ${PROJECT_SOURCE_DIR}/tests/run_expect.cmake)
+set_tests_properties(cli.madem_dem.indent_small PROPERTIES LABELS "dem;cli;protocol" FIXTURES_SETUP small_indent)
+add_test(NAME plot.indent_small COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/pipelines/scripts/plot_indent.py
+                                        ${CMAKE_CURRENT_BINARY_DIR}/small_indent_out)
+set_tests_properties(plot.indent_small PROPERTIES LABELS "plot;protocol" FIXTURES_REQUIRED small_indent
+                     PASS_REGULAR_EXPRESSION "wrote .*load_curve.png and .*energy.png")

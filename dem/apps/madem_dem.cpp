@@ -5,6 +5,7 @@
 #include <omp.h>
 
 #include <cstdio>
+#include <filesystem>
 
 #include "madem/dem/config/run_config.hpp"
 #include "madem/dem/protocols/protocols.hpp"
@@ -13,7 +14,7 @@ int main(int argc, char** argv) {
   using namespace madem;
   CLI::App app{"madem-dem: adhesive frictional DEM (tabulated FE or analytic contact laws)"};
   app.require_subcommand(1);
-  std::string config_path;
+  std::string config_path, output_override;
   bool check = false, quiet = false;
   struct Sub {
     const char* name;
@@ -28,6 +29,9 @@ int main(int argc, char** argv) {
     a->add_option("config", config_path, "YAML run configuration")->required();
     a->add_flag("--check", check, "validate the configuration (and the files it names) without running");
     a->add_flag("--quiet", quiet, "no progress lines");
+    a->add_option("-o,--output", output_override,
+                  std::string("override ") + (std::string(s.name) == "prepare" ? "prepare.output" : "indent.output_dir") +
+                      " (relative to the working directory)");
     a->footer("Configuration keys:\n" + config::describe(dem::run_schema(s.name), 2));
     apps.push_back(a);
   }
@@ -35,7 +39,11 @@ int main(int argc, char** argv) {
   for (std::size_t k = 0; k < apps.size(); ++k) {
     if (!*apps[k]) continue;
     try {
-      const dem::RunConfig rc = dem::load_run_config(config_path, subs[k].name);
+      dem::RunConfig rc = dem::load_run_config(config_path, subs[k].name);
+      if (!output_override.empty()) {
+        const char* key = std::string(subs[k].name) == "prepare" ? "output" : "output_dir";
+        rc.root[subs[k].name][key] = std::filesystem::absolute(output_override).string();
+      }
       if (check) {
         dem::check_protocol_inputs(rc, subs[k].name);
         std::printf("%s: valid %s configuration\n", config_path.c_str(), subs[k].name);
