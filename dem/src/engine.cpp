@@ -76,12 +76,14 @@ Engine::Engine(Particles particles, Box box, std::shared_ptr<const ContactModel>
 
 void Engine::set_substrate(double height_nm, std::shared_ptr<const ContactModel> model) {
   require_not_started("set_substrate");
-  substrate_ = PlaneWall{height_nm, true, 0.0, std::move(model), std::vector<ContactHistory>(p_.size()), 0.0};
+  substrate_ = PlaneWall{height_nm, true, 0.0, std::move(model), std::vector<ContactHistory>(p_.size()), {}, 0.0};
+  for (double R : p_.radius_nm) substrate_->range_nm.push_back(substrate_->model->interaction_range_nm(R));
   forces_valid_ = false;
 }
 void Engine::set_top_wall(double height_nm, double velocity_z, std::shared_ptr<const ContactModel> model) {
   require_not_started("set_top_wall");
-  top_wall_ = PlaneWall{height_nm, false, velocity_z, std::move(model), std::vector<ContactHistory>(p_.size()), 0.0};
+  top_wall_ = PlaneWall{height_nm, false, velocity_z, std::move(model), std::vector<ContactHistory>(p_.size()), {}, 0.0};
+  for (double R : p_.radius_nm) top_wall_->range_nm.push_back(top_wall_->model->interaction_range_nm(R));
   forces_valid_ = false;
 }
 void Engine::set_top_wall_velocity(double v) {
@@ -94,7 +96,8 @@ void Engine::remove_top_wall() {
 }
 void Engine::set_indenter(const Vec3& c, double radius_nm, const Vec3& v, std::shared_ptr<const ContactModel> model) {
   require_not_started("set_indenter");
-  indenter_ = SphericalIndenter{c, radius_nm, v, std::move(model), std::vector<ContactHistory>(p_.size()), Vec3::Zero()};
+  indenter_ = SphericalIndenter{c, radius_nm, v, std::move(model), std::vector<ContactHistory>(p_.size()), {}, Vec3::Zero()};
+  for (double R : p_.radius_nm) indenter_->range_nm.push_back(indenter_->model->interaction_range_nm(R * radius_nm / (R + radius_nm)));
   forces_valid_ = false;
 }
 void Engine::set_indenter_velocity(const Vec3& v) {
@@ -238,7 +241,7 @@ void Engine::compute_forces() {
     ContactHistory& h = w.history[k];
     const double R = p_.radius_nm[k];
     const double dz = w.facing_up ? p_.position_nm[k].z() - w.height_nm : w.height_nm - p_.position_nm[k].z();
-    if (dz - R < w.model->interaction_range_nm(R) || h.bonded) {
+    if (dz - R < w.range_nm[k] || h.bonded) {
       const Vec3 d(0.0, 0.0, w.facing_up ? dz : -dz);
       const ContactGeometry g = make_contact_geometry(d, p_.velocity[k], Vec3(0.0, 0.0, w.velocity_z),
                                                       p_.angular_velocity[k], Vec3::Zero(), R, inf, p_.mass_ag[k], inf);
@@ -255,9 +258,8 @@ void Engine::compute_forces() {
       ContactHistory& h = indenter_->history[k];
       const double R = p_.radius_nm[k];
       const Vec3 d = box_.separation(p_.position_nm[k], indenter_->center_nm);
-      const double R_eff = R * indenter_->radius_nm / (R + indenter_->radius_nm);
       const double gap = d.norm() - R - indenter_->radius_nm;
-      if (gap < indenter_->model->interaction_range_nm(R_eff) || h.bonded) {
+      if (gap < indenter_->range_nm[k] || h.bonded) {
         const ContactGeometry g = make_contact_geometry(d, p_.velocity[k], indenter_->velocity, p_.angular_velocity[k],
                                                         Vec3::Zero(), R, indenter_->radius_nm, p_.mass_ag[k], inf);
         slot[2] = indenter_->model->evaluate(g, h, dt);

@@ -27,23 +27,24 @@ class TabulatedNormal final : public NormalLaw {
       : table_(std::move(t)), pair_(&table_->pair(pair)) {}
   NormalResponse evaluate(double R, double delta, bool& bonded) const override {
     NormalResponse r;
-    if (bonded && delta < pair_->pull_off_approach_nm(R)) {
+    const auto c = pair_->context(R);  // R*-dependent part once per call
+    if (bonded && delta < pair_->pull_off_approach_nm(c)) {
       bonded = false;
       r.event = BondEvent::broken;
-      r.hysteresis_loss_aJ = pair_->pull_off_loss_aJ(R);
-    } else if (!bonded && delta >= pair_->jump_in_approach_nm(R)) {
+      r.hysteresis_loss_aJ = pair_->pull_off_loss_aJ(c);
+    } else if (!bonded && delta >= pair_->jump_in_approach_nm(c)) {
       bonded = true;
       r.event = BondEvent::formed;
-      r.hysteresis_loss_aJ = pair_->jump_in_loss_aJ(R);
+      r.hysteresis_loss_aJ = pair_->jump_in_loss_aJ(c);
     }
-    if (delta < pair_->cutoff_approach_nm(R) && !bonded) return r;  // beyond the interaction range
-    const auto t = pair_->evaluate(R, delta, bonded ? table::Branch::retraction : table::Branch::loading);
+    if (delta < pair_->cutoff_approach_nm(c) && !bonded) return r;  // beyond the interaction range
+    const auto t = pair_->evaluate(c, delta, bonded ? table::Branch::retraction : table::Branch::loading);
     r.force_nN = t.force_nN;
     r.stiffness_nN_per_nm = t.stiffness_nN_per_nm;
     r.stored_energy_aJ = t.energy_aJ;
     r.contact_radius_nm = bonded ? t.contact_radius_nm : 0.0;
-    r.pull_off_force_nN = pair_->pull_off_force_nN(R);
-    r.zero_load_contact_radius_nm = pair_->zero_load_contact_radius_nm(R);
+    r.pull_off_force_nN = pair_->pull_off_force_nN(c);
+    r.zero_load_contact_radius_nm = pair_->zero_load_contact_radius_nm(c);
     r.in_contact = bonded;
     return r;
   }

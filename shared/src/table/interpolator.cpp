@@ -67,17 +67,6 @@ std::vector<double> steffen_slopes(const std::vector<double>& x, const std::vect
   return d;
 }
 
-// Cubic Hermite on [x0, x1] with values v0, v1 and slopes m0, m1: value and derivative at x.
-inline void hermite(double x, double x0, double x1, double v0, double v1, double m0, double m1, double& v,
-                    double& dv) {
-  const double h = x1 - x0;
-  const double t = (x - x0) / h;
-  const double t2 = t * t, t3 = t2 * t;
-  const double h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + t, h01 = -2 * t3 + 3 * t2, h11 = t3 - t2;
-  v = h00 * v0 + h10 * h * m0 + h01 * v1 + h11 * h * m1;
-  const double d00 = 6 * t2 - 6 * t, d10 = 3 * t2 - 4 * t + 1, d01 = -6 * t2 + 6 * t, d11 = 3 * t2 - 2 * t;
-  dv = (d00 * v0 + d01 * v1) / h + d10 * m0 + d11 * m1;
-}
 }  // namespace
 
 HermiteSegment::HermiteSegment(std::vector<double> x, std::vector<double> y, std::vector<double> e,
@@ -92,16 +81,16 @@ HermiteSegment::HermiteSegment(std::vector<double> x, std::vector<double> y, std
 
 void HermiteSegment::evaluate(double x, double& y, double& dy, double& e, double& a) const {
   const std::size_t i = locator_.locate(x);
-  hermite(x, x_[i], x_[i + 1], y_[i], y_[i + 1], dy_[i], dy_[i + 1], y, dy);
-  double de_unused;
-  hermite(x, x_[i], x_[i + 1], e_[i], e_[i + 1], y_[i], y_[i + 1], e, de_unused);
-  if (a_.empty()) {
-    a = 0.0;
-  } else {
-    double da_unused;
-    hermite(x, x_[i], x_[i + 1], a_[i], a_[i + 1], da_[i], da_[i + 1], a, da_unused);
-    a = std::max(a, 0.0);
-  }
+  // cubic Hermite basis on [x_i, x_i+1], shared by force, energy and contact radius
+  const double h = x_[i + 1] - x_[i];
+  const double t = (x - x_[i]) / h;
+  const double t2 = t * t, t3 = t2 * t;
+  const double h00 = 2 * t3 - 3 * t2 + 1, h10 = (t3 - 2 * t2 + t) * h, h01 = -2 * t3 + 3 * t2, h11 = (t3 - t2) * h;
+  const double d00 = (6 * t2 - 6 * t) / h, d10 = 3 * t2 - 4 * t + 1, d11 = 3 * t2 - 2 * t;
+  y = h00 * y_[i] + h10 * dy_[i] + h01 * y_[i + 1] + h11 * dy_[i + 1];
+  dy = d00 * (y_[i] - y_[i + 1]) + d10 * dy_[i] + d11 * dy_[i + 1];
+  e = h00 * e_[i] + h10 * y_[i] + h01 * e_[i + 1] + h11 * y_[i + 1];  // slope of Π̄ is F̄
+  a = a_.empty() ? 0.0 : std::max(0.0, h00 * a_[i] + h10 * da_[i] + h01 * a_[i + 1] + h11 * da_[i + 1]);
 }
 
 // ---------------------------------------------------------------- PairInterpolator
@@ -138,21 +127,24 @@ void make_pieces(const BranchCurve& c, const JumpPoint& jump, const Scales& sc, 
 PairInterpolator::PairInterpolator(const PairTable& p, std::string origin)
     : name_(p.name), origin_(std::move(origin)), modulus_(p.effective_modulus_GPa), work_(p.work_of_adhesion) {
   has_contact_radius_ = true;
+  scale_factors_ = ScaleFactors(p.effective_modulus_GPa, p.work_of_adhesion);
   for (const auto& r : p.radii) {
     radius_.push_back(r.radius_nm);
-    log_radius_.push_back(std::log(r.radius_nm));
+    cbrt_radius_.push_back(std::cbrt(r.radius_nm));
     has_contact_radius_ = has_contact_radius_ && r.loading.has_contact_radius() && r.retraction.has_contact_radius();
   }
-  radius_locator_ = IntervalLocator(log_radius_);
+  radius_locator_ = IntervalLocator(cbrt_radius_);
   curves_.resize(p.radii.size());
   for (std::size_t i = 0; i < p.radii.size(); ++i) {
     const auto& r = p.radii[i];
-    const Scales sc = scales_for(p, r.radius_nm);
+    // the same arithmetic as queries use, so that grid radii reproduce the table exactly
+    const Scales sc = scale_factors_.at(r.radius_nm, cbrt_radius_[i]);
     Radius& n = curves_[i];
     make_pieces(r.loading, r.jump_in, sc, n.loading.before, n.loading.after, n.loading.x_jump);
     make_pieces(r.retraction, r.pull_off, sc, n.retraction.before, n.retraction.after, n.retraction.x_jump);
     n.x_min = r.loading.approach_nm.front() / sc.approach_nm;
-    n.x_max = std::min(r.loading.approach_nm.back(), r.retraction.approach_nm.back()) / sc.approach_nm;
+    n.max_approach_nm = std::min(r.loading.approach_nm.back(), r.retraction.approach_nm.back());
+    n.x_max = n.max_approach_nm / sc.approach_nm;
     n.x_jump_in = r.jump_in.approach_nm / sc.approach_nm;
     n.x_pull_off = r.pull_off.approach_nm / sc.approach_nm;
     n.y_min = *std::min_element(r.retraction.force_nN.begin(), r.retraction.force_nN.end()) / sc.force_nN;
@@ -182,12 +174,12 @@ PairInterpolator::Bracket PairInterpolator::bracket(double radius_nm) const {
       << radius_.back() << "] nm";
     out_of_range(m.str());
   }
-  const double lr = std::log(radius_nm);
-  const std::size_t i = radius_locator_.locate(lr);
-  double t = (lr - log_radius_[i]) / (log_radius_[i + 1] - log_radius_[i]);
+  const double s = std::cbrt(radius_nm);
+  const std::size_t i = radius_locator_.locate(s);
+  double t = (s - cbrt_radius_[i]) / (cbrt_radius_[i + 1] - cbrt_radius_[i]);
   if (radius_nm == radius_[i]) t = 0.0;
   if (radius_nm == radius_[i + 1]) t = 1.0;
-  return {i, t, scales_for(modulus_, work_, radius_nm)};
+  return {i, t, scale_factors_.at(radius_nm, s)};
 }
 
 void PairInterpolator::evaluate_radius(const Radius& r, Branch b, double x, bool after_jump, double& y, double& dy,
@@ -201,17 +193,22 @@ void PairInterpolator::evaluate_radius(const Radius& r, Branch b, double x, bool
   seg.evaluate(x, y, dy, e, a);
 }
 
+PairInterpolator::RadiusContext PairInterpolator::context(double radius_nm) const { return bracket(radius_nm); }
+
 NormalResponse PairInterpolator::evaluate(double radius_nm, double approach_nm, Branch branch) const {
-  const Bracket br = bracket(radius_nm);
+  return evaluate(bracket(radius_nm), approach_nm, branch);
+}
+
+NormalResponse PairInterpolator::evaluate(const RadiusContext& br, double approach_nm, Branch branch) const {
   const double x = approach_nm / br.s.approach_nm;
   const Radius& r0 = curves_[br.i];
   const Radius& r1 = curves_[br.i + 1];
   const double w1 = br.t, w0 = 1.0 - br.t;
-  const double x_max = w1 == 0.0 ? r0.x_max : (w0 == 0.0 ? r1.x_max : std::min(r0.x_max, r1.x_max));
-  if (!(approach_nm <= x_max * br.s.approach_nm)) {  // same product as max_approach_nm()
+  const double d_max = max_approach(br);
+  if (!(approach_nm <= d_max)) {
     std::ostringstream m;
-    m << "approach " << approach_nm << " nm beyond the tabulated compression " << x_max * br.s.approach_nm
-      << " nm at R* = " << radius_nm << " nm";
+    m << "approach " << approach_nm << " nm beyond the tabulated compression " << d_max
+      << " nm at R* = " << std::pow((1.0 - br.t) * cbrt_radius_[br.i] + br.t * cbrt_radius_[br.i + 1], 3) << " nm";
     out_of_range(m.str());
   }
   const auto& j0 = branch == Branch::loading ? r0.loading : r0.retraction;
@@ -239,41 +236,44 @@ NormalResponse PairInterpolator::evaluate(double radius_nm, double approach_nm, 
   return out;
 }
 
-double PairInterpolator::jump_in_approach_nm(double radius_nm) const {
-  const Bracket b = bracket(radius_nm);
+double PairInterpolator::jump_in_approach_nm(const RadiusContext& b) const {
   return ((1.0 - b.t) * curves_[b.i].x_jump_in + b.t * curves_[b.i + 1].x_jump_in) * b.s.approach_nm;
 }
-double PairInterpolator::pull_off_approach_nm(double radius_nm) const {
-  const Bracket b = bracket(radius_nm);
+double PairInterpolator::pull_off_approach_nm(const RadiusContext& b) const {
   return ((1.0 - b.t) * curves_[b.i].x_pull_off + b.t * curves_[b.i + 1].x_pull_off) * b.s.approach_nm;
 }
-double PairInterpolator::max_approach_nm(double radius_nm) const {
-  const Bracket b = bracket(radius_nm);
-  const double x0 = curves_[b.i].x_max, x1 = curves_[b.i + 1].x_max;
-  return (b.t == 0.0 ? x0 : b.t == 1.0 ? x1 : std::min(x0, x1)) * b.s.approach_nm;
-}
-double PairInterpolator::cutoff_approach_nm(double radius_nm) const {
-  const Bracket b = bracket(radius_nm);
+double PairInterpolator::cutoff_approach_nm(const RadiusContext& b) const {
   return std::min(curves_[b.i].x_min, curves_[b.i + 1].x_min) * b.s.approach_nm;
 }
-
-double PairInterpolator::blend(double radius_nm, double Radius::*field, double Scales::*scale) const {
-  const Bracket b = bracket(radius_nm);
+double PairInterpolator::blend(const RadiusContext& b, double Radius::*field, double Scales::*scale) const {
   const double v = (1.0 - b.t) * (curves_[b.i].*field) + b.t * (curves_[b.i + 1].*field);
   return v * (scale ? b.s.*scale : b.s.energy_aJ());
 }
-double PairInterpolator::pull_off_force_nN(double radius_nm) const {
-  return std::max(0.0, -blend(radius_nm, &Radius::y_min, &Scales::force_nN));
+double PairInterpolator::pull_off_force_nN(const RadiusContext& b) const {
+  return std::max(0.0, -blend(b, &Radius::y_min, &Scales::force_nN));
 }
-double PairInterpolator::jump_in_loss_aJ(double radius_nm) const {
-  return std::max(0.0, blend(radius_nm, &Radius::e_loss_in, nullptr));
+double PairInterpolator::jump_in_loss_aJ(const RadiusContext& b) const {
+  return std::max(0.0, blend(b, &Radius::e_loss_in, nullptr));
 }
-double PairInterpolator::pull_off_loss_aJ(double radius_nm) const {
-  return std::max(0.0, blend(radius_nm, &Radius::e_loss_off, nullptr));
+double PairInterpolator::pull_off_loss_aJ(const RadiusContext& b) const {
+  return std::max(0.0, blend(b, &Radius::e_loss_off, nullptr));
 }
-double PairInterpolator::zero_load_contact_radius_nm(double radius_nm) const {
-  return blend(radius_nm, &Radius::a_zero_load, &Scales::contact_radius_nm);
+double PairInterpolator::zero_load_contact_radius_nm(const RadiusContext& b) const {
+  return blend(b, &Radius::a_zero_load, &Scales::contact_radius_nm);
 }
+double PairInterpolator::jump_in_approach_nm(double r) const { return jump_in_approach_nm(bracket(r)); }
+double PairInterpolator::pull_off_approach_nm(double r) const { return pull_off_approach_nm(bracket(r)); }
+double PairInterpolator::cutoff_approach_nm(double r) const { return cutoff_approach_nm(bracket(r)); }
+double PairInterpolator::pull_off_force_nN(double r) const { return pull_off_force_nN(bracket(r)); }
+double PairInterpolator::jump_in_loss_aJ(double r) const { return jump_in_loss_aJ(bracket(r)); }
+double PairInterpolator::pull_off_loss_aJ(double r) const { return pull_off_loss_aJ(bracket(r)); }
+double PairInterpolator::zero_load_contact_radius_nm(double r) const { return zero_load_contact_radius_nm(bracket(r)); }
+double PairInterpolator::max_approach(const RadiusContext& b) const {
+  if (b.t == 0.0) return curves_[b.i].max_approach_nm;
+  if (b.t == 1.0) return curves_[b.i + 1].max_approach_nm;
+  return std::min(curves_[b.i].x_max, curves_[b.i + 1].x_max) * b.s.approach_nm;
+}
+double PairInterpolator::max_approach_nm(double radius_nm) const { return max_approach(bracket(radius_nm)); }
 
 // ---------------------------------------------------------------- TableInterpolator
 TableInterpolator::TableInterpolator(const ContactTable& table, const std::string& origin) : origin_(origin) {

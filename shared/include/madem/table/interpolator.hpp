@@ -6,7 +6,7 @@
 // the stiffness is its exact derivative. The stored energy is a cubic Hermite with the force
 // as its exact slope (dΠ/dδ = F). A branch's jump (duplicated node) splits it into two smooth
 // pieces; interpolation never crosses a jump.
-// Across radii: linear in ln R* between neighbouring radii, in the normalised variables of
+// Across radii: linear in R*^{1/3} between neighbouring radii, in the normalised variables of
 // scales.hpp (F̄ = F/πwR*, Δ̄ = δ/(π²w²R*/K²)^{1/3}), which makes JKR and DMT tables exact
 // between radii and Maugis–Dugdale/FE tables smooth. Jump positions are blended the same way.
 // Cost: O(1) per call (bucketed interval lookup), no allocation, const and thread-safe.
@@ -67,6 +67,23 @@ class HermiteSegment {
 
 class PairInterpolator {
  public:
+  /// Everything that depends only on R* (radius bracket, blending weight, scales): compute it
+  /// once per contact and step, then query several quantities with it.
+  struct RadiusContext {
+    std::size_t i = 0;
+    double t = 0.0;
+    Scales s{0.0, 0.0, 0.0};
+  };
+  RadiusContext context(double radius_nm) const;
+  NormalResponse evaluate(const RadiusContext& c, double approach_nm, Branch branch) const;
+  double jump_in_approach_nm(const RadiusContext& c) const;
+  double pull_off_approach_nm(const RadiusContext& c) const;
+  double cutoff_approach_nm(const RadiusContext& c) const;
+  double pull_off_force_nN(const RadiusContext& c) const;
+  double jump_in_loss_aJ(const RadiusContext& c) const;
+  double pull_off_loss_aJ(const RadiusContext& c) const;
+  double zero_load_contact_radius_nm(const RadiusContext& c) const;
+
   PairInterpolator(const PairTable& pair, std::string origin);
   PairInterpolator(const PairInterpolator&) = delete;
   PairInterpolator(PairInterpolator&&) = default;
@@ -103,17 +120,15 @@ class PairInterpolator {
   struct Radius {
     BranchPieces loading, retraction;
     double x_min = 0.0, x_max = 0.0;
+    double max_approach_nm = 0.0;  // x_max in nm, exactly as tabulated (grid-radius queries)
     double x_jump_in = 0.0, x_pull_off = 0.0;
     double y_min = 0.0;                    // most tensile normalised retraction force
     double e_loss_in = 0.0, e_loss_off = 0.0;  // normalised jump losses
     double a_zero_load = 0.0;                  // normalised contact radius at F = 0
   };
-  double blend(double radius_nm, double Radius::*field, double Scales::*scale) const;
-  struct Bracket {
-    std::size_t i;
-    double t;
-    Scales s;
-  };
+  double max_approach(const RadiusContext& b) const;
+  double blend(const RadiusContext& b, double Radius::*field, double Scales::*scale) const;
+  using Bracket = RadiusContext;
   Bracket bracket(double radius_nm) const;
   void evaluate_radius(const Radius& r, Branch b, double x, bool after_jump, double& y, double& dy, double& e,
                        double& a) const;
@@ -122,7 +137,8 @@ class PairInterpolator {
   std::string name_, origin_;
   double modulus_ = 0.0, work_ = 0.0;
   bool has_contact_radius_ = false;
-  std::vector<double> radius_, log_radius_;
+  std::vector<double> radius_, cbrt_radius_;
+  ScaleFactors scale_factors_;
   IntervalLocator radius_locator_;
   std::vector<Radius> curves_;
 };

@@ -24,4 +24,27 @@ inline Scales scales_for(const PairTable& p, double radius_nm) {
   return scales_for(p.effective_modulus_GPa, p.work_of_adhesion, radius_nm);
 }
 
+/// The same scales from s = R*^{1/3} with the pair's constants folded in (one cbrt per
+/// radius instead of three; used in the DEM inner loop).
+class ScaleFactors {
+ public:
+  ScaleFactors() = default;
+  ScaleFactors(double effective_modulus_GPa, double work_of_adhesion) : adhesive_(work_of_adhesion > 0.0) {
+    const Scales unit = scales_for(effective_modulus_GPa, work_of_adhesion, 1.0);  // R* = 1 nm
+    force_ = unit.force_nN;
+    approach_ = unit.approach_nm;
+    radius_ = unit.contact_radius_nm;
+  }
+  /// cube_root_radius = R*^{1/3}
+  Scales at(double radius_nm, double cube_root_radius) const {
+    if (adhesive_)  // F ∝ R, ℓ ∝ R^{1/3}, a ∝ R^{2/3}
+      return {force_ * radius_nm, approach_ * cube_root_radius, radius_ * cube_root_radius * cube_root_radius};
+    return {force_ * radius_nm * radius_nm, approach_ * radius_nm, radius_ * radius_nm};  // Hertz: E*R², R, R
+  }
+
+ private:
+  bool adhesive_ = false;
+  double force_ = 0.0, approach_ = 0.0, radius_ = 0.0;
+};
+
 }  // namespace madem::table

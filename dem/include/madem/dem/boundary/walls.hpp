@@ -18,6 +18,7 @@ struct PlaneWall {
   double velocity_z = 0.0;
   std::shared_ptr<const ContactModel> model;
   std::vector<ContactHistory> history;  // per particle
+  std::vector<double> range_nm;         // per particle: interaction range of the model at R*
   double force_on_wall_z_nN = 0.0;      // reaction
 };
 using Substrate = PlaneWall;
@@ -28,6 +29,7 @@ struct SphericalIndenter {
   Vec3 velocity = Vec3::Zero();        // m/s = nm/ns, prescribed
   std::shared_ptr<const ContactModel> model;
   std::vector<ContactHistory> history;  // per particle
+  std::vector<double> range_nm;         // per particle: interaction range of the model at R*
   Vec3 force_on_indenter_nN = Vec3::Zero();  // reaction: minus the sum of forces on particles
 };
 
