@@ -129,8 +129,7 @@ std::vector<PairHistoryRecord> Engine::pair_history_records() const {
   const auto& pairs = neighbors_.pairs();
   for (std::size_t q = 0; q < pairs.size(); ++q) {
     const ContactHistory& h = pair_history_[q];
-    if (h.bonded || h.stored_sliding != 0.0 || h.stored_rolling != 0.0 || h.stored_twisting != 0.0)
-      out.push_back({p_.id[pairs[q].i], p_.id[pairs[q].j], h});
+    if (h.has_state()) out.push_back({p_.id[pairs[q].i], p_.id[pairs[q].j], h});
   }
   return out;
 }
@@ -223,14 +222,21 @@ void Engine::compute_forces() {
 
   // 1. every listed pair once, into its own slot
   FirstError pair_error, wall_error;
+  const double range = neighbors_.range_nm();
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t q = 0; q < n_pairs; ++q) try {
     const std::uint32_t i = pairs[q].i, j = pairs[q].j;
     const Vec3 d = box_.separation(p_.position_nm[i], p_.position_nm[j]);
+    ContactHistory& h = pair_history_[q];
+    const double reach = p_.radius_nm[i] + p_.radius_nm[j] + range;
+    if (d.squaredNorm() >= reach * reach && !h.has_state()) {  // listed (skin) but out of range
+      pair_results_[q] = ContactResult{};
+      continue;
+    }
     const ContactGeometry g = make_contact_geometry(d, p_.velocity[i], p_.velocity[j], p_.angular_velocity[i],
                                                     p_.angular_velocity[j], p_.radius_nm[i], p_.radius_nm[j],
                                                     p_.mass_ag[i], p_.mass_ag[j]);
-    pair_results_[q] = pair_model_->evaluate(g, pair_history_[q], dt);
+    pair_results_[q] = pair_model_->evaluate(g, h, dt);
   } catch (...) {
     pair_error.capture(q);
   }
@@ -241,7 +247,7 @@ void Engine::compute_forces() {
     ContactHistory& h = w.history[k];
     const double R = p_.radius_nm[k];
     const double dz = w.facing_up ? p_.position_nm[k].z() - w.height_nm : w.height_nm - p_.position_nm[k].z();
-    if (dz - R < w.range_nm[k] || h.bonded) {
+    if (dz - R < w.range_nm[k] || h.has_state()) {
       const Vec3 d(0.0, 0.0, w.facing_up ? dz : -dz);
       const ContactGeometry g = make_contact_geometry(d, p_.velocity[k], Vec3(0.0, 0.0, w.velocity_z),
                                                       p_.angular_velocity[k], Vec3::Zero(), R, inf, p_.mass_ag[k], inf);
@@ -259,7 +265,7 @@ void Engine::compute_forces() {
       const double R = p_.radius_nm[k];
       const Vec3 d = box_.separation(p_.position_nm[k], indenter_->center_nm);
       const double gap = d.norm() - R - indenter_->radius_nm;
-      if (gap < indenter_->range_nm[k] || h.bonded) {
+      if (gap < indenter_->range_nm[k] || h.has_state()) {
         const ContactGeometry g = make_contact_geometry(d, p_.velocity[k], indenter_->velocity, p_.angular_velocity[k],
                                                         Vec3::Zero(), R, indenter_->radius_nm, p_.mass_ag[k], inf);
         slot[2] = indenter_->model->evaluate(g, h, dt);

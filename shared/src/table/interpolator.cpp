@@ -13,7 +13,7 @@ IntervalLocator::IntervalLocator(const std::vector<double>& axis) : axis_(axis.d
   if (n_ < 2) throw TableError("interpolation axis needs at least 2 points");
   x0_ = axis.front();
   const double span = axis.back() - x0_;
-  const std::size_t n_buckets = 4 * n_;
+  const std::size_t n_buckets = 16 * n_;  // samples cluster near the pull-off well: keep walks short
   inv_h_ = span > 0.0 ? static_cast<double>(n_buckets) / span : 0.0;
   bucket_.resize(n_buckets + 1);
   std::size_t i = 0;

@@ -55,6 +55,10 @@ struct ContactHistory {
   Vec3 rolling_displacement = Vec3::Zero();
   double twist_angle = 0.0;
   double stored_sliding = 0.0, stored_rolling = 0.0, stored_twisting = 0.0;  // aJ
+  /// Anything a law must still see (a bond or loaded springs), even beyond the range.
+  bool has_state() const {
+    return bonded || stored_sliding != 0.0 || stored_rolling != 0.0 || stored_twisting != 0.0;
+  }
 };
 
 }  // namespace madem::dem
