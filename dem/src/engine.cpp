@@ -46,17 +46,51 @@ double max_pair_range(const Particles& p, const ContactModel& m) {
   return r;
 }
 
-void add_energy(EnergyBudget& e, const ContactResult& r) {
-  e.normal_stored += r.stored_normal;
-  e.sliding_stored += r.stored_sliding;
-  e.rolling_stored += r.stored_rolling;
-  e.twisting_stored += r.stored_twisting;
-  e.sliding_dissipated += r.dissipated_sliding;
-  e.rolling_dissipated += r.dissipated_rolling;
-  e.twisting_dissipated += r.dissipated_twisting;
-  e.hysteresis_dissipated += r.dissipated_hysteresis;
-  e.contact_damping_dissipated += r.dissipated_damping;
+// Sums f(k) over k in [0, n) in fixed blocks: the blocks run in parallel, their partial sums
+// are added in block order, so the result does not depend on the number of threads.
+template <class T, class F>
+T block_sum(std::size_t n, F&& f) {
+  constexpr std::size_t block = 1024;
+  const std::size_t n_blocks = (n + block - 1) / block;
+  std::vector<T> partial(n_blocks, T{});
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t b = 0; b < static_cast<std::ptrdiff_t>(n_blocks); ++b) {
+    const std::size_t lo = static_cast<std::size_t>(b) * block, hi = std::min(n, lo + block);
+    for (std::size_t k = lo; k < hi; ++k) partial[static_cast<std::size_t>(b)] += f(k);
+  }
+  T total{};
+  for (const T& t : partial) total += t;
+  return total;
 }
+
+// The energy fields of contact results, summable.
+struct ContactEnergy {
+  double stored_normal = 0, stored_sliding = 0, stored_rolling = 0, stored_twisting = 0;
+  double sliding = 0, rolling = 0, twisting = 0, hysteresis = 0, damping = 0;
+  ContactEnergy& operator+=(const ContactEnergy& o) {
+    stored_normal += o.stored_normal; stored_sliding += o.stored_sliding; stored_rolling += o.stored_rolling;
+    stored_twisting += o.stored_twisting; sliding += o.sliding; rolling += o.rolling; twisting += o.twisting;
+    hysteresis += o.hysteresis; damping += o.damping;
+    return *this;
+  }
+  static ContactEnergy of(const ContactResult& r) {
+    return {r.stored_normal, r.stored_sliding, r.stored_rolling, r.stored_twisting, r.dissipated_sliding,
+            r.dissipated_rolling, r.dissipated_twisting, r.dissipated_hysteresis, r.dissipated_damping};
+  }
+};
+
+void add_energy(EnergyBudget& e, const ContactEnergy& c) {
+  e.normal_stored += c.stored_normal;
+  e.sliding_stored += c.stored_sliding;
+  e.rolling_stored += c.stored_rolling;
+  e.twisting_stored += c.stored_twisting;
+  e.sliding_dissipated += c.sliding;
+  e.rolling_dissipated += c.rolling;
+  e.twisting_dissipated += c.twisting;
+  e.hysteresis_dissipated += c.hysteresis;
+  e.contact_damping_dissipated += c.damping;
+}
+
 }  // namespace
 
 Engine::Engine(Particles particles, Box box, std::shared_ptr<const ContactModel> pair_model, EngineSettings settings)
@@ -328,37 +362,53 @@ void Engine::compute_forces() {
       throw Error(m.str());
     }
   energy_.normal_stored = energy_.sliding_stored = energy_.rolling_stored = energy_.twisting_stored = 0.0;
+  add_energy(energy_, block_sum<ContactEnergy>(pairs.size(), [&](std::size_t q) { return ContactEnergy::of(pair_results_[q]); }));
+  add_energy(energy_, block_sum<ContactEnergy>(wall_results_.size(), [&](std::size_t q) { return ContactEnergy::of(wall_results_[q]); }));
+#pragma omp parallel for schedule(static)
   for (std::ptrdiff_t q = 0; q < n_pairs; ++q) {
     const ContactResult& r = pair_results_[q];
-    add_energy(energy_, r);
     pair_forces_[q] = PairForce{r.normal_force_nN, r.sliding_force_nN, r.in_contact};
-    if (r.event != BondEvent::none || r.sign_switch || r.slip_switch)
-      log_event(r, p_.id[pairs[q].i], p_.id[pairs[q].j]);
   }
-  Vec3 f_indenter = Vec3::Zero();
-  double f_substrate = 0.0, f_top = 0.0;
-  for (std::ptrdiff_t k = 0; k < n; ++k) {
+  // events: rare, logged serially in pair order, then in particle order for the walls
+  for (std::ptrdiff_t q = 0; q < n_pairs; ++q) {
+    const ContactResult& r = pair_results_[q];
+    if (r.event != BondEvent::none || r.sign_switch || r.slip_switch) log_event(r, p_.id[pairs[q].i], p_.id[pairs[q].j]);
+  }
+  for (std::ptrdiff_t k = 0; k < n; ++k)
     for (int w = 0; w < n_walls; ++w) {
       const ContactResult& r = wall_results_[n_walls * k + w];
-      add_energy(energy_, r);
       if (r.event != BondEvent::none || r.sign_switch || r.slip_switch) log_event(r, p_.id[k], -1 - w);
     }
-    f_substrate -= wall_results_[n_walls * k].force_on_i_nN.z();
-    f_top -= wall_results_[n_walls * k + 1].force_on_i_nN.z();
-    f_indenter -= wall_results_[n_walls * k + 2].force_on_i_nN;
-  }
+  struct WallForces {
+    Vec3 indenter = Vec3::Zero();
+    double substrate = 0.0, top = 0.0;
+    WallForces& operator+=(const WallForces& o) {
+      indenter += o.indenter; substrate += o.substrate; top += o.top;
+      return *this;
+    }
+  };
+  const WallForces wf = block_sum<WallForces>(p_.size(), [&](std::size_t k) {
+    return WallForces{-wall_results_[n_walls * k + 2].force_on_i_nN, -wall_results_[n_walls * k].force_on_i_nN.z(),
+                      -wall_results_[n_walls * k + 1].force_on_i_nN.z()};
+  });
+  const Vec3 f_indenter = wf.indenter;
+  const double f_substrate = wf.substrate, f_top = wf.top;
   if (substrate_) substrate_->force_on_wall_z_nN = f_substrate;
   if (top_wall_) top_wall_->force_on_wall_z_nN = f_top;
   if (indenter_) indenter_->force_on_indenter_nN = f_indenter;
-  for (std::ptrdiff_t k = 0; k < n; ++k) energy_.global_damping_dissipated += particle_damping_[k];
+  energy_.global_damping_dissipated += block_sum<double>(p_.size(), [&](std::size_t k) { return particle_damping_[k]; });
 }
 
 void Engine::update_kinetic() {
-  energy_.kinetic_translational = energy_.kinetic_rotational = 0.0;
-  for (std::size_t k = 0; k < p_.size(); ++k) {
-    energy_.kinetic_translational += 0.5 * p_.mass_ag[k] * p_.velocity[k].squaredNorm();
-    energy_.kinetic_rotational += 0.5 * p_.inertia[k] * p_.angular_velocity[k].squaredNorm();
-  }
+  struct Kinetic {
+    double t = 0.0, r = 0.0;
+    Kinetic& operator+=(const Kinetic& o) { t += o.t; r += o.r; return *this; }
+  };
+  const Kinetic k = block_sum<Kinetic>(p_.size(), [&](std::size_t i) {
+    return Kinetic{0.5 * p_.mass_ag[i] * p_.velocity[i].squaredNorm(), 0.5 * p_.inertia[i] * p_.angular_velocity[i].squaredNorm()};
+  });
+  energy_.kinetic_translational = k.t;
+  energy_.kinetic_rotational = k.r;
 }
 
 void Engine::step() {
@@ -380,12 +430,18 @@ void Engine::step() {
   }
   const std::size_t n = p_.size();
   // half kick + drift
-  for (std::size_t k = 0; k < n; ++k) {
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(n); ++k) {
     p_.velocity[k] += 0.5 * dt / p_.mass_ag[k] * p_.force_nN[k];
     p_.angular_velocity[k] += 0.5 * dt / p_.inertia[k] * p_.torque_aJ[k];
-    const Vec3 dx = dt * p_.velocity[k];
-    energy_.body_force_work += p_.mass_ag[k] * settings_.body_acceleration.dot(dx);
-    p_.position_nm[k] += dx;
+  }
+  if (settings_.body_acceleration != Vec3::Zero())  // work of the body force over the drift
+    energy_.body_force_work += block_sum<double>(n, [&](std::size_t k) {
+      return p_.mass_ag[k] * settings_.body_acceleration.dot(dt * p_.velocity[k]);
+    });
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(n); ++k) {
+    p_.position_nm[k] += dt * p_.velocity[k];
     box_.wrap(p_.position_nm[k], p_.image[k]);
   }
   Vec3 f_ind_old = Vec3::Zero();
@@ -405,7 +461,8 @@ void Engine::step() {
   if (indenter_)  // work done by the indenter on the particles, trapezoidal in time
     energy_.indenter_work -= 0.5 * (f_ind_old + indenter_->force_on_indenter_nN).dot(dt * indenter_->velocity);
   if (top_wall_) energy_.wall_work -= 0.5 * (f_top_old + top_wall_->force_on_wall_z_nN) * dt * top_wall_->velocity_z;
-  for (std::size_t k = 0; k < n; ++k) {
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(n); ++k) {
     p_.velocity[k] += 0.5 * dt / p_.mass_ag[k] * p_.force_nN[k];
     p_.angular_velocity[k] += 0.5 * dt / p_.inertia[k] * p_.torque_aJ[k];
   }

@@ -103,9 +103,11 @@ void NeighborList::build(const Particles& p, const Box& box) {
 bool NeighborList::needs_rebuild(const Particles& p, const Box& box) const {
   if (position_at_build_.size() != p.size()) return true;
   const double limit = 0.25 * skin_ * skin_;  // (skin/2)²
-  for (std::size_t k = 0; k < p.size(); ++k)
-    if (box.separation(p.position_nm[k], position_at_build_[k]).squaredNorm() > limit) return true;
-  return false;
+  bool moved = false;
+#pragma omp parallel for schedule(static) reduction(|| : moved)
+  for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(p.size()); ++k)
+    moved = moved || box.separation(p.position_nm[k], position_at_build_[k]).squaredNorm() > limit;
+  return moved;
 }
 
 std::vector<PairIndex> brute_force_pairs(const Particles& p, const Box& box, double range, double skin) {
