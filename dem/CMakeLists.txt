@@ -11,7 +11,9 @@ add_library(madem_dem STATIC
   src/io/sha256.cpp
   src/protocols/protocol_schemas.cpp
   src/protocols/prepare.cpp
-  src/protocols/indent.cpp)
+  src/protocols/indent.cpp
+  src/protocols/export.cpp
+  src/analysis/atomic_strain.cpp)
 add_library(madem::dem ALIAS madem_dem)
 target_include_directories(madem_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(madem_dem PUBLIC madem_shared Eigen3::Eigen OpenMP::OpenMP_CXX)

@@ -81,3 +81,8 @@ add_test(NAME plot.indent_small COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/p
                                         ${CMAKE_CURRENT_BINARY_DIR}/small_indent_out)
 set_tests_properties(plot.indent_small PROPERTIES LABELS "plot;protocol" FIXTURES_REQUIRED small_indent
                      PASS_REGULAR_EXPRESSION "wrote .*load_curve.png and .*energy.png")
+madem_add_gtest(NAME test_atomic_strain SOURCES dem/test_atomic_strain.cpp LIBS madem_dem LABELS "unit;dem;physics")
+add_test(NAME lammps.read_data_export
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps/ensure_lammps.sh ${CMAKE_CURRENT_SOURCE_DIR}/lammps/check_read_data.sh
+                 $<TARGET_FILE:madem-dem> ${dembad}/small_export.yaml ${CMAKE_CURRENT_BINARY_DIR}/lammps_export)
+set_tests_properties(lammps.read_data_export PROPERTIES LABELS "lammps;dem;io" PASS_REGULAR_EXPRESSION "read_data agrees")

@@ -1,6 +1,7 @@
 // madem-dem: the DEM runner.
 //   madem-dem prepare RUN.yaml [--check]   packing preparation → packing HDF5
 //   madem-dem indent  RUN.yaml [--check]   nanoindentation → load curve, energies, bond events
+//   madem-dem export  RUN.yaml [--check]   a packing → LAMMPS data file / extended XYZ
 #include <CLI/CLI.hpp>
 #include <omp.h>
 
@@ -22,7 +23,8 @@ int main(int argc, char** argv) {
     int (*run)(const dem::RunConfig&, const dem::ProtocolOptions&);
   };
   const Sub subs[] = {{"prepare", "prepare a packing: insertion, compaction, relaxation", dem::run_prepare},
-                      {"indent", "indent a packing with a spherical indenter", dem::run_indent}};
+                      {"indent", "indent a packing with a spherical indenter", dem::run_indent},
+                      {"export", "export a packing to a LAMMPS data file and/or extended XYZ", dem::run_export}};
   std::vector<CLI::App*> apps;
   for (const Sub& s : subs) {
     CLI::App* a = app.add_subcommand(s.name, s.help);
@@ -30,7 +32,9 @@ int main(int argc, char** argv) {
     a->add_flag("--check", check, "validate the configuration (and the files it names) without running");
     a->add_flag("--quiet", quiet, "no progress lines");
     a->add_option("-o,--output", output_override,
-                  std::string("override ") + (std::string(s.name) == "prepare" ? "prepare.output" : "indent.output_dir") +
+                  std::string("override ") +
+                      (std::string(s.name) == "prepare" ? "prepare.output"
+                                                        : std::string(s.name) == "indent" ? "indent.output_dir" : "export.lammps_data") +
                       " (relative to the working directory)");
     a->footer("Configuration keys:\n" + config::describe(dem::run_schema(s.name), 2));
     apps.push_back(a);
@@ -41,7 +45,8 @@ int main(int argc, char** argv) {
     try {
       dem::RunConfig rc = dem::load_run_config(config_path, subs[k].name);
       if (!output_override.empty()) {
-        const char* key = std::string(subs[k].name) == "prepare" ? "output" : "output_dir";
+        const std::string name = subs[k].name;
+        const char* key = name == "prepare" ? "output" : name == "indent" ? "output_dir" : "lammps_data";
         rc.root[subs[k].name][key] = std::filesystem::absolute(output_override).string();
       }
       if (check) {

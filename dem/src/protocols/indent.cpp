@@ -91,7 +91,7 @@ void check_protocol_inputs(const RunConfig& rc, const std::string& key) {
     fs::path p(f);
     return (p.is_relative() ? fs::path(rc.file).parent_path() / p : p).lexically_normal();
   };
-  if (key == "indent") {
+  if (key == "indent" || key == "export") {
     (void)read_packing(resolve(config::string(c, "packing")).string(), rc.particle_density);
   } else if (key == "prepare") {
     const fs::path out = resolve(config::string(c, "output"));

@@ -54,11 +54,21 @@ const Schema& indent_schema() {
   return s;
 }
 
+const Schema& export_schema() {
+  static const Schema s{"export",
+                        {required_string("packing", "packing file to export"),
+                         optional_string("lammps_data", "", "LAMMPS data file (atom_style sphere, units nano)"),
+                         optional_string("xyz", "", "extended XYZ file"),
+                         optional_real("top_margin_nm", 20.0, 0.0, 1e6, "free space above the film in the box")}};
+  return s;
+}
+
 }  // namespace
 
 const config::Schema& protocol_schema(const std::string& key) {
   static const std::map<std::string, const Schema*> registry{{"prepare", &prepare_schema()},
-                                                             {"indent", &indent_schema()}};
+                                                             {"indent", &indent_schema()},
+                                                             {"export", &export_schema()}};
   const auto it = registry.find(key);
   if (it == registry.end()) throw std::invalid_argument("unknown protocol '" + key + "'");
   return *it->second;

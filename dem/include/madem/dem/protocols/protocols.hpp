@@ -16,6 +16,9 @@ int run_prepare(const RunConfig& rc, const ProtocolOptions& opt);
 /// `indent`: indentation cycles at one location; writes load curve, energy budget and bond events.
 int run_indent(const RunConfig& rc, const ProtocolOptions& opt);
 
+/// `export`: a packing to a LAMMPS data file (atom_style sphere) and/or extended XYZ.
+int run_export(const RunConfig& rc, const ProtocolOptions& opt);
+
 /// Checks the files a protocol section names (packing readable, output directory usable)
 /// without running: what `--check` adds to the schema validation. Throws with file names.
 void check_protocol_inputs(const RunConfig& rc, const std::string& protocol_key);

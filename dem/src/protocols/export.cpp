@@ -1,0 +1,84 @@
+// `export`: a packing to a LAMMPS data file (atom_style sphere; LAMMPS "nano" units are ours)
+// and to extended XYZ (OVITO, ASE), with ids, radii, velocities and spins.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "madem/dem/io/packing_io.hpp"
+#include "madem/dem/protocols/protocols.hpp"
+#include "madem/error.hpp"
+#include "madem/units.hpp"
+
+namespace madem::dem {
+namespace {
+namespace fs = std::filesystem;
+
+void write_atomic(const fs::path& path, const std::string& text) {
+  const std::string tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << text;
+    if (!out) throw Error(path.string() + ": cannot write");
+  }
+  fs::rename(tmp, path);
+}
+}  // namespace
+
+int run_export(const RunConfig& rc, const ProtocolOptions&) {
+  const YAML::Node& c = rc.root["export"];
+  auto resolve = [&](const std::string& f) {
+    fs::path p(f);
+    return (p.is_relative() ? fs::path(rc.file).parent_path() / p : p).lexically_normal();
+  };
+  const PackingFile pf = read_packing(resolve(config::string(c, "packing")).string(), rc.particle_density);
+  const Particles& p = pf.particles;
+  double z_lo = pf.substrate_height_nm, z_hi = pf.substrate_height_nm;
+  for (std::size_t k = 0; k < p.size(); ++k) z_hi = std::max(z_hi, p.position_nm[k].z() + p.radius_nm[k]);
+  z_hi += config::real(c, "top_margin_nm");
+  char line[512];
+  const std::string data_file = config::string(c, "lammps_data");
+  if (!data_file.empty()) {
+    std::string t = "LAMMPS data file from madem-dem export (atom_style sphere, units nano); packing " +
+                    config::string(c, "packing") + "\n\n";
+    std::snprintf(line, sizeof line, "%zu atoms\n1 atom types\n\n0 %.17g xlo xhi\n0 %.17g ylo yhi\n%.17g %.17g zlo zhi\n\nAtoms # sphere\n\n",
+                  p.size(), pf.box.length_x_nm, pf.box.length_y_nm, z_lo, z_hi);
+    t += line;
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      const Vec3& x = p.position_nm[k];
+      std::snprintf(line, sizeof line, "%lld 1 %.17g %.17g %.17g %.17g %.17g %d %d 0\n", static_cast<long long>(p.id[k]),
+                    2.0 * p.radius_nm[k], rc.particle_density, x.x(), x.y(), x.z(), p.image[k].x(), p.image[k].y());
+      t += line;
+    }
+    t += "\nVelocities\n\n";
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      const Vec3& v = p.velocity[k];
+      const Vec3& w = p.angular_velocity[k];
+      std::snprintf(line, sizeof line, "%lld %.17g %.17g %.17g %.17g %.17g %.17g\n", static_cast<long long>(p.id[k]),
+                    v.x(), v.y(), v.z(), w.x(), w.y(), w.z());
+      t += line;
+    }
+    write_atomic(resolve(data_file), t);
+    std::printf("wrote %s\n", resolve(data_file).string().c_str());
+  }
+  const std::string xyz_file = config::string(c, "xyz");
+  if (!xyz_file.empty()) {
+    std::snprintf(line, sizeof line,
+                  "%zu\nLattice=\"%.17g 0 0 0 %.17g 0 0 0 %.17g\" Origin=\"0 0 %.17g\" pbc=\"T T F\" "
+                  "Properties=id:I:1:radius:R:1:pos:R:3:velo:R:3:omega:R:3 units=\"nm ns\"\n",
+                  p.size(), pf.box.length_x_nm, pf.box.length_y_nm, z_hi - z_lo, z_lo);
+    std::string t = line;
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      const Vec3 &x = p.position_nm[k], &v = p.velocity[k], &w = p.angular_velocity[k];
+      std::snprintf(line, sizeof line, "%lld %.10g %.10g %.10g %.10g %.10g %.10g %.10g %.10g %.10g %.10g\n",
+                    static_cast<long long>(p.id[k]), p.radius_nm[k], x.x(), x.y(), x.z(), v.x(), v.y(), v.z(), w.x(),
+                    w.y(), w.z());
+      t += line;
+    }
+    write_atomic(resolve(xyz_file), t);
+    std::printf("wrote %s\n", resolve(xyz_file).string().c_str());
+  }
+  if (data_file.empty() && xyz_file.empty()) throw Error(rc.file + ": export: give lammps_data and/or xyz");
+  return 0;
+}
+
+}  // namespace madem::dem
