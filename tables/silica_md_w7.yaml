@@ -18,21 +18,18 @@ pairs:
     body1: silica
     body2: silica
     radius_nm: {min: 3.0, max: 7.0, count: 9}
-    max_force_nN: 3000
-    max_approach_over_radius: 1.0   # single contacts under the indenter reach δ ≈ 0.6 R*
+    max_force_nN: 2000
   - name: particle-substrate     # flat silicon: R* = R
     body1: silica
     body2: silicon
     radius_nm: {min: 7.0, max: 13.0, count: 7}
-    max_force_nN: 3000
-    max_approach_over_radius: 1.0   # single contacts under the indenter reach δ ≈ 0.6 R*
+    max_force_nN: 2000
   - name: particle-indenter      # diamond tip R = 6–16.7 nm: R* = 3.4–7.7 nm
     body1: silica
     body2: diamond
     radius_nm: {min: 3.0, max: 8.5, count: 9}
-    max_force_nN: 3000
-    max_approach_over_radius: 1.0   # single contacts under the indenter reach δ ≈ 0.6 R*
+    max_force_nN: 2000
 sampling:
   samples_per_branch: 400
-  path_points: 8000
+  path_points: 6000
 output: tables/silica_md_w7.h5

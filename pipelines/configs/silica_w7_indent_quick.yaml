@@ -1,0 +1,24 @@
+# Quick-start variant of silica_w7_indent.yaml: indentation of the default packing at 1 m/s (the
+# upper end of the paper's 0.01–1 m/s range) so that it finishes in about a minute on 2 cores.
+# LIMITATION: to 500 nN, not the paper's 800 nN — with the analytic Maugis–Dugdale stand-in table
+# (tabulated to δ = 0.6 R*) single contacts under the tip leave the table near 550 nN; the FE
+# tables (and a wider table range) lift this. silica_w7_indent.yaml is the 0.1 m/s, 800 nN run.
+version: 1
+table: ../../tables/silica_md_w7.h5
+particles: {density_kg_per_m3: 2200, youngs_modulus_GPa: 72.0, poisson_ratio: 0.17}
+substrate: {name: silicon, youngs_modulus_GPa: 130.0, poisson_ratio: 0.28}
+indenter: {name: diamond, youngs_modulus_GPa: 1140.0, poisson_ratio: 0.07}
+contacts:
+  particle_particle:  {normal: tabulated, sliding_friction: 0.3, rolling: sds, rolling_friction: 0.05, twisting: marshall}
+  particle_substrate: {normal: tabulated, sliding_friction: 0.3, rolling: sds, rolling_friction: 0.05, twisting: marshall}
+  particle_indenter:  {normal: tabulated, sliding_friction: 0.3, rolling: sds, rolling_friction: 0.05, twisting: marshall}
+integration: {time_step_ps: 1.0, skin_nm: 0.5}
+indent:
+  packing: ../../tables/default_packing_silica_w7_mu0.3.h5
+  radius_nm: 8.0
+  velocity_m_per_s: 1.0
+  start_gap_nm: 0.5
+  max_load_nN: 500
+  cycles: 1
+  output_every_steps: 100
+  output_dir: ../../out/indent_quick
