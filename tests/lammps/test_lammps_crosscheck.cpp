@@ -113,7 +113,7 @@ Deviation compare(const std::vector<Frame>& frames) {
   for (std::size_t n = 1; n < frames.size(); ++n) {
     const Frame& fr = frames[n];
     const ContactGeometry g = make_contact_geometry(fr.x[0] - fr.x[1], fr.v[0], fr.v[1], fr.omega[0], fr.omega[1], R, R,
-                                                    mass, mass);
+                                                    mass, mass, /*lammps_slip=*/true);
     const ContactResult r = model.evaluate(g, h, dt);
     if (r.in_contact) ++d.contact_frames;
     if (r.slipping) ++d.slip_frames;

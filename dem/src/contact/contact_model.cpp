@@ -17,7 +17,20 @@ ContactResult ContactModel::evaluate(const ContactGeometry& g, ContactHistory& h
   r.event = n.event;
   r.in_contact = n.in_contact;
   r.stored_normal = n.stored_energy_aJ;
-  r.dissipated_hysteresis = n.hysteresis_loss_aJ;
+  // A bond event is a force discontinuity crossed within one step: book as dissipated the work
+  // the elastic normal force did over that step (trapezoidal, as the integrator applies it)
+  // minus the change of stored energy, rather than the law's nominal Π_before − Π_after, which
+  // differs from it by ~ΔF·Δδ/2. Smooth steps book nothing.
+  if (n.event != BondEvent::none && h.has_previous) {
+    const double work = 0.5 * (h.previous_normal_force_nN + n.force_nN) * (g.approach_nm - h.previous_approach_nm);
+    r.dissipated_hysteresis = work - (n.stored_energy_aJ - h.previous_normal_energy_aJ);
+  } else {
+    r.dissipated_hysteresis = n.hysteresis_loss_aJ;
+  }
+  h.has_previous = true;
+  h.previous_approach_nm = g.approach_nm;
+  h.previous_normal_force_nN = n.force_nN;
+  h.previous_normal_energy_aJ = n.stored_energy_aJ;
 
   // Viscoelastic normal damping, only in contact.
   const double eta_n = n.in_contact ? spec_.normal_damping_coefficient * g.effective_mass_ag * n.contact_radius_nm : 0.0;

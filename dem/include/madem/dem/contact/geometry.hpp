@@ -22,9 +22,13 @@ struct ContactGeometry {
 };
 
 /// Body j may be a wall: radius_j = ∞ (plane) or a rigid sphere; mass_j = ∞ for walls.
+/// `lammps_slip`: slip velocity with the full radii, v_t − (Ri ωi + Rj ωj) × n, as LAMMPS does,
+/// while torques use the lever arms ℓ = R − δ/2 — not work-consistent (the tangential force's
+/// power on the particles is F_t·[v_t − (ℓi ωi + ℓj ωj) × n]). Default: the lever arms in both,
+/// so the friction springs' energy bookkeeping matches the work done on the particles.
 inline ContactGeometry make_contact_geometry(const Vec3& d_ij, const Vec3& v_i, const Vec3& v_j, const Vec3& w_i,
                                              const Vec3& w_j, double radius_i, double radius_j, double mass_i,
-                                             double mass_j) {
+                                             double mass_j, bool lammps_slip = false) {
   ContactGeometry g;
   const double dist = d_ij.norm();
   g.normal = d_ij / dist;
@@ -35,14 +39,15 @@ inline ContactGeometry make_contact_geometry(const Vec3& d_ij, const Vec3& v_i, 
   const Vec3 v_rel = v_i - v_j;
   g.normal_velocity = v_rel.dot(g.normal);
   const Vec3 v_t = v_rel - g.normal_velocity * g.normal;
-  const double rj = plane ? 0.0 : radius_j;
-  g.slip_velocity = v_t - (radius_i * w_i + rj * w_j).cross(g.normal);
+  // lever arms (LAMMPS): R − δ/2 for pairs, R for walls
+  g.lever_i_nm = plane || std::isinf(mass_j) ? radius_i : radius_i - 0.5 * g.approach_nm;
+  g.lever_j_nm = plane ? 0.0 : radius_j - 0.5 * g.approach_nm;
+  const double arm_i = lammps_slip ? radius_i : g.lever_i_nm;
+  const double arm_j = plane ? 0.0 : (lammps_slip ? radius_j : g.lever_j_nm);
+  g.slip_velocity = v_t - (arm_i * w_i + arm_j * w_j).cross(g.normal);
   const Vec3 rel_rot = w_i - w_j;
   g.rolling_velocity = g.radius_nm * rel_rot.cross(g.normal);
   g.twist_rate = rel_rot.dot(g.normal);
-  // LAMMPS: lever arm R − δ/2 for pairs, R for walls
-  g.lever_i_nm = plane || std::isinf(mass_j) ? radius_i : radius_i - 0.5 * g.approach_nm;
-  g.lever_j_nm = plane ? 0.0 : radius_j - 0.5 * g.approach_nm;
   return g;
 }
 
@@ -55,6 +60,9 @@ struct ContactHistory {
   Vec3 rolling_displacement = Vec3::Zero();
   double twist_angle = 0.0;
   double stored_sliding = 0.0, stored_rolling = 0.0, stored_twisting = 0.0;  // aJ
+  // last evaluation of the elastic normal force (work across bond events)
+  bool has_previous = false;
+  double previous_approach_nm = 0.0, previous_normal_force_nN = 0.0, previous_normal_energy_aJ = 0.0;
   /// Anything a law must still see (a bond or loaded springs), even beyond the range.
   bool has_state() const {
     return bonded || stored_sliding != 0.0 || stored_rolling != 0.0 || stored_twisting != 0.0;
