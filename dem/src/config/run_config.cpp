@@ -104,6 +104,12 @@ ContactModelSpec contact_spec(Document& doc, const YAML::Node& n, const std::str
 
 }  // namespace
 
+std::string resolve_config_path(const std::string& config_file, const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path p(path);
+  return (p.is_relative() ? fs::path(config_file).parent_path() / p : p).lexically_normal().string();
+}
+
 const config::Schema& run_schema(const std::string& protocol_key) {
   static std::map<std::string, Schema> cache;
   auto it = cache.find(protocol_key);
@@ -142,10 +148,7 @@ RunConfig load_run_config(const std::string& path, const std::string& protocol_k
   rc.indenter_material = material(r["indenter"]);
   const std::string table = config::string(r, "table");
   if (!table.empty()) {
-    namespace fs = std::filesystem;
-    fs::path tp(table);
-    if (tp.is_relative()) tp = fs::path(path).parent_path() / tp;
-    rc.table_file = tp.lexically_normal().string();
+    rc.table_file = resolve_config_path(path, table);
     try {
       rc.table = std::make_shared<const table::TableInterpolator>(table::read_table(rc.table_file), rc.table_file);
     } catch (const TableError& e) {

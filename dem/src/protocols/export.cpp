@@ -8,27 +8,21 @@
 #include "madem/dem/protocols/protocols.hpp"
 #include "madem/error.hpp"
 #include "madem/units.hpp"
+#include "output_file.hpp"
 
 namespace madem::dem {
 namespace {
 namespace fs = std::filesystem;
 
-void write_atomic(const fs::path& path, const std::string& text) {
-  const std::string tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << text;
-    if (!out) throw Error(path.string() + ": cannot write");
-  }
-  fs::rename(tmp, path);
-}
 }  // namespace
 
 int run_export(const RunConfig& rc, const ProtocolOptions&) {
   const YAML::Node& c = rc.root["export"];
-  auto resolve = [&](const std::string& f) {
-    fs::path p(f);
-    return (p.is_relative() ? fs::path(rc.file).parent_path() / p : p).lexically_normal();
+  auto resolve = [&](const std::string& f) { return fs::path(resolve_config_path(rc.file, f)); };
+  auto write_atomic = [](const fs::path& path, const std::string& text) {
+    OutputFile out(path);
+    out.stream() << text;
+    out.commit();
   };
   const PackingFile pf = read_packing(resolve(config::string(c, "packing")).string(), rc.particle_density);
   const Particles& p = pf.particles;

@@ -17,38 +17,12 @@
 #include "madem/dem/io/packing_io.hpp"
 #include "madem/dem/protocols/protocols.hpp"
 #include "madem/error.hpp"
+#include "output_file.hpp"
 #include "progress.hpp"
 
 namespace madem::dem {
 namespace {
 namespace fs = std::filesystem;
-
-// A file written as <name>.tmp and renamed into place by commit(): no half-written outputs.
-class OutputFile {
- public:
-  explicit OutputFile(const fs::path& path) : path_(path), tmp_(path.string() + ".tmp"), out_(tmp_) {
-    if (!out_) throw Error(path.string() + ": cannot write output file");
-    out_.precision(10);
-  }
-  std::ofstream& stream() { return out_; }
-  void commit() {
-    out_.close();
-    if (!out_) throw Error(path_.string() + ": write failed");
-    fs::rename(tmp_, path_);
-  }
-  ~OutputFile() {
-    if (out_.is_open()) {
-      out_.close();
-      std::error_code ec;
-      fs::remove(tmp_, ec);
-    }
-  }
-
- private:
-  fs::path path_;
-  std::string tmp_;
-  std::ofstream out_;
-};
 
 // Surface particle nearest to (x, y): exposed from above (no other particle overlaps the
 // vertical column over its centre), then the smallest lateral distance.
@@ -87,14 +61,10 @@ bool indenter_in_contact(const Engine& e) {
 
 void check_protocol_inputs(const RunConfig& rc, const std::string& key) {
   const YAML::Node& c = rc.root[key];
-  auto resolve = [&](const std::string& f) {
-    fs::path p(f);
-    return (p.is_relative() ? fs::path(rc.file).parent_path() / p : p).lexically_normal();
-  };
   if (key == "indent" || key == "export") {
-    (void)read_packing(resolve(config::string(c, "packing")).string(), rc.particle_density);
+    (void)read_packing(resolve_config_path(rc.file, config::string(c, "packing")), rc.particle_density);
   } else if (key == "prepare") {
-    const fs::path out = resolve(config::string(c, "output"));
+    const fs::path out = resolve_config_path(rc.file, config::string(c, "output"));
     if (!out.parent_path().empty() && !fs::is_directory(out.parent_path()))
       throw Error(rc.file + ": prepare.output: directory '" + out.parent_path().string() + "' does not exist");
   }
@@ -102,11 +72,9 @@ void check_protocol_inputs(const RunConfig& rc, const std::string& key) {
 
 int run_indent(const RunConfig& rc, const ProtocolOptions& opt) {
   const YAML::Node& c = rc.root["indent"];
-  fs::path packing_path(config::string(c, "packing"));
-  if (packing_path.is_relative()) packing_path = fs::path(rc.file).parent_path() / packing_path;
-  fs::path out_dir(config::string(c, "output_dir"));
-  if (out_dir.is_relative()) out_dir = fs::path(rc.file).parent_path() / out_dir;
-  const PackingFile pf = read_packing(packing_path.lexically_normal().string(), rc.particle_density);
+  const fs::path packing_path = resolve_config_path(rc.file, config::string(c, "packing"));
+  const fs::path out_dir = resolve_config_path(rc.file, config::string(c, "output_dir"));
+  const PackingFile pf = read_packing(packing_path.string(), rc.particle_density);
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec || !fs::is_directory(out_dir)) throw Error(out_dir.string() + ": cannot create output directory");

@@ -136,8 +136,7 @@ PackingStatistics packing_statistics(const Engine& e, double substrate_height) {
 int run_prepare(const RunConfig& rc, const ProtocolOptions& opt) {
   const YAML::Node& c = rc.root["prepare"];
   namespace fs = std::filesystem;
-  fs::path out(config::string(c, "output"));
-  if (out.is_relative()) out = fs::path(rc.file).parent_path() / out;
+  const fs::path out = resolve_config_path(rc.file, config::string(c, "output"));
   if (!out.parent_path().empty() && !fs::is_directory(out.parent_path()))
     throw Error(rc.file + ": prepare.output: directory '" + out.parent_path().string() + "' does not exist");
   const double substrate = 0.0;

@@ -26,6 +26,9 @@ struct RunConfig {
   YAML::Node root;                   // validated tree, for protocol sections
 };
 
+/// A path from a configuration file: relative paths are relative to that file's directory.
+std::string resolve_config_path(const std::string& config_file, const std::string& path);
+
 /// Schema of one protocol section (registry in protocols/protocol_schemas.cpp).
 const config::Schema& protocol_schema(const std::string& protocol_key);
 
