@@ -42,10 +42,12 @@ class TabulatedNormal final : public NormalLaw {
     r.force_nN = t.force_nN;
     r.stiffness_nN_per_nm = t.stiffness_nN_per_nm;
     r.stored_energy_aJ = t.energy_aJ;
-    r.contact_radius_nm = bonded ? t.contact_radius_nm : 0.0;
-    r.pull_off_force_nN = pair_->pull_off_force_nN(c);
-    r.zero_load_contact_radius_nm = pair_->zero_load_contact_radius_nm(c);
     r.in_contact = bonded;
+    if (bonded) {  // friction inputs, needed only in contact
+      r.contact_radius_nm = t.contact_radius_nm;
+      r.pull_off_force_nN = pair_->pull_off_force_nN(c);
+      r.zero_load_contact_radius_nm = pair_->zero_load_contact_radius_nm(c);
+    }
     return r;
   }
   double interaction_range_nm(double R) const override { return -pair_->cutoff_approach_nm(R); }
