@@ -15,6 +15,13 @@ function(madem_add_gtest)
   if(NOT T_THREADS)
     set(T_THREADS 1)
   endif()
+  # A test that runs n threads claims n of ctest's -j slots (PROCESSORS), so two OpenMP tests
+  # never share the cores: oversubscribed spinning barriers made a 0.5 s test take minutes.
+  # Every variant claims the largest count because the tests themselves may switch threads.
+  # Passive waiting: a test machine's cores may be shared; idle threads sleep instead of spin.
+  list(SORT T_THREADS COMPARE NATURAL ORDER DESCENDING)
+  list(GET T_THREADS 0 max_threads)
+  list(SORT T_THREADS COMPARE NATURAL)
   foreach(n ${T_THREADS})
     set(test_name ${T_NAME})
     list(LENGTH T_THREADS n_thread_variants)
@@ -23,6 +30,7 @@ function(madem_add_gtest)
     endif()
     add_test(NAME ${test_name} COMMAND ${T_WRAPPER} $<TARGET_FILE:${T_NAME}>)
     set_tests_properties(${test_name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
-      ENVIRONMENT "OMP_NUM_THREADS=${n}" WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+      ENVIRONMENT "OMP_NUM_THREADS=${n};OMP_WAIT_POLICY=PASSIVE" WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
+      PROCESSORS ${max_threads})
   endforeach()
 endfunction()

@@ -86,3 +86,13 @@ add_test(NAME lammps.read_data_export
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps/ensure_lammps.sh ${CMAKE_CURRENT_SOURCE_DIR}/lammps/check_read_data.sh
                  $<TARGET_FILE:madem-dem> ${dembad}/small_export.yaml ${CMAKE_CURRENT_BINARY_DIR}/lammps_export)
 set_tests_properties(lammps.read_data_export PROPERTIES LABELS "lammps;dem;io" PASS_REGULAR_EXPRESSION "read_data agrees")
+
+# Tests that do not choose a thread count run on one thread, so that ctest -j never
+# oversubscribes the cores with OpenMP teams (see madem_add_gtest).
+get_property(all_tests DIRECTORY PROPERTY TESTS)
+foreach(t ${all_tests})
+  get_test_property(${t} ENVIRONMENT env)
+  if(NOT env)
+    set_tests_properties(${t} PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
+  endif()
+endforeach()

@@ -13,6 +13,12 @@ namespace madem::dem {
 namespace {
 constexpr double inf = std::numeric_limits<double>::infinity();
 
+// Loops shorter than these run on the calling thread: forking a team costs microseconds,
+// more than a few hundred contact evaluations or tens of thousands of kicks. The results
+// do not depend on it (every loop writes its own slots; sums go through block_sum).
+constexpr std::ptrdiff_t heavy_parallel_min = 256;
+constexpr std::ptrdiff_t light_parallel_min = 32768;
+
 // Exceptions may not leave an OpenMP region: keep the one of the lowest index (so the
 // message does not depend on the thread count) and rethrow after the loop.
 class FirstError {
@@ -53,7 +59,7 @@ T block_sum(std::size_t n, F&& f) {
   constexpr std::size_t block = 1024;
   const std::size_t n_blocks = (n + block - 1) / block;
   std::vector<T> partial(n_blocks, T{});
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (static_cast<std::ptrdiff_t>(n) > light_parallel_min)
   for (std::ptrdiff_t b = 0; b < static_cast<std::ptrdiff_t>(n_blocks); ++b) {
     const std::size_t lo = static_cast<std::size_t>(b) * block, hi = std::min(n, lo + block);
     for (std::size_t k = lo; k < hi; ++k) partial[static_cast<std::size_t>(b)] += f(k);
@@ -257,7 +263,7 @@ void Engine::compute_forces() {
   // 1. every listed pair once, into its own slot
   FirstError pair_error, wall_error;
   const double range = neighbors_.range_nm();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n_pairs > heavy_parallel_min)
   for (std::ptrdiff_t q = 0; q < n_pairs; ++q) try {
     const std::uint32_t i = pairs[q].i, j = pairs[q].j;
     const Vec3 d = box_.separation(p_.position_nm[i], p_.position_nm[j]);
@@ -288,7 +294,7 @@ void Engine::compute_forces() {
       out = w.model->evaluate(g, h, dt);
     }
   };
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > heavy_parallel_min)
   for (std::ptrdiff_t k = 0; k < n; ++k) try {
     ContactResult* slot = &wall_results_[n_walls * k];
     for (int w = 0; w < n_walls; ++w) slot[w] = ContactResult{};
@@ -314,7 +320,7 @@ void Engine::compute_forces() {
   //    body force and global damping
   const double gamma = settings_.viscous_damping_per_ns, alpha = settings_.cundall_damping;
   particle_damping_.resize(p_.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > heavy_parallel_min)
   for (std::ptrdiff_t k = 0; k < n; ++k) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     for (const std::uint32_t* q = neighbors_.incident_begin(k); q != neighbors_.incident_end(k); ++q) {
@@ -364,7 +370,7 @@ void Engine::compute_forces() {
   energy_.normal_stored = energy_.sliding_stored = energy_.rolling_stored = energy_.twisting_stored = 0.0;
   add_energy(energy_, block_sum<ContactEnergy>(pairs.size(), [&](std::size_t q) { return ContactEnergy::of(pair_results_[q]); }));
   add_energy(energy_, block_sum<ContactEnergy>(wall_results_.size(), [&](std::size_t q) { return ContactEnergy::of(wall_results_[q]); }));
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n_pairs > light_parallel_min)
   for (std::ptrdiff_t q = 0; q < n_pairs; ++q) {
     const ContactResult& r = pair_results_[q];
     pair_forces_[q] = PairForce{r.normal_force_nN, r.sliding_force_nN, r.in_contact};
@@ -430,7 +436,7 @@ void Engine::step() {
   }
   const std::size_t n = p_.size();
   // half kick + drift
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (static_cast<std::ptrdiff_t>(n) > light_parallel_min)
   for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(n); ++k) {
     p_.velocity[k] += 0.5 * dt / p_.mass_ag[k] * p_.force_nN[k];
     p_.angular_velocity[k] += 0.5 * dt / p_.inertia[k] * p_.torque_aJ[k];
@@ -439,7 +445,7 @@ void Engine::step() {
     energy_.body_force_work += block_sum<double>(n, [&](std::size_t k) {
       return p_.mass_ag[k] * settings_.body_acceleration.dot(dt * p_.velocity[k]);
     });
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (static_cast<std::ptrdiff_t>(n) > light_parallel_min)
   for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(n); ++k) {
     p_.position_nm[k] += dt * p_.velocity[k];
     box_.wrap(p_.position_nm[k], p_.image[k]);
@@ -461,7 +467,7 @@ void Engine::step() {
   if (indenter_)  // work done by the indenter on the particles, trapezoidal in time
     energy_.indenter_work -= 0.5 * (f_ind_old + indenter_->force_on_indenter_nN).dot(dt * indenter_->velocity);
   if (top_wall_) energy_.wall_work -= 0.5 * (f_top_old + top_wall_->force_on_wall_z_nN) * dt * top_wall_->velocity_z;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (static_cast<std::ptrdiff_t>(n) > light_parallel_min)
   for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(n); ++k) {
     p_.velocity[k] += 0.5 * dt / p_.mass_ag[k] * p_.force_nN[k];
     p_.angular_velocity[k] += 0.5 * dt / p_.inertia[k] * p_.torque_aJ[k];

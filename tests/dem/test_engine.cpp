@@ -216,9 +216,10 @@ TEST(Engine, BitwiseIdenticalAtOneAndTwoThreads) {
     e.run(600);
     return std::make_pair(e.particles(), e.energy());
   };
+  const int threads_before = omp_get_max_threads();
   const auto [a, ea] = run(1);
   const auto [b, eb] = run(2);
-  omp_set_num_threads(omp_get_num_procs());
+  omp_set_num_threads(threads_before);  // the later tests keep this variant's thread count
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t k = 0; k < a.size(); ++k) {
     ASSERT_EQ(std::memcmp(a.position_nm[k].data(), b.position_nm[k].data(), sizeof(double) * 3), 0) << k;

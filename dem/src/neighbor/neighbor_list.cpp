@@ -104,7 +104,7 @@ bool NeighborList::needs_rebuild(const Particles& p, const Box& box) const {
   if (position_at_build_.size() != p.size()) return true;
   const double limit = 0.25 * skin_ * skin_;  // (skin/2)²
   bool moved = false;
-#pragma omp parallel for schedule(static) reduction(|| : moved)
+#pragma omp parallel for schedule(static) reduction(|| : moved) if (p.size() > 32768)
   for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(p.size()); ++k)
     moved = moved || box.separation(p.position_nm[k], position_at_build_[k]).squaredNorm() > limit;
   return moved;
