@@ -37,8 +37,17 @@ target_compile_definitions(madem_shared_fe PRIVATE
   MADEM_VERSION_STRING="${MADEM_VERSION}" MADEM_GIT_COMMIT_STRING="${MADEM_GIT_COMMIT}")
 deal_ii_setup_target(madem_shared_fe)
 
-add_library(madem_fe INTERFACE)
-target_include_directories(madem_fe INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# The FE calibrator: mesh, axisymmetric Neo-Hookean + Sauer–Li problem, path following, tables.
+add_library(madem_fe STATIC src/sphere_mesh.cc src/sphere_plane_contact.cc src/path_following.cc src/calibration.cc)
+target_include_directories(madem_fe PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(madem_fe madem_shared_fe)
+target_compile_options(madem_fe PRIVATE -Wall -Wextra)
+deal_ii_setup_target(madem_fe)
+
+add_executable(fe_contact apps/fe_contact.cc)
+target_link_libraries(fe_contact madem_fe madem_shared_fe)
+target_compile_options(fe_contact PRIVATE -Wall -Wextra)
+deal_ii_setup_target(fe_contact)
 
 # Tests (GoogleTest), labelled like the top-level ones.
 function(fe_test name)

@@ -1,0 +1,99 @@
+// fe_contact: Sauer–Li finite-element contact tables for the DEM.
+//   fe_contact run SPEC.yaml [-o OUT.h5] [--paths DIR] [--quiet]
+//   fe_contact check SPEC.yaml
+// For each pair and radius: graded axisymmetric hemisphere, Neo-Hookean, LJ body force,
+// equilibrium path through jump-in and pull-off, both branches into one HDF5 table.
+#include <deal.II/base/mpi.h>
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <unistd.h>
+
+#include "madem/config/schema.hpp"
+#include "madem/table/table_io.hpp"
+#include "madem_fe/calibration.h"
+
+namespace {
+using namespace madem;
+
+void write_path_csv(const std::string& path, const fe::PathRecord& rec) {
+  std::ofstream f(path);
+  if (!f) throw Error("cannot write " + path);
+  f << "approach_nm,body_force_nN,reaction_nN,contact_radius_nm,min_gap_nm,pole_displacement_nm,"
+       "equator_displacement_nm,elastic_energy_aJ,interaction_energy_aJ,max_green_strain\n";
+  f.precision(12);
+  for (const auto& s : rec.states)
+    f << s.approach_nm << ',' << s.body_force_nN << ',' << s.reaction_nN << ',' << s.contact_radius_nm << ','
+      << s.min_gap_nm << ',' << s.pole_displacement_nm << ',' << s.equator_displacement_nm << ','
+      << s.elastic_energy_aJ << ',' << s.interaction_energy_aJ << ',' << s.max_green_strain << '\n';
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  CLI::App app{"fe_contact: finite-element (Sauer-Li) adhesive contact tables in the MADEM HDF5 format"};
+  app.require_subcommand(1);
+  std::string spec_path, out_path, paths_dir;
+  bool quiet = false;
+  auto* run = app.add_subcommand("run", "compute the table of a YAML specification");
+  run->add_option("spec", spec_path, "YAML specification")->required();
+  run->add_option("-o,--output", out_path, "output HDF5 file (default: the spec's 'output' key)");
+  run->add_option("--paths", paths_dir, "also write each radius' full equilibrium path as CSV into this directory");
+  run->add_flag("-q,--quiet", quiet, "no progress output");
+  auto* check = app.add_subcommand("check", "validate a YAML specification without computing");
+  check->add_option("spec", spec_path, "YAML specification")->required();
+  app.footer("Specification keys:\n" + config::describe(fe::fe_calibration_schema(), 2));
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    if (dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1)
+      throw Error("fe_contact runs serially (one process); distribute families over processes with the pipelines");
+    config::Document doc = config::Document::load_file(spec_path, fe::fe_calibration_schema());
+    fe::FeCalibrationSpec spec = fe::fe_calibration_spec_from(doc);
+    if (*check) {
+      std::size_t n = 0;
+      for (const auto& p : spec.pairs) n += p.radii_nm.size();
+      std::printf("%s: valid (%zu pairs, %zu radii)\n", spec_path.c_str(), spec.pairs.size(), n);
+      return 0;
+    }
+    if (!out_path.empty()) spec.output = out_path;
+    if (spec.output.empty()) throw Error(spec_path + ": no output file (key 'output' or -o)");
+    {  // fail before hours of work if the output cannot be written
+      const auto dir = std::filesystem::absolute(spec.output).parent_path();
+      if (!std::filesystem::is_directory(dir) || access(dir.c_str(), W_OK) != 0)
+        throw Error("output directory " + dir.string() + " does not exist or is not writable");
+    }
+    if (!paths_dir.empty()) std::filesystem::create_directories(paths_dir);
+    const bool tty = isatty(fileno(stderr));
+    auto progress = [&](const std::string& pair, double R, const fe::ContactState& st, unsigned step) {
+      if (quiet) return;
+      if (tty || step % 25 == 0)
+          std::fprintf(stderr, "%s%s R*=%.4g nm step %4u: delta %+.4f nm, F %+.4g nN, a %.3f nm%s", tty ? "\r" : "",
+                       pair.c_str(), R, step, st.approach_nm, st.body_force_nN, st.contact_radius_nm, tty ? "   " : "\n");
+    };
+    auto done = [&](const std::string& pair, const fe::RadiusResult& r) {
+      if (!quiet) std::fprintf(stderr, "%s%s R*=%.4g nm: %s\n", tty ? "\n" : "", pair.c_str(), r.curves.radius_nm,
+                               r.curves.convergence_info.c_str());
+      if (!paths_dir.empty()) {
+        char name[256];
+        std::snprintf(name, sizeof name, "%s_R%.4f.csv", pair.c_str(), r.curves.radius_nm);
+        write_path_csv((std::filesystem::path(paths_dir) / name).string(), r.path);
+      }
+    };
+    const table::ContactTable t = fe::make_fe_table(spec, doc.resolved_yaml(), progress, done);
+    table::write_table(t, spec.output);
+    if (!quiet) std::fprintf(stderr, "wrote %s\n", spec.output.c_str());
+    return 0;
+  } catch (const config::ConfigError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fe_contact: error: %s\n", e.what());
+    return 1;
+  }
+}

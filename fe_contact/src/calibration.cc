@@ -1,0 +1,271 @@
+#include "madem_fe/calibration.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "madem/contact_theory/hertz.hpp"
+#include "madem/error.hpp"
+#include "madem/table/branch_builder.hpp"
+#include "madem/table/scales.hpp"
+#include "madem/table/table_io.hpp"
+#include "madem/units.hpp"
+
+namespace madem::fe {
+namespace ct = madem::contact_theory;
+using units::pi;
+
+const config::Schema& fe_calibration_schema() {
+  using namespace config;
+  static const Schema adhesion{"adhesion",
+                               {required_real("work_of_adhesion_mJ_per_m2", 0.0, 1e4, "reference work of adhesion w_ref", true),
+                                optional_real("work_of_adhesion_scale", 1.0, 0.0, 100.0, "w = scale × w_ref", true),
+                                optional_real("equilibrium_gap_nm", constants::default_equilibrium_gap_nm, 0.0, 10.0,
+                                              "LJ equilibrium gap z0 (r0 = 15^{1/6} z0)", true)}};
+  static const Schema material{"material",
+                               {required_real("youngs_modulus_GPa", 0.0, 1e5, "Young's modulus E", true),
+                                required_real("poisson_ratio", -1.0, 0.5, "Poisson's ratio ν", true)}};
+  static const Schema radius_range{"radius range",
+                                   {required_real("min", 0.0, 1e4, "smallest effective radius R* [nm]", true),
+                                    required_real("max", 0.0, 1e4, "largest effective radius R* [nm]", true),
+                                    required_integer("count", 1, 1000, "number of radii, log-spaced")}};
+  static const Schema pair{"pair",
+                           {required_string("name", "pair name, e.g. particle-particle"),
+                            required_string("body1", "material name (key of 'materials')"),
+                            required_string("body2", "material name (key of 'materials'), or 'rigid'"),
+                            required_section("radius_nm", radius_range, "effective radii R* = R1R2/(R1+R2)"),
+                            optional_real("max_force_nN", 2000.0, 0.0, 1e7, "trace compression up to this load ...", true),
+                            optional_real("max_approach_over_radius", 0.3, 0.0, 0.8, "... or this approach/R*", true),
+                            optional_real("fe_poisson_ratio", -2.0, -2.0, 0.499,
+                                          "ν of the FE sphere (default: body1's); E_FE = E*(1−ν²)")}};
+  static const Schema mesh{"mesh",
+                           {optional_real("surface_element_over_z0", 0.33, 0.01, 5.0, "surface cell size / z0 in the contact zone", true),
+                            optional_real("fine_zone_factor", 1.5, 0.1, 10.0, "fine zone = factor × √(R δ_max) along the surface", true),
+                            optional_real("grading", 0.35, 0.05, 2.0, "cell size growth per unit distance from the fine zone", true),
+                            optional_integer("degree", 2, 1, 4, "polynomial degree of the elements")}};
+  static const Schema solver{"solver",
+                             {optional_real("path_control_kappa", 4.0, 0.0, 1e4, "κ in ℓ = s + κ u_pole"),
+                              optional_real("max_kappa", 256.0, 0.0, 1e6, "κ is doubled up to this when steps fail"),
+                              optional_real("step_arclength", 0.04, 1e-4, 1.0, "path step in (asinh δ/δ_s, asinh F/F_s)", true),
+                              optional_real("max_pole_step_over_z0", 0.1, 1e-3, 10.0, "path step at the pole / z0", true),
+                              optional_real("residual_tolerance", 1e-9, 1e-14, 1e-3, "Newton tolerance on ‖r‖ / πwR*", true),
+                              optional_integer("max_newton_iterations", 14, 2, 100, "Newton iterations per step"),
+                              optional_integer("max_steps", 6000, 10, 1000000, "path steps per radius"),
+                              optional_real("cutoff_force_fraction", 5e-4, 1e-8, 1e-3,
+                                            "start where the force is this fraction of πwR* (table cutoff ≤ 1e-3)", true)}};
+  static const Schema sampling{"sampling",
+                               {optional_integer("samples_per_branch", 400, 16, 100000, "samples stored per branch")}};
+  static const Schema root{"fe_contact specification",
+                           {required_integer("version", 1, 1, "input format version"),
+                            optional_string("description", "", "free text stored in the table"),
+                            required_section("adhesion", adhesion, "Sauer–Li LJ adhesion, given as (w, z0)"),
+                            required_section_map("materials", material, "elastic materials by name ('rigid' is predefined)"),
+                            required_section_list("pairs", pair, "material pairs to tabulate"),
+                            optional_section("mesh", mesh, "graded hemisphere mesh"),
+                            optional_section("solver", solver, "path following and Newton controls"),
+                            optional_section("sampling", sampling, "table resolution"),
+                            optional_string("output", "", "output HDF5 file (the command line may override)")}};
+  return root;
+}
+
+FeCalibrationSpec fe_calibration_spec_from(config::Document& doc) {
+  const YAML::Node& r = doc.root();
+  FeCalibrationSpec s;
+  s.description = config::string(r, "description");
+  s.output = config::string(r, "output");
+  const YAML::Node& a = r["adhesion"];
+  s.work_of_adhesion = config::real(a, "work_of_adhesion_mJ_per_m2") * units::mJ_per_m2 * config::real(a, "work_of_adhesion_scale");
+  s.equilibrium_gap_nm = config::real(a, "equilibrium_gap_nm");
+  const YAML::Node& m = r["mesh"];
+  s.mesh.surface_element_over_z0 = config::real(m, "surface_element_over_z0");
+  s.mesh.fine_zone_factor = config::real(m, "fine_zone_factor");
+  s.mesh.grading = config::real(m, "grading");
+  s.mesh.degree = static_cast<unsigned>(config::integer(m, "degree"));
+  const YAML::Node& so = r["solver"];
+  s.path.kappa = config::real(so, "path_control_kappa");
+  s.path.max_kappa = std::max(s.path.kappa, config::real(so, "max_kappa"));
+  s.path.step_arclength = config::real(so, "step_arclength");
+  s.path.max_pole_step_over_z0 = config::real(so, "max_pole_step_over_z0");
+  s.residual_tolerance_over_force_scale = config::real(so, "residual_tolerance");
+  s.path.newton.max_iterations = static_cast<unsigned>(config::integer(so, "max_newton_iterations"));
+  s.path.max_steps = static_cast<unsigned>(config::integer(so, "max_steps"));
+  s.cutoff_force_fraction = config::real(so, "cutoff_force_fraction");
+  s.samples_per_branch = static_cast<std::size_t>(config::integer(r["sampling"], "samples_per_branch"));
+
+  std::map<std::string, ct::ElasticMaterial> materials;
+  for (auto it = r["materials"].begin(); it != r["materials"].end(); ++it) {
+    const std::string name = it->first.as<std::string>();
+    if (name == "rigid") doc.add_error(it->first, config::ErrorCode::invalid_reference, "'rigid' is predefined");
+    materials[name] = {name, config::real(it->second, "youngs_modulus_GPa"), config::real(it->second, "poisson_ratio")};
+  }
+  materials["rigid"] = {"rigid", std::numeric_limits<double>::infinity(), 0.0};
+  for (const YAML::Node& p : r["pairs"]) {
+    FePairSpec ps;
+    ps.name = config::string(p, "name");
+    if (ps.name.empty() || ps.name.find('/') != std::string::npos)
+      doc.add_error(p["name"], config::ErrorCode::wrong_type, "pair name must be non-empty and contain no '/'");
+    for (auto [key, body] : {std::pair{"body1", &ps.body1}, std::pair{"body2", &ps.body2}}) {
+      const auto found = materials.find(config::string(p, key));
+      if (found == materials.end()) {
+        std::string known;
+        for (const auto& [n, mat] : materials) known += (known.empty() ? "" : ", ") + n;
+        doc.add_error(p[key], config::ErrorCode::invalid_reference,
+                      "unknown material '" + config::string(p, key) + "' (defined: " + known + ")");
+      } else {
+        *body = found->second;
+      }
+    }
+    if (std::isinf(ps.body1.youngs_modulus_GPa) && std::isinf(ps.body2.youngs_modulus_GPa))
+      doc.add_error(p["body2"], config::ErrorCode::invalid_reference, "both bodies rigid: no elastic contact");
+    const YAML::Node& rr = p["radius_nm"];
+    const double lo = config::real(rr, "min"), hi = config::real(rr, "max");
+    const long n = config::integer(rr, "count");
+    if (n > 1 && !(hi > lo)) doc.add_error(rr["max"], config::ErrorCode::out_of_range, "radius_nm.max must exceed radius_nm.min");
+    if (n == 1 && hi != lo) doc.add_error(rr["count"], config::ErrorCode::out_of_range, "one radius needs min = max");
+    for (long i = 0; i < n; ++i)
+      ps.radii_nm.push_back(n == 1 ? lo : lo * std::pow(hi / lo, static_cast<double>(i) / static_cast<double>(n - 1)));
+    ps.max_force_nN = config::real(p, "max_force_nN");
+    ps.max_approach_over_radius = config::real(p, "max_approach_over_radius");
+    const double nu = config::real(p, "fe_poisson_ratio");
+    ps.fe_poisson_ratio = nu < -1.0 ? (std::isinf(ps.body1.youngs_modulus_GPa) ? ps.body2.poisson_ratio : ps.body1.poisson_ratio) : nu;
+    if (!(ps.fe_poisson_ratio > -1.0 && ps.fe_poisson_ratio < 0.499))
+      doc.add_error(p["fe_poisson_ratio"], config::ErrorCode::out_of_range, "FE Poisson ratio must lie in (-1, 0.499)");
+    s.pairs.push_back(std::move(ps));
+  }
+  doc.throw_if_any();
+  return s;
+}
+
+double separated_start_gap_nm(double R, double w, double z0, double fraction) {
+  const double A = 16.0 * pi * w * z0 * z0;  // Hamaker constant [aJ]
+  auto f_over_scale = [&](double D) { return 2.0 * A * R * R * R / (3.0 * D * D * (D + 2.0 * R) * (D + 2.0 * R)) / (pi * w * R); };
+  double lo = z0, hi = z0;
+  while (f_over_scale(hi) > fraction) hi *= 2.0;
+  for (int k = 0; k < 100; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (f_over_scale(mid) > fraction ? lo : hi) = mid;
+  }
+  return hi;
+}
+
+namespace {
+double max_approach_nm(const FePairSpec& pair, double E_star, double w, double R) {
+  // Hertz at F + 2πwR bounds the adhesive curves from above in δ for a given load
+  const double d_load = ct::hertz::approach_from_force_nm(R, E_star, pair.max_force_nN + 2.0 * pi * w * R);
+  return std::min(d_load, pair.max_approach_over_radius * R);
+}
+}  // namespace
+
+ContactProblemParameters problem_parameters(const FeCalibrationSpec& spec, const FePairSpec& pair, double R) {
+  const double E_star = ct::effective_modulus_GPa(pair.body1, pair.body2);
+  ContactProblemParameters p;
+  p.youngs_modulus_GPa = E_star * (1.0 - pair.fe_poisson_ratio * pair.fe_poisson_ratio);
+  p.poisson_ratio = pair.fe_poisson_ratio;
+  p.work_of_adhesion = spec.work_of_adhesion;
+  p.equilibrium_gap_nm = spec.equilibrium_gap_nm;
+  p.degree = spec.mesh.degree;
+  p.mesh.radius_nm = R;
+  p.mesh.initial_gap_nm = separated_start_gap_nm(R, spec.work_of_adhesion, spec.equilibrium_gap_nm, spec.cutoff_force_fraction);
+  p.mesh.surface_element_nm = spec.mesh.surface_element_over_z0 * spec.equilibrium_gap_nm;
+  const double d_max = max_approach_nm(pair, E_star, spec.work_of_adhesion, R);
+  p.mesh.fine_zone_radius_nm = std::min(0.95 * 0.5 * pi * R, spec.mesh.fine_zone_factor * std::sqrt(R * std::max(d_max, spec.equilibrium_gap_nm)));
+  p.mesh.grading = spec.mesh.grading;
+  return p;
+}
+
+RadiusResult compute_radius(const FeCalibrationSpec& spec, const FePairSpec& pair, double R, const RadiusProgress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const ContactProblemParameters prm = problem_parameters(spec, pair, R);
+  SpherePlaneContact problem(prm);
+  const double E_star = ct::effective_modulus_GPa(pair.body1, pair.body2);
+  const table::Scales sc = table::scales_for(E_star, spec.work_of_adhesion, R);
+  PathControls controls = spec.path;
+  controls.newton.residual_tolerance_nN = spec.residual_tolerance_over_force_scale * sc.force_nN;
+  controls.newton.update_tolerance_nm = 1e-9 * spec.equilibrium_gap_nm;
+  controls.initial_step_nm = 0.05 * sc.approach_nm;
+  controls.min_step_nm = 1e-7 * sc.approach_nm;
+  PathTarget target{pair.max_force_nN, max_approach_nm(pair, E_star, spec.work_of_adhesion, R), sc.force_nN, sc.approach_nm};
+
+  RadiusResult out;
+  out.n_cells = problem.n_cells();
+  out.n_dofs = problem.n_dofs();
+  out.smallest_surface_cell_nm = problem.smallest_surface_cell_nm();
+  out.path = trace_equilibrium_path(problem, controls, target, [&](const ContactState& st, unsigned step) {
+    if (progress) progress(pair.name, R, st, step);
+  });
+
+  // diagnostics: force = reaction, and the FE energy against ∫F dδ along the path
+  std::vector<table::PathPoint> path;
+  std::size_t onset = 0;
+  double integral = 0.0;
+  const auto& S = out.path.states;
+  const double pi0 = S.front().elastic_energy_aJ + S.front().interaction_energy_aJ;
+  for (std::size_t k = 0; k < S.size(); ++k) {
+    if (k > 0) integral += 0.5 * (S[k].body_force_nN + S[k - 1].body_force_nN) * (S[k].approach_nm - S[k - 1].approach_nm);
+    const double pi_fe = S[k].elastic_energy_aJ + S[k].interaction_energy_aJ - pi0;
+    out.max_energy_mismatch = std::max(out.max_energy_mismatch, std::abs(pi_fe - integral) / sc.energy_aJ());
+    out.max_reaction_mismatch = std::max(out.max_reaction_mismatch, std::abs(S[k].body_force_nN - S[k].reaction_nN) / sc.force_nN);
+    if (onset == 0 && S[k].contact_radius_nm > 0.0) onset = k;
+    path.push_back({S[k].approach_nm, S[k].body_force_nN, S[k].contact_radius_nm});
+  }
+  out.curves.radius_nm = R;
+  const ct::AdhesivePair ap{R, E_star, spec.work_of_adhesion};
+  out.curves.tabor_parameter = ct::tabor_parameter(ap, spec.equilibrium_gap_nm);
+  out.curves.maugis_parameter = ct::maugis_parameter(ap, ct::lj_peak_stress_GPa(spec.work_of_adhesion, spec.equilibrium_gap_nm));
+  table::BranchBuildOptions opt;
+  opt.separated_start_nm = path.front().approach_nm;
+  opt.samples_per_branch = spec.samples_per_branch;
+  opt.contact_onset_index = onset;
+  table::build_branches_from_path(path, sc, opt, out.curves);
+  out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::ostringstream info;
+  info << "fe_sauer_li: " << S.size() << " path points, " << out.path.newton_iterations << " Newton iterations, "
+       << out.path.failed_solves << " failed solves, " << out.path.rejected_steps << " rejected steps, final kappa "
+       << out.path.final_kappa << "; " << out.n_cells << " cells, " << out.n_dofs << " dofs, smallest surface cell "
+       << out.smallest_surface_cell_nm << " nm; max |F_body - F_reaction|/(pi w R) = " << out.max_reaction_mismatch
+       << ", max |Pi_FE - int F d delta|/(F_s delta_s) = " << out.max_energy_mismatch << "; " << out.wall_seconds << " s";
+  out.curves.convergence_info = info.str();
+  return out;
+}
+
+table::ContactTable make_fe_table(const FeCalibrationSpec& spec, const std::string& resolved_config,
+                                  const RadiusProgress& progress, const RadiusDone& done) {
+  table::ContactTable t;
+  t.provenance.creator = "fe_contact";
+  t.provenance.creator_version = table::madem_version();
+  t.provenance.git_commit = table::madem_git_commit();
+  t.provenance.created_utc = table::current_utc_iso8601();
+  t.provenance.source = "fe";
+  t.provenance.input_config = resolved_config;
+  t.provenance.description = spec.description;
+  for (const auto& ps : spec.pairs) {
+    table::PairTable p;
+    p.name = ps.name;
+    p.body1 = ps.body1;
+    p.body2 = ps.body2;
+    p.effective_modulus_GPa = ct::effective_modulus_GPa(ps.body1, ps.body2);
+    p.work_of_adhesion = spec.work_of_adhesion;
+    p.equilibrium_gap_nm = spec.equilibrium_gap_nm;
+    p.lj_r0_nm = std::pow(15.0, 1.0 / 6.0) * spec.equilibrium_gap_nm;
+    p.lj_energy_density = spec.work_of_adhesion / (std::cbrt(15.0) / 8.0 * pi * std::pow(p.lj_r0_nm, 4));
+    p.normal_model = "fe_sauer_li";
+    std::ostringstream mi;
+    mi << "axisymmetric Q" << spec.mesh.degree << " hemisphere, surface cells " << spec.mesh.surface_element_over_z0
+       << " z0 over " << spec.mesh.fine_zone_factor << " sqrt(R delta_max), grading " << spec.mesh.grading
+       << ", Gauss " << spec.mesh.degree + 1 << "x" << spec.mesh.degree + 1 << "; Neo-Hookean nu = " << ps.fe_poisson_ratio
+       << ", E_FE = E*(1-nu^2); path control l = s + kappa u_pole, kappa0 = " << spec.path.kappa;
+    p.mesh_info = mi.str();
+    for (double R : ps.radii_nm) {
+      RadiusResult r = compute_radius(spec, ps, R, progress);
+      if (done) done(ps.name, r);
+      p.radii.push_back(std::move(r.curves));
+    }
+    t.pairs.push_back(std::move(p));
+  }
+  table::validate(t, spec.output.empty() ? "fe_contact output" : spec.output);
+  return t;
+}
+
+}  // namespace madem::fe

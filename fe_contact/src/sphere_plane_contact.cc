@@ -1,0 +1,385 @@
+#include "madem_fe/sphere_plane_contact.h"
+
+#include <deal.II/base/exceptions.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/numerics/data_out.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+
+#include "madem_fe/axisymmetric.h"
+
+namespace madem::fe {
+
+using namespace dealii;
+namespace {
+constexpr double two_pi = 2.0 * 3.141592653589793238462643383279502884;
+
+// Everything one quadrature point contributes: kinematics, stress, adhesion.
+struct PointState {
+  Tensor<2, 3> F, P;
+  double gap = 0.0;          // current height above the plane
+  double radius = 0.0;       // reference R
+  double weight = 0.0;       // JxW · 2πR
+};
+}  // namespace
+
+SpherePlaneContact::SpherePlaneContact(const ContactProblemParameters& p)
+    : prm_(p),
+      material_(p.youngs_modulus_GPa, p.poisson_ratio),
+      adhesion_(p.work_of_adhesion, p.equilibrium_gap_nm),
+      fe_(FE_Q<2>(p.degree), 2),
+      mapping_(p.degree),
+      quadrature_(p.degree + 1),
+      dof_handler_(triangulation_) {
+  make_graded_hemisphere(triangulation_, p.mesh);
+  setup_system();
+}
+
+void SpherePlaneContact::setup_system() {
+  dof_handler_.distribute_dofs(fe_);
+  const FEValuesExtractors::Scalar ur(0), uz(1);
+  const ComponentMask mask_r = fe_.component_mask(ur), mask_z = fe_.component_mask(uz);
+
+  // hanging nodes and the symmetry axis (u_r = 0): part of every state
+  hanging_.clear();
+  DoFTools::make_hanging_node_constraints(dof_handler_, hanging_);
+  VectorTools::interpolate_boundary_values(mapping_, dof_handler_, axis_boundary, Functions::ZeroFunction<2>(2),
+                                           hanging_, mask_r);
+  hanging_.close();
+  // Newton increments additionally keep the equator fixed (its motion is the bordered unknown Δs)
+  newton_constraints_.clear();
+  newton_constraints_.merge(hanging_);
+  VectorTools::interpolate_boundary_values(mapping_, dof_handler_, equator_boundary, Functions::ZeroFunction<2>(2),
+                                           newton_constraints_, mask_z);
+  newton_constraints_.close();
+
+  equator_unit_.reinit(dof_handler_.n_dofs());
+  for (const auto i : DoFTools::extract_boundary_dofs(dof_handler_, mask_z, {equator_boundary})) equator_unit_[i] = 1.0;
+  hanging_.distribute(equator_unit_);
+
+  DynamicSparsityPattern dsp(dof_handler_.n_dofs());
+  DoFTools::make_sparsity_pattern(dof_handler_, dsp, newton_constraints_, false);
+  sparsity_.copy_from(dsp);
+  tangent_.reinit(sparsity_);
+  solution_.reinit(dof_handler_.n_dofs());
+  residual_.reinit(dof_handler_.n_dofs());
+  equator_coupling_.reinit(dof_handler_.n_dofs());
+  s_ = 0.0;
+  build_quadrature_cache();
+
+  // surface nodes (r-dof, z-dof, reference point), the pole, the finest surface cell
+  std::map<types::global_dof_index, Point<2>> support;
+  DoFTools::map_dofs_to_support_points(mapping_, dof_handler_, support);
+  const double R = prm_.mesh.radius_nm;
+  const Point<2> centre(0.0, R + prm_.mesh.initial_gap_nm), pole(0.0, prm_.mesh.initial_gap_nm);
+  std::map<types::global_dof_index, types::global_dof_index> z_to_r;
+  std::vector<types::global_dof_index> local(fe_.n_dofs_per_cell());
+  smallest_surface_cell_ = R;
+  for (const auto& cell : dof_handler_.active_cell_iterators()) {
+    if (!cell->at_boundary()) continue;
+    cell->get_dof_indices(local);
+    for (unsigned i = 0; i < fe_.n_dofs_per_cell(); ++i) {
+      const auto [comp, base] = fe_.system_to_component_index(i);
+      if (comp != 1 || std::abs(support[local[i]].distance(centre) - R) > 1e-7 * R) continue;
+      for (unsigned j = 0; j < fe_.n_dofs_per_cell(); ++j)
+        if (fe_.system_to_component_index(j) == std::make_pair(0u, base)) z_to_r[local[i]] = local[j];
+    }
+    for (const auto& face : cell->face_iterators())
+      if (face->at_boundary() && face->boundary_id() == surface_boundary)
+        smallest_surface_cell_ = std::min(smallest_surface_cell_, cell->diameter() / std::sqrt(2.0));
+  }
+  std::vector<std::pair<double, types::global_dof_index>> by_radius;
+  for (const auto& [z, r] : z_to_r) by_radius.emplace_back(support[z][0], z);
+  std::sort(by_radius.begin(), by_radius.end());
+  surface_dofs_r_.clear();
+  surface_dofs_z_.clear();
+  surface_points_.clear();
+  for (const auto& [radius, z] : by_radius) {
+    surface_dofs_z_.push_back(z);
+    surface_dofs_r_.push_back(z_to_r[z]);
+    surface_points_.push_back(support[z]);
+  }
+  AssertThrow(!surface_points_.empty() && surface_points_.front().distance(pole) < 1e-7 * R,
+              ExcMessage("sphere mesh: no degree of freedom at the south pole"));
+  pole_dof_ = surface_dofs_z_.front();
+}
+
+void SpherePlaneContact::build_quadrature_cache() {
+  FEValues<2> fev(mapping_, fe_, quadrature_, update_values | update_gradients | update_quadrature_points | update_JxW_values);
+  n_dofs_cell_ = fe_.n_dofs_per_cell();
+  n_q_ = quadrature_.size();
+  component_.resize(n_dofs_cell_);
+  for (unsigned i = 0; i < n_dofs_cell_; ++i) component_[i] = fe_.system_to_component_index(i).first;
+  const std::size_t nc = triangulation_.n_active_cells();
+  cache_dofs_.resize(nc * n_dofs_cell_);
+  cache_X_.resize(nc * n_q_);
+  cache_w_.resize(nc * n_q_);
+  cache_N_.resize(nc * n_q_ * n_dofs_cell_);
+  cache_grad_.resize(nc * n_q_ * n_dofs_cell_);
+  std::vector<types::global_dof_index> dofs(n_dofs_cell_);
+  unsigned c = 0;
+  for (const auto& cell : dof_handler_.active_cell_iterators()) {
+    fev.reinit(cell);
+    cell->get_dof_indices(dofs);
+    std::copy(dofs.begin(), dofs.end(), cache_dofs_.begin() + c * n_dofs_cell_);
+    for (unsigned q = 0; q < n_q_; ++q) {
+      const Point<2>& X = fev.quadrature_point(q);
+      cache_X_[c * n_q_ + q] = X;
+      cache_w_[c * n_q_ + q] = fev.JxW(q) * two_pi * X[0];  // dV = 2πR dA
+      for (unsigned i = 0; i < n_dofs_cell_; ++i) {
+        const std::size_t k = (std::size_t(c) * n_q_ + q) * n_dofs_cell_ + i;
+        cache_N_[k] = fev.shape_value_component(i, q, component_[i]);
+        cache_grad_[k] = fev.shape_grad_component(i, q, component_[i]);
+      }
+    }
+    ++c;
+  }
+}
+
+void SpherePlaneContact::point_kinematics(const Vector<double>& u, unsigned c, unsigned q, Tensor<2, 2>& H,
+                                          Tensor<1, 2>& value) const {
+  H = 0;
+  value = 0;
+  const std::size_t base = (std::size_t(c) * n_q_ + q) * n_dofs_cell_;
+  const types::global_dof_index* dofs = &cache_dofs_[std::size_t(c) * n_dofs_cell_];
+  for (unsigned i = 0; i < n_dofs_cell_; ++i) {
+    const double ui = u[dofs[i]];
+    const unsigned k = component_[i];
+    value[k] += ui * cache_N_[base + i];
+    H[k][0] += ui * cache_grad_[base + i][0];
+    H[k][1] += ui * cache_grad_[base + i][1];
+  }
+}
+
+bool SpherePlaneContact::assemble(const Vector<double>& u, const bool with_matrix) {
+  const unsigned n = n_dofs_cell_;
+  FullMatrix<double> cell_matrix(n, n);
+  Vector<double> cell_residual(n), cell_unit(n), cell_coupling(n);
+  std::vector<types::global_dof_index> dofs(n);
+  std::vector<Tensor<2, 3>> AdF(n);
+  if (with_matrix) {
+    tangent_ = 0.0;
+    equator_coupling_ = 0.0;
+  }
+  residual_ = 0.0;
+  const unsigned n_cells = triangulation_.n_active_cells();
+  Tensor<2, 2> H;
+  Tensor<1, 2> val;
+  for (unsigned c = 0; c < n_cells; ++c) {
+    std::copy_n(cache_dofs_.begin() + std::size_t(c) * n, n, dofs.begin());
+    cell_residual = 0.0;
+    if (with_matrix) cell_matrix = 0.0;
+    for (unsigned q = 0; q < n_q_; ++q) {
+      const Point<2>& X = cache_X_[c * n_q_ + q];
+      const double R = X[0], w = cache_w_[c * n_q_ + q];
+      const double* N = &cache_N_[(std::size_t(c) * n_q_ + q) * n];
+      const Tensor<1, 2>* G = &cache_grad_[(std::size_t(c) * n_q_ + q) * n];
+      point_kinematics(u, c, q, H, val);
+      const Tensor<2, 3> F = axisymmetric_deformation_gradient(H, val[0], R);
+      const double J = determinant(F), gap = X[1] + val[1];
+      if (!(J > 0.0) || !(gap > 0.05 * prm_.equilibrium_gap_nm)) return false;
+      const Tensor<2, 3> P = material_.first_piola_kirchhoff(F);
+      const double dphi = adhesion_.energy_density_derivative(gap);  // β1,0 Φ′(g): b0 = −dphi e_z
+      // δF of dof i has the entries (c_i,0) = ∂N/∂R, (c_i,1) = ∂N/∂Z and, for c_i = r, (2,2) = N/R
+      for (unsigned i = 0; i < n; ++i) {
+        const unsigned ci = component_[i];
+        double r = P[ci][0] * G[i][0] + P[ci][1] * G[i][1];
+        r += ci == 0 ? P[2][2] * N[i] / R : dphi * N[i];
+        cell_residual(i) += r * w;
+      }
+      if (!with_matrix) continue;
+      const Tensor<4, 3> A = material_.tangent(F);
+      const double d2phi = adhesion_.energy_density_second_derivative(gap);  // LJ stiffness (n = e_z)
+      for (unsigned j = 0; j < n; ++j) {
+        const unsigned cj = component_[j];
+        for (unsigned a = 0; a < 3; ++a)
+          for (unsigned b = 0; b < 3; ++b) {
+            double v = A[a][b][cj][0] * G[j][0] + A[a][b][cj][1] * G[j][1];
+            if (cj == 0) v += A[a][b][2][2] * N[j] / R;
+            AdF[j][a][b] = v;
+          }
+      }
+      for (unsigned i = 0; i < n; ++i) {
+        const unsigned ci = component_[i];
+        for (unsigned j = 0; j <= i; ++j) {
+          double k = AdF[j][ci][0] * G[i][0] + AdF[j][ci][1] * G[i][1];
+          if (ci == 0) k += AdF[j][2][2] * N[i] / R;
+          else if (component_[j] == 1) k += d2phi * N[i] * N[j];
+          cell_matrix(i, j) += k * w;
+        }
+      }
+    }
+    if (with_matrix) {
+      for (unsigned i = 0; i < n; ++i)
+        for (unsigned j = i + 1; j < n; ++j) cell_matrix(i, j) = cell_matrix(j, i);
+      for (unsigned i = 0; i < n; ++i) cell_unit(i) = equator_unit_[dofs[i]];
+      cell_matrix.vmult(cell_coupling, cell_unit);
+      newton_constraints_.distribute_local_to_global(cell_matrix, cell_residual, dofs, tangent_, residual_);
+      newton_constraints_.distribute_local_to_global(cell_coupling, dofs, equator_coupling_);
+    } else {
+      newton_constraints_.distribute_local_to_global(cell_residual, dofs, residual_);
+    }
+  }
+  return true;
+}
+
+double SpherePlaneContact::residual_norm() const { return residual_.l2_norm(); }
+
+void SpherePlaneContact::predict_rigid(const double control, const double kappa) {
+  // translate the whole body so that ℓ = s + κ u_pole reaches `control`
+  const double shift = (control - this->control(kappa)) / (1.0 + kappa);
+  Vector<double> ez(dof_handler_.n_dofs());
+  std::vector<types::global_dof_index> dofs(fe_.n_dofs_per_cell());
+  for (const auto& cell : dof_handler_.active_cell_iterators()) {
+    cell->get_dof_indices(dofs);
+    for (unsigned i = 0; i < dofs.size(); ++i)
+      if (fe_.system_to_component_index(i).first == 1) ez[dofs[i]] = 1.0;
+  }
+  solution_.add(shift, ez);
+  s_ += shift;
+}
+
+void SpherePlaneContact::predict_secant(const Vector<double>& previous, const double previous_s, const double t) {
+  Vector<double> step(solution_);
+  step -= previous;
+  solution_.add(t, step);
+  s_ += t * (s_ - previous_s);
+}
+
+NewtonResult SpherePlaneContact::solve(const double control, const double kappa, const NewtonControls& c) {
+  // Newton with a chord option: the factorisation (and b = K⁻¹t) is kept while the residual
+  // contracts fast (‖r‖ ratio < 0.25 with full steps), refreshed otherwise.
+  Vector<double> u(solution_), a(u.size()), b(u.size()), d(u.size()), trial(u.size());
+  double s = s_;
+  NewtonResult result;
+  double res = 0.0;
+  bool refresh = true;
+  for (unsigned it = 1; it <= c.max_iterations; ++it) {
+    result.iterations = it;
+    const double g = control - (s + kappa * u[pole_dof_]);
+    if (refresh) {
+      if (!assemble(u, true)) return result;
+      if (it == 1) res = residual_norm();
+      solver_.factorize(tangent_);
+      b = equator_coupling_;
+      solver_.solve(b);
+      newton_constraints_.distribute(b);
+    }
+    a = residual_;
+    a *= -1.0;
+    solver_.solve(a);
+    newton_constraints_.distribute(a);
+    const double ds = (g - kappa * a[pole_dof_]) / (1.0 - kappa * b[pole_dof_]);
+    d = a;
+    d.add(-ds, b, ds, equator_unit_);
+    // backtracking line search on ‖r_f‖ (the constraint is linear: a partial step keeps (1−α)g)
+    double alpha = 1.0, res_trial = 0.0;
+    bool accepted = false;
+    for (int k = 0; k < 10; ++k, alpha *= 0.5) {
+      trial = u;
+      trial.add(alpha, d);
+      if (assemble(trial, false)) {  // leaves the trial's residual in residual_
+        res_trial = residual_norm();
+        if (res_trial < res || (res_trial <= c.residual_tolerance_nN && alpha == 1.0)) {
+          accepted = true;
+          break;
+        }
+      }
+      if (!refresh) break;  // a stale factorisation: refresh before cutting the step
+    }
+    if (!accepted) {
+      if (refresh) return result;
+      refresh = true;
+      if (!assemble(u, false)) return result;
+      continue;
+    }
+    refresh = alpha < 1.0 || res_trial > 0.25 * res;
+    u = trial;
+    s += alpha * ds;
+    res = res_trial;
+    result.residual_nN = res;
+    const double update = alpha * d.linfty_norm();
+    const double g_after = control - (s + kappa * u[pole_dof_]);
+    if (res <= c.residual_tolerance_nN && std::abs(g_after) <= 1e-12 * (1.0 + std::abs(control)) &&
+        update <= std::max(c.update_tolerance_nm, 1e3 * c.update_tolerance_nm * (res / c.residual_tolerance_nN))) {
+      result.converged = true;
+      solution_ = u;
+      s_ = s;
+      return result;
+    }
+  }
+  return result;
+}
+
+ContactState SpherePlaneContact::state() const {
+  const unsigned n = n_dofs_cell_, n_cells = triangulation_.n_active_cells();
+  ContactState st;
+  double reaction = 0.0;
+  Tensor<2, 2> H;
+  Tensor<1, 2> val;
+  for (unsigned c = 0; c < n_cells; ++c) {
+    const types::global_dof_index* dofs = &cache_dofs_[std::size_t(c) * n];
+    for (unsigned q = 0; q < n_q_; ++q) {
+      const Point<2>& X = cache_X_[c * n_q_ + q];
+      const double R = X[0], w = cache_w_[c * n_q_ + q];
+      const double* N = &cache_N_[(std::size_t(c) * n_q_ + q) * n];
+      const Tensor<1, 2>* G = &cache_grad_[(std::size_t(c) * n_q_ + q) * n];
+      point_kinematics(solution_, c, q, H, val);
+      const Tensor<2, 3> F = axisymmetric_deformation_gradient(H, val[0], R);
+      const double gap = X[1] + val[1];
+      const Tensor<2, 3> P = material_.first_piola_kirchhoff(F);
+      const double dphi = adhesion_.energy_density_derivative(gap);
+      st.body_force_nN += -dphi * w;
+      st.elastic_energy_aJ += material_.energy_density(F) * w;
+      st.interaction_energy_aJ += adhesion_.energy_density(gap) * w;
+      const Tensor<2, 3> E = 0.5 * (transpose(F) * F - unit_symmetric_tensor<3>());
+      st.max_green_strain = std::max(st.max_green_strain, E.norm());
+      // unconstrained residual summed over the equator's z-dofs = the support's reaction
+      for (unsigned i = 0; i < n; ++i)
+        if (component_[i] == 1 && equator_unit_[dofs[i]] != 0.0)
+          reaction += equator_unit_[dofs[i]] * (P[1][0] * G[i][0] + P[1][1] * G[i][1] + dphi * N[i]) * w;
+    }
+  }
+  st.reaction_nN = -reaction;
+  st.equator_displacement_nm = s_;
+  st.pole_displacement_nm = solution_[pole_dof_];
+  st.approach_nm = prm_.equilibrium_gap_nm - prm_.mesh.initial_gap_nm - s_;
+  // contact radius: first surface node (from the pole outward) whose gap exceeds z0
+  const double z0 = prm_.equilibrium_gap_nm;
+  st.min_gap_nm = std::numeric_limits<double>::infinity();
+  double prev_r = 0.0, prev_gap = 0.0;
+  bool found = false;
+  for (std::size_t k = 0; k < surface_points_.size(); ++k) {
+    const double r = surface_points_[k][0] + solution_[surface_dofs_r_[k]];
+    const double gap = surface_points_[k][1] + solution_[surface_dofs_z_[k]];
+    st.min_gap_nm = std::min(st.min_gap_nm, gap);
+    if (!found && gap > z0) {
+      found = true;
+      st.contact_radius_nm = k == 0 ? 0.0 : prev_r + (z0 - prev_gap) / (gap - prev_gap) * (r - prev_r);
+    }
+    prev_r = r;
+    prev_gap = gap;
+  }
+  return st;
+}
+
+void SpherePlaneContact::write_vtu(const std::string& path) const {
+  DataOut<2> out;
+  out.attach_dof_handler(dof_handler_);
+  std::vector<DataComponentInterpretation::DataComponentInterpretation> kind(
+      2, DataComponentInterpretation::component_is_part_of_vector);
+  out.add_data_vector(solution_, std::vector<std::string>(2, "displacement"), DataOut<2>::type_dof_data, kind);
+  out.build_patches(mapping_, prm_.degree);
+  std::ofstream f(path);
+  AssertThrow(f, ExcMessage("cannot write " + path));
+  out.write_vtu(f);
+}
+
+}  // namespace madem::fe
