@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
     return 0;
   } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "%s\n", e.what());
-    return 2;
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fe_contact: error: %s\n", e.what());
     return 1;

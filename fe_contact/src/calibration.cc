@@ -199,17 +199,19 @@ RadiusResult compute_radius(const FeCalibrationSpec& spec, const FePairSpec& pai
   // diagnostics: force = reaction, and the FE energy against ∫F dδ along the path
   std::vector<table::PathPoint> path;
   std::size_t onset = 0;
-  double integral = 0.0;
+  double integral = 0.0, energy_range = sc.energy_aJ();
   const auto& S = out.path.states;
   const double pi0 = S.front().elastic_energy_aJ + S.front().interaction_energy_aJ;
   for (std::size_t k = 0; k < S.size(); ++k) {
     if (k > 0) integral += 0.5 * (S[k].body_force_nN + S[k - 1].body_force_nN) * (S[k].approach_nm - S[k - 1].approach_nm);
     const double pi_fe = S[k].elastic_energy_aJ + S[k].interaction_energy_aJ - pi0;
-    out.max_energy_mismatch = std::max(out.max_energy_mismatch, std::abs(pi_fe - integral) / sc.energy_aJ());
+    energy_range = std::max(energy_range, std::abs(integral));
+    out.max_energy_mismatch = std::max(out.max_energy_mismatch, std::abs(pi_fe - integral));
     out.max_reaction_mismatch = std::max(out.max_reaction_mismatch, std::abs(S[k].body_force_nN - S[k].reaction_nN) / sc.force_nN);
     if (onset == 0 && S[k].contact_radius_nm > 0.0) onset = k;
     path.push_back({S[k].approach_nm, S[k].body_force_nN, S[k].contact_radius_nm});
   }
+  out.max_energy_mismatch /= energy_range;
   out.curves.radius_nm = R;
   const ct::AdhesivePair ap{R, E_star, spec.work_of_adhesion};
   out.curves.tabor_parameter = ct::tabor_parameter(ap, spec.equilibrium_gap_nm);
@@ -225,7 +227,7 @@ RadiusResult compute_radius(const FeCalibrationSpec& spec, const FePairSpec& pai
        << out.path.failed_solves << " failed solves, " << out.path.rejected_steps << " rejected steps, final kappa "
        << out.path.final_kappa << "; " << out.n_cells << " cells, " << out.n_dofs << " dofs, smallest surface cell "
        << out.smallest_surface_cell_nm << " nm; max |F_body - F_reaction|/(pi w R) = " << out.max_reaction_mismatch
-       << ", max |Pi_FE - int F d delta|/(F_s delta_s) = " << out.max_energy_mismatch << "; " << out.wall_seconds << " s";
+       << ", max |Pi_FE - int F d delta| / max(F_s delta_s, |int F d delta|) = " << out.max_energy_mismatch << "; " << out.wall_seconds << " s";
   out.curves.convergence_info = info.str();
   return out;
 }

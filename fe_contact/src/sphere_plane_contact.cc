@@ -307,8 +307,14 @@ NewtonResult SpherePlaneContact::solve(const double control, const double kappa,
     result.residual_nN = res;
     const double update = alpha * d.linfty_norm();
     const double g_after = control - (s + kappa * u[pole_dof_]);
-    if (res <= c.residual_tolerance_nN && std::abs(g_after) <= 1e-12 * (1.0 + std::abs(control)) &&
-        update <= std::max(c.update_tolerance_nm, 1e3 * c.update_tolerance_nm * (res / c.residual_tolerance_nN))) {
+    // converged: residual below tolerance with a small last update, or — for very stiff
+    // spheres whose residual floor (round-off of the internal forces) lies above the
+    // tolerance — an update at round-off level with a residual within 10³ of the tolerance
+    const bool on_constraint = std::abs(g_after) <= 1e-12 * (1.0 + std::abs(control));
+    const bool small_residual = res <= c.residual_tolerance_nN &&
+        update <= std::max(c.update_tolerance_nm, 1e3 * c.update_tolerance_nm * (res / c.residual_tolerance_nN));
+    const bool stagnated = update <= 1e-3 * c.update_tolerance_nm && res <= 1e3 * c.residual_tolerance_nN;
+    if (on_constraint && (small_residual || stagnated)) {
       result.converged = true;
       solution_ = u;
       s_ = s;

@@ -52,7 +52,7 @@ struct RadiusResult {
   unsigned n_cells = 0, n_dofs = 0;
   double smallest_surface_cell_nm = 0.0;
   double max_reaction_mismatch = 0.0;    // max |F_body − F_reaction| / πwR*
-  double max_energy_mismatch = 0.0;      // max |ΔΠ_FE − ∫F dδ| / (πwR* δ_s)
+  double max_energy_mismatch = 0.0;      // max |ΔΠ_FE − ∫F dδ| / max(πwR* δ_s, max |∫F dδ|)
   double wall_seconds = 0.0;
 };
 
