@@ -64,3 +64,29 @@ fe_test(test_neo_hookean unit fe physics)
 fe_test(test_table_exchange unit fe io)
 fe_test(test_sphere_plane fe physics)
 set_tests_properties(fe.test_table_exchange PROPERTIES FIXTURES_SETUP fe_written_table)
+
+# Command line: a small table end to end (read back by madem's reader), bad input → message
+# naming file:line:column, exit 1, no output file.
+set(fe_fixtures ${MADEM_SOURCE_DIR}/tests/fixtures/fe)
+add_test(NAME fe.cli.small_table
+         COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:fe_contact>
+                 -DARGS=run^${fe_fixtures}/small.yaml^-o^${CMAKE_CURRENT_BINARY_DIR}/cli_small.h5^--quiet
+                 -DEXPECT_RC=0 "-DEXPECT_REGEX=^$"
+                 -P ${MADEM_SOURCE_DIR}/tests/run_expect.cmake)
+set_tests_properties(fe.cli.small_table PROPERTIES LABELS "fe;cli" TIMEOUT 600 FIXTURES_SETUP fe_cli_table)
+foreach(kind unknown_key out_of_range invalid_reference missing_key)
+  add_test(NAME fe.cli.rejects_${kind}
+           COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:fe_contact>
+                   -DARGS=run^${fe_fixtures}/bad_${kind}.yaml^-o^${CMAKE_CURRENT_BINARY_DIR}/bad_${kind}.h5
+                   -DEXPECT_RC=1 "-DEXPECT_REGEX=bad_${kind}.yaml:[0-9]+:[0-9]+: error: .*\\[${kind}\\]"
+                   -DEXPECT_ABSENT=${CMAKE_CURRENT_BINARY_DIR}/bad_${kind}.h5
+                   -P ${MADEM_SOURCE_DIR}/tests/run_expect.cmake)
+  set_tests_properties(fe.cli.rejects_${kind} PROPERTIES LABELS "unit;fe;cli")
+endforeach()
+add_test(NAME fe.cli.unwritable_output
+         COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:fe_contact>
+                 -DARGS=run^${fe_fixtures}/small.yaml^-o^${CMAKE_CURRENT_BINARY_DIR}/no_such_dir/out.h5
+                 -DEXPECT_RC=1 "-DEXPECT_REGEX=output directory .*no_such_dir does not exist"
+                 -DEXPECT_ABSENT=${CMAKE_CURRENT_BINARY_DIR}/no_such_dir/out.h5
+                 -P ${MADEM_SOURCE_DIR}/tests/run_expect.cmake)
+set_tests_properties(fe.cli.unwritable_output PROPERTIES LABELS "unit;fe;cli")

@@ -1,5 +1,6 @@
 madem_add_gtest(NAME test_contact_theory SOURCES unit/test_contact_theory.cpp LIBS madem_shared LABELS "unit;physics")
 madem_add_gtest(NAME test_interpolator SOURCES unit/test_interpolator.cpp LIBS madem_shared LABELS "unit;table")
+madem_add_gtest(NAME test_lj_elastic_sphere SOURCES unit/test_lj_elastic_sphere.cpp LIBS madem_shared LABELS "unit;physics")
 madem_add_gtest(NAME test_branch_builder SOURCES unit/test_branch_builder.cpp LIBS madem_shared LABELS "unit;table;physics")
 madem_add_gtest(NAME test_table_io SOURCES io/test_table_io.cpp LIBS madem_shared LABELS "unit;io")
 madem_add_gtest(NAME test_config SOURCES unit/test_config.cpp LIBS madem_shared LABELS "unit;config")
@@ -35,8 +36,9 @@ set_tests_properties(cli.madem_table.bad_table PROPERTIES LABELS "unit;cli")
 
 if(MADEM_HAVE_FE_CONTACT)
   madem_add_gtest(NAME test_fe_table_exchange SOURCES io/test_fe_table_exchange.cpp LIBS madem_shared LABELS "unit;io;fe")
-  target_compile_definitions(test_fe_table_exchange PRIVATE MADEM_FE_TABLE="${MADEM_FE_BINARY_DIR}/fe_written_table.h5")
-  set_tests_properties(test_fe_table_exchange PROPERTIES FIXTURES_REQUIRED fe_written_table)
+  target_compile_definitions(test_fe_table_exchange PRIVATE MADEM_FE_TABLE="${MADEM_FE_BINARY_DIR}/fe_written_table.h5"
+                                                            MADEM_FE_CLI_TABLE="${MADEM_FE_BINARY_DIR}/cli_small.h5")
+  set_tests_properties(test_fe_table_exchange PROPERTIES FIXTURES_REQUIRED "fe_written_table;fe_cli_table")
 endif()
 
 # DEM engine

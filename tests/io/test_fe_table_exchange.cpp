@@ -14,3 +14,19 @@ TEST(TableExchange, ReadsTableWrittenByFeSide) {
   const TableInterpolator ip(t, MADEM_FE_TABLE);
   EXPECT_LT(ip.pair("particle-particle").evaluate(4.0, 0.0, Branch::retraction).force_nN, 0.0);
 }
+
+// A table made by the fe_contact program itself (test fe.cli.small_table): FE provenance,
+// the Sauer–Li model, and adhesion at zero approach through the DEM's interpolator.
+TEST(TableExchange, ReadsTableWrittenByFeContactProgram) {
+  const ContactTable t = read_table(MADEM_FE_CLI_TABLE);
+  EXPECT_EQ(t.provenance.creator, "fe_contact");
+  EXPECT_EQ(t.provenance.source, "fe");
+  ASSERT_EQ(t.pairs.size(), 1u);
+  EXPECT_EQ(t.pairs[0].normal_model, "fe_sauer_li");
+  EXPECT_NE(t.pairs[0].radii[0].convergence_info.find("path points"), std::string::npos);
+  const TableInterpolator ip(t, MADEM_FE_CLI_TABLE);
+  const double f = ip.pair("particle-substrate").evaluate(3.1, 0.0, Branch::retraction).force_nN;
+  const double pi_w_R = 3.141592653589793 * 0.10962 * 3.1;
+  EXPECT_LT(f, -0.5 * pi_w_R);  // adhesive at δ = 0 ...
+  EXPECT_GT(f, -2.0 * pi_w_R);  // ... and bounded by the rigid (Derjaguin) limit 2πwR
+}
