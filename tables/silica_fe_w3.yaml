@@ -17,7 +17,7 @@ pairs:
     body1: silica
     body2: silica
     radius_nm: {min: 3.5, max: 6.5, count: 6}
-    max_approach_over_radius: 0.3
+    max_approach_over_radius: 0.5      # beyond 800 nN per contact (the DEM refuses to extrapolate)
   - name: particle-substrate     # flat silicon: R* = R
     body1: silica
     body2: silicon
