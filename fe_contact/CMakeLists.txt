@@ -38,7 +38,8 @@ target_compile_definitions(madem_shared_fe PRIVATE
 deal_ii_setup_target(madem_shared_fe)
 
 # The FE calibrator: mesh, axisymmetric Neo-Hookean + Sauer–Li problem, path following, tables.
-add_library(madem_fe STATIC src/sphere_mesh.cc src/sphere_plane_contact.cc src/path_following.cc src/calibration.cc)
+add_library(madem_fe STATIC src/sphere_mesh.cc src/sphere_plane_contact.cc src/path_following.cc src/calibration.cc
+            src/parallel_radii.cc)
 target_include_directories(madem_fe PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(madem_fe madem_shared_fe)
 target_compile_options(madem_fe PRIVATE -Wall -Wextra)
@@ -90,3 +91,18 @@ add_test(NAME fe.cli.unwritable_output
                  -DEXPECT_ABSENT=${CMAKE_CURRENT_BINARY_DIR}/no_such_dir/out.h5
                  -P ${MADEM_SOURCE_DIR}/tests/run_expect.cmake)
 set_tests_properties(fe.cli.unwritable_output PROPERTIES LABELS "unit;fe;cli")
+
+# Full-resolution physics checks (ctest -L slow; not in CI)
+fe_test(test_fe_vs_lj_oracle slow fe physics)
+set_tests_properties(fe.test_fe_vs_lj_oracle PROPERTIES TIMEOUT 7200)
+
+# Radii distributed over two MPI ranks give the same table as the serial run (compared by the
+# top-level test test_fe_table_exchange). Open MPI refuses root without these variables.
+find_program(MADEM_MPIEXEC NAMES mpirun mpiexec)
+if(MADEM_MPIEXEC)
+  add_test(NAME fe.cli.two_ranks
+           COMMAND ${CMAKE_COMMAND} -E env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+                   ${MADEM_MPIEXEC} -np 2 --oversubscribe $<TARGET_FILE:fe_contact>
+                   run ${fe_fixtures}/small.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/cli_small_np2.h5 --quiet)
+  set_tests_properties(fe.cli.two_ranks PROPERTIES LABELS "fe;cli" TIMEOUT 600 PROCESSORS 2 FIXTURES_SETUP fe_cli_table)
+endif()

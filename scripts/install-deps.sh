@@ -10,6 +10,7 @@ PACKAGES=(
   libyaml-cpp-dev libeigen3-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev
   libdeal.ii-dev                     # FE stage (brings PETSc, MPI, libhdf5-openmpi)
+  openmpi-bin                        # mpirun for fe_contact on several ranks
   python3 python3-numpy python3-h5py python3-matplotlib
 )
 missing=()

@@ -16,6 +16,7 @@
 #include "madem/config/schema.hpp"
 #include "madem/table/table_io.hpp"
 #include "madem_fe/calibration.h"
+#include "madem_fe/parallel_radii.h"
 
 namespace {
 using namespace madem;
@@ -51,11 +52,11 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   try {
-    if (dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1)
-      throw Error("fe_contact runs serially (one process); distribute families over processes with the pipelines");
+    const unsigned rank = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
     config::Document doc = config::Document::load_file(spec_path, fe::fe_calibration_schema());
     fe::FeCalibrationSpec spec = fe::fe_calibration_spec_from(doc);
     if (*check) {
+      if (rank != 0) return 0;
       std::size_t n = 0;
       for (const auto& p : spec.pairs) n += p.radii_nm.size();
       std::printf("%s: valid (%zu pairs, %zu radii)\n", spec_path.c_str(), spec.pairs.size(), n);
@@ -69,15 +70,17 @@ int main(int argc, char** argv) {
         throw Error("output directory " + dir.string() + " does not exist or is not writable");
     }
     if (!paths_dir.empty()) std::filesystem::create_directories(paths_dir);
-    const bool tty = isatty(fileno(stderr));
+    const bool tty = isatty(fileno(stderr)) && dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) == 1;
+    const std::string rank_tag = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1
+                                     ? "[rank " + std::to_string(rank) + "] " : "";
     auto progress = [&](const std::string& pair, double R, const fe::ContactState& st, unsigned step) {
       if (quiet) return;
       if (tty || step % 25 == 0)
-          std::fprintf(stderr, "%s%s R*=%.4g nm step %4u: delta %+.4f nm, F %+.4g nN, a %.3f nm%s", tty ? "\r" : "",
-                       pair.c_str(), R, step, st.approach_nm, st.body_force_nN, st.contact_radius_nm, tty ? "   " : "\n");
+        std::fprintf(stderr, "%s%s%s R*=%.4g nm step %4u: delta %+.4f nm, F %+.4g nN, a %.3f nm%s", tty ? "\r" : "",
+                     rank_tag.c_str(), pair.c_str(), R, step, st.approach_nm, st.body_force_nN, st.contact_radius_nm, tty ? "   " : "\n");
     };
     auto done = [&](const std::string& pair, const fe::RadiusResult& r) {
-      if (!quiet) std::fprintf(stderr, "%s%s R*=%.4g nm: %s\n", tty ? "\n" : "", pair.c_str(), r.curves.radius_nm,
+      if (!quiet) std::fprintf(stderr, "%s%s%s R*=%.4g nm: %s\n", tty ? "\n" : "", rank_tag.c_str(), pair.c_str(), r.curves.radius_nm,
                                r.curves.convergence_info.c_str());
       if (!paths_dir.empty()) {
         char name[256];
@@ -85,9 +88,11 @@ int main(int argc, char** argv) {
         write_path_csv((std::filesystem::path(paths_dir) / name).string(), r.path);
       }
     };
-    const table::ContactTable t = fe::make_fe_table(spec, doc.resolved_yaml(), progress, done);
-    table::write_table(t, spec.output);
-    if (!quiet) std::fprintf(stderr, "wrote %s\n", spec.output.c_str());
+    const table::ContactTable t = fe::make_fe_table_distributed(spec, doc.resolved_yaml(), MPI_COMM_WORLD, progress, done);
+    if (rank == 0) {
+      table::write_table(t, spec.output);
+      if (!quiet) std::fprintf(stderr, "wrote %s\n", spec.output.c_str());
+    }
     return 0;
   } catch (const config::ConfigError& e) {
     std::fprintf(stderr, "%s\n", e.what());

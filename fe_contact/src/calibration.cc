@@ -233,7 +233,8 @@ RadiusResult compute_radius(const FeCalibrationSpec& spec, const FePairSpec& pai
 }
 
 table::ContactTable make_fe_table(const FeCalibrationSpec& spec, const std::string& resolved_config,
-                                  const RadiusProgress& progress, const RadiusDone& done) {
+                                  const RadiusProgress& progress, const RadiusDone& done,
+                                  const RadiusProvider& provider) {
   table::ContactTable t;
   t.provenance.creator = "fe_contact";
   t.provenance.creator_version = table::madem_version();
@@ -260,6 +261,10 @@ table::ContactTable make_fe_table(const FeCalibrationSpec& spec, const std::stri
        << ", E_FE = E*(1-nu^2); path control l = s + kappa u_pole, kappa0 = " << spec.path.kappa;
     p.mesh_info = mi.str();
     for (double R : ps.radii_nm) {
+      if (provider) {
+        p.radii.push_back(provider(ps, R));
+        continue;
+      }
       RadiusResult r = compute_radius(spec, ps, R, progress);
       if (done) done(ps.name, r);
       p.radii.push_back(std::move(r.curves));

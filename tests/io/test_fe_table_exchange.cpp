@@ -30,3 +30,21 @@ TEST(TableExchange, ReadsTableWrittenByFeContactProgram) {
   EXPECT_LT(f, -0.5 * pi_w_R);  // adhesive at δ = 0 ...
   EXPECT_GT(f, -2.0 * pi_w_R);  // ... and bounded by the rigid (Derjaguin) limit 2πwR
 }
+
+// The same specification on two MPI ranks (radii distributed) gives the same numbers.
+TEST(TableExchange, TwoRankTableEqualsSerialTable) {
+  const ContactTable a = read_table(MADEM_FE_CLI_TABLE), b = read_table(MADEM_FE_CLI_NP2_TABLE);
+  ASSERT_EQ(a.pairs.size(), b.pairs.size());
+  for (std::size_t p = 0; p < a.pairs.size(); ++p) {
+    ASSERT_EQ(a.pairs[p].radii.size(), b.pairs[p].radii.size());
+    for (std::size_t r = 0; r < a.pairs[p].radii.size(); ++r) {
+      const RadiusCurves &x = a.pairs[p].radii[r], &y = b.pairs[p].radii[r];
+      EXPECT_EQ(x.radius_nm, y.radius_nm);
+      EXPECT_EQ(x.loading.approach_nm, y.loading.approach_nm);
+      EXPECT_EQ(x.loading.force_nN, y.loading.force_nN);
+      EXPECT_EQ(x.retraction.force_nN, y.retraction.force_nN);
+      EXPECT_EQ(x.retraction.energy_aJ, y.retraction.energy_aJ);
+      EXPECT_EQ(x.pull_off.force_before_nN, y.pull_off.force_before_nN);
+    }
+  }
+}

@@ -69,7 +69,10 @@ RadiusResult compute_radius(const FeCalibrationSpec& spec, const FePairSpec& pai
 
 /// Builds the whole table (pairs × radii). `resolved_config` is stored as provenance.
 using RadiusDone = std::function<void(const std::string& pair, const RadiusResult&)>;
+/// Where finished radii come from when they were computed elsewhere (parallel_radii.h).
+using RadiusProvider = std::function<table::RadiusCurves(const FePairSpec&, double radius_nm)>;
 table::ContactTable make_fe_table(const FeCalibrationSpec& spec, const std::string& resolved_config,
-                                  const RadiusProgress& progress = {}, const RadiusDone& done = {});
+                                  const RadiusProgress& progress = {}, const RadiusDone& done = {},
+                                  const RadiusProvider& provider = {});
 
 }  // namespace madem::fe
