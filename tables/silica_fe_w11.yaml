@@ -17,7 +17,7 @@ pairs:
     body1: silica
     body2: silica
     radius_nm: {min: 3.5, max: 6.5, count: 6}
-    max_approach_over_radius: 0.5      # beyond 800 nN per contact (the DEM refuses to extrapolate)
+    max_approach_over_radius: 0.8      # deep: contacts under the tip exceed 0.5 R* (the DEM refuses to extrapolate)
   - name: particle-substrate     # flat silicon: R* = R
     body1: silica
     body2: silicon
@@ -27,5 +27,5 @@ pairs:
     body1: silica
     body2: diamond
     radius_nm: {min: 3.3, max: 8.0, count: 7}
-    max_approach_over_radius: 0.5
+    max_approach_over_radius: 0.7
 output: tables/silica_fe_w11.h5
