@@ -33,13 +33,12 @@ PathRecord trace_equilibrium_path(SpherePlaneContact& problem, const PathControl
   dealii::Vector<double> u_prev, u_cur = problem.solution();
   double s_prev = 0.0, s_cur = problem.equator_displacement(), pole_prev = 0.0;
   bool have_prev = false;
-  double h = c.initial_step_nm, h_prev = 0.0;
+  double h = c.initial_step_nm;
   for (unsigned step = 1; step <= c.max_steps; ++step) {
     const double l_cur = problem.control(kappa), l_new = l_cur - h;
     if (have_prev) {
       const double l_prev = s_prev + kappa * pole_prev;
       problem.predict_secant(u_prev, s_prev, h / (l_prev - l_cur));
-      (void)h_prev;
     } else {
       problem.predict_rigid(l_new, kappa);
     }
@@ -82,7 +81,6 @@ PathRecord trace_equilibrium_path(SpherePlaneContact& problem, const PathControl
     u_cur = problem.solution();
     s_cur = problem.equator_displacement();
     have_prev = true;
-    h_prev = h;
     double factor = ratio > 0.0 ? std::min(2.0, 0.9 / ratio) : 2.0;
     if (nr.iterations > 8) factor = std::min(factor, 0.7);
     h *= factor;

@@ -142,7 +142,7 @@ int run_indent(const RunConfig& rc, const ProtocolOptions& opt) {
   };
 
   double z_contact = std::numeric_limits<double>::quiet_NaN();
-  std::vector<double> max_depths, residual_depths, max_loads;
+  std::vector<double> max_depths, residual_depths, release_depths, max_loads;
   std::size_t events_written = 0;
   auto flush_events = [&]() {
     static const char* kind[] = {"formed", "broken", "sign_switch", "stick_to_slip", "slip_to_stick"};
@@ -162,6 +162,9 @@ int run_indent(const RunConfig& rc, const ProtocolOptions& opt) {
     const char* phase_name[] = {"loading", "holding", "unloading"};
     e.set_indenter_velocity(Vec3(0, 0, -v));
     double hold_until = 0.0, cycle_max_depth = 0.0, cycle_max_load = 0.0;
+    // residual depth: where the load first returns to zero on unloading (the conventional
+    // definition); the indenter is released later, once adhesion lets go (release depth)
+    double zero_load_depth = std::numeric_limits<double>::quiet_NaN();
     const double cycle_start = e.time_ns();
     for (std::int64_t s = 0;; ++s) {
       e.step();
@@ -181,6 +184,8 @@ int run_indent(const RunConfig& rc, const ProtocolOptions& opt) {
         phase = unloading;
         e.set_indenter_velocity(Vec3(0, 0, v));
       }
+      if (phase == unloading && phase_before == unloading && std::isnan(zero_load_depth) && load <= 0.0)
+        zero_load_depth = depth;
       const bool done = phase == unloading && !touching && load == 0.0;
       if (s % every == 0 || done || phase != phase_before) {  // turning points always recorded
         curve.stream() << cycle << ',' << phase_name[phase_before] << ',' << e.time_ns() << ',' << z << ',' << depth << ','
@@ -192,7 +197,8 @@ int run_indent(const RunConfig& rc, const ProtocolOptions& opt) {
         progress.update(e.time_ns() - t0, extra.str());
       }
       if (done) {
-        residual_depths.push_back(depth);
+        residual_depths.push_back(std::isnan(zero_load_depth) ? depth : zero_load_depth);
+        release_depths.push_back(depth);
         break;
       }
       if (e.time_ns() - cycle_start > max_time)
@@ -210,7 +216,8 @@ int run_indent(const RunConfig& rc, const ProtocolOptions& opt) {
      << "\nmax_load_nN: " << max_load << "\n";
   for (std::size_t k = 0; k < max_depths.size(); ++k)
     sm << "cycle " << k + 1 << ": max depth " << max_depths[k] << " nm, max load " << max_loads[k]
-       << " nN, residual depth " << residual_depths[k] << " nm\n";
+       << " nN, residual depth " << residual_depths[k] << " nm (load back to zero), released at depth "
+       << release_depths[k] << " nm\n";
   const EnergyBudget& b = e.energy();
   sm << "energy [aJ]: input " << b.input() << ", dissipated " << b.dissipated() << " (sliding " << b.sliding_dissipated
      << ", rolling " << b.rolling_dissipated << ", twisting " << b.twisting_dissipated << ", hysteresis "
