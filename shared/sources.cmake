@@ -8,5 +8,6 @@ set(MADEM_SHARED_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/src/table/branch_builder.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/table/table_io.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/table/interpolator.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/src/table/pair_spec.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/table/analytic_table.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/config/schema.cpp)

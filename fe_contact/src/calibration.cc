@@ -9,6 +9,7 @@
 #include "madem/contact_theory/hertz.hpp"
 #include "madem/error.hpp"
 #include "madem/table/branch_builder.hpp"
+#include "madem/table/pair_spec.hpp"
 #include "madem/table/scales.hpp"
 #include "madem/table/table_io.hpp"
 #include "madem/units.hpp"
@@ -24,22 +25,12 @@ const config::Schema& fe_calibration_schema() {
                                 optional_real("work_of_adhesion_scale", 1.0, 0.0, 100.0, "w = scale × w_ref", true),
                                 optional_real("equilibrium_gap_nm", constants::default_equilibrium_gap_nm, 0.0, 10.0,
                                               "LJ equilibrium gap z0 (r0 = 15^{1/6} z0)", true)}};
-  static const Schema material{"material",
-                               {required_real("youngs_modulus_GPa", 0.0, 1e5, "Young's modulus E", true),
-                                required_real("poisson_ratio", -1.0, 0.5, "Poisson's ratio ν", true)}};
-  static const Schema radius_range{"radius range",
-                                   {required_real("min", 0.0, 1e4, "smallest effective radius R* [nm]", true),
-                                    required_real("max", 0.0, 1e4, "largest effective radius R* [nm]", true),
-                                    required_integer("count", 1, 1000, "number of radii, log-spaced")}};
   static const Schema pair{"pair",
-                           {required_string("name", "pair name, e.g. particle-particle"),
-                            required_string("body1", "material name (key of 'materials')"),
-                            required_string("body2", "material name (key of 'materials'), or 'rigid'"),
-                            required_section("radius_nm", radius_range, "effective radii R* = R1R2/(R1+R2)"),
+                           table::with_keys(table::pair_body_keys(), {
                             optional_real("max_force_nN", 2000.0, 0.0, 1e7, "trace compression up to this load ...", true),
                             optional_real("max_approach_over_radius", 0.3, 0.0, 0.8, "... or this approach/R*", true),
                             optional_real("fe_poisson_ratio", -2.0, -2.0, 0.499,
-                                          "ν of the FE sphere (default: body1's); E_FE = E*(1−ν²)")}};
+                                          "ν of the FE sphere (default: body1's); E_FE = E*(1−ν²)")})};
   static const Schema mesh{"mesh",
                            {optional_real("surface_element_over_z0", 0.33, 0.01, 5.0, "surface cell size / z0 in the contact zone", true),
                             optional_real("fine_zone_factor", 1.5, 0.1, 10.0, "fine zone = factor × √(R δ_max) along the surface", true),
@@ -61,7 +52,7 @@ const config::Schema& fe_calibration_schema() {
                            {required_integer("version", 1, 1, "input format version"),
                             optional_string("description", "", "free text stored in the table"),
                             required_section("adhesion", adhesion, "Sauer–Li LJ adhesion, given as (w, z0)"),
-                            required_section_map("materials", material, "elastic materials by name ('rigid' is predefined)"),
+                            required_section_map("materials", table::material_schema(), "elastic materials by name ('rigid' is predefined)"),
                             required_section_list("pairs", pair, "material pairs to tabulate"),
                             optional_section("mesh", mesh, "graded hemisphere mesh"),
                             optional_section("solver", solver, "path following and Newton controls"),
@@ -94,38 +85,14 @@ FeCalibrationSpec fe_calibration_spec_from(config::Document& doc) {
   s.cutoff_force_fraction = config::real(so, "cutoff_force_fraction");
   s.samples_per_branch = static_cast<std::size_t>(config::integer(r["sampling"], "samples_per_branch"));
 
-  std::map<std::string, ct::ElasticMaterial> materials;
-  for (auto it = r["materials"].begin(); it != r["materials"].end(); ++it) {
-    const std::string name = it->first.as<std::string>();
-    if (name == "rigid") doc.add_error(it->first, config::ErrorCode::invalid_reference, "'rigid' is predefined");
-    materials[name] = {name, config::real(it->second, "youngs_modulus_GPa"), config::real(it->second, "poisson_ratio")};
-  }
-  materials["rigid"] = {"rigid", std::numeric_limits<double>::infinity(), 0.0};
+  const table::MaterialMap materials = table::read_materials(doc, r["materials"]);
   for (const YAML::Node& p : r["pairs"]) {
     FePairSpec ps;
-    ps.name = config::string(p, "name");
-    if (ps.name.empty() || ps.name.find('/') != std::string::npos)
-      doc.add_error(p["name"], config::ErrorCode::wrong_type, "pair name must be non-empty and contain no '/'");
-    for (auto [key, body] : {std::pair{"body1", &ps.body1}, std::pair{"body2", &ps.body2}}) {
-      const auto found = materials.find(config::string(p, key));
-      if (found == materials.end()) {
-        std::string known;
-        for (const auto& [n, mat] : materials) known += (known.empty() ? "" : ", ") + n;
-        doc.add_error(p[key], config::ErrorCode::invalid_reference,
-                      "unknown material '" + config::string(p, key) + "' (defined: " + known + ")");
-      } else {
-        *body = found->second;
-      }
-    }
-    if (std::isinf(ps.body1.youngs_modulus_GPa) && std::isinf(ps.body2.youngs_modulus_GPa))
-      doc.add_error(p["body2"], config::ErrorCode::invalid_reference, "both bodies rigid: no elastic contact");
-    const YAML::Node& rr = p["radius_nm"];
-    const double lo = config::real(rr, "min"), hi = config::real(rr, "max");
-    const long n = config::integer(rr, "count");
-    if (n > 1 && !(hi > lo)) doc.add_error(rr["max"], config::ErrorCode::out_of_range, "radius_nm.max must exceed radius_nm.min");
-    if (n == 1 && hi != lo) doc.add_error(rr["count"], config::ErrorCode::out_of_range, "one radius needs min = max");
-    for (long i = 0; i < n; ++i)
-      ps.radii_nm.push_back(n == 1 ? lo : lo * std::pow(hi / lo, static_cast<double>(i) / static_cast<double>(n - 1)));
+    table::PairBodies b = table::read_pair_bodies(doc, p, materials);
+    ps.name = std::move(b.name);
+    ps.body1 = b.body1;
+    ps.body2 = b.body2;
+    ps.radii_nm = std::move(b.radii_nm);
     ps.max_force_nN = config::real(p, "max_force_nN");
     ps.max_approach_over_radius = config::real(p, "max_approach_over_radius");
     const double nu = config::real(p, "fe_poisson_ratio");

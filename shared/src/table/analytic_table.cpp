@@ -11,6 +11,7 @@
 #include "madem/contact_theory/maugis_dugdale.hpp"
 #include "madem/error.hpp"
 #include "madem/table/branch_builder.hpp"
+#include "madem/table/pair_spec.hpp"
 #include "madem/table/table_io.hpp"
 #include "madem/units.hpp"
 
@@ -43,21 +44,11 @@ const config::Schema& analytic_table_schema() {
                                 optional_real("work_of_adhesion_scale", 1.0, 0.0, 100.0, "w = scale × w_ref"),
                                 optional_real("equilibrium_gap_nm", constants::default_equilibrium_gap_nm, 0.0, 10.0,
                                               "LJ equilibrium gap z0", true)}};
-  static const Schema material{"material",
-                               {required_real("youngs_modulus_GPa", 0.0, 1e5, "Young's modulus E", true),
-                                required_real("poisson_ratio", -1.0, 0.5, "Poisson's ratio ν", true)}};
-  static const Schema radius_range{"radius range",
-                                   {required_real("min", 0.0, 1e6, "smallest effective radius R* [nm]", true),
-                                    required_real("max", 0.0, 1e6, "largest effective radius R* [nm]", true),
-                                    required_integer("count", 2, 1000, "number of radii, log-spaced")}};
   static const Schema pair{"pair",
-                           {required_string("name", "pair name, e.g. particle-particle"),
-                            required_string("body1", "material name (key of 'materials')"),
-                            required_string("body2", "material name (key of 'materials'), or 'rigid'"),
-                            required_section("radius_nm", radius_range, "effective radii R* = R1R2/(R1+R2)"),
+                           with_keys(table::pair_body_keys(), {
                             optional_real("max_force_nN", 2000.0, 0.0, 1e7, "tabulate compression up to this load", true),
                             optional_real("max_approach_over_radius", 0.6, 0.0, 2.0,
-                                          "and at most up to this approach/R* (small-strain laws lose meaning beyond)", true)}};
+                                          "and at most up to this approach/R* (small-strain laws lose meaning beyond)", true)})};
   static const Schema sampling{"sampling",
                                {optional_integer("samples_per_branch", 400, 16, 100000, "samples stored per branch"),
                                 optional_integer("path_points", 6000, 200, 10000000, "points of the dense equilibrium path")}};
@@ -66,7 +57,7 @@ const config::Schema& analytic_table_schema() {
                             required_choice("law", {"hertz", "dmt", "jkr", "maugis_dugdale"}, "analytic normal law"),
                             optional_string("description", "", "free text stored in the table"),
                             required_section("adhesion", adhesion, "adhesion parameters"),
-                            required_section_map("materials", material, "elastic materials by name"),
+                            required_section_map("materials", table::material_schema(), "elastic materials by name"),
                             required_section_list("pairs", pair, "material pairs to tabulate"),
                             optional_section("sampling", sampling, "table resolution"),
                             optional_string("output", "", "output HDF5 file (the command line may override)")}};
@@ -87,36 +78,14 @@ AnalyticTableSpec analytic_table_spec_from(config::Document& doc) {
   if (s.law != AnalyticLaw::hertz && !(s.work_of_adhesion > 0.0))
     doc.add_error(a["work_of_adhesion_mJ_per_m2"], config::ErrorCode::out_of_range,
                   std::string("law '") + analytic_law_name(s.law) + "' needs a work of adhesion > 0");
-  std::map<std::string, ct::ElasticMaterial> materials;
-  for (auto it = r["materials"].begin(); it != r["materials"].end(); ++it) {
-    const std::string name = it->first.as<std::string>();
-    materials[name] = {name, config::real(it->second, "youngs_modulus_GPa"), config::real(it->second, "poisson_ratio")};
-  }
-  materials["rigid"] = {"rigid", std::numeric_limits<double>::infinity(), 0.0};
+  const MaterialMap materials = read_materials(doc, r["materials"]);
   for (const YAML::Node& p : r["pairs"]) {
     AnalyticPairSpec ps;
-    ps.name = config::string(p, "name");
-    if (ps.name.empty() || ps.name.find('/') != std::string::npos)
-      doc.add_error(p["name"], config::ErrorCode::wrong_type, "pair name must be non-empty and contain no '/'");
-    for (auto [key, body] : {std::pair{"body1", &ps.body1}, std::pair{"body2", &ps.body2}}) {
-      const auto m = materials.find(config::string(p, key));
-      if (m == materials.end()) {
-        std::string known;
-        for (const auto& [n, mat] : materials) known += (known.empty() ? "" : ", ") + n;
-        doc.add_error(p[key], config::ErrorCode::invalid_reference,
-                      "unknown material '" + config::string(p, key) + "' (defined: " + known + ")");
-      } else {
-        *body = m->second;
-      }
-    }
-    if (std::isinf(ps.body1.youngs_modulus_GPa) && std::isinf(ps.body2.youngs_modulus_GPa))
-      doc.add_error(p["body2"], config::ErrorCode::invalid_reference, "both bodies rigid: no elastic contact");
-    const YAML::Node& rr = p["radius_nm"];
-    const double lo = config::real(rr, "min"), hi = config::real(rr, "max");
-    const long n = config::integer(rr, "count");
-    if (!(hi > lo)) doc.add_error(rr["max"], config::ErrorCode::out_of_range, "radius_nm.max must exceed radius_nm.min");
-    for (long i = 0; i < n; ++i)
-      ps.radii_nm.push_back(lo * std::pow(hi / lo, static_cast<double>(i) / static_cast<double>(n - 1)));
+    PairBodies b = read_pair_bodies(doc, p, materials);
+    ps.name = std::move(b.name);
+    ps.body1 = b.body1;
+    ps.body2 = b.body2;
+    ps.radii_nm = std::move(b.radii_nm);
     ps.max_force_nN = config::real(p, "max_force_nN");
     ps.max_approach_over_radius = config::real(p, "max_approach_over_radius");
     s.pairs.push_back(std::move(ps));
