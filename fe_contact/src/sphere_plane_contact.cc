@@ -21,13 +21,6 @@ using namespace dealii;
 namespace {
 constexpr double two_pi = 2.0 * 3.141592653589793238462643383279502884;
 
-// Everything one quadrature point contributes: kinematics, stress, adhesion.
-struct PointState {
-  Tensor<2, 3> F, P;
-  double gap = 0.0;          // current height above the plane
-  double radius = 0.0;       // reference R
-  double weight = 0.0;       // JxW · 2πR
-};
 }  // namespace
 
 SpherePlaneContact::SpherePlaneContact(const ContactProblemParameters& p)
@@ -143,12 +136,11 @@ void SpherePlaneContact::build_quadrature_cache() {
   }
 }
 
-void SpherePlaneContact::point_kinematics(const Vector<double>& u, unsigned c, unsigned q, Tensor<2, 2>& H,
-                                          Tensor<1, 2>& value) const {
-  H = 0;
-  value = 0;
+SpherePlaneContact::PointState SpherePlaneContact::point_state(const Vector<double>& u, unsigned c, unsigned q) const {
   const std::size_t base = (std::size_t(c) * n_q_ + q) * n_dofs_cell_;
   const types::global_dof_index* dofs = &cache_dofs_[std::size_t(c) * n_dofs_cell_];
+  Tensor<2, 2> H;
+  Tensor<1, 2> value;
   for (unsigned i = 0; i < n_dofs_cell_; ++i) {
     const double ui = u[dofs[i]];
     const unsigned k = component_[i];
@@ -156,6 +148,9 @@ void SpherePlaneContact::point_kinematics(const Vector<double>& u, unsigned c, u
     H[k][0] += ui * cache_grad_[base + i][0];
     H[k][1] += ui * cache_grad_[base + i][1];
   }
+  const Point<2>& X = cache_X_[c * n_q_ + q];
+  return {&X, X[0], cache_w_[c * n_q_ + q], &cache_N_[base], &cache_grad_[base],
+          axisymmetric_deformation_gradient(H, value[0], X[0]), X[1] + value[1]};
 }
 
 bool SpherePlaneContact::assemble(const Vector<double>& u, const bool with_matrix) {
@@ -170,20 +165,16 @@ bool SpherePlaneContact::assemble(const Vector<double>& u, const bool with_matri
   }
   residual_ = 0.0;
   const unsigned n_cells = triangulation_.n_active_cells();
-  Tensor<2, 2> H;
-  Tensor<1, 2> val;
   for (unsigned c = 0; c < n_cells; ++c) {
     std::copy_n(cache_dofs_.begin() + std::size_t(c) * n, n, dofs.begin());
     cell_residual = 0.0;
     if (with_matrix) cell_matrix = 0.0;
     for (unsigned q = 0; q < n_q_; ++q) {
-      const Point<2>& X = cache_X_[c * n_q_ + q];
-      const double R = X[0], w = cache_w_[c * n_q_ + q];
-      const double* N = &cache_N_[(std::size_t(c) * n_q_ + q) * n];
-      const Tensor<1, 2>* G = &cache_grad_[(std::size_t(c) * n_q_ + q) * n];
-      point_kinematics(u, c, q, H, val);
-      const Tensor<2, 3> F = axisymmetric_deformation_gradient(H, val[0], R);
-      const double J = determinant(F), gap = X[1] + val[1];
+      const PointState pt = point_state(u, c, q);
+      const Tensor<2, 3>& F = pt.F;
+      const double R = pt.R, w = pt.weight, gap = pt.gap, J = determinant(F);
+      const double* N = pt.N;
+      const Tensor<1, 2>* G = pt.grad_N;
       if (!(J > 0.0) || !(gap > 0.05 * prm_.equilibrium_gap_nm)) return false;
       const Tensor<2, 3> P = material_.first_piola_kirchhoff(F);
       const double dphi = adhesion_.energy_density_derivative(gap);  // β1,0 Φ′(g): b0 = −dphi e_z
@@ -328,18 +319,14 @@ ContactState SpherePlaneContact::state() const {
   const unsigned n = n_dofs_cell_, n_cells = triangulation_.n_active_cells();
   ContactState st;
   double reaction = 0.0;
-  Tensor<2, 2> H;
-  Tensor<1, 2> val;
   for (unsigned c = 0; c < n_cells; ++c) {
     const types::global_dof_index* dofs = &cache_dofs_[std::size_t(c) * n];
     for (unsigned q = 0; q < n_q_; ++q) {
-      const Point<2>& X = cache_X_[c * n_q_ + q];
-      const double R = X[0], w = cache_w_[c * n_q_ + q];
-      const double* N = &cache_N_[(std::size_t(c) * n_q_ + q) * n];
-      const Tensor<1, 2>* G = &cache_grad_[(std::size_t(c) * n_q_ + q) * n];
-      point_kinematics(solution_, c, q, H, val);
-      const Tensor<2, 3> F = axisymmetric_deformation_gradient(H, val[0], R);
-      const double gap = X[1] + val[1];
+      const PointState pt = point_state(solution_, c, q);
+      const Tensor<2, 3>& F = pt.F;
+      const double w = pt.weight, gap = pt.gap;
+      const double* N = pt.N;
+      const Tensor<1, 2>* G = pt.grad_N;
       const Tensor<2, 3> P = material_.first_piola_kirchhoff(F);
       const double dphi = adhesion_.energy_density_derivative(gap);
       st.body_force_nN += -dphi * w;

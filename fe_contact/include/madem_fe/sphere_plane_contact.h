@@ -100,9 +100,17 @@ class SpherePlaneContact {
  private:
   void setup_system();
   void build_quadrature_cache();
-  /// Kinematics at quadrature point q of cell c from the nodal displacements u.
-  void point_kinematics(const dealii::Vector<double>& u, unsigned c, unsigned q, dealii::Tensor<2, 2>& H,
-                        dealii::Tensor<1, 2>& value) const;
+  /// Quadrature point q of cell c under the nodal displacements u: cached reference data and
+  /// the current deformation gradient and gap.
+  struct PointState {
+    const dealii::Point<2>* X;              // reference position
+    double R, weight;                        // reference radius, JxW·2πR
+    const double* N;                         // shape values of the cell's dofs
+    const dealii::Tensor<1, 2>* grad_N;      // their gradients (of each dof's component)
+    dealii::Tensor<2, 3> F;
+    double gap;                              // current height above the plane
+  };
+  PointState point_state(const dealii::Vector<double>& u, unsigned c, unsigned q) const;
   /// Assembles the condensed residual r_f (and, if `with_matrix`, K_ff and t_f = K_f·e).
   /// Returns false if some quadrature point is in a non-physical state (J ≤ 0, gap ≤ 0).
   bool assemble(const dealii::Vector<double>& u, bool with_matrix);
