@@ -9,6 +9,8 @@ add_library(madem_dem STATIC
   src/config/run_config.cpp
   src/io/packing_io.cpp
   src/io/sha256.cpp
+  src/io/array_io.cpp
+  src/io/checkpoint_io.cpp
   src/protocols/protocol_schemas.cpp
   src/protocols/prepare.cpp
   src/protocols/indent.cpp

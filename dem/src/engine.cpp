@@ -5,6 +5,8 @@
 #include <exception>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 #include <unordered_map>
 
 #include "madem/error.hpp"
@@ -195,6 +197,80 @@ void Engine::restore_pair_histories(const std::vector<PairHistoryRecord>& record
     pair_history_[static_cast<std::size_t>(it - pairs.begin())] = h;
   }
   forces_valid_ = false;
+}
+
+EngineState Engine::state() const {
+  EngineState s;
+  s.particles = p_;
+  s.pairs = neighbors_.pairs();
+  s.pair_history = pair_history_;
+  s.pair_forces = pair_forces_;
+  s.neighbor_positions_at_build = neighbors_.position_at_build();
+  s.neighbor_builds = static_cast<std::int64_t>(neighbors_.n_builds());
+  auto wall = [](const std::optional<PlaneWall>& w) {
+    EngineState::Wall out;
+    if (w) out = {true, w->height_nm, w->velocity_z, w->force_on_wall_z_nN, w->history};
+    return out;
+  };
+  s.substrate = wall(substrate_);
+  s.top_wall = wall(top_wall_);
+  if (indenter_)
+    s.indenter = {true, indenter_->radius_nm, indenter_->center_nm, indenter_->velocity, indenter_->force_on_indenter_nN,
+                  indenter_->history};
+  s.energy = energy_;
+  s.events = events_;
+  s.time_ns = time_ns_;
+  s.step = step_;
+  s.forces_valid = forces_valid_;
+  s.viscous_damping_per_ns = settings_.viscous_damping_per_ns;
+  s.cundall_damping = settings_.cundall_damping;
+  s.body_acceleration = settings_.body_acceleration;
+  return s;
+}
+
+void Engine::restore_state(EngineState s) {
+  const std::size_t n = p_.size();
+  auto mismatch = [](const std::string& what) { throw Error("checkpoint does not match this run: " + what); };
+  if (s.particles.size() != n || s.particles.id != p_.id || s.particles.radius_nm != p_.radius_nm)
+    mismatch("different particles (count, ids or radii)");
+  auto wall = [&](std::optional<PlaneWall>& w, EngineState::Wall& in, const char* name) {
+    if (in.present != w.has_value()) mismatch(std::string(name) + (in.present ? " saved but not configured" : " configured but not saved"));
+    if (!w) return;
+    if (in.history.size() != n) mismatch(std::string(name) + " histories");
+    w->height_nm = in.height_nm;
+    w->velocity_z = in.velocity_z;
+    w->force_on_wall_z_nN = in.force_z_nN;
+    w->history = std::move(in.history);
+  };
+  wall(substrate_, s.substrate, "substrate");
+  wall(top_wall_, s.top_wall, "top wall");
+  if (s.indenter.present != indenter_.has_value()) mismatch("indenter presence");
+  if (indenter_) {
+    if (s.indenter.radius_nm != indenter_->radius_nm || s.indenter.history.size() != n) mismatch("indenter radius");
+    indenter_->center_nm = s.indenter.center_nm;
+    indenter_->velocity = s.indenter.velocity;
+    indenter_->force_on_indenter_nN = s.indenter.force_nN;
+    indenter_->history = std::move(s.indenter.history);
+  }
+  if (s.pair_history.size() != s.pairs.size() || s.pair_forces.size() != s.pairs.size()) mismatch("pair arrays");
+  try {
+    neighbors_.restore(n, std::move(s.pairs), std::move(s.neighbor_positions_at_build),
+                       static_cast<std::size_t>(s.neighbor_builds));
+  } catch (const std::invalid_argument& e) {
+    mismatch(e.what());
+  }
+  p_ = std::move(s.particles);
+  pair_history_ = std::move(s.pair_history);
+  pair_forces_ = std::move(s.pair_forces);
+  pair_results_.assign(pair_history_.size(), ContactResult{});
+  energy_ = s.energy;
+  events_ = std::move(s.events);
+  time_ns_ = s.time_ns;
+  step_ = s.step;
+  forces_valid_ = s.forces_valid;
+  settings_.viscous_damping_per_ns = s.viscous_damping_per_ns;
+  settings_.cundall_damping = s.cundall_damping;
+  settings_.body_acceleration = s.body_acceleration;
 }
 
 std::size_t Engine::contact_count() const {

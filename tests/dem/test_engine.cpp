@@ -7,8 +7,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 
 #include "madem/contact_theory/hertz.hpp"
+#include "madem/dem/io/checkpoint_io.hpp"
 #include "madem/error.hpp"
 #include "support/dem_fixtures.hpp"
 
@@ -226,4 +228,58 @@ TEST(Engine, BitwiseIdenticalAtOneAndTwoThreads) {
     ASSERT_EQ(std::memcmp(a.angular_velocity[k].data(), b.angular_velocity[k].data(), sizeof(double) * 3), 0) << k;
   }
   EXPECT_EQ(std::memcmp(&ea, &eb, sizeof(EnergyBudget)), 0);
+}
+
+// Checkpoint: the state written to HDF5 after 300 steps and restored into a freshly built
+// engine continues bit-identically to the uninterrupted 700-step run (adhesive, frictional,
+// substrate and moving indenter; neighbour rebuilds happen on both sides of the cut).
+TEST(Engine, CheckpointRestoredRunIsBitIdentical) {
+  Particles p = test::random_packing(300, 120.0, 120.0, 60.0, 5, 0.1);
+  for (int k = 0; k < static_cast<int>(p.size()); ++k) p.velocity[k] = Vec3(std::sin(1.3 * k), std::cos(0.7 * k), -2.0);
+  const auto m = model("tabulated", 0.3, 0.05);
+  EngineSettings s = settings(5e-4);
+  s.body_acceleration = Vec3(0, 0, -5.0);
+  auto build = [&]() {
+    auto e = std::make_unique<Engine>(p, Box{120.0, 120.0}, m, s);
+    e->set_substrate(0.0, m);
+    e->set_indenter(Vec3(60.0, 60.0, 90.0), 8.0, Vec3(0, 0, -20.0), m);
+    return e;
+  };
+  auto reference = build();
+  reference->run(700);
+
+  auto first = build();
+  first->run(300);
+  const std::string path = "engine_checkpoint_test.h5";
+  {
+    h5::File f = h5::File::create(path);
+    write_engine_state(f.root().create_group("engine"), first->state());
+    f.commit();
+  }
+  auto resumed = build();
+  {
+    const h5::File f = h5::File::open_read_only(path);
+    resumed->restore_state(read_engine_state(f.root().open_group("engine")));
+  }
+  resumed->run(400);
+  EXPECT_GT(resumed->neighbors().n_builds(), 1u);
+  const Particles& a = reference->particles();
+  const Particles& b = resumed->particles();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    ASSERT_EQ(std::memcmp(a.position_nm[k].data(), b.position_nm[k].data(), sizeof(double) * 3), 0) << k;
+    ASSERT_EQ(std::memcmp(a.velocity[k].data(), b.velocity[k].data(), sizeof(double) * 3), 0) << k;
+    ASSERT_EQ(std::memcmp(a.angular_velocity[k].data(), b.angular_velocity[k].data(), sizeof(double) * 3), 0) << k;
+  }
+  const EnergyBudget ea = reference->energy(), eb = resumed->energy();
+  EXPECT_EQ(std::memcmp(&ea, &eb, sizeof(EnergyBudget)), 0);
+  EXPECT_EQ(reference->indenter()->force_on_indenter_nN, resumed->indenter()->force_on_indenter_nN);
+  EXPECT_GT(reference->contact_count(), 0u);
+  EXPECT_EQ(reference->events().size(), resumed->events().size());
+
+  // a checkpoint of another run is refused with a reason
+  Particles other = p;
+  other.radius_nm[0] *= 1.01;
+  Engine wrong(other, Box{120.0, 120.0}, m, s);
+  EXPECT_THROW(wrong.restore_state(first->state()), Error);
 }

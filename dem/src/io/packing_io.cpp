@@ -5,64 +5,31 @@
 #include "madem/error.hpp"
 #include "madem/hdf5/h5.hpp"
 #include "madem/table/table_io.hpp"
+#include "array_io.hpp"
 
 namespace madem::dem {
 namespace {
-std::vector<double> flatten(const std::vector<Vec3>& v) {
-  std::vector<double> f;
-  f.reserve(3 * v.size());
-  for (const Vec3& x : v) f.insert(f.end(), {x.x(), x.y(), x.z()});
-  return f;
-}
-std::vector<Vec3> unflatten(const std::vector<double>& f) {
-  std::vector<Vec3> v(f.size() / 3);
-  for (std::size_t k = 0; k < v.size(); ++k) v[k] = Vec3(f[3 * k], f[3 * k + 1], f[3 * k + 2]);
-  return v;
-}
+using namespace io_detail;
 
-void write_histories(const h5::Group& g, const std::vector<PairHistoryRecord>& recs) {
-  std::vector<std::int64_t> a, b, bonded;
-  std::vector<Vec3> fs, xr, stored;
-  std::vector<double> tw;
+void write_records(const h5::Group& g, const std::vector<PairHistoryRecord>& recs) {
+  std::vector<std::int64_t> a, b;
+  std::vector<ContactHistory> h;
   for (const auto& r : recs) {
     a.push_back(r.id_i);
     b.push_back(r.id_j);
-    bonded.push_back(r.history.bonded ? 1 : 0);
-    fs.push_back(r.history.sliding_force);
-    xr.push_back(r.history.rolling_displacement);
-    tw.push_back(r.history.twist_angle);
-    stored.push_back(Vec3(r.history.stored_sliding, r.history.stored_rolling, r.history.stored_twisting));
+    h.push_back(r.history);
   }
   g.write_int_dataset("id_i", a, "1");
   g.write_int_dataset("id_j", b, "1");
-  g.write_int_dataset("bonded", bonded, "1");
-  g.write_matrix("sliding_force", flatten(fs), 3, "nN");
-  g.write_matrix("rolling_displacement", flatten(xr), 3, "nm");
-  g.write_dataset("twist_angle", tw, "rad");
-  g.write_matrix("stored", flatten(stored), 3, "aJ");
+  write_histories(g, h);
 }
 
-std::vector<PairHistoryRecord> read_histories(const h5::Group& g) {
-  const auto a = g.read_int_dataset("id_i", "1"), b = g.read_int_dataset("id_j", "1"), bonded = g.read_int_dataset("bonded", "1");
-  const auto fs = unflatten(g.read_matrix("sliding_force", 3, "nN"));
-  const auto xr = unflatten(g.read_matrix("rolling_displacement", 3, "nm"));
-  const auto tw = g.read_dataset("twist_angle", "rad");
-  const auto st = unflatten(g.read_matrix("stored", 3, "aJ"));
-  const std::size_t n = a.size();
-  if (b.size() != n || bonded.size() != n || fs.size() != n || xr.size() != n || tw.size() != n || st.size() != n)
-    g.fail(g.path(), "contact history datasets differ in length");
-  std::vector<PairHistoryRecord> out(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    ContactHistory h;
-    h.bonded = bonded[k] != 0;
-    h.sliding_force = fs[k];
-    h.rolling_displacement = xr[k];
-    h.twist_angle = tw[k];
-    h.stored_sliding = st[k].x();
-    h.stored_rolling = st[k].y();
-    h.stored_twisting = st[k].z();
-    out[k] = {a[k], b[k], h};
-  }
+std::vector<PairHistoryRecord> read_records(const h5::Group& g) {
+  const auto a = g.read_int_dataset("id_i", "1"), b = g.read_int_dataset("id_j", "1");
+  if (b.size() != a.size()) g.fail(g.path(), "contact history datasets differ in length");
+  const auto h = read_histories(g, a.size());
+  std::vector<PairHistoryRecord> out(a.size());
+  for (std::size_t k = 0; k < a.size(); ++k) out[k] = {a[k], b[k], h[k]};
   return out;
 }
 }  // namespace
@@ -71,7 +38,7 @@ void write_packing(const PackingFile& p, const std::string& path) {
   h5::File file = h5::File::create(path);
   const h5::Group& root = file.root();
   root.write_attribute("format", std::string("madem-packing"));
-  root.write_attribute("format_version", std::string("1.0"));
+  root.write_attribute("format_version", std::string("1.1"));
   root.write_attribute("creator", p.creator.empty() ? std::string("madem-dem") : p.creator);
   root.write_attribute("creator_version", table::madem_version());
   root.write_attribute("git_commit", table::madem_git_commit());
@@ -93,10 +60,10 @@ void write_packing(const PackingFile& p, const std::string& path) {
   std::vector<double> img;
   for (const auto& i : q.image) img.insert(img.end(), {double(i.x()), double(i.y()), double(i.z())});
   pg.write_matrix("image", img, 3, "1");
-  write_histories(root.create_group("contacts"), p.pair_histories);
+  write_records(root.create_group("contacts"), p.pair_histories);
   std::vector<PairHistoryRecord> sub;
   for (std::size_t k = 0; k < p.substrate_histories.size(); ++k) sub.push_back({q.id[k], -1, p.substrate_histories[k]});
-  write_histories(root.create_group("substrate_contacts"), sub);
+  write_records(root.create_group("substrate_contacts"), sub);
   const h5::Group st = root.create_group("statistics");
   for (const auto& [k, v] : p.statistics) st.write_attribute(k, v);
   file.commit();
@@ -138,8 +105,8 @@ PackingFile read_packing(const std::string& path, double density) {
     p.particles.angular_velocity[k] = w[k];
     p.particles.image[k] = Eigen::Vector3i(int(img[3 * k]), int(img[3 * k + 1]), int(img[3 * k + 2]));
   }
-  p.pair_histories = read_histories(root.open_group("contacts"));
-  const auto sub = read_histories(root.open_group("substrate_contacts"));
+  p.pair_histories = read_records(root.open_group("contacts"));
+  const auto sub = read_records(root.open_group("substrate_contacts"));
   if (!sub.empty()) {
     if (sub.size() != n) root.fail("/substrate_contacts", "one record per particle expected");
     for (const auto& r : sub) p.substrate_histories.push_back(r.history);

@@ -83,7 +83,13 @@ void NeighborList::build(const Particles& p, const Box& box) {
     }
     std::sort(pairs_.begin(), pairs_.end());
   }
-  // incidence lists (CSR), ascending pair index per particle
+  index_incident_pairs(n);
+  position_at_build_ = p.position_nm;
+  ++n_builds_;
+}
+
+// incidence lists (CSR), ascending pair index per particle
+void NeighborList::index_incident_pairs(std::size_t n) {
   offset_.assign(n + 1, 0);
   for (const auto& pr : pairs_) {
     ++offset_[pr.i + 1];
@@ -96,8 +102,18 @@ void NeighborList::build(const Particles& p, const Box& box) {
     incident_[fill[pairs_[q].i]++] = q;
     incident_[fill[pairs_[q].j]++] = q;
   }
-  position_at_build_ = p.position_nm;
-  ++n_builds_;
+}
+
+void NeighborList::restore(std::size_t n, std::vector<PairIndex> pairs, std::vector<Vec3> position_at_build,
+                           std::size_t n_builds) {
+  if (position_at_build.size() != n || !std::is_sorted(pairs.begin(), pairs.end()))
+    throw std::invalid_argument("neighbour list: restored state does not match the particles");
+  for (const auto& pr : pairs)
+    if (!(pr.i < pr.j && pr.j < n)) throw std::invalid_argument("neighbour list: restored pair out of range");
+  pairs_ = std::move(pairs);
+  position_at_build_ = std::move(position_at_build);
+  n_builds_ = n_builds;
+  index_incident_pairs(n);
 }
 
 bool NeighborList::needs_rebuild(const Particles& p, const Box& box) const {

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "madem/dem/boundary/walls.hpp"
@@ -44,6 +45,38 @@ struct PairForce {  // last evaluation of a listed pair (force chains)
   bool in_contact = false;
 };
 
+/// The complete dynamic state of an engine, for checkpoints (io/checkpoint_io.hpp): an
+/// engine built from the same configuration (models, settings, boundaries) continues
+/// bit-identically after restore_state().
+struct EngineState {
+  struct Wall {
+    bool present = false;
+    double height_nm = 0.0, velocity_z = 0.0, force_z_nN = 0.0;
+    std::vector<ContactHistory> history;
+  };
+  struct Indenter {
+    bool present = false;
+    double radius_nm = 0.0;
+    Vec3 center_nm = Vec3::Zero(), velocity = Vec3::Zero(), force_nN = Vec3::Zero();
+    std::vector<ContactHistory> history;
+  };
+  Particles particles;  // with the forces and torques of the current step
+  std::vector<PairIndex> pairs;
+  std::vector<ContactHistory> pair_history;  // aligned with pairs
+  std::vector<PairForce> pair_forces;        // aligned with pairs
+  std::vector<Vec3> neighbor_positions_at_build;
+  std::int64_t neighbor_builds = 0;
+  Wall substrate, top_wall;
+  Indenter indenter;
+  EnergyBudget energy;
+  std::vector<BondEventRecord> events;  // not yet taken
+  double time_ns = 0.0;
+  std::int64_t step = 0;
+  bool forces_valid = false;
+  double viscous_damping_per_ns = 0.0, cundall_damping = 0.0;
+  Vec3 body_acceleration = Vec3::Zero();
+};
+
 class Engine {
  public:
   Engine(Particles particles, Box box, std::shared_ptr<const ContactModel> pair_model, EngineSettings settings);
@@ -72,6 +105,8 @@ class Engine {
   const Box& box() const { return box_; }
   const EnergyBudget& energy() const { return energy_; }
   const std::vector<BondEventRecord>& events() const { return events_; }
+  /// Hands over the events logged since the last call (protocols record them as they occur).
+  std::vector<BondEventRecord> take_events() { return std::exchange(events_, {}); }
   const NeighborList& neighbors() const { return neighbors_; }
   const std::vector<PairForce>& pair_forces() const { return pair_forces_; }
   const std::optional<SphericalIndenter>& indenter() const { return indenter_; }
@@ -88,6 +123,12 @@ class Engine {
   std::vector<ContactHistory>* substrate_histories() { return substrate_ ? &substrate_->history : nullptr; }
   /// Number of pairs in contact and mean coordination (pair contacts per particle).
   std::size_t contact_count() const;
+
+  /// Everything needed to continue this run elsewhere (checkpoint).
+  EngineState state() const;
+  /// Continues from `s`. The engine must have been built like the one that saved it: same
+  /// particles (ids, radii), the same boundaries set with their models; throws otherwise.
+  void restore_state(EngineState s);
 
   /// Shortest contact time scale: π √(m*/k) with the normal stiffness k at δ = 5 % of R*
   /// for the lightest particle (pair with an equal particle, substrate, indenter). The first

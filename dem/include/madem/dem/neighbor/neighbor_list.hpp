@@ -24,6 +24,11 @@ class NeighborList {
   NeighborList(double range_nm, double skin_nm) : range_(range_nm), skin_(skin_nm) {}
   void build(const Particles& p, const Box& box);
   bool needs_rebuild(const Particles& p, const Box& box) const;
+  /// Reinstates a list saved from build() (checkpoints): the pairs (sorted) and the positions
+  /// at that build, so the rebuild criterion fires at the same step as in the original run.
+  void restore(std::size_t n_particles, std::vector<PairIndex> pairs, std::vector<Vec3> position_at_build,
+               std::size_t n_builds);
+  const std::vector<Vec3>& position_at_build() const { return position_at_build_; }
   const std::vector<PairIndex>& pairs() const { return pairs_; }
   /// Pairs containing particle k, as indices into pairs(), ascending (CSR).
   const std::uint32_t* incident_begin(std::size_t k) const { return incident_.data() + offset_[k]; }
@@ -38,6 +43,7 @@ class NeighborList {
   std::vector<std::uint32_t> incident_, offset_;
   std::vector<Vec3> position_at_build_;
   std::size_t n_builds_ = 0;
+  void index_incident_pairs(std::size_t n_particles);
 };
 
 /// O(N²) reference (tests).

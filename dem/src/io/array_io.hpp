@@ -1,0 +1,23 @@
+#pragma once
+// Internal helpers of the DEM's HDF5 files (packings, checkpoints): Vec3 arrays as n×3
+// matrices, and contact histories as one dataset per field.
+#include <string>
+#include <vector>
+
+#include "madem/dem/contact/geometry.hpp"
+#include "madem/hdf5/h5.hpp"
+
+namespace madem::dem::io_detail {
+
+std::vector<double> flatten(const std::vector<Vec3>& v);
+std::vector<Vec3> unflatten(const std::vector<double>& f);
+void write_vec3(const h5::Group& g, const std::string& name, const std::vector<Vec3>& v, const std::string& unit);
+std::vector<Vec3> read_vec3(const h5::Group& g, const std::string& name, const std::string& unit, std::size_t n);
+
+/// All fields of the histories into `g` (bonded, sliding_force, rolling_displacement,
+/// twist_angle, stored, and the step-to-step state: slipping, compressive, previous_*).
+void write_histories(const h5::Group& g, const std::vector<ContactHistory>& h);
+/// Reads `n` histories; the step-to-step fields are optional (packings of format 1.0 lack them).
+std::vector<ContactHistory> read_histories(const h5::Group& g, std::size_t n);
+
+}  // namespace madem::dem::io_detail

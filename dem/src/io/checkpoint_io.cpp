@@ -1,0 +1,215 @@
+#include "madem/dem/io/checkpoint_io.hpp"
+
+#include "array_io.hpp"
+
+namespace madem::dem {
+namespace {
+using namespace io_detail;
+
+// The budget's terms by name (one list for writing and reading).
+struct EnergyField {
+  const char* name;
+  double EnergyBudget::*field;
+};
+constexpr EnergyField energy_fields[] = {
+    {"kinetic_translational", &EnergyBudget::kinetic_translational},
+    {"kinetic_rotational", &EnergyBudget::kinetic_rotational},
+    {"normal_stored", &EnergyBudget::normal_stored},
+    {"sliding_stored", &EnergyBudget::sliding_stored},
+    {"rolling_stored", &EnergyBudget::rolling_stored},
+    {"twisting_stored", &EnergyBudget::twisting_stored},
+    {"sliding_dissipated", &EnergyBudget::sliding_dissipated},
+    {"rolling_dissipated", &EnergyBudget::rolling_dissipated},
+    {"twisting_dissipated", &EnergyBudget::twisting_dissipated},
+    {"hysteresis_dissipated", &EnergyBudget::hysteresis_dissipated},
+    {"contact_damping_dissipated", &EnergyBudget::contact_damping_dissipated},
+    {"global_damping_dissipated", &EnergyBudget::global_damping_dissipated},
+    {"indenter_work", &EnergyBudget::indenter_work},
+    {"wall_work", &EnergyBudget::wall_work},
+    {"body_force_work", &EnergyBudget::body_force_work},
+    {"initial_content", &EnergyBudget::initial_content}};
+
+void write_vec_attr(const h5::Group& g, const std::string& name, const Vec3& v) {
+  g.write_dataset(name, {v.x(), v.y(), v.z()}, "nm ns-1");
+}
+Vec3 read_vec_attr(const h5::Group& g, const std::string& name) {
+  const auto v = g.read_dataset(name, "nm ns-1");
+  if (v.size() != 3) g.fail(g.child_path(name), "3 components expected");
+  return Vec3(v[0], v[1], v[2]);
+}
+
+void write_wall(const h5::Group& parent, const std::string& name, const EngineState::Wall& w) {
+  const h5::Group g = parent.create_group(name);
+  g.write_attribute("present", std::int64_t(w.present));
+  g.write_attribute("height_nm", w.height_nm);
+  g.write_attribute("velocity_z_m_per_s", w.velocity_z);
+  g.write_attribute("force_z_nN", w.force_z_nN);
+  write_histories(g.create_group("histories"), w.history);
+}
+EngineState::Wall read_wall(const h5::Group& parent, const std::string& name, std::size_t n) {
+  const h5::Group g = parent.open_group(name);
+  EngineState::Wall w;
+  w.present = g.read_int_attribute("present") != 0;
+  w.height_nm = g.read_double_attribute("height_nm");
+  w.velocity_z = g.read_double_attribute("velocity_z_m_per_s");
+  w.force_z_nN = g.read_double_attribute("force_z_nN");
+  w.history = read_histories(g.open_group("histories"), w.present ? n : 0);
+  return w;
+}
+}  // namespace
+
+void write_engine_state(const h5::Group& g, const EngineState& s) {
+  const Particles& p = s.particles;
+  const h5::Group pg = g.create_group("particles");
+  pg.write_int_dataset("id", p.id, "1");
+  pg.write_dataset("radius", p.radius_nm, "nm");
+  pg.write_dataset("mass", p.mass_ag, "ag");
+  pg.write_dataset("inertia", p.inertia, "ag nm2");
+  pg.write_int_dataset("material", std::vector<std::int64_t>(p.material.begin(), p.material.end()), "1");
+  write_vec3(pg, "position", p.position_nm, "nm");
+  write_vec3(pg, "velocity", p.velocity, "nm ns-1");
+  write_vec3(pg, "angular_velocity", p.angular_velocity, "rad ns-1");
+  write_vec3(pg, "force", p.force_nN, "nN");
+  write_vec3(pg, "torque", p.torque_aJ, "aJ");
+  std::vector<std::int64_t> img;
+  for (const auto& i : p.image) img.insert(img.end(), {i.x(), i.y(), i.z()});
+  pg.write_int_dataset("image", img, "1");
+
+  const h5::Group q = g.create_group("pairs");
+  std::vector<std::int64_t> pi, pj, in_contact;
+  std::vector<double> fn, fs;
+  for (std::size_t k = 0; k < s.pairs.size(); ++k) {
+    pi.push_back(s.pairs[k].i);
+    pj.push_back(s.pairs[k].j);
+    fn.push_back(s.pair_forces[k].normal_force_nN);
+    fs.push_back(s.pair_forces[k].sliding_force_nN);
+    in_contact.push_back(s.pair_forces[k].in_contact ? 1 : 0);
+  }
+  q.write_int_dataset("i", pi, "1");
+  q.write_int_dataset("j", pj, "1");
+  q.write_dataset("normal_force", fn, "nN");
+  q.write_dataset("sliding_force_magnitude", fs, "nN");
+  q.write_int_dataset("in_contact", in_contact, "1");
+  write_histories(q.create_group("histories"), s.pair_history);
+  write_vec3(q, "positions_at_build", s.neighbor_positions_at_build, "nm");
+  q.write_attribute("builds", s.neighbor_builds);
+
+  write_wall(g, "substrate", s.substrate);
+  write_wall(g, "top_wall", s.top_wall);
+  const h5::Group ig = g.create_group("indenter");
+  ig.write_attribute("present", std::int64_t(s.indenter.present));
+  ig.write_attribute("radius_nm", s.indenter.radius_nm);
+  write_vec_attr(ig, "center", s.indenter.center_nm);
+  write_vec_attr(ig, "velocity", s.indenter.velocity);
+  write_vec_attr(ig, "force", s.indenter.force_nN);
+  write_histories(ig.create_group("histories"), s.indenter.history);
+
+  const h5::Group eg = g.create_group("energy");
+  for (const auto& f : energy_fields) eg.write_attribute(f.name, s.energy.*f.field);
+
+  const h5::Group ev = g.create_group("events");
+  std::vector<std::int64_t> step, kind, a, b;
+  std::vector<double> t, efn, efs;
+  for (const auto& e : s.events) {
+    step.push_back(e.step);
+    kind.push_back(static_cast<std::int64_t>(e.kind));
+    a.push_back(e.id_i);
+    b.push_back(e.id_j);
+    t.push_back(e.time_ns);
+    efn.push_back(e.normal_force_nN);
+    efs.push_back(e.sliding_force_nN);
+  }
+  ev.write_int_dataset("step", step, "1");
+  ev.write_int_dataset("kind", kind, "1");
+  ev.write_int_dataset("id_i", a, "1");
+  ev.write_int_dataset("id_j", b, "1");
+  ev.write_dataset("time", t, "ns");
+  ev.write_dataset("normal_force", efn, "nN");
+  ev.write_dataset("sliding_force", efs, "nN");
+
+  g.write_attribute("time_ns", s.time_ns);
+  g.write_attribute("step", s.step);
+  g.write_attribute("forces_valid", std::int64_t(s.forces_valid));
+  g.write_attribute("viscous_damping_per_ns", s.viscous_damping_per_ns);
+  g.write_attribute("cundall_damping", s.cundall_damping);
+  write_vec_attr(g, "body_acceleration", s.body_acceleration);
+}
+
+EngineState read_engine_state(const h5::Group& g) {
+  EngineState s;
+  Particles& p = s.particles;
+  const h5::Group pg = g.open_group("particles");
+  p.id = pg.read_int_dataset("id", "1");
+  const std::size_t n = p.id.size();
+  auto reals = [&](const std::string& name, const std::string& unit) {
+    auto v = pg.read_dataset(name, unit);
+    if (v.size() != n) pg.fail(pg.child_path(name), "length differs from id");
+    return v;
+  };
+  p.radius_nm = reals("radius", "nm");
+  p.mass_ag = reals("mass", "ag");
+  p.inertia = reals("inertia", "ag nm2");
+  const auto mat = pg.read_int_dataset("material", "1");
+  if (mat.size() != n) pg.fail(pg.child_path("material"), "length differs from id");
+  p.material.assign(mat.begin(), mat.end());
+  p.position_nm = read_vec3(pg, "position", "nm", n);
+  p.velocity = read_vec3(pg, "velocity", "nm ns-1", n);
+  p.angular_velocity = read_vec3(pg, "angular_velocity", "rad ns-1", n);
+  p.force_nN = read_vec3(pg, "force", "nN", n);
+  p.torque_aJ = read_vec3(pg, "torque", "aJ", n);
+  const auto img = pg.read_int_dataset("image", "1");
+  if (img.size() != 3 * n) pg.fail(pg.child_path("image"), "n×3 values expected");
+  for (std::size_t k = 0; k < n; ++k)
+    p.image.emplace_back(int(img[3 * k]), int(img[3 * k + 1]), int(img[3 * k + 2]));
+
+  const h5::Group q = g.open_group("pairs");
+  const auto pi = q.read_int_dataset("i", "1"), pj = q.read_int_dataset("j", "1");
+  const auto fn = q.read_dataset("normal_force", "nN"), fs = q.read_dataset("sliding_force_magnitude", "nN");
+  const auto in_contact = q.read_int_dataset("in_contact", "1");
+  const std::size_t m = pi.size();
+  if (pj.size() != m || fn.size() != m || fs.size() != m || in_contact.size() != m)
+    q.fail(q.path(), "pair datasets differ in length");
+  for (std::size_t k = 0; k < m; ++k) {
+    if (pi[k] < 0 || pj[k] < 0) q.fail(q.path(), "negative particle index");
+    s.pairs.push_back({static_cast<std::uint32_t>(pi[k]), static_cast<std::uint32_t>(pj[k])});
+    s.pair_forces.push_back({fn[k], fs[k], in_contact[k] != 0});
+  }
+  s.pair_history = read_histories(q.open_group("histories"), m);
+  s.neighbor_positions_at_build = read_vec3(q, "positions_at_build", "nm", n);
+  s.neighbor_builds = q.read_int_attribute("builds");
+
+  s.substrate = read_wall(g, "substrate", n);
+  s.top_wall = read_wall(g, "top_wall", n);
+  const h5::Group ig = g.open_group("indenter");
+  s.indenter.present = ig.read_int_attribute("present") != 0;
+  s.indenter.radius_nm = ig.read_double_attribute("radius_nm");
+  s.indenter.center_nm = read_vec_attr(ig, "center");
+  s.indenter.velocity = read_vec_attr(ig, "velocity");
+  s.indenter.force_nN = read_vec_attr(ig, "force");
+  s.indenter.history = read_histories(ig.open_group("histories"), s.indenter.present ? n : 0);
+
+  const h5::Group eg = g.open_group("energy");
+  for (const auto& f : energy_fields) s.energy.*f.field = eg.read_double_attribute(f.name);
+
+  const h5::Group ev = g.open_group("events");
+  const auto step = ev.read_int_dataset("step", "1"), kind = ev.read_int_dataset("kind", "1");
+  const auto a = ev.read_int_dataset("id_i", "1"), b = ev.read_int_dataset("id_j", "1");
+  const auto t = ev.read_dataset("time", "ns"), efn = ev.read_dataset("normal_force", "nN");
+  const auto efs = ev.read_dataset("sliding_force", "nN");
+  for (std::size_t k = 0; k < step.size(); ++k) {
+    if (kind.size() != step.size() || a.size() != step.size() || b.size() != step.size() || t.size() != step.size() ||
+        efn.size() != step.size() || efs.size() != step.size() || kind[k] < 0 || kind[k] > 4)
+      ev.fail(ev.path(), "event datasets differ in length or hold an unknown kind");
+    s.events.push_back({step[k], t[k], static_cast<BondEventRecord::Kind>(kind[k]), a[k], b[k], efn[k], efs[k]});
+  }
+
+  s.time_ns = g.read_double_attribute("time_ns");
+  s.step = g.read_int_attribute("step");
+  s.forces_valid = g.read_int_attribute("forces_valid") != 0;
+  s.viscous_damping_per_ns = g.read_double_attribute("viscous_damping_per_ns");
+  s.cundall_damping = g.read_double_attribute("cundall_damping");
+  s.body_acceleration = read_vec_attr(g, "body_acceleration");
+  return s;
+}
+
+}  // namespace madem::dem
