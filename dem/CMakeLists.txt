@@ -11,9 +11,11 @@ add_library(madem_dem STATIC
   src/io/sha256.cpp
   src/io/array_io.cpp
   src/io/checkpoint_io.cpp
+  src/io/snapshot_io.cpp
   src/protocols/protocol_schemas.cpp
   src/protocols/prepare.cpp
   src/protocols/indent.cpp
+  src/protocols/indent_spot.cpp
   src/protocols/export.cpp
   src/analysis/atomic_strain.cpp)
 add_library(madem::dem ALIAS madem_dem)

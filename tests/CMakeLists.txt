@@ -73,6 +73,35 @@ add_test(NAME cli.madem_dem.bad_packing
                  -P ${PROJECT_SOURCE_DIR}/tests/run_expect.cmake)
 set_tests_properties(cli.madem_dem.bad_packing PROPERTIES LABELS "unit;cli;dem")
 
+# bad input of the indent and export protocols (command:fixture:expected message)
+foreach(case "indent:bad_indent_particle:bad_indent_particle.yaml:14: particle_id 99999 is not in the packing"
+              "indent:bad_indent_locations:bad_indent_locations.yaml:14: indent.particle_id cannot be combined with indent.locations"
+              "indent:bad_indent_snapshot_key:bad_indent_snapshot_key.yaml:14:15: error: unknown key 'at_depth_nm' in section 'indent.snapshots'"
+              "export:bad_export_nothing:bad_export_nothing.yaml: export: give lammps_data and/or xyz")
+  string(REPLACE ":" ";" parts "${case}")
+  list(GET parts 0 command)
+  list(GET parts 1 name)
+  list(SUBLIST parts 2 -1 msg)
+  string(REPLACE ";" ":" msg "${msg}")
+  add_test(NAME cli.madem_dem.${name}
+           COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:madem-dem> -DARGS=${command}^${dembad}/${name}.yaml^--check
+                   -DEXPECT_RC=1 "-DEXPECT_REGEX=${msg}" -P ${PROJECT_SOURCE_DIR}/tests/run_expect.cmake)
+  set_tests_properties(cli.madem_dem.${name} PROPERTIES LABELS "unit;cli;dem")
+endforeach()
+add_test(NAME cli.madem_dem.restart_without_checkpoint
+         COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:madem-dem>
+                 -DARGS=indent^${dembad}/small_indent.yaml^--quiet^--restart^-o^${CMAKE_CURRENT_BINARY_DIR}/no_checkpoint_here
+                 -DEXPECT_RC=1 "-DEXPECT_REGEX=no_checkpoint_here/checkpoint.h5: no checkpoint to restart from"
+                 -DEXPECT_ABSENT=${CMAKE_CURRENT_BINARY_DIR}/no_checkpoint_here/load_curve.csv
+                 -P ${PROJECT_SOURCE_DIR}/tests/run_expect.cmake)
+set_tests_properties(cli.madem_dem.restart_without_checkpoint PROPERTIES LABELS "unit;cli;dem")
+add_test(NAME cli.madem_dem.unwritable_output
+         COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:madem-dem>
+                 -DARGS=indent^${dembad}/small_indent.yaml^--quiet^-o^${dembad}/small_packing.h5/out
+                 -DEXPECT_RC=1 "-DEXPECT_REGEX=small_packing.h5/out: cannot create output directory"
+                 -P ${PROJECT_SOURCE_DIR}/tests/run_expect.cmake)
+set_tests_properties(cli.madem_dem.unwritable_output PROPERTIES LABELS "unit;cli;dem")
+
 # End to end on the shipped small packing: madem-dem indent, then the plotting script.
 add_test(NAME cli.madem_dem.indent_small
          COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:madem-dem>
@@ -84,6 +113,24 @@ add_test(NAME plot.indent_small COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/p
                                         ${CMAKE_CURRENT_BINARY_DIR}/small_indent_out)
 set_tests_properties(plot.indent_small PROPERTIES LABELS "plot;protocol" FIXTURES_REQUIRED small_indent
                      PASS_REGULAR_EXPRESSION "wrote .*load_curve.png and .*energy.png")
+# Snapshots: read by VTK's own reader (python3-vtk9) and matched against their LAMMPS dumps;
+# the dumps read back by LAMMPS read_dump.
+add_test(NAME io.snapshots_vtk
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/ensure_package.sh python3-vtk9 /usr/bin/python3
+                 ${CMAKE_CURRENT_SOURCE_DIR}/io/check_snapshots.py ${CMAKE_CURRENT_BINARY_DIR}/small_indent_out)
+set_tests_properties(io.snapshots_vtk PROPERTIES LABELS "io;dem;protocol" FIXTURES_REQUIRED small_indent
+                     PASS_REGULAR_EXPRESSION "snapshots agree")
+add_test(NAME lammps.read_dump_snapshot
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps/ensure_lammps.sh ${CMAKE_CURRENT_SOURCE_DIR}/lammps/check_read_dump.sh
+                 ${CMAKE_CURRENT_BINARY_DIR}/small_indent_out/snapshots/snapshot_0001.dump ${CMAKE_CURRENT_BINARY_DIR}/lammps_dump)
+set_tests_properties(lammps.read_dump_snapshot PROPERTIES LABELS "lammps;dem;io" FIXTURES_REQUIRED small_indent
+                     PASS_REGULAR_EXPRESSION "read_dump agrees")
+# Checkpoint/restart: SIGKILL after a checkpoint, --restart, outputs identical to an uninterrupted run.
+add_test(NAME cli.madem_dem.restart_after_sigkill
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dem/check_restart.sh $<TARGET_FILE:madem-dem>
+                 ${dembad}/small_indent_restart.yaml ${CMAKE_CURRENT_BINARY_DIR}/restart_test)
+set_tests_properties(cli.madem_dem.restart_after_sigkill PROPERTIES LABELS "dem;cli;protocol;restart"
+                     PASS_REGULAR_EXPRESSION "restart reproduces the uninterrupted run")
 madem_add_gtest(NAME test_atomic_strain SOURCES dem/test_atomic_strain.cpp LIBS madem_dem LABELS "unit;dem;physics")
 add_test(NAME lammps.read_data_export
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps/ensure_lammps.sh ${CMAKE_CURRENT_SOURCE_DIR}/lammps/check_read_data.sh

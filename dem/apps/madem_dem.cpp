@@ -1,6 +1,7 @@
 // madem-dem: the DEM runner.
 //   madem-dem prepare RUN.yaml [--check]   packing preparation → packing HDF5
-//   madem-dem indent  RUN.yaml [--check]   nanoindentation → load curve, energies, bond events
+//   madem-dem indent  RUN.yaml [--check] [--restart]   nanoindentation → load curves, energies,
+//                                        bond events, snapshots; checkpoints
 //   madem-dem export  RUN.yaml [--check]   a packing → LAMMPS data file / extended XYZ
 #include <CLI/CLI.hpp>
 #include <omp.h>
@@ -16,7 +17,7 @@ int main(int argc, char** argv) {
   CLI::App app{"madem-dem: adhesive frictional DEM (tabulated FE or analytic contact laws)"};
   app.require_subcommand(1);
   std::string config_path, output_override;
-  bool check = false, quiet = false;
+  bool check = false, quiet = false, restart = false;
   struct Sub {
     const char* name;
     const char* help;
@@ -31,6 +32,8 @@ int main(int argc, char** argv) {
     a->add_option("config", config_path, "YAML run configuration")->required();
     a->add_flag("--check", check, "validate the configuration (and the files it names) without running");
     a->add_flag("--quiet", quiet, "no progress lines");
+    if (std::string(s.name) == "indent")
+      a->add_flag("--restart", restart, "continue from the checkpoint in the output directory (same configuration)");
     a->add_option("-o,--output", output_override,
                   std::string("override ") +
                       (std::string(s.name) == "prepare" ? "prepare.output"
@@ -55,7 +58,7 @@ int main(int argc, char** argv) {
         return 0;
       }
       if (rc.threads > 0) omp_set_num_threads(rc.threads);
-      return subs[k].run(rc, dem::ProtocolOptions{!quiet});
+      return subs[k].run(rc, dem::ProtocolOptions{!quiet, restart});
     } catch (const std::exception& e) {
       std::fprintf(stderr, "madem-dem %s: %s\n", subs[k].name, e.what());
       return 1;

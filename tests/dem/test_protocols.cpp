@@ -133,3 +133,47 @@ TEST(Protocols, IndentReachesLoadUnloadsAndBudgetCloses) {
     EXPECT_FALSE(fs::exists(out / (std::string(f) + ".tmp"))) << f;
   }
 }
+
+// Several locations in one run: one result directory each plus locations.csv; snapshots fire
+// at the requested depth (first crossing while loading, every cycle) and at the turning points;
+// bond events carry the depth at which they happened; the depth-controlled cycle stops at
+// its depth limit.
+TEST(Protocols, IndentSeveralLocationsWithSnapshots) {
+  const fs::path run = make_run("indent_locations", "indent:\n  packing: " + small_packing().string() +
+                                                        "\n  velocity_m_per_s: 2.0\n  max_load_nN: 1000\n  max_depth_nm: 3.0\n"
+                                                        "  locations:\n    - {x_nm: 25, y_nm: 25}\n    - {x_nm: 75, y_nm: 70}\n"
+                                                        "  snapshots: {at_depths_nm: [1.5], format: lammps_dump}\n"
+                                                        "  output_every_steps: 50\n  output_dir: out\n");
+  const RunConfig rc = load_run_config(run.string(), "indent");
+  ASSERT_EQ(run_indent(rc, ProtocolOptions{false}), 0);
+  const fs::path out = run.parent_path() / "out";
+  const auto table = read_csv(out / "locations.csv");
+  ASSERT_EQ(table.size(), 3u);  // header + 2 locations × 1 cycle
+  EXPECT_NE(table[1][1], table[2][1]) << "two different surface particles";
+  for (const char* loc : {"location_01", "location_02"}) {
+    const auto curve = read_csv(out / loc / "load_curve.csv");
+    double max_depth = 0.0;
+    for (std::size_t k = 1; k < curve.size(); ++k) max_depth = std::max(max_depth, std::stod(curve[k][4]));
+    EXPECT_GE(max_depth, 3.0) << loc;
+    EXPECT_LT(max_depth, 3.0 + 2.0 * 1e-3 * 2.0 + 1e-9) << loc;  // one step at 2 m/s past the limit
+    const auto snaps = read_csv(out / loc / "snapshots.csv");
+    ASSERT_EQ(snaps.size(), 4u) << loc;  // depth 1.5, maximum, withdrawn
+    EXPECT_EQ(snaps[1][3], "depth");
+    EXPECT_GE(std::stod(snaps[1][6]), 1.5);
+    EXPECT_LT(std::stod(snaps[1][6]), 1.5 + 0.005);
+    EXPECT_EQ(snaps[2][3], "maximum");
+    EXPECT_EQ(snaps[3][3], "withdrawn");
+    for (std::size_t k = 1; k < snaps.size(); ++k) {
+      EXPECT_TRUE(fs::exists(out / loc / snaps[k][8])) << snaps[k][8];
+      EXPECT_FALSE(fs::exists(out / loc / "snapshots" / ("snapshot_000" + snaps[k][0] + ".vtk")));  // format: lammps_dump
+    }
+    const auto events = read_csv(out / loc / "bond_events.csv");
+    ASSERT_GT(events.size(), 1u) << loc;
+    EXPECT_EQ(events[0][3], "depth_nm");
+    bool indenter_bond = false;
+    for (std::size_t k = 1; k < events.size(); ++k) indenter_bond |= events[k][4] == "formed" && events[k][6] == "-3";
+    EXPECT_TRUE(indenter_bond) << "the indenter's first contact is a bond formation with id_j = -3";
+    EXPECT_TRUE(fs::exists(out / loc / "indent.h5"));
+  }
+  EXPECT_FALSE(fs::exists(out / "checkpoint.h5"));
+}

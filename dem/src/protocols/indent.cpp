@@ -1,11 +1,10 @@
-// Nanoindentation: a rigid spherical indenter placed above a surface particle approaches at
-// constant speed, loads until the load (or depth) limit, optionally holds, and withdraws until
-// it is free of particles; repeated `cycles` times at the same spot.
-// The indenter axis passes through the centre of the chosen surface particle; it starts
-// start_gap above the highest particle under its footprint. Depth is the indenter displacement
-// from its position at first contact (the first step with a particle–indenter contact in
-// cycle 1); load is the z component of the force the particles exert on the indenter
-// (> 0 pushing it back).
+// Nanoindentation campaigns: for each location (one, or a list), a rigid spherical indenter
+// is placed above a surface particle of the packing and runs the cycles of IndentSpot
+// (approach, load to the limit, hold, withdraw until free). The indenter axis passes through
+// the centre of the chosen surface particle; it starts start_gap above the highest particle
+// under its footprint. Every location starts from the same packing. Checkpoints (engine and
+// protocol state, output_dir/checkpoint.h5) are written atomically every
+// checkpoint_every_steps; --restart continues from the last one bit-identically.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -14,9 +13,12 @@
 #include <limits>
 #include <sstream>
 
+#include "indent_spot.hpp"
+#include "madem/dem/io/checkpoint_io.hpp"
 #include "madem/dem/io/packing_io.hpp"
 #include "madem/dem/protocols/protocols.hpp"
 #include "madem/error.hpp"
+#include "madem/table/table_io.hpp"
 #include "output_file.hpp"
 #include "progress.hpp"
 
@@ -51,10 +53,162 @@ std::size_t surface_particle_near(const Particles& p, const Box& box, double x, 
   return best;
 }
 
-bool indenter_in_contact(const Engine& e) {
-  for (const auto& h : e.indenter()->history)
-    if (h.bonded) return true;
-  return false;
+
+using namespace indent_detail;
+
+struct Location {
+  ParticleId particle_id;  // 0: nearest surface particle to (x, y)
+  double x_nm, y_nm;       // -1: box centre
+  std::string where;       // file:line of its definition (messages)
+};
+
+std::string where(const RunConfig& rc, const YAML::Node& n) {
+  const int line = n.Mark().line;
+  return line >= 0 ? rc.file + ":" + std::to_string(line + 1) : rc.file;
+}
+
+std::vector<double> sorted_list(const YAML::Node& n) {
+  std::vector<double> v = n.as<std::vector<double>>();
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+Settings read_settings(const YAML::Node& c) {
+  Settings s;
+  s.radius_nm = config::real(c, "radius_nm");
+  s.velocity_m_per_s = config::real(c, "velocity_m_per_s");
+  s.start_gap_nm = config::real(c, "start_gap_nm");
+  s.max_load_nN = config::real(c, "max_load_nN");
+  s.max_depth_nm = config::real(c, "max_depth_nm");
+  s.hold_ns = config::real(c, "hold_ns");
+  s.max_time_ns = config::real(c, "max_time_ns");
+  s.cycles = config::integer(c, "cycles");
+  s.output_every_steps = config::integer(c, "output_every_steps");
+  s.checkpoint_every_steps = config::integer(c, "checkpoint_every_steps");
+  const YAML::Node& sn = c["snapshots"];
+  s.snapshot_times_ns = sorted_list(sn["at_times_ns"]);
+  s.snapshot_depths_nm = sorted_list(sn["at_depths_nm"]);
+  s.snapshot_loads_nN = sorted_list(sn["at_loads_nN"]);
+  s.snapshot_turning_points = config::boolean(sn, "at_turning_points");
+  const std::string format = config::string(sn, "format");
+  s.write_dump = format != "vtk";
+  s.write_vtk = format != "lammps_dump";
+  s.strain_cutoff_nm = config::real(sn, "strain_cutoff_nm");
+  return s;
+}
+
+// The single spot of the section, or its `locations` list (which may not be combined with
+// the single-spot keys).
+std::vector<Location> read_locations(const RunConfig& rc, const YAML::Node& c) {
+  auto loc = [&](const YAML::Node& n) {
+    return Location{static_cast<ParticleId>(config::integer(n, "particle_id")), config::real(n, "x_nm"), config::real(n, "y_nm"),
+                    where(rc, n["particle_id"])};
+  };
+  const YAML::Node& list = c["locations"];
+  if (list.size() == 0) return {loc(c)};
+  for (const char* key : {"particle_id", "x_nm", "y_nm"})
+    if (config::real(c, key) != (std::string(key) == "particle_id" ? 0.0 : -1.0))
+      throw Error(where(rc, c[key]) + ": indent." + key + " cannot be combined with indent.locations (give each spot there)");
+  std::vector<Location> out;
+  for (std::size_t k = 0; k < list.size(); ++k) out.push_back(loc(list[k]));
+  return out;
+}
+
+std::size_t find_target(const Particles& p, const Box& box, const Location& l, const std::string& packing) {
+  if (l.particle_id > 0) {
+    for (std::size_t k = 0; k < p.size(); ++k)
+      if (p.id[k] == l.particle_id) return k;
+    throw Error(l.where + ": particle_id " + std::to_string(l.particle_id) + " is not in the packing " + packing);
+  }
+  return surface_particle_near(p, box, l.x_nm >= 0 ? l.x_nm : 0.5 * box.length_x_nm,
+                               l.y_nm >= 0 ? l.y_nm : 0.5 * box.length_y_nm);
+}
+
+// Start position: `start_gap` above the highest particle under the indenter's footprint (the
+// axis passes through the target particle's centre; a neighbour may stand higher off-axis).
+Vec3 start_position(const Particles& p, const Box& box, std::size_t target, double radius, double gap) {
+  Vec3 start = p.position_nm[target];
+  double z_clear = -std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    Vec3 lateral = box.separation(p.position_nm[k], start);
+    lateral.z() = 0.0;
+    const double reach = p.radius_nm[k] + radius, rho = lateral.norm();
+    if (rho < reach) z_clear = std::max(z_clear, p.position_nm[k].z() + std::sqrt(reach * reach - rho * rho));
+  }
+  start.z() = z_clear + gap;
+  return start;
+}
+
+// Results of finished locations, kept in the checkpoint for the campaign summary.
+struct LocationResult {
+  std::int64_t location;
+  ParticleId particle_id;
+  Vec3 indenter_start;
+  std::vector<CycleResult> cycles;
+};
+
+void write_checkpoint(const fs::path& path, const std::string& resolved, const std::string& packing_sha,
+                      std::size_t location, const Engine& e, const SpotState& st, const std::vector<LocationResult>& done) {
+  h5::File f = h5::File::create(path.string());
+  const h5::Group& root = f.root();
+  root.write_attribute("format", std::string("madem-indent-checkpoint"));
+  root.write_attribute("format_version", std::string("1.0"));
+  root.write_attribute("creator_version", table::madem_version());
+  root.write_attribute("git_commit", table::madem_git_commit());
+  root.write_attribute("created_utc", table::current_utc_iso8601());
+  root.write_attribute("input_config", resolved);
+  root.write_attribute("packing_sha256", packing_sha);
+  root.write_attribute("location", std::int64_t(location));
+  write_engine_state(root.create_group("engine"), e.state());
+  write_spot_state(root.create_group("spot"), st);
+  const h5::Group dg = root.create_group("finished_locations");
+  for (const auto& r : done) {
+    const h5::Group g = dg.create_group("location_" + std::to_string(r.location));
+    g.write_attribute("location", r.location);
+    g.write_attribute("particle_id", std::int64_t(r.particle_id));
+    g.write_dataset("indenter_start", {r.indenter_start.x(), r.indenter_start.y(), r.indenter_start.z()}, "nm");
+    SpotState cycles_only;
+    cycles_only.cycles = r.cycles;
+    write_spot_state(g.create_group("spot"), cycles_only);
+  }
+  f.commit();
+}
+
+struct Checkpoint {
+  std::size_t location = 0;
+  EngineState engine;
+  SpotState spot;
+  std::vector<LocationResult> done;
+};
+
+Checkpoint read_checkpoint(const fs::path& path, const std::string& resolved, const std::string& packing_sha) {
+  if (!fs::exists(path)) throw Error(path.string() + ": no checkpoint to restart from");
+  const h5::File f = h5::File::open_read_only(path.string());
+  const h5::Group& root = f.root();
+  if (!root.has_attribute("format") || root.read_string_attribute("format") != "madem-indent-checkpoint")
+    root.fail("/", "not a madem-dem indent checkpoint");
+  if (root.read_string_attribute("input_config") != resolved)
+    root.fail("/", "the checkpoint was written with a different configuration (compare its attribute input_config)");
+  if (root.read_string_attribute("packing_sha256") != packing_sha)
+    root.fail("/", "the checkpoint was written for a different packing file");
+  Checkpoint c;
+  c.location = static_cast<std::size_t>(root.read_int_attribute("location"));
+  c.engine = read_engine_state(root.open_group("engine"));
+  c.spot = read_spot_state(root.open_group("spot"));
+  const h5::Group dg = root.open_group("finished_locations");
+  for (const auto& name : dg.child_names()) {
+    const h5::Group g = dg.open_group(name);
+    LocationResult r;
+    r.location = g.read_int_attribute("location");
+    r.particle_id = g.read_int_attribute("particle_id");
+    const auto x = g.read_dataset("indenter_start", "nm");
+    if (x.size() != 3) g.fail(g.path(), "indenter_start needs 3 components");
+    r.indenter_start = Vec3(x[0], x[1], x[2]);
+    r.cycles = read_spot_state(g.open_group("spot")).cycles;
+    c.done.push_back(r);
+  }
+  std::sort(c.done.begin(), c.done.end(), [](const auto& a, const auto& b) { return a.location < b.location; });
+  return c;
 }
 
 }  // namespace
@@ -62,7 +216,12 @@ bool indenter_in_contact(const Engine& e) {
 void check_protocol_inputs(const RunConfig& rc, const std::string& key) {
   const YAML::Node& c = rc.root[key];
   if (key == "indent" || key == "export") {
-    (void)read_packing(resolve_config_path(rc.file, config::string(c, "packing")), rc.particle_density);
+    const std::string packing = resolve_config_path(rc.file, config::string(c, "packing"));
+    const PackingFile pf = read_packing(packing, rc.particle_density);
+    if (key == "indent")
+      for (const Location& l : read_locations(rc, c)) (void)find_target(pf.particles, pf.box, l, packing);
+    if (key == "export" && config::string(c, "lammps_data").empty() && config::string(c, "xyz").empty())
+      throw Error(rc.file + ": export: give lammps_data and/or xyz");
   } else if (key == "prepare") {
     const fs::path out = resolve_config_path(rc.file, config::string(c, "output"));
     if (!out.parent_path().empty() && !fs::is_directory(out.parent_path()))
@@ -70,166 +229,107 @@ void check_protocol_inputs(const RunConfig& rc, const std::string& key) {
   }
 }
 
+
 int run_indent(const RunConfig& rc, const ProtocolOptions& opt) {
   const YAML::Node& c = rc.root["indent"];
   const fs::path packing_path = resolve_config_path(rc.file, config::string(c, "packing"));
   const fs::path out_dir = resolve_config_path(rc.file, config::string(c, "output_dir"));
   const PackingFile pf = read_packing(packing_path.string(), rc.particle_density);
+  const Settings settings = read_settings(c);
+  const std::vector<Location> locations = read_locations(rc, c);
+  std::vector<std::size_t> targets;  // all checked before anything is written
+  for (const Location& l : locations) targets.push_back(find_target(pf.particles, pf.box, l, packing_path.string()));
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec || !fs::is_directory(out_dir)) throw Error(out_dir.string() + ": cannot create output directory");
 
+  const Provenance prov{rc.file, rc.resolved_yaml, rc.table_file, rc.table_file.empty() ? "" : sha256_of_file(rc.table_file),
+                        packing_path.string(), sha256_of_file(packing_path.string())};
+  const fs::path checkpoint_path = out_dir / "checkpoint.h5";
+  Checkpoint resume;
+  if (opt.restart) {
+    resume = read_checkpoint(checkpoint_path, rc.resolved_yaml, prov.packing_sha256);
+    if (resume.location >= locations.size()) throw Error(checkpoint_path.string() + ": location index out of range");
+    std::fprintf(stderr, "indent: restarting location %zu at step %lld (t = %.6g ns)\n", resume.location + 1,
+                 static_cast<long long>(resume.engine.step), resume.engine.time_ns);
+  }
+  std::vector<LocationResult> done = resume.done;
   EngineSettings es = rc.engine;
   es.viscous_damping_per_ns = config::real(c, "viscous_damping_per_ns");
-  Engine e(pf.particles, pf.box, std::make_shared<const ContactModel>(rc.particle_particle), es);
-  e.set_substrate(pf.substrate_height_nm, std::make_shared<const ContactModel>(rc.particle_substrate));
-  e.restore_pair_histories(pf.pair_histories);
-  if (!pf.substrate_histories.empty()) *e.substrate_histories() = pf.substrate_histories;
+  const auto pair_model = std::make_shared<const ContactModel>(rc.particle_particle);
+  const auto substrate_model = std::make_shared<const ContactModel>(rc.particle_substrate);
+  const auto indenter_model = std::make_shared<const ContactModel>(rc.particle_indenter);
+  Progress progress = Progress::fraction("indent", opt.progress_on_terminal);
+  const std::size_t n_loc = locations.size();
 
-  // location
-  const Particles& p = e.particles();
-  std::size_t target = p.size();
-  const auto pid = config::integer(c, "particle_id");
-  if (pid > 0) {
-    for (std::size_t k = 0; k < p.size(); ++k)
-      if (p.id[k] == pid) target = k;
-    if (target == p.size()) throw Error(rc.file + ": indent.particle_id " + std::to_string(pid) + " is not in the packing");
-  } else {
-    const double x = config::real(c, "x_nm") >= 0 ? config::real(c, "x_nm") : 0.5 * pf.box.length_x_nm;
-    const double y = config::real(c, "y_nm") >= 0 ? config::real(c, "y_nm") : 0.5 * pf.box.length_y_nm;
-    target = surface_particle_near(p, pf.box, x, y);
-  }
-  const double R_ind = config::real(c, "radius_nm");
-  const double v = config::real(c, "velocity_m_per_s");
-  // Start `start_gap_nm` above the highest particle under the indenter's footprint (the axis
-  // passes through the target particle's centre; a neighbour may stand higher off-axis).
-  Vec3 start = p.position_nm[target];
-  double z_clear = -std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    Vec3 lateral = pf.box.separation(p.position_nm[k], start);
-    lateral.z() = 0.0;
-    const double reach = p.radius_nm[k] + R_ind, rho = lateral.norm();
-    if (rho < reach) z_clear = std::max(z_clear, p.position_nm[k].z() + std::sqrt(reach * reach - rho * rho));
-  }
-  start.z() = z_clear + config::real(c, "start_gap_nm");
-  e.set_indenter(start, R_ind, Vec3(0, 0, -v), std::make_shared<const ContactModel>(rc.particle_indenter));
-  std::fprintf(stderr, "indent: above particle %lld at (%.2f, %.2f, %.2f) nm, R = %.3g nm, v = %.3g m/s, dt = %.3g ps\n",
-               static_cast<long long>(p.id[target]), start.x(), start.y(), start.z(), R_ind, v, es.time_step_ns * 1e3);
+  for (std::size_t loc = opt.restart ? resume.location : 0; loc < n_loc; ++loc) {
+    char name[32];
+    std::snprintf(name, sizeof name, "location_%02zu", loc + 1);
+    const fs::path dir = n_loc == 1 ? out_dir : out_dir / name;
+    fs::create_directories(dir, ec);
+    if (ec) throw Error(dir.string() + ": cannot create output directory");
 
-  const double max_load = config::real(c, "max_load_nN");
-  const double max_depth = config::real(c, "max_depth_nm");
-  const double hold = config::real(c, "hold_ns");
-  const long cycles = config::integer(c, "cycles");
-  const auto every = static_cast<std::int64_t>(config::integer(c, "output_every_steps"));
-  const double max_time = config::real(c, "max_time_ns");
-
-  OutputFile curve(out_dir / "load_curve.csv"), energy(out_dir / "energy.csv"), events(out_dir / "bond_events.csv"),
-      summary(out_dir / "summary.txt");
-  curve.stream() << "# madem-dem indent; depth from first contact in cycle 1; load = z force on the indenter\n"
-                 << "cycle,phase,time_ns,indenter_z_nm,depth_nm,load_nN\n";
-  energy.stream() << "# energy budget [aJ]; imbalance = kinetic + stored + dissipated - initial - input\n"
-                  << "time_ns,kinetic_translational,kinetic_rotational,normal_stored,sliding_stored,rolling_stored,"
-                     "twisting_stored,sliding_dissipated,rolling_dissipated,twisting_dissipated,hysteresis_dissipated,"
-                     "contact_damping_dissipated,global_damping_dissipated,indenter_work,wall_work,body_force_work,imbalance\n";
-  auto write_energy = [&]() {
-    const EnergyBudget& b = e.energy();
-    energy.stream() << e.time_ns() << ',' << b.kinetic_translational << ',' << b.kinetic_rotational << ','
-                    << b.normal_stored << ',' << b.sliding_stored << ',' << b.rolling_stored << ',' << b.twisting_stored
-                    << ',' << b.sliding_dissipated << ',' << b.rolling_dissipated << ',' << b.twisting_dissipated << ','
-                    << b.hysteresis_dissipated << ',' << b.contact_damping_dissipated << ','
-                    << b.global_damping_dissipated << ',' << b.indenter_work << ',' << b.wall_work << ','
-                    << b.body_force_work << ',' << b.imbalance() << '\n';
-  };
-
-  double z_contact = std::numeric_limits<double>::quiet_NaN();
-  std::vector<double> max_depths, residual_depths, release_depths, max_loads;
-  std::size_t events_written = 0;
-  auto flush_events = [&]() {
-    static const char* kind[] = {"formed", "broken", "sign_switch", "stick_to_slip", "slip_to_stick"};
-    const auto& ev = e.events();
-    for (; events_written < ev.size(); ++events_written) {
-      const auto& r = ev[events_written];
-      events.stream() << r.step << ',' << r.time_ns << ',' << kind[static_cast<int>(r.kind)] << ',' << r.id_i << ','
-                      << r.id_j << ',' << r.normal_force_nN << ',' << r.sliding_force_nN << '\n';
+    Engine e(pf.particles, pf.box, pair_model, es);
+    e.set_substrate(pf.substrate_height_nm, substrate_model);
+    e.restore_pair_histories(pf.pair_histories);
+    if (!pf.substrate_histories.empty()) *e.substrate_histories() = pf.substrate_histories;
+    const std::size_t target = targets[loc];
+    const Vec3 start = start_position(pf.particles, pf.box, target, settings.radius_nm, settings.start_gap_nm);
+    e.set_indenter(start, settings.radius_nm, Vec3(0, 0, -settings.velocity_m_per_s), indenter_model);
+    SpotState st;
+    if (opt.restart && loc == resume.location) {
+      e.restore_state(std::move(resume.engine));
+      st = std::move(resume.spot);
     }
-  };
-  events.stream() << "step,time_ns,event,id_i,id_j,normal_force_nN,sliding_force_nN\n";
-
-  const double t0 = e.time_ns();
-  Progress progress("indent [ns]", 0.0, opt.progress_on_terminal);
-  for (long cycle = 1; cycle <= cycles; ++cycle) {
-    enum Phase { loading, holding, unloading } phase = loading;
-    const char* phase_name[] = {"loading", "holding", "unloading"};
-    e.set_indenter_velocity(Vec3(0, 0, -v));
-    double hold_until = 0.0, cycle_max_depth = 0.0, cycle_max_load = 0.0;
-    // residual depth: where the load first returns to zero on unloading (the conventional
-    // definition); the indenter is released later, once adhesion lets go (release depth)
-    double zero_load_depth = std::numeric_limits<double>::quiet_NaN();
-    const double cycle_start = e.time_ns();
-    for (std::int64_t s = 0;; ++s) {
-      e.step();
-      const double z = e.indenter()->center_nm.z();
-      const double load = e.indenter()->force_on_indenter_nN.z();
-      const bool touching = indenter_in_contact(e);
-      if (std::isnan(z_contact) && touching) z_contact = z;
-      const double depth = std::isnan(z_contact) ? 0.0 : z_contact - z;
-      cycle_max_depth = std::max(cycle_max_depth, depth);
-      cycle_max_load = std::max(cycle_max_load, load);
-      const Phase phase_before = phase;
-      if (phase == loading && (load >= max_load || (max_depth > 0 && depth >= max_depth))) {
-        phase = hold > 0 ? holding : unloading;
-        hold_until = e.time_ns() + hold;
-        e.set_indenter_velocity(phase == holding ? Vec3::Zero() : Vec3(0, 0, v));
-      } else if (phase == holding && e.time_ns() >= hold_until) {
-        phase = unloading;
-        e.set_indenter_velocity(Vec3(0, 0, v));
-      }
-      if (phase == unloading && phase_before == unloading && std::isnan(zero_load_depth) && load <= 0.0)
-        zero_load_depth = depth;
-      const bool done = phase == unloading && !touching && load == 0.0;
-      if (s % every == 0 || done || phase != phase_before) {  // turning points always recorded
-        curve.stream() << cycle << ',' << phase_name[phase_before] << ',' << e.time_ns() << ',' << z << ',' << depth << ','
-                       << load << '\n';
-        write_energy();
-        flush_events();
+    const ParticleId pid = pf.particles.id[target];
+    std::fprintf(stderr, "indent: location %zu/%zu above particle %lld at (%.2f, %.2f, %.2f) nm, R = %.3g nm, v = %.3g m/s, dt = %.3g ps\n",
+                 loc + 1, n_loc, static_cast<long long>(pid), start.x(), start.y(), start.z(), settings.radius_nm,
+                 settings.velocity_m_per_s, es.time_step_ns * 1e3);
+    IndentSpot spot(e, settings, dir, pf.particles.position_nm, pf.particles.image, pid, std::move(st));
+    while (!spot.advance()) {
+      if (settings.checkpoint_every_steps > 0 && e.step_count() % settings.checkpoint_every_steps == 0)
+        write_checkpoint(checkpoint_path, rc.resolved_yaml, prov.packing_sha256, loc, e, spot.state(), done);
+      if (e.step_count() % 64 == 0) {
+        const SpotState& s = spot.state();
+        const double depth = std::isnan(s.z_contact_nm) ? 0.0 : s.z_contact_nm - e.indenter()->center_nm.z();
         std::ostringstream extra;
-        extra << "cycle " << cycle << " " << phase_name[phase] << ", depth " << depth << " nm, load " << load << " nN";
-        progress.update(e.time_ns() - t0, extra.str());
+        extra << "location " << loc + 1 << "/" << n_loc << ", cycle " << s.cycle << " " << phase_name(s.phase) << ", depth "
+              << depth << " nm, load " << e.indenter()->force_on_indenter_nN.z() << " nN";
+        progress.update((static_cast<double>(loc) + spot.fraction_done()) / static_cast<double>(n_loc), extra.str());
       }
-      if (done) {
-        residual_depths.push_back(std::isnan(zero_load_depth) ? depth : zero_load_depth);
-        release_depths.push_back(depth);
-        break;
-      }
-      if (e.time_ns() - cycle_start > max_time)
-        throw Error("indent: cycle " + std::to_string(cycle) + " did not finish within max_time_ns = " + std::to_string(max_time) +
-                    " (depth " + std::to_string(depth) + " nm, load " + std::to_string(load) + " nN)");
     }
-    max_depths.push_back(cycle_max_depth);
-    max_loads.push_back(cycle_max_load);
-    // back to the start height for the next cycle (the indenter moves freely above the surface)
+    spot.write_outputs(prov);
+    done.push_back({static_cast<std::int64_t>(loc), pid, start, spot.state().cycles});
   }
   progress.finish();
-  auto& sm = summary.stream();
-  sm << "# madem-dem indent summary\npacking: " << packing_path.string() << "\ntable: " << rc.table_file
-     << "\nparticle: " << p.id[target] << "\nindenter_radius_nm: " << R_ind << "\nvelocity_m_per_s: " << v
-     << "\nmax_load_nN: " << max_load << "\n";
-  for (std::size_t k = 0; k < max_depths.size(); ++k)
-    sm << "cycle " << k + 1 << ": max depth " << max_depths[k] << " nm, max load " << max_loads[k]
-       << " nN, residual depth " << residual_depths[k] << " nm (load back to zero), released at depth "
-       << release_depths[k] << " nm\n";
-  const EnergyBudget& b = e.energy();
-  sm << "energy [aJ]: input " << b.input() << ", dissipated " << b.dissipated() << " (sliding " << b.sliding_dissipated
-     << ", rolling " << b.rolling_dissipated << ", twisting " << b.twisting_dissipated << ", hysteresis "
-     << b.hysteresis_dissipated << ", damping " << b.contact_damping_dissipated + b.global_damping_dissipated
-     << "), stored " << b.stored() << ", kinetic " << b.kinetic() << ", initial " << b.initial_content
-     << ", imbalance " << b.imbalance() << "\n";
-  curve.commit();
-  energy.commit();
-  events.commit();
-  summary.commit();
-  std::printf("indent: %ld cycle(s); cycle 1 max depth %.3f nm at %.1f nN; results in %s\n", cycles, max_depths[0],
-              max_loads[0], out_dir.string().c_str());
+
+  if (n_loc > 1) {
+    OutputFile table(out_dir / "locations.csv");
+    table.stream() << prov.csv_header()
+                   << "location,particle_id,indenter_x_nm,indenter_y_nm,cycle,max_depth_nm,max_load_nN,residual_depth_nm,"
+                      "release_depth_nm\n";
+    for (const auto& r : done)
+      for (std::size_t k = 0; k < r.cycles.size(); ++k)
+        table.stream() << r.location + 1 << ',' << r.particle_id << ',' << r.indenter_start.x() << ',' << r.indenter_start.y()
+                       << ',' << k + 1 << ',' << r.cycles[k].max_depth_nm << ',' << r.cycles[k].max_load_nN << ','
+                       << r.cycles[k].residual_depth_nm << ',' << r.cycles[k].release_depth_nm << '\n';
+    table.commit();
+  }
+  fs::remove(checkpoint_path, ec);  // the run is complete: its outputs replace the checkpoint
+
+  if (n_loc == 1) {
+    const auto& c1 = done[0].cycles[0];
+    std::printf("indent: %ld cycle(s); cycle 1 max depth %.3f nm at %.1f nN; results in %s\n", settings.cycles,
+                c1.max_depth_nm, c1.max_load_nN, out_dir.string().c_str());
+  } else {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const auto& r : done) {
+      lo = std::min(lo, r.cycles[0].max_depth_nm);
+      hi = std::max(hi, r.cycles[0].max_depth_nm);
+    }
+    std::printf("indent: %zu locations x %ld cycle(s); cycle 1 max depths %.3f-%.3f nm; results in %s (locations.csv)\n",
+                n_loc, settings.cycles, lo, hi, out_dir.string().c_str());
+  }
   return 0;
 }
 

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <string>
+#include <utility>
 
 namespace madem::dem {
 
@@ -15,7 +16,7 @@ class Progress {
   Progress(std::string stage, double total, bool enabled, double period_s = 10.0)
       : stage_(std::move(stage)), total_(total), enabled_(enabled), tty_(enabled && isatty(fileno(stderr))),
         period_(period_s), start_(clock::now()), last_(start_) {}
-  /// `done` in the same unit as total (e.g. ns); `extra` is appended to the line.
+  /// `done` in the same unit as total (e.g. ns; total <= 0: unknown); `extra` is appended.
   void update(double done, const std::string& extra = "", bool force = false) {
     if (!enabled_) return;
     const auto now = clock::now();
@@ -25,10 +26,22 @@ class Progress {
     const double elapsed = std::chrono::duration<double>(now - start_).count();
     const double rate = elapsed > 0 ? done / elapsed : 0.0;
     const double eta = rate > 0 && total_ > done ? (total_ - done) / rate : 0.0;
-    std::fprintf(stderr, "%s%s: %.4g / %.4g (%.1f%%), %.3g per s, elapsed %.0f s, ETA %.0f s %s%s", tty_ ? "\r" : "",
-                 stage_.c_str(), done, total_, total_ > 0 ? 100.0 * done / total_ : 0.0, rate, elapsed, eta,
-                 extra.c_str(), tty_ ? "   " : "\n");
+    char head[160];
+    if (total_ <= 0.0)  // total unknown: amount and rate only
+      std::snprintf(head, sizeof head, "%.4g, %.3g per s, elapsed %.0f s", done, rate, elapsed);
+    else if (fraction_)  // done is a fraction of the whole run
+      std::snprintf(head, sizeof head, "%.1f%%, elapsed %.0f s, ETA %.0f s", 100.0 * done, elapsed, eta);
+    else
+      std::snprintf(head, sizeof head, "%.4g / %.4g (%.1f%%), %.3g per s, elapsed %.0f s, ETA %.0f s", done, total_,
+                    100.0 * done / total_, rate, elapsed, eta);
+    std::fprintf(stderr, "%s%s: %s %s%s", tty_ ? "\r" : "", stage_.c_str(), head, extra.c_str(), tty_ ? "   " : "\n");
     std::fflush(stderr);
+  }
+  /// Progress as an estimated fraction of the whole run in [0, 1] (percent and ETA).
+  static Progress fraction(std::string stage, bool enabled) {
+    Progress p(std::move(stage), 1.0, enabled);
+    p.fraction_ = true;
+    return p;
   }
   void finish() {
     if (tty_) std::fprintf(stderr, "\n");
@@ -38,7 +51,7 @@ class Progress {
   using clock = std::chrono::steady_clock;
   std::string stage_;
   double total_;
-  bool enabled_, tty_;
+  bool enabled_, tty_, fraction_ = false;
   double period_;
   clock::time_point start_, last_;
 };

@@ -33,6 +33,28 @@ const Schema& prepare_schema() {
   return s;
 }
 
+const Schema& location_schema() {
+  static const Schema s{
+      "location",
+      {optional_integer("particle_id", 0, 0, 1000000000000L, "indent above this particle (0: nearest surface particle to x, y)"),
+       optional_real("x_nm", -1.0, -1.0, 1e6, "lateral position (-1: box centre)"),
+       optional_real("y_nm", -1.0, -1.0, 1e6, "lateral position (-1: box centre)")}};
+  return s;
+}
+
+const Schema& snapshot_schema() {
+  static const Schema s{
+      "snapshots",
+      {optional_real_list("at_times_ns", 0.0, 1e9, "snapshots at these times since the start of the location's run"),
+       optional_real_list("at_depths_nm", 0.0, 1e4, "... when the depth first reaches these values while loading (every cycle)"),
+       optional_real_list("at_loads_nN", 0.0, 1e7, "... when the load first reaches these values while loading (every cycle)"),
+       optional_boolean("at_turning_points", true, "... at the maximum of each cycle and after each withdrawal"),
+       optional_choice("format", "both", {"both", "lammps_dump", "vtk"}, "LAMMPS dump text (OVITO) and/or VTK PolyData (ParaView)"),
+       optional_real("strain_cutoff_nm", 0.0, 0.0, 1e4,
+                     "neighbour cutoff of the affine von Mises strain (0: 1.5 × the largest particle diameter)")}};
+  return s;
+}
+
 const Schema& indent_schema() {
   static const Schema s{
       "indent",
@@ -41,6 +63,9 @@ const Schema& indent_schema() {
        optional_integer("particle_id", 0, 0, 1000000000000L, "indent above this particle (0: nearest surface particle to x, y)"),
        optional_real("x_nm", -1.0, -1.0, 1e6, "lateral position (-1: box centre)"),
        optional_real("y_nm", -1.0, -1.0, 1e6, "lateral position (-1: box centre)"),
+       optional_section_list("locations", location_schema(),
+                             "several spots, each indented from the same packing (instead of particle_id / x_nm / y_nm); "
+                             "results in output_dir/location_NN/"),
        optional_real("velocity_m_per_s", 0.1, 0.0, 1e4, "approach and withdrawal speed", true),
        optional_real("start_gap_nm", 1.0, 0.0, 1e3, "initial gap between indenter and particle surfaces"),
        optional_real("max_load_nN", 800.0, 0.0, 1e7, "load limit of each cycle", true),
@@ -49,6 +74,9 @@ const Schema& indent_schema() {
        optional_integer("cycles", 1, 1, 1000, "repeated indents at the same spot"),
        optional_real("viscous_damping_per_ns", 0.0, 0.0, 1e3, "global viscous damping during indentation"),
        optional_integer("output_every_steps", 100, 1, 100000000, "sampling of curves and energies"),
+       optional_section("snapshots", snapshot_schema(), "particle snapshots with strain and contact network"),
+       optional_integer("checkpoint_every_steps", 50000, 0, 1000000000000L,
+                        "checkpoint (output_dir/checkpoint.h5) every this many steps (0: never); continue with --restart"),
        optional_real("max_time_ns", 1e5, 0.0, 1e9, "abort if a cycle has not ended by then", true),
        required_string("output_dir", "directory for the results (created)")}};
   return s;

@@ -128,6 +128,19 @@ Key required_section_list(std::string n, const Schema& s, std::string h) {
   k.section = &s;
   return k;
 }
+Key optional_real_list(std::string n, double min, double max, std::string h) {
+  Key k = make(std::move(n), Kind::real_list, false, std::move(h));
+  k.min = min;
+  k.max = max;
+  k.default_value = "[]";
+  return k;
+}
+Key optional_section_list(std::string n, const Schema& s, std::string h) {
+  Key k = required_section_list(std::move(n), s, std::move(h));
+  k.required = false;
+  k.default_value = "[]";
+  return k;
+}
 Key required_section_map(std::string n, const Schema& s, std::string h) {
   Key k = make(std::move(n), Kind::section_map, true, std::move(h));
   k.section = &s;
@@ -276,8 +289,9 @@ class Validator {
         section(n, *k.section, path);
         return;
       case Kind::section_list:
-        if (!n.IsSequence() || n.size() == 0) {
-          error(n, ErrorCode::wrong_type, "'" + path + "' must be a non-empty list of " + k.section->name + " sections");
+        if (!n.IsSequence() || (k.required && n.size() == 0)) {
+          error(n, ErrorCode::wrong_type, "'" + path + "' must be a " + (k.required ? "non-empty " : "") + "list of " +
+                                              k.section->name + " sections");
           return;
         }
         for (std::size_t i = 0; i < n.size(); ++i) section(n[i], *k.section, path + "[" + std::to_string(i) + "]");

@@ -109,6 +109,8 @@ class Engine {
   std::vector<BondEventRecord> take_events() { return std::exchange(events_, {}); }
   const NeighborList& neighbors() const { return neighbors_; }
   const std::vector<PairForce>& pair_forces() const { return pair_forces_; }
+  /// Contact histories aligned with neighbors().pairs() (bond and slip states for output).
+  const std::vector<ContactHistory>& pair_histories() const { return pair_history_; }
   const std::optional<SphericalIndenter>& indenter() const { return indenter_; }
   const std::optional<PlaneWall>& substrate() const { return substrate_; }
   const std::optional<PlaneWall>& top_wall() const { return top_wall_; }

@@ -73,6 +73,10 @@ Key optional_choice(std::string name, std::string def, std::vector<std::string> 
 Key required_section(std::string name, const Schema& s, std::string help);
 Key optional_section(std::string name, const Schema& s, std::string help);
 Key required_section_list(std::string name, const Schema& s, std::string help);
+/// Optional list of numbers in [min, max] (default: empty).
+Key optional_real_list(std::string name, double min, double max, std::string help);
+/// Optional list of sections (default: empty; an empty list is allowed).
+Key optional_section_list(std::string name, const Schema& s, std::string help);
 Key required_section_map(std::string name, const Schema& s, std::string help);
 
 /// A loaded, validated configuration file.

@@ -8,12 +8,14 @@ namespace madem::dem {
 
 struct ProtocolOptions {
   bool progress_on_terminal = true;  // progress: a line with rate and ETA (terminal), plain periodic lines (log); false: none
+  bool restart = false;              // continue from the checkpoint in the output directory
 };
 
 /// `prepare`: random insertion, compaction onto the substrate, release, relaxation; writes the
 /// packing (HDF5) and prints its statistics. Returns 0 on success.
 int run_prepare(const RunConfig& rc, const ProtocolOptions& opt);
-/// `indent`: indentation cycles at one location; writes load curve, energy budget and bond events.
+/// `indent`: indentation cycles at one or several locations; writes load curves, energy budget,
+/// bond events, snapshots (indent_spot.hpp); checkpoints and restarts.
 int run_indent(const RunConfig& rc, const ProtocolOptions& opt);
 
 /// `export`: a packing to a LAMMPS data file (atom_style sphere) and/or extended XYZ.

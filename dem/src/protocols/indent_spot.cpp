@@ -1,0 +1,461 @@
+#include "indent_spot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "madem/dem/io/snapshot_io.hpp"
+#include "madem/error.hpp"
+#include "madem/table/table_io.hpp"
+#include "output_file.hpp"
+
+namespace madem::dem::indent_detail {
+namespace {
+
+const char* event_name(BondEventRecord::Kind k) {
+  static const char* names[] = {"formed", "broken", "sign_switch", "stick_to_slip", "slip_to_stick"};
+  return names[static_cast<int>(k)];
+}
+const char* reason_name(SnapshotReason r) {
+  static const char* names[] = {"time", "depth", "load", "maximum", "withdrawn"};
+  return names[static_cast<int>(r)];
+}
+
+bool indenter_in_contact(const Engine& e) {
+  for (const auto& h : e.indenter()->history)
+    if (h.bonded) return true;
+  return false;
+}
+
+// The budget's columns, in output order (CSV, HDF5, checkpoints).
+struct EnergyColumn {
+  const char* name;
+  double EnergyBudget::*field;
+};
+constexpr EnergyColumn energy_columns[] = {
+    {"kinetic_translational", &EnergyBudget::kinetic_translational},
+    {"kinetic_rotational", &EnergyBudget::kinetic_rotational},
+    {"normal_stored", &EnergyBudget::normal_stored},
+    {"sliding_stored", &EnergyBudget::sliding_stored},
+    {"rolling_stored", &EnergyBudget::rolling_stored},
+    {"twisting_stored", &EnergyBudget::twisting_stored},
+    {"sliding_dissipated", &EnergyBudget::sliding_dissipated},
+    {"rolling_dissipated", &EnergyBudget::rolling_dissipated},
+    {"twisting_dissipated", &EnergyBudget::twisting_dissipated},
+    {"hysteresis_dissipated", &EnergyBudget::hysteresis_dissipated},
+    {"contact_damping_dissipated", &EnergyBudget::contact_damping_dissipated},
+    {"global_damping_dissipated", &EnergyBudget::global_damping_dissipated},
+    {"indenter_work", &EnergyBudget::indenter_work},
+    {"wall_work", &EnergyBudget::wall_work},
+    {"body_force_work", &EnergyBudget::body_force_work},
+    {"initial_content", &EnergyBudget::initial_content}};
+
+template <class Row, class T>
+std::vector<T> column(const std::vector<Row>& rows, T (*get)(const Row&)) {
+  std::vector<T> out;
+  out.reserve(rows.size());
+  for (const Row& r : rows) out.push_back(get(r));
+  return out;
+}
+
+// Reads a column and checks its length.
+std::vector<double> reals(const h5::Group& g, const std::string& name, const std::string& unit, std::size_t n) {
+  auto v = g.read_dataset(name, unit);
+  if (v.size() != n) g.fail(g.child_path(name), "length " + std::to_string(v.size()) + ", expected " + std::to_string(n));
+  return v;
+}
+std::vector<std::int64_t> ints(const h5::Group& g, const std::string& name, std::size_t n) {
+  auto v = g.read_int_dataset(name, "1");
+  if (v.size() != n) g.fail(g.child_path(name), "length " + std::to_string(v.size()) + ", expected " + std::to_string(n));
+  return v;
+}
+
+void write_curve(const h5::Group& g, const std::vector<CurveRow>& rows) {
+  g.write_int_dataset("cycle", column<CurveRow, std::int64_t>(rows, [](const CurveRow& r) { return r.cycle; }), "1");
+  g.write_int_dataset("phase", column<CurveRow, std::int64_t>(rows, [](const CurveRow& r) { return std::int64_t(r.phase); }), "1");
+  g.write_dataset("time", column<CurveRow, double>(rows, [](const CurveRow& r) { return r.time_ns; }), "ns");
+  g.write_dataset("indenter_z", column<CurveRow, double>(rows, [](const CurveRow& r) { return r.indenter_z_nm; }), "nm");
+  g.write_dataset("depth", column<CurveRow, double>(rows, [](const CurveRow& r) { return r.depth_nm; }), "nm");
+  g.write_dataset("load", column<CurveRow, double>(rows, [](const CurveRow& r) { return r.load_nN; }), "nN");
+}
+
+void write_energy(const h5::Group& g, const std::vector<EnergyRow>& rows) {
+  g.write_dataset("time", column<EnergyRow, double>(rows, [](const EnergyRow& r) { return r.time_ns; }), "ns");
+  for (const auto& c : energy_columns) {
+    std::vector<double> v;
+    for (const auto& r : rows) v.push_back(r.budget.*c.field);
+    g.write_dataset(c.name, v, "aJ");
+  }
+}
+
+void write_events(const h5::Group& g, const std::vector<EventRow>& rows) {
+  g.write_int_dataset("cycle", column<EventRow, std::int64_t>(rows, [](const EventRow& r) { return r.cycle; }), "1");
+  g.write_int_dataset("step", column<EventRow, std::int64_t>(rows, [](const EventRow& r) { return r.event.step; }), "1");
+  g.write_int_dataset("kind", column<EventRow, std::int64_t>(rows, [](const EventRow& r) { return std::int64_t(r.event.kind); }), "1");
+  g.write_int_dataset("id_i", column<EventRow, std::int64_t>(rows, [](const EventRow& r) { return r.event.id_i; }), "1");
+  g.write_int_dataset("id_j", column<EventRow, std::int64_t>(rows, [](const EventRow& r) { return r.event.id_j; }), "1");
+  g.write_dataset("time", column<EventRow, double>(rows, [](const EventRow& r) { return r.event.time_ns; }), "ns");
+  g.write_dataset("depth", column<EventRow, double>(rows, [](const EventRow& r) { return r.depth_nm; }), "nm");
+  g.write_dataset("normal_force", column<EventRow, double>(rows, [](const EventRow& r) { return r.event.normal_force_nN; }), "nN");
+  g.write_dataset("sliding_force", column<EventRow, double>(rows, [](const EventRow& r) { return r.event.sliding_force_nN; }), "nN");
+}
+
+void write_snapshot_index(const h5::Group& g, const std::vector<SnapshotRow>& rows) {
+  g.write_int_dataset("index", column<SnapshotRow, std::int64_t>(rows, [](const SnapshotRow& r) { return r.index; }), "1");
+  g.write_int_dataset("cycle", column<SnapshotRow, std::int64_t>(rows, [](const SnapshotRow& r) { return r.cycle; }), "1");
+  g.write_int_dataset("step", column<SnapshotRow, std::int64_t>(rows, [](const SnapshotRow& r) { return r.step; }), "1");
+  g.write_int_dataset("reason", column<SnapshotRow, std::int64_t>(rows, [](const SnapshotRow& r) { return std::int64_t(r.reason); }), "1");
+  g.write_dataset("trigger_value", column<SnapshotRow, double>(rows, [](const SnapshotRow& r) { return r.trigger_value; }), "1");
+  g.write_dataset("time", column<SnapshotRow, double>(rows, [](const SnapshotRow& r) { return r.time_ns; }), "ns");
+  g.write_dataset("depth", column<SnapshotRow, double>(rows, [](const SnapshotRow& r) { return r.depth_nm; }), "nm");
+  g.write_dataset("load", column<SnapshotRow, double>(rows, [](const SnapshotRow& r) { return r.load_nN; }), "nN");
+}
+
+void write_cycles(const h5::Group& g, const std::vector<CycleResult>& rows) {
+  g.write_dataset("max_depth", column<CycleResult, double>(rows, [](const CycleResult& r) { return r.max_depth_nm; }), "nm");
+  g.write_dataset("max_load", column<CycleResult, double>(rows, [](const CycleResult& r) { return r.max_load_nN; }), "nN");
+  g.write_dataset("residual_depth", column<CycleResult, double>(rows, [](const CycleResult& r) { return r.residual_depth_nm; }), "nm");
+  g.write_dataset("release_depth", column<CycleResult, double>(rows, [](const CycleResult& r) { return r.release_depth_nm; }), "nm");
+}
+
+}  // namespace
+
+const char* phase_name(Phase p) {
+  static const char* names[] = {"loading", "holding", "unloading"};
+  return names[static_cast<int>(p)];
+}
+
+std::string SnapshotRow::file_stem() const {
+  char b[64];
+  std::snprintf(b, sizeof b, "snapshot_%04lld", static_cast<long long>(index));
+  return b;
+}
+
+// ------------------------------------------------------------------ provenance
+std::string Provenance::csv_header() const {
+  return "# madem-dem " + table::madem_version() + " (git " + table::madem_git_commit() + "), config " + config_file +
+         "\n# table " + table_file + " sha256 " + table_sha256 + "\n# packing " + packing_file + " sha256 " + packing_sha256 +
+         "\n# resolved configuration: attribute input_config of indent.h5\n";
+}
+
+void Provenance::write(const h5::Group& root) const {
+  root.write_attribute("creator", std::string("madem-dem indent"));
+  root.write_attribute("creator_version", table::madem_version());
+  root.write_attribute("git_commit", table::madem_git_commit());
+  root.write_attribute("created_utc", table::current_utc_iso8601());
+  root.write_attribute("config_file", config_file);
+  root.write_attribute("input_config", resolved_config);
+  root.write_attribute("table_file", table_file);
+  root.write_attribute("table_sha256", table_sha256);
+  root.write_attribute("packing_file", packing_file);
+  root.write_attribute("packing_sha256", packing_sha256);
+}
+
+// ------------------------------------------------------------------ state I/O
+void write_spot_state(const h5::Group& g, const SpotState& s) {
+  g.write_attribute("cycle", s.cycle);
+  g.write_attribute("phase", std::int64_t(s.phase));
+  g.write_attribute("step_in_cycle", s.step_in_cycle);
+  g.write_attribute("start_time_ns", s.start_time_ns);
+  g.write_attribute("cycle_start_ns", s.cycle_start_ns);
+  g.write_attribute("turn_time_ns", s.turn_time_ns);
+  g.write_attribute("hold_until_ns", s.hold_until_ns);
+  g.write_attribute("z_contact_nm", s.z_contact_nm);
+  g.write_attribute("cycle_max_depth_nm", s.cycle_max_depth_nm);
+  g.write_attribute("cycle_max_load_nN", s.cycle_max_load_nN);
+  g.write_attribute("zero_load_depth_nm", s.zero_load_depth_nm);
+  g.write_attribute("next_time_snapshot", std::int64_t(s.next_time_snapshot));
+  g.write_attribute("next_depth_snapshot", std::int64_t(s.next_depth_snapshot));
+  g.write_attribute("next_load_snapshot", std::int64_t(s.next_load_snapshot));
+  g.write_attribute("finished", std::int64_t(s.finished));
+  write_curve(g.create_group("load_curve"), s.curve);
+  write_energy(g.create_group("energy"), s.energy);
+  write_events(g.create_group("bond_events"), s.events);
+  write_snapshot_index(g.create_group("snapshots"), s.snapshots);
+  write_cycles(g.create_group("cycles"), s.cycles);
+}
+
+SpotState read_spot_state(const h5::Group& g) {
+  SpotState s;
+  s.cycle = g.read_int_attribute("cycle");
+  const auto phase = g.read_int_attribute("phase");
+  if (phase < 0 || phase > 2) g.fail(g.path(), "unknown phase");
+  s.phase = static_cast<Phase>(phase);
+  s.step_in_cycle = g.read_int_attribute("step_in_cycle");
+  s.start_time_ns = g.read_double_attribute("start_time_ns");
+  s.cycle_start_ns = g.read_double_attribute("cycle_start_ns");
+  s.turn_time_ns = g.read_double_attribute("turn_time_ns");
+  s.hold_until_ns = g.read_double_attribute("hold_until_ns");
+  s.z_contact_nm = g.read_double_attribute("z_contact_nm");
+  s.cycle_max_depth_nm = g.read_double_attribute("cycle_max_depth_nm");
+  s.cycle_max_load_nN = g.read_double_attribute("cycle_max_load_nN");
+  s.zero_load_depth_nm = g.read_double_attribute("zero_load_depth_nm");
+  s.next_time_snapshot = static_cast<std::uint64_t>(g.read_int_attribute("next_time_snapshot"));
+  s.next_depth_snapshot = static_cast<std::uint64_t>(g.read_int_attribute("next_depth_snapshot"));
+  s.next_load_snapshot = static_cast<std::uint64_t>(g.read_int_attribute("next_load_snapshot"));
+  s.finished = g.read_int_attribute("finished") != 0;
+
+  const h5::Group c = g.open_group("load_curve");
+  const auto cyc = c.read_int_dataset("cycle", "1");
+  const std::size_t nc = cyc.size();
+  const auto ph = ints(c, "phase", nc);
+  const auto t = reals(c, "time", "ns", nc), z = reals(c, "indenter_z", "nm", nc), d = reals(c, "depth", "nm", nc),
+             f = reals(c, "load", "nN", nc);
+  for (std::size_t k = 0; k < nc; ++k) s.curve.push_back({cyc[k], static_cast<Phase>(ph[k]), t[k], z[k], d[k], f[k]});
+
+  const h5::Group en = g.open_group("energy");
+  const auto te = en.read_dataset("time", "ns");
+  s.energy.resize(te.size());
+  for (std::size_t k = 0; k < te.size(); ++k) s.energy[k].time_ns = te[k];
+  for (const auto& col : energy_columns) {
+    const auto v = reals(en, col.name, "aJ", te.size());
+    for (std::size_t k = 0; k < te.size(); ++k) s.energy[k].budget.*col.field = v[k];
+  }
+
+  const h5::Group ev = g.open_group("bond_events");
+  const auto ecyc = ev.read_int_dataset("cycle", "1");
+  const std::size_t ne = ecyc.size();
+  const auto step = ints(ev, "step", ne), kind = ints(ev, "kind", ne), a = ints(ev, "id_i", ne), b = ints(ev, "id_j", ne);
+  const auto et = reals(ev, "time", "ns", ne), ed = reals(ev, "depth", "nm", ne), fn = reals(ev, "normal_force", "nN", ne),
+             fs = reals(ev, "sliding_force", "nN", ne);
+  for (std::size_t k = 0; k < ne; ++k) {
+    if (kind[k] < 0 || kind[k] > 4) ev.fail(ev.path(), "unknown event kind");
+    s.events.push_back({ecyc[k], ed[k], {step[k], et[k], static_cast<BondEventRecord::Kind>(kind[k]), a[k], b[k], fn[k], fs[k]}});
+  }
+
+  const h5::Group sn = g.open_group("snapshots");
+  const auto idx = sn.read_int_dataset("index", "1");
+  const std::size_t ns = idx.size();
+  const auto scyc = ints(sn, "cycle", ns), sstep = ints(sn, "step", ns), reason = ints(sn, "reason", ns);
+  const auto tv = reals(sn, "trigger_value", "1", ns), st = reals(sn, "time", "ns", ns), sd = reals(sn, "depth", "nm", ns),
+             sl = reals(sn, "load", "nN", ns);
+  for (std::size_t k = 0; k < ns; ++k) {
+    if (reason[k] < 0 || reason[k] > 4) sn.fail(sn.path(), "unknown snapshot reason");
+    s.snapshots.push_back({idx[k], scyc[k], sstep[k], static_cast<SnapshotReason>(reason[k]), tv[k], st[k], sd[k], sl[k]});
+  }
+
+  const h5::Group cy = g.open_group("cycles");
+  const auto md = cy.read_dataset("max_depth", "nm");
+  const auto ml = reals(cy, "max_load", "nN", md.size()), rd = reals(cy, "residual_depth", "nm", md.size()),
+             rel = reals(cy, "release_depth", "nm", md.size());
+  for (std::size_t k = 0; k < md.size(); ++k) s.cycles.push_back({md[k], ml[k], rd[k], rel[k]});
+  return s;
+}
+
+// ------------------------------------------------------------------ the run
+IndentSpot::IndentSpot(Engine& engine, const Settings& settings, std::filesystem::path out_dir, std::vector<Vec3> ref_x,
+                       std::vector<Eigen::Vector3i> ref_image, ParticleId particle_id, SpotState state)
+    : e_(engine),
+      s_(settings),
+      out_dir_(std::move(out_dir)),
+      ref_x_(std::move(ref_x)),
+      ref_image_(std::move(ref_image)),
+      particle_id_(particle_id),
+      state_(std::move(state)) {
+  if (!e_.indenter()) throw Error("indent: the engine has no indenter");
+  if (e_.step_count() == 0) {  // a fresh start (a restored engine carries its velocity)
+    state_.start_time_ns = state_.cycle_start_ns = e_.time_ns();
+    e_.set_indenter_velocity(Vec3(0, 0, -s_.velocity_m_per_s));
+  }
+}
+
+void IndentSpot::snapshot(SnapshotReason reason, double value, double depth, double load) {
+  SpotState& st = state_;
+  SnapshotRow row{static_cast<std::int64_t>(st.snapshots.size()) + 1, st.cycle, e_.step_count(), reason, value,
+                  e_.time_ns(), depth, load};
+  double cutoff = s_.strain_cutoff_nm;
+  if (cutoff <= 0.0) {
+    const auto& r = e_.particles().radius_nm;
+    cutoff = 1.5 * 2.0 * (r.empty() ? 1.0 : *std::max_element(r.begin(), r.end()));
+  }
+  const SnapshotFields f = snapshot_fields(e_, ref_x_, ref_image_, cutoff);
+  const std::filesystem::path dir = out_dir_ / "snapshots";
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw Error(dir.string() + ": cannot create snapshot directory");
+  std::ostringstream title;
+  title << "madem-dem indent snapshot " << row.index << ": cycle " << row.cycle << ", " << reason_name(reason) << ", t = "
+        << row.time_ns << " ns, depth = " << depth << " nm, load = " << load << " nN";
+  if (s_.write_dump) write_lammps_dump((dir / (row.file_stem() + ".dump")).string(), e_, f);
+  if (s_.write_vtk) write_vtk_polydata((dir / (row.file_stem() + ".vtk")).string(), e_, f, title.str());
+  st.snapshots.push_back(row);
+}
+
+bool IndentSpot::advance() {
+  SpotState& st = state_;
+  if (st.finished) return true;
+  const double v = s_.velocity_m_per_s;
+  e_.step();
+  const double t = e_.time_ns();
+  const double z = e_.indenter()->center_nm.z();
+  const double load = e_.indenter()->force_on_indenter_nN.z();
+  const bool touching = indenter_in_contact(e_);
+  if (std::isnan(st.z_contact_nm) && touching) st.z_contact_nm = z;
+  const double depth = std::isnan(st.z_contact_nm) ? 0.0 : st.z_contact_nm - z;
+  st.cycle_max_depth_nm = std::max(st.cycle_max_depth_nm, depth);
+  st.cycle_max_load_nN = std::max(st.cycle_max_load_nN, load);
+
+  const Phase before = st.phase;
+  if (st.phase == Phase::loading && (load >= s_.max_load_nN || (s_.max_depth_nm > 0 && depth >= s_.max_depth_nm))) {
+    st.phase = s_.hold_ns > 0 ? Phase::holding : Phase::unloading;
+    st.hold_until_ns = t + s_.hold_ns;
+    st.turn_time_ns = t;
+    e_.set_indenter_velocity(st.phase == Phase::holding ? Vec3::Zero() : Vec3(0, 0, v));
+  } else if (st.phase == Phase::holding && t >= st.hold_until_ns) {
+    st.phase = Phase::unloading;
+    st.turn_time_ns = t;
+    e_.set_indenter_velocity(Vec3(0, 0, v));
+  }
+  if (st.phase == Phase::unloading && before == Phase::unloading && std::isnan(st.zero_load_depth_nm) && load <= 0.0)
+    st.zero_load_depth_nm = depth;
+  const bool done = st.phase == Phase::unloading && !touching && load == 0.0;
+
+  for (const auto& ev : e_.take_events()) st.events.push_back({st.cycle, depth, ev});
+  if (st.step_in_cycle % s_.output_every_steps == 0 || done || st.phase != before) {  // turning points always recorded
+    st.curve.push_back({st.cycle, before, t, z, depth, load});
+    st.energy.push_back({t, e_.energy()});
+  }
+  // snapshots: times since the start; depths and loads while loading, every cycle
+  while (st.next_time_snapshot < s_.snapshot_times_ns.size() &&
+         t - st.start_time_ns >= s_.snapshot_times_ns[st.next_time_snapshot])
+    snapshot(SnapshotReason::time, s_.snapshot_times_ns[st.next_time_snapshot++], depth, load);
+  if (before == Phase::loading) {
+    while (st.next_depth_snapshot < s_.snapshot_depths_nm.size() && depth >= s_.snapshot_depths_nm[st.next_depth_snapshot])
+      snapshot(SnapshotReason::depth, s_.snapshot_depths_nm[st.next_depth_snapshot++], depth, load);
+    while (st.next_load_snapshot < s_.snapshot_loads_nN.size() && load >= s_.snapshot_loads_nN[st.next_load_snapshot])
+      snapshot(SnapshotReason::load, s_.snapshot_loads_nN[st.next_load_snapshot++], depth, load);
+    if (s_.snapshot_turning_points && st.phase != Phase::loading) snapshot(SnapshotReason::maximum, load, depth, load);
+  }
+
+  if (done) {
+    if (s_.snapshot_turning_points) snapshot(SnapshotReason::withdrawn, depth, depth, load);
+    st.cycles.push_back({st.cycle_max_depth_nm, st.cycle_max_load_nN,
+                         std::isnan(st.zero_load_depth_nm) ? depth : st.zero_load_depth_nm, depth});
+    if (st.cycle >= s_.cycles) {
+      st.finished = true;
+      return true;
+    }
+    // next cycle at the same spot, from where the indenter came free
+    ++st.cycle;
+    st.phase = Phase::loading;
+    st.step_in_cycle = 0;
+    st.cycle_start_ns = t;
+    st.cycle_max_depth_nm = st.cycle_max_load_nN = 0.0;
+    st.zero_load_depth_nm = std::numeric_limits<double>::quiet_NaN();
+    st.next_depth_snapshot = st.next_load_snapshot = 0;
+    e_.set_indenter_velocity(Vec3(0, 0, -v));
+    return false;
+  }
+  if (t - st.cycle_start_ns > s_.max_time_ns)
+    throw Error("indent: cycle " + std::to_string(st.cycle) + " did not finish within max_time_ns = " +
+                std::to_string(s_.max_time_ns) + " (depth " + std::to_string(depth) + " nm, load " + std::to_string(load) + " nN)");
+  ++st.step_in_cycle;
+  return false;
+}
+
+double IndentSpot::fraction_done() const {
+  const SpotState& st = state_;
+  if (st.finished) return 1.0;
+  double f = 0.0;
+  const double t = e_.time_ns();
+  if (st.phase == Phase::loading) {
+    const double load = e_.indenter()->force_on_indenter_nN.z();
+    double g = load / s_.max_load_nN;
+    if (s_.max_depth_nm > 0 && !std::isnan(st.z_contact_nm))
+      g = std::max(g, (st.z_contact_nm - e_.indenter()->center_nm.z()) / s_.max_depth_nm);
+    f = 0.5 * std::clamp(g, 0.0, 1.0);
+  } else if (st.phase == Phase::holding) {
+    f = 0.5;
+  } else {  // withdrawal takes about as long as the loading did
+    const double loading_time = std::max(st.turn_time_ns - st.cycle_start_ns, 1e-30);
+    f = 0.5 + 0.5 * std::min(1.0, (t - st.turn_time_ns) / loading_time);
+  }
+  return (static_cast<double>(st.cycle - 1) + f) / static_cast<double>(s_.cycles);
+}
+
+// ------------------------------------------------------------------ outputs
+void IndentSpot::write_outputs(const Provenance& prov) const {
+  const SpotState& st = state_;
+  OutputFile curve(out_dir_ / "load_curve.csv"), energy(out_dir_ / "energy.csv"), events(out_dir_ / "bond_events.csv"),
+      snaps(out_dir_ / "snapshots.csv"), summary(out_dir_ / "summary.txt");
+  const std::string head = prov.csv_header();
+  curve.stream() << head << "# depth from first contact in cycle 1; load = z force on the indenter\n"
+                 << "cycle,phase,time_ns,indenter_z_nm,depth_nm,load_nN\n";
+  for (const auto& r : st.curve)
+    curve.stream() << r.cycle << ',' << phase_name(r.phase) << ',' << r.time_ns << ',' << r.indenter_z_nm << ',' << r.depth_nm
+                   << ',' << r.load_nN << '\n';
+  energy.stream() << head << "# energy budget [aJ]; imbalance = kinetic + stored + dissipated - initial - input\ntime_ns";
+  for (const auto& c : energy_columns)
+    if (std::string(c.name) != "initial_content") energy.stream() << ',' << c.name;
+  energy.stream() << ",imbalance\n";
+  for (const auto& r : st.energy) {
+    energy.stream() << r.time_ns;
+    for (const auto& c : energy_columns)
+      if (std::string(c.name) != "initial_content") energy.stream() << ',' << r.budget.*c.field;
+    energy.stream() << ',' << r.budget.imbalance() << '\n';
+  }
+  events.stream() << head << "# id_j < 0: wall (-1 substrate, -2 top wall, -3 indenter); forces of the pair at the event\n"
+                  << "cycle,step,time_ns,depth_nm,event,id_i,id_j,normal_force_nN,sliding_force_nN\n";
+  for (const auto& r : st.events)
+    events.stream() << r.cycle << ',' << r.event.step << ',' << r.event.time_ns << ',' << r.depth_nm << ','
+                    << event_name(r.event.kind) << ',' << r.event.id_i << ',' << r.event.id_j << ','
+                    << r.event.normal_force_nN << ',' << r.event.sliding_force_nN << '\n';
+  snaps.stream() << head << "index,cycle,step,reason,trigger_value,time_ns,depth_nm,load_nN,files\n";
+  for (const auto& r : st.snapshots) {
+    snaps.stream() << r.index << ',' << r.cycle << ',' << r.step << ',' << reason_name(r.reason) << ',' << r.trigger_value
+                   << ',' << r.time_ns << ',' << r.depth_nm << ',' << r.load_nN << ',';
+    if (s_.write_dump) snaps.stream() << "snapshots/" << r.file_stem() << ".dump" << (s_.write_vtk ? " " : "");
+    if (s_.write_vtk) snaps.stream() << "snapshots/" << r.file_stem() << ".vtk";
+    snaps.stream() << '\n';
+  }
+  auto& sm = summary.stream();
+  sm << head << "particle: " << particle_id_ << "\nindenter_radius_nm: " << s_.radius_nm
+     << "\nvelocity_m_per_s: " << s_.velocity_m_per_s << "\nmax_load_nN: " << s_.max_load_nN << "\n";
+  for (std::size_t k = 0; k < st.cycles.size(); ++k)
+    sm << "cycle " << k + 1 << ": max depth " << st.cycles[k].max_depth_nm << " nm, max load " << st.cycles[k].max_load_nN
+       << " nN, residual depth " << st.cycles[k].residual_depth_nm << " nm (load back to zero), released at depth "
+       << st.cycles[k].release_depth_nm << " nm\n";
+  const EnergyBudget& b = e_.energy();
+  sm << "energy [aJ]: input " << b.input() << ", dissipated " << b.dissipated() << " (sliding " << b.sliding_dissipated
+     << ", rolling " << b.rolling_dissipated << ", twisting " << b.twisting_dissipated << ", hysteresis "
+     << b.hysteresis_dissipated << ", damping " << b.contact_damping_dissipated + b.global_damping_dissipated
+     << "), stored " << b.stored() << ", kinetic " << b.kinetic() << ", initial " << b.initial_content << ", imbalance "
+     << b.imbalance() << "\n";
+
+  h5::File file = h5::File::create((out_dir_ / "indent.h5").string());
+  const h5::Group& root = file.root();
+  root.write_attribute("format", std::string("madem-indent-results"));
+  root.write_attribute("format_version", std::string("1.0"));
+  prov.write(root);
+  root.write_attribute("particle_id", std::int64_t(particle_id_));
+  root.write_attribute("indenter_radius_nm", s_.radius_nm);
+  root.write_attribute("velocity_m_per_s", s_.velocity_m_per_s);
+  root.write_attribute("max_load_nN", s_.max_load_nN);
+  root.write_attribute("depth_definition", std::string("indenter displacement from its position at first contact in cycle 1"));
+  root.write_attribute("phase_codes", std::string("0 loading, 1 holding, 2 unloading"));
+  root.write_attribute("event_codes", std::string("0 formed, 1 broken, 2 sign_switch, 3 stick_to_slip, 4 slip_to_stick"));
+  root.write_attribute("snapshot_reason_codes", std::string("0 time, 1 depth, 2 load, 3 maximum, 4 withdrawn"));
+  const h5::Group lc = root.create_group("load_curve");
+  for (std::int64_t c = 1; c <= static_cast<std::int64_t>(st.cycles.size()); ++c) {
+    std::vector<CurveRow> rows;
+    for (const auto& r : st.curve)
+      if (r.cycle == c) rows.push_back(r);
+    char name[32];
+    std::snprintf(name, sizeof name, "cycle_%03lld", static_cast<long long>(c));
+    write_curve(lc.create_group(name), rows);
+  }
+  write_energy(root.create_group("energy"), st.energy);
+  write_events(root.create_group("bond_events"), st.events);
+  write_snapshot_index(root.create_group("snapshots"), st.snapshots);
+  write_cycles(root.create_group("cycles"), st.cycles);
+
+  curve.commit();
+  energy.commit();
+  events.commit();
+  snaps.commit();
+  summary.commit();
+  file.commit();
+}
+
+}  // namespace madem::dem::indent_detail
