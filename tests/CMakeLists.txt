@@ -131,6 +131,13 @@ add_test(NAME cli.madem_dem.restart_after_sigkill
                  ${dembad}/small_indent_restart.yaml ${CMAKE_CURRENT_BINARY_DIR}/restart_test)
 set_tests_properties(cli.madem_dem.restart_after_sigkill PROPERTIES LABELS "dem;cli;protocol;restart"
                      PASS_REGULAR_EXPRESSION "restart reproduces the uninterrupted run")
+foreach(stage 0 1)
+  add_test(NAME cli.madem_dem.prepare_restart_stage${stage}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dem/check_prepare_restart.sh $<TARGET_FILE:madem-dem>
+                   ${dembad}/small_prepare_restart.yaml ${CMAKE_CURRENT_BINARY_DIR}/prepare_restart_${stage} ${stage})
+  set_tests_properties(cli.madem_dem.prepare_restart_stage${stage} PROPERTIES LABELS "dem;cli;protocol;restart"
+                       PASS_REGULAR_EXPRESSION "restart reproduces the uninterrupted preparation")
+endforeach()
 madem_add_gtest(NAME test_atomic_strain SOURCES dem/test_atomic_strain.cpp LIBS madem_dem LABELS "unit;dem;physics")
 add_test(NAME lammps.read_data_export
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps/ensure_lammps.sh ${CMAKE_CURRENT_SOURCE_DIR}/lammps/check_read_data.sh

@@ -1,5 +1,5 @@
 // madem-dem: the DEM runner.
-//   madem-dem prepare RUN.yaml [--check]   packing preparation → packing HDF5
+//   madem-dem prepare RUN.yaml [--check] [--restart]   packing preparation → packing HDF5
 //   madem-dem indent  RUN.yaml [--check] [--restart]   nanoindentation → load curves, energies,
 //                                        bond events, snapshots; checkpoints
 //   madem-dem export  RUN.yaml [--check]   a packing → LAMMPS data file / extended XYZ
@@ -32,8 +32,11 @@ int main(int argc, char** argv) {
     a->add_option("config", config_path, "YAML run configuration")->required();
     a->add_flag("--check", check, "validate the configuration (and the files it names) without running");
     a->add_flag("--quiet", quiet, "no progress lines");
-    if (std::string(s.name) == "indent")
-      a->add_flag("--restart", restart, "continue from the checkpoint in the output directory (same configuration)");
+    if (std::string(s.name) != "export")
+      a->add_flag("--restart", restart,
+                  std::string("continue from the last checkpoint (") +
+                      (std::string(s.name) == "indent" ? "output_dir/checkpoint.h5" : "<output>.checkpoint.h5") +
+                      ") of the same configuration");
     a->add_option("-o,--output", output_override,
                   std::string("override ") +
                       (std::string(s.name) == "prepare" ? "prepare.output"

@@ -7,10 +7,13 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <map>
+#include <algorithm>
 
 #include "madem/dem/config/run_config.hpp"
 #include "madem/dem/io/packing_io.hpp"
 #include "madem/dem/protocols/protocols.hpp"
+#include "madem/error.hpp"
 #include "madem/units.hpp"
 
 using namespace madem;
@@ -176,4 +179,49 @@ TEST(Protocols, IndentSeveralLocationsWithSnapshots) {
     EXPECT_TRUE(fs::exists(out / loc / "indent.h5"));
   }
   EXPECT_FALSE(fs::exists(out / "checkpoint.h5"));
+}
+
+// Diameter distributions of `prepare`: sample mean and standard deviation of 20000 draws
+// against the requested ones (standard error of the mean 0.02 nm, of the sd ~1 %), the
+// truncation at 3 sd, and the empirical distribution of a diameter file.
+TEST(Protocols, DiameterDistributions) {
+  auto stats = [](const std::vector<double>& d) {
+    double m = 0.0, v = 0.0;
+    for (double x : d) m += x / static_cast<double>(d.size());
+    for (double x : d) v += (x - m) * (x - m) / static_cast<double>(d.size() - 1);
+    return std::make_pair(m, std::sqrt(v));
+  };
+  for (const std::string dist : {"normal", "lognormal"}) {
+    const fs::path run = make_run("diam_" + dist, "prepare:\n  count: 20000\n  diameter_distribution: " + dist +
+                                                      "\n  diameter_mean_nm: 20\n  diameter_std_nm: 3\n  output: p.h5\n");
+    const auto d = draw_particle_diameters(load_run_config(run.string(), "prepare"));
+    ASSERT_EQ(d.size(), 20000u);
+    const auto [m, sd] = stats(d);
+    // truncation at 3 sd lowers the sd by 1.4 % (normal); the mean stays within 4 standard errors
+    EXPECT_NEAR(m, 20.0, 0.1) << dist;
+    EXPECT_NEAR(sd, 3.0 * (dist == "normal" ? 0.9865 : 1.0), 0.08) << dist;
+    const double lo = *std::min_element(d.begin(), d.end()), hi = *std::max_element(d.begin(), d.end());
+    if (dist == "normal") {
+      EXPECT_GE(lo, 11.0);
+      EXPECT_LE(hi, 29.0);
+    } else {
+      EXPECT_GT(lo, 0.0);
+      EXPECT_GT(hi - 20.0, 20.0 - lo) << "log-normal is skewed to large diameters";
+    }
+  }
+  const fs::path run = make_run("diam_file", "prepare:\n  count: 3000\n  diameter_distribution: file\n"
+                                             "  diameter_file: sizes.txt\n  output: p.h5\n");
+  std::ofstream(run.parent_path() / "sizes.txt") << "# measured\n15.0\n20.0  # two\n\n25.0\n";
+  const auto d = draw_particle_diameters(load_run_config(run.string(), "prepare"));
+  std::map<double, int> counts;
+  for (double x : d) ++counts[x];
+  ASSERT_EQ(counts.size(), 3u);
+  for (const auto& [x, n] : counts) EXPECT_NEAR(n, 1000, 100) << x;  // 3.3 binomial sd
+  std::ofstream(run.parent_path() / "sizes.txt") << "15.0\nabc\n";
+  try {
+    (void)draw_particle_diameters(load_run_config(run.string(), "prepare"));
+    ADD_FAILURE() << "a bad line was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("sizes.txt:2: not a number"), std::string::npos) << e.what();
+  }
 }

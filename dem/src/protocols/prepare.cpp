@@ -12,10 +12,14 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <sstream>
 
+#include "madem/dem/io/checkpoint_io.hpp"
 #include "madem/dem/io/packing_io.hpp"
+#include "madem/hdf5/h5.hpp"
+#include "madem/table/table_io.hpp"
 #include "madem/dem/protocols/protocols.hpp"
 #include "madem/error.hpp"
 #include "progress.hpp"
@@ -31,18 +35,81 @@ struct Uniform {
   double operator()() { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 };
 
+// Standard normal deviate by Box–Muller from two portable uniforms (std::normal_distribution
+// differs between standard libraries).
+double standard_normal(Uniform& u) {
+  const double u1 = 1.0 - u(), u2 = u();  // u1 in (0, 1]
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * units::pi * u2);
+}
+
+// Diameters read from a text file: one value (nm) per line, '#' starts a comment.
+std::vector<double> read_diameter_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(path + ": cannot read the diameter file");
+  std::vector<double> d;
+  std::string line;
+  for (int no = 1; std::getline(in, line); ++no) {
+    line = line.substr(0, line.find('#'));
+    std::istringstream ss(line);
+    double v;
+    if (!(ss >> v)) {
+      if (line.find_first_not_of(" \t\r") != std::string::npos)
+        throw Error(path + ":" + std::to_string(no) + ": not a number: '" + line + "'");
+      continue;
+    }
+    std::string rest;
+    if (ss >> rest || !(v > 0.0) || !std::isfinite(v))
+      throw Error(path + ":" + std::to_string(no) + ": a diameter must be one positive number per line");
+    d.push_back(v);
+  }
+  if (d.empty()) throw Error(path + ": no diameters in the file");
+  return d;
+}
+
+// Particle diameters of the `prepare` section (see its schema for the distributions).
+std::vector<double> draw_diameters(const RunConfig& rc, const YAML::Node& c, Uniform& u) {
+  const auto n = static_cast<std::size_t>(config::integer(c, "count"));
+  const std::string dist = config::string(c, "diameter_distribution");
+  const double mean = config::real(c, "diameter_mean_nm");
+  std::vector<double> d(n);
+  if (dist == "uniform") {
+    const double half = config::real(c, "diameter_half_width_nm");
+    if (!(half < mean)) throw Error(rc.file + ": prepare.diameter_half_width_nm must be smaller than diameter_mean_nm");
+    for (auto& x : d) x = mean - half + 2.0 * half * u();
+  } else if (dist == "normal" || dist == "lognormal") {
+    const double sd = config::real(c, "diameter_std_nm");
+    // log-normal with the given mean and standard deviation of the diameter:
+    // σ² = ln(1 + (sd/mean)²), μ = ln(mean) − σ²/2
+    const double s2 = std::log(1.0 + (sd / mean) * (sd / mean)), mu = std::log(mean) - 0.5 * s2;
+    if (dist == "normal" && !(3.0 * sd < mean))
+      throw Error(rc.file + ": prepare.diameter_std_nm: a normal distribution truncated at 3 sd needs sd < mean / 3");
+    for (auto& x : d) {
+      double z;
+      do z = standard_normal(u);
+      while (std::fabs(z) > 3.0);  // truncated at 3 standard deviations
+      x = dist == "normal" ? mean + sd * z : std::exp(mu + std::sqrt(s2) * z);
+    }
+  } else {  // file: an empirical distribution, sampled with replacement
+    const std::string file = config::string(c, "diameter_file");
+    if (file.empty()) throw Error(rc.file + ": prepare.diameter_file is required with diameter_distribution: file");
+    const std::vector<double> sample = read_diameter_file(resolve_config_path(rc.file, file));
+    for (auto& x : d) x = sample[std::min(sample.size() - 1, static_cast<std::size_t>(u() * static_cast<double>(sample.size())))];
+  }
+  return d;
+}
+
 // Random sequential insertion without overlap in [0, Lx) × [0, Ly) × [z0, z0 + H), with a
 // uniform grid for the overlap test (O(N)).
-Particles insert_particles(std::size_t n, double d_mean, double d_half, double lx, double ly, double phi,
-                           std::uint64_t seed, double density, double z0) {
-  Uniform u(seed);
+Particles insert_particles(const std::vector<double>& diameters, double lx, double ly, double phi, Uniform& u,
+                           double density, double z0) {
+  const std::size_t n = diameters.size();
   std::vector<double> radius(n);
   double volume = 0.0;
-  for (auto& r : radius) {
-    r = 0.5 * (d_mean - d_half + 2.0 * d_half * u());
+  for (std::size_t k = 0; k < n; ++k) {
+    const double r = radius[k] = 0.5 * diameters[k];
     volume += 4.0 / 3.0 * units::pi * r * r * r;
   }
-  const double r_max = 0.5 * (d_mean + d_half);
+  const double r_max = *std::max_element(radius.begin(), radius.end());
   const double height = volume / (phi * lx * ly);
   const double cell = 2.0 * r_max;
   const int nx = std::max(1, static_cast<int>(lx / cell)), ny = std::max(1, static_cast<int>(ly / cell));
@@ -91,6 +158,12 @@ double quantile(std::vector<double> v, double q) {
 
 }  // namespace
 
+std::vector<double> draw_particle_diameters(const RunConfig& rc) {
+  const YAML::Node& c = rc.root["prepare"];
+  Uniform u(static_cast<std::uint64_t>(config::integer(c, "seed")));
+  return draw_diameters(rc, c, u);
+}
+
 double sphere_slab_volume(double c, double R, double z1, double z2) {
   const double lo = std::max(z1, c - R) - c, hi = std::min(z2, c + R) - c;
   if (!(hi > lo)) return 0.0;
@@ -133,6 +206,59 @@ PackingStatistics packing_statistics(const Engine& e, double substrate_height) {
   return s;
 }
 
+namespace {
+// Checkpoints of `prepare` (<output>.checkpoint.h5): the stage (0 compaction, 1 relaxation),
+// the engine of that stage, and the compaction time; written atomically between chunks.
+struct PrepareCheckpoint {
+  std::int64_t stage = 0;
+  double compaction_time_ns = 0.0;
+  EngineState engine;
+};
+
+void write_prepare_checkpoint(const std::string& path, const std::string& resolved, const PrepareCheckpoint& c) {
+  h5::File f = h5::File::create(path);
+  const h5::Group& root = f.root();
+  root.write_attribute("format", std::string("madem-prepare-checkpoint"));
+  root.write_attribute("format_version", std::string("1.0"));
+  root.write_attribute("creator_version", table::madem_version());
+  root.write_attribute("git_commit", table::madem_git_commit());
+  root.write_attribute("created_utc", table::current_utc_iso8601());
+  root.write_attribute("input_config", resolved);
+  root.write_attribute("stage", c.stage);
+  root.write_attribute("compaction_time_ns", c.compaction_time_ns);
+  write_engine_state(root.create_group("engine"), c.engine);
+  f.commit();
+}
+
+PrepareCheckpoint read_prepare_checkpoint(const std::string& path, const std::string& resolved) {
+  if (!std::filesystem::exists(path)) throw Error(path + ": no checkpoint to restart from");
+  const h5::File f = h5::File::open_read_only(path);
+  const h5::Group& root = f.root();
+  if (!root.has_attribute("format") || root.read_string_attribute("format") != "madem-prepare-checkpoint")
+    root.fail("/", "not a madem-dem prepare checkpoint");
+  if (root.read_string_attribute("input_config") != resolved)
+    root.fail("/", "the checkpoint was written with a different configuration (compare its attribute input_config)");
+  PrepareCheckpoint c;
+  c.stage = root.read_int_attribute("stage");
+  c.compaction_time_ns = root.read_double_attribute("compaction_time_ns");
+  c.engine = read_engine_state(root.open_group("engine"));
+  return c;
+}
+
+// Runs `e` in chunks from its current step to `total` steps; after each chunk `after_chunk`
+// (returns true to stop early) and a checkpoint when a multiple of `every` was passed.
+template <class F, class C>
+void run_in_chunks(Engine& e, std::int64_t total, std::int64_t every, F&& after_chunk, C&& checkpoint) {
+  constexpr std::int64_t chunk = 1000;
+  while (e.step_count() < total) {
+    const std::int64_t before = e.step_count();
+    e.run(std::min(chunk, total - before));
+    if (after_chunk()) return;
+    if (every > 0 && e.step_count() / every > before / every) checkpoint();
+  }
+}
+}  // namespace
+
 int run_prepare(const RunConfig& rc, const ProtocolOptions& opt) {
   const YAML::Node& c = rc.root["prepare"];
   namespace fs = std::filesystem;
@@ -140,10 +266,14 @@ int run_prepare(const RunConfig& rc, const ProtocolOptions& opt) {
   if (!out.parent_path().empty() && !fs::is_directory(out.parent_path()))
     throw Error(rc.file + ": prepare.output: directory '" + out.parent_path().string() + "' does not exist");
   const double substrate = 0.0;
-  Particles p = insert_particles(static_cast<std::size_t>(config::integer(c, "count")), config::real(c, "diameter_mean_nm"),
-                                 config::real(c, "diameter_half_width_nm"), config::real(c, "box_x_nm"),
-                                 config::real(c, "box_y_nm"), config::real(c, "insertion_volume_fraction"),
-                                 static_cast<std::uint64_t>(config::integer(c, "seed")), rc.particle_density, substrate);
+  const std::string checkpoint_path = fs::path(out).replace_extension(".checkpoint.h5").string();
+  const auto every = static_cast<std::int64_t>(config::integer(c, "checkpoint_every_steps"));
+  PrepareCheckpoint resume;
+  if (opt.restart) {
+    resume = read_prepare_checkpoint(checkpoint_path, rc.resolved_yaml);
+    std::fprintf(stderr, "prepare: restarting the %s stage at step %lld\n", resume.stage == 0 ? "compaction" : "relaxation",
+                 static_cast<long long>(resume.engine.step));
+  }
   EngineSettings es = rc.engine;
   es.viscous_damping_per_ns = config::real(c, "viscous_damping_per_ns");
   es.cundall_damping = config::real(c, "cundall_damping");
@@ -158,36 +288,63 @@ int run_prepare(const RunConfig& rc, const ProtocolOptions& opt) {
     s.sliding = s.rolling = s.twisting = "none";
     return std::make_shared<const ContactModel>(s);
   };
-  Engine compaction(std::move(p), box, compaction_model(rc.particle_particle), es);
-  compaction.set_substrate(substrate, compaction_model(rc.particle_substrate));
-  std::fprintf(stderr, "prepare: %zu particles in %.0f x %.0f nm, dt = %.3g ps, contact time scale %.3g ps\n",
-               compaction.particles().size(), box.length_x_nm, box.length_y_nm, es.time_step_ns * 1e3,
-               compaction.contact_time_scale_ns() * 1e3);
-
   const double dt = es.time_step_ns;
-  const auto compaction_steps = static_cast<std::int64_t>(config::real(c, "compaction_time_ns") / dt);
-  Progress progress("compaction [ns]", static_cast<double>(compaction_steps) * dt, opt.progress_on_terminal);
-  const std::int64_t chunk = 1000;
-  for (std::int64_t s = 0; s < compaction_steps; s += chunk) {
-    compaction.run(std::min(chunk, compaction_steps - s));
-    const auto st = packing_statistics(compaction, substrate);
-    std::ostringstream extra;
-    extra << "KE/N " << st.kinetic_energy_per_particle_aJ << " aJ, thickness " << st.thickness_nm << " nm";
-    progress.update(compaction.time_ns(), extra.str());
+  double t_compaction = resume.compaction_time_ns;
+  Particles settled;
+  std::vector<PairHistoryRecord> carried_pairs;
+  std::vector<ContactHistory> carried_substrate;
+  if (!(opt.restart && resume.stage == 1)) {
+    Particles p;
+    if (opt.restart) {
+      p = resume.engine.particles;
+    } else {
+      Uniform u(static_cast<std::uint64_t>(config::integer(c, "seed")));
+      const std::vector<double> diameters = draw_diameters(rc, c, u);
+      p = insert_particles(diameters, config::real(c, "box_x_nm"), config::real(c, "box_y_nm"),
+                           config::real(c, "insertion_volume_fraction"), u, rc.particle_density, substrate);
+    }
+    Engine compaction(std::move(p), box, compaction_model(rc.particle_particle), es);
+    compaction.set_substrate(substrate, compaction_model(rc.particle_substrate));
+    if (opt.restart) compaction.restore_state(std::move(resume.engine));
+    std::fprintf(stderr, "prepare: %zu particles in %.0f x %.0f nm, dt = %.3g ps, contact time scale %.3g ps\n",
+                 compaction.particles().size(), box.length_x_nm, box.length_y_nm, es.time_step_ns * 1e3,
+                 compaction.contact_time_scale_ns() * 1e3);
+    const auto compaction_steps = static_cast<std::int64_t>(config::real(c, "compaction_time_ns") / dt);
+    Progress progress("compaction [ns]", static_cast<double>(compaction_steps) * dt, opt.progress_on_terminal);
+    run_in_chunks(
+        compaction, compaction_steps, every,
+        [&] {
+          const auto st = packing_statistics(compaction, substrate);
+          std::ostringstream extra;
+          extra << "KE/N " << st.kinetic_energy_per_particle_aJ << " aJ, thickness " << st.thickness_nm << " nm";
+          progress.update(compaction.time_ns(), extra.str());
+          return false;
+        },
+        [&] { write_prepare_checkpoint(checkpoint_path, rc.resolved_yaml, {0, 0.0, compaction.state()}); });
+    progress.finish();
+    t_compaction = compaction.time_ns();
+    settled = compaction.particles();
+    if (!frictionless) {  // configured laws during compaction: their contacts carry over
+      carried_pairs = compaction.pair_history_records();
+      carried_substrate = compaction.substrate()->history;
+    }
   }
-  progress.finish();
-  const double t_compaction = compaction.time_ns();
 
   // release and relax with the configured laws: no body force, damping kept
+  const bool resume_relaxation = opt.restart && resume.stage == 1;
   es.body_acceleration = Vec3::Zero();
-  Particles settled = compaction.particles();
-  for (auto& v : settled.velocity) v = Vec3::Zero();
-  for (auto& w : settled.angular_velocity) w = Vec3::Zero();
-  Engine relaxed(settled, box, std::make_shared<const ContactModel>(rc.particle_particle), es);
+  if (!resume_relaxation) {
+    for (auto& v : settled.velocity) v = Vec3::Zero();
+    for (auto& w : settled.angular_velocity) w = Vec3::Zero();
+  }
+  Engine relaxed(resume_relaxation ? resume.engine.particles : settled, box,
+                 std::make_shared<const ContactModel>(rc.particle_particle), es);
   relaxed.set_substrate(substrate, std::make_shared<const ContactModel>(rc.particle_substrate));
-  if (!frictionless) {
-    relaxed.restore_pair_histories(compaction.pair_history_records());
-    *relaxed.substrate_histories() = compaction.substrate()->history;
+  if (resume_relaxation) {
+    relaxed.restore_state(std::move(resume.engine));
+  } else if (!frictionless) {
+    relaxed.restore_pair_histories(carried_pairs);
+    *relaxed.substrate_histories() = carried_substrate;
   }
   const double ke_max = config::real(c, "kinetic_energy_per_particle_aJ");
   const double ufr_max = config::real(c, "unbalanced_force_ratio");
@@ -195,17 +352,17 @@ int run_prepare(const RunConfig& rc, const ProtocolOptions& opt) {
   Progress relax_progress("relaxation [ns]", static_cast<double>(relax_steps) * dt, opt.progress_on_terminal);
   PackingStatistics st;
   bool relaxed_ok = false;
-  for (std::int64_t s = 0; s < relax_steps; s += chunk) {
-    relaxed.run(std::min(chunk, relax_steps - s));
-    st = packing_statistics(relaxed, substrate);
-    std::ostringstream extra;
-    extra << "KE/N " << st.kinetic_energy_per_particle_aJ << " aJ, unbalanced " << st.unbalanced_force_ratio;
-    relax_progress.update(relaxed.time_ns(), extra.str());
-    if (st.kinetic_energy_per_particle_aJ < ke_max && st.unbalanced_force_ratio < ufr_max) {
-      relaxed_ok = true;
-      break;
-    }
-  }
+  run_in_chunks(
+      relaxed, relax_steps, every,
+      [&] {
+        st = packing_statistics(relaxed, substrate);
+        std::ostringstream extra;
+        extra << "KE/N " << st.kinetic_energy_per_particle_aJ << " aJ, unbalanced " << st.unbalanced_force_ratio;
+        relax_progress.update(relaxed.time_ns(), extra.str());
+        relaxed_ok = st.kinetic_energy_per_particle_aJ < ke_max && st.unbalanced_force_ratio < ufr_max;
+        return relaxed_ok;
+      },
+      [&] { write_prepare_checkpoint(checkpoint_path, rc.resolved_yaml, {1, t_compaction, relaxed.state()}); });
   relax_progress.finish();
   if (!relaxed_ok)
     throw Error("prepare: not relaxed after " + std::to_string(relaxed.time_ns()) + " ns of relaxation (KE/N " +
@@ -232,6 +389,8 @@ int run_prepare(const RunConfig& rc, const ProtocolOptions& opt) {
                    {"compaction_time_ns", t_compaction},
                    {"relaxation_time_ns", relaxed.time_ns()}};
   write_packing(pf, out.string());
+  std::error_code ec;
+  fs::remove(checkpoint_path, ec);  // complete: the packing replaces the checkpoint
   std::printf("packing: %zu particles, thickness %.2f nm, packing fraction %.4f (slab %.1f–%.1f nm), "
               "coordination %.3f, KE/N %.3g aJ, unbalanced-force ratio %.3g\nwrote %s\n",
               pf.particles.size(), st.thickness_nm, st.packing_fraction, st.slab_bottom_nm, st.slab_top_nm,

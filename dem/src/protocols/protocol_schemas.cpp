@@ -12,9 +12,14 @@ const Schema& prepare_schema() {
   static const Schema s{
       "prepare",
       {optional_integer("count", 4000, 1, 10000000, "number of particles"),
-       optional_choice("diameter_distribution", "uniform", {"uniform"}, "particle diameter distribution"),
-       optional_real("diameter_mean_nm", 20.0, 0.0, 1e4, "mean diameter", true),
+       optional_choice("diameter_distribution", "uniform", {"uniform", "normal", "lognormal", "file"},
+                       "particle diameters: uniform in mean ± half width; normal or log-normal with mean and standard "
+                       "deviation (truncated at 3 standard deviations); or drawn from the diameters listed in diameter_file"),
+       optional_real("diameter_mean_nm", 20.0, 0.0, 1e4, "mean diameter (uniform, normal, lognormal)", true),
        optional_real("diameter_half_width_nm", 4.8, 0.0, 1e4, "uniform: diameters in mean ± half width"),
+       optional_real("diameter_std_nm", 2.77, 0.0, 1e4, "normal, lognormal: standard deviation of the diameter"),
+       optional_string("diameter_file", "", "file: text file of measured diameters in nm (one per line, # comments), "
+                                            "relative to this file; `count` diameters are drawn from it with replacement"),
        optional_integer("seed", 1, 0, 4294967295L, "random seed"),
        optional_real("box_x_nm", 370.0, 0.0, 1e6, "periodic length in x", true),
        optional_real("box_y_nm", 370.0, 0.0, 1e6, "periodic length in y", true),
@@ -29,6 +34,8 @@ const Schema& prepare_schema() {
        optional_real("relaxation_max_time_ns", 40.0, 0.0, 1e6, "upper bound of the relaxation stage"),
        optional_real("kinetic_energy_per_particle_aJ", 1e-5, 0.0, 1e6, "relaxed when KE/N is below this ...", true),
        optional_real("unbalanced_force_ratio", 1e-2, 0.0, 1.0, "... and mean|F_net|/mean|F_contact| below this", true),
+       optional_integer("checkpoint_every_steps", 100000, 0, 1000000000000L,
+                        "checkpoint (<output>.checkpoint.h5) every this many steps (0: never); continue with --restart"),
        required_string("output", "packing file to write (HDF5)")}};
   return s;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Protocols of the DEM runner: packing preparation and nanoindentation.
 #include <string>
+#include <vector>
 
 #include "madem/dem/config/run_config.hpp"
 
@@ -35,6 +36,9 @@ struct PackingStatistics {
   double unbalanced_force_ratio = 0.0;  // mean |F_net| / mean |F_n| over contacts
 };
 PackingStatistics packing_statistics(const Engine& e, double substrate_height_nm);
+
+/// The particle diameters (nm) `prepare` draws for its section of `rc` (distribution, count, seed).
+std::vector<double> draw_particle_diameters(const RunConfig& rc);
 
 /// Volume of a sphere (centre z = c, radius R) between the planes z1 < z2.
 double sphere_slab_volume(double c, double R, double z1, double z2);
