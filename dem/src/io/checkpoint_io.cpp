@@ -1,33 +1,14 @@
 #include "madem/dem/io/checkpoint_io.hpp"
 
+#include <filesystem>
+
 #include "array_io.hpp"
+#include "madem/error.hpp"
+#include "madem/table/table_io.hpp"
 
 namespace madem::dem {
 namespace {
 using namespace io_detail;
-
-// The budget's terms by name (one list for writing and reading).
-struct EnergyField {
-  const char* name;
-  double EnergyBudget::*field;
-};
-constexpr EnergyField energy_fields[] = {
-    {"kinetic_translational", &EnergyBudget::kinetic_translational},
-    {"kinetic_rotational", &EnergyBudget::kinetic_rotational},
-    {"normal_stored", &EnergyBudget::normal_stored},
-    {"sliding_stored", &EnergyBudget::sliding_stored},
-    {"rolling_stored", &EnergyBudget::rolling_stored},
-    {"twisting_stored", &EnergyBudget::twisting_stored},
-    {"sliding_dissipated", &EnergyBudget::sliding_dissipated},
-    {"rolling_dissipated", &EnergyBudget::rolling_dissipated},
-    {"twisting_dissipated", &EnergyBudget::twisting_dissipated},
-    {"hysteresis_dissipated", &EnergyBudget::hysteresis_dissipated},
-    {"contact_damping_dissipated", &EnergyBudget::contact_damping_dissipated},
-    {"global_damping_dissipated", &EnergyBudget::global_damping_dissipated},
-    {"indenter_work", &EnergyBudget::indenter_work},
-    {"wall_work", &EnergyBudget::wall_work},
-    {"body_force_work", &EnergyBudget::body_force_work},
-    {"initial_content", &EnergyBudget::initial_content}};
 
 void write_vec_attr(const h5::Group& g, const std::string& name, const Vec3& v) {
   g.write_dataset(name, {v.x(), v.y(), v.z()}, "nm ns-1");
@@ -105,7 +86,7 @@ void write_engine_state(const h5::Group& g, const EngineState& s) {
   write_histories(ig.create_group("histories"), s.indenter.history);
 
   const h5::Group eg = g.create_group("energy");
-  for (const auto& f : energy_fields) eg.write_attribute(f.name, s.energy.*f.field);
+  for (const auto& f : energy_terms) eg.write_attribute(f.name, s.energy.*f.field);
 
   const h5::Group ev = g.create_group("events");
   std::vector<std::int64_t> step, kind, a, b;
@@ -189,7 +170,7 @@ EngineState read_engine_state(const h5::Group& g) {
   s.indenter.history = read_histories(ig.open_group("histories"), s.indenter.present ? n : 0);
 
   const h5::Group eg = g.open_group("energy");
-  for (const auto& f : energy_fields) s.energy.*f.field = eg.read_double_attribute(f.name);
+  for (const auto& f : energy_terms) s.energy.*f.field = eg.read_double_attribute(f.name);
 
   const h5::Group ev = g.open_group("events");
   const auto step = ev.read_int_dataset("step", "1"), kind = ev.read_int_dataset("kind", "1");
@@ -210,6 +191,29 @@ EngineState read_engine_state(const h5::Group& g) {
   s.cundall_damping = g.read_double_attribute("cundall_damping");
   s.body_acceleration = read_vec_attr(g, "body_acceleration");
   return s;
+}
+
+h5::File create_checkpoint(const std::string& path, const std::string& format, const std::string& resolved) {
+  h5::File f = h5::File::create(path);
+  const h5::Group& root = f.root();
+  root.write_attribute("format", format);
+  root.write_attribute("format_version", std::string("1.0"));
+  root.write_attribute("creator_version", table::madem_version());
+  root.write_attribute("git_commit", table::madem_git_commit());
+  root.write_attribute("created_utc", table::current_utc_iso8601());
+  root.write_attribute("input_config", resolved);
+  return f;
+}
+
+h5::File open_checkpoint(const std::string& path, const std::string& format, const std::string& resolved) {
+  if (!std::filesystem::exists(path)) throw Error(path + ": no checkpoint to restart from");
+  h5::File f = h5::File::open_read_only(path);
+  const h5::Group& root = f.root();
+  if (!root.has_attribute("format") || root.read_string_attribute("format") != format)
+    root.fail("/", "not a " + format + " file");
+  if (root.read_string_attribute("input_config") != resolved)
+    root.fail("/", "the checkpoint was written with a different configuration (compare its attribute input_config)");
+  return f;
 }
 
 }  // namespace madem::dem

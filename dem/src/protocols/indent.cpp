@@ -149,14 +149,8 @@ struct LocationResult {
 
 void write_checkpoint(const fs::path& path, const std::string& resolved, const std::string& packing_sha,
                       std::size_t location, const Engine& e, const SpotState& st, const std::vector<LocationResult>& done) {
-  h5::File f = h5::File::create(path.string());
+  h5::File f = create_checkpoint(path.string(), "madem-indent-checkpoint", resolved);
   const h5::Group& root = f.root();
-  root.write_attribute("format", std::string("madem-indent-checkpoint"));
-  root.write_attribute("format_version", std::string("1.0"));
-  root.write_attribute("creator_version", table::madem_version());
-  root.write_attribute("git_commit", table::madem_git_commit());
-  root.write_attribute("created_utc", table::current_utc_iso8601());
-  root.write_attribute("input_config", resolved);
   root.write_attribute("packing_sha256", packing_sha);
   root.write_attribute("location", std::int64_t(location));
   write_engine_state(root.create_group("engine"), e.state());
@@ -182,13 +176,8 @@ struct Checkpoint {
 };
 
 Checkpoint read_checkpoint(const fs::path& path, const std::string& resolved, const std::string& packing_sha) {
-  if (!fs::exists(path)) throw Error(path.string() + ": no checkpoint to restart from");
-  const h5::File f = h5::File::open_read_only(path.string());
+  const h5::File f = open_checkpoint(path.string(), "madem-indent-checkpoint", resolved);
   const h5::Group& root = f.root();
-  if (!root.has_attribute("format") || root.read_string_attribute("format") != "madem-indent-checkpoint")
-    root.fail("/", "not a madem-dem indent checkpoint");
-  if (root.read_string_attribute("input_config") != resolved)
-    root.fail("/", "the checkpoint was written with a different configuration (compare its attribute input_config)");
   if (root.read_string_attribute("packing_sha256") != packing_sha)
     root.fail("/", "the checkpoint was written for a different packing file");
   Checkpoint c;

@@ -28,29 +28,6 @@ bool indenter_in_contact(const Engine& e) {
   return false;
 }
 
-// The budget's columns, in output order (CSV, HDF5, checkpoints).
-struct EnergyColumn {
-  const char* name;
-  double EnergyBudget::*field;
-};
-constexpr EnergyColumn energy_columns[] = {
-    {"kinetic_translational", &EnergyBudget::kinetic_translational},
-    {"kinetic_rotational", &EnergyBudget::kinetic_rotational},
-    {"normal_stored", &EnergyBudget::normal_stored},
-    {"sliding_stored", &EnergyBudget::sliding_stored},
-    {"rolling_stored", &EnergyBudget::rolling_stored},
-    {"twisting_stored", &EnergyBudget::twisting_stored},
-    {"sliding_dissipated", &EnergyBudget::sliding_dissipated},
-    {"rolling_dissipated", &EnergyBudget::rolling_dissipated},
-    {"twisting_dissipated", &EnergyBudget::twisting_dissipated},
-    {"hysteresis_dissipated", &EnergyBudget::hysteresis_dissipated},
-    {"contact_damping_dissipated", &EnergyBudget::contact_damping_dissipated},
-    {"global_damping_dissipated", &EnergyBudget::global_damping_dissipated},
-    {"indenter_work", &EnergyBudget::indenter_work},
-    {"wall_work", &EnergyBudget::wall_work},
-    {"body_force_work", &EnergyBudget::body_force_work},
-    {"initial_content", &EnergyBudget::initial_content}};
-
 template <class Row, class T>
 std::vector<T> column(const std::vector<Row>& rows, T (*get)(const Row&)) {
   std::vector<T> out;
@@ -82,7 +59,7 @@ void write_curve(const h5::Group& g, const std::vector<CurveRow>& rows) {
 
 void write_energy(const h5::Group& g, const std::vector<EnergyRow>& rows) {
   g.write_dataset("time", column<EnergyRow, double>(rows, [](const EnergyRow& r) { return r.time_ns; }), "ns");
-  for (const auto& c : energy_columns) {
+  for (const auto& c : energy_terms) {
     std::vector<double> v;
     for (const auto& r : rows) v.push_back(r.budget.*c.field);
     g.write_dataset(c.name, v, "aJ");
@@ -208,7 +185,7 @@ SpotState read_spot_state(const h5::Group& g) {
   const auto te = en.read_dataset("time", "ns");
   s.energy.resize(te.size());
   for (std::size_t k = 0; k < te.size(); ++k) s.energy[k].time_ns = te[k];
-  for (const auto& col : energy_columns) {
+  for (const auto& col : energy_terms) {
     const auto v = reals(en, col.name, "aJ", te.size());
     for (std::size_t k = 0; k < te.size(); ++k) s.energy[k].budget.*col.field = v[k];
   }
@@ -386,12 +363,12 @@ void IndentSpot::write_outputs(const Provenance& prov) const {
     curve.stream() << r.cycle << ',' << phase_name(r.phase) << ',' << r.time_ns << ',' << r.indenter_z_nm << ',' << r.depth_nm
                    << ',' << r.load_nN << '\n';
   energy.stream() << head << "# energy budget [aJ]; imbalance = kinetic + stored + dissipated - initial - input\ntime_ns";
-  for (const auto& c : energy_columns)
+  for (const auto& c : energy_terms)
     if (std::string(c.name) != "initial_content") energy.stream() << ',' << c.name;
   energy.stream() << ",imbalance\n";
   for (const auto& r : st.energy) {
     energy.stream() << r.time_ns;
-    for (const auto& c : energy_columns)
+    for (const auto& c : energy_terms)
       if (std::string(c.name) != "initial_content") energy.stream() << ',' << r.budget.*c.field;
     energy.stream() << ',' << r.budget.imbalance() << '\n';
   }

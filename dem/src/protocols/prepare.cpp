@@ -216,14 +216,8 @@ struct PrepareCheckpoint {
 };
 
 void write_prepare_checkpoint(const std::string& path, const std::string& resolved, const PrepareCheckpoint& c) {
-  h5::File f = h5::File::create(path);
+  h5::File f = create_checkpoint(path, "madem-prepare-checkpoint", resolved);
   const h5::Group& root = f.root();
-  root.write_attribute("format", std::string("madem-prepare-checkpoint"));
-  root.write_attribute("format_version", std::string("1.0"));
-  root.write_attribute("creator_version", table::madem_version());
-  root.write_attribute("git_commit", table::madem_git_commit());
-  root.write_attribute("created_utc", table::current_utc_iso8601());
-  root.write_attribute("input_config", resolved);
   root.write_attribute("stage", c.stage);
   root.write_attribute("compaction_time_ns", c.compaction_time_ns);
   write_engine_state(root.create_group("engine"), c.engine);
@@ -231,13 +225,8 @@ void write_prepare_checkpoint(const std::string& path, const std::string& resolv
 }
 
 PrepareCheckpoint read_prepare_checkpoint(const std::string& path, const std::string& resolved) {
-  if (!std::filesystem::exists(path)) throw Error(path + ": no checkpoint to restart from");
-  const h5::File f = h5::File::open_read_only(path);
+  const h5::File f = open_checkpoint(path, "madem-prepare-checkpoint", resolved);
   const h5::Group& root = f.root();
-  if (!root.has_attribute("format") || root.read_string_attribute("format") != "madem-prepare-checkpoint")
-    root.fail("/", "not a madem-dem prepare checkpoint");
-  if (root.read_string_attribute("input_config") != resolved)
-    root.fail("/", "the checkpoint was written with a different configuration (compare its attribute input_config)");
   PrepareCheckpoint c;
   c.stage = root.read_int_attribute("stage");
   c.compaction_time_ns = root.read_double_attribute("compaction_time_ns");

@@ -31,4 +31,27 @@ struct EnergyBudget {
   double imbalance() const { return kinetic() + stored() + dissipated() - initial_content - input(); }
 };
 
+/// The budget's terms by name, in output order (CSV columns, HDF5 datasets, checkpoints).
+struct EnergyTerm {
+  const char* name;
+  double EnergyBudget::*field;
+};
+inline constexpr EnergyTerm energy_terms[] = {
+    {"kinetic_translational", &EnergyBudget::kinetic_translational},
+    {"kinetic_rotational", &EnergyBudget::kinetic_rotational},
+    {"normal_stored", &EnergyBudget::normal_stored},
+    {"sliding_stored", &EnergyBudget::sliding_stored},
+    {"rolling_stored", &EnergyBudget::rolling_stored},
+    {"twisting_stored", &EnergyBudget::twisting_stored},
+    {"sliding_dissipated", &EnergyBudget::sliding_dissipated},
+    {"rolling_dissipated", &EnergyBudget::rolling_dissipated},
+    {"twisting_dissipated", &EnergyBudget::twisting_dissipated},
+    {"hysteresis_dissipated", &EnergyBudget::hysteresis_dissipated},
+    {"contact_damping_dissipated", &EnergyBudget::contact_damping_dissipated},
+    {"global_damping_dissipated", &EnergyBudget::global_damping_dissipated},
+    {"indenter_work", &EnergyBudget::indenter_work},
+    {"wall_work", &EnergyBudget::wall_work},
+    {"body_force_work", &EnergyBudget::body_force_work},
+    {"initial_content", &EnergyBudget::initial_content}};
+
 }  // namespace madem::dem

@@ -1,9 +1,9 @@
 # Default packing of the paper's reference system: 4000 silica particles, diameter uniform in
 # 20.0 ± 4.8 nm, periodic 370 × 370 nm box on a silicon substrate, μs = 0.3, w = 7 w0.
-# Contact laws: the shipped ANALYTIC Maugis–Dugdale table (tables/silica_md_w7.h5) until the
-# FE calibrator's Sauer–Li tables replace it. Run: build/dem/madem-dem prepare <this file>
+# Contact laws: the FE (Sauer–Li, fe_contact) table tables/silica_fe_w7.h5.
+# Run: build/dem/madem-dem prepare <this file>   (writes the shipped default packing)
 version: 1
-table: ../../tables/silica_md_w7.h5
+table: ../../tables/silica_fe_w7.h5
 particles: {density_kg_per_m3: 2200, youngs_modulus_GPa: 72.0, poisson_ratio: 0.17}
 substrate: {name: silicon, youngs_modulus_GPa: 130.0, poisson_ratio: 0.28}
 indenter: {name: diamond, youngs_modulus_GPa: 1140.0, poisson_ratio: 0.07}
