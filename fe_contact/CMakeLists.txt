@@ -33,8 +33,9 @@ include(${MADEM_SOURCE_DIR}/shared/sources.cmake)
 add_library(madem_shared_fe STATIC ${MADEM_SHARED_SOURCES})
 target_include_directories(madem_shared_fe PUBLIC ${MADEM_SOURCE_DIR}/shared/include)
 target_link_libraries(madem_shared_fe yaml-cpp)  # plain signature: deal_ii_setup_target uses it
-target_compile_definitions(madem_shared_fe PRIVATE
-  MADEM_VERSION_STRING="${MADEM_VERSION}" MADEM_GIT_COMMIT_STRING="${MADEM_GIT_COMMIT}")
+target_compile_definitions(madem_shared_fe PRIVATE MADEM_VERSION_STRING="${MADEM_VERSION}")
+include(${MADEM_SOURCE_DIR}/cmake/MademGitCommitTarget.cmake)  # the commit of each build
+madem_add_git_commit_header(madem_shared_fe ${MADEM_SOURCE_DIR} "${MADEM_GIT_COMMIT}")
 deal_ii_setup_target(madem_shared_fe)
 
 # The FE calibrator: mesh, axisymmetric Neo-Hookean + Sauer–Li problem, path following, tables.

@@ -13,6 +13,9 @@
 #ifndef MADEM_VERSION_STRING
 #define MADEM_VERSION_STRING "unknown"
 #endif
+#if __has_include("madem_git_commit.h")
+#include "madem_git_commit.h"  // generated at build time (cmake/MademGitCommit.cmake)
+#endif
 #ifndef MADEM_GIT_COMMIT_STRING
 #define MADEM_GIT_COMMIT_STRING "unknown"
 #endif
