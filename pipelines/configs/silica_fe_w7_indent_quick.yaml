@@ -1,6 +1,6 @@
 # Quick indentation of the default packing with the FE (Sauer-Li, fe_contact) contact table at
-# w = 7 w0: 1 m/s to the paper's 800 nN, then withdrawn. The packing was prepared with the
-# analytic Maugis-Dugdale table (its bonded contacts are re-evaluated on the FE branches).
+# w = 7 w0: 1 m/s to the paper's 800 nN, then withdrawn. The packing was prepared with the same
+# table (pipelines/configs/silica_fe_w7_prepare.yaml).
 version: 1
 table: ../../tables/silica_fe_w7.h5
 particles: {density_kg_per_m3: 2200, youngs_modulus_GPa: 72.0, poisson_ratio: 0.17}

@@ -337,8 +337,9 @@ double IndentSpot::fraction_done() const {
   double f = 0.0;
   const double t = e_.time_ns();
   if (st.phase == Phase::loading) {
+    // at constant speed time ∝ depth, and depth ∝ load^(2/3) for a Hertz-like response
     const double load = e_.indenter()->force_on_indenter_nN.z();
-    double g = load / s_.max_load_nN;
+    double g = std::cbrt(std::pow(std::max(load, 0.0) / s_.max_load_nN, 2.0));
     if (s_.max_depth_nm > 0 && !std::isnan(st.z_contact_nm))
       g = std::max(g, (st.z_contact_nm - e_.indenter()->center_nm.z()) / s_.max_depth_nm);
     f = 0.5 * std::clamp(g, 0.0, 1.0);

@@ -242,6 +242,7 @@ void run_in_chunks(Engine& e, std::int64_t total, std::int64_t every, F&& after_
   while (e.step_count() < total) {
     const std::int64_t before = e.step_count();
     e.run(std::min(chunk, total - before));
+    (void)e.take_events();  // preparation keeps no bond-event log
     if (after_chunk()) return;
     if (every > 0 && e.step_count() / every > before / every) checkpoint();
   }
