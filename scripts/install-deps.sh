@@ -11,7 +11,8 @@ PACKAGES=(
   libgtest-dev libgmock-dev
   libdeal.ii-dev                     # FE stage (brings PETSc, MPI, libhdf5-openmpi)
   openmpi-bin                        # mpirun for fe_contact on several ranks
-  python3 python3-numpy python3-h5py python3-matplotlib
+  python3 python3-numpy python3-h5py python3-matplotlib python3-yaml
+  snakemake                          # campaigns (pipelines/)
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

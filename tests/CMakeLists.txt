@@ -144,6 +144,20 @@ add_test(NAME lammps.read_data_export
                  $<TARGET_FILE:madem-dem> ${dembad}/small_export.yaml ${CMAKE_CURRENT_BINARY_DIR}/lammps_export)
 set_tests_properties(lammps.read_data_export PROPERTIES LABELS "lammps;dem;io" PASS_REGULAR_EXPRESSION "read_data agrees")
 
+# Campaigns (Snakemake): the smoke campaign end to end, and the paper campaign's graph under the
+# Slurm profile (dry run: no cluster needed).
+add_test(NAME pipeline.smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/run_smoke.sh ${CMAKE_BINARY_DIR}
+                                     ${CMAKE_CURRENT_BINARY_DIR}/smoke_campaign)
+set_tests_properties(pipeline.smoke PROPERTIES LABELS "pipeline;protocol" PROCESSORS 2
+                     PASS_REGULAR_EXPRESSION "smoke campaign: report and 8 figures")
+add_test(NAME pipeline.slurm_dry_run
+         COMMAND snakemake -s ${PROJECT_SOURCE_DIR}/pipelines/Snakefile
+                 --configfile ${PROJECT_SOURCE_DIR}/pipelines/campaigns/paper.yaml
+                 --config out_dir=${CMAKE_CURRENT_BINARY_DIR}/paper_dry_run bin_dir=${CMAKE_BINARY_DIR}
+                 --profile ${PROJECT_SOURCE_DIR}/pipelines/profiles/slurm --directory ${CMAKE_CURRENT_BINARY_DIR} -n)
+set_tests_properties(pipeline.slurm_dry_run PROPERTIES LABELS "pipeline;unit"
+                     PASS_REGULAR_EXPRESSION "report +1 +1 +1")
+
 # Tests that do not choose a thread count run on one thread, so that ctest -j never
 # oversubscribes the cores with OpenMP teams (see madem_add_gtest).
 get_property(all_tests DIRECTORY PROPERTY TESTS)

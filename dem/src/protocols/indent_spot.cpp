@@ -408,6 +408,10 @@ void IndentSpot::write_outputs(const Provenance& prov) const {
   prov.write(root);
   root.write_attribute("particle_id", std::int64_t(particle_id_));
   root.write_attribute("indenter_radius_nm", s_.radius_nm);
+  root.write_attribute("indenter_x_nm", e_.indenter()->center_nm.x());  // the indenter axis
+  root.write_attribute("indenter_y_nm", e_.indenter()->center_nm.y());
+  root.write_attribute("box_x_nm", e_.box().length_x_nm);
+  root.write_attribute("box_y_nm", e_.box().length_y_nm);
   root.write_attribute("velocity_m_per_s", s_.velocity_m_per_s);
   root.write_attribute("max_load_nN", s_.max_load_nN);
   root.write_attribute("depth_definition", std::string("indenter displacement from its position at first contact in cycle 1"));

@@ -1,0 +1,142 @@
+"""Campaign definitions shared by the Snakefile and the run-file writer.
+
+A campaign (pipelines/campaigns/*.yaml) names the tables per work of adhesion, the materials,
+the packing recipe and the indentation settings; `runs(cfg)` expands it into the named
+indentation runs of the paper's figures, `packings(cfg)` into the (w, mu) packings they need,
+and `run_yaml()` / `prepare_yaml()` write complete madem-dem run files for them.
+Units follow madem-dem's keys (nm, nN, m/s, ns).
+"""
+import json
+from pathlib import Path
+
+import yaml
+
+REPO = Path(__file__).resolve().parents[2]
+
+
+def load(path):
+    with open(path) as f:
+        return yaml.safe_load(f)
+
+
+def tag(x):
+    """0.1 -> '0.1', 7.0 -> '7' (file names)."""
+    return f"{float(x):g}"
+
+
+def packing_name(w, mu):
+    return f"w{tag(w)}_mu{tag(mu)}"
+
+
+def runs(cfg):
+    """name -> run spec {w, mu, indent-section overrides, needs_depth_of} for every figure."""
+    ref = cfg["reference"]
+    w0, mu0 = ref["w"], ref["mu"]
+    base = {"w": w0, "mu": mu0}
+    out = {}
+    out["fig1b"] = dict(base, indent={"snapshots": {"at_loads_nN": cfg["fig1b"]["snapshot_loads_nN"]}})
+    out["fig2a"] = dict(base, indent={"locations": [{"x_nm": x, "y_nm": y} for x, y in cfg["fig2a"]["locations_nm"]]})
+    out["fig2b"] = dict(base, indent={"cycles": cfg["fig2b"]["cycles"]})
+    # Fig. 5: depth-controlled indents to the Fig. 1b maximum depth
+    for scan, values_key, fixed_key in (("mu_scan", "mu", "w"), ("w_scan", "w", "mu")):
+        s = cfg["fig5"][scan]
+        for fixed in s[fixed_key]:
+            for v in s["values"]:
+                w, mu = (fixed, v) if scan == "mu_scan" else (v, fixed)
+                out[f"depth_{packing_name(w, mu)}"] = {"w": w, "mu": mu, "indent": {}, "needs_depth_of": "fig1b"}
+    for key, values in cfg["sensitivity"].items():
+        for v in values:
+            name = sensitivity_run(cfg, key, v)
+            if name != "fig1b":
+                out[name] = dict(base, indent={key: v})
+    return out
+
+
+def sensitivity_run(cfg, key, value):
+    """The run of one sensitivity point (`key` radius_nm or velocity_m_per_s); the reference
+    value is the Fig. 1b run itself."""
+    if float(value) == float(cfg["indent"][key]):
+        return "fig1b"
+    return f"{key.split('_')[0]}_{tag(value)}"
+
+
+def packings(cfg):
+    """(w, mu) of every packing the runs need, plus the packing-fraction scan at the reference mu."""
+    need = {(r["w"], r["mu"]) for r in runs(cfg).values()}
+    need |= {(w, cfg["reference"]["mu"]) for w in cfg["packing_fraction_scan"]["w"]}
+    return sorted(need)
+
+
+def _common(cfg, w, mu, rel):
+    """The sections shared by prepare and indent runs; paths relative to the run file's folder."""
+    table = cfg["tables"][tag(w)] if tag(w) in cfg["tables"] else cfg["tables"][w]
+    contact = {"normal": "tabulated", "sliding_friction": mu, "rolling": "sds",
+               "rolling_friction": cfg["contacts"]["rolling_friction"], "twisting": "marshall"}
+    return {
+        "version": 1,
+        "table": str(rel(REPO / table)),
+        "particles": cfg["materials"]["particles"],
+        "substrate": cfg["materials"]["substrate"],
+        "indenter": cfg["materials"]["indenter"],
+        "contacts": {k: dict(contact) for k in ("particle_particle", "particle_substrate", "particle_indenter")},
+        "integration": cfg["integration"],
+    }
+
+
+def _relative_to(folder):
+    folder = Path(folder).resolve()
+    return lambda p: Path(p).resolve().relative_to(folder) if str(Path(p).resolve()).startswith(str(folder)) \
+        else Path(p).resolve()
+
+
+def prepare_yaml(cfg, w, mu, run_file, output):
+    rel = _relative_to(Path(run_file).parent)
+    doc = _common(cfg, w, mu, rel)
+    doc["prepare"] = dict(cfg["packing"], output=str(Path(output).resolve()))
+    return doc
+
+
+def max_depth_of(summary_h5):
+    import h5py
+    with h5py.File(summary_h5, "r") as f:
+        return float(f["cycles/max_depth"][0])
+
+
+def run_yaml(cfg, name, run_file, packing, output_dir, depth_source=None):
+    spec = runs(cfg)[name]
+    rel = _relative_to(Path(run_file).parent)
+    doc = _common(cfg, spec["w"], spec["mu"], rel)
+    indent = dict(cfg["indent"])
+    indent.update(spec["indent"])
+    if spec.get("needs_depth_of"):
+        indent["max_depth_nm"] = round(max_depth_of(depth_source), 4)
+        indent["max_load_nN"] = cfg["fig5"]["load_ceiling_nN"]
+    indent["packing"] = str(Path(packing).resolve())
+    indent["output_dir"] = str(Path(output_dir).resolve())
+    doc["indent"] = indent
+    return doc
+
+
+def write(doc, path, comment):
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    with open(path, "w") as f:
+        f.write(f"# {comment}\n# written by pipelines/workflow/campaign.py; inputs: {json.dumps(doc.get('table'))}\n")
+        yaml.safe_dump(doc, f, sort_keys=False)
+
+
+def figure_inputs(cfg, fig):
+    """The runs and packings a figure is drawn from."""
+    r = runs(cfg)
+    depth_runs = sorted(k for k in r if k.startswith("depth_"))
+    mu_ref = cfg["reference"]["mu"]
+    table = {
+        "fig1b": {"runs": ["fig1b"]},
+        "fig2a": {"runs": ["fig2a"]},
+        "fig2b": {"runs": ["fig2b"]},
+        "fig3": {"runs": ["fig2b"]},
+        "fig4": {"runs": ["fig1b"]},
+        "fig5": {"runs": depth_runs},
+        "packing_fraction": {"packings": [(w, mu_ref) for w in cfg["packing_fraction_scan"]["w"]]},
+        "sensitivity": {"runs": sorted({sensitivity_run(cfg, k, v) for k, vs in cfg["sensitivity"].items() for v in vs})},
+    }[fig]
+    return {"runs": table.get("runs", []), "packings": table.get("packings", [])}
