@@ -92,7 +92,7 @@ add_test(NAME cli.madem_dem.restart_without_checkpoint
          COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:madem-dem>
                  -DARGS=indent^${dembad}/small_indent.yaml^--quiet^--restart^-o^${CMAKE_CURRENT_BINARY_DIR}/no_checkpoint_here
                  -DEXPECT_RC=1 "-DEXPECT_REGEX=no_checkpoint_here/checkpoint.h5: no checkpoint to restart from"
-                 -DEXPECT_ABSENT=${CMAKE_CURRENT_BINARY_DIR}/no_checkpoint_here/load_curve.csv
+                 -DEXPECT_ABSENT=${CMAKE_CURRENT_BINARY_DIR}/no_checkpoint_here
                  -P ${PROJECT_SOURCE_DIR}/tests/run_expect.cmake)
 set_tests_properties(cli.madem_dem.restart_without_checkpoint PROPERTIES LABELS "unit;cli;dem")
 add_test(NAME cli.madem_dem.unwritable_output

@@ -228,20 +228,19 @@ int run_indent(const RunConfig& rc, const ProtocolOptions& opt) {
   const std::vector<Location> locations = read_locations(rc, c);
   std::vector<std::size_t> targets;  // all checked before anything is written
   for (const Location& l : locations) targets.push_back(find_target(pf.particles, pf.box, l, packing_path.string()));
-  std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (ec || !fs::is_directory(out_dir)) throw Error(out_dir.string() + ": cannot create output directory");
-
   const Provenance prov{rc.file, rc.resolved_yaml, rc.table_file, rc.table_file.empty() ? "" : sha256_of_file(rc.table_file),
                         packing_path.string(), sha256_of_file(packing_path.string())};
   const fs::path checkpoint_path = out_dir / "checkpoint.h5";
   Checkpoint resume;
-  if (opt.restart) {
+  if (opt.restart) {  // before anything is created
     resume = read_checkpoint(checkpoint_path, rc.resolved_yaml, prov.packing_sha256);
     if (resume.location >= locations.size()) throw Error(checkpoint_path.string() + ": location index out of range");
     std::fprintf(stderr, "indent: restarting location %zu at step %lld (t = %.6g ns)\n", resume.location + 1,
                  static_cast<long long>(resume.engine.step), resume.engine.time_ns);
   }
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec || !fs::is_directory(out_dir)) throw Error(out_dir.string() + ": cannot create output directory");
   std::vector<LocationResult> done = resume.done;
   EngineSettings es = rc.engine;
   es.viscous_damping_per_ns = config::real(c, "viscous_damping_per_ns");
