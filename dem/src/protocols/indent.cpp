@@ -274,6 +274,7 @@ int run_indent(const RunConfig& rc, const ProtocolOptions& opt) {
                  loc + 1, n_loc, static_cast<long long>(pid), start.x(), start.y(), start.z(), settings.radius_nm,
                  settings.velocity_m_per_s, es.time_step_ns * 1e3);
     IndentSpot spot(e, settings, dir, pf.particles.position_nm, pf.particles.image, pid, std::move(st));
+    const double sim_start = e.time_ns(), wall_start = progress.elapsed_s();  // simulated ns per wall second
     while (!spot.advance()) {
       if (settings.checkpoint_every_steps > 0 && e.step_count() % settings.checkpoint_every_steps == 0)
         write_checkpoint(checkpoint_path, rc.resolved_yaml, prov.packing_sha256, loc, e, spot.state(), done);
@@ -281,8 +282,9 @@ int run_indent(const RunConfig& rc, const ProtocolOptions& opt) {
         const SpotState& s = spot.state();
         const double depth = std::isnan(s.z_contact_nm) ? 0.0 : s.z_contact_nm - e.indenter()->center_nm.z();
         std::ostringstream extra;
+        const double rate = (e.time_ns() - sim_start) / std::max(progress.elapsed_s() - wall_start, 1e-9);
         extra << "location " << loc + 1 << "/" << n_loc << ", cycle " << s.cycle << " " << phase_name(s.phase) << ", depth "
-              << depth << " nm, load " << e.indenter()->force_on_indenter_nN.z() << " nN";
+              << depth << " nm, load " << e.indenter()->force_on_indenter_nN.z() << " nN, " << rate << " ns/s";
         progress.update((static_cast<double>(loc) + spot.fraction_done()) / static_cast<double>(n_loc), extra.str());
       }
     }

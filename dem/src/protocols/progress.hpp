@@ -43,6 +43,7 @@ class Progress {
     p.fraction_ = true;
     return p;
   }
+  double elapsed_s() const { return std::chrono::duration<double>(clock::now() - start_).count(); }
   void finish() {
     if (tty_) std::fprintf(stderr, "\n");
   }
