@@ -1,13 +1,15 @@
 #pragma once
 // Packing files (HDF5): particles, box, substrate, contact histories and bond states, so an
 // indentation starts from the relaxed, bonded state. Layout:
-//   /            format "madem-packing", format_version "1.0", creator, creator_version,
+//   /            format "madem-packing", format_version "1.1", creator, creator_version,
 //                git_commit, created_utc, input_config (resolved YAML), table_file, table_sha256
 //   /box         attributes length_x_nm, length_y_nm, substrate_height_nm
 //   /particles   id (1), radius (nm), position (nm, n×3), velocity (m/s, n×3),
 //                angular_velocity (rad ns-1, n×3), image (1, n×3)
 //   /contacts    id_i, id_j (1), bonded (1), sliding_force (nN, n×3),
-//                rolling_displacement (nm, n×3), twist_angle (rad), stored (aJ, n×3)
+//                rolling_displacement (nm, n×3), twist_angle (rad), stored (aJ, n×3);
+//                since 1.1 also slipping, compressive, has_previous (1), previous_approach (nm),
+//                previous_normal_force (nN), previous_normal_energy (aJ) — 1.0 files still read
 //   /substrate_contacts  same per particle (id_j = −1)
 //   /statistics  attributes of the preparation (packing fraction, coordination, …)
 #include <map>
