@@ -45,5 +45,6 @@ find_package(GTest REQUIRED)
 
 add_subdirectory(shared)
 add_subdirectory(dem)
+add_subdirectory(bench)
 add_subdirectory(fe_contact/cmake_bridge)
 add_subdirectory(tests)

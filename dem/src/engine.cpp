@@ -1,6 +1,7 @@
 #include "madem/dem/engine.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -13,6 +14,13 @@
 
 namespace madem::dem {
 namespace {
+using Clock = std::chrono::steady_clock;
+// Adds the time since `t` to `acc` and restarts `t`.
+inline void lap(Clock::time_point& t, double& acc) {
+  const auto now = Clock::now();
+  acc += std::chrono::duration<double>(now - t).count();
+  t = now;
+}
 constexpr double inf = std::numeric_limits<double>::infinity();
 
 // Loops shorter than these run on the calling thread: forking a team costs microseconds,
@@ -336,6 +344,7 @@ void Engine::compute_forces() {
   const std::ptrdiff_t n_pairs = static_cast<std::ptrdiff_t>(pairs.size());
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p_.size());
 
+  auto phase = Clock::now();
   // 1. every listed pair once, into its own slot
   FirstError pair_error, wall_error;
   const double range = neighbors_.range_nm();
@@ -357,6 +366,7 @@ void Engine::compute_forces() {
     pair_error.capture(q);
   }
   pair_error.rethrow();
+  lap(phase, timings_.pair_kernel_s);
 
   // 2. walls, one slot per particle and wall
   auto plane_contact = [&](PlaneWall& w, std::ptrdiff_t k, ContactResult& out) {
@@ -391,6 +401,7 @@ void Engine::compute_forces() {
     wall_error.capture(k);
   }
   wall_error.rethrow();
+  lap(phase, timings_.wall_kernel_s);
 
   // 3. each particle sums its pairs in ascending pair order (deterministic), plus walls,
   //    body force and global damping
@@ -435,6 +446,7 @@ void Engine::compute_forces() {
     p_.force_nN[k] = f;
     p_.torque_aJ[k] = t;
   }
+  lap(phase, timings_.force_sum_s);
   // 4. checks, energies and events, serially in a fixed order
   for (std::ptrdiff_t k = 0; k < n; ++k)
     if (!p_.force_nN[k].allFinite() || !p_.torque_aJ[k].allFinite()) {
@@ -479,6 +491,7 @@ void Engine::compute_forces() {
   if (top_wall_) top_wall_->force_on_wall_z_nN = f_top;
   if (indenter_) indenter_->force_on_indenter_nN = f_indenter;
   energy_.global_damping_dissipated += block_sum<double>(p_.size(), [&](std::size_t k) { return particle_damping_[k]; });
+  lap(phase, timings_.bookkeeping_s);
 }
 
 void Engine::update_kinetic() {
@@ -511,6 +524,7 @@ void Engine::step() {
     forces_valid_ = true;
   }
   const std::size_t n = p_.size();
+  auto t = Clock::now();
   // half kick + drift
 #pragma omp parallel for schedule(static) if (static_cast<std::ptrdiff_t>(n) > light_parallel_min)
   for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(n); ++k) {
@@ -538,8 +552,11 @@ void Engine::step() {
   }
   time_ns_ += dt;
   ++step_;
+  lap(t, timings_.integrate_s);
   if (neighbors_.needs_rebuild(p_, box_)) rebuild_neighbors();
+  lap(t, timings_.neighbor_s);
   compute_forces();
+  t = Clock::now();
   if (indenter_)  // work done by the indenter on the particles, trapezoidal in time
     energy_.indenter_work -= 0.5 * (f_ind_old + indenter_->force_on_indenter_nN).dot(dt * indenter_->velocity);
   if (top_wall_) energy_.wall_work -= 0.5 * (f_top_old + top_wall_->force_on_wall_z_nN) * dt * top_wall_->velocity_z;
@@ -549,6 +566,8 @@ void Engine::step() {
     p_.angular_velocity[k] += 0.5 * dt / p_.inertia[k] * p_.torque_aJ[k];
   }
   update_kinetic();
+  lap(t, timings_.integrate_s);
+  ++timings_.steps;
 }
 
 void Engine::run(std::int64_t n_steps) {

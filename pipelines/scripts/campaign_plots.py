@@ -191,7 +191,6 @@ def fig4(cfg, out, png):
 
 
 def fig5(cfg, out, png):
-    runs = C.runs(cfg)
     panels = []
     for scan, key, fixed_key in (("mu_scan", "mu", "w"), ("w_scan", "w", "mu")):
         for fixed in cfg["fig5"][scan][fixed_key]:
@@ -345,8 +344,8 @@ def report(cfg, out):
         p(f"| load at the Fig. 1b depth vs w/w0 (μs = {mu:g}) | {ordering(rows)} | rises with w (with friction) |")
     p(f"| packing fraction vs w/w0 (μs = {r['mu']}) | " + ", ".join(f"{w:g}: {x:.3f}" for w, x, _ in phi)
       + f" | near or above random close packing ({paper['random_close_packing']}), rising with w |")
-    p(f"| depth vs indenter radius | " + ", ".join(f"{x:g} nm: {d:.2f}" for x, d in rad) + " nm | — |")
-    p(f"| depth vs velocity | " + ", ".join(f"{x:g} m/s: {d:.2f}" for x, d in vel) + " nm | — |")
+    p("| depth vs indenter radius | " + ", ".join(f"{x:g} nm: {d:.2f}" for x, d in rad) + " nm | — |")
+    p("| depth vs velocity | " + ", ".join(f"{x:g} m/s: {d:.2f}" for x, d in vel) + " nm | — |")
     p(f"| energy budget over the repeated indents | imbalance {imbalance:.3g} aJ of {e['indenter_work'][-1]:.4g} aJ input | — |")
     p("")
     for f in ["fig1b", "fig2a", "fig2b", "fig3", "fig4", "fig5", "packing_fraction", "sensitivity"]:

@@ -45,6 +45,17 @@ struct PairForce {  // last evaluation of a listed pair (force chains)
   bool in_contact = false;
 };
 
+/// Wall-clock time spent in each part of step() since construction (benchmarks, profiles).
+struct EngineTimings {
+  double neighbor_s = 0.0;     // rebuild criterion + list builds
+  double pair_kernel_s = 0.0;  // contact laws of all listed pairs (includes table lookups)
+  double wall_kernel_s = 0.0;  // substrate, lid, indenter contacts
+  double force_sum_s = 0.0;    // per-particle sums, body force, global damping
+  double bookkeeping_s = 0.0;  // finite checks, energy sums, events
+  double integrate_s = 0.0;    // kicks, drift, wrap, boundary motion, kinetic energy
+  std::int64_t steps = 0;
+};
+
 /// The complete dynamic state of an engine, for checkpoints (io/checkpoint_io.hpp): an
 /// engine built from the same configuration (models, settings, boundaries) continues
 /// bit-identically after restore_state().
@@ -117,6 +128,7 @@ class Engine {
   double time_ns() const { return time_ns_; }
   std::int64_t step_count() const { return step_; }
   const EngineSettings& settings() const { return settings_; }
+  const EngineTimings& timings() const { return timings_; }
 
   /// Histories of listed pairs that carry state (bonded or loaded springs).
   std::vector<PairHistoryRecord> pair_history_records() const;
@@ -162,6 +174,7 @@ class Engine {
   double time_ns_ = 0.0;
   std::int64_t step_ = 0;
   bool forces_valid_ = false;
+  EngineTimings timings_;
 };
 
 }  // namespace madem::dem

@@ -1,0 +1,129 @@
+#!/usr/bin/env bash
+# On-demand benchmarks (not part of the test suite). Builds Release into build-bench and prints tables.
+#   bench/run.sh dem      our DEM (analytic JKR and the FE table) vs LAMMPS pair granular on the default
+#                         4000-particle packing, 1 and 2 threads / MPI ranks, alternating runs (3 rounds)
+#   bench/run.sh scaling  cost per particle-step at 4k, 16k, 64k, 256k particles (tiled packing), 1 and 2 threads
+#   bench/run.sh lookup   ns per contact-table interpolation
+#   bench/run.sh fe       fe_contact: one radius, and one table family on 1 and 2 MPI ranks
+# Environment: STEPS (default 2000), ROUNDS (3), BENCH_BUILD (build-bench).
+set -euo pipefail
+what=${1:-dem}
+repo=$(cd "$(dirname "$0")/.." && pwd)
+bdir=$(realpath -m "${BENCH_BUILD:-$repo/build-bench}")
+steps=${STEPS:-2000}
+rounds=${ROUNDS:-3}
+if [ ! -e "$bdir/CMakeCache.txt" ]; then  # a new build tree: Release, the FE sub-build only for `fe`
+  fe=OFF; [ "$what" = fe ] && fe=AUTO
+  cmake -S "$repo" -B "$bdir" -DCMAKE_BUILD_TYPE=Release -DMADEM_BUILD_FE_CONTACT=$fe > /dev/null
+fi
+grep -q 'CMAKE_BUILD_TYPE:STRING=Release' "$bdir/CMakeCache.txt" || { echo "bench: $bdir is not a Release build" >&2; exit 1; }
+cmake --build "$bdir" -j "$(nproc)" > "$bdir/build.log" 2>&1 || { tail -30 "$bdir/build.log"; exit 1; }
+work="$bdir/bench_work"
+mkdir -p "$work"
+cd "$work"
+w=$(awk 'BEGIN { printf "%.6g", 7 * 109.62 }')            # mJ/m², 7 w0
+packing="$repo/tables/default_packing_silica_w7_mu0.3.h5"
+
+# Run configurations: the same laws in both codes (LAMMPS definitions), substrate of the particle
+# material (fix wall/gran takes the particle's coefficients); tabulated = the FE table.
+config() {  # name normal
+  cat > "$1.yaml" <<YAML
+version: 1
+table: $repo/tables/silica_fe_w7.h5
+particles: {density_kg_per_m3: 2200, youngs_modulus_GPa: 72.0, poisson_ratio: 0.17}
+substrate: {name: silica, youngs_modulus_GPa: 72.0, poisson_ratio: 0.17}
+indenter: {name: silica, youngs_modulus_GPa: 72.0, poisson_ratio: 0.17}
+contacts:
+  particle_particle: {normal: $2, table_pair: particle-particle, work_of_adhesion_mJ_per_m2: $w, sliding: mindlin, sliding_friction: 0.3, rolling: sds, rolling_friction: 0.05, rolling_stiffness_nN_per_nm: 20, twisting: marshall}
+  particle_substrate: {normal: $2, table_pair: particle-particle, work_of_adhesion_mJ_per_m2: $w, sliding: mindlin, sliding_friction: 0.3, rolling: sds, rolling_friction: 0.05, rolling_stiffness_nN_per_nm: 20, twisting: marshall}
+  particle_indenter: {normal: $2, table_pair: particle-particle, work_of_adhesion_mJ_per_m2: $w, sliding: mindlin, sliding_friction: 0.3, rolling: sds, rolling_friction: 0.05, rolling_stiffness_nN_per_nm: 20, twisting: marshall}
+integration: {time_step_ps: 1.0, skin_nm: 0.5}
+export: {packing: $packing, lammps_data: $work/packing.data}
+YAML
+}
+config jkr jkr
+config tabulated tabulated
+
+lammps_input() {
+  local coeffs="jkr 72.0 0.0 0.17 $(awk -v w=$w 'BEGIN { printf "%.6g", 0.5 * w * 1e-3 }') damping viscoelastic tangential mindlin/force NULL 0.0 0.3 rolling sds 20.0 0.0 0.05 twisting marshall"
+  cat > in.bench <<LMP
+units nano
+atom_style sphere
+boundary p p f
+comm_modify vel yes
+read_data packing.data
+pair_style granular
+pair_coeff * * $coeffs
+fix wall all wall/gran granular $coeffs zplane 0.0 NULL
+fix integrate all nve/sphere
+neighbor 0.5 bin
+neigh_modify delay 0 every 1 check yes
+timestep 0.001
+thermo $steps
+run 200
+run $steps
+LMP
+}
+
+ours() {  # config threads tile
+  "$bdir/bench/madem-bench" dem "$1.yaml" --steps "$steps" --threads "$2" --tile "${3:-1}"
+}
+lammps() {  # ranks
+  if ! command -v lmp > /dev/null; then echo "lmp: not installed (apt-get install lammps)" >&2; return 1; fi
+  OMP_NUM_THREADS=1 mpirun --allow-run-as-root --oversubscribe -np "$1" lmp -in in.bench -log none -screen lammps_$1.out > /dev/null
+  # Loop time of the timed run (the second `run`), particle-steps per second
+  awk -v s="$steps" '/^Loop time of/ {t=$4; n=$(NF-1)} END {printf "lammps: %d particles, %d steps, %s ranks, %.3f s, %.4g particle-steps/s\n", n, s, r, t, n * s / t}' r="$1" lammps_$1.out
+}
+rate() { sed -n 's/.* \([0-9.e+]*\) particle-steps\/s.*/\1/p'; }
+median() { sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
+
+case "$what" in
+  dem)
+    "$bdir/dem/madem-dem" export jkr.yaml > /dev/null
+    lammps_input
+    : > runs.txt
+    for r in $(seq 1 "$rounds"); do   # alternating, so that machine noise hits every code alike
+      for t in 1 2; do
+        echo "jkr $t $(ours jkr $t | tee -a log.txt | rate)" >> runs.txt
+        echo "tabulated $t $(ours tabulated $t | tee -a log.txt | rate)" >> runs.txt
+        echo "lammps $t $(lammps $t | tee -a log.txt | rate)" >> runs.txt
+      done
+    done
+    echo "| cores | madem JKR | madem FE table | LAMMPS pair granular | JKR / LAMMPS | table / LAMMPS |"
+    echo "|---|---|---|---|---|---|"
+    for t in 1 2; do
+      j=$(awk -v t=$t '$1=="jkr" && $2==t {print $3}' runs.txt | median)
+      b=$(awk -v t=$t '$1=="tabulated" && $2==t {print $3}' runs.txt | median)
+      l=$(awk -v t=$t '$1=="lammps" && $2==t {print $3}' runs.txt | median)
+      awk -v t=$t -v j=$j -v b=$b -v l=$l 'BEGIN { printf "| %d | %.3g | %.3g | %.3g | %.2f | %.2f |\n", t, j, b, l, j / l, b / l }'
+    done
+    echo "(particle-steps per second, median of $rounds alternating rounds of $steps steps; details: $work/log.txt)"
+    ;;
+  scaling)
+    echo "| particles | threads | particle-steps/s | µs per particle-step | breakdown |"
+    echo "|---|---|---|---|---|"
+    for k in 1 2 4 8; do
+      for t in 1 2; do
+        line=$(ours tabulated $t $k)
+        echo "$line" >> log.txt
+        n=$(echo "$line" | sed -n 's/^dem: \([0-9]*\) particles.*/\1/p')
+        r=$(echo "$line" | rate)
+        br=$(echo "$line" | cut -d'|' -f2)
+        awk -v n=$n -v t=$t -v r=$r -v b="$br" 'BEGIN { printf "| %d | %d | %.3g | %.3f | %s |\n", n, t, r, 1e6 / r, b }'
+      done
+    done
+    ;;
+  lookup)
+    "$bdir/bench/madem-bench" lookup tabulated.yaml
+    ;;
+  fe)
+    spec="$repo/tables/silica_fe_w7.yaml"
+    for np in 1 2; do
+      start=$(date +%s.%N)
+      OMP_NUM_THREADS=1 mpirun --allow-run-as-root --oversubscribe -np $np "$bdir/fe_contact/fe_contact" run "$spec" -o fe_np$np.h5 -q
+      end=$(date +%s.%N)
+      awk -v a=$start -v b=$end -v np=$np 'BEGIN { printf "fe_contact: table family %s on %d rank(s): %.0f s\n", "silica_fe_w7", np, b - a }'
+    done
+    ;;
+  *) echo "usage: bench/run.sh dem|scaling|lookup|fe" >&2; exit 2 ;;
+esac
