@@ -109,6 +109,21 @@ TEST(JKR, ForceApproachInverseAndStiffness) {
   }
 }
 
+// The closed-form inverse δ → a on the stable branch, from the displacement-controlled pull-off
+// δ_c (where the two branches meet) to deep compression: δ(a(δ)) = δ to 1e-12 nm and a ≥ a_c.
+TEST(JKR, ClosedFormInverseFromPullOffToCompression) {
+  const double a_c = jkr::pull_off_contact_radius_displacement_control_nm(silica);
+  const double d_c = jkr::approach_from_contact_radius_nm(silica, a_c);
+  EXPECT_NEAR(jkr::contact_radius_from_approach_nm(silica, d_c), a_c, 1e-6 * a_c);  // √ε-sensitive at the fold
+  for (int k = 0; k <= 2000; ++k) {
+    const double d = d_c + (3.0 - d_c) * std::pow(k / 2000.0, 2);
+    const double a = jkr::contact_radius_from_approach_nm(silica, d);
+    ASSERT_GE(a, a_c) << d;
+    EXPECT_NEAR(jkr::approach_from_contact_radius_nm(silica, a), d, 1e-12 * std::max(1.0, std::fabs(d))) << d;
+  }
+  EXPECT_THROW((void)jkr::contact_radius_from_approach_nm(silica, d_c - 1e-3), std::domain_error);
+}
+
 TEST(JKR, EnergyClosedFormMatchesQuadrature) {
   // Π(a) = ∫₀^a P dδ/da da, by 20000-point Simpson quadrature in s = √a (smooth integrand).
   const double a_end = 3.0;

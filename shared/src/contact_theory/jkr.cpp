@@ -1,9 +1,9 @@
 #include "madem/contact_theory/jkr.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "madem/numerics/root_finding.hpp"
 
 namespace madem::contact_theory::jkr {
 namespace {
@@ -61,16 +61,36 @@ double pull_off_contact_radius_displacement_control_nm(const AdhesivePair& p) {
   return std::cbrt(pi * p.work_of_adhesion * p.radius_nm * p.radius_nm / (8.0 * p.effective_modulus_GPa));
 }
 
+// Closed form (Ferrari): with x = √a, δ = d1 x⁴ − d2 x is the quartic x⁴ + p x + q = 0,
+// p = −d2/d1 < 0, q = −δ/d1. Its resolvent m³ + δR m − p²/8 = 0 has one positive root m
+// (Cardano, or the trigonometric form when it has three real roots); then
+// x = [√(2m) + √(−2m − 2p/√(2m))]/2 is the larger positive root: the stable branch a ≥ a_c.
+// One Newton step on the quartic polishes the last bits. O(1), no iteration to tolerance.
 double contact_radius_from_approach_nm(const AdhesivePair& p, double delta) {
   require_valid(p);
-  const double a_c = pull_off_contact_radius_displacement_control_nm(p);
-  const double delta_c = approach_from_contact_radius_nm(p, a_c);
   if (p.work_of_adhesion == 0.0) return delta > 0.0 ? std::sqrt(p.radius_nm * delta) : 0.0;
+  const Coefficients k(p);
+  const double a_c = pull_off_contact_radius_displacement_control_nm(p);
+  const double delta_c = k.d1 * a_c * a_c - k.d2 * std::sqrt(a_c);
   if (delta < delta_c) throw std::domain_error("JKR: approach below the displacement-controlled pull-off δ_c");
-  auto g = [&](double a) { return approach_from_contact_radius_nm(p, a) - delta; };
-  double hi = std::max(2.0 * a_c, std::sqrt(p.radius_nm * std::max(delta, 0.0)) * 2.0);
-  while (g(hi) < 0.0) hi *= 2.0;
-  return numerics::find_root(g, a_c, hi);
+  const double pq = -k.d2 / k.d1;            // p of the quartic
+  const double P = delta / k.d1, Q = -0.125 * pq * pq;
+  const double disc = 0.25 * Q * Q + P * P * P / 27.0;
+  double m;
+  if (disc >= 0.0) {
+    const double u = std::cbrt(-0.5 * Q + std::sqrt(disc));
+    m = u - P / (3.0 * u);
+  } else {  // P < 0: three real roots, the largest
+    const double r = std::sqrt(-P / 3.0);
+    m = 2.0 * r * std::cos(std::acos(std::clamp(1.5 * Q / (P * r), -1.0, 1.0)) / 3.0);
+  }
+  const double s2m = std::sqrt(2.0 * m);
+  double x = 0.5 * (s2m + std::sqrt(std::max(0.0, -2.0 * m - 2.0 * pq / s2m)));
+  const double x_c = std::sqrt(a_c);
+  x = std::max(x, x_c);
+  const double f = k.d1 * x * x * x * x - k.d2 * x - delta, df = 4.0 * k.d1 * x * x * x - k.d2;
+  if (df > 0.0) x = std::max(x_c, x - f / df);
+  return x * x;
 }
 double force_from_approach_nN(const AdhesivePair& p, double delta) {
   return force_from_contact_radius_nN(p, contact_radius_from_approach_nm(p, delta));
