@@ -23,7 +23,7 @@ integration: {time_step_ps: 1.0, skin_nm: 0.5}
 packing: {count: 4000, diameter_mean_nm: 20.0, diameter_half_width_nm: 4.8, seed: 1, box_x_nm: 370, box_y_nm: 370,
           compaction_time_ns: 20}
 indent: {radius_nm: 8.0, velocity_m_per_s: 1.0, start_gap_nm: 0.5, max_load_nN: 800, output_every_steps: 200,
-         checkpoint_every_steps: 100000}
+         checkpoint_every_steps: 20000}   # ≈ every 1.5 min of compute: an interrupted campaign resumes
 reference: {w: 7, mu: 0.3}
 fig1b: {snapshot_loads_nN: [150, 450]}       # before yield, at the inflection (then maximum, after withdrawal)
 fig2a:
