@@ -88,11 +88,12 @@ int main(int argc, char** argv) {
       if (!rc.table) throw Error(config + ": lookup needs a tabulated configuration");
       const auto& pair = rc.table->pair(rc.particle_particle.normal.table_pair);
       std::mt19937_64 rng(1);
-      std::uniform_real_distribution<double> radius(5.0, 7.0), frac(-0.02, 0.1);
+      // random R* over the table's range, approaches between the pull-off and 10 % of R*
+      std::uniform_real_distribution<double> radius(pair.min_radius_nm(), pair.max_radius_nm()), frac(0.0, 1.0);
       std::vector<std::pair<double, double>> q(4096);
       for (auto& x : q) {
-        const double R = radius(rng);
-        x = {R, frac(rng) * R};
+        const double R = radius(rng), lo = pair.pull_off_approach_nm(R) * 0.9, hi = std::min(0.1 * R, pair.max_approach_nm(R));
+        x = {R, lo + (hi - lo) * frac(rng)};
       }
       double sink = 0.0;
       const auto t0 = std::chrono::steady_clock::now();

@@ -24,25 +24,26 @@ cd "$work"
 w=$(awk 'BEGIN { printf "%.6g", 7 * 109.62 }')            # mJ/m², 7 w0
 packing="$repo/tables/default_packing_silica_w7_mu0.3.h5"
 
-# Run configurations: the same laws in both codes (LAMMPS definitions), substrate of the particle
-# material (fix wall/gran takes the particle's coefficients); tabulated = the FE table.
-config() {  # name normal
+config() {  # name normal substrate-material table-pair-substrate
+
   cat > "$1.yaml" <<YAML
 version: 1
 table: $repo/tables/silica_fe_w7.h5
 particles: {density_kg_per_m3: 2200, youngs_modulus_GPa: 72.0, poisson_ratio: 0.17}
-substrate: {name: silica, youngs_modulus_GPa: 72.0, poisson_ratio: 0.17}
-indenter: {name: silica, youngs_modulus_GPa: 72.0, poisson_ratio: 0.17}
+substrate: $3
+indenter: {name: diamond, youngs_modulus_GPa: 1140.0, poisson_ratio: 0.07}
 contacts:
-  particle_particle: {normal: $2, table_pair: particle-particle, work_of_adhesion_mJ_per_m2: $w, sliding: mindlin, sliding_friction: 0.3, rolling: sds, rolling_friction: 0.05, rolling_stiffness_nN_per_nm: 20, twisting: marshall}
-  particle_substrate: {normal: $2, table_pair: particle-particle, work_of_adhesion_mJ_per_m2: $w, sliding: mindlin, sliding_friction: 0.3, rolling: sds, rolling_friction: 0.05, rolling_stiffness_nN_per_nm: 20, twisting: marshall}
-  particle_indenter: {normal: $2, table_pair: particle-particle, work_of_adhesion_mJ_per_m2: $w, sliding: mindlin, sliding_friction: 0.3, rolling: sds, rolling_friction: 0.05, rolling_stiffness_nN_per_nm: 20, twisting: marshall}
+  particle_particle: {normal: $2, work_of_adhesion_mJ_per_m2: $w, sliding: mindlin, sliding_friction: 0.3, rolling: sds, rolling_friction: 0.05, rolling_stiffness_nN_per_nm: 20, twisting: marshall}
+  particle_substrate: {normal: $2, $4work_of_adhesion_mJ_per_m2: $w, sliding: mindlin, sliding_friction: 0.3, rolling: sds, rolling_friction: 0.05, rolling_stiffness_nN_per_nm: 20, twisting: marshall}
+  particle_indenter: {normal: $2, work_of_adhesion_mJ_per_m2: $w, sliding: mindlin, sliding_friction: 0.3, rolling: sds, rolling_friction: 0.05, rolling_stiffness_nN_per_nm: 20, twisting: marshall}
 integration: {time_step_ps: 1.0, skin_nm: 0.5}
 export: {packing: $packing, lammps_data: $work/packing.data}
 YAML
 }
-config jkr jkr
-config tabulated tabulated
+# JKR: the LAMMPS setup (substrate of the particle material, as fix wall/gran assumes);
+# tabulated: the FE table with its own pairs (silicon substrate), the production configuration.
+config jkr jkr "{name: silica, youngs_modulus_GPa: 72.0, poisson_ratio: 0.17}" ""
+config tabulated tabulated "{name: silicon, youngs_modulus_GPa: 130.0, poisson_ratio: 0.28}" ""
 
 lammps_input() {
   local coeffs="jkr 72.0 0.0 0.17 $(awk -v w=$w 'BEGIN { printf "%.6g", 0.5 * w * 1e-3 }') damping viscoelastic tangential mindlin/force NULL 0.0 0.3 rolling sds 20.0 0.0 0.05 twisting marshall"
