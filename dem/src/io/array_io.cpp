@@ -2,6 +2,24 @@
 
 namespace madem::dem::io_detail {
 
+namespace {
+void require_length(const h5::Group& g, const std::string& name, std::size_t got, std::size_t n) {
+  if (got != n) g.fail(g.child_path(name), std::to_string(got) + " values, expected " + std::to_string(n));
+}
+}  // namespace
+
+std::vector<double> read_reals(const h5::Group& g, const std::string& name, const std::string& unit, std::size_t n) {
+  auto v = g.read_dataset(name, unit);
+  require_length(g, name, v.size(), n);
+  return v;
+}
+
+std::vector<std::int64_t> read_ints(const h5::Group& g, const std::string& name, std::size_t n) {
+  auto v = g.read_int_dataset(name, "1");
+  require_length(g, name, v.size(), n);
+  return v;
+}
+
 std::vector<double> flatten(const std::vector<Vec3>& v) {
   std::vector<double> f;
   f.reserve(3 * v.size());
@@ -65,13 +83,11 @@ void write_histories(const h5::Group& g, const std::vector<ContactHistory>& h) {
 std::vector<ContactHistory> read_histories(const h5::Group& g, std::size_t n) {
   std::vector<ContactHistory> h(n);
   auto ints = [&](const std::string& name, bool ContactHistory::*field) {
-    const auto v = g.read_int_dataset(name, "1");
-    if (v.size() != n) g.fail(g.child_path(name), std::to_string(v.size()) + " values, expected " + std::to_string(n));
+    const auto v = read_ints(g, name, n);
     for (std::size_t k = 0; k < n; ++k) h[k].*field = v[k] != 0;
   };
   auto real = [&](const std::string& name, const std::string& unit, double ContactHistory::*field) {
-    const auto v = g.read_dataset(name, unit);
-    if (v.size() != n) g.fail(g.child_path(name), std::to_string(v.size()) + " values, expected " + std::to_string(n));
+    const auto v = read_reals(g, name, unit, n);
     for (std::size_t k = 0; k < n; ++k) h[k].*field = v[k];
   };
   ints("bonded", &ContactHistory::bonded);

@@ -1,6 +1,7 @@
 #pragma once
 // Internal helpers of the DEM's HDF5 files (packings, checkpoints): Vec3 arrays as n×3
 // matrices, and contact histories as one dataset per field.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -8,6 +9,10 @@
 #include "madem/hdf5/h5.hpp"
 
 namespace madem::dem::io_detail {
+
+/// 1-D datasets that must hold `n` values: the error names the dataset and both lengths.
+std::vector<double> read_reals(const h5::Group& g, const std::string& name, const std::string& unit, std::size_t n);
+std::vector<std::int64_t> read_ints(const h5::Group& g, const std::string& name, std::size_t n);
 
 std::vector<double> flatten(const std::vector<Vec3>& v);
 std::vector<Vec3> unflatten(const std::vector<double>& f);

@@ -122,34 +122,25 @@ EngineState read_engine_state(const h5::Group& g) {
   const h5::Group pg = g.open_group("particles");
   p.id = pg.read_int_dataset("id", "1");
   const std::size_t n = p.id.size();
-  auto reals = [&](const std::string& name, const std::string& unit) {
-    auto v = pg.read_dataset(name, unit);
-    if (v.size() != n) pg.fail(pg.child_path(name), "length differs from id");
-    return v;
-  };
-  p.radius_nm = reals("radius", "nm");
-  p.mass_ag = reals("mass", "ag");
-  p.inertia = reals("inertia", "ag nm2");
-  const auto mat = pg.read_int_dataset("material", "1");
-  if (mat.size() != n) pg.fail(pg.child_path("material"), "length differs from id");
+  p.radius_nm = read_reals(pg, "radius", "nm", n);
+  p.mass_ag = read_reals(pg, "mass", "ag", n);
+  p.inertia = read_reals(pg, "inertia", "ag nm2", n);
+  const auto mat = read_ints(pg, "material", n);
   p.material.assign(mat.begin(), mat.end());
   p.position_nm = read_vec3(pg, "position", "nm", n);
   p.velocity = read_vec3(pg, "velocity", "nm ns-1", n);
   p.angular_velocity = read_vec3(pg, "angular_velocity", "rad ns-1", n);
   p.force_nN = read_vec3(pg, "force", "nN", n);
   p.torque_aJ = read_vec3(pg, "torque", "aJ", n);
-  const auto img = pg.read_int_dataset("image", "1");
-  if (img.size() != 3 * n) pg.fail(pg.child_path("image"), "n×3 values expected");
+  const auto img = read_ints(pg, "image", 3 * n);
   for (std::size_t k = 0; k < n; ++k)
     p.image.emplace_back(int(img[3 * k]), int(img[3 * k + 1]), int(img[3 * k + 2]));
 
   const h5::Group q = g.open_group("pairs");
-  const auto pi = q.read_int_dataset("i", "1"), pj = q.read_int_dataset("j", "1");
-  const auto fn = q.read_dataset("normal_force", "nN"), fs = q.read_dataset("sliding_force_magnitude", "nN");
-  const auto in_contact = q.read_int_dataset("in_contact", "1");
+  const auto pi = q.read_int_dataset("i", "1");
   const std::size_t m = pi.size();
-  if (pj.size() != m || fn.size() != m || fs.size() != m || in_contact.size() != m)
-    q.fail(q.path(), "pair datasets differ in length");
+  const auto pj = read_ints(q, "j", m), in_contact = read_ints(q, "in_contact", m);
+  const auto fn = read_reals(q, "normal_force", "nN", m), fs = read_reals(q, "sliding_force_magnitude", "nN", m);
   for (std::size_t k = 0; k < m; ++k) {
     if (pi[k] < 0 || pj[k] < 0) q.fail(q.path(), "negative particle index");
     s.pairs.push_back({static_cast<std::uint32_t>(pi[k]), static_cast<std::uint32_t>(pj[k])});
@@ -173,14 +164,13 @@ EngineState read_engine_state(const h5::Group& g) {
   for (const auto& f : energy_terms) s.energy.*f.field = eg.read_double_attribute(f.name);
 
   const h5::Group ev = g.open_group("events");
-  const auto step = ev.read_int_dataset("step", "1"), kind = ev.read_int_dataset("kind", "1");
-  const auto a = ev.read_int_dataset("id_i", "1"), b = ev.read_int_dataset("id_j", "1");
-  const auto t = ev.read_dataset("time", "ns"), efn = ev.read_dataset("normal_force", "nN");
-  const auto efs = ev.read_dataset("sliding_force", "nN");
-  for (std::size_t k = 0; k < step.size(); ++k) {
-    if (kind.size() != step.size() || a.size() != step.size() || b.size() != step.size() || t.size() != step.size() ||
-        efn.size() != step.size() || efs.size() != step.size() || kind[k] < 0 || kind[k] > 4)
-      ev.fail(ev.path(), "event datasets differ in length or hold an unknown kind");
+  const auto step = ev.read_int_dataset("step", "1");
+  const std::size_t ne = step.size();
+  const auto kind = read_ints(ev, "kind", ne), a = read_ints(ev, "id_i", ne), b = read_ints(ev, "id_j", ne);
+  const auto t = read_reals(ev, "time", "ns", ne), efn = read_reals(ev, "normal_force", "nN", ne);
+  const auto efs = read_reals(ev, "sliding_force", "nN", ne);
+  for (std::size_t k = 0; k < ne; ++k) {
+    if (kind[k] < 0 || kind[k] > 4) ev.fail(ev.path(), "unknown event kind");
     s.events.push_back({step[k], t[k], static_cast<BondEventRecord::Kind>(kind[k]), a[k], b[k], efn[k], efs[k]});
   }
 

@@ -25,8 +25,7 @@ void write_records(const h5::Group& g, const std::vector<PairHistoryRecord>& rec
 }
 
 std::vector<PairHistoryRecord> read_records(const h5::Group& g) {
-  const auto a = g.read_int_dataset("id_i", "1"), b = g.read_int_dataset("id_j", "1");
-  if (b.size() != a.size()) g.fail(g.path(), "contact history datasets differ in length");
+  const auto a = g.read_int_dataset("id_i", "1"), b = read_ints(g, "id_j", a.size());
   const auto h = read_histories(g, a.size());
   std::vector<PairHistoryRecord> out(a.size());
   for (std::size_t k = 0; k < a.size(); ++k) out[k] = {a[k], b[k], h[k]};

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "../io/array_io.hpp"
 #include "madem/dem/io/snapshot_io.hpp"
 #include "madem/error.hpp"
 #include "madem/table/table_io.hpp"
@@ -36,17 +37,8 @@ std::vector<T> column(const std::vector<Row>& rows, T (*get)(const Row&)) {
   return out;
 }
 
-// Reads a column and checks its length.
-std::vector<double> reals(const h5::Group& g, const std::string& name, const std::string& unit, std::size_t n) {
-  auto v = g.read_dataset(name, unit);
-  if (v.size() != n) g.fail(g.child_path(name), "length " + std::to_string(v.size()) + ", expected " + std::to_string(n));
-  return v;
-}
-std::vector<std::int64_t> ints(const h5::Group& g, const std::string& name, std::size_t n) {
-  auto v = g.read_int_dataset(name, "1");
-  if (v.size() != n) g.fail(g.child_path(name), "length " + std::to_string(v.size()) + ", expected " + std::to_string(n));
-  return v;
-}
+using io_detail::read_ints;
+using io_detail::read_reals;
 
 void write_curve(const h5::Group& g, const std::vector<CurveRow>& rows) {
   g.write_int_dataset("cycle", column<CurveRow, std::int64_t>(rows, [](const CurveRow& r) { return r.cycle; }), "1");
@@ -176,9 +168,9 @@ SpotState read_spot_state(const h5::Group& g) {
   const h5::Group c = g.open_group("load_curve");
   const auto cyc = c.read_int_dataset("cycle", "1");
   const std::size_t nc = cyc.size();
-  const auto ph = ints(c, "phase", nc);
-  const auto t = reals(c, "time", "ns", nc), z = reals(c, "indenter_z", "nm", nc), d = reals(c, "depth", "nm", nc),
-             f = reals(c, "load", "nN", nc);
+  const auto ph = read_ints(c, "phase", nc);
+  const auto t = read_reals(c, "time", "ns", nc), z = read_reals(c, "indenter_z", "nm", nc), d = read_reals(c, "depth", "nm", nc),
+             f = read_reals(c, "load", "nN", nc);
   for (std::size_t k = 0; k < nc; ++k) s.curve.push_back({cyc[k], static_cast<Phase>(ph[k]), t[k], z[k], d[k], f[k]});
 
   const h5::Group en = g.open_group("energy");
@@ -186,16 +178,16 @@ SpotState read_spot_state(const h5::Group& g) {
   s.energy.resize(te.size());
   for (std::size_t k = 0; k < te.size(); ++k) s.energy[k].time_ns = te[k];
   for (const auto& col : energy_terms) {
-    const auto v = reals(en, col.name, "aJ", te.size());
+    const auto v = read_reals(en, col.name, "aJ", te.size());
     for (std::size_t k = 0; k < te.size(); ++k) s.energy[k].budget.*col.field = v[k];
   }
 
   const h5::Group ev = g.open_group("bond_events");
   const auto ecyc = ev.read_int_dataset("cycle", "1");
   const std::size_t ne = ecyc.size();
-  const auto step = ints(ev, "step", ne), kind = ints(ev, "kind", ne), a = ints(ev, "id_i", ne), b = ints(ev, "id_j", ne);
-  const auto et = reals(ev, "time", "ns", ne), ed = reals(ev, "depth", "nm", ne), fn = reals(ev, "normal_force", "nN", ne),
-             fs = reals(ev, "sliding_force", "nN", ne);
+  const auto step = read_ints(ev, "step", ne), kind = read_ints(ev, "kind", ne), a = read_ints(ev, "id_i", ne), b = read_ints(ev, "id_j", ne);
+  const auto et = read_reals(ev, "time", "ns", ne), ed = read_reals(ev, "depth", "nm", ne), fn = read_reals(ev, "normal_force", "nN", ne),
+             fs = read_reals(ev, "sliding_force", "nN", ne);
   for (std::size_t k = 0; k < ne; ++k) {
     if (kind[k] < 0 || kind[k] > 4) ev.fail(ev.path(), "unknown event kind");
     s.events.push_back({ecyc[k], ed[k], {step[k], et[k], static_cast<BondEventRecord::Kind>(kind[k]), a[k], b[k], fn[k], fs[k]}});
@@ -204,9 +196,9 @@ SpotState read_spot_state(const h5::Group& g) {
   const h5::Group sn = g.open_group("snapshots");
   const auto idx = sn.read_int_dataset("index", "1");
   const std::size_t ns = idx.size();
-  const auto scyc = ints(sn, "cycle", ns), sstep = ints(sn, "step", ns), reason = ints(sn, "reason", ns);
-  const auto tv = reals(sn, "trigger_value", "1", ns), st = reals(sn, "time", "ns", ns), sd = reals(sn, "depth", "nm", ns),
-             sl = reals(sn, "load", "nN", ns);
+  const auto scyc = read_ints(sn, "cycle", ns), sstep = read_ints(sn, "step", ns), reason = read_ints(sn, "reason", ns);
+  const auto tv = read_reals(sn, "trigger_value", "1", ns), st = read_reals(sn, "time", "ns", ns), sd = read_reals(sn, "depth", "nm", ns),
+             sl = read_reals(sn, "load", "nN", ns);
   for (std::size_t k = 0; k < ns; ++k) {
     if (reason[k] < 0 || reason[k] > 4) sn.fail(sn.path(), "unknown snapshot reason");
     s.snapshots.push_back({idx[k], scyc[k], sstep[k], static_cast<SnapshotReason>(reason[k]), tv[k], st[k], sd[k], sl[k]});
@@ -214,8 +206,8 @@ SpotState read_spot_state(const h5::Group& g) {
 
   const h5::Group cy = g.open_group("cycles");
   const auto md = cy.read_dataset("max_depth", "nm");
-  const auto ml = reals(cy, "max_load", "nN", md.size()), rd = reals(cy, "residual_depth", "nm", md.size()),
-             rel = reals(cy, "release_depth", "nm", md.size());
+  const auto ml = read_reals(cy, "max_load", "nN", md.size()), rd = read_reals(cy, "residual_depth", "nm", md.size()),
+             rel = read_reals(cy, "release_depth", "nm", md.size());
   for (std::size_t k = 0; k < md.size(); ++k) s.cycles.push_back({md[k], ml[k], rd[k], rel[k]});
   return s;
 }
