@@ -1,28 +1,14 @@
 #include "madem/dem/io/snapshot_io.hpp"
 
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "madem/dem/analysis/atomic_strain.hpp"
+#include "output_file.hpp"
 #include "madem/error.hpp"
 
 namespace madem::dem {
 namespace {
-
-// Writes `text` to path.tmp and renames it: never a half-written snapshot under the final name.
-void write_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw Error(path + ": cannot write snapshot");
-    out << text;
-    out.close();
-    if (!out) throw Error(path + ": write failed");
-  }
-  std::filesystem::rename(tmp, path);
-}
 
 Vec3 unwrapped(const Vec3& x, const Eigen::Vector3i& image, const Box& box) {
   return Vec3(x.x() + image.x() * box.length_x_nm, x.y() + image.y() * box.length_y_nm, x.z());
@@ -79,7 +65,7 @@ void write_lammps_dump(const std::string& path, const Engine& e, const SnapshotF
       << ' ' << v.z() << ' ' << w.x() << ' ' << w.y() << ' ' << w.z() << ' ' << f.displacement_z_nm[k] << ' '
       << f.von_mises_strain[k] << ' ' << f.coordination[k] << '\n';
   }
-  write_atomically(path, o.str());
+  write_file_atomically(path, o.str());
 }
 
 void write_vtk_polydata(const std::string& path, const Engine& e, const SnapshotFields& f, const std::string& title) {
@@ -151,7 +137,7 @@ void write_vtk_polydata(const std::string& path, const Engine& e, const Snapshot
   cell_scalar("sliding_force_nN", "double", [&](std::size_t q) { return forces[q].sliding_force_nN; });
   cell_scalar("bonded", "int", [&](std::size_t q) { return hist[q].bonded ? 1 : 0; });
   cell_scalar("slipping", "int", [&](std::size_t q) { return hist[q].slipping ? 1 : 0; });
-  write_atomically(path, o.str());
+  write_file_atomically(path, o.str());
 }
 
 }  // namespace madem::dem

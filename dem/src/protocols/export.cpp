@@ -8,7 +8,7 @@
 #include "madem/dem/protocols/protocols.hpp"
 #include "madem/error.hpp"
 #include "madem/units.hpp"
-#include "output_file.hpp"
+#include "../io/output_file.hpp"
 
 namespace madem::dem {
 namespace {
@@ -19,11 +19,6 @@ namespace fs = std::filesystem;
 int run_export(const RunConfig& rc, const ProtocolOptions&) {
   const YAML::Node& c = rc.root["export"];
   auto resolve = [&](const std::string& f) { return fs::path(resolve_config_path(rc.file, f)); };
-  auto write_atomic = [](const fs::path& path, const std::string& text) {
-    OutputFile out(path);
-    out.stream() << text;
-    out.commit();
-  };
   const PackingFile pf = read_packing(resolve(config::string(c, "packing")).string(), rc.particle_density);
   const Particles& p = pf.particles;
   double z_lo = pf.substrate_height_nm, z_hi = pf.substrate_height_nm;
@@ -51,7 +46,7 @@ int run_export(const RunConfig& rc, const ProtocolOptions&) {
                     v.x(), v.y(), v.z(), w.x(), w.y(), w.z());
       t += line;
     }
-    write_atomic(resolve(data_file), t);
+    write_file_atomically(resolve(data_file), t);
     std::printf("wrote %s\n", resolve(data_file).string().c_str());
   }
   const std::string xyz_file = config::string(c, "xyz");
@@ -68,7 +63,7 @@ int run_export(const RunConfig& rc, const ProtocolOptions&) {
                     w.y(), w.z());
       t += line;
     }
-    write_atomic(resolve(xyz_file), t);
+    write_file_atomically(resolve(xyz_file), t);
     std::printf("wrote %s\n", resolve(xyz_file).string().c_str());
   }
   if (data_file.empty() && xyz_file.empty()) throw Error(rc.file + ": export: give lammps_data and/or xyz");

@@ -19,7 +19,7 @@
 #include "madem/dem/protocols/protocols.hpp"
 #include "madem/error.hpp"
 #include "madem/table/table_io.hpp"
-#include "output_file.hpp"
+#include "../io/output_file.hpp"
 #include "progress.hpp"
 
 namespace madem::dem {

@@ -9,7 +9,7 @@
 #include "madem/dem/io/snapshot_io.hpp"
 #include "madem/error.hpp"
 #include "madem/table/table_io.hpp"
-#include "output_file.hpp"
+#include "../io/output_file.hpp"
 
 namespace madem::dem::indent_detail {
 namespace {

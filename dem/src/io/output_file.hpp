@@ -36,4 +36,11 @@ class OutputFile {
   std::ofstream out_;
 };
 
+/// `text` into `path` through an OutputFile (temporary name, renamed when complete).
+inline void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
+  OutputFile out(path);
+  out.stream() << text;
+  out.commit();
+}
+
 }  // namespace madem::dem
