@@ -567,7 +567,6 @@ void Engine::step() {
   }
   update_kinetic();
   lap(t, timings_.integrate_s);
-  ++timings_.steps;
 }
 
 void Engine::run(std::int64_t n_steps) {

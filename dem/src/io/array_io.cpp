@@ -1,5 +1,7 @@
 #include "array_io.hpp"
 
+#include "madem/table/table_io.hpp"
+
 namespace madem::dem::io_detail {
 
 namespace {
@@ -7,6 +9,13 @@ void require_length(const h5::Group& g, const std::string& name, std::size_t got
   if (got != n) g.fail(g.child_path(name), std::to_string(got) + " values, expected " + std::to_string(n));
 }
 }  // namespace
+
+void write_program_provenance(const h5::Group& root, const std::string& input_config) {
+  root.write_attribute("creator_version", table::madem_version());
+  root.write_attribute("git_commit", table::madem_git_commit());
+  root.write_attribute("created_utc", table::current_utc_iso8601());
+  root.write_attribute("input_config", input_config);
+}
 
 std::vector<double> read_reals(const h5::Group& g, const std::string& name, const std::string& unit, std::size_t n) {
   auto v = g.read_dataset(name, unit);

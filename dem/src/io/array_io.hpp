@@ -10,6 +10,10 @@
 
 namespace madem::dem::io_detail {
 
+/// The provenance every DEM file carries on its root: creator_version, git_commit,
+/// created_utc and the resolved input configuration.
+void write_program_provenance(const h5::Group& root, const std::string& input_config);
+
 /// 1-D datasets that must hold `n` values: the error names the dataset and both lengths.
 std::vector<double> read_reals(const h5::Group& g, const std::string& name, const std::string& unit, std::size_t n);
 std::vector<std::int64_t> read_ints(const h5::Group& g, const std::string& name, std::size_t n);

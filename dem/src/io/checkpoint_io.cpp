@@ -4,7 +4,6 @@
 
 #include "array_io.hpp"
 #include "madem/error.hpp"
-#include "madem/table/table_io.hpp"
 
 namespace madem::dem {
 namespace {
@@ -188,10 +187,7 @@ h5::File create_checkpoint(const std::string& path, const std::string& format, c
   const h5::Group& root = f.root();
   root.write_attribute("format", format);
   root.write_attribute("format_version", std::string("1.0"));
-  root.write_attribute("creator_version", table::madem_version());
-  root.write_attribute("git_commit", table::madem_git_commit());
-  root.write_attribute("created_utc", table::current_utc_iso8601());
-  root.write_attribute("input_config", resolved);
+  write_program_provenance(root, resolved);
   return f;
 }
 

@@ -4,7 +4,6 @@
 
 #include "madem/error.hpp"
 #include "madem/hdf5/h5.hpp"
-#include "madem/table/table_io.hpp"
 #include "array_io.hpp"
 
 namespace madem::dem {
@@ -39,10 +38,7 @@ void write_packing(const PackingFile& p, const std::string& path) {
   root.write_attribute("format", std::string("madem-packing"));
   root.write_attribute("format_version", std::string("1.1"));
   root.write_attribute("creator", p.creator.empty() ? std::string("madem-dem") : p.creator);
-  root.write_attribute("creator_version", table::madem_version());
-  root.write_attribute("git_commit", table::madem_git_commit());
-  root.write_attribute("created_utc", table::current_utc_iso8601());
-  root.write_attribute("input_config", p.input_config);
+  write_program_provenance(root, p.input_config);
   root.write_attribute("table_file", p.table_file);
   root.write_attribute("table_sha256", p.table_sha256);
   const h5::Group box = root.create_group("box");

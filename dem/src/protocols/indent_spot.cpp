@@ -110,11 +110,8 @@ std::string Provenance::csv_header() const {
 
 void Provenance::write(const h5::Group& root) const {
   root.write_attribute("creator", std::string("madem-dem indent"));
-  root.write_attribute("creator_version", table::madem_version());
-  root.write_attribute("git_commit", table::madem_git_commit());
-  root.write_attribute("created_utc", table::current_utc_iso8601());
+  io_detail::write_program_provenance(root, resolved_config);
   root.write_attribute("config_file", config_file);
-  root.write_attribute("input_config", resolved_config);
   root.write_attribute("table_file", table_file);
   root.write_attribute("table_sha256", table_sha256);
   root.write_attribute("packing_file", packing_file);

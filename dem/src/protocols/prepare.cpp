@@ -19,7 +19,6 @@
 #include "madem/dem/io/checkpoint_io.hpp"
 #include "madem/dem/io/packing_io.hpp"
 #include "madem/hdf5/h5.hpp"
-#include "madem/table/table_io.hpp"
 #include "madem/dem/protocols/protocols.hpp"
 #include "madem/error.hpp"
 #include "progress.hpp"

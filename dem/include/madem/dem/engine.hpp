@@ -53,7 +53,6 @@ struct EngineTimings {
   double force_sum_s = 0.0;    // per-particle sums, body force, global damping
   double bookkeeping_s = 0.0;  // finite checks, energy sums, events
   double integrate_s = 0.0;    // kicks, drift, wrap, boundary motion, kinetic energy
-  std::int64_t steps = 0;
 };
 
 /// The complete dynamic state of an engine, for checkpoints (io/checkpoint_io.hpp): an
