@@ -67,14 +67,19 @@ def packings(cfg):
     return sorted(need)
 
 
-def _common(cfg, w, mu, rel):
-    """The sections shared by prepare and indent runs; paths relative to the run file's folder."""
+def table_path(cfg, w):
+    """The campaign's table for w (keys as written in the YAML: "7" or 7)."""
     table = cfg["tables"][tag(w)] if tag(w) in cfg["tables"] else cfg["tables"][w]
+    return (REPO / table).resolve()
+
+
+def _common(cfg, w, mu):
+    """The sections shared by prepare and indent runs (absolute paths)."""
     contact = {"normal": "tabulated", "sliding_friction": mu, "rolling": "sds",
                "rolling_friction": cfg["contacts"]["rolling_friction"], "twisting": "marshall"}
     return {
         "version": 1,
-        "table": str(rel(REPO / table)),
+        "table": str(table_path(cfg, w)),
         "particles": cfg["materials"]["particles"],
         "substrate": cfg["materials"]["substrate"],
         "indenter": cfg["materials"]["indenter"],
@@ -83,15 +88,8 @@ def _common(cfg, w, mu, rel):
     }
 
 
-def _relative_to(folder):
-    folder = Path(folder).resolve()
-    return lambda p: Path(p).resolve().relative_to(folder) if str(Path(p).resolve()).startswith(str(folder)) \
-        else Path(p).resolve()
-
-
-def prepare_yaml(cfg, w, mu, run_file, output):
-    rel = _relative_to(Path(run_file).parent)
-    doc = _common(cfg, w, mu, rel)
+def prepare_yaml(cfg, w, mu, output):
+    doc = _common(cfg, w, mu)
     doc["prepare"] = dict(cfg["packing"], output=str(Path(output).resolve()))
     return doc
 
@@ -102,10 +100,9 @@ def max_depth_of(summary_h5):
         return float(f["cycles/max_depth"][0])
 
 
-def run_yaml(cfg, name, run_file, packing, output_dir, depth_source=None):
+def run_yaml(cfg, name, packing, output_dir, depth_source=None):
     spec = runs(cfg)[name]
-    rel = _relative_to(Path(run_file).parent)
-    doc = _common(cfg, spec["w"], spec["mu"], rel)
+    doc = _common(cfg, spec["w"], spec["mu"])
     indent = dict(cfg["indent"])
     indent.update(spec["indent"])
     if spec.get("needs_depth_of"):
