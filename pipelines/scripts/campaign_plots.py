@@ -326,7 +326,8 @@ def report(cfg, out):
     p(f"Packings of {cfg['packing']['count']} particles in {cfg['packing']['box_x_nm']} × {cfg['packing']['box_y_nm']} nm, "
       f"indenter R = {cfg['indent']['radius_nm']} nm at {cfg['indent']['velocity_m_per_s']} m/s to "
       f"{cfg['indent']['max_load_nN']} nN. Reference μs = {r['mu']}, w = {r['w']} w0. "
-      f"Compute time of all steps (Snakemake benchmarks, 2 cores): {seconds / 60:.1f} min.\n")
+      f"Sum of the steps' wall times (Snakemake benchmarks; {cfg.get('threads_per_run', 2)} thread(s) per step, "
+      f"steps side by side on the machine's cores): {seconds / 60:.1f} min.\n")
     p("| quantity | this campaign | paper |\n|---|---|---|")
     p(f"| maximum depth at {cfg['indent']['max_load_nN']:g} nN | {c1['max_depth'][0]:.2f} nm | "
       f"{paper['depth_at_800nN_nm']} nm (800 nN, 0.1 m/s) |")
@@ -351,8 +352,25 @@ def report(cfg, out):
     for f in ["fig1b", "fig2a", "fig2b", "fig3", "fig4", "fig5", "packing_fraction", "sensitivity"]:
         p(f"![{f}](figures/{f}.png)\n")
     p("Provenance: every packing and `indent.h5` carries the program version, git commit, the resolved "
-      "run configuration and the SHA-256 of its table and packing; run files are in `runs/`, logs in `logs/`.")
+      "run configuration and the SHA-256 of its table and packing; run files are in `runs/`, logs in `logs/`.\n")
+    p("| git commit of madem-dem | outputs | first written (UTC) | last written (UTC) |\n|---|---|---|---|")
+    for commit, files in provenance_by_commit(out).items():
+        times = sorted(t for _, t in files)
+        p(f"| `{commit}` | {len(files)} ({', '.join(sorted({kind for kind, _ in files}))}) | {times[0]} | {times[-1]} |")
     return 0
+
+
+def provenance_by_commit(out):
+    """{git commit: [(kind, created_utc)]} over the campaign's packings and indent results."""
+    found = {}
+    for kind, pattern in (("packing", "packings/*.h5"), ("indent", "indents/*/indent.h5"),
+                          ("indent", "indents/*/location_*/indent.h5")):
+        for path in sorted(out.glob(pattern)):
+            with h5py.File(path, "r") as f:
+                commit, created = (f.attrs[k] for k in ("git_commit", "created_utc"))
+            as_str = (lambda v: v.decode() if isinstance(v, bytes) else str(v))
+            found.setdefault(as_str(commit), []).append((kind, as_str(created)))
+    return found
 
 
 def main():

@@ -11,9 +11,10 @@ ContactModel::ContactModel(const ContactModelSpec& spec)
       rolling_(make_rolling_law(spec.rolling)),
       twisting_(make_twisting_law(spec.twisting)) {}
 
-ContactResult ContactModel::evaluate(const ContactGeometry& g, ContactHistory& h, double dt) const {
+ContactResult ContactModel::evaluate(const ContactGeometry& g, const RadiusConstants& k, ContactHistory& h,
+                                     double dt) const {
   ContactResult r;
-  const NormalResponse n = normal_->evaluate(g.radius_nm, g.approach_nm, h.bonded);
+  const NormalResponse n = normal_->evaluate(k, g.approach_nm, h.bonded);
   r.event = n.event;
   r.in_contact = n.in_contact;
   r.stored_normal = n.stored_energy_aJ;

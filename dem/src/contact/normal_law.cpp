@@ -25,19 +25,20 @@ class TabulatedNormal final : public NormalLaw {
  public:
   TabulatedNormal(std::shared_ptr<const table::TableInterpolator> t, const std::string& pair)
       : table_(std::move(t)), pair_(&table_->pair(pair)) {}
-  NormalResponse evaluate(double R, double delta, bool& bonded) const override {
+  RadiusConstants constants(double R) const override { return {R, pair_->context(R)}; }
+  NormalResponse evaluate(const RadiusConstants& k, double delta, bool& bonded) const override {
     NormalResponse r;
-    const auto c = pair_->context(R);  // R*-dependent part once per call
-    if (bonded && delta < pair_->pull_off_approach_nm(c)) {
+    const auto& c = k.table;
+    if (bonded && delta < c.pull_off_approach_nm) {
       bonded = false;
       r.event = BondEvent::broken;
-      r.hysteresis_loss_aJ = pair_->pull_off_loss_aJ(c);
-    } else if (!bonded && delta >= pair_->jump_in_approach_nm(c)) {
+      r.hysteresis_loss_aJ = c.pull_off_loss_aJ;
+    } else if (!bonded && delta >= c.jump_in_approach_nm) {
       bonded = true;
       r.event = BondEvent::formed;
-      r.hysteresis_loss_aJ = pair_->jump_in_loss_aJ(c);
+      r.hysteresis_loss_aJ = c.jump_in_loss_aJ;
     }
-    if (delta < pair_->cutoff_approach_nm(c) && !bonded) return r;  // beyond the interaction range
+    if (delta < c.cutoff_approach_nm && !bonded) return r;  // beyond the interaction range
     const auto t = pair_->evaluate(c, delta, bonded ? table::Branch::retraction : table::Branch::loading);
     r.force_nN = t.force_nN;
     r.stiffness_nN_per_nm = t.stiffness_nN_per_nm;
@@ -45,8 +46,8 @@ class TabulatedNormal final : public NormalLaw {
     r.in_contact = bonded;
     if (bonded) {  // friction inputs, needed only in contact
       r.contact_radius_nm = t.contact_radius_nm;
-      r.pull_off_force_nN = pair_->pull_off_force_nN(c);
-      r.zero_load_contact_radius_nm = pair_->zero_load_contact_radius_nm(c);
+      r.pull_off_force_nN = c.pull_off_force_nN;
+      r.zero_load_contact_radius_nm = c.zero_load_contact_radius_nm;
     }
     return r;
   }
@@ -64,7 +65,8 @@ class TabulatedNormal final : public NormalLaw {
 class HertzNormal final : public NormalLaw {
  public:
   explicit HertzNormal(double E) : E_(E) {}
-  NormalResponse evaluate(double R, double delta, bool& bonded) const override {
+  NormalResponse evaluate(const RadiusConstants& k, double delta, bool& bonded) const override {
+    const double R = k.radius_nm;
     NormalResponse r;
     bonded = delta > 0.0;
     if (!bonded) return r;
@@ -88,7 +90,8 @@ class HertzNormal final : public NormalLaw {
 class DMTNormal final : public NormalLaw {
  public:
   DMTNormal(double E, double w) : E_(E), w_(w) {}
-  NormalResponse evaluate(double R, double delta, bool& bonded) const override {
+  NormalResponse evaluate(const RadiusConstants& k, double delta, bool& bonded) const override {
+    const double R = k.radius_nm;
     NormalResponse r;
     const bool touching = delta > 0.0;  // LAMMPS: r < Ri + Rj
     if (touching != bonded) r.event = touching ? BondEvent::formed : BondEvent::broken;
@@ -124,7 +127,8 @@ class JKRNormal final : public NormalLaw {
     const double gamma = 0.5 * w_;
     return std::cbrt(3.0 * pi * pi / 16.0) * std::cbrt(R * gamma * gamma / (E_ * E_));
   }
-  NormalResponse evaluate(double R, double delta, bool& bonded) const override {
+  NormalResponse evaluate(const RadiusConstants& k, double delta, bool& bonded) const override {
+    const double R = k.radius_nm;
     NormalResponse r;
     const ct::AdhesivePair p{R, E_, w_};
     if (bonded && delta <= -pull_off_distance(R)) {

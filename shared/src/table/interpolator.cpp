@@ -167,19 +167,46 @@ void PairInterpolator::out_of_range(const std::string& what) const {
   throw OutOfTableRange(origin_ + ": pair '" + name_ + "': " + what);
 }
 
-PairInterpolator::Bracket PairInterpolator::bracket(double radius_nm) const {
+PairInterpolator::RadiusContext PairInterpolator::context(double radius_nm) const {
   if (!(radius_nm >= radius_.front() && radius_nm <= radius_.back())) {
     std::ostringstream m;
     m << "effective radius " << radius_nm << " nm outside the tabulated range [" << radius_.front() << ", "
       << radius_.back() << "] nm";
     out_of_range(m.str());
   }
+  RadiusContext b;
   const double s = std::cbrt(radius_nm);
-  const std::size_t i = radius_locator_.locate(s);
-  double t = (s - cbrt_radius_[i]) / (cbrt_radius_[i + 1] - cbrt_radius_[i]);
-  if (radius_nm == radius_[i]) t = 0.0;
-  if (radius_nm == radius_[i + 1]) t = 1.0;
-  return {i, t, scale_factors_.at(radius_nm, s)};
+  b.i = radius_locator_.locate(s);
+  b.t = (s - cbrt_radius_[b.i]) / (cbrt_radius_[b.i + 1] - cbrt_radius_[b.i]);
+  if (radius_nm == radius_[b.i]) b.t = 0.0;
+  if (radius_nm == radius_[b.i + 1]) b.t = 1.0;
+  b.s = scale_factors_.at(radius_nm, s);
+  const Radius& r0 = curves_[b.i];
+  const Radius& r1 = curves_[b.i + 1];
+  // Side of a jump: the blended jump position where both radii have one, else the one there is.
+  auto side = [&](const BranchPieces& j0, const BranchPieces& j1) {
+    if (std::isfinite(j0.x_jump) && std::isfinite(j1.x_jump)) return (1.0 - b.t) * j0.x_jump + b.t * j1.x_jump;
+    return std::isfinite(j0.x_jump) ? j0.x_jump : j1.x_jump;
+  };
+  b.x_jump_loading = side(r0.loading, r1.loading);
+  b.x_jump_retraction = side(r0.retraction, r1.retraction);
+  // grid radii keep their tabulated end exactly; between radii the smaller normalised end
+  b.max_approach_nm = b.t == 0.0 ? r0.max_approach_nm
+                      : b.t == 1.0 ? r1.max_approach_nm
+                                   : std::min(r0.x_max, r1.x_max) * b.s.approach_nm;
+  b.cutoff_approach_nm = std::min(r0.x_min, r1.x_min) * b.s.approach_nm;
+  b.jump_in_approach_nm = ((1.0 - b.t) * r0.x_jump_in + b.t * r1.x_jump_in) * b.s.approach_nm;
+  b.pull_off_approach_nm = ((1.0 - b.t) * r0.x_pull_off + b.t * r1.x_pull_off) * b.s.approach_nm;
+  b.pull_off_force_nN = std::max(0.0, -blend(b, &Radius::y_min, &Scales::force_nN));
+  b.jump_in_loss_aJ = std::max(0.0, blend(b, &Radius::e_loss_in, nullptr));
+  b.pull_off_loss_aJ = std::max(0.0, blend(b, &Radius::e_loss_off, nullptr));
+  b.zero_load_contact_radius_nm = blend(b, &Radius::a_zero_load, &Scales::contact_radius_nm);
+  return b;
+}
+
+double PairInterpolator::blend(const RadiusContext& b, double Radius::*field, double Scales::*scale) const {
+  const double v = (1.0 - b.t) * (curves_[b.i].*field) + b.t * (curves_[b.i + 1].*field);
+  return v * (scale ? b.s.*scale : b.s.energy_aJ());
 }
 
 void PairInterpolator::evaluate_radius(const Radius& r, Branch b, double x, bool after_jump, double& y, double& dy,
@@ -193,40 +220,29 @@ void PairInterpolator::evaluate_radius(const Radius& r, Branch b, double x, bool
   seg.evaluate(x, y, dy, e, a);
 }
 
-PairInterpolator::RadiusContext PairInterpolator::context(double radius_nm) const { return bracket(radius_nm); }
-
 NormalResponse PairInterpolator::evaluate(double radius_nm, double approach_nm, Branch branch) const {
-  return evaluate(bracket(radius_nm), approach_nm, branch);
+  return evaluate(context(radius_nm), approach_nm, branch);
 }
 
 NormalResponse PairInterpolator::evaluate(const RadiusContext& br, double approach_nm, Branch branch) const {
-  const double x = approach_nm / br.s.approach_nm;
-  const Radius& r0 = curves_[br.i];
-  const Radius& r1 = curves_[br.i + 1];
-  const double w1 = br.t, w0 = 1.0 - br.t;
-  const double d_max = max_approach(br);
-  if (!(approach_nm <= d_max)) {
+  if (!(approach_nm <= br.max_approach_nm)) {
     std::ostringstream m;
-    m << "approach " << approach_nm << " nm beyond the tabulated compression " << d_max
+    m << "approach " << approach_nm << " nm beyond the tabulated compression " << br.max_approach_nm
       << " nm at R* = " << std::pow((1.0 - br.t) * cbrt_radius_[br.i] + br.t * cbrt_radius_[br.i + 1], 3) << " nm";
     out_of_range(m.str());
   }
-  const auto& j0 = branch == Branch::loading ? r0.loading : r0.retraction;
-  const auto& j1 = branch == Branch::loading ? r1.loading : r1.retraction;
-  // Side of the jump, decided once with the blended jump position (finite ones only).
-  double xj;
-  if (std::isfinite(j0.x_jump) && std::isfinite(j1.x_jump)) xj = w0 * j0.x_jump + w1 * j1.x_jump;
-  else xj = std::isfinite(j0.x_jump) ? j0.x_jump : j1.x_jump;
-  const bool after_jump = !(x < xj);
+  const double x = approach_nm / br.s.approach_nm;
+  const double w1 = br.t, w0 = 1.0 - br.t;
+  const bool after_jump = !(x < (branch == Branch::loading ? br.x_jump_loading : br.x_jump_retraction));
 
   NormalResponse out;
   double y = 0, dy = 0, e = 0, a = 0;
   if (w0 > 0.0) {
-    evaluate_radius(r0, branch, x, after_jump, y, dy, e, a);
+    evaluate_radius(curves_[br.i], branch, x, after_jump, y, dy, e, a);
     out.force_nN += w0 * y; out.stiffness_nN_per_nm += w0 * dy; out.energy_aJ += w0 * e; out.contact_radius_nm += w0 * a;
   }
   if (w1 > 0.0) {
-    evaluate_radius(r1, branch, x, after_jump, y, dy, e, a);
+    evaluate_radius(curves_[br.i + 1], branch, x, after_jump, y, dy, e, a);
     out.force_nN += w1 * y; out.stiffness_nN_per_nm += w1 * dy; out.energy_aJ += w1 * e; out.contact_radius_nm += w1 * a;
   }
   out.force_nN *= br.s.force_nN;
@@ -236,44 +252,14 @@ NormalResponse PairInterpolator::evaluate(const RadiusContext& br, double approa
   return out;
 }
 
-double PairInterpolator::jump_in_approach_nm(const RadiusContext& b) const {
-  return ((1.0 - b.t) * curves_[b.i].x_jump_in + b.t * curves_[b.i + 1].x_jump_in) * b.s.approach_nm;
-}
-double PairInterpolator::pull_off_approach_nm(const RadiusContext& b) const {
-  return ((1.0 - b.t) * curves_[b.i].x_pull_off + b.t * curves_[b.i + 1].x_pull_off) * b.s.approach_nm;
-}
-double PairInterpolator::cutoff_approach_nm(const RadiusContext& b) const {
-  return std::min(curves_[b.i].x_min, curves_[b.i + 1].x_min) * b.s.approach_nm;
-}
-double PairInterpolator::blend(const RadiusContext& b, double Radius::*field, double Scales::*scale) const {
-  const double v = (1.0 - b.t) * (curves_[b.i].*field) + b.t * (curves_[b.i + 1].*field);
-  return v * (scale ? b.s.*scale : b.s.energy_aJ());
-}
-double PairInterpolator::pull_off_force_nN(const RadiusContext& b) const {
-  return std::max(0.0, -blend(b, &Radius::y_min, &Scales::force_nN));
-}
-double PairInterpolator::jump_in_loss_aJ(const RadiusContext& b) const {
-  return std::max(0.0, blend(b, &Radius::e_loss_in, nullptr));
-}
-double PairInterpolator::pull_off_loss_aJ(const RadiusContext& b) const {
-  return std::max(0.0, blend(b, &Radius::e_loss_off, nullptr));
-}
-double PairInterpolator::zero_load_contact_radius_nm(const RadiusContext& b) const {
-  return blend(b, &Radius::a_zero_load, &Scales::contact_radius_nm);
-}
-double PairInterpolator::jump_in_approach_nm(double r) const { return jump_in_approach_nm(bracket(r)); }
-double PairInterpolator::pull_off_approach_nm(double r) const { return pull_off_approach_nm(bracket(r)); }
-double PairInterpolator::cutoff_approach_nm(double r) const { return cutoff_approach_nm(bracket(r)); }
-double PairInterpolator::pull_off_force_nN(double r) const { return pull_off_force_nN(bracket(r)); }
-double PairInterpolator::jump_in_loss_aJ(double r) const { return jump_in_loss_aJ(bracket(r)); }
-double PairInterpolator::pull_off_loss_aJ(double r) const { return pull_off_loss_aJ(bracket(r)); }
-double PairInterpolator::zero_load_contact_radius_nm(double r) const { return zero_load_contact_radius_nm(bracket(r)); }
-double PairInterpolator::max_approach(const RadiusContext& b) const {
-  if (b.t == 0.0) return curves_[b.i].max_approach_nm;
-  if (b.t == 1.0) return curves_[b.i + 1].max_approach_nm;
-  return std::min(curves_[b.i].x_max, curves_[b.i + 1].x_max) * b.s.approach_nm;
-}
-double PairInterpolator::max_approach_nm(double radius_nm) const { return max_approach(bracket(radius_nm)); }
+double PairInterpolator::jump_in_approach_nm(double r) const { return context(r).jump_in_approach_nm; }
+double PairInterpolator::pull_off_approach_nm(double r) const { return context(r).pull_off_approach_nm; }
+double PairInterpolator::cutoff_approach_nm(double r) const { return context(r).cutoff_approach_nm; }
+double PairInterpolator::pull_off_force_nN(double r) const { return context(r).pull_off_force_nN; }
+double PairInterpolator::jump_in_loss_aJ(double r) const { return context(r).jump_in_loss_aJ; }
+double PairInterpolator::pull_off_loss_aJ(double r) const { return context(r).pull_off_loss_aJ; }
+double PairInterpolator::zero_load_contact_radius_nm(double r) const { return context(r).zero_load_contact_radius_nm; }
+double PairInterpolator::max_approach_nm(double radius_nm) const { return context(radius_nm).max_approach_nm; }
 
 // ---------------------------------------------------------------- TableInterpolator
 TableInterpolator::TableInterpolator(const ContactTable& table, const std::string& origin) : origin_(origin) {

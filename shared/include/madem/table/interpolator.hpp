@@ -67,22 +67,21 @@ class HermiteSegment {
 
 class PairInterpolator {
  public:
-  /// Everything that depends only on R* (radius bracket, blending weight, scales): compute it
-  /// once per contact and step, then query several quantities with it.
+  /// Everything that depends only on R*: the radius bracket, blending weight and scales, and
+  /// the blended jump points, limits and losses. A DEM pair's R* never changes, so the engine
+  /// computes it once per pair and keeps it (a plain value, 120 bytes).
   struct RadiusContext {
     std::size_t i = 0;
     double t = 0.0;
     Scales s{0.0, 0.0, 0.0};
+    double x_jump_loading = 0.0, x_jump_retraction = 0.0;  // normalised side-of-jump thresholds
+    double max_approach_nm = 0.0, cutoff_approach_nm = 0.0;
+    double jump_in_approach_nm = 0.0, pull_off_approach_nm = 0.0;
+    double pull_off_force_nN = 0.0, jump_in_loss_aJ = 0.0, pull_off_loss_aJ = 0.0;
+    double zero_load_contact_radius_nm = 0.0;
   };
   RadiusContext context(double radius_nm) const;
   NormalResponse evaluate(const RadiusContext& c, double approach_nm, Branch branch) const;
-  double jump_in_approach_nm(const RadiusContext& c) const;
-  double pull_off_approach_nm(const RadiusContext& c) const;
-  double cutoff_approach_nm(const RadiusContext& c) const;
-  double pull_off_force_nN(const RadiusContext& c) const;
-  double jump_in_loss_aJ(const RadiusContext& c) const;
-  double pull_off_loss_aJ(const RadiusContext& c) const;
-  double zero_load_contact_radius_nm(const RadiusContext& c) const;
 
   PairInterpolator(const PairTable& pair, std::string origin);
   PairInterpolator(const PairInterpolator&) = delete;
@@ -126,10 +125,7 @@ class PairInterpolator {
     double e_loss_in = 0.0, e_loss_off = 0.0;  // normalised jump losses
     double a_zero_load = 0.0;                  // normalised contact radius at F = 0
   };
-  double max_approach(const RadiusContext& b) const;
   double blend(const RadiusContext& b, double Radius::*field, double Scales::*scale) const;
-  using Bracket = RadiusContext;
-  Bracket bracket(double radius_nm) const;
   void evaluate_radius(const Radius& r, Branch b, double x, bool after_jump, double& y, double& dy, double& e,
                        double& a) const;
   [[noreturn]] void out_of_range(const std::string& what) const;

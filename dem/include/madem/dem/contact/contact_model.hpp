@@ -39,7 +39,12 @@ struct ContactResult {
 class ContactModel {
  public:
   explicit ContactModel(const ContactModelSpec& spec);
-  ContactResult evaluate(const ContactGeometry& g, ContactHistory& h, double dt_ns) const;
+  /// `k` = radius_constants(g.radius_nm), kept per contact by the engine (R* is fixed).
+  ContactResult evaluate(const ContactGeometry& g, const RadiusConstants& k, ContactHistory& h, double dt_ns) const;
+  ContactResult evaluate(const ContactGeometry& g, ContactHistory& h, double dt_ns) const {
+    return evaluate(g, radius_constants(g.radius_nm), h, dt_ns);
+  }
+  RadiusConstants radius_constants(double radius_nm) const { return normal_->constants(radius_nm); }
   const NormalLaw& normal_law() const { return *normal_; }
   const ContactModelSpec& spec() const { return spec_; }
   /// Largest centre-gap beyond Ri + Rj (or R for walls) at which this model can act.

@@ -24,11 +24,23 @@ struct NormalResponse {
   BondEvent event = BondEvent::none;
 };
 
+/// What a law derives from R* alone. A pair's R* never changes, so the engine computes this
+/// once per pair (and wall contact) and passes it back every step; analytic laws use only R*,
+/// the tabulated law its table context (radius bracket, scales, jump points, losses).
+struct RadiusConstants {
+  double radius_nm = 0.0;  // 0: not yet computed
+  table::PairInterpolator::RadiusContext table{};
+};
+
 class NormalLaw {
  public:
   virtual ~NormalLaw() = default;
-  /// `bonded` is the contact's history flag, updated by the law.
-  virtual NormalResponse evaluate(double radius_nm, double approach_nm, bool& bonded) const = 0;
+  virtual RadiusConstants constants(double radius_nm) const { return {radius_nm, {}}; }
+  /// `bonded` is the contact's history flag, updated by the law; `k` = constants(R*).
+  virtual NormalResponse evaluate(const RadiusConstants& k, double approach_nm, bool& bonded) const = 0;
+  NormalResponse evaluate(double radius_nm, double approach_nm, bool& bonded) const {
+    return evaluate(constants(radius_nm), approach_nm, bonded);
+  }
   /// Largest separation (−δ) at which the law can still act at this R* (neighbour cutoff).
   virtual double interaction_range_nm(double radius_nm) const = 0;
   virtual const char* name() const = 0;
