@@ -71,26 +71,31 @@ std::vector<double> steffen_slopes(const std::vector<double>& x, const std::vect
 
 HermiteSegment::HermiteSegment(std::vector<double> x, std::vector<double> y, std::vector<double> e,
                                std::vector<double> a)
-    : x_(std::move(x)), y_(std::move(y)), e_(std::move(e)), a_(std::move(a)) {
+    : x_(std::move(x)), has_contact_radius_(!a.empty()) {
   for (std::size_t i = 1; i < x_.size(); ++i)
     if (!(x_[i] > x_[i - 1])) throw TableError("interpolation segment: approach not strictly increasing");
-  dy_ = steffen_slopes(x_, y_);
-  if (!a_.empty()) da_ = steffen_slopes(x_, a_);
+  const std::vector<double> dy = steffen_slopes(x_, y);
+  const std::vector<double> da = has_contact_radius_ ? steffen_slopes(x_, a) : std::vector<double>(x_.size(), 0.0);
+  if (!has_contact_radius_) a.assign(x_.size(), 0.0);
+  node_.resize(x_.size());
+  for (std::size_t i = 0; i < x_.size(); ++i) node_[i] = {x_[i], y[i], dy[i], e[i], a[i], da[i]};
   locator_ = IntervalLocator(x_);
 }
 
 void HermiteSegment::evaluate(double x, double& y, double& dy, double& e, double& a) const {
   const std::size_t i = locator_.locate(x);
+  const Node& p = node_[i];
+  const Node& q = node_[i + 1];
   // cubic Hermite basis on [x_i, x_i+1], shared by force, energy and contact radius
-  const double h = x_[i + 1] - x_[i];
-  const double t = (x - x_[i]) / h;
+  const double h = q.x - p.x;
+  const double t = (x - p.x) / h;
   const double t2 = t * t, t3 = t2 * t;
   const double h00 = 2 * t3 - 3 * t2 + 1, h10 = (t3 - 2 * t2 + t) * h, h01 = -2 * t3 + 3 * t2, h11 = (t3 - t2) * h;
   const double d00 = (6 * t2 - 6 * t) / h, d10 = 3 * t2 - 4 * t + 1, d11 = 3 * t2 - 2 * t;
-  y = h00 * y_[i] + h10 * dy_[i] + h01 * y_[i + 1] + h11 * dy_[i + 1];
-  dy = d00 * (y_[i] - y_[i + 1]) + d10 * dy_[i] + d11 * dy_[i + 1];
-  e = h00 * e_[i] + h10 * y_[i] + h01 * e_[i + 1] + h11 * y_[i + 1];  // slope of Π̄ is F̄
-  a = a_.empty() ? 0.0 : std::max(0.0, h00 * a_[i] + h10 * da_[i] + h01 * a_[i + 1] + h11 * da_[i + 1]);
+  y = h00 * p.y + h10 * p.dy + h01 * q.y + h11 * q.dy;
+  dy = d00 * (p.y - q.y) + d10 * p.dy + d11 * q.dy;
+  e = h00 * p.e + h10 * p.y + h01 * q.e + h11 * q.y;  // slope of Π̄ is F̄
+  a = has_contact_radius_ ? std::max(0.0, h00 * p.a + h10 * p.da + h01 * q.a + h11 * q.da) : 0.0;
 }
 
 // ---------------------------------------------------------------- PairInterpolator

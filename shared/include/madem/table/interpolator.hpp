@@ -61,7 +61,14 @@ class HermiteSegment {
   void evaluate(double x, double& y, double& dy, double& e, double& a) const;
 
  private:
-  std::vector<double> x_, y_, dy_, e_, a_, da_;
+  // Node i interleaves everything the cubic on [x_i, x_i+1] reads: two nodes = 96 contiguous
+  // bytes (the inner loop's cache lines); x_ alone serves the interval search.
+  struct Node {
+    double x, y, dy, e, a, da;  // approach, force, its slope, energy, contact radius, its slope
+  };
+  std::vector<double> x_;
+  std::vector<Node> node_;
+  bool has_contact_radius_ = false;
   IntervalLocator locator_;
 };
 
