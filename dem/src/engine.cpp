@@ -64,9 +64,10 @@ double max_pair_range(const Particles& p, const ContactModel& m) {
 
 // Sums f(k) over k in [0, n) in fixed blocks: the blocks run in parallel, their partial sums
 // are added in block order, so the result does not depend on the number of threads.
+constexpr std::size_t sum_block = 1024;
 template <class T, class F>
 T block_sum(std::size_t n, F&& f) {
-  constexpr std::size_t block = 1024;
+  constexpr std::size_t block = sum_block;
   const std::size_t n_blocks = (n + block - 1) / block;
   std::vector<T> partial(n_blocks, T{});
 #pragma omp parallel for schedule(static) if (static_cast<std::ptrdiff_t>(n) > light_parallel_min)
@@ -355,27 +356,46 @@ void Engine::compute_forces() {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p_.size());
 
   auto phase = Clock::now();
-  // 1. every listed pair once, into its own slot
+  // 1. every listed pair once, into its own slot. Blocks of block_sum's size also sum their
+  //    energies (in pair order, so the total has block_sum's bits at any thread count), copy
+  //    the force-chain record and note whether they hold an event: one pass over the results.
   FirstError pair_error, wall_error;
   const double range = neighbors_.range_nm();
+  const std::ptrdiff_t n_blocks = (n_pairs + static_cast<std::ptrdiff_t>(sum_block) - 1) / static_cast<std::ptrdiff_t>(sum_block);
+  std::vector<ContactEnergy> block_energy(static_cast<std::size_t>(n_blocks));
+  std::vector<char> block_has_event(static_cast<std::size_t>(n_blocks), 0);
 #pragma omp parallel for schedule(static) if (n_pairs > heavy_parallel_min)
-  for (std::ptrdiff_t q = 0; q < n_pairs; ++q) try {
-    const std::uint32_t i = pairs[q].i, j = pairs[q].j;
-    const Vec3 d = box_.separation(p_.position_nm[i], p_.position_nm[j]);
-    ContactHistory& h = pair_history_[q];
-    const double reach = p_.radius_nm[i] + p_.radius_nm[j] + range;
-    if (d.squaredNorm() >= reach * reach && !h.has_state()) {  // listed (skin) but out of range
-      pair_results_[q] = ContactResult{};
-      continue;
+  for (std::ptrdiff_t b = 0; b < n_blocks; ++b) {
+    const std::ptrdiff_t q_end = std::min(n_pairs, (b + 1) * static_cast<std::ptrdiff_t>(sum_block));
+    ContactEnergy sum{};
+    bool has_event = false;
+    for (std::ptrdiff_t q = b * static_cast<std::ptrdiff_t>(sum_block); q < q_end; ++q) {
+      ContactResult& r = pair_results_[q];
+      try {
+        const std::uint32_t i = pairs[q].i, j = pairs[q].j;
+        const Vec3 d = box_.separation(p_.position_nm[i], p_.position_nm[j]);
+        ContactHistory& h = pair_history_[q];
+        const double reach = p_.radius_nm[i] + p_.radius_nm[j] + range;
+        if (d.squaredNorm() >= reach * reach && !h.has_state()) {  // listed (skin) but out of range
+          r = ContactResult{};
+        } else {
+          const ContactGeometry g = make_contact_geometry(d, p_.velocity[i], p_.velocity[j], p_.angular_velocity[i],
+                                                          p_.angular_velocity[j], p_.radius_nm[i], p_.radius_nm[j],
+                                                          p_.mass_ag[i], p_.mass_ag[j]);
+          RadiusConstants& k = pair_constants_[q];
+          if (k.radius_nm == 0.0) k = pair_model_->radius_constants(g.radius_nm);
+          r = pair_model_->evaluate(g, k, h, dt);
+        }
+      } catch (...) {
+        pair_error.capture(q);
+        r = ContactResult{};
+      }
+      sum += ContactEnergy::of(r);
+      pair_forces_[q] = PairForce{r.normal_force_nN, r.sliding_force_nN, r.in_contact};
+      has_event = has_event || r.event != BondEvent::none || r.sign_switch || r.slip_switch;
     }
-    const ContactGeometry g = make_contact_geometry(d, p_.velocity[i], p_.velocity[j], p_.angular_velocity[i],
-                                                    p_.angular_velocity[j], p_.radius_nm[i], p_.radius_nm[j],
-                                                    p_.mass_ag[i], p_.mass_ag[j]);
-    RadiusConstants& k = pair_constants_[q];
-    if (k.radius_nm == 0.0) k = pair_model_->radius_constants(g.radius_nm);
-    pair_results_[q] = pair_model_->evaluate(g, k, h, dt);
-  } catch (...) {
-    pair_error.capture(q);
+    block_energy[static_cast<std::size_t>(b)] = sum;
+    block_has_event[static_cast<std::size_t>(b)] = has_event;
   }
   pair_error.rethrow();
   lap(phase, timings_.pair_kernel_s);
@@ -472,17 +492,19 @@ void Engine::compute_forces() {
       throw Error(m.str());
     }
   energy_.normal_stored = energy_.sliding_stored = energy_.rolling_stored = energy_.twisting_stored = 0.0;
-  add_energy(energy_, block_sum<ContactEnergy>(pairs.size(), [&](std::size_t q) { return ContactEnergy::of(pair_results_[q]); }));
+  ContactEnergy pair_energy{};
+  for (const ContactEnergy& b : block_energy) pair_energy += b;
+  add_energy(energy_, pair_energy);
   add_energy(energy_, block_sum<ContactEnergy>(wall_results_.size(), [&](std::size_t q) { return ContactEnergy::of(wall_results_[q]); }));
-#pragma omp parallel for schedule(static) if (n_pairs > light_parallel_min)
-  for (std::ptrdiff_t q = 0; q < n_pairs; ++q) {
-    const ContactResult& r = pair_results_[q];
-    pair_forces_[q] = PairForce{r.normal_force_nN, r.sliding_force_nN, r.in_contact};
-  }
-  // events: rare, logged serially in pair order, then in particle order for the walls
-  for (std::ptrdiff_t q = 0; q < n_pairs; ++q) {
-    const ContactResult& r = pair_results_[q];
-    if (r.event != BondEvent::none || r.sign_switch || r.slip_switch) log_event(r, p_.id[pairs[q].i], p_.id[pairs[q].j]);
+  // events: rare, logged serially in pair order (only blocks that hold one), then in particle
+  // order for the walls
+  for (std::ptrdiff_t b = 0; b < n_blocks; ++b) {
+    if (!block_has_event[static_cast<std::size_t>(b)]) continue;
+    const std::ptrdiff_t q_end = std::min(n_pairs, (b + 1) * static_cast<std::ptrdiff_t>(sum_block));
+    for (std::ptrdiff_t q = b * static_cast<std::ptrdiff_t>(sum_block); q < q_end; ++q) {
+      const ContactResult& r = pair_results_[q];
+      if (r.event != BondEvent::none || r.sign_switch || r.slip_switch) log_event(r, p_.id[pairs[q].i], p_.id[pairs[q].j]);
+    }
   }
   for (std::ptrdiff_t k = 0; k < n; ++k)
     for (int w = 0; w < n_walls; ++w) {
