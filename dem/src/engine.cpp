@@ -128,14 +128,14 @@ Engine::Engine(Particles particles, Box box, std::shared_ptr<const ContactModel>
 void Engine::set_substrate(double height_nm, std::shared_ptr<const ContactModel> model) {
   require_not_started("set_substrate");
   substrate_ = PlaneWall{height_nm, true, 0.0, std::move(model), std::vector<ContactHistory>(p_.size()), {}, 0.0,
-                         std::vector<RadiusConstants>(p_.size())};
+                         std::vector<LawCache>(p_.size())};
   for (double R : p_.radius_nm) substrate_->range_nm.push_back(substrate_->model->interaction_range_nm(R));
   forces_valid_ = false;
 }
 void Engine::set_top_wall(double height_nm, double velocity_z, std::shared_ptr<const ContactModel> model) {
   require_not_started("set_top_wall");
   top_wall_ = PlaneWall{height_nm, false, velocity_z, std::move(model), std::vector<ContactHistory>(p_.size()), {}, 0.0,
-                         std::vector<RadiusConstants>(p_.size())};
+                         std::vector<LawCache>(p_.size())};
   for (double R : p_.radius_nm) top_wall_->range_nm.push_back(top_wall_->model->interaction_range_nm(R));
   forces_valid_ = false;
 }
@@ -150,7 +150,7 @@ void Engine::remove_top_wall() {
 void Engine::set_indenter(const Vec3& c, double radius_nm, const Vec3& v, std::shared_ptr<const ContactModel> model) {
   require_not_started("set_indenter");
   indenter_ = SphericalIndenter{c, radius_nm, v, std::move(model), std::vector<ContactHistory>(p_.size()), {}, Vec3::Zero(),
-                                std::vector<RadiusConstants>(p_.size())};
+                                std::vector<LawCache>(p_.size())};
   for (double R : p_.radius_nm) indenter_->range_nm.push_back(indenter_->model->interaction_range_nm(R * radius_nm / (R + radius_nm)));
   forces_valid_ = false;
 }
@@ -273,7 +273,7 @@ void Engine::restore_state(EngineState s) {
   }
   p_ = std::move(s.particles);
   pair_history_ = std::move(s.pair_history);
-  pair_constants_.assign(pair_history_.size(), RadiusConstants{});  // derived: recomputed on first use
+  pair_law_cache_.assign(pair_history_.size(), LawCache{});  // derived: recomputed on first use
   pair_forces_ = std::move(s.pair_forces);
   pair_results_.assign(pair_history_.size(), ContactResult{});
   energy_ = s.energy;
@@ -298,17 +298,17 @@ void Engine::rebuild_neighbors() {
   old_history.swap(pair_history_);
   neighbors_.build(p_, box_);
   const auto& pairs = neighbors_.pairs();
-  std::vector<RadiusConstants> old_constants;
-  old_constants.swap(pair_constants_);
+  std::vector<LawCache> old_cache;
+  old_cache.swap(pair_law_cache_);
   pair_history_.assign(pairs.size(), ContactHistory{});
-  pair_constants_.assign(pairs.size(), RadiusConstants{});
-  // carry histories (and the pair's R*-constants) over by pair key (indices are stable, both lists sorted)
+  pair_law_cache_.assign(pairs.size(), LawCache{});
+  // carry histories (and the law caches) over by pair key (indices are stable, both lists sorted)
   std::size_t a = 0;
   for (std::size_t b = 0; b < pairs.size() && a < old_pairs.size(); ++b) {
     while (a < old_pairs.size() && old_pairs[a] < pairs[b]) ++a;
     if (a < old_pairs.size() && old_pairs[a] == pairs[b]) {
       pair_history_[b] = old_history[a];
-      pair_constants_[b] = old_constants[a];
+      pair_law_cache_[b] = old_cache[a];
     }
   }
   // a pair dropped from the list is out of range: its stored friction energy is released
@@ -382,8 +382,8 @@ void Engine::compute_forces() {
           const ContactGeometry g = make_contact_geometry(d, p_.velocity[i], p_.velocity[j], p_.angular_velocity[i],
                                                           p_.angular_velocity[j], p_.radius_nm[i], p_.radius_nm[j],
                                                           p_.mass_ag[i], p_.mass_ag[j]);
-          RadiusConstants& k = pair_constants_[q];
-          if (k.radius_nm == 0.0) k = pair_model_->radius_constants(g.radius_nm);
+          LawCache& k = pair_law_cache_[q];
+          if (k.radius_nm == 0.0) k = pair_model_->law_cache(g.radius_nm);
           r = pair_model_->evaluate(g, k, h, dt);
         }
       } catch (...) {
@@ -409,8 +409,8 @@ void Engine::compute_forces() {
       const Vec3 d(0.0, 0.0, w.facing_up ? dz : -dz);
       const ContactGeometry g = make_contact_geometry(d, p_.velocity[k], Vec3(0.0, 0.0, w.velocity_z),
                                                       p_.angular_velocity[k], Vec3::Zero(), R, inf, p_.mass_ag[k], inf);
-      RadiusConstants& c = w.constants[k];
-      if (c.radius_nm == 0.0) c = w.model->radius_constants(g.radius_nm);
+      LawCache& c = w.law_cache[k];
+      if (c.radius_nm == 0.0) c = w.model->law_cache(g.radius_nm);
       out = w.model->evaluate(g, c, h, dt);
     }
   };
@@ -428,8 +428,8 @@ void Engine::compute_forces() {
       if (gap < indenter_->range_nm[k] || h.has_state()) {
         const ContactGeometry g = make_contact_geometry(d, p_.velocity[k], indenter_->velocity, p_.angular_velocity[k],
                                                         Vec3::Zero(), R, indenter_->radius_nm, p_.mass_ag[k], inf);
-        RadiusConstants& c = indenter_->constants[k];
-        if (c.radius_nm == 0.0) c = indenter_->model->radius_constants(g.radius_nm);
+        LawCache& c = indenter_->law_cache[k];
+        if (c.radius_nm == 0.0) c = indenter_->model->law_cache(g.radius_nm);
         slot[2] = indenter_->model->evaluate(g, c, h, dt);
       }
     }

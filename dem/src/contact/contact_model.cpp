@@ -11,7 +11,7 @@ ContactModel::ContactModel(const ContactModelSpec& spec)
       rolling_(make_rolling_law(spec.rolling)),
       twisting_(make_twisting_law(spec.twisting)) {}
 
-ContactResult ContactModel::evaluate(const ContactGeometry& g, const RadiusConstants& k, ContactHistory& h,
+ContactResult ContactModel::evaluate(const ContactGeometry& g, LawCache& k, ContactHistory& h,
                                      double dt) const {
   ContactResult r;
   const NormalResponse n = normal_->evaluate(k, g.approach_nm, h.bonded);

@@ -25,8 +25,8 @@ class TabulatedNormal final : public NormalLaw {
  public:
   TabulatedNormal(std::shared_ptr<const table::TableInterpolator> t, const std::string& pair)
       : table_(std::move(t)), pair_(&table_->pair(pair)) {}
-  RadiusConstants constants(double R) const override { return {R, pair_->context(R)}; }
-  NormalResponse evaluate(const RadiusConstants& k, double delta, bool& bonded) const override {
+  LawCache cache(double R) const override { return {R, pair_->context(R), {}}; }
+  NormalResponse evaluate(LawCache& k, double delta, bool& bonded) const override {
     NormalResponse r;
     const auto& c = k.table;
     if (bonded && delta < c.pull_off_approach_nm) {
@@ -39,7 +39,7 @@ class TabulatedNormal final : public NormalLaw {
       r.hysteresis_loss_aJ = c.jump_in_loss_aJ;
     }
     if (delta < c.cutoff_approach_nm && !bonded) return r;  // beyond the interaction range
-    const auto t = pair_->evaluate(c, delta, bonded ? table::Branch::retraction : table::Branch::loading);
+    const auto t = pair_->evaluate(c, delta, bonded ? table::Branch::retraction : table::Branch::loading, k.hint);
     r.force_nN = t.force_nN;
     r.stiffness_nN_per_nm = t.stiffness_nN_per_nm;
     r.stored_energy_aJ = t.energy_aJ;
@@ -65,7 +65,7 @@ class TabulatedNormal final : public NormalLaw {
 class HertzNormal final : public NormalLaw {
  public:
   explicit HertzNormal(double E) : E_(E) {}
-  NormalResponse evaluate(const RadiusConstants& k, double delta, bool& bonded) const override {
+  NormalResponse evaluate(LawCache& k, double delta, bool& bonded) const override {
     const double R = k.radius_nm;
     NormalResponse r;
     bonded = delta > 0.0;
@@ -90,7 +90,7 @@ class HertzNormal final : public NormalLaw {
 class DMTNormal final : public NormalLaw {
  public:
   DMTNormal(double E, double w) : E_(E), w_(w) {}
-  NormalResponse evaluate(const RadiusConstants& k, double delta, bool& bonded) const override {
+  NormalResponse evaluate(LawCache& k, double delta, bool& bonded) const override {
     const double R = k.radius_nm;
     NormalResponse r;
     const bool touching = delta > 0.0;  // LAMMPS: r < Ri + Rj
@@ -127,7 +127,7 @@ class JKRNormal final : public NormalLaw {
     const double gamma = 0.5 * w_;
     return std::cbrt(3.0 * pi * pi / 16.0) * std::cbrt(R * gamma * gamma / (E_ * E_));
   }
-  NormalResponse evaluate(const RadiusConstants& k, double delta, bool& bonded) const override {
+  NormalResponse evaluate(LawCache& k, double delta, bool& bonded) const override {
     const double R = k.radius_nm;
     NormalResponse r;
     const ct::AdhesivePair p{R, E_, w_};

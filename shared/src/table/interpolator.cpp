@@ -30,6 +30,7 @@ std::size_t IntervalLocator::locate(double x) const {
   const std::size_t last_bucket = bucket_.size() - 1;
   std::size_t k = u >= static_cast<double>(last_bucket) ? last_bucket : static_cast<std::size_t>(u);
   std::size_t i = bucket_[k];
+  while (i > 0 && axis_[i] > x) --i;  // a bucket start rounded above x
   while (i + 2 < n_ && axis_[i + 1] <= x) ++i;
   return i;
 }
@@ -82,8 +83,13 @@ HermiteSegment::HermiteSegment(std::vector<double> x, std::vector<double> y, std
   locator_ = IntervalLocator(x_);
 }
 
-void HermiteSegment::evaluate(double x, double& y, double& dy, double& e, double& a) const {
-  const std::size_t i = locator_.locate(x);
+void HermiteSegment::evaluate(double x, std::uint32_t& hint, double& y, double& dy, double& e, double& a) const {
+  // the hinted interval if it holds x (then locate() would return it too), else the locator
+  std::size_t i = hint;
+  if (!(i + 1 < node_.size() && node_[i].x <= x && x < node_[i + 1].x)) {
+    i = locator_.locate(x);
+    hint = static_cast<std::uint32_t>(i);
+  }
   const Node& p = node_[i];
   const Node& q = node_[i + 1];
   // cubic Hermite basis on [x_i, x_i+1], shared by force, energy and contact radius
@@ -214,22 +220,23 @@ double PairInterpolator::blend(const RadiusContext& b, double Radius::*field, do
   return v * (scale ? b.s.*scale : b.s.energy_aJ());
 }
 
-void PairInterpolator::evaluate_radius(const Radius& r, Branch b, double x, bool after_jump, double& y, double& dy,
-                                       double& e, double& a) const {
+void PairInterpolator::evaluate_radius(const Radius& r, Branch b, double x, bool after_jump, std::uint32_t& hint,
+                                       double& y, double& dy, double& e, double& a) const {
   if (x < r.x_min) {  // beyond the cutoff: no interaction
     y = dy = e = a = 0.0;
     return;
   }
   const BranchPieces& p = b == Branch::loading ? r.loading : r.retraction;
   const HermiteSegment& seg = (after_jump || p.before.empty()) ? p.after : p.before;
-  seg.evaluate(x, y, dy, e, a);
+  seg.evaluate(x, hint, y, dy, e, a);
 }
 
 NormalResponse PairInterpolator::evaluate(double radius_nm, double approach_nm, Branch branch) const {
   return evaluate(context(radius_nm), approach_nm, branch);
 }
 
-NormalResponse PairInterpolator::evaluate(const RadiusContext& br, double approach_nm, Branch branch) const {
+NormalResponse PairInterpolator::evaluate(const RadiusContext& br, double approach_nm, Branch branch,
+                                          LookupHint& hint) const {
   if (!(approach_nm <= br.max_approach_nm)) {
     std::ostringstream m;
     m << "approach " << approach_nm << " nm beyond the tabulated compression " << br.max_approach_nm
@@ -243,11 +250,11 @@ NormalResponse PairInterpolator::evaluate(const RadiusContext& br, double approa
   NormalResponse out;
   double y = 0, dy = 0, e = 0, a = 0;
   if (w0 > 0.0) {
-    evaluate_radius(curves_[br.i], branch, x, after_jump, y, dy, e, a);
+    evaluate_radius(curves_[br.i], branch, x, after_jump, hint.interval[0], y, dy, e, a);
     out.force_nN += w0 * y; out.stiffness_nN_per_nm += w0 * dy; out.energy_aJ += w0 * e; out.contact_radius_nm += w0 * a;
   }
   if (w1 > 0.0) {
-    evaluate_radius(curves_[br.i + 1], branch, x, after_jump, y, dy, e, a);
+    evaluate_radius(curves_[br.i + 1], branch, x, after_jump, hint.interval[1], y, dy, e, a);
     out.force_nN += w1 * y; out.stiffness_nN_per_nm += w1 * dy; out.energy_aJ += w1 * e; out.contact_radius_nm += w1 * a;
   }
   out.force_nN *= br.s.force_nN;

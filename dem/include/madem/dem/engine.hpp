@@ -161,7 +161,7 @@ class Engine {
   EngineSettings settings_;
   NeighborList neighbors_;
   std::vector<ContactHistory> pair_history_;  // aligned with neighbors_.pairs()
-  std::vector<RadiusConstants> pair_constants_;  // aligned with pairs: the law's R*-constants, filled on first use
+  std::vector<LawCache> pair_law_cache_;  // aligned with pairs: R*-constants and lookup hints, filled on first use
   std::vector<ContactResult> pair_results_;
   std::vector<PairForce> pair_forces_;
   std::optional<PlaneWall> substrate_, top_wall_;

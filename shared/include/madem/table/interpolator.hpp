@@ -12,6 +12,7 @@
 // Cost: O(1) per call (bucketed interval lookup), no allocation, const and thread-safe.
 // Out of range: R* outside the tabulated radii or δ beyond the tabulated compression throws
 // OutOfTableRange. Below the separated end (the cutoff) the force is zero by definition.
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <unordered_map>
@@ -44,6 +45,13 @@ class IntervalLocator {
   std::vector<unsigned> bucket_;
 };
 
+/// The intervals a contact's last lookup landed in (one per bracketing radius). A contact's δ
+/// moves little per step, so the next lookup checks these first; a wrong hint costs one
+/// comparison and falls back to the locator. The result never depends on the hint.
+struct LookupHint {
+  std::uint32_t interval[2] = {0, 0};
+};
+
 /// One smooth piece of a branch at one radius, in normalised variables.
 class HermiteSegment {
  public:
@@ -58,7 +66,12 @@ class HermiteSegment {
   double x_back() const { return x_.back(); }
   /// Evaluates at x; outside [x_front, x_back] the end cubic is continued (used only next
   /// to a jump, where neighbouring radii disagree slightly on its position).
-  void evaluate(double x, double& y, double& dy, double& e, double& a) const;
+  void evaluate(double x, double& y, double& dy, double& e, double& a) const {
+    std::uint32_t hint = 0;
+    evaluate(x, hint, y, dy, e, a);
+  }
+  /// The same, trying interval `hint` first and leaving the interval used in it.
+  void evaluate(double x, std::uint32_t& hint, double& y, double& dy, double& e, double& a) const;
 
  private:
   // Node i interleaves everything the cubic on [x_i, x_i+1] reads: two nodes = 96 contiguous
@@ -88,7 +101,12 @@ class PairInterpolator {
     double zero_load_contact_radius_nm = 0.0;
   };
   RadiusContext context(double radius_nm) const;
-  NormalResponse evaluate(const RadiusContext& c, double approach_nm, Branch branch) const;
+  NormalResponse evaluate(const RadiusContext& c, double approach_nm, Branch branch) const {
+    LookupHint hint;
+    return evaluate(c, approach_nm, branch, hint);
+  }
+  /// The same with a contact's lookup hint (updated; see LookupHint).
+  NormalResponse evaluate(const RadiusContext& c, double approach_nm, Branch branch, LookupHint& hint) const;
 
   PairInterpolator(const PairTable& pair, std::string origin);
   PairInterpolator(const PairInterpolator&) = delete;
@@ -133,8 +151,8 @@ class PairInterpolator {
     double a_zero_load = 0.0;                  // normalised contact radius at F = 0
   };
   double blend(const RadiusContext& b, double Radius::*field, double Scales::*scale) const;
-  void evaluate_radius(const Radius& r, Branch b, double x, bool after_jump, double& y, double& dy, double& e,
-                       double& a) const;
+  void evaluate_radius(const Radius& r, Branch b, double x, bool after_jump, std::uint32_t& hint, double& y,
+                       double& dy, double& e, double& a) const;
   [[noreturn]] void out_of_range(const std::string& what) const;
 
   std::string name_, origin_;

@@ -20,7 +20,7 @@ struct PlaneWall {
   std::vector<ContactHistory> history;  // per particle
   std::vector<double> range_nm;         // per particle: interaction range of the model at R*
   double force_on_wall_z_nN = 0.0;      // reaction
-  std::vector<RadiusConstants> constants;  // per particle: the model's R*-constants, filled on first use
+  std::vector<LawCache> law_cache;  // per particle: the model's LawCache, filled on first use
 };
 using Substrate = PlaneWall;
 
@@ -32,7 +32,7 @@ struct SphericalIndenter {
   std::vector<ContactHistory> history;  // per particle
   std::vector<double> range_nm;         // per particle: interaction range of the model at R*
   Vec3 force_on_indenter_nN = Vec3::Zero();  // reaction: minus the sum of forces on particles
-  std::vector<RadiusConstants> constants;    // per particle: the model's R*-constants, filled on first use
+  std::vector<LawCache> law_cache;    // per particle: the model's LawCache, filled on first use
 };
 
 }  // namespace madem::dem

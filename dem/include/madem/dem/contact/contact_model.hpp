@@ -39,12 +39,13 @@ struct ContactResult {
 class ContactModel {
  public:
   explicit ContactModel(const ContactModelSpec& spec);
-  /// `k` = radius_constants(g.radius_nm), kept per contact by the engine (R* is fixed).
-  ContactResult evaluate(const ContactGeometry& g, const RadiusConstants& k, ContactHistory& h, double dt_ns) const;
+  /// `k` = law_cache(g.radius_nm), kept per contact by the engine (R* is fixed).
+  ContactResult evaluate(const ContactGeometry& g, LawCache& k, ContactHistory& h, double dt_ns) const;
   ContactResult evaluate(const ContactGeometry& g, ContactHistory& h, double dt_ns) const {
-    return evaluate(g, radius_constants(g.radius_nm), h, dt_ns);
+    LawCache k = law_cache(g.radius_nm);
+    return evaluate(g, k, h, dt_ns);
   }
-  RadiusConstants radius_constants(double radius_nm) const { return normal_->constants(radius_nm); }
+  LawCache law_cache(double radius_nm) const { return normal_->cache(radius_nm); }
   const NormalLaw& normal_law() const { return *normal_; }
   const ContactModelSpec& spec() const { return spec_; }
   /// Largest centre-gap beyond Ri + Rj (or R for walls) at which this model can act.

@@ -24,22 +24,26 @@ struct NormalResponse {
   BondEvent event = BondEvent::none;
 };
 
-/// What a law derives from R* alone. A pair's R* never changes, so the engine computes this
-/// once per pair (and wall contact) and passes it back every step; analytic laws use only R*,
-/// the tabulated law its table context (radius bracket, scales, jump points, losses).
-struct RadiusConstants {
+/// What a law keeps per contact besides its physics state (ContactHistory): what it derives
+/// from R* alone (a pair's R* never changes) and lookup hints. The engine holds one per pair
+/// and wall contact and passes it back every step; results never depend on it beyond R*.
+/// Analytic laws use only R*, the tabulated law its table context and interval hints.
+struct LawCache {
   double radius_nm = 0.0;  // 0: not yet computed
   table::PairInterpolator::RadiusContext table{};
+  table::LookupHint hint{};
 };
 
 class NormalLaw {
  public:
   virtual ~NormalLaw() = default;
-  virtual RadiusConstants constants(double radius_nm) const { return {radius_nm, {}}; }
-  /// `bonded` is the contact's history flag, updated by the law; `k` = constants(R*).
-  virtual NormalResponse evaluate(const RadiusConstants& k, double approach_nm, bool& bonded) const = 0;
+  virtual LawCache cache(double radius_nm) const { return {radius_nm, {}, {}}; }
+  /// `bonded` is the contact's history flag, updated by the law; `k` = cache(R*) (its hints
+  /// are updated).
+  virtual NormalResponse evaluate(LawCache& k, double approach_nm, bool& bonded) const = 0;
   NormalResponse evaluate(double radius_nm, double approach_nm, bool& bonded) const {
-    return evaluate(constants(radius_nm), approach_nm, bonded);
+    LawCache k = cache(radius_nm);
+    return evaluate(k, approach_nm, bonded);
   }
   /// Largest separation (−δ) at which the law can still act at this R* (neighbour cutoff).
   virtual double interaction_range_nm(double radius_nm) const = 0;
