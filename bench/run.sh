@@ -4,6 +4,8 @@
 #                         4000-particle packing, 1 and 2 threads / MPI ranks, alternating runs (3 rounds)
 #   bench/run.sh scaling  cost per particle-step at 4k, 16k, 64k, 256k particles (tiled packing), 1 and 2 threads
 #   bench/run.sh lookup   ns per contact-table interpolation
+#   bench/run.sh instructions  instructions per particle-step (valgrind), ours vs LAMMPS, 1 thread: a
+#                         machine-independent figure where wall times are noisy (no memory stalls in it)
 #   bench/run.sh fe       fe_contact: one radius, and one table family on 1 and 2 MPI ranks
 # Environment: STEPS (default 2000), ROUNDS (3), BENCH_BUILD (build-bench).
 set -euo pipefail
@@ -117,6 +119,24 @@ case "$what" in
   lookup)
     "$bdir/bench/madem-bench" lookup tabulated.yaml
     ;;
+  instructions)  # Ir of a 40-step run minus a 10-step run: setup cancels, 30 steps remain
+    command -v valgrind > /dev/null || { echo "valgrind: not installed (apt-get install valgrind)" >&2; exit 1; }
+    "$bdir/dem/madem-dem" export jkr.yaml > /dev/null
+    ir() { OMP_NUM_THREADS=1 valgrind --tool=cachegrind --cache-sim=no --cachegrind-out-file=/dev/null "$@" 2>&1 |
+             sed -n 's/.*I *refs: *//p' | tr -d ,; }
+    n=$(awk '/atoms/ {print $1; exit}' packing.data)
+    echo "| code | instructions per particle-step | ratio to LAMMPS |"
+    echo "|---|---|---|"
+    lammps_input
+    for s in 10 40; do { grep -v '^run ' in.bench; echo "run $s"; } > in.ir$s; done
+    l=$(( $(ir lmp -in in.ir40 -log none -screen none) - $(ir lmp -in in.ir10 -log none -screen none) ))
+    for c in jkr tabulated; do
+      o=$(( $(ir "$bdir/bench/madem-bench" dem $c.yaml --steps 40 --warmup 0 --threads 1) -
+            $(ir "$bdir/bench/madem-bench" dem $c.yaml --steps 10 --warmup 0 --threads 1) ))
+      awk -v c=$c -v o=$o -v l=$l -v n=$n 'BEGIN { printf "| madem %s | %.0f | %.2f |\n", c, o / 30 / n, o / l }'
+    done
+    awk -v l=$l -v n=$n 'BEGIN { printf "| LAMMPS pair granular | %.0f | 1 |\n", l / 30 / n }'
+    ;;
   fe)
     spec="$repo/tables/silica_fe_w7.yaml"
     for np in 1 2; do
@@ -126,5 +146,5 @@ case "$what" in
       awk -v a=$start -v b=$end -v np=$np 'BEGIN { printf "fe_contact: table family %s on %d rank(s): %.0f s\n", "silica_fe_w7", np, b - a }'
     done
     ;;
-  *) echo "usage: bench/run.sh dem|scaling|lookup|fe" >&2; exit 2 ;;
+  *) echo "usage: bench/run.sh dem|scaling|lookup|instructions|fe" >&2; exit 2 ;;
 esac
