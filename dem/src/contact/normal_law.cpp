@@ -25,7 +25,7 @@ class TabulatedNormal final : public NormalLaw {
  public:
   TabulatedNormal(std::shared_ptr<const table::TableInterpolator> t, const std::string& pair)
       : table_(std::move(t)), pair_(&table_->pair(pair)) {}
-  LawCache cache(double R) const override { return {R, pair_->context(R), {}}; }
+  LawCache cache(double R) const override { return {R, pair_->context(R), {}, {}}; }
   NormalResponse evaluate(LawCache& k, double delta, bool& bonded) const override {
     NormalResponse r;
     const auto& c = k.table;
@@ -127,19 +127,31 @@ class JKRNormal final : public NormalLaw {
     const double gamma = 0.5 * w_;
     return std::cbrt(3.0 * pi * pi / 16.0) * std::cbrt(R * gamma * gamma / (E_ * E_));
   }
+  // per-R* constants (LawCache::analytic): what the branch tests and friction inputs need
+  enum Slot { pull_off_distance_nm, pull_off_loss_aJ, jump_in_loss_aJ, pull_off_force_nN, zero_load_radius_nm };
+  LawCache cache(double R) const override {
+    LawCache k{R, {}, {}, {}};
+    const ct::AdhesivePair p{R, E_, w_};
+    k.analytic[pull_off_distance_nm] = pull_off_distance(R);
+    const double a_off = ct::jkr::contact_radius_from_approach_nm(p, -k.analytic[pull_off_distance_nm]);
+    k.analytic[pull_off_loss_aJ] = ct::jkr::energy_from_contact_radius_aJ(p, a_off);  // Π_contact − Π_free(0)
+    k.analytic[jump_in_loss_aJ] = -ct::jkr::energy_from_contact_radius_aJ(p, ct::jkr::jump_in_contact_radius_nm(p));
+    k.analytic[pull_off_force_nN] = -ct::jkr::pull_off_force_load_control_nN(p);
+    k.analytic[zero_load_radius_nm] = ct::jkr::zero_load_contact_radius_nm(p);
+    return k;
+  }
   NormalResponse evaluate(LawCache& k, double delta, bool& bonded) const override {
     const double R = k.radius_nm;
     NormalResponse r;
     const ct::AdhesivePair p{R, E_, w_};
-    if (bonded && delta <= -pull_off_distance(R)) {
+    if (bonded && delta <= -k.analytic[pull_off_distance_nm]) {
       bonded = false;
       r.event = BondEvent::broken;
-      const double a = ct::jkr::contact_radius_from_approach_nm(p, -pull_off_distance(R));
-      r.hysteresis_loss_aJ = ct::jkr::energy_from_contact_radius_aJ(p, a);  // Π_contact − Π_free(0)
+      r.hysteresis_loss_aJ = k.analytic[pull_off_loss_aJ];
     } else if (!bonded && delta > 0.0) {  // LAMMPS: r < Ri + Rj
       bonded = true;
       r.event = BondEvent::formed;
-      r.hysteresis_loss_aJ = -ct::jkr::energy_from_contact_radius_aJ(p, ct::jkr::jump_in_contact_radius_nm(p));
+      r.hysteresis_loss_aJ = k.analytic[jump_in_loss_aJ];
     }
     if (!bonded) return r;
     const double a = ct::jkr::contact_radius_from_approach_nm(p, delta);
@@ -147,8 +159,8 @@ class JKRNormal final : public NormalLaw {
     r.stiffness_nN_per_nm = ct::jkr::dforce_dcontact_radius(p, a) / ct::jkr::dapproach_dcontact_radius(p, a);
     r.stored_energy_aJ = ct::jkr::energy_from_contact_radius_aJ(p, a);
     r.contact_radius_nm = a;
-    r.pull_off_force_nN = -ct::jkr::pull_off_force_load_control_nN(p);
-    r.zero_load_contact_radius_nm = ct::jkr::zero_load_contact_radius_nm(p);
+    r.pull_off_force_nN = k.analytic[pull_off_force_nN];
+    r.zero_load_contact_radius_nm = k.analytic[zero_load_radius_nm];
     r.in_contact = true;
     return r;
   }

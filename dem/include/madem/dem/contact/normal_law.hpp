@@ -2,6 +2,7 @@
 // Normal contact laws (one class each) and their registry. A law maps (R*, δ, bond state) to
 // the elastic normal force and the quantities the friction models and the energy budget need.
 // The bond state is the adhesive hysteresis: a law decides when a contact forms and breaks.
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -32,12 +33,13 @@ struct LawCache {
   double radius_nm = 0.0;  // 0: not yet computed
   table::PairInterpolator::RadiusContext table{};
   table::LookupHint hint{};
+  std::array<double, 5> analytic{};  // an analytic law's own per-R* constants (its slots, its comment)
 };
 
 class NormalLaw {
  public:
   virtual ~NormalLaw() = default;
-  virtual LawCache cache(double radius_nm) const { return {radius_nm, {}, {}}; }
+  virtual LawCache cache(double radius_nm) const { return {radius_nm, {}, {}, {}}; }
   /// `bonded` is the contact's history flag, updated by the law; `k` = cache(R*) (its hints
   /// are updated).
   virtual NormalResponse evaluate(LawCache& k, double approach_nm, bool& bonded) const = 0;
