@@ -329,8 +329,9 @@ def report(cfg, out):
       f"Sum of the steps' wall times (Snakemake benchmarks; {cfg.get('threads_per_run', 2)} thread(s) per step, "
       f"steps side by side on the machine's cores): {seconds / 60:.1f} min.\n")
     p("| quantity | this campaign | paper |\n|---|---|---|")
-    p(f"| maximum depth at {cfg['indent']['max_load_nN']:g} nN | {c1['max_depth'][0]:.2f} nm | "
-      f"{paper['depth_at_800nN_nm']} nm (800 nN, 0.1 m/s) |")
+    at_paper_speed = [f"; {d:.2f} nm at {v:g} m/s" for v, d in vel if v == 0.1]
+    p(f"| maximum depth at {cfg['indent']['max_load_nN']:g} nN | {c1['max_depth'][0]:.2f} nm at "
+      f"{cfg['indent']['velocity_m_per_s']:g} m/s{''.join(at_paper_speed)} | {paper['depth_at_800nN_nm']} nm (800 nN, 0.1 m/s) |")
     p(f"| depth range over {len(loc)} locations | {min(loc):.2f}–{max(loc):.2f} nm | {paper['location_depths_nm'][0]}–"
       f"{paper['location_depths_nm'][1]} nm (experiment {paper['experiment_depths_nm'][0]}–{paper['experiment_depths_nm'][1]} nm) |")
     p(f"| residual depths of {len(rep['residual_depth'])} repeated indents | "
@@ -367,10 +368,14 @@ def provenance_by_commit(out):
                           ("indent", "indents/*/location_*/indent.h5")):
         for path in sorted(out.glob(pattern)):
             with h5py.File(path, "r") as f:
-                commit, created = (f.attrs[k] for k in ("git_commit", "created_utc"))
-            as_str = (lambda v: v.decode() if isinstance(v, bytes) else str(v))
-            found.setdefault(as_str(commit), []).append((kind, as_str(created)))
+                commit, created = (text(f.attrs[k]) for k in ("git_commit", "created_utc"))
+            found.setdefault(commit, []).append((kind, created))
     return found
+
+
+def text(attribute):
+    """An HDF5 string attribute as str (h5py gives bytes or str)."""
+    return attribute.decode() if isinstance(attribute, bytes) else str(attribute)
 
 
 def main():
