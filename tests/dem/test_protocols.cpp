@@ -25,7 +25,8 @@ const fs::path fixtures = fs::path(MADEM_TEST_FIXTURES) / "dem";
 
 // Writes a run file into a fresh temporary directory from the small fixture, with the
 // protocol section replaced.
-fs::path make_run(const std::string& name, const std::string& protocol_section) {
+fs::path make_run(const std::string& name, const std::string& protocol_section,
+                  const std::string& table = "tables/silica_md_w7.h5") {
   const fs::path dir = fs::temp_directory_path() / ("madem_protocol_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -34,7 +35,7 @@ fs::path make_run(const std::string& name, const std::string& protocol_section) 
   std::string line;
   while (std::getline(in, line)) {
     if (line.rfind("prepare:", 0) == 0) break;
-    if (line.rfind("table:", 0) == 0) line = "table: " + (fs::path(MADEM_SOURCE_DIR) / "tables/silica_md_w7.h5").string();
+    if (line.rfind("table:", 0) == 0) line = "table: " + (fs::path(MADEM_SOURCE_DIR) / table).string();
     text << line << '\n';
   }
   text << protocol_section;
@@ -179,6 +180,35 @@ TEST(Protocols, IndentSeveralLocationsWithSnapshots) {
     EXPECT_TRUE(fs::exists(out / loc / "indent.h5"));
   }
   EXPECT_FALSE(fs::exists(out / "checkpoint.h5"));
+}
+
+// Adhesion can hold particles on the withdrawn indenter indefinitely (a picked-up particle
+// never lets go; with the FE table's van der Waals tail the load is non-zero up to ~7 nm of
+// separation): the cycle then ends max_withdrawal_nm above first contact, and the summary says
+// so. Without a limit (0) the same indent runs until the indenter is free.
+TEST(Protocols, IndentWithdrawalEndsAtItsLimit) {
+  auto run_with_limit = [](const std::string& name, const std::string& limit) {
+    const fs::path run = make_run(name, "indent:\n  packing: " + small_packing().string() +
+                                            "\n  velocity_m_per_s: 2.0\n  max_load_nN: 150\n  radius_nm: 12\n"
+                                            "  x_nm: 25\n  y_nm: 25\n  max_withdrawal_nm: " + limit +
+                                            "\n  output_every_steps: 50\n  output_dir: out\n",
+                                  "tables/silica_fe_w7.h5");
+    EXPECT_EQ(run_indent(load_run_config(run.string(), "indent"), ProtocolOptions{false}), 0);
+    std::ifstream in(run.parent_path() / "out" / "summary.txt");
+    std::string line, cycle;
+    while (std::getline(in, line))
+      if (line.rfind("cycle 1:", 0) == 0) cycle = line;
+    const auto at = cycle.find("at depth ");
+    EXPECT_NE(at, std::string::npos) << cycle;
+    return std::make_pair(cycle, at == std::string::npos ? 0.0 : std::stod(cycle.substr(at + 9)));
+  };
+  const auto [free_line, release] = run_with_limit("indent_free", "0");
+  EXPECT_NE(free_line.find("released at depth"), std::string::npos) << free_line;
+  ASSERT_LT(release, -1.0) << "the fixture must interact beyond the limit tried below";
+  const auto [held_line, stopped] = run_with_limit("indent_limit", "1.0");
+  EXPECT_NE(held_line.find("withdrawal stopped at its limit"), std::string::npos) << held_line;
+  EXPECT_LE(stopped, -1.0);
+  EXPECT_GT(stopped, -1.0 - 2.0 * 1e-3 * 2.0) << "within one step at 2 m/s of the limit";
 }
 
 // Diameter distributions of `prepare`: sample mean and standard deviation of 20000 draws

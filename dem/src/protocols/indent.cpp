@@ -78,6 +78,7 @@ Settings read_settings(const YAML::Node& c) {
   s.start_gap_nm = config::real(c, "start_gap_nm");
   s.max_load_nN = config::real(c, "max_load_nN");
   s.max_depth_nm = config::real(c, "max_depth_nm");
+  s.max_withdrawal_nm = config::real(c, "max_withdrawal_nm");
   s.hold_ns = config::real(c, "hold_ns");
   s.max_time_ns = config::real(c, "max_time_ns");
   s.cycles = config::integer(c, "cycles");

@@ -23,11 +23,12 @@ const char* reason_name(SnapshotReason r) {
   return names[static_cast<int>(r)];
 }
 
-bool indenter_in_contact(const Engine& e) {
-  for (const auto& h : e.indenter()->history)
-    if (h.bonded) return true;
-  return false;
+std::int64_t particles_on_indenter(const Engine& e) {
+  std::int64_t n = 0;
+  for (const auto& h : e.indenter()->history) n += h.bonded ? 1 : 0;
+  return n;
 }
+bool indenter_in_contact(const Engine& e) { return particles_on_indenter(e) > 0; }
 
 template <class Row, class T>
 std::vector<T> column(const std::vector<Row>& rows, T (*get)(const Row&)) {
@@ -86,6 +87,10 @@ void write_cycles(const h5::Group& g, const std::vector<CycleResult>& rows) {
   g.write_dataset("max_load", column<CycleResult, double>(rows, [](const CycleResult& r) { return r.max_load_nN; }), "nN");
   g.write_dataset("residual_depth", column<CycleResult, double>(rows, [](const CycleResult& r) { return r.residual_depth_nm; }), "nm");
   g.write_dataset("release_depth", column<CycleResult, double>(rows, [](const CycleResult& r) { return r.release_depth_nm; }), "nm");
+  g.write_int_dataset("free_at_end",
+                      column<CycleResult, std::int64_t>(rows, [](const CycleResult& r) { return std::int64_t(r.free_at_end); }), "1");
+  g.write_int_dataset("adhering_particles",
+                      column<CycleResult, std::int64_t>(rows, [](const CycleResult& r) { return r.adhering_particles; }), "1");
 }
 
 }  // namespace
@@ -205,7 +210,8 @@ SpotState read_spot_state(const h5::Group& g) {
   const auto md = cy.read_dataset("max_depth", "nm");
   const auto ml = read_reals(cy, "max_load", "nN", md.size()), rd = read_reals(cy, "residual_depth", "nm", md.size()),
              rel = read_reals(cy, "release_depth", "nm", md.size());
-  for (std::size_t k = 0; k < md.size(); ++k) s.cycles.push_back({md[k], ml[k], rd[k], rel[k]});
+  const auto fr = read_ints(cy, "free_at_end", md.size()), adh = read_ints(cy, "adhering_particles", md.size());
+  for (std::size_t k = 0; k < md.size(); ++k) s.cycles.push_back({md[k], ml[k], rd[k], rel[k], fr[k] != 0, adh[k]});
   return s;
 }
 
@@ -275,7 +281,11 @@ bool IndentSpot::advance() {
   }
   if (st.phase == Phase::unloading && before == Phase::unloading && std::isnan(st.zero_load_depth_nm) && load <= 0.0)
     st.zero_load_depth_nm = depth;
-  const bool done = st.phase == Phase::unloading && !touching && load == 0.0;
+  // A cycle ends when the indenter is free, or max_withdrawal above first contact with particles
+  // still adhering to it (picked up: adhesion can hold a particle, or a chain, indefinitely).
+  const bool free = !touching && load == 0.0;
+  const bool withdrawn_far = s_.max_withdrawal_nm > 0.0 && depth <= -s_.max_withdrawal_nm;
+  const bool done = st.phase == Phase::unloading && (free || withdrawn_far);
 
   for (const auto& ev : e_.take_events()) st.events.push_back({st.cycle, depth, ev});
   if (st.step_in_cycle % s_.output_every_steps == 0 || done || st.phase != before) {  // turning points always recorded
@@ -297,7 +307,8 @@ bool IndentSpot::advance() {
   if (done) {
     if (s_.snapshot_turning_points) snapshot(SnapshotReason::withdrawn, depth, depth, load);
     st.cycles.push_back({st.cycle_max_depth_nm, st.cycle_max_load_nN,
-                         std::isnan(st.zero_load_depth_nm) ? depth : st.zero_load_depth_nm, depth});
+                         std::isnan(st.zero_load_depth_nm) ? depth : st.zero_load_depth_nm, depth, free,
+                         particles_on_indenter(e_)});
     if (st.cycle >= s_.cycles) {
       st.finished = true;
       return true;
@@ -381,8 +392,13 @@ void IndentSpot::write_outputs(const Provenance& prov) const {
      << "\nvelocity_m_per_s: " << s_.velocity_m_per_s << "\nmax_load_nN: " << s_.max_load_nN << "\n";
   for (std::size_t k = 0; k < st.cycles.size(); ++k)
     sm << "cycle " << k + 1 << ": max depth " << st.cycles[k].max_depth_nm << " nm, max load " << st.cycles[k].max_load_nN
-       << " nN, residual depth " << st.cycles[k].residual_depth_nm << " nm (load back to zero), released at depth "
-       << st.cycles[k].release_depth_nm << " nm\n";
+       << " nN, residual depth " << st.cycles[k].residual_depth_nm << " nm (load back to zero), "
+       << (st.cycles[k].free_at_end ? "released at depth " : "withdrawal stopped at its limit at depth ")
+       << st.cycles[k].release_depth_nm << " nm"
+       << (st.cycles[k].free_at_end ? std::string()
+                                    : " with " + std::to_string(st.cycles[k].adhering_particles) +
+                                          " particle(s) still bonded to the indenter (picked up) and the rest in van der Waals range")
+       << "\n";
   const EnergyBudget& b = e_.energy();
   sm << "energy [aJ]: input " << b.input() << ", dissipated " << b.dissipated() << " (sliding " << b.sliding_dissipated
      << ", rolling " << b.rolling_dissipated << ", twisting " << b.twisting_dissipated << ", hysteresis "

@@ -26,6 +26,7 @@ const char* phase_name(Phase p);
 struct Settings {
   double radius_nm = 8.0, velocity_m_per_s = 0.1, start_gap_nm = 1.0;
   double max_load_nN = 800.0, max_depth_nm = 0.0, hold_ns = 0.0, max_time_ns = 1e5;
+  double max_withdrawal_nm = 30.0;  // withdrawal ends this far above first contact (0: only when free)
   long cycles = 1;
   std::int64_t output_every_steps = 100;
   std::int64_t checkpoint_every_steps = 0;
@@ -59,6 +60,8 @@ struct SnapshotRow {
 };
 struct CycleResult {
   double max_depth_nm, max_load_nN, residual_depth_nm, release_depth_nm;
+  bool free_at_end;                 // the indenter came free (else the withdrawal limit ended the cycle)
+  std::int64_t adhering_particles;  // still bonded to the indenter when the withdrawal ended (picked up)
 };
 
 /// Everything of a location's run besides the engine (checkpointed with it).

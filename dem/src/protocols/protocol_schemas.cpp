@@ -77,6 +77,9 @@ const Schema& indent_schema() {
        optional_real("start_gap_nm", 1.0, 0.0, 1e3, "initial gap between indenter and particle surfaces"),
        optional_real("max_load_nN", 800.0, 0.0, 1e7, "load limit of each cycle", true),
        optional_real("max_depth_nm", 0.0, 0.0, 1e4, "depth limit of each cycle (0: none)"),
+       optional_real("max_withdrawal_nm", 30.0, 0.0, 1e4,
+                     "withdrawal ends when the indenter is free or this far above first contact, with particles still "
+                     "adhering (picked up; counted in the results) (0: only when free)"),
        optional_real("hold_ns", 0.0, 0.0, 1e6, "hold at the turning point"),
        optional_integer("cycles", 1, 1, 1000, "repeated indents at the same spot"),
        optional_real("viscous_damping_per_ns", 0.0, 0.0, 1e3, "global viscous damping during indentation"),
