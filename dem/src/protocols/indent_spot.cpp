@@ -395,9 +395,10 @@ void IndentSpot::write_outputs(const Provenance& prov) const {
        << " nN, residual depth " << st.cycles[k].residual_depth_nm << " nm (load back to zero), "
        << (st.cycles[k].free_at_end ? "released at depth " : "withdrawal stopped at its limit at depth ")
        << st.cycles[k].release_depth_nm << " nm"
-       << (st.cycles[k].free_at_end ? std::string()
-                                    : " with " + std::to_string(st.cycles[k].adhering_particles) +
-                                          " particle(s) still bonded to the indenter (picked up) and the rest in van der Waals range")
+       << (st.cycles[k].free_at_end           ? std::string()
+           : st.cycles[k].adhering_particles > 0 ? " with " + std::to_string(st.cycles[k].adhering_particles) +
+                                                        " particle(s) still bonded to the indenter (picked up)"
+                                                  : std::string(" with particles still in its van der Waals range"))
        << "\n";
   const EnergyBudget& b = e_.energy();
   sm << "energy [aJ]: input " << b.input() << ", dissipated " << b.dissipated() << " (sliding " << b.sliding_dissipated
