@@ -361,15 +361,16 @@ void Engine::compute_forces() {
   //    the force-chain record and note whether they hold an event: one pass over the results.
   FirstError pair_error, wall_error;
   const double range = neighbors_.range_nm();
-  const std::ptrdiff_t n_blocks = (n_pairs + static_cast<std::ptrdiff_t>(sum_block) - 1) / static_cast<std::ptrdiff_t>(sum_block);
+  const std::ptrdiff_t block = static_cast<std::ptrdiff_t>(sum_block);
+  const std::ptrdiff_t n_blocks = (n_pairs + block - 1) / block;
+  auto block_end = [&](std::ptrdiff_t b) { return std::min(n_pairs, (b + 1) * block); };
   std::vector<ContactEnergy> block_energy(static_cast<std::size_t>(n_blocks));
   std::vector<char> block_has_event(static_cast<std::size_t>(n_blocks), 0);
 #pragma omp parallel for schedule(static) if (n_pairs > heavy_parallel_min)
   for (std::ptrdiff_t b = 0; b < n_blocks; ++b) {
-    const std::ptrdiff_t q_end = std::min(n_pairs, (b + 1) * static_cast<std::ptrdiff_t>(sum_block));
     ContactEnergy sum{};
     bool has_event = false;
-    for (std::ptrdiff_t q = b * static_cast<std::ptrdiff_t>(sum_block); q < q_end; ++q) {
+    for (std::ptrdiff_t q = b * block, end = block_end(b); q < end; ++q) {
       ContactResult& r = pair_results_[q];
       try {
         const std::uint32_t i = pairs[q].i, j = pairs[q].j;
@@ -500,8 +501,7 @@ void Engine::compute_forces() {
   // order for the walls
   for (std::ptrdiff_t b = 0; b < n_blocks; ++b) {
     if (!block_has_event[static_cast<std::size_t>(b)]) continue;
-    const std::ptrdiff_t q_end = std::min(n_pairs, (b + 1) * static_cast<std::ptrdiff_t>(sum_block));
-    for (std::ptrdiff_t q = b * static_cast<std::ptrdiff_t>(sum_block); q < q_end; ++q) {
+    for (std::ptrdiff_t q = b * block, end = block_end(b); q < end; ++q) {
       const ContactResult& r = pair_results_[q];
       if (r.event != BondEvent::none || r.sign_switch || r.slip_switch) log_event(r, p_.id[pairs[q].i], p_.id[pairs[q].j]);
     }

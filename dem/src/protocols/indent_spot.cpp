@@ -23,12 +23,16 @@ const char* reason_name(SnapshotReason r) {
   return names[static_cast<int>(r)];
 }
 
-std::int64_t particles_on_indenter(const Engine& e) {
+bool indenter_in_contact(const Engine& e) {  // every step: stops at the first bond
+  for (const auto& h : e.indenter()->history)
+    if (h.bonded) return true;
+  return false;
+}
+std::int64_t particles_on_indenter(const Engine& e) {  // at the end of a cycle
   std::int64_t n = 0;
   for (const auto& h : e.indenter()->history) n += h.bonded ? 1 : 0;
   return n;
 }
-bool indenter_in_contact(const Engine& e) { return particles_on_indenter(e) > 0; }
 
 template <class Row, class T>
 std::vector<T> column(const std::vector<Row>& rows, T (*get)(const Row&)) {

@@ -66,11 +66,7 @@ class HermiteSegment {
   double x_back() const { return x_.back(); }
   /// Evaluates at x; outside [x_front, x_back] the end cubic is continued (used only next
   /// to a jump, where neighbouring radii disagree slightly on its position).
-  void evaluate(double x, double& y, double& dy, double& e, double& a) const {
-    std::uint32_t hint = 0;
-    evaluate(x, hint, y, dy, e, a);
-  }
-  /// The same, trying interval `hint` first and leaving the interval used in it.
+  /// Tries interval `hint` first (see LookupHint) and leaves the interval used in it.
   void evaluate(double x, std::uint32_t& hint, double& y, double& dy, double& e, double& a) const;
 
  private:
