@@ -6,7 +6,7 @@
 #   bench/run.sh lookup   ns per contact-table interpolation
 #   bench/run.sh instructions  instructions per particle-step (valgrind), ours vs LAMMPS, 1 thread: a
 #                         machine-independent figure where wall times are noisy (no memory stalls in it)
-#   bench/run.sh fe       fe_contact: one radius, and one table family on 1 and 2 MPI ranks
+#   bench/run.sh fe       fe_contact: the w = 7 w0 table family on 1 and 2 MPI ranks, and the time of each radius
 # Environment: STEPS (default 2000), ROUNDS (3), BENCH_BUILD (build-bench).
 set -euo pipefail
 what=${1:-dem}
@@ -145,6 +145,30 @@ case "$what" in
       end=$(date +%s.%N)
       awk -v a=$start -v b=$end -v np=$np 'BEGIN { printf "fe_contact: table family %s on %d rank(s): %.0f s\n", "silica_fe_w7", np, b - a }'
     done
+    # per radius: the wall time each table records in its convergence_info (on 2 ranks the
+    # radii run side by side, so the ratio shows what sharing the machine costs one radius)
+    /usr/bin/python3 - fe_np1.h5 fe_np2.h5 <<'PY'
+import re, sys, h5py
+def times(path):
+    out = {}
+    with h5py.File(path, "r") as f:
+        for pair, g in f["pairs"].items():
+            for name, r in g.items():
+                if isinstance(r, h5py.Group) and name.startswith("radius_"):
+                    info = r.attrs["convergence_info"]
+                    info = info.decode() if isinstance(info, bytes) else info
+                    dofs = int(re.search(r"(\d+) dofs", info).group(1))
+                    sec = float(re.search(r"; ([0-9.e+-]+) s$", info).group(1))
+                    out[(pair, float(r.attrs["radius_nm"]))] = (dofs, sec)
+    return out
+one, two = times(sys.argv[1]), times(sys.argv[2])
+print("| pair | R* [nm] | dofs | s (1 rank) | s (2 ranks) | 2 ranks / 1 rank |")
+print("|---|---|---|---|---|---|")
+for key in sorted(one):
+    (dofs, a), (_, b) = one[key], two[key]
+    print(f"| {key[0]} | {key[1]:.2f} | {dofs} | {a:.1f} | {b:.1f} | {b / a:.2f} |")
+print(f"sum over radii: {sum(v[1] for v in one.values()):.0f} s (1 rank), {sum(v[1] for v in two.values()):.0f} s (2 ranks, side by side)")
+PY
     ;;
   *) echo "usage: bench/run.sh dem|scaling|lookup|instructions|fe" >&2; exit 2 ;;
 esac

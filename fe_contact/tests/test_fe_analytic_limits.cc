@@ -1,0 +1,185 @@
+// The FE calibrator in the three analytic limits of adhesive elastic contact (issue 3):
+//  - DMT side (Maugis λ ≤ 0.1): pull-off within 2 % of Maugis–Dugdale's load-control value
+//    (Maugis 1992), after the finite-size factor 1 − 1.27 z0/R of integrating the body force
+//    over a real sphere (fe_contact_notes §2; 1.3 % at R/z0 = 100);
+//  - Hertz (slow): weak adhesion, loads ≫ 2πwR — F(δ) tends to (4/3)E*√R δ^{3/2} (Johnson
+//    1985, eq. 4.22) as δ/R → 0, δ measured from where the undeformed surfaces would sit at
+//    the equilibrium gap z0 (the table's approach); the finite-strain departure is measured;
+//  - JKR side (slow, λ ≈ 5.2): pull-off within 4 % of −1.5πwR (Johnson, Kendall & Roberts
+//    1971) and a hysteresis loop (jump-in and pull-off under displacement control, each
+//    dissipating energy).
+// All at small strain (a/R ≤ 0.15). Each test prints what it measured (VALIDATION.md).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <utility>
+#include <vector>
+
+#include "madem/contact_theory/hertz.hpp"
+#include "madem/contact_theory/maugis_dugdale.hpp"
+#include "madem/units.hpp"
+#include "madem_fe/calibration.h"
+
+using namespace madem;
+using madem::units::pi;
+namespace ct = madem::contact_theory;
+
+namespace {
+
+constexpr double z0 = 0.165, nu = 0.3;
+
+// A sphere of effective modulus E* on a rigid plane, traced up to `max_force_nN`.
+fe::FeCalibrationSpec sphere_on_rigid_plane(double w, double E_star, double R, double max_force_nN,
+                                            double max_approach_over_R) {
+  fe::FeCalibrationSpec spec;
+  spec.work_of_adhesion = w;
+  spec.equilibrium_gap_nm = z0;
+  fe::FePairSpec p;
+  p.name = "sphere-plane";
+  p.fe_poisson_ratio = nu;
+  p.body1 = {"sphere", E_star * (1.0 - nu * nu), nu};
+  p.body2 = {"rigid", std::numeric_limits<double>::infinity(), 0.0};
+  p.radii_nm = {R, 1.01 * R};
+  p.max_force_nN = max_force_nN;
+  p.max_approach_over_radius = max_approach_over_R;
+  spec.pairs.push_back(p);
+  return spec;
+}
+
+double min_force(const fe::PathRecord& r) {
+  double f = 0.0;
+  for (const auto& s : r.states) f = std::min(f, s.body_force_nN);
+  return f;
+}
+
+// E* giving Tabor μ = (R w² / (E*² z0³))^{1/3} (Tabor 1977) at radius R.
+double modulus_for_tabor(double mu, double w, double R) { return w * std::sqrt(R / (z0 * z0 * z0 * mu * mu * mu)); }
+
+}  // namespace
+
+TEST(FeAnalyticLimits, DmtSidePullOffMatchesMaugisDugdale) {
+  const double w = 0.1, R = 100.0 * z0, mu = 0.08;  // λ = 1.157 μ = 0.093
+  const double E_star = modulus_for_tabor(mu, w, R);
+  const ct::AdhesivePair pair{R, E_star, w};
+  const double lambda = ct::maugis_parameter(pair, ct::lj_peak_stress_GPa(w, z0));
+  ASSERT_LE(lambda, 0.1);
+  auto spec = sphere_on_rigid_plane(w, E_star, R, 2.0 * pi * w * R, 0.1);
+  spec.mesh.surface_element_over_z0 = 0.5;  // converged to 0.03 % (VALIDATION.md, mesh study)
+  const fe::RadiusResult r = fe::compute_radius(spec, spec.pairs[0], R);
+  const double md = ct::MaugisDugdale(pair, lambda).pull_off_force_load_control_nN();
+  const double corrected = md * (1.0 - 1.27 * z0 / R);
+  const double fe = min_force(r.path);
+  std::printf("DMT side: lambda %.3f, R/z0 %.0f, %u dofs: FE pull-off %.4f piwR, Maugis-Dugdale %.4f piwR "
+              "(x finite-size factor: %.4f), DMT -2\n",
+              lambda, R / z0, r.n_dofs, fe / (pi * w * R), md / (pi * w * R), corrected / (pi * w * R));
+  EXPECT_NEAR(fe / corrected, 1.0, 0.02);
+  EXPECT_FALSE(r.curves.pull_off.present);  // no instability on the DMT side
+}
+
+// Weak adhesion on a large sphere (R/z0 = 3000, w = 0.005 E* z0). Two small-δ effects are
+// part of the reference, both first order and analytic:
+//  - the adhesive load outside the contact, −2πwR (DMT, Derjaguin, Muller & Toporov 1975):
+//    0.3–3 % of the Hertz load at δ/R = 2–0.25 %;
+//  - the LJ wall's compliance: under the Hertz pressure p(r) = p0 √(1 − r²/a²) the surface
+//    sits at the gap h(p) < z0 with (z0/h)^9 − (z0/h)^3 = 3 z0 p/(8w) (the 9-3 traction), which
+//    adds to the approach the mean of z0 − h(p) weighted by the flat-punch pressure
+//    1/√(1 − r²/a²) (Betti reciprocity), i.e. s = ∫₀¹ [z0 − h(p0 t)] dt (0.015–0.025 nm here).
+// F_ref(δ) = (4/3)E*√R (δ + s)^{3/2} − 2πwR. Beyond these the finite sphere stiffens: F/F_ref − 1
+// grows linearly in δ/R (measured 2.87 δ/R at ν = 0.3, i.e. +5.5 % at δ/R = 2 %: finite strain — contact
+// strains p0/E ≈ 9 % there — and the sphere's finite size, both O(a²/R²) = O(δ/R)). The test
+// asserts the Hertz *limit*: the linear fit of F/F_ref over 0.25 % ≤ δ/R ≤ 2 % extrapolates to
+// 1 within 1 % at δ → 0, and the fit is good to 0.5 %. Surface cells of z0 suffice: the wall
+// position they resolve is a fraction of z0 off, i.e. ≲ 0.1 % of δ here.
+TEST(FeAnalyticLimits, HertzLimitAtWeakAdhesion) {
+  const double E_star = 74.0, R = 3000.0 * z0, w = 0.005 * E_star * z0;  // w in J/m² = GPa·nm
+  auto spec = sphere_on_rigid_plane(w, E_star, R, 1e9, 0.02);
+  spec.mesh.surface_element_over_z0 = 1.0;
+  spec.mesh.fine_zone_factor = 1.2;  // fine zone 1.2 √(R δ_max) = 1.2 a_max
+  spec.path.step_arclength = 0.2;
+  spec.path.max_pole_step_over_z0 = 3.0;
+  const fe::RadiusResult r = fe::compute_radius(spec, spec.pairs[0], R);
+
+  const double f_adh = 2.0 * pi * w * R;
+  auto wall_gap = [&](double p) {  // h with (z0/h)^9 − (z0/h)^3 = 3 z0 p/(8w), p ≥ 0
+    const double q = 3.0 * z0 * p / (8.0 * w);
+    double lo = 1.0, hi = 10.0;  // x = z0/h
+    for (int k = 0; k < 100; ++k) {
+      const double x = 0.5 * (lo + hi);
+      (std::pow(x, 9) - std::pow(x, 3) > q ? hi : lo) = x;
+    }
+    return z0 / (0.5 * (lo + hi));
+  };
+  auto wall_shift = [&](double delta) {  // s = ∫₀¹ [z0 − h(p0 t)] dt, midpoint rule
+    const double p0 = 2.0 * E_star / pi * std::sqrt(delta / R);
+    const int n = 200;
+    double sum = 0.0;
+    for (int k = 0; k < n; ++k) sum += z0 - wall_gap(p0 * (k + 0.5) / n);
+    return sum / n;
+  };
+  std::printf("Hertz: R = %.0f nm (R/z0 = 3000), E* = %.0f GPa, nu = %.1f, w = %.4f J/m^2 (2 pi w R = %.0f nN), %u dofs, %.0f s\n",
+              R, E_star, nu, w, f_adh, r.n_dofs, r.wall_seconds);
+  std::printf("  delta/R   F_FE [nN]   F_Hertz [nN]   wall shift [nm]   F_ref [nN]   F_FE/F_Hertz   F_FE/F_ref   a_FE/a_Hertz\n");
+  double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, next_report = 0.0025;
+  std::vector<std::pair<double, double>> points;
+  for (const auto& s : r.path.states) {
+    const double d = s.approach_nm / R;
+    if (d < 0.0025) continue;
+    const double fh = ct::hertz::force_nN(R, E_star, s.approach_nm), shift = wall_shift(s.approach_nm);
+    const double f_ref = ct::hertz::force_nN(R, E_star, s.approach_nm + shift) - f_adh, ratio = s.body_force_nN / f_ref;
+    if (d >= next_report) {
+      std::printf("  %.4f   %10.1f   %10.1f   %.4f   %10.1f   %.4f   %.4f   %.4f\n", d, s.body_force_nN, fh, shift, f_ref,
+                  s.body_force_nN / fh, ratio, s.contact_radius_nm / ct::hertz::contact_radius_nm(R, s.approach_nm));
+      next_report += 0.0025;
+    }
+    points.emplace_back(d, ratio);
+    n += 1;
+    sx += d;
+    sy += ratio;
+    sxx += d * d;
+    sxy += d * ratio;
+  }
+  ASSERT_GT(n, 5);
+  const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx), intercept = (sy - slope * sx) / n;
+  double misfit = 0.0;
+  for (const auto& [d, ratio] : points) misfit = std::max(misfit, std::abs(ratio - intercept - slope * d));
+  std::printf("  fit over 0.25-2 %%: F_FE/F_ref = %.4f + %.3f delta/R (largest misfit %.4f, %d points)\n", intercept,
+              slope, misfit, static_cast<int>(n));
+  EXPECT_NEAR(intercept, 1.0, 0.01);
+  EXPECT_LT(misfit, 0.005);
+}
+
+// Strong adhesion on a soft sphere: Tabor μ = 4.5 (λ = 5.2), a0/R ≈ 0.15 (E*R/w = 1/2.4e-4, as in
+// test_fe_vs_lj_oracle), R/z0 = 1170, so the finite-size factor is 0.1 %. Maugis–Dugdale gives
+// −1.506 πwR at λ = 5 and the LJ law a few per cent more (Greenwood 1997).
+TEST(FeAnalyticLimits, JkrSidePullOffAndHysteresis) {
+  const double w = 0.1, mu = 4.5, R = 42.8 * mu, E_star = w / (2.4e-4 * R);
+  const ct::AdhesivePair pair{R, E_star, w};
+  ASSERT_NEAR(ct::tabor_parameter(pair, z0), mu, 0.02 * mu);
+  const double lambda = ct::maugis_parameter(pair, ct::lj_peak_stress_GPa(w, z0));
+  ASSERT_GE(lambda, 5.0);
+  auto spec = sphere_on_rigid_plane(w, E_star, R, 0.3 * pi * w * R, 0.1);
+  spec.mesh.surface_element_over_z0 = 0.5;
+  spec.mesh.fine_zone_factor = 2.0;  // the contact radius reaches ≈ a0 = 0.15 R
+  const fe::RadiusResult r = fe::compute_radius(spec, spec.pairs[0], R);
+  const auto& c = r.curves;
+  const double fe = min_force(r.path) / (pi * w * R);
+  const double md = ct::MaugisDugdale(pair, lambda).pull_off_force_load_control_nN() / (pi * w * R);
+  std::printf("JKR side: lambda %.2f, R = %.0f nm, E* = %.3f GPa, %u dofs, %.0f s: FE pull-off %.4f piwR, JKR -1.5, "
+              "Maugis-Dugdale %.4f\n",
+              lambda, R, E_star, r.n_dofs, r.wall_seconds, fe, md);
+  EXPECT_NEAR(fe / -1.5, 1.0, 0.04);
+  ASSERT_TRUE(c.jump_in.present);
+  ASSERT_TRUE(c.pull_off.present);
+  std::printf("  jump-in at delta %.4f nm (F %.3f -> %.3f piwR), pull-off at %.4f nm (F %.3f -> %.3f piwR)\n",
+              c.jump_in.approach_nm, c.jump_in.force_before_nN / (pi * w * R), c.jump_in.force_after_nN / (pi * w * R),
+              c.pull_off.approach_nm, c.pull_off.force_before_nN / (pi * w * R), c.pull_off.force_after_nN / (pi * w * R));
+  EXPECT_LT(c.pull_off.approach_nm, c.jump_in.approach_nm);
+  EXPECT_GT(c.jump_in.energy_before_aJ - c.jump_in.energy_after_aJ, 0.0);
+  EXPECT_GT(c.pull_off.energy_before_aJ - c.pull_off.energy_after_aJ, 0.0);
+  // under displacement control JKR pulls off at −(5/6)πwR (Maugis 2000, Contact, Adhesion and Rupture of Elastic Solids): the LJ sphere
+  // leaves the stable branch near there (softened by the finite range of the forces)
+  std::printf("  displacement-control pull-off force %.3f piwR (JKR -0.833)\n", c.pull_off.force_before_nN / (pi * w * R));
+}
