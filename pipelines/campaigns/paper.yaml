@@ -34,6 +34,8 @@ fig5:
   mu_scan: {values: [0, 0.1, 0.3, 0.6], w: [7, 0.1]}
   w_scan: {values: [0.1, 1, 3, 7, 11], mu: [0.3, 0]}
 packing_fraction_scan: {w: [0.1, 1, 3, 7, 11]}
+# velocity: the paper's range is 0.01–1 m/s; 0.01 m/s is left out here (≈ 10 h for one indent on one core,
+# 10 × the 0.1 m/s run); add it to the list to run it
 sensitivity: {radius_nm: [6, 8, 12, 16.7], velocity_m_per_s: [0.1, 0.3, 1.0]}
 paper:                                       # values the report sets beside ours
   depth_at_800nN_nm: 9.27
