@@ -40,7 +40,7 @@ deal_ii_setup_target(madem_shared_fe)
 
 # The FE calibrator: mesh, axisymmetric Neo-Hookean + Sauer–Li problem, path following, tables.
 add_library(madem_fe STATIC src/sphere_mesh.cc src/sphere_plane_contact.cc src/path_following.cc src/calibration.cc
-            src/parallel_radii.cc)
+            src/parallel_radii.cc src/linear_solver.cc)
 target_include_directories(madem_fe PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(madem_fe madem_shared_fe)
 target_compile_options(madem_fe PRIVATE -Wall -Wextra)
@@ -53,8 +53,8 @@ deal_ii_setup_target(fe_contact)
 
 # Tests (GoogleTest), labelled like the top-level ones.
 function(fe_test name)
-  add_executable(${name} tests/${name}.cc)
-  target_link_libraries(${name} madem_fe madem_shared_fe GTest::gtest GTest::gtest_main)
+  add_executable(${name} tests/${name}.cc tests/mpi_gtest_main.cc)
+  target_link_libraries(${name} madem_fe madem_shared_fe GTest::gtest)
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   target_compile_definitions(${name} PRIVATE MADEM_SOURCE_DIR="${MADEM_SOURCE_DIR}")
   deal_ii_setup_target(${name})
@@ -65,6 +65,7 @@ fe_test(test_lj_half_space unit fe physics)
 fe_test(test_neo_hookean unit fe physics)
 fe_test(test_table_exchange unit fe io)
 fe_test(test_sphere_plane fe physics)
+fe_test(test_linear_solvers unit fe)
 set_tests_properties(fe.test_table_exchange PROPERTIES FIXTURES_SETUP fe_written_table)
 
 # Command line: a small table end to end (read back by madem's reader), bad input → message
@@ -76,7 +77,7 @@ add_test(NAME fe.cli.small_table
                  -DEXPECT_RC=0 "-DEXPECT_REGEX=^$"
                  -P ${MADEM_SOURCE_DIR}/tests/run_expect.cmake)
 set_tests_properties(fe.cli.small_table PROPERTIES LABELS "fe;cli" TIMEOUT 600 FIXTURES_SETUP fe_cli_table)
-foreach(kind unknown_key out_of_range invalid_reference missing_key)
+foreach(kind unknown_key out_of_range invalid_reference missing_key invalid_choice)
   add_test(NAME fe.cli.rejects_${kind}
            COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:fe_contact>
                    -DARGS=run^${fe_fixtures}/bad_${kind}.yaml^-o^${CMAKE_CURRENT_BINARY_DIR}/bad_${kind}.h5

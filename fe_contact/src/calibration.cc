@@ -13,6 +13,7 @@
 #include "madem/table/scales.hpp"
 #include "madem/table/table_io.hpp"
 #include "madem/units.hpp"
+#include "madem_fe/linear_solver.h"
 
 namespace madem::fe {
 namespace ct = madem::contact_theory;
@@ -43,6 +44,8 @@ const config::Schema& fe_calibration_schema() {
                               optional_real("max_pole_step_over_z0", 0.1, 1e-3, 10.0, "path step at the pole / z0", true),
                               optional_real("residual_tolerance", 1e-9, 1e-14, 1e-3, "Newton tolerance on ‖r‖ / πwR*", true),
                               optional_integer("max_newton_iterations", 14, 2, 100, "Newton iterations per step"),
+                              optional_choice("linear_solver", "petsc_mumps", linear_solver_names(),
+                                              "direct solver of the Newton systems (MUMPS through PETSc, or UMFPACK)"),
                               optional_integer("max_steps", 6000, 10, 1000000, "path steps per radius"),
                               optional_real("cutoff_force_fraction", 5e-4, 1e-8, 1e-3,
                                             "start where the force is this fraction of πwR* (table cutoff ≤ 1e-3)", true)}};
@@ -80,6 +83,7 @@ FeCalibrationSpec fe_calibration_spec_from(config::Document& doc) {
   s.path.step_arclength = config::real(so, "step_arclength");
   s.path.max_pole_step_over_z0 = config::real(so, "max_pole_step_over_z0");
   s.residual_tolerance_over_force_scale = config::real(so, "residual_tolerance");
+  s.linear_solver = config::string(so, "linear_solver");
   s.path.newton.max_iterations = static_cast<unsigned>(config::integer(so, "max_newton_iterations"));
   s.path.max_steps = static_cast<unsigned>(config::integer(so, "max_steps"));
   s.cutoff_force_fraction = config::real(so, "cutoff_force_fraction");
@@ -133,6 +137,7 @@ ContactProblemParameters problem_parameters(const FeCalibrationSpec& spec, const
   p.work_of_adhesion = spec.work_of_adhesion;
   p.equilibrium_gap_nm = spec.equilibrium_gap_nm;
   p.degree = spec.mesh.degree;
+  p.linear_solver = spec.linear_solver;
   p.mesh.radius_nm = R;
   p.mesh.initial_gap_nm = separated_start_gap_nm(R, spec.work_of_adhesion, spec.equilibrium_gap_nm, spec.cutoff_force_fraction);
   p.mesh.surface_element_nm = spec.mesh.surface_element_over_z0 * spec.equilibrium_gap_nm;
@@ -225,7 +230,8 @@ table::ContactTable make_fe_table(const FeCalibrationSpec& spec, const std::stri
     mi << "axisymmetric Q" << spec.mesh.degree << " hemisphere, surface cells " << spec.mesh.surface_element_over_z0
        << " z0 over " << spec.mesh.fine_zone_factor << " sqrt(R delta_max), grading " << spec.mesh.grading
        << ", Gauss " << spec.mesh.degree + 1 << "x" << spec.mesh.degree + 1 << "; Neo-Hookean nu = " << ps.fe_poisson_ratio
-       << ", E_FE = E*(1-nu^2); path control l = s + kappa u_pole, kappa0 = " << spec.path.kappa;
+       << ", E_FE = E*(1-nu^2); path control l = s + kappa u_pole, kappa0 = " << spec.path.kappa
+       << "; linear solver " << spec.linear_solver;
     p.mesh_info = mi.str();
     for (double R : ps.radii_nm) {
       if (provider) {

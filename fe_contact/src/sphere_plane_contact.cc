@@ -30,7 +30,8 @@ SpherePlaneContact::SpherePlaneContact(const ContactProblemParameters& p)
       fe_(FE_Q<2>(p.degree), 2),
       mapping_(p.degree),
       quadrature_(p.degree + 1),
-      dof_handler_(triangulation_) {
+      dof_handler_(triangulation_),
+      solver_(make_linear_solver(p.linear_solver)) {
   make_graded_hemisphere(triangulation_, p.mesh);
   setup_system();
 }
@@ -258,14 +259,14 @@ NewtonResult SpherePlaneContact::solve(const double control, const double kappa,
     if (refresh) {
       if (!assemble(u, true)) return result;
       if (it == 1) res = residual_norm();
-      solver_.factorize(tangent_);
+      solver_->factorize(tangent_);
       b = equator_coupling_;
-      solver_.solve(b);
+      solver_->solve(b);
       newton_constraints_.distribute(b);
     }
     a = residual_;
     a *= -1.0;
-    solver_.solve(a);
+    solver_->solve(a);
     newton_constraints_.distribute(a);
     const double ds = (g - kappa * a[pole_dof_]) / (1.0 - kappa * b[pole_dof_]);
     d = a;

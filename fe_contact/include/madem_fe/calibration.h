@@ -36,6 +36,7 @@ struct FeCalibrationSpec {
   FeMeshSpec mesh;
   PathControls path;
   double residual_tolerance_over_force_scale = 1e-9;
+  std::string linear_solver = "petsc_mumps";
   std::size_t samples_per_branch = 400;
   std::vector<FePairSpec> pairs;
   std::string description;

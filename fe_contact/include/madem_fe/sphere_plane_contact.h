@@ -23,13 +23,14 @@
 #include <deal.II/fe/mapping_q.h>
 #include <deal.II/grid/tria.h>
 #include <deal.II/lac/affine_constraints.h>
-#include <deal.II/lac/sparse_direct.h>
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/vector.h>
 
+#include <memory>
 #include <string>
 
+#include "madem_fe/linear_solver.h"
 #include "madem_fe/lj_half_space.h"
 #include "madem_fe/neo_hookean.h"
 #include "madem_fe/sphere_mesh.h"
@@ -43,6 +44,7 @@ struct ContactProblemParameters {
   double work_of_adhesion = 0.1;     // J/m² = aJ/nm²
   double equilibrium_gap_nm = 0.165;
   unsigned degree = 2;
+  std::string linear_solver = "petsc_mumps";  // linear_solver.h
 };
 
 /// What one equilibrium state yields.
@@ -127,7 +129,7 @@ class SpherePlaneContact {
   dealii::AffineConstraints<double> hanging_, newton_constraints_;
   dealii::SparsityPattern sparsity_;
   dealii::SparseMatrix<double> tangent_;
-  dealii::SparseDirectUMFPACK solver_;
+  std::unique_ptr<LinearSolver> solver_;
   dealii::Vector<double> solution_, residual_, equator_coupling_, equator_unit_;
   std::vector<dealii::types::global_dof_index> surface_dofs_r_, surface_dofs_z_;  // paired by node
   std::vector<dealii::Point<2>> surface_points_;
