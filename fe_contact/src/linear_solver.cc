@@ -82,6 +82,10 @@ class PetscMumpsSolver final : public LinearSolver {
     VecDestroy(&b);
     VecDestroy(&y);
     check(code, "KSPSolve");
+    KSPConvergedReason reason;
+    check(KSPGetConvergedReason(ksp_, &reason), "KSPGetConvergedReason");
+    if (reason < 0)  // e.g. a zero pivot: end the run with a message, as a singular UMFPACK factorisation does
+      throw Error("fe_contact: MUMPS solve failed (KSP reason " + std::to_string(static_cast<int>(reason)) + ")");
     std::copy(out.begin(), out.end(), x.begin());
   }
 
