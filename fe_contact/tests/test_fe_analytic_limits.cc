@@ -22,6 +22,7 @@
 #include "madem/contact_theory/maugis_dugdale.hpp"
 #include "madem/units.hpp"
 #include "madem_fe/calibration.h"
+#include "sphere_on_rigid_plane.h"
 
 using namespace madem;
 using madem::units::pi;
@@ -31,22 +32,11 @@ namespace {
 
 constexpr double z0 = 0.165, nu = 0.3;
 
-// A sphere of effective modulus E* on a rigid plane, traced up to `max_force_nN`.
+// A sphere of effective modulus E* (ν = 0.3) on a rigid plane, traced up to `max_force_nN`.
 fe::FeCalibrationSpec sphere_on_rigid_plane(double w, double E_star, double R, double max_force_nN,
                                             double max_approach_over_R) {
-  fe::FeCalibrationSpec spec;
-  spec.work_of_adhesion = w;
-  spec.equilibrium_gap_nm = z0;
-  fe::FePairSpec p;
-  p.name = "sphere-plane";
-  p.fe_poisson_ratio = nu;
-  p.body1 = {"sphere", E_star * (1.0 - nu * nu), nu};
-  p.body2 = {"rigid", std::numeric_limits<double>::infinity(), 0.0};
-  p.radii_nm = {R, 1.01 * R};
-  p.max_force_nN = max_force_nN;
-  p.max_approach_over_radius = max_approach_over_R;
-  spec.pairs.push_back(p);
-  return spec;
+  return fe::testing::sphere_on_rigid_plane(w, E_star * (1.0 - nu * nu), nu, {R, 1.01 * R}, max_approach_over_R,
+                                            max_force_nN);
 }
 
 double min_force(const fe::PathRecord& r) {

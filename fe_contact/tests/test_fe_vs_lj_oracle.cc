@@ -27,6 +27,7 @@
 #include "madem/contact_theory/lj_elastic_sphere.hpp"
 #include "madem/units.hpp"
 #include "madem_fe/calibration.h"
+#include "sphere_on_rigid_plane.h"
 
 using namespace madem;
 using madem::units::pi;
@@ -41,19 +42,10 @@ TEST_P(FeVersusOracle, PullOffCurveAndHysteresisAgreeAtSmallStrain) {
   const contact_theory::AdhesivePair pair{R, E_star, w};
   ASSERT_NEAR(contact_theory::tabor_parameter(pair, z0), mu, 1e-9 * mu);
 
-  fe::FeCalibrationSpec spec;
-  spec.work_of_adhesion = w;
-  spec.equilibrium_gap_nm = z0;
+  fe::FeCalibrationSpec spec =
+      fe::testing::sphere_on_rigid_plane(w, E_star * (1 - 0.09), 0.3, {R, 1.01 * R}, 0.1, 2.0 * pi * w * R);
   spec.mesh.surface_element_over_z0 = 0.5;  // converged to 0.03 % (VALIDATION.md, mesh study)
-  fe::FePairSpec p;
-  p.name = "sphere-plane";
-  p.fe_poisson_ratio = 0.3;
-  p.body1 = {"sphere", E_star * (1 - 0.09), 0.3};
-  p.body2 = {"rigid", std::numeric_limits<double>::infinity(), 0.0};
-  p.radii_nm = {R, 1.01 * R};
-  p.max_force_nN = 2.0 * pi * w * R;
-  p.max_approach_over_radius = 0.1;
-  spec.pairs.push_back(p);
+  const fe::FePairSpec& p = spec.pairs[0];
   const fe::RadiusResult fe_run = fe::compute_radius(spec, p, R);
 
   // oracle: nodes over the attractive range of the rigid gap (r²/2R ≤ 18 z0) plus 2 a0; 301

@@ -11,23 +11,16 @@
 #include "madem/units.hpp"
 #include "madem_fe/calibration.h"
 #include "madem_fe/linear_solver.h"
+#include "sphere_on_rigid_plane.h"
 
 using namespace madem;
 
 namespace {
 fe::RadiusResult run_with(const std::string& solver) {
-  fe::FeCalibrationSpec s;
-  s.work_of_adhesion = 0.10962;
+  fe::FeCalibrationSpec s = fe::testing::sphere_on_rigid_plane(0.10962, 72.0, 0.17, {3.0, 3.3}, 0.05);
   s.mesh.surface_element_over_z0 = 0.6;
   s.path.step_arclength = 0.08;
   s.linear_solver = solver;
-  fe::FePairSpec p;
-  p.name = "sphere-plane";
-  p.body1 = {"silica", 72.0, 0.17};
-  p.body2 = {"rigid", std::numeric_limits<double>::infinity(), 0.0};
-  p.radii_nm = {3.0, 3.3};
-  p.max_approach_over_radius = 0.05;
-  s.pairs.push_back(p);
   return fe::compute_radius(s, s.pairs[0], 3.0);
 }
 }  // namespace

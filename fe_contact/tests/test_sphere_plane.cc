@@ -16,6 +16,7 @@
 #include "madem/table/table_io.hpp"
 #include "madem/units.hpp"
 #include "madem_fe/calibration.h"
+#include "sphere_on_rigid_plane.h"
 
 using namespace madem;
 using madem::units::pi;
@@ -23,18 +24,8 @@ using madem::units::pi;
 namespace {
 
 fe::FeCalibrationSpec spec_for(double w, double E, double nu, double R1, double R2, double max_approach_over_R) {
-  fe::FeCalibrationSpec s;
-  s.work_of_adhesion = w;
-  s.equilibrium_gap_nm = 0.165;
+  fe::FeCalibrationSpec s = fe::testing::sphere_on_rigid_plane(w, E, nu, {R1, R2}, max_approach_over_R);
   s.mesh.surface_element_over_z0 = 0.5;  // reduced mesh (production: 0.33)
-  fe::FePairSpec p;
-  p.name = "sphere-plane";
-  p.body1 = {"sphere", E, nu};
-  p.body2 = {"rigid", std::numeric_limits<double>::infinity(), 0.0};
-  p.radii_nm = {R1, R2};
-  p.max_approach_over_radius = max_approach_over_R;
-  p.fe_poisson_ratio = nu;
-  s.pairs.push_back(p);
   return s;
 }
 
