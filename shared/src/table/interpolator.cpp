@@ -72,36 +72,32 @@ std::vector<double> steffen_slopes(const std::vector<double>& x, const std::vect
 
 HermiteSegment::HermiteSegment(std::vector<double> x, std::vector<double> y, std::vector<double> e,
                                std::vector<double> a)
-    : x_(std::move(x)), has_contact_radius_(!a.empty()) {
+    : x_(std::move(x)) {
   for (std::size_t i = 1; i < x_.size(); ++i)
     if (!(x_[i] > x_[i - 1])) throw TableError("interpolation segment: approach not strictly increasing");
+  const bool has_contact_radius = !a.empty();
   const std::vector<double> dy = steffen_slopes(x_, y);
-  const std::vector<double> da = has_contact_radius_ ? steffen_slopes(x_, a) : std::vector<double>(x_.size(), 0.0);
-  if (!has_contact_radius_) a.assign(x_.size(), 0.0);
-  node_.resize(x_.size());
-  for (std::size_t i = 0; i < x_.size(); ++i) node_[i] = {x_[i], y[i], dy[i], e[i], a[i], da[i]};
-  locator_ = IntervalLocator(x_);
-}
-
-void HermiteSegment::evaluate(double x, std::uint32_t& hint, double& y, double& dy, double& e, double& a) const {
-  // the hinted interval if it holds x (then locate() would return it too), else the locator
-  std::size_t i = hint;
-  if (!(i + 1 < node_.size() && node_[i].x <= x && x < node_[i + 1].x)) {
-    i = locator_.locate(x);
-    hint = static_cast<std::uint32_t>(i);
+  const std::vector<double> da = has_contact_radius ? steffen_slopes(x_, a) : std::vector<double>(x_.size(), 0.0);
+  if (!has_contact_radius) a.assign(x_.size(), 0.0);
+  // Hermite data (values p0, p1, slopes m0, m1 in t) → power form c0 + c1 t + c2 t² + c3 t³
+  auto power = [](double p0, double m0, double p1, double m1, double* c) {
+    c[0] = p0;
+    c[1] = m0;
+    c[2] = -3.0 * p0 - 2.0 * m0 + 3.0 * p1 - m1;
+    c[3] = 2.0 * p0 + m0 - 2.0 * p1 + m1;
+  };
+  cubic_.resize(x_.size() > 1 ? x_.size() - 1 : 0);
+  for (std::size_t i = 0; i + 1 < x_.size(); ++i) {
+    Cubic& c = cubic_[i];
+    const double h = x_[i + 1] - x_[i];
+    c.x0 = x_[i];
+    c.x1 = x_[i + 1];
+    c.inv_h = 1.0 / h;
+    power(y[i], dy[i] * h, y[i + 1], dy[i + 1] * h, c.y);
+    power(e[i], y[i] * h, e[i + 1], y[i + 1] * h, c.e);  // slope of Π̄ is F̄
+    power(a[i], da[i] * h, a[i + 1], da[i + 1] * h, c.a);
   }
-  const Node& p = node_[i];
-  const Node& q = node_[i + 1];
-  // cubic Hermite basis on [x_i, x_i+1], shared by force, energy and contact radius
-  const double h = q.x - p.x;
-  const double t = (x - p.x) / h;
-  const double t2 = t * t, t3 = t2 * t;
-  const double h00 = 2 * t3 - 3 * t2 + 1, h10 = (t3 - 2 * t2 + t) * h, h01 = -2 * t3 + 3 * t2, h11 = (t3 - t2) * h;
-  const double d00 = (6 * t2 - 6 * t) / h, d10 = 3 * t2 - 4 * t + 1, d11 = 3 * t2 - 2 * t;
-  y = h00 * p.y + h10 * p.dy + h01 * q.y + h11 * q.dy;
-  dy = d00 * (p.y - q.y) + d10 * p.dy + d11 * q.dy;
-  e = h00 * p.e + h10 * p.y + h01 * q.e + h11 * q.y;  // slope of Π̄ is F̄
-  a = has_contact_radius_ ? std::max(0.0, h00 * p.a + h10 * p.da + h01 * q.a + h11 * q.da) : 0.0;
+  locator_ = IntervalLocator(x_);
 }
 
 // ---------------------------------------------------------------- PairInterpolator
@@ -220,48 +216,15 @@ double PairInterpolator::blend(const RadiusContext& b, double Radius::*field, do
   return v * (scale ? b.s.*scale : b.s.energy_aJ());
 }
 
-void PairInterpolator::evaluate_radius(const Radius& r, Branch b, double x, bool after_jump, std::uint32_t& hint,
-                                       double& y, double& dy, double& e, double& a) const {
-  if (x < r.x_min) {  // beyond the cutoff: no interaction
-    y = dy = e = a = 0.0;
-    return;
-  }
-  const BranchPieces& p = b == Branch::loading ? r.loading : r.retraction;
-  const HermiteSegment& seg = (after_jump || p.before.empty()) ? p.after : p.before;
-  seg.evaluate(x, hint, y, dy, e, a);
-}
-
 NormalResponse PairInterpolator::evaluate(double radius_nm, double approach_nm, Branch branch) const {
   return evaluate(context(radius_nm), approach_nm, branch);
 }
 
-NormalResponse PairInterpolator::evaluate(const RadiusContext& br, double approach_nm, Branch branch,
-                                          LookupHint& hint) const {
-  if (!(approach_nm <= br.max_approach_nm)) {
-    std::ostringstream m;
-    m << "approach " << approach_nm << " nm beyond the tabulated compression " << br.max_approach_nm
-      << " nm at R* = " << std::pow((1.0 - br.t) * cbrt_radius_[br.i] + br.t * cbrt_radius_[br.i + 1], 3) << " nm";
-    out_of_range(m.str());
-  }
-  const double x = approach_nm / br.s.approach_nm;
-  const double w1 = br.t, w0 = 1.0 - br.t;
-  const bool after_jump = !(x < (branch == Branch::loading ? br.x_jump_loading : br.x_jump_retraction));
-
-  NormalResponse out;
-  double y = 0, dy = 0, e = 0, a = 0;
-  if (w0 > 0.0) {
-    evaluate_radius(curves_[br.i], branch, x, after_jump, hint.interval[0], y, dy, e, a);
-    out.force_nN += w0 * y; out.stiffness_nN_per_nm += w0 * dy; out.energy_aJ += w0 * e; out.contact_radius_nm += w0 * a;
-  }
-  if (w1 > 0.0) {
-    evaluate_radius(curves_[br.i + 1], branch, x, after_jump, hint.interval[1], y, dy, e, a);
-    out.force_nN += w1 * y; out.stiffness_nN_per_nm += w1 * dy; out.energy_aJ += w1 * e; out.contact_radius_nm += w1 * a;
-  }
-  out.force_nN *= br.s.force_nN;
-  out.stiffness_nN_per_nm *= br.s.force_nN / br.s.approach_nm;
-  out.energy_aJ *= br.s.energy_aJ();
-  out.contact_radius_nm *= br.s.contact_radius_nm;
-  return out;
+void PairInterpolator::beyond_compression(const RadiusContext& c, double approach_nm) const {
+  std::ostringstream m;
+  m << "approach " << approach_nm << " nm beyond the tabulated compression " << c.max_approach_nm
+    << " nm at R* = " << std::pow((1.0 - c.t) * cbrt_radius_[c.i] + c.t * cbrt_radius_[c.i + 1], 3) << " nm";
+  out_of_range(m.str());
 }
 
 double PairInterpolator::jump_in_approach_nm(double r) const { return context(r).jump_in_approach_nm; }

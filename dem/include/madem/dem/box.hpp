@@ -12,8 +12,21 @@ struct Box {
   /// Minimum-image separation vector a − b.
   Vec3 separation(const Vec3& a, const Vec3& b) const {
     Vec3 d = a - b;
-    d.x() -= length_x_nm * std::nearbyint(d.x() / length_x_nm);
-    d.y() -= length_y_nm * std::nearbyint(d.y() / length_y_nm);
+    d.x() = minimum_image(d.x(), length_x_nm);
+    d.y() = minimum_image(d.y(), length_y_nm);
+    return d;
+  }
+  /// d − L·nearbyint(d/L): one comparison for wrapped positions (|d| < 1.5 L), the rounding
+  /// call (not inlined without SSE4.1) only beyond that.
+  static double minimum_image(double d, double L) {
+    const double half = 0.5 * L;
+    if (d > half) {
+      d -= L;
+      if (d > half) d -= L * std::nearbyint(d / L);
+    } else if (d < -half) {
+      d += L;
+      if (d < -half) d -= L * std::nearbyint(d / L);
+    }
     return d;
   }
   /// Wraps x into [0, L) in x and y, counting crossings in `image`.

@@ -12,6 +12,7 @@
 // Cost: O(1) per call (bucketed interval lookup), no allocation, const and thread-safe.
 // Out of range: R* outside the tabulated radii or δ beyond the tabulated compression throws
 // OutOfTableRange. Below the separated end (the cutoff) the force is zero by definition.
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -67,17 +68,31 @@ class HermiteSegment {
   /// Evaluates at x; outside [x_front, x_back] the end cubic is continued (used only next
   /// to a jump, where neighbouring radii disagree slightly on its position).
   /// Tries interval `hint` first (see LookupHint) and leaves the interval used in it.
-  void evaluate(double x, std::uint32_t& hint, double& y, double& dy, double& e, double& a) const;
+  void evaluate(double x, std::uint32_t& hint, double& y, double& dy, double& e, double& a) const {
+    // the hinted interval if it holds x (then locate() would return it too), else the locator
+    std::size_t i = hint;
+    if (!(i < cubic_.size() && cubic_[i].x0 <= x && x < cubic_[i].x1)) {
+      i = locator_.locate(x);
+      hint = static_cast<std::uint32_t>(i);
+    }
+    const Cubic& c = cubic_[i];
+    const double t = (x - c.x0) * c.inv_h;
+    y = c.y[0] + t * (c.y[1] + t * (c.y[2] + t * c.y[3]));
+    dy = (c.y[1] + t * (2.0 * c.y[2] + t * (3.0 * c.y[3]))) * c.inv_h;
+    e = c.e[0] + t * (c.e[1] + t * (c.e[2] + t * c.e[3]));
+    a = std::max(0.0, c.a[0] + t * (c.a[1] + t * (c.a[2] + t * c.a[3])));  // all zero without a contact radius
+  }
 
  private:
-  // Node i interleaves everything the cubic on [x_i, x_i+1] reads: two nodes = 96 contiguous
-  // bytes (the inner loop's cache lines); x_ alone serves the interval search.
-  struct Node {
-    double x, y, dy, e, a, da;  // approach, force, its slope, energy, contact radius, its slope
+  // The cubic Hermite interpolant on [x0, x1) in power form in t = (x − x0)/h, h = x1 − x0:
+  // force y (slopes: Steffen), energy e (slopes: the force, dΠ/dδ = F), contact radius a
+  // (Steffen), computed once from the nodes. One record (one cache line pair) per lookup.
+  struct Cubic {
+    double x0, x1, inv_h;
+    double y[4], e[4], a[4];
   };
   std::vector<double> x_;
-  std::vector<Node> node_;
-  bool has_contact_radius_ = false;
+  std::vector<Cubic> cubic_;  // interval i = [x_i, x_i+1)
   IntervalLocator locator_;
 };
 
@@ -101,8 +116,29 @@ class PairInterpolator {
     LookupHint hint;
     return evaluate(c, approach_nm, branch, hint);
   }
-  /// The same with a contact's lookup hint (updated; see LookupHint).
-  NormalResponse evaluate(const RadiusContext& c, double approach_nm, Branch branch, LookupHint& hint) const;
+  /// The same with a contact's lookup hint (updated; see LookupHint). Inline: the DEM's
+  /// inner loop calls it for every contact and step.
+  NormalResponse evaluate(const RadiusContext& c, double approach_nm, Branch branch, LookupHint& hint) const {
+    if (!(approach_nm <= c.max_approach_nm)) beyond_compression(c, approach_nm);
+    const double x = approach_nm / c.s.approach_nm;
+    const double w1 = c.t, w0 = 1.0 - c.t;
+    const bool after_jump = !(x < (branch == Branch::loading ? c.x_jump_loading : c.x_jump_retraction));
+    NormalResponse out;
+    double y = 0, dy = 0, e = 0, a = 0;
+    if (w0 > 0.0) {
+      evaluate_radius(curves_[c.i], branch, x, after_jump, hint.interval[0], y, dy, e, a);
+      out.force_nN += w0 * y; out.stiffness_nN_per_nm += w0 * dy; out.energy_aJ += w0 * e; out.contact_radius_nm += w0 * a;
+    }
+    if (w1 > 0.0) {
+      evaluate_radius(curves_[c.i + 1], branch, x, after_jump, hint.interval[1], y, dy, e, a);
+      out.force_nN += w1 * y; out.stiffness_nN_per_nm += w1 * dy; out.energy_aJ += w1 * e; out.contact_radius_nm += w1 * a;
+    }
+    out.force_nN *= c.s.force_nN;
+    out.stiffness_nN_per_nm *= c.s.force_nN / c.s.approach_nm;
+    out.energy_aJ *= c.s.energy_aJ();
+    out.contact_radius_nm *= c.s.contact_radius_nm;
+    return out;
+  }
 
   PairInterpolator(const PairTable& pair, std::string origin);
   PairInterpolator(const PairInterpolator&) = delete;
@@ -147,9 +183,18 @@ class PairInterpolator {
     double a_zero_load = 0.0;                  // normalised contact radius at F = 0
   };
   double blend(const RadiusContext& b, double Radius::*field, double Scales::*scale) const;
-  void evaluate_radius(const Radius& r, Branch b, double x, bool after_jump, std::uint32_t& hint, double& y,
-                       double& dy, double& e, double& a) const;
+  static void evaluate_radius(const Radius& r, Branch b, double x, bool after_jump, std::uint32_t& hint, double& y,
+                              double& dy, double& e, double& a) {
+    if (x < r.x_min) {  // beyond the cutoff: no interaction
+      y = dy = e = a = 0.0;
+      return;
+    }
+    const BranchPieces& p = b == Branch::loading ? r.loading : r.retraction;
+    const HermiteSegment& seg = (after_jump || p.before.empty()) ? p.after : p.before;
+    seg.evaluate(x, hint, y, dy, e, a);
+  }
   [[noreturn]] void out_of_range(const std::string& what) const;
+  [[noreturn]] void beyond_compression(const RadiusContext& c, double approach_nm) const;
 
   std::string name_, origin_;
   double modulus_ = 0.0, work_ = 0.0;
