@@ -65,19 +65,24 @@ PackingFile tile(const PackingFile& in, int k) {
   return out;
 }
 
-// FNV-1a over the bits of the dynamic state and the energy budget after the run: two builds
-// (or thread counts) that print the same checksum computed the same trajectory, bit for bit.
-std::uint64_t state_checksum(const Engine& e) {
-  std::uint64_t h = 1469598103934665603ull;
-  auto add = [&](const void* data, std::size_t bytes) {
+// FNV-1a over the bits of the dynamic state (positions, velocities, forces) and, separately,
+// of the energy budget after the run: two builds (or thread counts) that print the same state
+// checksum computed the same trajectory, bit for bit; the energy checksum also compares the
+// order in which the budget was summed.
+struct Checksums {
+  std::uint64_t state = 1469598103934665603ull, energy = 1469598103934665603ull;
+};
+Checksums checksums(const Engine& e) {
+  auto add = [](std::uint64_t& h, const void* data, std::size_t bytes) {
     const auto* c = static_cast<const unsigned char*>(data);
     for (std::size_t k = 0; k < bytes; ++k) h = (h ^ c[k]) * 1099511628211ull;
   };
+  Checksums h;
   const Particles& p = e.particles();
   for (const auto* v : {&p.position_nm, &p.velocity, &p.angular_velocity, &p.force_nN, &p.torque_aJ})
-    add(v->data(), v->size() * sizeof(Vec3));
+    add(h.state, v->data(), v->size() * sizeof(Vec3));
   const EnergyBudget& b = e.energy();
-  add(&b, sizeof b);
+  add(h.energy, &b, sizeof b);
   return h;
 }
 
@@ -140,13 +145,14 @@ int main(int argc, char** argv) {
     const double n = static_cast<double>(e.particles().size());
     std::printf("dem: %zu particles, %ld steps, %d threads, %.3f s, %.4g particle-steps/s, %.3g ns/s simulated | "
                 "neighbour %.1f%% pairs %.1f%% walls %.1f%% sums %.1f%% bookkeeping %.1f%% integrate %.1f%% | "
-                "%zu pairs listed, %zu contacts, %zu rebuilds | state checksum %016llx\n",
+                "%zu pairs listed, %zu contacts, %zu rebuilds | state checksum %016llx energy checksum %016llx\n",
                 e.particles().size(), steps, omp_get_max_threads(), s, n * static_cast<double>(steps) / s,
                 static_cast<double>(steps) * rc.engine.time_step_ns / s, pct(t.neighbor_s, before.neighbor_s),
                 pct(t.pair_kernel_s, before.pair_kernel_s), pct(t.wall_kernel_s, before.wall_kernel_s),
                 pct(t.force_sum_s, before.force_sum_s), pct(t.bookkeeping_s, before.bookkeeping_s),
                 pct(t.integrate_s, before.integrate_s), e.neighbors().pairs().size(), e.contact_count(),
-                e.neighbors().n_builds() - builds0, static_cast<unsigned long long>(state_checksum(e)));
+                e.neighbors().n_builds() - builds0, static_cast<unsigned long long>(checksums(e).state),
+                static_cast<unsigned long long>(checksums(e).energy));
     return 0;
   } catch (const std::exception& ex) {
     std::fprintf(stderr, "madem-bench: %s\n", ex.what());

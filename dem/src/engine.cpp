@@ -121,7 +121,7 @@ Engine::Engine(Particles particles, Box box, std::shared_ptr<const ContactModel>
   if (settings_.cundall_damping < 0.0 || settings_.cundall_damping >= 1.0)
     throw Error("engine: Cundall damping must be in [0, 1)");
   neighbors_ = NeighborList(max_pair_range(p_, *pair_model_), settings_.skin_nm);
-  wall_results_.resize(n_walls * p_.size());
+  wall_loads_.resize(n_walls * p_.size());
   rebuild_neighbors();
 }
 
@@ -275,7 +275,7 @@ void Engine::restore_state(EngineState s) {
   pair_history_ = std::move(s.pair_history);
   pair_law_cache_.assign(pair_history_.size(), LawCache{});  // derived: recomputed on first use
   pair_forces_ = std::move(s.pair_forces);
-  pair_results_.assign(pair_history_.size(), ContactResult{});
+  pair_loads_.assign(pair_history_.size(), PairLoad{});
   energy_ = s.energy;
   events_ = std::move(s.events);
   time_ns_ = s.time_ns;
@@ -313,7 +313,7 @@ void Engine::rebuild_neighbors() {
   }
   // a pair dropped from the list is out of range: its stored friction energy is released
   // (cannot happen for a contact: the list covers the interaction range plus skin)
-  pair_results_.assign(pairs.size(), ContactResult{});
+  pair_loads_.assign(pairs.size(), PairLoad{});
   pair_forces_.assign(pairs.size(), PairForce{});
 }
 
@@ -339,9 +339,9 @@ double Engine::contact_time_scale_ns() const {
   return t;
 }
 
-void Engine::log_event(const ContactResult& r, ParticleId a, ParticleId b) {
+void Engine::append_events(const ContactResult& r, ParticleId a, ParticleId b, std::vector<BondEventRecord>& out) const {
   auto rec = [&](BondEventRecord::Kind k) {
-    events_.push_back({step_, time_ns_, k, a, b, r.normal_force_nN, r.sliding_force_nN});
+    out.push_back({step_, time_ns_, k, a, b, r.normal_force_nN, r.sliding_force_nN});
   };
   if (r.event == BondEvent::formed) rec(BondEventRecord::Kind::formed);
   if (r.event == BondEvent::broken) rec(BondEventRecord::Kind::broken);
@@ -356,86 +356,116 @@ void Engine::compute_forces() {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p_.size());
 
   auto phase = Clock::now();
-  // 1. every listed pair once, into its own slot. Blocks of block_sum's size also sum their
-  //    energies (in pair order, so the total has block_sum's bits at any thread count), copy
-  //    the force-chain record and note whether they hold an event: one pass over the results.
+  // 1. every listed pair once, into its own slot (force and torques, force-chain record).
+  //    Blocks of block_sum's size also sum their energies (in pair order, so the total has
+  //    block_sum's bits at any thread count) and collect their events (in pair order).
   FirstError pair_error, wall_error;
   const double range = neighbors_.range_nm();
   const std::ptrdiff_t block = static_cast<std::ptrdiff_t>(sum_block);
   const std::ptrdiff_t n_blocks = (n_pairs + block - 1) / block;
   auto block_end = [&](std::ptrdiff_t b) { return std::min(n_pairs, (b + 1) * block); };
   std::vector<ContactEnergy> block_energy(static_cast<std::size_t>(n_blocks));
-  std::vector<char> block_has_event(static_cast<std::size_t>(n_blocks), 0);
+  std::vector<std::vector<BondEventRecord>> block_events(static_cast<std::size_t>(n_blocks));
 #pragma omp parallel for schedule(static) if (n_pairs > heavy_parallel_min)
   for (std::ptrdiff_t b = 0; b < n_blocks; ++b) {
     ContactEnergy sum{};
-    bool has_event = false;
     for (std::ptrdiff_t q = b * block, end = block_end(b); q < end; ++q) {
-      ContactResult& r = pair_results_[q];
+      PairLoad& load = pair_loads_[q];
       try {
         const std::uint32_t i = pairs[q].i, j = pairs[q].j;
         const Vec3 d = box_.separation(p_.position_nm[i], p_.position_nm[j]);
         ContactHistory& h = pair_history_[q];
         const double reach = p_.radius_nm[i] + p_.radius_nm[j] + range;
         if (d.squaredNorm() >= reach * reach && !h.has_state()) {  // listed (skin) but out of range
-          r = ContactResult{};
-        } else {
-          const ContactGeometry g = make_contact_geometry(d, p_.velocity[i], p_.velocity[j], p_.angular_velocity[i],
-                                                          p_.angular_velocity[j], p_.radius_nm[i], p_.radius_nm[j],
-                                                          p_.mass_ag[i], p_.mass_ag[j]);
-          LawCache& k = pair_law_cache_[q];
-          if (k.radius_nm == 0.0) k = pair_model_->law_cache(g.radius_nm);
-          r = pair_model_->evaluate(g, k, h, dt);
+          load = PairLoad{};
+          pair_forces_[q] = PairForce{};
+          continue;
         }
+        const ContactGeometry g = make_contact_geometry(d, p_.velocity[i], p_.velocity[j], p_.angular_velocity[i],
+                                                        p_.angular_velocity[j], p_.radius_nm[i], p_.radius_nm[j],
+                                                        p_.mass_ag[i], p_.mass_ag[j]);
+        LawCache& k = pair_law_cache_[q];
+        if (k.radius_nm == 0.0) k = pair_model_->law_cache(g.radius_nm);
+        const ContactResult r = pair_model_->evaluate(g, k, h, dt);
+        load = PairLoad{r.force_on_i_nN, r.torque_on_i_aJ, r.torque_on_j_aJ};
+        pair_forces_[q] = PairForce{r.normal_force_nN, r.sliding_force_nN, r.in_contact};
+        sum += ContactEnergy::of(r);
+        if (r.event != BondEvent::none || r.sign_switch || r.slip_switch)
+          append_events(r, p_.id[i], p_.id[j], block_events[static_cast<std::size_t>(b)]);
       } catch (...) {
         pair_error.capture(q);
-        r = ContactResult{};
+        load = PairLoad{};
       }
-      sum += ContactEnergy::of(r);
-      pair_forces_[q] = PairForce{r.normal_force_nN, r.sliding_force_nN, r.in_contact};
-      has_event = has_event || r.event != BondEvent::none || r.sign_switch || r.slip_switch;
     }
     block_energy[static_cast<std::size_t>(b)] = sum;
-    block_has_event[static_cast<std::size_t>(b)] = has_event;
   }
   pair_error.rethrow();
   lap(phase, timings_.pair_kernel_s);
 
-  // 2. walls, one slot per particle and wall
-  auto plane_contact = [&](PlaneWall& w, std::ptrdiff_t k, ContactResult& out) {
+  // 2. walls, one slot per particle and present wall, in blocks of particles that sum their
+  //    energies, reactions and events in particle order (deterministic, as for the pairs)
+  auto plane_contact = [&](PlaneWall& w, std::ptrdiff_t k, WallLoad& out) -> std::optional<ContactResult> {
     ContactHistory& h = w.history[k];
     const double R = p_.radius_nm[k];
     const double dz = w.facing_up ? p_.position_nm[k].z() - w.height_nm : w.height_nm - p_.position_nm[k].z();
-    if (dz - R < w.range_nm[k] || h.has_state()) {
-      const Vec3 d(0.0, 0.0, w.facing_up ? dz : -dz);
-      const ContactGeometry g = make_contact_geometry(d, p_.velocity[k], Vec3(0.0, 0.0, w.velocity_z),
-                                                      p_.angular_velocity[k], Vec3::Zero(), R, inf, p_.mass_ag[k], inf);
-      LawCache& c = w.law_cache[k];
-      if (c.radius_nm == 0.0) c = w.model->law_cache(g.radius_nm);
-      out = w.model->evaluate(g, c, h, dt);
-    }
+    if (!(dz - R < w.range_nm[k] || h.has_state())) return std::nullopt;
+    const Vec3 d(0.0, 0.0, w.facing_up ? dz : -dz);
+    const ContactGeometry g = make_contact_geometry(d, p_.velocity[k], Vec3(0.0, 0.0, w.velocity_z),
+                                                    p_.angular_velocity[k], Vec3::Zero(), R, inf, p_.mass_ag[k], inf);
+    LawCache& c = w.law_cache[k];
+    if (c.radius_nm == 0.0) c = w.model->law_cache(g.radius_nm);
+    ContactResult r = w.model->evaluate(g, c, h, dt);
+    out = WallLoad{r.force_on_i_nN, r.torque_on_i_aJ};
+    return r;
   };
-#pragma omp parallel for schedule(static) if (n > heavy_parallel_min)
-  for (std::ptrdiff_t k = 0; k < n; ++k) try {
-    ContactResult* slot = &wall_results_[n_walls * k];
-    for (int w = 0; w < n_walls; ++w) slot[w] = ContactResult{};
-    if (substrate_) plane_contact(*substrate_, k, slot[0]);
-    if (top_wall_) plane_contact(*top_wall_, k, slot[1]);
-    if (indenter_) {
-      ContactHistory& h = indenter_->history[k];
-      const double R = p_.radius_nm[k];
-      const Vec3 d = box_.separation(p_.position_nm[k], indenter_->center_nm);
-      const double gap = d.norm() - R - indenter_->radius_nm;
-      if (gap < indenter_->range_nm[k] || h.has_state()) {
-        const ContactGeometry g = make_contact_geometry(d, p_.velocity[k], indenter_->velocity, p_.angular_velocity[k],
-                                                        Vec3::Zero(), R, indenter_->radius_nm, p_.mass_ag[k], inf);
-        LawCache& c = indenter_->law_cache[k];
-        if (c.radius_nm == 0.0) c = indenter_->model->law_cache(g.radius_nm);
-        slot[2] = indenter_->model->evaluate(g, c, h, dt);
+  auto indenter_contact = [&](std::ptrdiff_t k, WallLoad& out) -> std::optional<ContactResult> {
+    ContactHistory& h = indenter_->history[k];
+    const double R = p_.radius_nm[k];
+    const Vec3 d = box_.separation(p_.position_nm[k], indenter_->center_nm);
+    const double gap = d.norm() - R - indenter_->radius_nm;
+    if (!(gap < indenter_->range_nm[k] || h.has_state())) return std::nullopt;
+    const ContactGeometry g = make_contact_geometry(d, p_.velocity[k], indenter_->velocity, p_.angular_velocity[k],
+                                                    Vec3::Zero(), R, indenter_->radius_nm, p_.mass_ag[k], inf);
+    LawCache& c = indenter_->law_cache[k];
+    if (c.radius_nm == 0.0) c = indenter_->model->law_cache(g.radius_nm);
+    ContactResult r = indenter_->model->evaluate(g, c, h, dt);
+    out = WallLoad{r.force_on_i_nN, r.torque_on_i_aJ};
+    return r;
+  };
+  struct WallForces {
+    Vec3 indenter = Vec3::Zero();
+    double substrate = 0.0, top = 0.0;
+  };
+  const std::ptrdiff_t n_particle_blocks = (n + block - 1) / block;
+  std::vector<ContactEnergy> wall_block_energy(static_cast<std::size_t>(n_particle_blocks));
+  std::vector<WallForces> wall_block_force(static_cast<std::size_t>(n_particle_blocks));
+  std::vector<std::vector<BondEventRecord>> wall_block_events(static_cast<std::size_t>(n_particle_blocks));
+  const bool any_wall = substrate_ || top_wall_ || indenter_;
+#pragma omp parallel for schedule(static) if (n > heavy_parallel_min && any_wall)
+  for (std::ptrdiff_t b = 0; b < n_particle_blocks; ++b) {
+    ContactEnergy energy{};
+    WallForces reaction{};
+    auto& events = wall_block_events[static_cast<std::size_t>(b)];
+    for (std::ptrdiff_t k = b * block, end = std::min(n, (b + 1) * block); k < end; ++k) try {
+      WallLoad* slot = &wall_loads_[n_walls * k];
+      for (int w = 0; w < n_walls; ++w) slot[w] = WallLoad{};
+      for (int w = 0; w < n_walls; ++w) {
+        std::optional<ContactResult> r;
+        if (w == 0 && substrate_) r = plane_contact(*substrate_, k, slot[0]);
+        if (w == 1 && top_wall_) r = plane_contact(*top_wall_, k, slot[1]);
+        if (w == 2 && indenter_) r = indenter_contact(k, slot[2]);
+        if (!r) continue;
+        energy += ContactEnergy::of(*r);
+        if (w == 0) reaction.substrate -= r->force_on_i_nN.z();
+        if (w == 1) reaction.top -= r->force_on_i_nN.z();
+        if (w == 2) reaction.indenter -= r->force_on_i_nN;
+        if (r->event != BondEvent::none || r->sign_switch || r->slip_switch) append_events(*r, p_.id[k], -1 - w, events);
       }
+    } catch (...) {
+      wall_error.capture(k);
     }
-  } catch (...) {
-    wall_error.capture(k);
+    wall_block_energy[static_cast<std::size_t>(b)] = energy;
+    wall_block_force[static_cast<std::size_t>(b)] = reaction;
   }
   wall_error.rethrow();
   lap(phase, timings_.wall_kernel_s);
@@ -448,7 +478,7 @@ void Engine::compute_forces() {
   for (std::ptrdiff_t k = 0; k < n; ++k) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     for (const std::uint32_t* q = neighbors_.incident_begin(k); q != neighbors_.incident_end(k); ++q) {
-      const ContactResult& r = pair_results_[*q];
+      const PairLoad& r = pair_loads_[*q];
       if (pairs[*q].i == static_cast<std::uint32_t>(k)) {
         f += r.force_on_i_nN;
         t += r.torque_on_i_aJ;
@@ -458,8 +488,8 @@ void Engine::compute_forces() {
       }
     }
     for (int w = 0; w < n_walls; ++w) {
-      f += wall_results_[n_walls * k + w].force_on_i_nN;
-      t += wall_results_[n_walls * k + w].torque_on_i_aJ;
+      f += wall_loads_[n_walls * k + w].force_on_i_nN;
+      t += wall_loads_[n_walls * k + w].torque_on_i_aJ;
     }
     f += p_.mass_ag[k] * settings_.body_acceleration;
     const Vec3& v = p_.velocity[k];
@@ -493,41 +523,23 @@ void Engine::compute_forces() {
       throw Error(m.str());
     }
   energy_.normal_stored = energy_.sliding_stored = energy_.rolling_stored = energy_.twisting_stored = 0.0;
-  ContactEnergy pair_energy{};
-  for (const ContactEnergy& b : block_energy) pair_energy += b;
+  ContactEnergy pair_energy{}, wall_energy{};
+  for (const ContactEnergy& e : block_energy) pair_energy += e;
   add_energy(energy_, pair_energy);
-  add_energy(energy_, block_sum<ContactEnergy>(wall_results_.size(), [&](std::size_t q) { return ContactEnergy::of(wall_results_[q]); }));
-  // events: rare, logged serially in pair order (only blocks that hold one), then in particle
-  // order for the walls
-  for (std::ptrdiff_t b = 0; b < n_blocks; ++b) {
-    if (!block_has_event[static_cast<std::size_t>(b)]) continue;
-    for (std::ptrdiff_t q = b * block, end = block_end(b); q < end; ++q) {
-      const ContactResult& r = pair_results_[q];
-      if (r.event != BondEvent::none || r.sign_switch || r.slip_switch) log_event(r, p_.id[pairs[q].i], p_.id[pairs[q].j]);
-    }
+  for (const ContactEnergy& e : wall_block_energy) wall_energy += e;
+  add_energy(energy_, wall_energy);
+  // events: pairs in pair order, then walls in particle order
+  for (auto& list : block_events) events_.insert(events_.end(), list.begin(), list.end());
+  for (auto& list : wall_block_events) events_.insert(events_.end(), list.begin(), list.end());
+  WallForces wf{};
+  for (const WallForces& r : wall_block_force) {
+    wf.indenter += r.indenter;
+    wf.substrate += r.substrate;
+    wf.top += r.top;
   }
-  for (std::ptrdiff_t k = 0; k < n; ++k)
-    for (int w = 0; w < n_walls; ++w) {
-      const ContactResult& r = wall_results_[n_walls * k + w];
-      if (r.event != BondEvent::none || r.sign_switch || r.slip_switch) log_event(r, p_.id[k], -1 - w);
-    }
-  struct WallForces {
-    Vec3 indenter = Vec3::Zero();
-    double substrate = 0.0, top = 0.0;
-    WallForces& operator+=(const WallForces& o) {
-      indenter += o.indenter; substrate += o.substrate; top += o.top;
-      return *this;
-    }
-  };
-  const WallForces wf = block_sum<WallForces>(p_.size(), [&](std::size_t k) {
-    return WallForces{-wall_results_[n_walls * k + 2].force_on_i_nN, -wall_results_[n_walls * k].force_on_i_nN.z(),
-                      -wall_results_[n_walls * k + 1].force_on_i_nN.z()};
-  });
-  const Vec3 f_indenter = wf.indenter;
-  const double f_substrate = wf.substrate, f_top = wf.top;
-  if (substrate_) substrate_->force_on_wall_z_nN = f_substrate;
-  if (top_wall_) top_wall_->force_on_wall_z_nN = f_top;
-  if (indenter_) indenter_->force_on_indenter_nN = f_indenter;
+  if (substrate_) substrate_->force_on_wall_z_nN = wf.substrate;
+  if (top_wall_) top_wall_->force_on_wall_z_nN = wf.top;
+  if (indenter_) indenter_->force_on_indenter_nN = wf.indenter;
   energy_.global_damping_dissipated += block_sum<double>(p_.size(), [&](std::size_t k) { return particle_damping_[k]; });
   lap(phase, timings_.bookkeeping_s);
 }

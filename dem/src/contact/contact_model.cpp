@@ -43,19 +43,9 @@ ContactResult ContactModel::evaluate(const ContactGeometry& g, LawCache& k, Cont
   if (n.in_contact) {
     const double fn0 = normal_->cohesive() ? std::fabs(n.force_nN + 2.0 * n.pull_off_force_nN) : std::fabs(r.normal_force_nN);
     const TangentialInput in{g, n.contact_radius_nm, fn0, n.pull_off_force_nN, n.zero_load_contact_radius_nm, eta_n, dt};
-    const TangentialOutput s = sliding_->apply(in, spec_.friction, h);
-    const TangentialOutput ro = rolling_->apply(in, spec_.friction, h);
-    const TangentialOutput tw = twisting_->apply(in, spec_.friction, h);
-    r.force_on_i_nN += s.force_nN;
-    r.sliding_force_nN = s.force_nN.norm();
-    // torque of the tangential force about each centre: contact point at −ℓ_i n from i, +ℓ_j n from j
-    r.torque_on_i_aJ = -g.lever_i_nm * g.normal.cross(s.force_nN) + ro.torque_i_aJ + tw.torque_i_aJ;
-    r.torque_on_j_aJ = -g.lever_j_nm * g.normal.cross(s.force_nN) + ro.torque_j_aJ + tw.torque_j_aJ;
-    r.dissipated_sliding = s.dissipated_aJ;
-    r.dissipated_rolling = ro.dissipated_aJ;
-    r.dissipated_twisting = tw.dissipated_aJ;
-    r.dissipated_damping += s.damping_aJ + ro.damping_aJ + tw.damping_aJ;
-    r.slipping = s.slipping;
+    sliding_->apply(in, spec_.friction, h, r);
+    rolling_->apply(in, spec_.friction, h, r);
+    twisting_->apply(in, spec_.friction, h, r);
   } else {
     // Out of contact: friction springs released, their stored energy counts as dissipated.
     r.dissipated_sliding = h.stored_sliding;

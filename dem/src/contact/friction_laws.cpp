@@ -17,8 +17,7 @@ namespace {
 // Viscous dashpot −η_t v_slip acts in parallel, outside the slider.
 class MindlinSliding final : public SlidingLaw {
  public:
-  TangentialOutput apply(const TangentialInput& in, const FrictionParams& p, ContactHistory& h) const override {
-    TangentialOutput out;
+  void apply(const TangentialInput& in, const FrictionParams& p, ContactHistory& h, ContactResult& r) const override {
     const ContactGeometry& g = in.geometry;
     const double k = 8.0 * p.shear_modulus_GPa * in.contact_radius_nm;
     const Vec3 f_old = rotate_onto_plane(h.sliding_force, g.normal);
@@ -28,20 +27,23 @@ class MindlinSliding final : public SlidingLaw {
     const double mag = f.norm();
     if (mag > f_crit) {
       f *= mag > 0.0 ? f_crit / mag : 0.0;
-      out.slipping = true;
+      r.slipping = true;
     }
     // work done on the spring–slider by the relative motion, with the force applied at the
     // start (f_old) and end (f, capped) of the step — as the integrator applies them
     const double work_in = -0.5 * (f_old + f).dot(ds);
     const double stored = k > 0.0 ? 0.5 * f.squaredNorm() / k : 0.0;
-    out.dissipated_aJ = work_in - (stored - h.stored_sliding);
+    r.dissipated_sliding = work_in - (stored - h.stored_sliding);
     h.sliding_force = f;
     h.stored_sliding = stored;
     const double eta_t = p.tangential_damping_ratio * in.normal_damping;
-    const Vec3 f_damp = -eta_t * g.slip_velocity;
-    out.damping_aJ = eta_t * g.slip_velocity.squaredNorm() * in.dt_ns;
-    out.force_nN = f + f_damp;
-    return out;
+    const Vec3 force = f - eta_t * g.slip_velocity;  // elastic + viscous
+    r.dissipated_damping += eta_t * g.slip_velocity.squaredNorm() * in.dt_ns;
+    r.force_on_i_nN += force;
+    r.sliding_force_nN = force.norm();
+    // torque about each centre: the contact point lies at −ℓ_i n from i and +ℓ_j n from j
+    r.torque_on_i_aJ -= g.lever_i_nm * g.normal.cross(force);
+    r.torque_on_j_aJ -= g.lever_j_nm * g.normal.cross(force);
   }
   const char* name() const override { return "mindlin"; }
 };
@@ -50,14 +52,14 @@ class MindlinSliding final : public SlidingLaw {
 // Rolling spring on the rolling displacement ξ_r (ξ_r += v_roll dt on the tangent plane,
 // v_roll = R*(ωi − ωj) × n, Wang et al. 2015 eq. 31), force F_r = −k ξ_r capped at f_crit
 // (ξ_r reset to the capped force), torque on i τ = R* n × F_r, on j −τ. Stored ½k|ξ_r|².
-TangentialOutput rolling_spring(const TangentialInput& in, double k, double f_crit, double damping, ContactHistory& h) {
-  TangentialOutput out;
+void rolling_spring(const TangentialInput& in, double k, double f_crit, double damping, ContactHistory& h,
+                    ContactResult& r) {
   const ContactGeometry& g = in.geometry;
   if (!(k > 0.0)) {
-    out.dissipated_aJ = h.stored_rolling;
+    r.dissipated_rolling = h.stored_rolling;
     h.rolling_displacement = Vec3::Zero();
     h.stored_rolling = 0.0;
-    return out;
+    return;
   }
   const Vec3 xi_old = rotate_onto_plane(h.rolling_displacement, g.normal);
   const Vec3 ds = g.rolling_velocity * in.dt_ns;
@@ -66,26 +68,25 @@ TangentialOutput rolling_spring(const TangentialInput& in, double k, double f_cr
   if (f.norm() > f_crit) {
     f *= f_crit / f.norm();
     xi = -f / k;
-    out.slipping = true;
   }
   const double work_in = 0.5 * k * (xi_old + xi).dot(ds);  // −½(F_old + F_new)·ds, as for sliding
   const double stored = 0.5 * k * xi.squaredNorm();
-  out.dissipated_aJ = work_in - (stored - h.stored_rolling);
+  r.dissipated_rolling = work_in - (stored - h.stored_rolling);
   h.rolling_displacement = xi;
   h.stored_rolling = stored;
   const Vec3 f_damp = -damping * g.rolling_velocity;
-  out.damping_aJ = damping * g.rolling_velocity.squaredNorm() * in.dt_ns;
-  out.torque_i_aJ = g.radius_nm * g.normal.cross(f + f_damp);
-  out.torque_j_aJ = -out.torque_i_aJ;
-  return out;
+  r.dissipated_damping += damping * g.rolling_velocity.squaredNorm() * in.dt_ns;
+  const Vec3 torque = g.radius_nm * g.normal.cross(f + f_damp);
+  r.torque_on_i_aJ += torque;
+  r.torque_on_j_aJ -= torque;
 }
 
 // LAMMPS "rolling sds" (Luding 2008): constant k_roll, limit μr F_n0 — critical rolling
 // moment M_r = μr F_n0 R* (adhesion enters through F_n0 = |F_ne + 2F_po|).
 class SDSRolling final : public RollingLaw {
  public:
-  TangentialOutput apply(const TangentialInput& in, const FrictionParams& p, ContactHistory& h) const override {
-    return rolling_spring(in, p.rolling_stiffness_nN_per_nm, p.rolling_friction * in.fn0_nN, p.rolling_damping, h);
+  void apply(const TangentialInput& in, const FrictionParams& p, ContactHistory& h, ContactResult& r) const override {
+    rolling_spring(in, p.rolling_stiffness_nN_per_nm, p.rolling_friction * in.fn0_nN, p.rolling_damping, h, r);
   }
   const char* name() const override { return "sds"; }
 };
@@ -99,11 +100,11 @@ class SDSRolling final : public RollingLaw {
 // papers; the originals were not available to check — see ARCHITECTURE.md.)
 class MarshallRolling final : public RollingLaw {
  public:
-  TangentialOutput apply(const TangentialInput& in, const FrictionParams& p, ContactHistory& h) const override {
+  void apply(const TangentialInput& in, const FrictionParams& p, ContactHistory& h, ContactResult& r) const override {
     const double a0 = in.zero_load_contact_radius_nm;
     const double k_R = a0 > 0.0 ? 4.0 * in.pull_off_force_nN * std::pow(in.contact_radius_nm / a0, 1.5) : 0.0;
     const double R = in.geometry.radius_nm;
-    return rolling_spring(in, k_R / R, k_R * p.critical_rolling_displacement_nm / R, p.rolling_damping, h);
+    rolling_spring(in, k_R / R, k_R * p.critical_rolling_displacement_nm / R, p.rolling_damping, h, r);
   }
   const char* name() const override { return "marshall"; }
 };
@@ -115,16 +116,15 @@ class MarshallRolling final : public RollingLaw {
 // with μt = (2/3) a μs unless given. ξ_tw += Ω dt, M = −k_tw ξ_tw, torque on i M n.
 class MarshallTwisting final : public TwistingLaw {
  public:
-  TangentialOutput apply(const TangentialInput& in, const FrictionParams& p, ContactHistory& h) const override {
-    TangentialOutput out;
+  void apply(const TangentialInput& in, const FrictionParams& p, ContactHistory& h, ContactResult& r) const override {
     const ContactGeometry& g = in.geometry;
     const double a = in.contact_radius_nm;
     const double k = 0.5 * 8.0 * p.shear_modulus_GPa * a * a * a;
     if (!(k > 0.0)) {
-      out.dissipated_aJ = h.stored_twisting;  // contact area vanished: stored energy released
+      r.dissipated_twisting = h.stored_twisting;  // contact area vanished: stored energy released
       h.twist_angle = 0.0;
       h.stored_twisting = 0.0;
-      return out;
+      return;
     }
     const double dth = g.twist_rate * in.dt_ns;
     const double th_old = h.twist_angle;
@@ -135,18 +135,17 @@ class MarshallTwisting final : public TwistingLaw {
     if (std::fabs(m) > m_crit) {
       m = m > 0.0 ? m_crit : -m_crit;
       th = -m / k;
-      out.slipping = true;
     }
     const double work_in = 0.5 * k * (th_old + th) * dth;  // −½(M_old + M_new)·dθ
     const double stored = 0.5 * k * th * th;
-    out.dissipated_aJ = work_in - (stored - h.stored_twisting);
+    r.dissipated_twisting = work_in - (stored - h.stored_twisting);
     h.twist_angle = th;
     h.stored_twisting = stored;
     const double eta_tw = 0.5 * p.tangential_damping_ratio * in.normal_damping * a * a;
-    out.damping_aJ = eta_tw * g.twist_rate * g.twist_rate * in.dt_ns;
-    out.torque_i_aJ = (m - eta_tw * g.twist_rate) * g.normal;
-    out.torque_j_aJ = -out.torque_i_aJ;
-    return out;
+    r.dissipated_damping += eta_tw * g.twist_rate * g.twist_rate * in.dt_ns;
+    const Vec3 torque = (m - eta_tw * g.twist_rate) * g.normal;
+    r.torque_on_i_aJ += torque;
+    r.torque_on_j_aJ -= torque;
   }
   const char* name() const override { return "marshall"; }
 };
@@ -154,7 +153,7 @@ class MarshallTwisting final : public TwistingLaw {
 template <class Base>
 class NoFriction final : public Base {
  public:
-  TangentialOutput apply(const TangentialInput&, const FrictionParams&, ContactHistory&) const override { return {}; }
+  void apply(const TangentialInput&, const FrictionParams&, ContactHistory&, ContactResult&) const override {}
   const char* name() const override { return "none"; }
 };
 

@@ -152,7 +152,7 @@ class Engine {
   void compute_forces();
   void rebuild_neighbors();
   void update_kinetic();
-  void log_event(const ContactResult& r, ParticleId a, ParticleId b);
+  void append_events(const ContactResult& r, ParticleId a, ParticleId b, std::vector<BondEventRecord>& out) const;
   void require_not_started(const char* what) const;
 
   Particles p_;
@@ -162,12 +162,18 @@ class Engine {
   NeighborList neighbors_;
   std::vector<ContactHistory> pair_history_;  // aligned with neighbors_.pairs()
   std::vector<LawCache> pair_law_cache_;  // aligned with pairs: R*-constants and lookup hints, filled on first use
-  std::vector<ContactResult> pair_results_;
+  struct PairLoad {  // what a pair applies to its two particles this step
+    Vec3 force_on_i_nN = Vec3::Zero(), torque_on_i_aJ = Vec3::Zero(), torque_on_j_aJ = Vec3::Zero();
+  };
+  struct WallLoad {  // what a wall applies to a particle this step
+    Vec3 force_on_i_nN = Vec3::Zero(), torque_on_i_aJ = Vec3::Zero();
+  };
+  std::vector<PairLoad> pair_loads_;  // aligned with pairs
   std::vector<PairForce> pair_forces_;
   std::optional<PlaneWall> substrate_, top_wall_;
   std::optional<SphericalIndenter> indenter_;
   static constexpr int n_walls = 3;           // substrate, top wall, indenter
-  std::vector<ContactResult> wall_results_;   // per particle, n_walls slots
+  std::vector<WallLoad> wall_loads_;          // per particle, n_walls slots
   std::vector<double> particle_damping_;      // per particle global-damping work this step
   EnergyBudget energy_;
   std::vector<BondEventRecord> events_;

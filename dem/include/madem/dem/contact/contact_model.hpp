@@ -20,22 +20,6 @@ struct ContactModelSpec {
   double normal_damping_coefficient = 0.0;
 };
 
-/// Everything one contact contributes in one step.
-struct ContactResult {
-  Vec3 force_on_i_nN = Vec3::Zero();
-  Vec3 torque_on_i_aJ = Vec3::Zero();
-  Vec3 torque_on_j_aJ = Vec3::Zero();
-  double normal_force_nN = 0.0;   // total normal force (elastic + damping), > 0 repulsive
-  double sliding_force_nN = 0.0;  // |tangential force|
-  bool in_contact = false, slipping = false;
-  BondEvent event = BondEvent::none;
-  bool sign_switch = false, slip_switch = false;
-  // energy (aJ): stored state and this step's dissipation by channel
-  double stored_normal = 0.0, stored_sliding = 0.0, stored_rolling = 0.0, stored_twisting = 0.0;
-  double dissipated_sliding = 0.0, dissipated_rolling = 0.0, dissipated_twisting = 0.0;
-  double dissipated_hysteresis = 0.0, dissipated_damping = 0.0;
-};
-
 class ContactModel {
  public:
   explicit ContactModel(const ContactModelSpec& spec);

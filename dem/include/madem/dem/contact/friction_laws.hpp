@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "madem/dem/contact/geometry.hpp"
+#include "madem/dem/contact/normal_law.hpp"  // BondEvent
 
 namespace madem::dem {
 
@@ -34,31 +35,42 @@ struct TangentialInput {
   double dt_ns;
 };
 
-struct TangentialOutput {
-  Vec3 force_nN = Vec3::Zero();     // on body i (from sliding), at the contact point
-  Vec3 torque_i_aJ = Vec3::Zero();  // rolling/twisting torques on i
-  Vec3 torque_j_aJ = Vec3::Zero();
-  double dissipated_aJ = 0.0;       // plastic (slip) work this step
-  double damping_aJ = 0.0;          // viscous work this step
-  bool slipping = false;
+/// Everything one contact contributes in one step (filled by the normal law, then by each
+/// tangential law in turn: they add their forces and torques and set their own channels).
+struct ContactResult {
+  Vec3 force_on_i_nN = Vec3::Zero();
+  Vec3 torque_on_i_aJ = Vec3::Zero();
+  Vec3 torque_on_j_aJ = Vec3::Zero();
+  double normal_force_nN = 0.0;   // total normal force (elastic + damping), > 0 repulsive
+  double sliding_force_nN = 0.0;  // |tangential force|
+  bool in_contact = false, slipping = false;
+  BondEvent event = BondEvent::none;
+  bool sign_switch = false, slip_switch = false;
+  // energy (aJ): stored state and this step's dissipation by channel
+  double stored_normal = 0.0, stored_sliding = 0.0, stored_rolling = 0.0, stored_twisting = 0.0;
+  double dissipated_sliding = 0.0, dissipated_rolling = 0.0, dissipated_twisting = 0.0;
+  double dissipated_hysteresis = 0.0, dissipated_damping = 0.0;
 };
 
 class SlidingLaw {
  public:
   virtual ~SlidingLaw() = default;
-  virtual TangentialOutput apply(const TangentialInput& in, const FrictionParams& p, ContactHistory& h) const = 0;
+  /// Updates the history and adds this law's force/torques, dissipation and damping to `r`.
+  virtual void apply(const TangentialInput& in, const FrictionParams& p, ContactHistory& h, ContactResult& r) const = 0;
   virtual const char* name() const = 0;
 };
 class RollingLaw {
  public:
   virtual ~RollingLaw() = default;
-  virtual TangentialOutput apply(const TangentialInput& in, const FrictionParams& p, ContactHistory& h) const = 0;
+  /// Updates the history and adds this law's force/torques, dissipation and damping to `r`.
+  virtual void apply(const TangentialInput& in, const FrictionParams& p, ContactHistory& h, ContactResult& r) const = 0;
   virtual const char* name() const = 0;
 };
 class TwistingLaw {
  public:
   virtual ~TwistingLaw() = default;
-  virtual TangentialOutput apply(const TangentialInput& in, const FrictionParams& p, ContactHistory& h) const = 0;
+  /// Updates the history and adds this law's force/torques, dissipation and damping to `r`.
+  virtual void apply(const TangentialInput& in, const FrictionParams& p, ContactHistory& h, ContactResult& r) const = 0;
   virtual const char* name() const = 0;
 };
 
