@@ -381,12 +381,12 @@ void Engine::compute_forces() {
           pair_forces_[q] = PairForce{};
           continue;
         }
-        const ContactGeometry g = make_contact_geometry(d, p_.velocity[i], p_.velocity[j], p_.angular_velocity[i],
-                                                        p_.angular_velocity[j], p_.radius_nm[i], p_.radius_nm[j],
-                                                        p_.mass_ag[i], p_.mass_ag[j]);
+        ContactGeometry g = contact_normal_geometry(d, p_.radius_nm[i], p_.radius_nm[j]);
+        const ContactBodies bodies{p_.velocity[i],  p_.velocity[j],  p_.angular_velocity[i], p_.angular_velocity[j],
+                                   p_.radius_nm[i], p_.radius_nm[j], p_.mass_ag[i],          p_.mass_ag[j]};
         LawCache& k = pair_law_cache_[q];
         if (k.radius_nm == 0.0) k = pair_model_->law_cache(g.radius_nm);
-        const ContactResult r = pair_model_->evaluate(g, k, h, dt);
+        const ContactResult r = pair_model_->evaluate(g, bodies, k, h, dt);
         load = PairLoad{r.force_on_i_nN, r.torque_on_i_aJ, r.torque_on_j_aJ};
         pair_forces_[q] = PairForce{r.normal_force_nN, r.sliding_force_nN, r.in_contact};
         sum += ContactEnergy::of(r);
@@ -410,11 +410,12 @@ void Engine::compute_forces() {
     const double dz = w.facing_up ? p_.position_nm[k].z() - w.height_nm : w.height_nm - p_.position_nm[k].z();
     if (!(dz - R < w.range_nm[k] || h.has_state())) return std::nullopt;
     const Vec3 d(0.0, 0.0, w.facing_up ? dz : -dz);
-    const ContactGeometry g = make_contact_geometry(d, p_.velocity[k], Vec3(0.0, 0.0, w.velocity_z),
-                                                    p_.angular_velocity[k], Vec3::Zero(), R, inf, p_.mass_ag[k], inf);
+    ContactGeometry g = contact_normal_geometry(d, R, inf);
+    const Vec3 wall_velocity(0.0, 0.0, w.velocity_z), no_spin = Vec3::Zero();
+    const ContactBodies bodies{p_.velocity[k], wall_velocity, p_.angular_velocity[k], no_spin, R, inf, p_.mass_ag[k], inf};
     LawCache& c = w.law_cache[k];
     if (c.radius_nm == 0.0) c = w.model->law_cache(g.radius_nm);
-    ContactResult r = w.model->evaluate(g, c, h, dt);
+    ContactResult r = w.model->evaluate(g, bodies, c, h, dt);
     out = WallLoad{r.force_on_i_nN, r.torque_on_i_aJ};
     return r;
   };
@@ -424,11 +425,13 @@ void Engine::compute_forces() {
     const Vec3 d = box_.separation(p_.position_nm[k], indenter_->center_nm);
     const double gap = d.norm() - R - indenter_->radius_nm;
     if (!(gap < indenter_->range_nm[k] || h.has_state())) return std::nullopt;
-    const ContactGeometry g = make_contact_geometry(d, p_.velocity[k], indenter_->velocity, p_.angular_velocity[k],
-                                                    Vec3::Zero(), R, indenter_->radius_nm, p_.mass_ag[k], inf);
+    ContactGeometry g = contact_normal_geometry(d, R, indenter_->radius_nm);
+    const Vec3 no_spin = Vec3::Zero();
+    const ContactBodies bodies{p_.velocity[k], indenter_->velocity, p_.angular_velocity[k], no_spin,
+                               R,              indenter_->radius_nm, p_.mass_ag[k],        inf};
     LawCache& c = indenter_->law_cache[k];
     if (c.radius_nm == 0.0) c = indenter_->model->law_cache(g.radius_nm);
-    ContactResult r = indenter_->model->evaluate(g, c, h, dt);
+    ContactResult r = indenter_->model->evaluate(g, bodies, c, h, dt);
     out = WallLoad{r.force_on_i_nN, r.torque_on_i_aJ};
     return r;
   };

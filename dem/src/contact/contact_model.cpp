@@ -11,10 +11,11 @@ ContactModel::ContactModel(const ContactModelSpec& spec)
       rolling_(make_rolling_law(spec.rolling)),
       twisting_(make_twisting_law(spec.twisting)) {}
 
-ContactResult ContactModel::evaluate(const ContactGeometry& g, LawCache& k, ContactHistory& h,
+ContactResult ContactModel::evaluate(ContactGeometry& g, const ContactBodies* bodies, LawCache& k, ContactHistory& h,
                                      double dt) const {
   ContactResult r;
   const NormalResponse n = normal_->evaluate(k, g.approach_nm, h.bonded);
+  if (n.in_contact && bodies) add_contact_kinematics(g, *bodies);
   r.event = n.event;
   r.in_contact = n.in_contact;
   r.stored_normal = n.stored_energy_aJ;

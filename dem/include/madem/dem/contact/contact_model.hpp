@@ -23,8 +23,18 @@ struct ContactModelSpec {
 class ContactModel {
  public:
   explicit ContactModel(const ContactModelSpec& spec);
-  /// `k` = law_cache(g.radius_nm), kept per contact by the engine (R* is fixed).
-  ContactResult evaluate(const ContactGeometry& g, LawCache& k, ContactHistory& h, double dt_ns) const;
+  /// `g`: the complete geometry (make_contact_geometry); `k` = law_cache(g.radius_nm), kept per
+  /// contact by the engine (R* is fixed).
+  ContactResult evaluate(const ContactGeometry& g, LawCache& k, ContactHistory& h, double dt_ns) const {
+    ContactGeometry complete = g;
+    return evaluate(complete, nullptr, k, h, dt_ns);
+  }
+  /// The engine's form: `g` holds the normal part (contact_normal_geometry); the kinematics are
+  /// added from `bodies` only if the normal law reports contact (the same numbers, fewer of them).
+  ContactResult evaluate(ContactGeometry& g, const ContactBodies& bodies, LawCache& k, ContactHistory& h,
+                         double dt_ns) const {
+    return evaluate(g, &bodies, k, h, dt_ns);
+  }
   ContactResult evaluate(const ContactGeometry& g, ContactHistory& h, double dt_ns) const {
     LawCache k = law_cache(g.radius_nm);
     return evaluate(g, k, h, dt_ns);
@@ -36,6 +46,8 @@ class ContactModel {
   double interaction_range_nm(double radius_nm) const { return normal_->interaction_range_nm(radius_nm); }
 
  private:
+  ContactResult evaluate(ContactGeometry& g, const ContactBodies* bodies, LawCache& k, ContactHistory& h,
+                         double dt_ns) const;
   ContactModelSpec spec_;
   std::unique_ptr<NormalLaw> normal_;
   std::unique_ptr<SlidingLaw> sliding_;

@@ -21,33 +21,54 @@ struct ContactGeometry {
   double lever_i_nm = 0.0, lever_j_nm = 0.0;  // centre → contact point (torque arms)
 };
 
-/// Body j may be a wall: radius_j = ∞ (plane) or a rigid sphere; mass_j = ∞ for walls.
-/// `lammps_slip`: slip velocity with the full radii, v_t − (Ri ωi + Rj ωj) × n, as LAMMPS does,
-/// while torques use the lever arms ℓ = R − δ/2 — not work-consistent (the tangential force's
-/// power on the particles is F_t·[v_t − (ℓi ωi + ℓj ωj) × n]). Default: the lever arms in both,
-/// so the friction springs' energy bookkeeping matches the work done on the particles.
-inline ContactGeometry make_contact_geometry(const Vec3& d_ij, const Vec3& v_i, const Vec3& v_j, const Vec3& w_i,
-                                             const Vec3& w_j, double radius_i, double radius_j, double mass_i,
-                                             double mass_j, bool lammps_slip = false) {
+/// The motion and size of the two bodies (body j may be a wall: radius_j = ∞ for a plane or
+/// a rigid sphere's radius, mass_j = ∞). `lammps_slip`: slip velocity with the full radii,
+/// v_t − (Ri ωi + Rj ωj) × n, as LAMMPS does, while torques use the lever arms ℓ = R − δ/2 —
+/// not work-consistent (the tangential force's power on the particles is
+/// F_t·[v_t − (ℓi ωi + ℓj ωj) × n]). Default: the lever arms in both, so the friction springs'
+/// energy bookkeeping matches the work done on the particles.
+struct ContactBodies {
+  const Vec3 &v_i, &v_j, &w_i, &w_j;
+  double radius_i, radius_j, mass_i, mass_j;
+  bool lammps_slip = false;
+};
+
+/// The normal part of the geometry — n, δ, R* — all a normal law needs.
+inline ContactGeometry contact_normal_geometry(const Vec3& d_ij, double radius_i, double radius_j) {
   ContactGeometry g;
   const double dist = d_ij.norm();
   g.normal = d_ij / dist;
   const bool plane = radius_j == std::numeric_limits<double>::infinity();
   g.approach_nm = plane ? radius_i - dist : radius_i + radius_j - dist;
   g.radius_nm = plane ? radius_i : radius_i * radius_j / (radius_i + radius_j);
-  g.effective_mass_ag = std::isinf(mass_j) ? mass_i : mass_i * mass_j / (mass_i + mass_j);
-  const Vec3 v_rel = v_i - v_j;
+  return g;
+}
+
+/// Adds what damping and the tangential laws need (m*, v_n, slip and rolling velocities, twist
+/// rate, lever arms) to a normal geometry: computed only for contacts.
+inline void add_contact_kinematics(ContactGeometry& g, const ContactBodies& b) {
+  const bool plane = b.radius_j == std::numeric_limits<double>::infinity();
+  g.effective_mass_ag = std::isinf(b.mass_j) ? b.mass_i : b.mass_i * b.mass_j / (b.mass_i + b.mass_j);
+  const Vec3 v_rel = b.v_i - b.v_j;
   g.normal_velocity = v_rel.dot(g.normal);
   const Vec3 v_t = v_rel - g.normal_velocity * g.normal;
   // lever arms (LAMMPS): R − δ/2 for pairs, R for walls
-  g.lever_i_nm = plane || std::isinf(mass_j) ? radius_i : radius_i - 0.5 * g.approach_nm;
-  g.lever_j_nm = plane ? 0.0 : radius_j - 0.5 * g.approach_nm;
-  const double arm_i = lammps_slip ? radius_i : g.lever_i_nm;
-  const double arm_j = plane ? 0.0 : (lammps_slip ? radius_j : g.lever_j_nm);
-  g.slip_velocity = v_t - (arm_i * w_i + arm_j * w_j).cross(g.normal);
-  const Vec3 rel_rot = w_i - w_j;
+  g.lever_i_nm = plane || std::isinf(b.mass_j) ? b.radius_i : b.radius_i - 0.5 * g.approach_nm;
+  g.lever_j_nm = plane ? 0.0 : b.radius_j - 0.5 * g.approach_nm;
+  const double arm_i = b.lammps_slip ? b.radius_i : g.lever_i_nm;
+  const double arm_j = plane ? 0.0 : (b.lammps_slip ? b.radius_j : g.lever_j_nm);
+  g.slip_velocity = v_t - (arm_i * b.w_i + arm_j * b.w_j).cross(g.normal);
+  const Vec3 rel_rot = b.w_i - b.w_j;
   g.rolling_velocity = g.radius_nm * rel_rot.cross(g.normal);
   g.twist_rate = rel_rot.dot(g.normal);
+}
+
+/// The complete geometry of a contact (normal part and kinematics); see ContactBodies.
+inline ContactGeometry make_contact_geometry(const Vec3& d_ij, const Vec3& v_i, const Vec3& v_j, const Vec3& w_i,
+                                             const Vec3& w_j, double radius_i, double radius_j, double mass_i,
+                                             double mass_j, bool lammps_slip = false) {
+  ContactGeometry g = contact_normal_geometry(d_ij, radius_i, radius_j);
+  add_contact_kinematics(g, ContactBodies{v_i, v_j, w_i, w_j, radius_i, radius_j, mass_i, mass_j, lammps_slip});
   return g;
 }
 
