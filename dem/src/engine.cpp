@@ -359,6 +359,8 @@ void Engine::compute_forces() {
   // 1. every listed pair once, into its own slot (force and torques, force-chain record).
   //    Blocks of block_sum's size also sum their energies (in pair order, so the total has
   //    block_sum's bits at any thread count) and collect their events (in pair order).
+  //    Blocks are handed out dynamically (their cost varies with the contacts they hold):
+  //    which thread runs a block never changes what it writes.
   FirstError pair_error, wall_error;
   const double range = neighbors_.range_nm();
   const std::ptrdiff_t block = static_cast<std::ptrdiff_t>(sum_block);
@@ -366,7 +368,7 @@ void Engine::compute_forces() {
   auto block_end = [&](std::ptrdiff_t b) { return std::min(n_pairs, (b + 1) * block); };
   std::vector<ContactEnergy> block_energy(static_cast<std::size_t>(n_blocks));
   std::vector<std::vector<BondEventRecord>> block_events(static_cast<std::size_t>(n_blocks));
-#pragma omp parallel for schedule(static) if (n_pairs > heavy_parallel_min)
+#pragma omp parallel for schedule(dynamic, 1) if (n_pairs > heavy_parallel_min)
   for (std::ptrdiff_t b = 0; b < n_blocks; ++b) {
     ContactEnergy sum{};
     for (std::ptrdiff_t q = b * block, end = block_end(b); q < end; ++q) {
