@@ -453,19 +453,19 @@ void Engine::compute_forces() {
     auto& events = wall_block_events[static_cast<std::size_t>(b)];
     for (std::ptrdiff_t k = b * block, end = std::min(n, (b + 1) * block); k < end; ++k) try {
       WallLoad* slot = &wall_loads_[n_walls * k];
+      auto account = [&](int w, const ContactResult& r) {
+        energy += ContactEnergy::of(r);
+        if (w == 2) reaction.indenter -= r.force_on_i_nN;
+        else (w == 0 ? reaction.substrate : reaction.top) -= r.force_on_i_nN.z();
+        if (r.event != BondEvent::none || r.sign_switch || r.slip_switch) append_events(r, p_.id[k], -1 - w, events);
+      };
       for (int w = 0; w < n_walls; ++w) slot[w] = WallLoad{};
-      for (int w = 0; w < n_walls; ++w) {
-        std::optional<ContactResult> r;
-        if (w == 0 && substrate_) r = plane_contact(*substrate_, k, slot[0]);
-        if (w == 1 && top_wall_) r = plane_contact(*top_wall_, k, slot[1]);
-        if (w == 2 && indenter_) r = indenter_contact(k, slot[2]);
-        if (!r) continue;
-        energy += ContactEnergy::of(*r);
-        if (w == 0) reaction.substrate -= r->force_on_i_nN.z();
-        if (w == 1) reaction.top -= r->force_on_i_nN.z();
-        if (w == 2) reaction.indenter -= r->force_on_i_nN;
-        if (r->event != BondEvent::none || r->sign_switch || r->slip_switch) append_events(*r, p_.id[k], -1 - w, events);
-      }
+      if (substrate_)
+        if (const auto r = plane_contact(*substrate_, k, slot[0])) account(0, *r);
+      if (top_wall_)
+        if (const auto r = plane_contact(*top_wall_, k, slot[1])) account(1, *r);
+      if (indenter_)
+        if (const auto r = indenter_contact(k, slot[2])) account(2, *r);
     } catch (...) {
       wall_error.capture(k);
     }

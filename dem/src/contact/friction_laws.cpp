@@ -37,8 +37,11 @@ class MindlinSliding final : public SlidingLaw {
     h.sliding_force = f;
     h.stored_sliding = stored;
     const double eta_t = p.tangential_damping_ratio * in.normal_damping;
-    const Vec3 force = f - eta_t * g.slip_velocity;  // elastic + viscous
-    r.dissipated_damping += eta_t * g.slip_velocity.squaredNorm() * in.dt_ns;
+    Vec3 force = f;  // elastic + viscous
+    if (eta_t != 0.0) {
+      force -= eta_t * g.slip_velocity;
+      r.dissipated_damping += eta_t * g.slip_velocity.squaredNorm() * in.dt_ns;
+    }
     r.force_on_i_nN += force;
     r.sliding_force_nN = force.norm();
     // torque about each centre: the contact point lies at −ℓ_i n from i and +ℓ_j n from j
@@ -74,9 +77,11 @@ void rolling_spring(const TangentialInput& in, double k, double f_crit, double d
   r.dissipated_rolling = work_in - (stored - h.stored_rolling);
   h.rolling_displacement = xi;
   h.stored_rolling = stored;
-  const Vec3 f_damp = -damping * g.rolling_velocity;
-  r.dissipated_damping += damping * g.rolling_velocity.squaredNorm() * in.dt_ns;
-  const Vec3 torque = g.radius_nm * g.normal.cross(f + f_damp);
+  if (damping != 0.0) {
+    f -= damping * g.rolling_velocity;
+    r.dissipated_damping += damping * g.rolling_velocity.squaredNorm() * in.dt_ns;
+  }
+  const Vec3 torque = g.radius_nm * g.normal.cross(f);  // spring + dashpot
   r.torque_on_i_aJ += torque;
   r.torque_on_j_aJ -= torque;
 }
@@ -142,8 +147,11 @@ class MarshallTwisting final : public TwistingLaw {
     h.twist_angle = th;
     h.stored_twisting = stored;
     const double eta_tw = 0.5 * p.tangential_damping_ratio * in.normal_damping * a * a;
-    r.dissipated_damping += eta_tw * g.twist_rate * g.twist_rate * in.dt_ns;
-    const Vec3 torque = (m - eta_tw * g.twist_rate) * g.normal;
+    if (eta_tw != 0.0) {
+      m -= eta_tw * g.twist_rate;
+      r.dissipated_damping += eta_tw * g.twist_rate * g.twist_rate * in.dt_ns;
+    }
+    const Vec3 torque = m * g.normal;  // spring + dashpot
     r.torque_on_i_aJ += torque;
     r.torque_on_j_aJ -= torque;
   }
