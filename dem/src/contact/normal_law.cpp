@@ -25,7 +25,7 @@ class TabulatedNormal final : public NormalLaw {
  public:
   TabulatedNormal(std::shared_ptr<const table::TableInterpolator> t, const std::string& pair)
       : table_(std::move(t)), pair_(&table_->pair(pair)) {}
-  LawCache cache(double R) const override { return {R, pair_->context(R), {}, {}}; }
+  LawCache cache(double R) const override { return {R, pair_->context(R), {}, {}, {}}; }
   NormalResponse evaluate(LawCache& k, double delta, bool& bonded) const override {
     NormalResponse r;
     const auto& c = k.table;
@@ -130,8 +130,9 @@ class JKRNormal final : public NormalLaw {
   // per-R* constants (LawCache::analytic): what the branch tests and friction inputs need
   enum Slot { pull_off_distance_nm, pull_off_loss_aJ, jump_in_loss_aJ, pull_off_force_nN, zero_load_radius_nm };
   LawCache cache(double R) const override {
-    LawCache k{R, {}, {}, {}};
+    LawCache k{R, {}, {}, {}, {}};
     const ct::AdhesivePair p{R, E_, w_};
+    k.jkr = ct::jkr::Curve(p);
     k.analytic[pull_off_distance_nm] = pull_off_distance(R);
     const double a_off = ct::jkr::contact_radius_from_approach_nm(p, -k.analytic[pull_off_distance_nm]);
     k.analytic[pull_off_loss_aJ] = ct::jkr::energy_from_contact_radius_aJ(p, a_off);  // Π_contact − Π_free(0)
@@ -141,9 +142,7 @@ class JKRNormal final : public NormalLaw {
     return k;
   }
   NormalResponse evaluate(LawCache& k, double delta, bool& bonded) const override {
-    const double R = k.radius_nm;
     NormalResponse r;
-    const ct::AdhesivePair p{R, E_, w_};
     if (bonded && delta <= -k.analytic[pull_off_distance_nm]) {
       bonded = false;
       r.event = BondEvent::broken;
@@ -154,10 +153,11 @@ class JKRNormal final : public NormalLaw {
       r.hysteresis_loss_aJ = k.analytic[jump_in_loss_aJ];
     }
     if (!bonded) return r;
-    const double a = ct::jkr::contact_radius_from_approach_nm(p, delta);
-    r.force_nN = ct::jkr::force_from_contact_radius_nN(p, a);
-    r.stiffness_nN_per_nm = ct::jkr::dforce_dcontact_radius(p, a) / ct::jkr::dapproach_dcontact_radius(p, a);
-    r.stored_energy_aJ = ct::jkr::energy_from_contact_radius_aJ(p, a);
+    const ct::jkr::Curve& c = k.jkr;
+    const double a = c.contact_radius_from_approach_nm(delta);
+    r.force_nN = c.force_from_contact_radius_nN(a);
+    r.stiffness_nN_per_nm = c.dforce_dcontact_radius(a) / c.dapproach_dcontact_radius(a);
+    r.stored_energy_aJ = c.energy_from_contact_radius_aJ(a);
     r.contact_radius_nm = a;
     r.pull_off_force_nN = k.analytic[pull_off_force_nN];
     r.zero_load_contact_radius_nm = k.analytic[zero_load_radius_nm];

@@ -8,44 +8,59 @@
 namespace madem::contact_theory::jkr {
 namespace {
 using units::pi;
-// δ = d1 a² − d2 √a,  P = c1 a³ − c2 a^{3/2}
-struct Coefficients {
-  double c1, c2, d1, d2;
-  explicit Coefficients(const AdhesivePair& p)
-      : c1(4.0 * p.effective_modulus_GPa / (3.0 * p.radius_nm)),
-        c2(std::sqrt(8.0 * pi * p.work_of_adhesion * p.effective_modulus_GPa)),
-        d1(1.0 / p.radius_nm),
-        d2(std::sqrt(2.0 * pi * p.work_of_adhesion / p.effective_modulus_GPa)) {}
-};
 void require_valid(const AdhesivePair& p) {
   if (!(p.radius_nm > 0.0 && p.effective_modulus_GPa > 0.0 && p.work_of_adhesion >= 0.0))
     throw std::invalid_argument("JKR: need R* > 0, E* > 0, w >= 0");
 }
 }  // namespace
 
-double approach_from_contact_radius_nm(const AdhesivePair& p, double a) {
-  const Coefficients k(p);
-  return k.d1 * a * a - k.d2 * std::sqrt(a);
+Curve::Curve(const AdhesivePair& p) : radius_(p.radius_nm), work_(p.work_of_adhesion) {
+  require_valid(p);
+  c1_ = 4.0 * p.effective_modulus_GPa / (3.0 * p.radius_nm);
+  c2_ = std::sqrt(8.0 * pi * p.work_of_adhesion * p.effective_modulus_GPa);
+  d1_ = 1.0 / p.radius_nm;
+  d2_ = std::sqrt(2.0 * pi * p.work_of_adhesion / p.effective_modulus_GPa);
+  e5_ = 0.4 * c1_ * d1_;
+  e7_ = (2.0 / 7.0) * (0.5 * c1_ * d2_ + 2.0 * c2_ * d1_);
+  e2_ = 0.25 * c2_ * d2_;
+  a_c_ = pull_off_contact_radius_displacement_control_nm(p);
+  delta_c_ = d1_ * a_c_ * a_c_ - d2_ * std::sqrt(a_c_);
+  x_c_ = std::sqrt(a_c_);
+  pq_ = -d2_ / d1_;
+  q_ = -0.125 * pq_ * pq_;
 }
-double force_from_contact_radius_nN(const AdhesivePair& p, double a) {
-  const Coefficients k(p);
-  return k.c1 * a * a * a - k.c2 * a * std::sqrt(a);
+
+// Closed form (Ferrari): with x = √a, δ = d1 x⁴ − d2 x is the quartic x⁴ + p x + q = 0,
+// p = −d2/d1 < 0, q = −δ/d1. Its resolvent m³ + δR m − p²/8 = 0 has one positive root m
+// (Cardano, or the trigonometric form when it has three real roots); then
+// x = [√(2m) + √(−2m − 2p/√(2m))]/2 is the larger positive root: the stable branch a ≥ a_c.
+// One Newton step on the quartic polishes the last bits. O(1), no iteration to tolerance.
+double Curve::contact_radius_from_approach_nm(double delta) const {
+  if (work_ == 0.0) return delta > 0.0 ? std::sqrt(radius_ * delta) : 0.0;
+  if (delta < delta_c_) throw std::domain_error("JKR: approach below the displacement-controlled pull-off δ_c");
+  const double P = delta / d1_, Q = q_;
+  const double disc = 0.25 * Q * Q + P * P * P / 27.0;
+  double m;
+  if (disc >= 0.0) {
+    const double u = std::cbrt(-0.5 * Q + std::sqrt(disc));
+    m = u - P / (3.0 * u);
+  } else {  // P < 0: three real roots, the largest
+    const double r = std::sqrt(-P / 3.0);
+    m = 2.0 * r * std::cos(std::acos(std::clamp(1.5 * Q / (P * r), -1.0, 1.0)) / 3.0);
+  }
+  const double s2m = std::sqrt(2.0 * m);
+  double x = 0.5 * (s2m + std::sqrt(std::max(0.0, -2.0 * m - 2.0 * pq_ / s2m)));
+  x = std::max(x, x_c_);
+  const double f = d1_ * x * x * x * x - d2_ * x - delta, df = 4.0 * d1_ * x * x * x - d2_;
+  if (df > 0.0) x = std::max(x_c_, x - f / df);
+  return x * x;
 }
-double dapproach_dcontact_radius(const AdhesivePair& p, double a) {
-  const Coefficients k(p);
-  return 2.0 * k.d1 * a - 0.5 * k.d2 / std::sqrt(a);
-}
-double dforce_dcontact_radius(const AdhesivePair& p, double a) {
-  const Coefficients k(p);
-  return 3.0 * k.c1 * a * a - 1.5 * k.c2 * std::sqrt(a);
-}
-double energy_from_contact_radius_aJ(const AdhesivePair& p, double a) {
-  // ∫₀^a P (dδ/da) da = (2/5)c1d1 a⁵ − (2/7)(c1d2/2 + 2c2d1) a^{7/2} + (c2d2/4) a²
-  const Coefficients k(p);
-  const double a2 = a * a;
-  return 0.4 * k.c1 * k.d1 * a2 * a2 * a - (2.0 / 7.0) * (0.5 * k.c1 * k.d2 + 2.0 * k.c2 * k.d1) * a2 * a * std::sqrt(a) +
-         0.25 * k.c2 * k.d2 * a2;
-}
+
+double approach_from_contact_radius_nm(const AdhesivePair& p, double a) { return Curve(p).approach_from_contact_radius_nm(a); }
+double force_from_contact_radius_nN(const AdhesivePair& p, double a) { return Curve(p).force_from_contact_radius_nN(a); }
+double dapproach_dcontact_radius(const AdhesivePair& p, double a) { return Curve(p).dapproach_dcontact_radius(a); }
+double dforce_dcontact_radius(const AdhesivePair& p, double a) { return Curve(p).dforce_dcontact_radius(a); }
+double energy_from_contact_radius_aJ(const AdhesivePair& p, double a) { return Curve(p).energy_from_contact_radius_aJ(a); }
 
 double contact_radius_from_force_nm(const AdhesivePair& p, double P) {
   require_valid(p);
@@ -61,36 +76,8 @@ double pull_off_contact_radius_displacement_control_nm(const AdhesivePair& p) {
   return std::cbrt(pi * p.work_of_adhesion * p.radius_nm * p.radius_nm / (8.0 * p.effective_modulus_GPa));
 }
 
-// Closed form (Ferrari): with x = √a, δ = d1 x⁴ − d2 x is the quartic x⁴ + p x + q = 0,
-// p = −d2/d1 < 0, q = −δ/d1. Its resolvent m³ + δR m − p²/8 = 0 has one positive root m
-// (Cardano, or the trigonometric form when it has three real roots); then
-// x = [√(2m) + √(−2m − 2p/√(2m))]/2 is the larger positive root: the stable branch a ≥ a_c.
-// One Newton step on the quartic polishes the last bits. O(1), no iteration to tolerance.
 double contact_radius_from_approach_nm(const AdhesivePair& p, double delta) {
-  require_valid(p);
-  if (p.work_of_adhesion == 0.0) return delta > 0.0 ? std::sqrt(p.radius_nm * delta) : 0.0;
-  const Coefficients k(p);
-  const double a_c = pull_off_contact_radius_displacement_control_nm(p);
-  const double delta_c = k.d1 * a_c * a_c - k.d2 * std::sqrt(a_c);
-  if (delta < delta_c) throw std::domain_error("JKR: approach below the displacement-controlled pull-off δ_c");
-  const double pq = -k.d2 / k.d1;            // p of the quartic
-  const double P = delta / k.d1, Q = -0.125 * pq * pq;
-  const double disc = 0.25 * Q * Q + P * P * P / 27.0;
-  double m;
-  if (disc >= 0.0) {
-    const double u = std::cbrt(-0.5 * Q + std::sqrt(disc));
-    m = u - P / (3.0 * u);
-  } else {  // P < 0: three real roots, the largest
-    const double r = std::sqrt(-P / 3.0);
-    m = 2.0 * r * std::cos(std::acos(std::clamp(1.5 * Q / (P * r), -1.0, 1.0)) / 3.0);
-  }
-  const double s2m = std::sqrt(2.0 * m);
-  double x = 0.5 * (s2m + std::sqrt(std::max(0.0, -2.0 * m - 2.0 * pq / s2m)));
-  const double x_c = std::sqrt(a_c);
-  x = std::max(x, x_c);
-  const double f = k.d1 * x * x * x * x - k.d2 * x - delta, df = 4.0 * k.d1 * x * x * x - k.d2;
-  if (df > 0.0) x = std::max(x_c, x - f / df);
-  return x * x;
+  return Curve(p).contact_radius_from_approach_nm(delta);
 }
 double force_from_approach_nN(const AdhesivePair& p, double delta) {
   return force_from_contact_radius_nN(p, contact_radius_from_approach_nm(p, delta));

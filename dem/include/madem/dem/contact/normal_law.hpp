@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "madem/contact_theory/jkr.hpp"
 #include "madem/table/interpolator.hpp"
 
 namespace madem::dem {
@@ -34,6 +35,7 @@ struct LawCache {
   table::PairInterpolator::RadiusContext table{};
   table::LookupHint hint{};
   std::array<double, 5> analytic{};  // an analytic law's own per-R* constants (its slots, its comment)
+  contact_theory::jkr::Curve jkr{};  // the JKR law's constants at R*
 };
 
 class NormalLaw {
