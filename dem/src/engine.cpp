@@ -482,15 +482,14 @@ void Engine::compute_forces() {
 #pragma omp parallel for schedule(static) if (n > heavy_parallel_min)
   for (std::ptrdiff_t k = 0; k < n; ++k) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-    for (const std::uint32_t* q = neighbors_.incident_begin(k); q != neighbors_.incident_end(k); ++q) {
-      const PairLoad& r = pair_loads_[*q];
-      if (pairs[*q].i == static_cast<std::uint32_t>(k)) {
-        f += r.force_on_i_nN;
-        t += r.torque_on_i_aJ;
-      } else {
-        f -= r.force_on_i_nN;
-        t += r.torque_on_j_aJ;
-      }
+    const std::uint32_t* split = neighbors_.incident_split(k);
+    for (const std::uint32_t* q = neighbors_.incident_begin(k); q != split; ++q) {  // k is j
+      f -= pair_loads_[*q].force_on_i_nN;
+      t += pair_loads_[*q].torque_on_j_aJ;
+    }
+    for (const std::uint32_t* q = split; q != neighbors_.incident_end(k); ++q) {  // k is i
+      f += pair_loads_[*q].force_on_i_nN;
+      t += pair_loads_[*q].torque_on_i_aJ;
     }
     for (int w = 0; w < n_walls; ++w) {
       f += wall_loads_[n_walls * k + w].force_on_i_nN;

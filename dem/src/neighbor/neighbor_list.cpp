@@ -102,6 +102,11 @@ void NeighborList::index_incident_pairs(std::size_t n) {
     incident_[fill[pairs_[q].i]++] = q;
     incident_[fill[pairs_[q].j]++] = q;
   }
+  // pairs are sorted by i and i < j, so every pair holding k as j (its i < k) precedes every
+  // pair holding k as i: the j-role entries come first
+  split_.assign(n, 0);
+  for (const auto& pr : pairs_) ++split_[pr.j];
+  for (std::size_t k = 0; k < n; ++k) split_[k] += offset_[k];
 }
 
 void NeighborList::restore(std::size_t n, std::vector<PairIndex> pairs, std::vector<Vec3> position_at_build,

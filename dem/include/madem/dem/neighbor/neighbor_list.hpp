@@ -33,6 +33,8 @@ class NeighborList {
   /// Pairs containing particle k, as indices into pairs(), ascending (CSR).
   const std::uint32_t* incident_begin(std::size_t k) const { return incident_.data() + offset_[k]; }
   const std::uint32_t* incident_end(std::size_t k) const { return incident_.data() + offset_[k + 1]; }
+  /// Splits k's incident pairs: [begin, split) hold k as j, [split, end) hold k as i.
+  const std::uint32_t* incident_split(std::size_t k) const { return incident_.data() + split_[k]; }
   std::size_t n_builds() const { return n_builds_; }
   double skin_nm() const { return skin_; }
   double range_nm() const { return range_; }
@@ -40,7 +42,7 @@ class NeighborList {
  private:
   double range_, skin_;
   std::vector<PairIndex> pairs_;
-  std::vector<std::uint32_t> incident_, offset_;
+  std::vector<std::uint32_t> incident_, offset_, split_;
   std::vector<Vec3> position_at_build_;
   std::size_t n_builds_ = 0;
   void index_incident_pairs(std::size_t n_particles);
