@@ -146,3 +146,38 @@ TEST(Interpolator, IntervalLocatorAgreesWithBinarySearch) {
     EXPECT_EQ(loc.locate(q), ref) << q;
   }
 }
+
+// A contact's lookup hint (intervals and the blended piece it keeps) only saves work: a lookup
+// with a warm hint gives the same bits as one with a fresh hint, along a contact-like path
+// (small steps, both branches, across the jumps and the cutoff, sudden large jumps) at
+// off-grid and grid radii. Restarts rely on this (hints are not checkpointed).
+TEST(Interpolator, LookupHintNeverChangesTheResult) {
+  const ContactTable t = test::silica_table(AnalyticLaw::maugis_dugdale);
+  const PairInterpolator ip(t.pairs[0], "test");
+  std::vector<double> radii(std::begin(off_grid_radii), std::end(off_grid_radii));
+  radii.push_back(t.pairs[0].radii[3].radius_nm);
+  std::size_t reused = 0, calls = 0;
+  for (double R : radii) {
+    const auto c = ip.context(R);
+    const double lo = 1.5 * c.cutoff_approach_nm, hi = c.max_approach_nm;
+    LookupHint warm;
+    double d = lo;
+    for (int k = 0; k < 20000; ++k) {
+      // a slow sweep up and down, with a large jump now and then
+      d = k % 2500 == 0 ? lo + (hi - lo) * std::fabs(std::sin(0.7 * k)) : d + (hi - lo) * 2e-4 * std::cos(k * 6e-4);
+      d = std::clamp(d, lo, hi);
+      const Branch b = (k / 1700) % 2 ? Branch::retraction : Branch::loading;
+      const BlendedPiece before = warm.piece;
+      const auto w = ip.evaluate(c, d, b, warm);
+      LookupHint fresh;
+      const auto f = ip.evaluate(c, d, b, fresh);
+      ++calls;
+      if (before.key == warm.piece.key && before.lo == warm.piece.lo && before.hi == warm.piece.hi) ++reused;
+      ASSERT_EQ(w.force_nN, f.force_nN) << "R=" << R << " d=" << d;
+      ASSERT_EQ(w.energy_aJ, f.energy_aJ) << "R=" << R << " d=" << d;
+      ASSERT_EQ(w.stiffness_nN_per_nm, f.stiffness_nN_per_nm) << "R=" << R << " d=" << d;
+      ASSERT_EQ(w.contact_radius_nm, f.contact_radius_nm) << "R=" << R << " d=" << d;
+    }
+  }
+  EXPECT_GT(reused, calls / 2);  // the path does reuse pieces (else the test checks nothing)
+}

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "madem/error.hpp"
@@ -218,6 +219,51 @@ double PairInterpolator::blend(const RadiusContext& b, double Radius::*field, do
 
 NormalResponse PairInterpolator::evaluate(double radius_nm, double approach_nm, Branch branch) const {
   return evaluate(context(radius_nm), approach_nm, branch);
+}
+
+// Each radius k with weight w_k > 0 contributes, in x ≥ its cutoff x_min, its cubic on the
+// interval holding x, P(t) = Σ c_j t^j with t = (x − x0)/h = α + β u (u = x − base,
+// α = (base − x0)/h, β = 1/h), re-expanded in u:
+//   d0 = c0 + c1α + c2α² + c3α³, d1 = β(c1 + 2c2α + 3c3α²), d2 = β²(c2 + 3c3α), d3 = β³c3;
+// below its cutoff, nothing. The piece holds on the intersection of those intervals.
+void PairInterpolator::build_piece(const RadiusContext& c, Branch b, bool after_jump, double x, LookupHint& hint) const {
+  constexpr double infinity = std::numeric_limits<double>::infinity();
+  BlendedPiece& p = hint.piece;
+  p = BlendedPiece{};
+  p.key = 2 * static_cast<int>(b) + (after_jump ? 1 : 0);
+  p.lo = -infinity;
+  p.hi = infinity;
+  const HermiteSegment::Cubic* cubic[2] = {nullptr, nullptr};
+  const double weight[2] = {1.0 - c.t, c.t};
+  for (int k = 0; k < 2; ++k) {
+    if (!(weight[k] > 0.0)) continue;
+    const Radius& r = curves_[c.i + static_cast<std::size_t>(k)];
+    if (x < r.x_min) {  // beyond this radius's cutoff: no interaction
+      p.hi = std::min(p.hi, r.x_min);
+      continue;
+    }
+    const BranchPieces& pieces = b == Branch::loading ? r.loading : r.retraction;
+    const HermiteSegment& seg = (after_jump || pieces.before.empty()) ? pieces.after : pieces.before;
+    cubic[k] = &seg.interval(x, hint.interval[k]);
+    p.lo = std::max({p.lo, r.x_min, cubic[k]->x0});
+    p.hi = std::min(p.hi, cubic[k]->x1);
+  }
+  p.base = std::isfinite(p.lo) ? p.lo : 0.0;  // lo = −∞ only if nothing contributes
+  auto add = [](const double* cj, double w, double alpha, double beta, double* d) {
+    const double a2 = alpha * alpha, b2 = beta * beta;
+    d[0] += w * (cj[0] + cj[1] * alpha + cj[2] * a2 + cj[3] * a2 * alpha);
+    d[1] += w * (beta * (cj[1] + 2.0 * cj[2] * alpha + 3.0 * cj[3] * a2));
+    d[2] += w * (b2 * (cj[2] + 3.0 * cj[3] * alpha));
+    d[3] += w * (b2 * beta * cj[3]);
+  };
+  for (int k = 0; k < 2; ++k) {
+    if (!cubic[k]) continue;
+    const HermiteSegment::Cubic& q = *cubic[k];
+    const double alpha = (p.base - q.x0) * q.inv_h, beta = q.inv_h;
+    add(q.y, weight[k], alpha, beta, p.y);
+    add(q.e, weight[k], alpha, beta, p.e);
+    add(q.a, weight[k], alpha, beta, p.a);
+  }
 }
 
 void PairInterpolator::beyond_compression(const RadiusContext& c, double approach_nm) const {

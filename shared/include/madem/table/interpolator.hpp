@@ -46,16 +46,34 @@ class IntervalLocator {
   std::vector<unsigned> bucket_;
 };
 
-/// The intervals a contact's last lookup landed in (one per bracketing radius). A contact's δ
-/// moves little per step, so the next lookup checks these first; a wrong hint costs one
-/// comparison and falls back to the locator. The result never depends on the hint.
+/// A contact's current piece of its interpolant: on [lo, hi) the weighted sum of the two
+/// bracketing radii's cubics (normalised variables) in power form in u = x − base, for one
+/// branch and side of the jump (`key`). It is a pure function of the intervals the approach
+/// falls in, so the next lookup in [lo, hi) reuses it with the same bits as rebuilding it.
+struct BlendedPiece {
+  double lo = 0.0, hi = -1.0, base = 0.0;  // empty until built
+  int key = -1;                             // 2 × branch + side of the jump
+  double y[4] = {}, e[4] = {}, a[4] = {};   // force, energy, contact radius
+};
+
+/// What a contact's lookups keep (the DEM holds one per contact): the intervals its last
+/// lookup landed in (one per bracketing radius; a contact's δ moves little per step, so the
+/// next lookup checks these first) and its current blended piece. Results never depend on it.
 struct LookupHint {
   std::uint32_t interval[2] = {0, 0};
+  BlendedPiece piece;
 };
 
 /// One smooth piece of a branch at one radius, in normalised variables.
 class HermiteSegment {
  public:
+  /// The cubic Hermite interpolant on [x0, x1) in power form in t = (x − x0)/h, h = x1 − x0:
+  /// force y (slopes: Steffen), energy e (slopes: the force, dΠ/dδ = F), contact radius a
+  /// (Steffen; all zero without one), computed once from the nodes.
+  struct Cubic {
+    double x0, x1, inv_h;
+    double y[4], e[4], a[4];
+  };
   HermiteSegment() = default;
   HermiteSegment(std::vector<double> x, std::vector<double> y, std::vector<double> e, std::vector<double> a);
   HermiteSegment(const HermiteSegment&) = delete;             // the locator points into x_
@@ -65,32 +83,19 @@ class HermiteSegment {
   bool empty() const { return x_.empty(); }
   double x_front() const { return x_.front(); }
   double x_back() const { return x_.back(); }
-  /// Evaluates at x; outside [x_front, x_back] the end cubic is continued (used only next
-  /// to a jump, where neighbouring radii disagree slightly on its position).
-  /// Tries interval `hint` first (see LookupHint) and leaves the interval used in it.
-  void evaluate(double x, std::uint32_t& hint, double& y, double& dy, double& e, double& a) const {
-    // the hinted interval if it holds x (then locate() would return it too), else the locator
-    std::size_t i = hint;
+  /// The interval holding x; outside [x_front, x_back] the end one, whose cubic is continued
+  /// (used only next to a jump, where neighbouring radii disagree slightly on its position).
+  /// Tries interval `hint` first and leaves the interval used in it.
+  const Cubic& interval(double x, std::uint32_t& hint) const {
+    std::size_t i = hint;  // if it holds x, locate() would return it too
     if (!(i < cubic_.size() && cubic_[i].x0 <= x && x < cubic_[i].x1)) {
       i = locator_.locate(x);
       hint = static_cast<std::uint32_t>(i);
     }
-    const Cubic& c = cubic_[i];
-    const double t = (x - c.x0) * c.inv_h;
-    y = c.y[0] + t * (c.y[1] + t * (c.y[2] + t * c.y[3]));
-    dy = (c.y[1] + t * (2.0 * c.y[2] + t * (3.0 * c.y[3]))) * c.inv_h;
-    e = c.e[0] + t * (c.e[1] + t * (c.e[2] + t * c.e[3]));
-    a = std::max(0.0, c.a[0] + t * (c.a[1] + t * (c.a[2] + t * c.a[3])));  // all zero without a contact radius
+    return cubic_[i];
   }
 
  private:
-  // The cubic Hermite interpolant on [x0, x1) in power form in t = (x − x0)/h, h = x1 − x0:
-  // force y (slopes: Steffen), energy e (slopes: the force, dΠ/dδ = F), contact radius a
-  // (Steffen), computed once from the nodes. One record (one cache line pair) per lookup.
-  struct Cubic {
-    double x0, x1, inv_h;
-    double y[4], e[4], a[4];
-  };
   std::vector<double> x_;
   std::vector<Cubic> cubic_;  // interval i = [x_i, x_i+1)
   IntervalLocator locator_;
@@ -121,22 +126,17 @@ class PairInterpolator {
   NormalResponse evaluate(const RadiusContext& c, double approach_nm, Branch branch, LookupHint& hint) const {
     if (!(approach_nm <= c.max_approach_nm)) beyond_compression(c, approach_nm);
     const double x = approach_nm / c.s.approach_nm;
-    const double w1 = c.t, w0 = 1.0 - c.t;
     const bool after_jump = !(x < (branch == Branch::loading ? c.x_jump_loading : c.x_jump_retraction));
+    const int key = 2 * static_cast<int>(branch) + (after_jump ? 1 : 0);
+    const BlendedPiece& p = hint.piece;
+    if (!(p.key == key && p.lo <= x && x < p.hi)) build_piece(c, branch, after_jump, x, hint);
+    const double u = x - p.base;
     NormalResponse out;
-    double y = 0, dy = 0, e = 0, a = 0;
-    if (w0 > 0.0) {
-      evaluate_radius(curves_[c.i], branch, x, after_jump, hint.interval[0], y, dy, e, a);
-      out.force_nN += w0 * y; out.stiffness_nN_per_nm += w0 * dy; out.energy_aJ += w0 * e; out.contact_radius_nm += w0 * a;
-    }
-    if (w1 > 0.0) {
-      evaluate_radius(curves_[c.i + 1], branch, x, after_jump, hint.interval[1], y, dy, e, a);
-      out.force_nN += w1 * y; out.stiffness_nN_per_nm += w1 * dy; out.energy_aJ += w1 * e; out.contact_radius_nm += w1 * a;
-    }
-    out.force_nN *= c.s.force_nN;
-    out.stiffness_nN_per_nm *= c.s.force_nN / c.s.approach_nm;
-    out.energy_aJ *= c.s.energy_aJ();
-    out.contact_radius_nm *= c.s.contact_radius_nm;
+    out.force_nN = (p.y[0] + u * (p.y[1] + u * (p.y[2] + u * p.y[3]))) * c.s.force_nN;
+    out.stiffness_nN_per_nm = (p.y[1] + u * (2.0 * p.y[2] + u * (3.0 * p.y[3]))) * (c.s.force_nN / c.s.approach_nm);
+    out.energy_aJ = (p.e[0] + u * (p.e[1] + u * (p.e[2] + u * p.e[3]))) * c.s.energy_aJ();
+    out.contact_radius_nm =
+        std::max(0.0, p.a[0] + u * (p.a[1] + u * (p.a[2] + u * p.a[3]))) * c.s.contact_radius_nm;
     return out;
   }
 
@@ -183,16 +183,8 @@ class PairInterpolator {
     double a_zero_load = 0.0;                  // normalised contact radius at F = 0
   };
   double blend(const RadiusContext& b, double Radius::*field, double Scales::*scale) const;
-  static void evaluate_radius(const Radius& r, Branch b, double x, bool after_jump, std::uint32_t& hint, double& y,
-                              double& dy, double& e, double& a) {
-    if (x < r.x_min) {  // beyond the cutoff: no interaction
-      y = dy = e = a = 0.0;
-      return;
-    }
-    const BranchPieces& p = b == Branch::loading ? r.loading : r.retraction;
-    const HermiteSegment& seg = (after_jump || p.before.empty()) ? p.after : p.before;
-    seg.evaluate(x, hint, y, dy, e, a);
-  }
+  /// Builds hint.piece for x (interpolator.cpp).
+  void build_piece(const RadiusContext& c, Branch b, bool after_jump, double x, LookupHint& hint) const;
   [[noreturn]] void out_of_range(const std::string& what) const;
   [[noreturn]] void beyond_compression(const RadiusContext& c, double approach_nm) const;
 
