@@ -25,10 +25,11 @@ class TabulatedNormal final : public NormalLaw {
  public:
   TabulatedNormal(std::shared_ptr<const table::TableInterpolator> t, const std::string& pair)
       : table_(std::move(t)), pair_(&table_->pair(pair)) {}
-  LawCache cache(double R) const override { return {R, pair_->context(R), {}, {}, {}}; }
+  LawCache cache(double R) const override { return {R, TabulatedCache{pair_->context(R), {}}}; }
   NormalResponse evaluate(LawCache& k, double delta, bool& bonded) const override {
     NormalResponse r;
-    const auto& c = k.table;
+    TabulatedCache& cache = std::get<TabulatedCache>(k.law);
+    const auto& c = cache.context;
     if (bonded && delta < c.pull_off_approach_nm) {
       bonded = false;
       r.event = BondEvent::broken;
@@ -39,7 +40,7 @@ class TabulatedNormal final : public NormalLaw {
       r.hysteresis_loss_aJ = c.jump_in_loss_aJ;
     }
     if (delta < c.cutoff_approach_nm && !bonded) return r;  // beyond the interaction range
-    const auto t = pair_->evaluate(c, delta, bonded ? table::Branch::retraction : table::Branch::loading, k.hint);
+    const auto t = pair_->evaluate(c, delta, bonded ? table::Branch::retraction : table::Branch::loading, cache.hint);
     r.force_nN = t.force_nN;
     r.stiffness_nN_per_nm = t.stiffness_nN_per_nm;
     r.stored_energy_aJ = t.energy_aJ;
@@ -127,40 +128,40 @@ class JKRNormal final : public NormalLaw {
     const double gamma = 0.5 * w_;
     return std::cbrt(3.0 * pi * pi / 16.0) * std::cbrt(R * gamma * gamma / (E_ * E_));
   }
-  // per-R* constants (LawCache::analytic): what the branch tests and friction inputs need
-  enum Slot { pull_off_distance_nm, pull_off_loss_aJ, jump_in_loss_aJ, pull_off_force_nN, zero_load_radius_nm };
+  // per-R* constants (JkrCache): the curve and what the branch tests and friction inputs need
   LawCache cache(double R) const override {
-    LawCache k{R, {}, {}, {}, {}};
     const ct::AdhesivePair p{R, E_, w_};
-    k.jkr = ct::jkr::Curve(p);
-    k.analytic[pull_off_distance_nm] = pull_off_distance(R);
-    const double a_off = ct::jkr::contact_radius_from_approach_nm(p, -k.analytic[pull_off_distance_nm]);
-    k.analytic[pull_off_loss_aJ] = ct::jkr::energy_from_contact_radius_aJ(p, a_off);  // Π_contact − Π_free(0)
-    k.analytic[jump_in_loss_aJ] = -ct::jkr::energy_from_contact_radius_aJ(p, ct::jkr::jump_in_contact_radius_nm(p));
-    k.analytic[pull_off_force_nN] = -ct::jkr::pull_off_force_load_control_nN(p);
-    k.analytic[zero_load_radius_nm] = ct::jkr::zero_load_contact_radius_nm(p);
-    return k;
+    JkrCache j;
+    j.curve = ct::jkr::Curve(p);
+    j.pull_off_distance_nm = pull_off_distance(R);
+    const double a_off = ct::jkr::contact_radius_from_approach_nm(p, -j.pull_off_distance_nm);
+    j.pull_off_loss_aJ = ct::jkr::energy_from_contact_radius_aJ(p, a_off);  // Π_contact − Π_free(0)
+    j.jump_in_loss_aJ = -ct::jkr::energy_from_contact_radius_aJ(p, ct::jkr::jump_in_contact_radius_nm(p));
+    j.pull_off_force_nN = -ct::jkr::pull_off_force_load_control_nN(p);
+    j.zero_load_radius_nm = ct::jkr::zero_load_contact_radius_nm(p);
+    return {R, j};
   }
   NormalResponse evaluate(LawCache& k, double delta, bool& bonded) const override {
     NormalResponse r;
-    if (bonded && delta <= -k.analytic[pull_off_distance_nm]) {
+    const JkrCache& j = std::get<JkrCache>(k.law);
+    if (bonded && delta <= -j.pull_off_distance_nm) {
       bonded = false;
       r.event = BondEvent::broken;
-      r.hysteresis_loss_aJ = k.analytic[pull_off_loss_aJ];
+      r.hysteresis_loss_aJ = j.pull_off_loss_aJ;
     } else if (!bonded && delta > 0.0) {  // LAMMPS: r < Ri + Rj
       bonded = true;
       r.event = BondEvent::formed;
-      r.hysteresis_loss_aJ = k.analytic[jump_in_loss_aJ];
+      r.hysteresis_loss_aJ = j.jump_in_loss_aJ;
     }
     if (!bonded) return r;
-    const ct::jkr::Curve& c = k.jkr;
+    const ct::jkr::Curve& c = j.curve;
     const double a = c.contact_radius_from_approach_nm(delta);
     r.force_nN = c.force_from_contact_radius_nN(a);
     r.stiffness_nN_per_nm = c.dforce_dcontact_radius(a) / c.dapproach_dcontact_radius(a);
     r.stored_energy_aJ = c.energy_from_contact_radius_aJ(a);
     r.contact_radius_nm = a;
-    r.pull_off_force_nN = k.analytic[pull_off_force_nN];
-    r.zero_load_contact_radius_nm = k.analytic[zero_load_radius_nm];
+    r.pull_off_force_nN = j.pull_off_force_nN;
+    r.zero_load_contact_radius_nm = j.zero_load_radius_nm;
     r.in_contact = true;
     return r;
   }

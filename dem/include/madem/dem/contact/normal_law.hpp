@@ -5,6 +5,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "madem/contact_theory/jkr.hpp"
@@ -26,22 +27,33 @@ struct NormalResponse {
   BondEvent event = BondEvent::none;
 };
 
+/// What the tabulated law keeps per contact: its table context at R* (radius bracket, scales,
+/// blended jump points, limits, losses) and the contact's lookup hint.
+struct TabulatedCache {
+  table::PairInterpolator::RadiusContext context{};
+  table::LookupHint hint{};
+};
+/// What the JKR law keeps per contact: its curve constants and branch thresholds at R*.
+struct JkrCache {
+  contact_theory::jkr::Curve curve{};
+  double pull_off_distance_nm = 0.0, pull_off_loss_aJ = 0.0, jump_in_loss_aJ = 0.0;
+  double pull_off_force_nN = 0.0, zero_load_radius_nm = 0.0;
+};
+
 /// What a law keeps per contact besides its physics state (ContactHistory): what it derives
 /// from R* alone (a pair's R* never changes) and lookup hints. The engine holds one per pair
 /// and wall contact and passes it back every step; results never depend on it beyond R*.
-/// Analytic laws use only R*, the tabulated law its table context and interval hints.
+/// One alternative per law that needs one (the others use R* only): a contact's memory is
+/// that of the largest, not their sum.
 struct LawCache {
   double radius_nm = 0.0;  // 0: not yet computed
-  table::PairInterpolator::RadiusContext table{};
-  table::LookupHint hint{};
-  std::array<double, 5> analytic{};  // an analytic law's own per-R* constants (its slots, its comment)
-  contact_theory::jkr::Curve jkr{};  // the JKR law's constants at R*
+  std::variant<std::monostate, TabulatedCache, JkrCache> law{};
 };
 
 class NormalLaw {
  public:
   virtual ~NormalLaw() = default;
-  virtual LawCache cache(double radius_nm) const { return {radius_nm, {}, {}, {}}; }
+  virtual LawCache cache(double radius_nm) const { return {radius_nm, {}}; }
   /// `bonded` is the contact's history flag, updated by the law; `k` = cache(R*) (its hints
   /// are updated).
   virtual NormalResponse evaluate(LawCache& k, double approach_nm, bool& bonded) const = 0;
