@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "madem/dem/contact/contact_result.hpp"
 #include "madem/dem/contact/geometry.hpp"
-#include "madem/dem/contact/normal_law.hpp"  // BondEvent
 
 namespace madem::dem {
 
@@ -33,23 +33,6 @@ struct TangentialInput {
   double zero_load_contact_radius_nm; // a0 of the normal law
   double normal_damping; // η_n (nN ns/nm) for the tangential dashpot η_t = ratio × η_n
   double dt_ns;
-};
-
-/// Everything one contact contributes in one step (filled by the normal law, then by each
-/// tangential law in turn: they add their forces and torques and set their own channels).
-struct ContactResult {
-  Vec3 force_on_i_nN = Vec3::Zero();
-  Vec3 torque_on_i_aJ = Vec3::Zero();
-  Vec3 torque_on_j_aJ = Vec3::Zero();
-  double normal_force_nN = 0.0;   // total normal force (elastic + damping), > 0 repulsive
-  double sliding_force_nN = 0.0;  // |tangential force|
-  bool in_contact = false, slipping = false;
-  BondEvent event = BondEvent::none;
-  bool sign_switch = false, slip_switch = false;
-  // energy (aJ): stored state and this step's dissipation by channel
-  double stored_normal = 0.0, stored_sliding = 0.0, stored_rolling = 0.0, stored_twisting = 0.0;
-  double dissipated_sliding = 0.0, dissipated_rolling = 0.0, dissipated_twisting = 0.0;
-  double dissipated_hysteresis = 0.0, dissipated_damping = 0.0;
 };
 
 class SlidingLaw {

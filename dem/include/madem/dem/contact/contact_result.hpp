@@ -1,0 +1,25 @@
+#pragma once
+// What one contact contributes in one step: forces, torques, its state for output and events,
+// and its energy by channel. Filled by ContactModel::evaluate — the normal law's response
+// first, then each tangential law adds its force/torques and sets its own channels.
+#include "madem/dem/contact/normal_law.hpp"  // BondEvent
+#include "madem/dem/types.hpp"
+
+namespace madem::dem {
+
+struct ContactResult {
+  Vec3 force_on_i_nN = Vec3::Zero();
+  Vec3 torque_on_i_aJ = Vec3::Zero();
+  Vec3 torque_on_j_aJ = Vec3::Zero();
+  double normal_force_nN = 0.0;   // total normal force (elastic + damping), > 0 repulsive
+  double sliding_force_nN = 0.0;  // |tangential force|
+  bool in_contact = false, slipping = false;
+  BondEvent event = BondEvent::none;
+  bool sign_switch = false, slip_switch = false;
+  // energy (aJ): stored state and this step's dissipation by channel
+  double stored_normal = 0.0, stored_sliding = 0.0, stored_rolling = 0.0, stored_twisting = 0.0;
+  double dissipated_sliding = 0.0, dissipated_rolling = 0.0, dissipated_twisting = 0.0;
+  double dissipated_hysteresis = 0.0, dissipated_damping = 0.0;
+};
+
+}  // namespace madem::dem
