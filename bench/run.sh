@@ -6,6 +6,9 @@
 #   bench/run.sh lookup   ns per contact-table interpolation
 #   bench/run.sh instructions  instructions per particle-step (valgrind), ours vs LAMMPS, 1 thread: a
 #                         machine-independent figure where wall times are noisy (no memory stalls in it)
+#   bench/run.sh profile  where the instructions go (callgrind, 1 thread, 30 steps): per particle-step for the
+#                         normal law (table lookup), each friction law, the contact model, the loops around it,
+#                         the neighbour list and the rest of the step, for the JKR and FE-table modes
 #   bench/run.sh fe       fe_contact: the w = 7 w0 table family on 1 and 2 MPI ranks, and the time of each radius
 # Environment: STEPS (default 2000), ROUNDS (3), BENCH_BUILD (build-bench).
 set -euo pipefail
@@ -137,6 +140,55 @@ case "$what" in
     done
     awk -v l=$l -v n=$n 'BEGIN { printf "| LAMMPS pair granular | %.0f | 1 |\n", l / 30 / n }'
     ;;
+  profile)  # inclusive instruction counts of the engine's parts, from callgrind's function totals
+    command -v valgrind > /dev/null || { echo "valgrind: not installed (apt-get install valgrind)" >&2; exit 1; }
+    "$bdir/dem/madem-dem" export jkr.yaml > /dev/null
+    n=$(awk '/atoms/ {print $1; exit}' packing.data)
+    echo "| part (instructions per particle-step, inclusive) | madem jkr | madem tabulated |"
+    echo "|---|---|---|"
+    for c in jkr tabulated; do  # 40 − 10 steps, so that what the setup calls (a first list build) cancels
+      for s in 10 40; do
+        OMP_NUM_THREADS=1 valgrind --tool=callgrind --callgrind-out-file=profile_$c$s.out \
+          "$bdir/bench/madem-bench" dem $c.yaml --steps $s --warmup 0 --threads 1 > /dev/null 2>&1
+        callgrind_annotate --inclusive=yes --show-percs=no profile_$c$s.out > profile_$c$s.txt 2> /dev/null
+      done
+    done
+    /usr/bin/python3 - "$n" <<'PY'
+import re, sys
+def totals(path):
+    t = {}
+    for line in open(path, errors="replace"):
+        m = re.match(r"\s*([\d,]+)\s+[^:\s]*:(.*) \[(/[^\]]*)\]\s*$", line)  # count, file:function [object]
+        if m:
+            name = m.group(2)
+            t[name] = t.get(name, 0) + int(m.group(1).replace(",", ""))
+    return t
+def part(t, *patterns):
+    return sum(v for k, v in t.items() if any(re.search(p, k) for p in patterns))
+n, steps = int(sys.argv[1]), 30
+cols = []
+for c in ("jkr", "tabulated"):
+    t40, t10 = totals(f"profile_{c}40.txt"), totals(f"profile_{c}10.txt")
+    t = {k: v - t10.get(k, 0) for k, v in t40.items()}
+    step = part(t, r"^madem::dem::Engine::step\(\)$")
+    forces = part(t, r"^madem::dem::Engine::compute_forces\(\)$")
+    model = part(t, r"^madem::dem::ContactModel::evaluate\(")
+    normal = part(t, r"(TabulatedNormal|JKRNormal)::evaluate\(")
+    sliding = part(t, r"MindlinSliding::apply\(")
+    rolling = part(t, r"SDSRolling::apply\(")
+    twisting = part(t, r"MarshallTwisting::apply\(")
+    neighbour = part(t, r"NeighborList::needs_rebuild\(", r"Engine::rebuild_neighbors\(\)$")
+    rows = [("whole step", step), ("normal law (incl. table lookup)", normal), ("sliding (mindlin)", sliding),
+            ("rolling (sds)", rolling), ("twisting (marshall)", twisting),
+            ("contact model, own work (kinematics, damping, bookkeeping)", model - normal - sliding - rolling - twisting),
+            ("pair and wall loops, force sums, energy and event bookkeeping", forces - model),
+            ("neighbour list rebuilds", neighbour),
+            ("integration, rebuild criterion, rest of the step", step - forces - neighbour)]
+    cols.append([(name, v / steps / n) for name, v in rows])
+for (name, a), (_, b) in zip(*cols):
+    print(f"| {name} | {a:.0f} | {b:.0f} |")
+PY
+    ;;
   fe)
     spec="$repo/tables/silica_fe_w7.yaml"
     for np in 1 2; do
@@ -170,5 +222,5 @@ for key in sorted(one):
 print(f"sum over radii: {sum(v[1] for v in one.values()):.0f} s (1 rank), {sum(v[1] for v in two.values()):.0f} s (2 ranks, side by side)")
 PY
     ;;
-  *) echo "usage: bench/run.sh dem|scaling|lookup|instructions|fe" >&2; exit 2 ;;
+  *) echo "usage: bench/run.sh dem|scaling|lookup|instructions|profile|fe" >&2; exit 2 ;;
 esac
