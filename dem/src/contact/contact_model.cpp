@@ -9,7 +9,8 @@ ContactModel::ContactModel(const ContactModelSpec& spec)
       normal_(make_normal_law(spec.normal)),
       sliding_(make_sliding_law(spec.sliding)),
       rolling_(make_rolling_law(spec.rolling)),
-      twisting_(make_twisting_law(spec.twisting)) {}
+      twisting_(make_twisting_law(spec.twisting)),
+      cohesive_(normal_->cohesive()) {}
 
 ContactResult ContactModel::evaluate(ContactGeometry& g, const ContactBodies* bodies, LawCache& k, ContactHistory& h,
                                      double dt) const {
@@ -35,14 +36,17 @@ ContactResult ContactModel::evaluate(ContactGeometry& g, const ContactBodies* bo
   h.previous_normal_energy_aJ = n.stored_energy_aJ;
 
   // Viscoelastic normal damping, only in contact.
-  const double eta_n = n.in_contact ? spec_.normal_damping_coefficient * g.effective_mass_ag * n.contact_radius_nm : 0.0;
-  const double f_damp = -eta_n * g.normal_velocity;
-  r.dissipated_damping += eta_n * g.normal_velocity * g.normal_velocity * dt;
+  double eta_n = 0.0, f_damp = 0.0;
+  if (n.in_contact && spec_.normal_damping_coefficient != 0.0) {
+    eta_n = spec_.normal_damping_coefficient * g.effective_mass_ag * n.contact_radius_nm;
+    f_damp = -eta_n * g.normal_velocity;
+    r.dissipated_damping += eta_n * g.normal_velocity * g.normal_velocity * dt;
+  }
   r.normal_force_nN = n.force_nN + f_damp;
   r.force_on_i_nN = r.normal_force_nN * g.normal;
 
   if (n.in_contact) {
-    const double fn0 = normal_->cohesive() ? std::fabs(n.force_nN + 2.0 * n.pull_off_force_nN) : std::fabs(r.normal_force_nN);
+    const double fn0 = cohesive_ ? std::fabs(n.force_nN + 2.0 * n.pull_off_force_nN) : std::fabs(r.normal_force_nN);
     const TangentialInput in{g, n.contact_radius_nm, fn0, n.pull_off_force_nN, n.zero_load_contact_radius_nm, eta_n, dt};
     sliding_->apply(in, spec_.friction, h, r);
     rolling_->apply(in, spec_.friction, h, r);

@@ -53,6 +53,7 @@ class ContactModel {
   std::unique_ptr<SlidingLaw> sliding_;
   std::unique_ptr<RollingLaw> rolling_;
   std::unique_ptr<TwistingLaw> twisting_;
+  bool cohesive_;  // normal_->cohesive(), asked once
 };
 
 }  // namespace madem::dem
