@@ -50,6 +50,9 @@ class IntervalLocator {
 /// bracketing radii's cubics (normalised variables) in power form in u = x − base, for one
 /// branch and side of the jump (`key`). It is a pure function of the intervals the approach
 /// falls in, so the next lookup in [lo, hi) reuses it with the same bits as rebuilding it.
+/// (The contact radius is clamped at zero after the blend; Steffen's slopes keep each radius's
+/// cubic ≥ 0 inside its interval, so this differs from clamping each radius only where an end
+/// cubic is continued next to a jump.)
 struct BlendedPiece {
   double lo = 0.0, hi = -1.0, base = 0.0;  // empty until built
   int key = -1;                             // 2 × branch + side of the jump
