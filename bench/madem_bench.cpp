@@ -12,7 +12,6 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
-#include <cstring>
 #include <random>
 #include <unordered_map>
 
@@ -142,6 +141,7 @@ int main(int argc, char** argv) {
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const EngineTimings& t = e.timings();
     auto pct = [&](double a, double b) { return 100.0 * (a - b) / s; };
+    const Checksums sums = checksums(e);
     const double n = static_cast<double>(e.particles().size());
     std::printf("dem: %zu particles, %ld steps, %d threads, %.3f s, %.4g particle-steps/s, %.3g ns/s simulated | "
                 "neighbour %.1f%% pairs %.1f%% walls %.1f%% sums %.1f%% bookkeeping %.1f%% integrate %.1f%% | "
@@ -151,8 +151,8 @@ int main(int argc, char** argv) {
                 pct(t.pair_kernel_s, before.pair_kernel_s), pct(t.wall_kernel_s, before.wall_kernel_s),
                 pct(t.force_sum_s, before.force_sum_s), pct(t.bookkeeping_s, before.bookkeeping_s),
                 pct(t.integrate_s, before.integrate_s), e.neighbors().pairs().size(), e.contact_count(),
-                e.neighbors().n_builds() - builds0, static_cast<unsigned long long>(checksums(e).state),
-                static_cast<unsigned long long>(checksums(e).energy));
+                e.neighbors().n_builds() - builds0, static_cast<unsigned long long>(sums.state),
+                static_cast<unsigned long long>(sums.energy));
     return 0;
   } catch (const std::exception& ex) {
     std::fprintf(stderr, "madem-bench: %s\n", ex.what());

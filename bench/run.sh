@@ -6,7 +6,7 @@
 #   bench/run.sh lookup   ns per contact-table interpolation
 #   bench/run.sh instructions  instructions per particle-step (valgrind), ours vs LAMMPS, 1 thread: a
 #                         machine-independent figure where wall times are noisy (no memory stalls in it)
-#   bench/run.sh profile  where the instructions go (callgrind, 1 thread, 30 steps): per particle-step for the
+#   bench/run.sh profile  where the instructions go (callgrind, 1 thread, 40 − 10 steps): per particle-step for the
 #                         normal law (table lookup), each friction law, the contact model, the loops around it,
 #                         the neighbour list and the rest of the step, for the JKR and FE-table modes
 #   bench/run.sh fe       fe_contact: the w = 7 w0 table family on 1 and 2 MPI ranks, and the time of each radius

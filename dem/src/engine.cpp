@@ -386,9 +386,7 @@ void Engine::compute_forces() {
         ContactGeometry g = contact_normal_geometry(d, p_.radius_nm[i], p_.radius_nm[j]);
         const ContactBodies bodies{p_.velocity[i],  p_.velocity[j],  p_.angular_velocity[i], p_.angular_velocity[j],
                                    p_.radius_nm[i], p_.radius_nm[j], p_.mass_ag[i],          p_.mass_ag[j]};
-        LawCache& k = pair_law_cache_[q];
-        if (k.radius_nm == 0.0) k = pair_model_->law_cache(g.radius_nm);
-        const ContactResult r = pair_model_->evaluate(g, bodies, k, h, dt);
+        const ContactResult r = pair_model_->evaluate(g, bodies, pair_law_cache_[q], h, dt);
         load = PairLoad{r.force_on_i_nN, r.torque_on_i_aJ, r.torque_on_j_aJ};
         pair_forces_[q] = PairForce{r.normal_force_nN, r.sliding_force_nN, r.in_contact};
         sum += ContactEnergy::of(r);
@@ -406,7 +404,7 @@ void Engine::compute_forces() {
 
   // 2. walls, one slot per particle and present wall, in blocks of particles that sum their
   //    energies, reactions and events in particle order (deterministic, as for the pairs)
-  auto plane_contact = [&](PlaneWall& w, std::ptrdiff_t k, WallLoad& out) -> std::optional<ContactResult> {
+  auto plane_contact = [&](PlaneWall& w, std::ptrdiff_t k) -> std::optional<ContactResult> {
     ContactHistory& h = w.history[k];
     const double R = p_.radius_nm[k];
     const double dz = w.facing_up ? p_.position_nm[k].z() - w.height_nm : w.height_nm - p_.position_nm[k].z();
@@ -415,13 +413,9 @@ void Engine::compute_forces() {
     ContactGeometry g = contact_normal_geometry(d, R, inf);
     const Vec3 wall_velocity(0.0, 0.0, w.velocity_z), no_spin = Vec3::Zero();
     const ContactBodies bodies{p_.velocity[k], wall_velocity, p_.angular_velocity[k], no_spin, R, inf, p_.mass_ag[k], inf};
-    LawCache& c = w.law_cache[k];
-    if (c.radius_nm == 0.0) c = w.model->law_cache(g.radius_nm);
-    ContactResult r = w.model->evaluate(g, bodies, c, h, dt);
-    out = WallLoad{r.force_on_i_nN, r.torque_on_i_aJ};
-    return r;
+    return w.model->evaluate(g, bodies, w.law_cache[k], h, dt);
   };
-  auto indenter_contact = [&](std::ptrdiff_t k, WallLoad& out) -> std::optional<ContactResult> {
+  auto indenter_contact = [&](std::ptrdiff_t k) -> std::optional<ContactResult> {
     ContactHistory& h = indenter_->history[k];
     const double R = p_.radius_nm[k];
     const Vec3 d = box_.separation(p_.position_nm[k], indenter_->center_nm);
@@ -431,15 +425,15 @@ void Engine::compute_forces() {
     const Vec3 no_spin = Vec3::Zero();
     const ContactBodies bodies{p_.velocity[k], indenter_->velocity, p_.angular_velocity[k], no_spin,
                                R,              indenter_->radius_nm, p_.mass_ag[k],        inf};
-    LawCache& c = indenter_->law_cache[k];
-    if (c.radius_nm == 0.0) c = indenter_->model->law_cache(g.radius_nm);
-    ContactResult r = indenter_->model->evaluate(g, bodies, c, h, dt);
-    out = WallLoad{r.force_on_i_nN, r.torque_on_i_aJ};
-    return r;
+    return indenter_->model->evaluate(g, bodies, indenter_->law_cache[k], h, dt);
   };
   struct WallForces {
     Vec3 indenter = Vec3::Zero();
     double substrate = 0.0, top = 0.0;
+    WallForces& operator+=(const WallForces& o) {
+      indenter += o.indenter; substrate += o.substrate; top += o.top;
+      return *this;
+    }
   };
   const std::ptrdiff_t n_particle_blocks = (n + block - 1) / block;
   std::vector<ContactEnergy> wall_block_energy(static_cast<std::size_t>(n_particle_blocks));
@@ -454,6 +448,7 @@ void Engine::compute_forces() {
     for (std::ptrdiff_t k = b * block, end = std::min(n, (b + 1) * block); k < end; ++k) try {
       WallLoad* slot = &wall_loads_[n_walls * k];
       auto account = [&](int w, const ContactResult& r) {
+        slot[w] = WallLoad{r.force_on_i_nN, r.torque_on_i_aJ};
         energy += ContactEnergy::of(r);
         if (w == 2) reaction.indenter -= r.force_on_i_nN;
         else (w == 0 ? reaction.substrate : reaction.top) -= r.force_on_i_nN.z();
@@ -461,11 +456,11 @@ void Engine::compute_forces() {
       };
       for (int w = 0; w < n_walls; ++w) slot[w] = WallLoad{};
       if (substrate_)
-        if (const auto r = plane_contact(*substrate_, k, slot[0])) account(0, *r);
+        if (const auto r = plane_contact(*substrate_, k)) account(0, *r);
       if (top_wall_)
-        if (const auto r = plane_contact(*top_wall_, k, slot[1])) account(1, *r);
+        if (const auto r = plane_contact(*top_wall_, k)) account(1, *r);
       if (indenter_)
-        if (const auto r = indenter_contact(k, slot[2])) account(2, *r);
+        if (const auto r = indenter_contact(k)) account(2, *r);
     } catch (...) {
       wall_error.capture(k);
     }
@@ -536,11 +531,7 @@ void Engine::compute_forces() {
   for (auto& list : block_events) events_.insert(events_.end(), list.begin(), list.end());
   for (auto& list : wall_block_events) events_.insert(events_.end(), list.begin(), list.end());
   WallForces wf{};
-  for (const WallForces& r : wall_block_force) {
-    wf.indenter += r.indenter;
-    wf.substrate += r.substrate;
-    wf.top += r.top;
-  }
+  for (const WallForces& r : wall_block_force) wf += r;
   if (substrate_) substrate_->force_on_wall_z_nN = wf.substrate;
   if (top_wall_) top_wall_->force_on_wall_z_nN = wf.top;
   if (indenter_) indenter_->force_on_indenter_nN = wf.indenter;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "madem/error.hpp"
@@ -95,16 +96,28 @@ class PetscMumpsSolver final : public LinearSolver {
   PetscInt n_ = 0;
 };
 
+using Factory = std::unique_ptr<LinearSolver> (*)();
+const std::vector<std::pair<std::string, Factory>>& registry() {
+  static const std::vector<std::pair<std::string, Factory>> r{
+      {"umfpack", [] { return std::unique_ptr<LinearSolver>(std::make_unique<UmfpackSolver>()); }},
+      {"petsc_mumps", [] { return std::unique_ptr<LinearSolver>(std::make_unique<PetscMumpsSolver>()); }}};
+  return r;
+}
+
 }  // namespace
 
 const std::vector<std::string>& linear_solver_names() {
-  static const std::vector<std::string> names{"umfpack", "petsc_mumps"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const auto& [name, make] : registry()) n.push_back(name);
+    return n;
+  }();
   return names;
 }
 
 std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name) {
-  if (name == "umfpack") return std::make_unique<UmfpackSolver>();
-  if (name == "petsc_mumps") return std::make_unique<PetscMumpsSolver>();
+  for (const auto& [n, make] : registry())
+    if (n == name) return make();
   throw Error("fe_contact: unknown linear solver '" + name + "'");
 }
 

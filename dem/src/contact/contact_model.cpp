@@ -14,6 +14,7 @@ ContactModel::ContactModel(const ContactModelSpec& spec)
 
 ContactResult ContactModel::evaluate(ContactGeometry& g, const ContactBodies* bodies, LawCache& k, ContactHistory& h,
                                      double dt) const {
+  if (k.radius_nm == 0.0) k = normal_->cache(g.radius_nm);  // first evaluation of this contact
   ContactResult r;
   const NormalResponse n = normal_->evaluate(k, g.approach_nm, h.bonded);
   if (n.in_contact && bodies) add_contact_kinematics(g, *bodies);

@@ -134,9 +134,9 @@ class JKRNormal final : public NormalLaw {
     JkrCache j;
     j.curve = ct::jkr::Curve(p);
     j.pull_off_distance_nm = pull_off_distance(R);
-    const double a_off = ct::jkr::contact_radius_from_approach_nm(p, -j.pull_off_distance_nm);
-    j.pull_off_loss_aJ = ct::jkr::energy_from_contact_radius_aJ(p, a_off);  // Π_contact − Π_free(0)
-    j.jump_in_loss_aJ = -ct::jkr::energy_from_contact_radius_aJ(p, ct::jkr::jump_in_contact_radius_nm(p));
+    const double a_off = j.curve.contact_radius_from_approach_nm(-j.pull_off_distance_nm);
+    j.pull_off_loss_aJ = j.curve.energy_from_contact_radius_aJ(a_off);  // Π_contact − Π_free(0)
+    j.jump_in_loss_aJ = -j.curve.energy_from_contact_radius_aJ(ct::jkr::jump_in_contact_radius_nm(p));
     j.pull_off_force_nN = -ct::jkr::pull_off_force_load_control_nN(p);
     j.zero_load_radius_nm = ct::jkr::zero_load_contact_radius_nm(p);
     return {R, j};

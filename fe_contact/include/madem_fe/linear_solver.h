@@ -8,7 +8,7 @@
 //                Default: 1.6–1.8× faster than UMFPACK on production meshes (2 radii of
 //                14 000 dofs: 78 s against 124–139 s), paths equal to 5e-12 πwR
 //   umfpack      SuiteSparse UMFPACK through deal.II
-// A new solver is a class here plus a line in linear_solver_names() / make_linear_solver().
+// A new solver is a class in linear_solver.cc plus a line in its registry().
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/vector.h>
 

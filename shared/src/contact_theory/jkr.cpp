@@ -80,11 +80,13 @@ double contact_radius_from_approach_nm(const AdhesivePair& p, double delta) {
   return Curve(p).contact_radius_from_approach_nm(delta);
 }
 double force_from_approach_nN(const AdhesivePair& p, double delta) {
-  return force_from_contact_radius_nN(p, contact_radius_from_approach_nm(p, delta));
+  const Curve c(p);
+  return c.force_from_contact_radius_nN(c.contact_radius_from_approach_nm(delta));
 }
 double stiffness_from_approach_nN_per_nm(const AdhesivePair& p, double delta) {
-  const double a = contact_radius_from_approach_nm(p, delta);
-  return dforce_dcontact_radius(p, a) / dapproach_dcontact_radius(p, a);
+  const Curve c(p);
+  const double a = c.contact_radius_from_approach_nm(delta);
+  return c.dforce_dcontact_radius(a) / c.dapproach_dcontact_radius(a);
 }
 
 double pull_off_force_load_control_nN(const AdhesivePair& p) {

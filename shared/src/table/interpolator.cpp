@@ -230,7 +230,7 @@ void PairInterpolator::build_piece(const RadiusContext& c, Branch b, bool after_
   constexpr double infinity = std::numeric_limits<double>::infinity();
   BlendedPiece& p = hint.piece;
   p = BlendedPiece{};
-  p.key = 2 * static_cast<int>(b) + (after_jump ? 1 : 0);
+  p.key = piece_key(b, after_jump);
   p.lo = -infinity;
   p.hi = infinity;
   const HermiteSegment::Cubic* cubic[2] = {nullptr, nullptr};

@@ -130,7 +130,7 @@ class PairInterpolator {
     if (!(approach_nm <= c.max_approach_nm)) beyond_compression(c, approach_nm);
     const double x = approach_nm / c.s.approach_nm;
     const bool after_jump = !(x < (branch == Branch::loading ? c.x_jump_loading : c.x_jump_retraction));
-    const int key = 2 * static_cast<int>(branch) + (after_jump ? 1 : 0);
+    const int key = piece_key(branch, after_jump);
     const BlendedPiece& p = hint.piece;
     if (!(p.key == key && p.lo <= x && x < p.hi)) build_piece(c, branch, after_jump, x, hint);
     const double u = x - p.base;
@@ -186,6 +186,7 @@ class PairInterpolator {
     double a_zero_load = 0.0;                  // normalised contact radius at F = 0
   };
   double blend(const RadiusContext& b, double Radius::*field, double Scales::*scale) const;
+  static int piece_key(Branch b, bool after_jump) { return 2 * static_cast<int>(b) + (after_jump ? 1 : 0); }
   /// Builds hint.piece for x (interpolator.cpp).
   void build_piece(const RadiusContext& c, Branch b, bool after_jump, double x, LookupHint& hint) const;
   [[noreturn]] void out_of_range(const std::string& what) const;

@@ -23,8 +23,8 @@ struct ContactModelSpec {
 class ContactModel {
  public:
   explicit ContactModel(const ContactModelSpec& spec);
-  /// `g`: the complete geometry (make_contact_geometry); `k` = law_cache(g.radius_nm), kept per
-  /// contact by the engine (R* is fixed).
+  /// `g`: the complete geometry (make_contact_geometry); `k`: the contact's law cache, kept per
+  /// contact by the engine (R* is fixed); an empty one (radius 0) is filled with law_cache(R*).
   ContactResult evaluate(const ContactGeometry& g, LawCache& k, ContactHistory& h, double dt_ns) const {
     ContactGeometry complete = g;
     return evaluate(complete, nullptr, k, h, dt_ns);

@@ -2,7 +2,6 @@
 // Normal contact laws (one class each) and their registry. A law maps (R*, δ, bond state) to
 // the elastic normal force and the quantities the friction models and the energy budget need.
 // The bond state is the adhesive hysteresis: a law decides when a contact forms and breaks.
-#include <array>
 #include <memory>
 #include <string>
 #include <variant>
