@@ -9,7 +9,8 @@
 #   bench/run.sh profile  where the instructions go (callgrind, 1 thread, 40 − 10 steps): per particle-step for the
 #                         normal law (table lookup), each friction law, the contact model, the loops around it,
 #                         the neighbour list and the rest of the step, for the JKR and FE-table modes
-#   bench/run.sh fe       fe_contact: the w = 7 w0 table family on 1 and 2 MPI ranks, and the time of each radius
+#   bench/run.sh fe       fe_contact: the w = 7 w0 table family on 1 rank, on 2 ranks (radii over ranks) and on
+#                         2 ranks sharing each radius' cells, and the time of each radius
 # Environment: STEPS (default 2000), ROUNDS (3), BENCH_BUILD (build-bench).
 set -euo pipefail
 what=${1:-dem}
@@ -191,15 +192,19 @@ PY
     ;;
   fe)
     spec="$repo/tables/silica_fe_w7.yaml"
-    for np in 1 2; do
+    # 1 rank; 2 ranks with the radii over the ranks; 2 ranks sharing each radius' cells
+    for run in "1 1 fe_np1" "2 1 fe_np2" "2 2 fe_np2_split"; do
+      set -- $run
       start=$(date +%s.%N)
-      OMP_NUM_THREADS=1 mpirun --allow-run-as-root --oversubscribe -np $np "$bdir/fe_contact/fe_contact" run "$spec" -o fe_np$np.h5 -q
+      OMP_NUM_THREADS=1 mpirun --allow-run-as-root --oversubscribe -np $1 "$bdir/fe_contact/fe_contact" run "$spec" \
+        -o $3.h5 -q --processes-per-radius $2
       end=$(date +%s.%N)
-      awk -v a=$start -v b=$end -v np=$np 'BEGIN { printf "fe_contact: table family %s on %d rank(s): %.0f s\n", "silica_fe_w7", np, b - a }'
+      awk -v a=$start -v b=$end -v np=$1 -v p=$2 'BEGIN { printf "fe_contact: table family %s on %d rank(s), %d per radius: %.0f s\n", "silica_fe_w7", np, p, b - a }'
     done
-    # per radius: the wall time each table records in its convergence_info (on 2 ranks the
-    # radii run side by side, so the ratio shows what sharing the machine costs one radius)
-    /usr/bin/python3 - fe_np1.h5 fe_np2.h5 <<'PY'
+    # per radius: the wall time each table records in its convergence_info (radii over 2 ranks
+    # run side by side, so that ratio shows what sharing the machine costs one radius; the
+    # split run shows what two ranks on one radius gain)
+    /usr/bin/python3 - fe_np1.h5 fe_np2.h5 fe_np2_split.h5 <<'PY'
 import re, sys, h5py
 def times(path):
     out = {}
@@ -213,13 +218,15 @@ def times(path):
                     sec = float(re.search(r"; ([0-9.e+-]+) s$", info).group(1))
                     out[(pair, float(r.attrs["radius_nm"]))] = (dofs, sec)
     return out
-one, two = times(sys.argv[1]), times(sys.argv[2])
-print("| pair | R* [nm] | dofs | s (1 rank) | s (2 ranks) | 2 ranks / 1 rank |")
-print("|---|---|---|---|---|---|")
+one, two, split = times(sys.argv[1]), times(sys.argv[2]), times(sys.argv[3])
+print("| pair | R* [nm] | dofs | s (1 rank) | s (radii over 2 ranks) | ratio | s (2 ranks per radius) | ratio |")
+print("|---|---|---|---|---|---|---|---|")
 for key in sorted(one):
-    (dofs, a), (_, b) = one[key], two[key]
-    print(f"| {key[0]} | {key[1]:.2f} | {dofs} | {a:.1f} | {b:.1f} | {b / a:.2f} |")
-print(f"sum over radii: {sum(v[1] for v in one.values()):.0f} s (1 rank), {sum(v[1] for v in two.values()):.0f} s (2 ranks, side by side)")
+    (dofs, a), (_, b), (_, c) = one[key], two[key], split[key]
+    print(f"| {key[0]} | {key[1]:.2f} | {dofs} | {a:.1f} | {b:.1f} | {b / a:.2f} | {c:.1f} | {c / a:.2f} |")
+total = lambda t: sum(v[1] for v in t.values())
+print(f"sum over radii: {total(one):.0f} s (1 rank), {total(two):.0f} s (radii over 2 ranks, side by side), "
+      f"{total(split):.0f} s (2 ranks per radius)")
 PY
     ;;
   *) echo "usage: bench/run.sh dem|scaling|lookup|instructions|profile|fe" >&2; exit 2 ;;

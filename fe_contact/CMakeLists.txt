@@ -66,6 +66,7 @@ fe_test(test_neo_hookean unit fe physics)
 fe_test(test_table_exchange unit fe io)
 fe_test(test_sphere_plane fe physics)
 fe_test(test_linear_solvers unit fe)
+set_tests_properties(fe.test_linear_solvers PROPERTIES ENVIRONMENT "GTEST_FILTER=-*OnTwoRanks*")
 set_tests_properties(fe.test_table_exchange PROPERTIES FIXTURES_SETUP fe_written_table)
 
 # Command line: a small table end to end (read back by madem's reader), bad input → message
@@ -113,4 +114,18 @@ if(MADEM_MPIEXEC)
                    ${MADEM_MPIEXEC} -np 2 --oversubscribe $<TARGET_FILE:fe_contact>
                    run ${fe_fixtures}/small.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/cli_small_np2.h5 --quiet)
   set_tests_properties(fe.cli.two_ranks PROPERTIES LABELS "fe;cli" TIMEOUT 600 PROCESSORS 2 FIXTURES_SETUP fe_cli_table)
+  # Each radius with its cells split over both ranks: the serial table to round-off (compared by
+  # test_fe_table_exchange too).
+  add_test(NAME fe.cli.two_ranks_per_radius
+           COMMAND ${CMAKE_COMMAND} -E env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+                   ${MADEM_MPIEXEC} -np 2 --oversubscribe $<TARGET_FILE:fe_contact>
+                   run ${fe_fixtures}/small.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/cli_small_np2_split.h5
+                   --processes-per-radius 2 --quiet)
+  set_tests_properties(fe.cli.two_ranks_per_radius PROPERTIES LABELS "fe;cli" TIMEOUT 600 PROCESSORS 2 FIXTURES_SETUP fe_cli_table)
+  # One radius with its cells split over two ranks gives the serial path (test_linear_solvers).
+  add_test(NAME fe.test_linear_solvers.two_ranks
+           COMMAND ${CMAKE_COMMAND} -E env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+                   ${MADEM_MPIEXEC} -np 2 --oversubscribe $<TARGET_FILE:test_linear_solvers> --gtest_filter=*OnTwoRanks*
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(fe.test_linear_solvers.two_ranks PROPERTIES LABELS "unit;fe" TIMEOUT 600 PROCESSORS 2)
 endif()

@@ -38,7 +38,8 @@ if(MADEM_HAVE_FE_CONTACT)
   madem_add_gtest(NAME test_fe_table_exchange SOURCES io/test_fe_table_exchange.cpp LIBS madem_shared LABELS "unit;io;fe")
   target_compile_definitions(test_fe_table_exchange PRIVATE MADEM_FE_TABLE="${MADEM_FE_BINARY_DIR}/fe_written_table.h5"
                                                             MADEM_FE_CLI_TABLE="${MADEM_FE_BINARY_DIR}/cli_small.h5"
-                                                            MADEM_FE_CLI_NP2_TABLE="${MADEM_FE_BINARY_DIR}/cli_small_np2.h5")
+                                                            MADEM_FE_CLI_NP2_TABLE="${MADEM_FE_BINARY_DIR}/cli_small_np2.h5"
+                                                            MADEM_FE_CLI_SPLIT_TABLE="${MADEM_FE_BINARY_DIR}/cli_small_np2_split.h5")
   set_tests_properties(test_fe_table_exchange PROPERTIES FIXTURES_REQUIRED "fe_written_table;fe_cli_table")
 endif()
 

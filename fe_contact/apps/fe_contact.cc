@@ -1,5 +1,5 @@
 // fe_contact: Sauer–Li finite-element contact tables for the DEM.
-//   fe_contact run SPEC.yaml [-o OUT.h5] [--paths DIR] [--quiet]
+//   [mpirun -np N] fe_contact run SPEC.yaml [-o OUT.h5] [--paths DIR] [--processes-per-radius P] [--quiet]
 //   fe_contact check SPEC.yaml
 // For each pair and radius: graded axisymmetric hemisphere, Neo-Hookean, LJ body force,
 // equilibrium path through jump-in and pull-off, both branches into one HDF5 table.
@@ -41,10 +41,14 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::string spec_path, out_path, paths_dir;
   bool quiet = false;
+  unsigned per_radius = 0;
   auto* run = app.add_subcommand("run", "compute the table of a YAML specification");
   run->add_option("spec", spec_path, "YAML specification")->required();
   run->add_option("-o,--output", out_path, "output HDF5 file (default: the spec's 'output' key)");
   run->add_option("--paths", paths_dir, "also write each radius' full equilibrium path as CSV into this directory");
+  run->add_option("--processes-per-radius", per_radius,
+                  "MPI ranks sharing the cells of one radius (default 0: radii over ranks, one radius on several "
+                  "ranks when there are fewer radii than ranks; parallel_radii.h)");
   run->add_flag("-q,--quiet", quiet, "no progress output");
   auto* check = app.add_subcommand("check", "validate a YAML specification without computing");
   check->add_option("spec", spec_path, "YAML specification")->required();
@@ -88,7 +92,7 @@ int main(int argc, char** argv) {
         write_path_csv((std::filesystem::path(paths_dir) / name).string(), r.path);
       }
     };
-    const table::ContactTable t = fe::make_fe_table_distributed(spec, doc.resolved_yaml(), MPI_COMM_WORLD, progress, done);
+    const table::ContactTable t = fe::make_fe_table_distributed(spec, doc.resolved_yaml(), MPI_COMM_WORLD, progress, done, per_radius);
     if (rank == 0) {
       table::write_table(t, spec.output);
       if (!quiet) std::fprintf(stderr, "wrote %s\n", spec.output.c_str());

@@ -147,10 +147,11 @@ ContactProblemParameters problem_parameters(const FeCalibrationSpec& spec, const
   return p;
 }
 
-RadiusResult compute_radius(const FeCalibrationSpec& spec, const FePairSpec& pair, double R, const RadiusProgress& progress) {
+RadiusResult compute_radius(const FeCalibrationSpec& spec, const FePairSpec& pair, double R, const RadiusProgress& progress,
+                            MPI_Comm comm) {
   const auto t0 = std::chrono::steady_clock::now();
   const ContactProblemParameters prm = problem_parameters(spec, pair, R);
-  SpherePlaneContact problem(prm);
+  SpherePlaneContact problem(prm, comm);
   const double E_star = ct::effective_modulus_GPa(pair.body1, pair.body2);
   const table::Scales sc = table::scales_for(E_star, spec.work_of_adhesion, R);
   PathControls controls = spec.path;
@@ -164,6 +165,7 @@ RadiusResult compute_radius(const FeCalibrationSpec& spec, const FePairSpec& pai
   out.n_cells = problem.n_cells();
   out.n_dofs = problem.n_dofs();
   out.smallest_surface_cell_nm = problem.smallest_surface_cell_nm();
+  out.n_processes = problem.n_processes();
   out.path = trace_equilibrium_path(problem, controls, target, [&](const ContactState& st, unsigned step) {
     if (progress) progress(pair.name, R, st, step);
   });
@@ -200,6 +202,7 @@ RadiusResult compute_radius(const FeCalibrationSpec& spec, const FePairSpec& pai
        << out.path.final_kappa << "; " << out.n_cells << " cells, " << out.n_dofs << " dofs, smallest surface cell "
        << out.smallest_surface_cell_nm << " nm; max |F_body - F_reaction|/(pi w R) = " << out.max_reaction_mismatch
        << ", max |Pi_FE - int F d delta| / max(F_s delta_s, |int F d delta|) = " << out.max_energy_mismatch << "; " << out.wall_seconds << " s";
+  if (out.n_processes > 1) info << " on " << out.n_processes << " MPI processes";
   out.curves.convergence_info = info.str();
   return out;
 }

@@ -16,7 +16,7 @@ namespace {
 
 class UmfpackSolver final : public LinearSolver {
  public:
-  void factorize(const dealii::SparseMatrix<double>& m) override { solver_.factorize(m); }
+  void factorize(const dealii::SparseMatrix<double>& m, const RowPartition&) override { solver_.factorize(m); }
   void solve(dealii::Vector<double>& x) override { solver_.solve(x); }
 
  private:
@@ -27,11 +27,19 @@ void check(PetscErrorCode code, const char* what) {
   if (code != 0) throw Error(std::string("fe_contact: PETSc error ") + std::to_string(static_cast<int>(code)) + " in " + what);
 }
 
-// The matrix is copied into a sequential AIJ matrix (same pattern every time) and factorised by
-// MUMPS at the first solve after each copy.
+int comm_size(MPI_Comm comm) {
+  int n = 1;
+  MPI_Comm_size(comm, &n);
+  return n;
+}
+
+// Each process adds its contributed rows of its partial matrix into one AIJ matrix (sequential
+// on one process, MPIAIJ with the partition's row ownership on several; every entry of the
+// sparsity pattern is added, zeros included, so the pattern is the same every time), which
+// MUMPS factorises at KSPSetUp.
 class PetscMumpsSolver final : public LinearSolver {
  public:
-  PetscMumpsSolver() {
+  explicit PetscMumpsSolver(MPI_Comm comm) : comm_(comm) {
     PetscBool initialised = PETSC_FALSE;
     check(PetscInitialized(&initialised), "PetscInitialized");
     if (!initialised) throw Error("fe_contact: linear solver petsc_mumps needs PETSc initialised (run through fe_contact)");
@@ -40,32 +48,20 @@ class PetscMumpsSolver final : public LinearSolver {
     if (ksp_) KSPDestroy(&ksp_);
     if (matrix_) MatDestroy(&matrix_);
   }
-  void factorize(const dealii::SparseMatrix<double>& m) override {
-    const auto n = static_cast<PetscInt>(m.m());
-    if (!matrix_) {
-      std::vector<PetscInt> nnz(n);
-      for (PetscInt i = 0; i < n; ++i) nnz[i] = static_cast<PetscInt>(m.get_row_length(i));
-      check(MatCreateSeqAIJ(PETSC_COMM_SELF, n, n, 0, nnz.data(), &matrix_), "MatCreateSeqAIJ");
-      check(KSPCreate(PETSC_COMM_SELF, &ksp_), "KSPCreate");
-      check(KSPSetType(ksp_, KSPPREONLY), "KSPSetType");
-      PC pc;
-      check(KSPGetPC(ksp_, &pc), "KSPGetPC");
-      check(PCSetType(pc, PCLU), "PCSetType");
-      check(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS), "PCFactorSetMatSolverType");
-      n_ = n;
-    } else {
-      check(MatZeroEntries(matrix_), "MatZeroEntries");
-    }
+  void factorize(const dealii::SparseMatrix<double>& m, const RowPartition& rows) override {
+    if (!matrix_) create(m, rows);
+    else check(MatZeroEntries(matrix_), "MatZeroEntries");
     std::vector<PetscInt> cols;
     std::vector<PetscScalar> values;
-    for (PetscInt i = 0; i < n; ++i) {
+    for (const auto row : rows.contributed) {
       cols.clear();
       values.clear();
-      for (auto e = m.begin(i); e != m.end(i); ++e) {
+      for (auto e = m.begin(row); e != m.end(row); ++e) {
         cols.push_back(static_cast<PetscInt>(e->column()));
         values.push_back(e->value());
       }
-      check(MatSetValues(matrix_, 1, &i, static_cast<PetscInt>(cols.size()), cols.data(), values.data(), INSERT_VALUES),
+      const auto i = static_cast<PetscInt>(row);
+      check(MatSetValues(matrix_, 1, &i, static_cast<PetscInt>(cols.size()), cols.data(), values.data(), ADD_VALUES),
             "MatSetValues");
     }
     check(MatAssemblyBegin(matrix_, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
@@ -76,9 +72,15 @@ class PetscMumpsSolver final : public LinearSolver {
   void solve(dealii::Vector<double>& x) override {
     AssertThrow(static_cast<PetscInt>(x.size()) == n_, dealii::ExcMessage("petsc_mumps: vector size differs from the matrix"));
     Vec b, y;
-    std::vector<PetscScalar> out(x.size());
-    check(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, n_, x.begin(), &b), "VecCreateSeqWithArray");
-    check(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, n_, out.data(), &y), "VecCreateSeqWithArray");
+    std::vector<PetscScalar> out(static_cast<std::size_t>(n_local_));
+    PetscScalar* mine = x.begin() + first_;
+    if (serial_) {
+      check(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, n_, mine, &b), "VecCreateSeqWithArray");
+      check(VecCreateSeqWithArray(PETSC_COMM_SELF, 1, n_, out.data(), &y), "VecCreateSeqWithArray");
+    } else {
+      check(VecCreateMPIWithArray(comm_, 1, n_local_, n_, mine, &b), "VecCreateMPIWithArray");
+      check(VecCreateMPIWithArray(comm_, 1, n_local_, n_, out.data(), &y), "VecCreateMPIWithArray");
+    }
     const PetscErrorCode code = KSPSolve(ksp_, b, y);
     VecDestroy(&b);
     VecDestroy(&y);
@@ -87,20 +89,69 @@ class PetscMumpsSolver final : public LinearSolver {
     check(KSPGetConvergedReason(ksp_, &reason), "KSPGetConvergedReason");
     if (reason < 0)  // e.g. a zero pivot: end the run with a message, as a singular UMFPACK factorisation does
       throw Error("fe_contact: MUMPS solve failed (KSP reason " + std::to_string(static_cast<int>(reason)) + ")");
-    std::copy(out.begin(), out.end(), x.begin());
+    if (serial_) {
+      std::copy(out.begin(), out.end(), x.begin());
+      return;
+    }
+    // every process gets the whole solution (the same bits everywhere)
+    MPI_Allgatherv(out.data(), static_cast<int>(n_local_), MPI_DOUBLE, x.begin(), counts_.data(), offsets_.data(),
+                   MPI_DOUBLE, comm_);
   }
 
  private:
+  void create(const dealii::SparseMatrix<double>& m, const RowPartition& rows) {
+    n_ = static_cast<PetscInt>(m.m());
+    first_ = static_cast<PetscInt>(rows.first_owned);
+    n_local_ = static_cast<PetscInt>(rows.n_owned);
+    serial_ = comm_size(comm_) == 1;
+    if (serial_ && n_local_ != n_) throw Error("petsc_mumps: one process must own every row");
+    const PetscInt last = first_ + n_local_;
+    std::vector<PetscInt> diagonal_block(static_cast<std::size_t>(n_local_), 0), off_block(diagonal_block);
+    for (PetscInt i = first_; i < last; ++i)
+      for (auto e = m.begin(i); e != m.end(i); ++e) {
+        const auto j = static_cast<PetscInt>(e->column());
+        ++(j >= first_ && j < last ? diagonal_block : off_block)[static_cast<std::size_t>(i - first_)];
+      }
+    check(MatCreateAIJ(comm_, n_local_, n_local_, n_, n_, 0, diagonal_block.data(), 0, off_block.data(), &matrix_),
+          "MatCreateAIJ");
+    check(KSPCreate(comm_, &ksp_), "KSPCreate");
+    check(KSPSetType(ksp_, KSPPREONLY), "KSPSetType");
+    PC pc;
+    check(KSPGetPC(ksp_, &pc), "KSPGetPC");
+    check(PCSetType(pc, PCLU), "PCSetType");
+    check(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS), "PCFactorSetMatSolverType");
+    if (!serial_) {
+      const int n_proc = comm_size(comm_);
+      counts_.resize(static_cast<std::size_t>(n_proc));
+      offsets_.resize(static_cast<std::size_t>(n_proc));
+      const int mine[2] = {static_cast<int>(n_local_), static_cast<int>(first_)};
+      std::vector<int> all(2 * static_cast<std::size_t>(n_proc));
+      MPI_Allgather(mine, 2, MPI_INT, all.data(), 2, MPI_INT, comm_);
+      for (int p = 0; p < n_proc; ++p) {
+        counts_[static_cast<std::size_t>(p)] = all[2 * static_cast<std::size_t>(p)];
+        offsets_[static_cast<std::size_t>(p)] = all[2 * static_cast<std::size_t>(p) + 1];
+      }
+    }
+  }
+
+  MPI_Comm comm_;
   Mat matrix_ = nullptr;
   KSP ksp_ = nullptr;
-  PetscInt n_ = 0;
+  PetscInt n_ = 0, first_ = 0, n_local_ = 0;
+  bool serial_ = true;
+  std::vector<int> counts_, offsets_;  // of every process's owned rows (several processes)
 };
 
-using Factory = std::unique_ptr<LinearSolver> (*)();
+using Factory = std::unique_ptr<LinearSolver> (*)(MPI_Comm);
 const std::vector<std::pair<std::string, Factory>>& registry() {
   static const std::vector<std::pair<std::string, Factory>> r{
-      {"umfpack", [] { return std::unique_ptr<LinearSolver>(std::make_unique<UmfpackSolver>()); }},
-      {"petsc_mumps", [] { return std::unique_ptr<LinearSolver>(std::make_unique<PetscMumpsSolver>()); }}};
+      {"umfpack",
+       [](MPI_Comm comm) {
+         if (comm_size(comm) > 1)
+           throw Error("fe_contact: linear solver umfpack is serial; one radius on several MPI processes needs petsc_mumps");
+         return std::unique_ptr<LinearSolver>(std::make_unique<UmfpackSolver>());
+       }},
+      {"petsc_mumps", [](MPI_Comm comm) { return std::unique_ptr<LinearSolver>(std::make_unique<PetscMumpsSolver>(comm)); }}};
   return r;
 }
 
@@ -115,9 +166,17 @@ const std::vector<std::string>& linear_solver_names() {
   return names;
 }
 
-std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name) {
+RowPartition RowPartition::serial(const dealii::types::global_dof_index n) {
+  RowPartition p;
+  p.n_owned = n;
+  p.contributed.resize(n);
+  for (dealii::types::global_dof_index i = 0; i < n; ++i) p.contributed[i] = i;
+  return p;
+}
+
+std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name, MPI_Comm comm) {
   for (const auto& [n, make] : registry())
-    if (n == name) return make();
+    if (n == name) return make(comm);
   throw Error("fe_contact: unknown linear solver '" + name + "'");
 }
 

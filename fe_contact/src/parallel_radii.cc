@@ -60,28 +60,52 @@ table::RadiusCurves unpack(const std::vector<double>& b, std::string info) {
 
 }  // namespace
 
+unsigned processes_per_radius(const unsigned n_ranks, const std::size_t n_jobs, const unsigned requested) {
+  if (requested > 0) {
+    if (n_ranks % requested != 0)
+      throw Error("--processes-per-radius " + std::to_string(requested) + " does not divide the " +
+                  std::to_string(n_ranks) + " MPI ranks");
+    return requested;
+  }
+  if (n_jobs >= n_ranks) return 1;
+  unsigned groups = 1;
+  for (unsigned g = 1; g <= n_ranks && g <= n_jobs; ++g)
+    if (n_ranks % g == 0) groups = g;
+  return n_ranks / groups;
+}
+
 table::ContactTable make_fe_table_distributed(const FeCalibrationSpec& spec, const std::string& resolved_config,
-                                              MPI_Comm comm, const RadiusProgress& progress, const RadiusDone& done) {
+                                              MPI_Comm comm, const RadiusProgress& progress, const RadiusDone& done,
+                                              const unsigned requested_processes_per_radius) {
   int rank = 0, size = 1;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &size);
+  std::size_t n_jobs = 0;
+  for (const auto& ps : spec.pairs) n_jobs += ps.radii_nm.size();
+  const int per_radius = static_cast<int>(processes_per_radius(static_cast<unsigned>(size), n_jobs, requested_processes_per_radius));
   if (size == 1) return make_fe_table(spec, resolved_config, progress, done);
 
-  // this rank's jobs; a failure is reported to every rank (and the table is not written)
+  // this rank's group (the ranks sharing one radius at a time) and the group's jobs; a failure
+  // is reported to every rank (and the table is not written)
+  const int n_groups = size / per_radius, group = rank / per_radius;
+  const bool leader = rank % per_radius == 0;
+  MPI_Comm group_comm;
+  MPI_Comm_split(comm, group, rank, &group_comm);
   std::vector<std::pair<int, table::RadiusCurves>> mine;
   std::string error;
   int job = 0;
   for (const auto& ps : spec.pairs)
     for (double R : ps.radii_nm) {
-      if (job % size == rank && error.empty()) try {
-          RadiusResult r = compute_radius(spec, ps, R, progress);
-          if (done) done(ps.name, r);
-          mine.emplace_back(job, std::move(r.curves));
+      if (job % n_groups == group && error.empty()) try {
+          RadiusResult r = compute_radius(spec, ps, R, leader ? progress : RadiusProgress{}, group_comm);
+          if (done && leader) done(ps.name, r);
+          if (leader) mine.emplace_back(job, std::move(r.curves));
         } catch (const std::exception& e) {
           error = e.what();
         }
       ++job;
     }
+  MPI_Comm_free(&group_comm);
   int failed = error.empty() ? 0 : 1, any_failed = 0;
   MPI_Allreduce(&failed, &any_failed, 1, MPI_INT, MPI_MAX, comm);
   if (any_failed) throw Error(error.empty() ? "fe_contact: a radius failed on another rank (see its message)" : error);
@@ -101,7 +125,7 @@ table::ContactTable make_fe_table_distributed(const FeCalibrationSpec& spec, con
   }
   for (auto& [k, c] : mine) all[static_cast<std::size_t>(k)] = std::move(c);
   for (int k = 0; k < job; ++k) {
-    const int src = k % size;
+    const int src = (k % n_groups) * per_radius;
     if (src == 0) continue;
     long n = 0, m = 0;
     MPI_Recv(&n, 1, MPI_LONG, src, 3 * k, comm, MPI_STATUS_IGNORE);

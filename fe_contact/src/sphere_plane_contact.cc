@@ -1,7 +1,9 @@
 #include "madem_fe/sphere_plane_contact.h"
 
 #include <deal.II/base/exceptions.h>
+#include <deal.II/dofs/dof_renumbering.h>
 #include <deal.II/dofs/dof_tools.h>
+#include <deal.II/grid/grid_tools.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
@@ -23,21 +25,36 @@ constexpr double two_pi = 2.0 * 3.141592653589793238462643383279502884;
 
 }  // namespace
 
-SpherePlaneContact::SpherePlaneContact(const ContactProblemParameters& p)
+SpherePlaneContact::SpherePlaneContact(const ContactProblemParameters& p, MPI_Comm comm)
     : prm_(p),
+      comm_(comm),
+      n_processes_(Utilities::MPI::n_mpi_processes(comm)),
+      this_process_(Utilities::MPI::this_mpi_process(comm)),
       material_(p.youngs_modulus_GPa, p.poisson_ratio),
       adhesion_(p.work_of_adhesion, p.equilibrium_gap_nm),
       fe_(FE_Q<2>(p.degree), 2),
       mapping_(p.degree),
       quadrature_(p.degree + 1),
       dof_handler_(triangulation_),
-      solver_(make_linear_solver(p.linear_solver)) {
+      solver_(make_linear_solver(p.linear_solver, comm)) {
   make_graded_hemisphere(triangulation_, p.mesh);
   setup_system();
 }
 
+void SpherePlaneContact::sum_over_processes(double* values, const std::size_t n) const {
+  if (n_processes_ == 1) return;
+  const int count = static_cast<int>(n);
+  if (this_process_ == 0) MPI_Reduce(MPI_IN_PLACE, values, count, MPI_DOUBLE, MPI_SUM, 0, comm_);
+  else MPI_Reduce(values, nullptr, count, MPI_DOUBLE, MPI_SUM, 0, comm_);
+  MPI_Bcast(values, count, MPI_DOUBLE, 0, comm_);
+}
+
 void SpherePlaneContact::setup_system() {
+  // several processes: cells split in z-order (the same on every process), dofs numbered by
+  // subdomain so that each process owns a contiguous block of rows
+  if (n_processes_ > 1) GridTools::partition_triangulation_zorder(n_processes_, triangulation_);
   dof_handler_.distribute_dofs(fe_);
+  if (n_processes_ > 1) DoFRenumbering::subdomain_wise(dof_handler_);
   const FEValuesExtractors::Scalar ur(0), uz(1);
   const ComponentMask mask_r = fe_.component_mask(ur), mask_z = fe_.component_mask(uz);
 
@@ -62,6 +79,30 @@ void SpherePlaneContact::setup_system() {
   DoFTools::make_sparsity_pattern(dof_handler_, dsp, newton_constraints_, false);
   sparsity_.copy_from(dsp);
   tangent_.reinit(sparsity_);
+  // this process's rows: the owned block, and every row its cells write (with the masters of
+  // constrained dofs, where distribute_local_to_global moves their entries)
+  rows_ = RowPartition::serial(dof_handler_.n_dofs());
+  if (n_processes_ > 1) {
+    rows_.comm = comm_;
+    rows_.first_owned = 0;
+    for (unsigned p = 0; p < this_process_; ++p)
+      rows_.first_owned += DoFTools::count_dofs_with_subdomain_association(dof_handler_, p);
+    rows_.n_owned = DoFTools::count_dofs_with_subdomain_association(dof_handler_, this_process_);
+    std::vector<bool> touched(dof_handler_.n_dofs(), false);
+    std::vector<types::global_dof_index> local(fe_.n_dofs_per_cell());
+    for (const auto& cell : dof_handler_.active_cell_iterators()) {
+      if (cell->subdomain_id() != this_process_) continue;
+      cell->get_dof_indices(local);
+      for (const auto i : local) {
+        touched[i] = true;
+        if (const auto* entries = newton_constraints_.get_constraint_entries(i))
+          for (const auto& [master, weight] : *entries) touched[master] = true;
+      }
+    }
+    rows_.contributed.clear();
+    for (types::global_dof_index i = 0; i < touched.size(); ++i)
+      if (touched[i]) rows_.contributed.push_back(i);
+  }
   solution_.reinit(dof_handler_.n_dofs());
   residual_.reinit(dof_handler_.n_dofs());
   equator_coupling_.reinit(dof_handler_.n_dofs());
@@ -111,7 +152,10 @@ void SpherePlaneContact::build_quadrature_cache() {
   n_q_ = quadrature_.size();
   component_.resize(n_dofs_cell_);
   for (unsigned i = 0; i < n_dofs_cell_; ++i) component_[i] = fe_.system_to_component_index(i).first;
-  const std::size_t nc = triangulation_.n_active_cells();
+  auto mine = [&](const auto& cell) { return n_processes_ == 1 || cell->subdomain_id() == this_process_; };
+  std::size_t nc = 0;
+  for (const auto& cell : dof_handler_.active_cell_iterators()) nc += mine(cell) ? 1 : 0;
+  n_cached_cells_ = static_cast<unsigned>(nc);
   cache_dofs_.resize(nc * n_dofs_cell_);
   cache_X_.resize(nc * n_q_);
   cache_w_.resize(nc * n_q_);
@@ -120,6 +164,7 @@ void SpherePlaneContact::build_quadrature_cache() {
   std::vector<types::global_dof_index> dofs(n_dofs_cell_);
   unsigned c = 0;
   for (const auto& cell : dof_handler_.active_cell_iterators()) {
+    if (!mine(cell)) continue;
     fev.reinit(cell);
     cell->get_dof_indices(dofs);
     std::copy(dofs.begin(), dofs.end(), cache_dofs_.begin() + c * n_dofs_cell_);
@@ -165,8 +210,8 @@ bool SpherePlaneContact::assemble(const Vector<double>& u, const bool with_matri
     equator_coupling_ = 0.0;
   }
   residual_ = 0.0;
-  const unsigned n_cells = triangulation_.n_active_cells();
-  for (unsigned c = 0; c < n_cells; ++c) {
+  bool physical = true;  // every process finishes its loop and learns the others' verdict
+  for (unsigned c = 0; c < n_cached_cells_ && physical; ++c) {
     std::copy_n(cache_dofs_.begin() + std::size_t(c) * n, n, dofs.begin());
     cell_residual = 0.0;
     if (with_matrix) cell_matrix = 0.0;
@@ -176,7 +221,10 @@ bool SpherePlaneContact::assemble(const Vector<double>& u, const bool with_matri
       const double R = pt.R, w = pt.weight, gap = pt.gap, J = determinant(F);
       const double* N = pt.N;
       const Tensor<1, 2>* G = pt.grad_N;
-      if (!(J > 0.0) || !(gap > 0.05 * prm_.equilibrium_gap_nm)) return false;
+      if (!(J > 0.0) || !(gap > 0.05 * prm_.equilibrium_gap_nm)) {
+        physical = false;
+        break;
+      }
       const Tensor<2, 3> P = material_.first_piola_kirchhoff(F);
       const double dphi = adhesion_.energy_density_derivative(gap);  // β1,0 Φ′(g): b0 = −dphi e_z
       // δF of dof i has the entries (c_i,0) = ∂N/∂R, (c_i,1) = ∂N/∂Z and, for c_i = r, (2,2) = N/R
@@ -208,6 +256,7 @@ bool SpherePlaneContact::assemble(const Vector<double>& u, const bool with_matri
         }
       }
     }
+    if (!physical) break;
     if (with_matrix) {
       for (unsigned i = 0; i < n; ++i)
         for (unsigned j = i + 1; j < n; ++j) cell_matrix(i, j) = cell_matrix(j, i);
@@ -219,7 +268,14 @@ bool SpherePlaneContact::assemble(const Vector<double>& u, const bool with_matri
       newton_constraints_.distribute_local_to_global(cell_residual, dofs, residual_);
     }
   }
-  return true;
+  if (n_processes_ > 1) {
+    int ok = physical ? 1 : 0;
+    MPI_Allreduce(MPI_IN_PLACE, &ok, 1, MPI_INT, MPI_MIN, comm_);
+    if (!ok) return false;
+    sum_over_processes(residual_.begin(), residual_.size());
+    if (with_matrix) sum_over_processes(equator_coupling_.begin(), equator_coupling_.size());
+  }
+  return physical;
 }
 
 double SpherePlaneContact::residual_norm() const { return residual_.l2_norm(); }
@@ -259,7 +315,7 @@ NewtonResult SpherePlaneContact::solve(const double control, const double kappa,
     if (refresh) {
       if (!assemble(u, true)) return result;
       if (it == 1) res = residual_norm();
-      solver_->factorize(tangent_);
+      solver_->factorize(tangent_, rows_);
       b = equator_coupling_;
       solver_->solve(b);
       newton_constraints_.distribute(b);
@@ -317,10 +373,10 @@ NewtonResult SpherePlaneContact::solve(const double control, const double kappa,
 }
 
 ContactState SpherePlaneContact::state() const {
-  const unsigned n = n_dofs_cell_, n_cells = triangulation_.n_active_cells();
+  const unsigned n = n_dofs_cell_;
   ContactState st;
   double reaction = 0.0;
-  for (unsigned c = 0; c < n_cells; ++c) {
+  for (unsigned c = 0; c < n_cached_cells_; ++c) {
     const types::global_dof_index* dofs = &cache_dofs_[std::size_t(c) * n];
     for (unsigned q = 0; q < n_q_; ++q) {
       const PointState pt = point_state(solution_, c, q);
@@ -340,6 +396,15 @@ ContactState SpherePlaneContact::state() const {
         if (component_[i] == 1 && equator_unit_[dofs[i]] != 0.0)
           reaction += equator_unit_[dofs[i]] * (P[1][0] * G[i][0] + P[1][1] * G[i][1] + dphi * N[i]) * w;
     }
+  }
+  if (n_processes_ > 1) {
+    double sums[4] = {st.body_force_nN, st.elastic_energy_aJ, st.interaction_energy_aJ, reaction};
+    sum_over_processes(sums, 4);
+    st.body_force_nN = sums[0];
+    st.elastic_energy_aJ = sums[1];
+    st.interaction_energy_aJ = sums[2];
+    reaction = sums[3];
+    MPI_Allreduce(MPI_IN_PLACE, &st.max_green_strain, 1, MPI_DOUBLE, MPI_MAX, comm_);
   }
   st.reaction_nN = -reaction;
   st.equator_displacement_nm = s_;

@@ -1,6 +1,9 @@
 // Serial-HDF5 side reads the table written by fe_contact's test (deal.II's MPI HDF5).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "madem/table/interpolator.hpp"
 #include "madem/table/table_io.hpp"
 
@@ -45,6 +48,33 @@ TEST(TableExchange, TwoRankTableEqualsSerialTable) {
       EXPECT_EQ(x.retraction.force_nN, y.retraction.force_nN);
       EXPECT_EQ(x.retraction.energy_aJ, y.retraction.energy_aJ);
       EXPECT_EQ(x.pull_off.force_before_nN, y.pull_off.force_before_nN);
+    }
+  }
+}
+
+// Each radius with its cells split over two ranks (fe.cli.two_ranks_per_radius): the sums run in
+// another order, so the serial numbers to round-off — within 1e-9 of each curve's largest value.
+TEST(TableExchange, RadiusSplitOverTwoRanksEqualsSerialTableToRoundOff) {
+  const ContactTable a = read_table(MADEM_FE_CLI_TABLE), b = read_table(MADEM_FE_CLI_SPLIT_TABLE);
+  auto near = [](const std::vector<double>& x, const std::vector<double>& y, const char* what) {
+    ASSERT_EQ(x.size(), y.size()) << what;
+    double scale = 0.0;
+    for (double v : x) scale = std::max(scale, std::abs(v));
+    for (std::size_t i = 0; i < x.size(); ++i) EXPECT_NEAR(x[i], y[i], 1e-9 * scale) << what << " [" << i << "]";
+  };
+  ASSERT_EQ(a.pairs.size(), b.pairs.size());
+  for (std::size_t p = 0; p < a.pairs.size(); ++p) {
+    ASSERT_EQ(a.pairs[p].radii.size(), b.pairs[p].radii.size());
+    for (std::size_t r = 0; r < a.pairs[p].radii.size(); ++r) {
+      const RadiusCurves &x = a.pairs[p].radii[r], &y = b.pairs[p].radii[r];
+      EXPECT_EQ(x.radius_nm, y.radius_nm);
+      EXPECT_NE(y.convergence_info.find("on 2 MPI processes"), std::string::npos) << y.convergence_info;
+      near(x.loading.approach_nm, y.loading.approach_nm, "loading approach");
+      near(x.loading.force_nN, y.loading.force_nN, "loading force");
+      near(x.retraction.force_nN, y.retraction.force_nN, "retraction force");
+      near(x.retraction.energy_aJ, y.retraction.energy_aJ, "retraction energy");
+      near(x.retraction.contact_radius_nm, y.retraction.contact_radius_nm, "retraction contact radius");
+      EXPECT_EQ(x.pull_off.present, y.pull_off.present);
     }
   }
 }

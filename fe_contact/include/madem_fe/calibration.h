@@ -3,6 +3,8 @@
 // sphere–plane equilibrium path (path_following.h) and turn it into a table radius
 // (shared/ branch builder: loading and retraction branches, jumps, stored energy), then write
 // the table in the shared HDF5 format with full provenance.
+#include <mpi.h>
+
 #include <functional>
 #include <string>
 #include <vector>
@@ -55,6 +57,7 @@ struct RadiusResult {
   double max_reaction_mismatch = 0.0;    // max |F_body − F_reaction| / πwR*
   double max_energy_mismatch = 0.0;      // max |ΔΠ_FE − ∫F dδ| / max(πwR* δ_s, max |∫F dδ|)
   double wall_seconds = 0.0;
+  unsigned n_processes = 1;              // MPI processes that shared the radius' cells
 };
 
 /// Problem set-up for one radius of one pair (mesh and material follow from the spec).
@@ -65,8 +68,10 @@ double separated_start_gap_nm(double radius_nm, double work_of_adhesion, double 
 
 using RadiusProgress = std::function<void(const std::string& pair, double radius_nm, const ContactState&, unsigned)>;
 
+/// Collective over `comm`: the radius' cells are split over its processes
+/// (sphere_plane_contact.h); every process returns the same result.
 RadiusResult compute_radius(const FeCalibrationSpec& spec, const FePairSpec& pair, double radius_nm,
-                            const RadiusProgress& progress = {});
+                            const RadiusProgress& progress = {}, MPI_Comm comm = MPI_COMM_SELF);
 
 /// Builds the whole table (pairs × radii). `resolved_config` is stored as provenance.
 using RadiusDone = std::function<void(const std::string& pair, const RadiusResult&)>;

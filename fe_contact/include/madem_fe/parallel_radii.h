@@ -1,17 +1,25 @@
 #pragma once
-// Distributes the radii of a calibration over MPI ranks (`mpirun -np N fe_contact run …`):
-// job k of the (pair, radius) list runs on rank k mod N; rank 0 gathers the finished radii in
-// job order and assembles the table, so the file does not depend on N. One rank = serial run.
+// Distributes a calibration over MPI ranks (`mpirun -np N fe_contact run …`). The N ranks form
+// G = N / P groups of P ranks; job k of the (pair, radius) list runs on group k mod G, whose P
+// ranks share that radius' cells (sphere_plane_contact.h). Rank 0 gathers the finished radii in
+// job order from the groups' first ranks and assembles the table. With P = 1 (radii over
+// ranks) the file does not depend on N; with P > 1 the numbers differ from a serial run by
+// round-off only (sums in another order). One rank = serial run.
+//   P = processes_per_radius, or if 0: 1 when there are at least N jobs, else N / G with G the
+//   largest divisor of N not above the number of jobs (one radius on 2 ranks: P = 2).
 #include <mpi.h>
 
 #include "madem_fe/calibration.h"
 
 namespace madem::fe {
 
+/// The P of the header comment; throws madem::Error if P does not divide the number of ranks.
+unsigned processes_per_radius(unsigned n_ranks, std::size_t n_jobs, unsigned requested);
+
 /// On rank 0: the complete table. On other ranks: an empty table (their radii went to rank 0).
-/// `done` is called on the rank that computed the radius.
+/// `progress` and `done` are called on the first rank of the group that computed the radius.
 table::ContactTable make_fe_table_distributed(const FeCalibrationSpec& spec, const std::string& resolved_config,
                                               MPI_Comm comm, const RadiusProgress& progress = {},
-                                              const RadiusDone& done = {});
+                                              const RadiusDone& done = {}, unsigned requested_processes_per_radius = 0);
 
 }  // namespace madem::fe

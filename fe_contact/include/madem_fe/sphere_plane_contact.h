@@ -17,6 +17,13 @@
 //   [K_ff  K_f·e ] [Δu]   [−r_f]
 //   [κ e_pᵀ   1  ] [Δs] = [ g  ]
 // by block elimination (two solves with one factorisation of K_ff, Keller's bordering).
+//
+// On several MPI processes (the communicator of the constructor) the cells are split between
+// them (z-order partition, dofs numbered by subdomain): each process assembles its own cells,
+// residuals and state integrals are summed (reduced on process 0 and broadcast, so every
+// process holds the same bits), the tangent is factorised by distributed MUMPS
+// (linear_solver.h), and every process keeps the whole displacement vector (a 2D mesh: a few
+// 10⁴ dofs) and takes the same Newton and path decisions.
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
@@ -26,6 +33,8 @@
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/vector.h>
+
+#include <mpi.h>
 
 #include <memory>
 #include <string>
@@ -75,10 +84,11 @@ struct NewtonResult {
 
 class SpherePlaneContact {
  public:
-  explicit SpherePlaneContact(const ContactProblemParameters& p);
+  explicit SpherePlaneContact(const ContactProblemParameters& p, MPI_Comm comm = MPI_COMM_SELF);
 
   unsigned n_dofs() const { return static_cast<unsigned>(dof_handler_.n_dofs()); }
   unsigned n_cells() const { return triangulation_.n_active_cells(); }
+  unsigned n_processes() const { return n_processes_; }
   double smallest_surface_cell_nm() const { return smallest_surface_cell_; }
   const ContactProblemParameters& parameters() const { return prm_; }
 
@@ -117,8 +127,13 @@ class SpherePlaneContact {
   /// Returns false if some quadrature point is in a non-physical state (J ≤ 0, gap ≤ 0).
   bool assemble(const dealii::Vector<double>& u, bool with_matrix);
   double residual_norm() const;
+  /// Sums `n` doubles over the processes; afterwards every process holds the same bits.
+  void sum_over_processes(double* values, std::size_t n) const;
 
   ContactProblemParameters prm_;
+  MPI_Comm comm_;
+  unsigned n_processes_ = 1, this_process_ = 0;
+  RowPartition rows_;  // this process's rows of the Newton system
   NeoHookean<3> material_;
   LJHalfSpace adhesion_;
   dealii::Triangulation<2> triangulation_;
@@ -133,9 +148,10 @@ class SpherePlaneContact {
   dealii::Vector<double> solution_, residual_, equator_coupling_, equator_unit_;
   std::vector<dealii::types::global_dof_index> surface_dofs_r_, surface_dofs_z_;  // paired by node
   std::vector<dealii::Point<2>> surface_points_;
-  // Per cell and quadrature point, computed once (the reference configuration never changes):
-  // dofs, reference point X, weight JxW·2πR, shape values and gradients of each dof's component.
-  unsigned n_dofs_cell_ = 0, n_q_ = 0;
+  // Per cell of this process and quadrature point, computed once (the reference configuration
+  // never changes): dofs, reference point X, weight JxW·2πR, shape values and gradients of each
+  // dof's component.
+  unsigned n_dofs_cell_ = 0, n_q_ = 0, n_cached_cells_ = 0;
   std::vector<unsigned> component_;  // component of each local dof
   std::vector<dealii::types::global_dof_index> cache_dofs_;
   std::vector<dealii::Point<2>> cache_X_;
