@@ -4,7 +4,7 @@
 // factorisation, sphere_plane_contact.h). One radius is solved on one process or, with its
 // cells split over the processes of a communicator, on several (parallel_radii.h): each process
 // then passes the matrix of its own cells and the rows those cells contribute to (RowPartition).
-//   petsc_mumps  PETSc 3.18 (Balay et al.) KSPPREONLY + PCLU with MUMPS (Amestoy et al. 2001):
+//   petsc_mumps  PETSc 3.18 (Balay et al.) KSPPREONLY + PCCHOLESKY (L D Lᵀ) with MUMPS (Amestoy et al. 2001):
 //                sequential AIJ on one process, MPIAIJ and distributed MUMPS on several; needs
 //                PETSc initialised (deal.II's MPI_InitFinalize).
 //                Default: 1.6–1.8× faster than UMFPACK on production meshes (2 radii of
