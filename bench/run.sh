@@ -215,7 +215,7 @@ def times(path):
                     info = r.attrs["convergence_info"]
                     info = info.decode() if isinstance(info, bytes) else info
                     dofs = int(re.search(r"(\d+) dofs", info).group(1))
-                    sec = float(re.search(r"; ([0-9.e+-]+) s$", info).group(1))
+                    sec = float(re.search(r"; ([0-9.e+-]+) s( on [0-9]+ MPI processes)?$", info).group(1))
                     out[(pair, float(r.attrs["radius_nm"]))] = (dofs, sec)
     return out
 one, two, split = times(sys.argv[1]), times(sys.argv[2]), times(sys.argv[3])

@@ -11,9 +11,6 @@ PACKAGES=(
   libgtest-dev libgmock-dev
   libdeal.ii-dev                     # FE stage (brings PETSc, MPI, libhdf5-openmpi)
   openmpi-bin                        # mpirun for fe_contact on several ranks
-  libopenblas0-serial                # BLAS/LAPACK for MUMPS (takes over libblas.so.3 through
-                                     # update-alternatives; serial: one thread per MPI rank).
-                                     # The reference BLAS made dgemm 36 % of an FE run (bench/RESULTS.md)
   python3 python3-numpy python3-h5py python3-matplotlib python3-yaml
   snakemake                          # campaigns (pipelines/)
 )

@@ -234,7 +234,7 @@ table::ContactTable make_fe_table(const FeCalibrationSpec& spec, const std::stri
        << " z0 over " << spec.mesh.fine_zone_factor << " sqrt(R delta_max), grading " << spec.mesh.grading
        << ", Gauss " << spec.mesh.degree + 1 << "x" << spec.mesh.degree + 1 << "; Neo-Hookean nu = " << ps.fe_poisson_ratio
        << ", E_FE = E*(1-nu^2); path control l = s + kappa u_pole, kappa0 = " << spec.path.kappa
-       << "; linear solver " << spec.linear_solver;
+       << "; linear solver " << spec.linear_solver << " (BLAS " << loaded_blas_library() << ")";
     p.mesh_info = mi.str();
     for (double R : ps.radii_nm) {
       if (provider) {

@@ -3,7 +3,10 @@
 #include <deal.II/lac/sparse_direct.h>
 #include <petscksp.h>
 
+#include <link.h>
+
 #include <algorithm>
+#include <cstdlib>
 #include <string>
 #include <utility>
 #include <vector>
@@ -187,6 +190,22 @@ RowPartition RowPartition::serial(const dealii::types::global_dof_index n) {
   p.contributed.resize(n);
   for (dealii::types::global_dof_index i = 0; i < n; ++i) p.contributed[i] = i;
   return p;
+}
+
+std::string loaded_blas_library() {
+  std::string found;
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, std::size_t, void* out) {
+        const std::string path = info->dlpi_name ? info->dlpi_name : "";
+        const std::string base = path.substr(path.find_last_of('/') + 1);
+        if (base.rfind("libblas.so", 0) != 0 && base.rfind("libopenblas", 0) != 0) return 0;
+        char* real = realpath(path.c_str(), nullptr);
+        *static_cast<std::string*>(out) = real ? real : path;
+        std::free(real);
+        return 1;
+      },
+      &found);
+  return found.empty() ? "unknown" : found;
 }
 
 std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name, MPI_Comm comm) {

@@ -27,6 +27,7 @@ TEST(TableExchange, ReadsTableWrittenByFeContactProgram) {
   ASSERT_EQ(t.pairs.size(), 1u);
   EXPECT_EQ(t.pairs[0].normal_model, "fe_sauer_li");
   EXPECT_NE(t.pairs[0].radii[0].convergence_info.find("path points"), std::string::npos);
+  EXPECT_NE(t.pairs[0].mesh_info.find("(BLAS /"), std::string::npos) << t.pairs[0].mesh_info;  // the loaded library's path
   const TableInterpolator ip(t, MADEM_FE_CLI_TABLE);
   const double f = ip.pair("particle-substrate").evaluate(3.1, 0.0, Branch::retraction).force_nN;
   const double pi_w_R = 3.141592653589793 * 0.10962 * 3.1;
@@ -34,33 +35,18 @@ TEST(TableExchange, ReadsTableWrittenByFeContactProgram) {
   EXPECT_GT(f, -2.0 * pi_w_R);  // ... and bounded by the rigid (Derjaguin) limit 2πwR
 }
 
-// The same specification on two MPI ranks (radii distributed) gives the same numbers.
-TEST(TableExchange, TwoRankTableEqualsSerialTable) {
-  const ContactTable a = read_table(MADEM_FE_CLI_TABLE), b = read_table(MADEM_FE_CLI_NP2_TABLE);
-  ASSERT_EQ(a.pairs.size(), b.pairs.size());
-  for (std::size_t p = 0; p < a.pairs.size(); ++p) {
-    ASSERT_EQ(a.pairs[p].radii.size(), b.pairs[p].radii.size());
-    for (std::size_t r = 0; r < a.pairs[p].radii.size(); ++r) {
-      const RadiusCurves &x = a.pairs[p].radii[r], &y = b.pairs[p].radii[r];
-      EXPECT_EQ(x.radius_nm, y.radius_nm);
-      EXPECT_EQ(x.loading.approach_nm, y.loading.approach_nm);
-      EXPECT_EQ(x.loading.force_nN, y.loading.force_nN);
-      EXPECT_EQ(x.retraction.force_nN, y.retraction.force_nN);
-      EXPECT_EQ(x.retraction.energy_aJ, y.retraction.energy_aJ);
-      EXPECT_EQ(x.pull_off.force_before_nN, y.pull_off.force_before_nN);
-    }
-  }
-}
-
-// Each radius with its cells split over two ranks (fe.cli.two_ranks_per_radius): the sums run in
-// another order, so the serial numbers to round-off — within 1e-9 of each curve's largest value.
-TEST(TableExchange, RadiusSplitOverTwoRanksEqualsSerialTableToRoundOff) {
-  const ContactTable a = read_table(MADEM_FE_CLI_TABLE), b = read_table(MADEM_FE_CLI_SPLIT_TABLE);
-  auto near = [](const std::vector<double>& x, const std::vector<double>& y, const char* what) {
+namespace {
+// Every curve of two tables made from one specification agrees to `tolerance` × the curve's
+// largest value (0: bit for bit).
+void expect_same_curves(const ContactTable& a, const ContactTable& b, const double tolerance) {
+  auto same = [&](const std::vector<double>& x, const std::vector<double>& y, const char* what) {
     ASSERT_EQ(x.size(), y.size()) << what;
     double scale = 0.0;
     for (double v : x) scale = std::max(scale, std::abs(v));
-    for (std::size_t i = 0; i < x.size(); ++i) EXPECT_NEAR(x[i], y[i], 1e-9 * scale) << what << " [" << i << "]";
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if (tolerance == 0.0) EXPECT_EQ(x[i], y[i]) << what << " [" << i << "]";
+      else EXPECT_NEAR(x[i], y[i], tolerance * scale) << what << " [" << i << "]";
+    }
   };
   ASSERT_EQ(a.pairs.size(), b.pairs.size());
   for (std::size_t p = 0; p < a.pairs.size(); ++p) {
@@ -68,13 +54,28 @@ TEST(TableExchange, RadiusSplitOverTwoRanksEqualsSerialTableToRoundOff) {
     for (std::size_t r = 0; r < a.pairs[p].radii.size(); ++r) {
       const RadiusCurves &x = a.pairs[p].radii[r], &y = b.pairs[p].radii[r];
       EXPECT_EQ(x.radius_nm, y.radius_nm);
-      EXPECT_NE(y.convergence_info.find("on 2 MPI processes"), std::string::npos) << y.convergence_info;
-      near(x.loading.approach_nm, y.loading.approach_nm, "loading approach");
-      near(x.loading.force_nN, y.loading.force_nN, "loading force");
-      near(x.retraction.force_nN, y.retraction.force_nN, "retraction force");
-      near(x.retraction.energy_aJ, y.retraction.energy_aJ, "retraction energy");
-      near(x.retraction.contact_radius_nm, y.retraction.contact_radius_nm, "retraction contact radius");
+      same(x.loading.approach_nm, y.loading.approach_nm, "loading approach");
+      same(x.loading.force_nN, y.loading.force_nN, "loading force");
+      same(x.retraction.force_nN, y.retraction.force_nN, "retraction force");
+      same(x.retraction.energy_aJ, y.retraction.energy_aJ, "retraction energy");
+      same(x.retraction.contact_radius_nm, y.retraction.contact_radius_nm, "retraction contact radius");
       EXPECT_EQ(x.pull_off.present, y.pull_off.present);
+      same({x.pull_off.force_before_nN}, {y.pull_off.force_before_nN}, "pull-off force");
     }
   }
+}
+}  // namespace
+
+// The same specification on two MPI ranks (radii distributed) gives the same numbers.
+TEST(TableExchange, TwoRankTableEqualsSerialTable) {
+  expect_same_curves(read_table(MADEM_FE_CLI_TABLE), read_table(MADEM_FE_CLI_NP2_TABLE), 0.0);
+}
+
+// Each radius with its cells split over two ranks (fe.cli.two_ranks_per_radius): the sums run in
+// another order, so the serial numbers to round-off — within 1e-9 of each curve's largest value.
+TEST(TableExchange, RadiusSplitOverTwoRanksEqualsSerialTableToRoundOff) {
+  const ContactTable split = read_table(MADEM_FE_CLI_SPLIT_TABLE);
+  for (const auto& r : split.pairs[0].radii)
+    EXPECT_NE(r.convergence_info.find("on 2 MPI processes"), std::string::npos) << r.convergence_info;
+  expect_same_curves(read_table(MADEM_FE_CLI_TABLE), split, 1e-9);
 }

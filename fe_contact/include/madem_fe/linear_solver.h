@@ -45,6 +45,11 @@ class LinearSolver {
 };
 
 const std::vector<std::string>& linear_solver_names();
+/// The BLAS library MUMPS runs on (resolved path of the loaded libblas / libopenblas), for a
+/// table's provenance: with Debian's reference BLAS a radius gives the same bits every run;
+/// OpenBLAS (which takes over libblas.so.3 when installed) is 18 % faster but differs from run
+/// to run by ~1e-11 (bench/RESULTS.md).
+std::string loaded_blas_library();
 /// Throws madem::Error for an unknown name, or for a serial solver on several processes.
 std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name, MPI_Comm comm = MPI_COMM_SELF);
 
