@@ -3,8 +3,10 @@
 // G = N / P groups of P ranks; job k of the (pair, radius) list runs on group k mod G, whose P
 // ranks share that radius' cells (sphere_plane_contact.h). Rank 0 gathers the finished radii in
 // job order from the groups' first ranks and assembles the table. With P = 1 (radii over
-// ranks) the file does not depend on N; with P > 1 the numbers differ from a serial run by
-// round-off only (sums in another order). One rank = serial run.
+// ranks) the file does not depend on N and is the same bit for bit every run; with P > 1 the
+// numbers differ from a serial run by round-off only (~1e-11: sums in another order,
+// distributed MUMPS) and are not bit for bit reproducible from run to run (bench/RESULTS.md).
+// One rank = serial run.
 //   P = processes_per_radius, or if 0: 1 when there are at least N jobs, else N / G with G the
 //   largest divisor of N not above the number of jobs (one radius on 2 ranks: P = 2).
 #include <mpi.h>
