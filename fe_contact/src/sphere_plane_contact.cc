@@ -83,7 +83,6 @@ void SpherePlaneContact::setup_system() {
   // constrained dofs, where distribute_local_to_global moves their entries)
   rows_ = RowPartition::serial(dof_handler_.n_dofs());
   if (n_processes_ > 1) {
-    rows_.comm = comm_;
     rows_.first_owned = 0;
     for (unsigned p = 0; p < this_process_; ++p)
       rows_.first_owned += DoFTools::count_dofs_with_subdomain_association(dof_handler_, p);
@@ -91,7 +90,7 @@ void SpherePlaneContact::setup_system() {
     std::vector<bool> touched(dof_handler_.n_dofs(), false);
     std::vector<types::global_dof_index> local(fe_.n_dofs_per_cell());
     for (const auto& cell : dof_handler_.active_cell_iterators()) {
-      if (cell->subdomain_id() != this_process_) continue;
+      if (!owns(cell)) continue;
       cell->get_dof_indices(local);
       for (const auto i : local) {
         touched[i] = true;
@@ -152,9 +151,8 @@ void SpherePlaneContact::build_quadrature_cache() {
   n_q_ = quadrature_.size();
   component_.resize(n_dofs_cell_);
   for (unsigned i = 0; i < n_dofs_cell_; ++i) component_[i] = fe_.system_to_component_index(i).first;
-  auto mine = [&](const auto& cell) { return n_processes_ == 1 || cell->subdomain_id() == this_process_; };
   std::size_t nc = 0;
-  for (const auto& cell : dof_handler_.active_cell_iterators()) nc += mine(cell) ? 1 : 0;
+  for (const auto& cell : dof_handler_.active_cell_iterators()) nc += owns(cell) ? 1 : 0;
   n_cached_cells_ = static_cast<unsigned>(nc);
   cache_dofs_.resize(nc * n_dofs_cell_);
   cache_X_.resize(nc * n_q_);
@@ -164,7 +162,7 @@ void SpherePlaneContact::build_quadrature_cache() {
   std::vector<types::global_dof_index> dofs(n_dofs_cell_);
   unsigned c = 0;
   for (const auto& cell : dof_handler_.active_cell_iterators()) {
-    if (!mine(cell)) continue;
+    if (!owns(cell)) continue;
     fev.reinit(cell);
     cell->get_dof_indices(dofs);
     std::copy(dofs.begin(), dofs.end(), cache_dofs_.begin() + c * n_dofs_cell_);

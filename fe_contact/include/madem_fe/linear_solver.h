@@ -21,12 +21,11 @@
 
 namespace madem::fe {
 
-/// How the rows of a system are shared by the processes of `comm`: this process owns the
-/// contiguous rows [first_owned, first_owned + n_owned) and its cells contribute to the rows
-/// `contributed` (sorted). The global matrix is the sum of every process's partial matrix.
-/// One process: everything, on MPI_COMM_SELF.
+/// How the rows of a system are shared by the processes of the solver's communicator: this
+/// process owns the contiguous rows [first_owned, first_owned + n_owned) and its cells
+/// contribute to the rows `contributed` (sorted). The global matrix is the sum of every
+/// process's partial matrix. One process: everything.
 struct RowPartition {
-  MPI_Comm comm = MPI_COMM_SELF;
   dealii::types::global_dof_index first_owned = 0, n_owned = 0;
   std::vector<dealii::types::global_dof_index> contributed;
   static RowPartition serial(dealii::types::global_dof_index n);
@@ -38,7 +37,6 @@ class LinearSolver {
   /// Factorises the sum over the partition's processes of their `partial` matrices (each
   /// process adds its `contributed` rows; one process: the matrix itself). Collective.
   virtual void factorize(const dealii::SparseMatrix<double>& partial, const RowPartition& rows) = 0;
-  void factorize(const dealii::SparseMatrix<double>& matrix) { factorize(matrix, RowPartition::serial(matrix.m())); }
   /// x ← A⁻¹ x with the last factorisation; x is the whole vector, the same on every process
   /// before and after. Collective.
   virtual void solve(dealii::Vector<double>& x) = 0;

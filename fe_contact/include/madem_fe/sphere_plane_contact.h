@@ -127,6 +127,9 @@ class SpherePlaneContact {
   /// Returns false if some quadrature point is in a non-physical state (J ≤ 0, gap ≤ 0).
   bool assemble(const dealii::Vector<double>& u, bool with_matrix);
   double residual_norm() const;
+  /// Whether this process assembles `cell` (all cells on one process).
+  template <typename Cell>
+  bool owns(const Cell& cell) const { return cell->subdomain_id() == this_process_; }
   /// Sums `n` doubles over the processes; afterwards every process holds the same bits.
   void sum_over_processes(double* values, std::size_t n) const;
 
