@@ -39,7 +39,7 @@ madem_add_git_commit_header(madem_shared_fe ${MADEM_SOURCE_DIR} "${MADEM_GIT_COM
 deal_ii_setup_target(madem_shared_fe)
 
 # The FE calibrator: mesh, axisymmetric Neo-Hookean + Sauer–Li problem, path following, tables.
-add_library(madem_fe STATIC src/sphere_mesh.cc src/sphere_plane_contact.cc src/path_following.cc src/calibration.cc
+add_library(madem_fe STATIC src/sphere_mesh.cc src/elastic_law.cc src/sphere_plane_contact.cc src/path_following.cc src/calibration.cc
             src/parallel_radii.cc src/linear_solver.cc)
 target_include_directories(madem_fe PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(madem_fe madem_shared_fe)
@@ -63,6 +63,7 @@ function(fe_test name)
 endfunction()
 fe_test(test_lj_half_space unit fe physics)
 fe_test(test_neo_hookean unit fe physics)
+fe_test(test_elastic_laws unit fe physics)
 fe_test(test_table_exchange unit fe io)
 fe_test(test_sphere_plane fe physics)
 fe_test(test_linear_solvers unit fe)

@@ -13,6 +13,7 @@
 #include "madem/table/scales.hpp"
 #include "madem/table/table_io.hpp"
 #include "madem/units.hpp"
+#include "madem_fe/elastic_law.h"
 #include "madem_fe/linear_solver.h"
 
 namespace madem::fe {
@@ -31,7 +32,10 @@ const config::Schema& fe_calibration_schema() {
                             optional_real("max_force_nN", 2000.0, 0.0, 1e7, "trace compression up to this load ...", true),
                             optional_real("max_approach_over_radius", 0.3, 0.0, 0.8, "... or this approach/R*", true),
                             optional_real("fe_poisson_ratio", -2.0, -2.0, 0.499,
-                                          "ν of the FE sphere (default: body1's); E_FE = E*(1−ν²)")})};
+                                          "ν of the FE sphere (default: body1's); E_FE = E*(1−ν²)"),
+                            optional_choice("fe_material", "neo_hookean", elastic_law_names(),
+                                            "elastic law of the FE sphere: finite-strain neo_hookean (production) or "
+                                            "small-strain linear_elastic (the control for finite-strain effects)")})};
   static const Schema mesh{"mesh",
                            {optional_real("surface_element_over_z0", 0.33, 0.01, 5.0, "surface cell size / z0 in the contact zone", true),
                             optional_real("fine_zone_factor", 1.5, 0.1, 10.0, "fine zone = factor × √(R δ_max) along the surface", true),
@@ -101,6 +105,7 @@ FeCalibrationSpec fe_calibration_spec_from(config::Document& doc) {
     ps.max_approach_over_radius = config::real(p, "max_approach_over_radius");
     const double nu = config::real(p, "fe_poisson_ratio");
     ps.fe_poisson_ratio = nu < -1.0 ? (std::isinf(ps.body1.youngs_modulus_GPa) ? ps.body2.poisson_ratio : ps.body1.poisson_ratio) : nu;
+    ps.fe_material = config::string(p, "fe_material");
     if (!(ps.fe_poisson_ratio > -1.0 && ps.fe_poisson_ratio < 0.499))
       doc.add_error(p["fe_poisson_ratio"], config::ErrorCode::out_of_range, "FE Poisson ratio must lie in (-1, 0.499)");
     s.pairs.push_back(std::move(ps));
@@ -122,6 +127,11 @@ double separated_start_gap_nm(double R, double w, double z0, double fraction) {
 }
 
 namespace {
+/// How mesh_info names the FE sphere's law (tables made before the registry say Neo-Hookean).
+std::string elastic_law_label(const std::string& name) {
+  return name == "neo_hookean" ? "Neo-Hookean" : "elastic law " + name + ",";
+}
+
 double max_approach_nm(const FePairSpec& pair, double E_star, double w, double R) {
   // Hertz at F + 2πwR bounds the adhesive curves from above in δ for a given load
   const double d_load = ct::hertz::approach_from_force_nm(R, E_star, pair.max_force_nN + 2.0 * pi * w * R);
@@ -134,6 +144,7 @@ ContactProblemParameters problem_parameters(const FeCalibrationSpec& spec, const
   ContactProblemParameters p;
   p.youngs_modulus_GPa = E_star * (1.0 - pair.fe_poisson_ratio * pair.fe_poisson_ratio);
   p.poisson_ratio = pair.fe_poisson_ratio;
+  p.elastic_law = pair.fe_material;
   p.work_of_adhesion = spec.work_of_adhesion;
   p.equilibrium_gap_nm = spec.equilibrium_gap_nm;
   p.degree = spec.mesh.degree;
@@ -232,7 +243,7 @@ table::ContactTable make_fe_table(const FeCalibrationSpec& spec, const std::stri
     std::ostringstream mi;
     mi << "axisymmetric Q" << spec.mesh.degree << " hemisphere, surface cells " << spec.mesh.surface_element_over_z0
        << " z0 over " << spec.mesh.fine_zone_factor << " sqrt(R delta_max), grading " << spec.mesh.grading
-       << ", Gauss " << spec.mesh.degree + 1 << "x" << spec.mesh.degree + 1 << "; Neo-Hookean nu = " << ps.fe_poisson_ratio
+       << ", Gauss " << spec.mesh.degree + 1 << "x" << spec.mesh.degree + 1 << "; " << elastic_law_label(ps.fe_material) << " nu = " << ps.fe_poisson_ratio
        << ", E_FE = E*(1-nu^2); path control l = s + kappa u_pole, kappa0 = " << spec.path.kappa
        << "; linear solver " << spec.linear_solver << " (BLAS " << loaded_blas_library() << ")";
     p.mesh_info = mi.str();

@@ -30,7 +30,7 @@ SpherePlaneContact::SpherePlaneContact(const ContactProblemParameters& p, MPI_Co
       comm_(comm),
       n_processes_(Utilities::MPI::n_mpi_processes(comm)),
       this_process_(Utilities::MPI::this_mpi_process(comm)),
-      material_(p.youngs_modulus_GPa, p.poisson_ratio),
+      material_(make_elastic_law(p.elastic_law, p.youngs_modulus_GPa, p.poisson_ratio)),
       adhesion_(p.work_of_adhesion, p.equilibrium_gap_nm),
       fe_(FE_Q<2>(p.degree), 2),
       mapping_(p.degree),
@@ -223,7 +223,7 @@ bool SpherePlaneContact::assemble(const Vector<double>& u, const bool with_matri
         physical = false;
         break;
       }
-      const Tensor<2, 3> P = material_.first_piola_kirchhoff(F);
+      const Tensor<2, 3> P = material_->first_piola_kirchhoff(F);
       const double dphi = adhesion_.energy_density_derivative(gap);  // β1,0 Φ′(g): b0 = −dphi e_z
       // δF of dof i has the entries (c_i,0) = ∂N/∂R, (c_i,1) = ∂N/∂Z and, for c_i = r, (2,2) = N/R
       for (unsigned i = 0; i < n; ++i) {
@@ -233,7 +233,7 @@ bool SpherePlaneContact::assemble(const Vector<double>& u, const bool with_matri
         cell_residual(i) += r * w;
       }
       if (!with_matrix) continue;
-      const Tensor<4, 3> A = material_.tangent(F);
+      const Tensor<4, 3> A = material_->tangent(F);
       const double d2phi = adhesion_.energy_density_second_derivative(gap);  // LJ stiffness (n = e_z)
       for (unsigned j = 0; j < n; ++j) {
         const unsigned cj = component_[j];
@@ -382,10 +382,10 @@ ContactState SpherePlaneContact::state() const {
       const double w = pt.weight, gap = pt.gap;
       const double* N = pt.N;
       const Tensor<1, 2>* G = pt.grad_N;
-      const Tensor<2, 3> P = material_.first_piola_kirchhoff(F);
+      const Tensor<2, 3> P = material_->first_piola_kirchhoff(F);
       const double dphi = adhesion_.energy_density_derivative(gap);
       st.body_force_nN += -dphi * w;
-      st.elastic_energy_aJ += material_.energy_density(F) * w;
+      st.elastic_energy_aJ += material_->energy_density(F) * w;
       st.interaction_energy_aJ += adhesion_.energy_density(gap) * w;
       const Tensor<2, 3> E = 0.5 * (transpose(F) * F - unit_symmetric_tensor<3>());
       st.max_green_strain = std::max(st.max_green_strain, E.norm());

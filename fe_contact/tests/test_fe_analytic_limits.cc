@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -78,14 +79,25 @@ TEST(FeAnalyticLimits, DmtSidePullOffMatchesMaugisDugdale) {
 //    adds to the approach the mean of z0 − h(p) weighted by the flat-punch pressure
 //    1/√(1 − r²/a²) (Betti reciprocity), i.e. s = ∫₀¹ [z0 − h(p0 t)] dt (0.015–0.025 nm here).
 // F_ref(δ) = (4/3)E*√R (δ + s)^{3/2} − 2πwR. Beyond these the finite sphere stiffens: F/F_ref − 1
-// grows linearly in δ/R (measured 2.87 δ/R at ν = 0.3, i.e. +5.5 % at δ/R = 2 %: finite strain — contact
-// strains p0/E ≈ 9 % there — and the sphere's finite size, both O(a²/R²) = O(δ/R)). The test
-// asserts the Hertz *limit*: the linear fit of F/F_ref over 0.25 % ≤ δ/R ≤ 2 % extrapolates to
+// grows with δ/R, measured 2.87 δ/R (Neo-Hookean, ν = 0.3: +5.5 % at δ/R = 2 %) and 3.64 δ/R with
+// the small-strain law (linear_elastic, elastic_law.h: +7.7 % at 2 %) — so it is not finite
+// strain (the Neo-Hookean sphere is the softer one) but the sphere between two plates: δ is
+// measured at the equator, not at infinity. First-order estimate: superposing the two poles'
+// Boussinesq fields, the pole approaches the equator by δ_H − u(2R), u(z) = F(1+ν)(3−2ν)/(2πEz)
+// the point-load displacement on the axis (Boussinesq; Johnson 1985, §3.2), i.e. F/F_H − 1 ≈ 0.45 √(δ/R)
+// at ν = 0.3 (+4.5 % at 1 %, +6.4 % at 2 %; the sphere's free surface is left out). The tests
+// assert the Hertz *limit*: the linear fit of F/F_ref over 0.25 % ≤ δ/R ≤ 2 % extrapolates to
 // 1 within 1 % at δ → 0, and the fit is good to 0.5 %. Surface cells of z0 suffice: the wall
 // position they resolve is a fraction of z0 off, i.e. ≲ 0.1 % of δ here.
-TEST(FeAnalyticLimits, HertzLimitAtWeakAdhesion) {
-  const double E_star = 74.0, R = 3000.0 * z0, w = 0.005 * E_star * z0;  // w in J/m² = GPa·nm
+namespace {
+struct HertzFit {
+  double intercept, slope, misfit;  // F_FE/F_ref ≈ intercept + slope δ/R within misfit
+};
+
+HertzFit hertz_fit(const std::string& elastic_law, double R_over_z0 = 3000.0) {
+  const double E_star = 74.0, R = R_over_z0 * z0, w = 0.005 * E_star * z0;  // w in J/m² = GPa·nm
   auto spec = sphere_on_rigid_plane(w, E_star, R, 1e9, 0.02);
+  spec.pairs[0].fe_material = elastic_law;
   spec.mesh.surface_element_over_z0 = 1.0;
   spec.mesh.fine_zone_factor = 1.2;  // fine zone 1.2 √(R δ_max) = 1.2 a_max
   spec.path.step_arclength = 0.2;
@@ -109,8 +121,8 @@ TEST(FeAnalyticLimits, HertzLimitAtWeakAdhesion) {
     for (int k = 0; k < n; ++k) sum += z0 - wall_gap(p0 * (k + 0.5) / n);
     return sum / n;
   };
-  std::printf("Hertz: R = %.0f nm (R/z0 = 3000), E* = %.0f GPa, nu = %.1f, w = %.4f J/m^2 (2 pi w R = %.0f nN), %u dofs, %.0f s\n",
-              R, E_star, nu, w, f_adh, r.n_dofs, r.wall_seconds);
+  std::printf("Hertz, %s: R = %.0f nm (R/z0 = %.0f), E* = %.0f GPa, nu = %.1f, w = %.4f J/m^2 (2 pi w R = %.0f nN), %u dofs, %.0f s\n",
+              elastic_law.c_str(), R, R_over_z0, E_star, nu, w, f_adh, r.n_dofs, r.wall_seconds);
   std::printf("  delta/R   F_FE [nN]   F_Hertz [nN]   wall shift [nm]   F_ref [nN]   F_FE/F_Hertz   F_FE/F_ref   a_FE/a_Hertz\n");
   double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, next_report = 0.0025;
   std::vector<std::pair<double, double>> points;
@@ -131,14 +143,28 @@ TEST(FeAnalyticLimits, HertzLimitAtWeakAdhesion) {
     sxx += d * d;
     sxy += d * ratio;
   }
-  ASSERT_GT(n, 5);
+  EXPECT_GT(n, 5);
   const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx), intercept = (sy - slope * sx) / n;
   double misfit = 0.0;
   for (const auto& [d, ratio] : points) misfit = std::max(misfit, std::abs(ratio - intercept - slope * d));
   std::printf("  fit over 0.25-2 %%: F_FE/F_ref = %.4f + %.3f delta/R (largest misfit %.4f, %d points)\n", intercept,
               slope, misfit, static_cast<int>(n));
-  EXPECT_NEAR(intercept, 1.0, 0.01);
-  EXPECT_LT(misfit, 0.005);
+  return {intercept, slope, misfit};
+}
+}  // namespace
+
+TEST(FeAnalyticLimits, HertzLimitAtWeakAdhesion) {
+  const HertzFit nh = hertz_fit("neo_hookean");
+  EXPECT_NEAR(nh.intercept, 1.0, 0.01);
+  EXPECT_LT(nh.misfit, 0.005);
+}
+
+TEST(FeAnalyticLimits, HertzLimitSmallStrainLaw) {
+  const HertzFit le = hertz_fit("linear_elastic");
+  EXPECT_NEAR(le.intercept, 1.0, 0.01);
+  EXPECT_LT(le.misfit, 0.005);
+  const HertzFit le_small = hertz_fit("linear_elastic", 1000.0);
+  std::printf("slopes: R/z0 = 3000: %.3f, 1000: %.3f\n", le.slope, le_small.slope);
 }
 
 // Strong adhesion on a soft sphere: Tabor μ = 4.5 (λ = 5.2), a0/R ≈ 0.15 (E*R/w = 1/2.4e-4, as in
@@ -152,33 +178,62 @@ TEST(FeAnalyticLimits, HertzLimitAtWeakAdhesion) {
 // (≈ 2000 surface cells), beyond this test's budget: open (VALIDATION.md). Asserted here: the
 // hysteresis loop (both jumps dissipate) and the pull-off within 10 % of JKR — a guard on
 // the measured 9.1 %, not the JKR limit itself.
-TEST(FeAnalyticLimits, JkrSidePullOffAndHysteresis) {
+namespace {
+struct JkrSide {
+  double pull_off_over_piwR;  // most negative force on the path / πwR
+  fe::RadiusResult result;
+};
+
+JkrSide jkr_side(const std::string& elastic_law, double surface_element_over_z0 = 0.5) {
   const double w = 0.1, mu = 4.5, R = 42.8 * mu, E_star = w / (2.4e-4 * R);
   const ct::AdhesivePair pair{R, E_star, w};
-  ASSERT_NEAR(ct::tabor_parameter(pair, z0), mu, 0.02 * mu);
+  EXPECT_NEAR(ct::tabor_parameter(pair, z0), mu, 0.02 * mu);
   const double lambda = ct::maugis_parameter(pair, ct::lj_peak_stress_GPa(w, z0));
-  ASSERT_GE(lambda, 5.0);
+  EXPECT_GE(lambda, 5.0);
   auto spec = sphere_on_rigid_plane(w, E_star, R, 0.3 * pi * w * R, 0.1);
-  spec.mesh.surface_element_over_z0 = 0.5;
+  spec.pairs[0].fe_material = elastic_law;
+  spec.mesh.surface_element_over_z0 = surface_element_over_z0;
   spec.mesh.fine_zone_factor = 2.0;  // the contact radius reaches ≈ a0 = 0.15 R
-  const fe::RadiusResult r = fe::compute_radius(spec, spec.pairs[0], R);
+  JkrSide out{0.0, fe::compute_radius(spec, spec.pairs[0], R)};
+  const fe::RadiusResult& r = out.result;
   const auto& c = r.curves;
-  const double fe = min_force(r.path) / (pi * w * R);
+  out.pull_off_over_piwR = min_force(r.path) / (pi * w * R);
   const double md = ct::MaugisDugdale(pair, lambda).pull_off_force_load_control_nN() / (pi * w * R);
-  std::printf("JKR side: lambda %.2f, R = %.0f nm, E* = %.3f GPa, %u dofs, %.0f s: FE pull-off %.4f piwR, JKR -1.5, "
+  std::printf("JKR side, %s, surface cells %.2f z0: lambda %.2f, R = %.0f nm, E* = %.3f GPa, %u dofs, %.0f s: FE pull-off %.4f piwR, JKR -1.5, "
               "Maugis-Dugdale %.4f\n",
-              lambda, R, E_star, r.n_dofs, r.wall_seconds, fe, md);
-  EXPECT_NEAR(fe / -1.5, 1.0, 0.10);
-  EXPECT_LT(fe, -1.5);  // more adhesive than JKR, as the LJ law at finite λ and finite strain are
-  ASSERT_TRUE(c.jump_in.present);
-  ASSERT_TRUE(c.pull_off.present);
-  std::printf("  jump-in at delta %.4f nm (F %.3f -> %.3f piwR), pull-off at %.4f nm (F %.3f -> %.3f piwR)\n",
-              c.jump_in.approach_nm, c.jump_in.force_before_nN / (pi * w * R), c.jump_in.force_after_nN / (pi * w * R),
-              c.pull_off.approach_nm, c.pull_off.force_before_nN / (pi * w * R), c.pull_off.force_after_nN / (pi * w * R));
-  EXPECT_LT(c.pull_off.approach_nm, c.jump_in.approach_nm);
-  EXPECT_GT(c.jump_in.energy_before_aJ - c.jump_in.energy_after_aJ, 0.0);
-  EXPECT_GT(c.pull_off.energy_before_aJ - c.pull_off.energy_after_aJ, 0.0);
+              elastic_law.c_str(), surface_element_over_z0, lambda, R, E_star, r.n_dofs, r.wall_seconds, out.pull_off_over_piwR, md);
+  if (c.jump_in.present && c.pull_off.present)
+    std::printf("  jump-in at delta %.4f nm (F %.3f -> %.3f piwR), pull-off at %.4f nm (F %.3f -> %.3f piwR)\n",
+                c.jump_in.approach_nm, c.jump_in.force_before_nN / (pi * w * R), c.jump_in.force_after_nN / (pi * w * R),
+                c.pull_off.approach_nm, c.pull_off.force_before_nN / (pi * w * R), c.pull_off.force_after_nN / (pi * w * R));
   // under displacement control JKR pulls off at −(5/6)πwR (Maugis 2000, Contact, Adhesion and
   // Rupture of Elastic Solids): the LJ sphere leaves the stable branch near there
   std::printf("  displacement-control pull-off force %.3f piwR (JKR -0.833)\n", c.pull_off.force_before_nN / (pi * w * R));
+  return out;
+}
+
+// The hysteresis loop: jump-in and pull-off under displacement control, both dissipating.
+void expect_hysteresis_loop(const table::RadiusCurves& c) {
+  ASSERT_TRUE(c.jump_in.present);
+  ASSERT_TRUE(c.pull_off.present);
+  EXPECT_LT(c.pull_off.approach_nm, c.jump_in.approach_nm);
+  EXPECT_GT(c.jump_in.energy_before_aJ - c.jump_in.energy_after_aJ, 0.0);
+  EXPECT_GT(c.pull_off.energy_before_aJ - c.pull_off.energy_after_aJ, 0.0);
+}
+}  // namespace
+
+TEST(FeAnalyticLimits, JkrSidePullOffAndHysteresis) {
+  const JkrSide nh = jkr_side("neo_hookean");
+  EXPECT_NEAR(nh.pull_off_over_piwR / -1.5, 1.0, 0.10);
+  EXPECT_LT(nh.pull_off_over_piwR, -1.5);  // more adhesive than JKR, as the LJ law at finite λ and finite strain are
+  expect_hysteresis_loop(nh.result.curves);
+}
+
+// The same with Hooke's law at small strain (elastic_law.h): measured −1.6376 πwR, the
+// Neo-Hookean value to 0.1 % — the excess over JKR is not the material law. Asserted as above.
+TEST(FeAnalyticLimits, JkrSideSmallStrainLaw) {
+  const JkrSide le = jkr_side("linear_elastic");
+  EXPECT_NEAR(le.pull_off_over_piwR / -1.5, 1.0, 0.10);
+  EXPECT_LT(le.pull_off_over_piwR, -1.5);
+  expect_hysteresis_loop(le.result.curves);
 }

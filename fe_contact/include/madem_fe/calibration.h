@@ -22,6 +22,7 @@ struct FePairSpec {
   double max_force_nN = 2000.0;
   double max_approach_over_radius = 0.3;
   double fe_poisson_ratio = 0.17;  // ν of the FE sphere; E_FE = E*(1 − ν²)
+  std::string fe_material = "neo_hookean";  // elastic law of the FE sphere (elastic_law.h)
 };
 
 struct FeMeshSpec {

@@ -1,7 +1,8 @@
 #pragma once
 // Finite-strain adhesive contact of an elastic sphere with a rigid plane (Sauer & Li 2007):
-// total-Lagrangian, axisymmetric, compressible Neo-Hookean, LJ body force on every material
-// point (lj_half_space.h), Q2 elements on the graded hemisphere of sphere_mesh.h.
+// total-Lagrangian, axisymmetric, compressible Neo-Hookean (or another law of elastic_law.h),
+// LJ body force on every material point (lj_half_space.h), Q2 elements on the graded
+// hemisphere of sphere_mesh.h.
 //
 // Loading: the equatorial plane moves rigidly by s (u_z = s, u_r free) — exact by symmetry for
 // a sphere pressed between two identical plates, whose half is our problem. The rigid-sphere
@@ -41,7 +42,7 @@
 
 #include "madem_fe/linear_solver.h"
 #include "madem_fe/lj_half_space.h"
-#include "madem_fe/neo_hookean.h"
+#include "madem_fe/elastic_law.h"
 #include "madem_fe/sphere_mesh.h"
 
 namespace madem::fe {
@@ -50,6 +51,7 @@ struct ContactProblemParameters {
   SphereMeshParameters mesh;
   double youngs_modulus_GPa = 70.0;  // of the FE sphere (E/(1−ν²) = E*_pair)
   double poisson_ratio = 0.17;
+  std::string elastic_law = "neo_hookean";  // elastic_law.h
   double work_of_adhesion = 0.1;     // J/m² = aJ/nm²
   double equilibrium_gap_nm = 0.165;
   unsigned degree = 2;
@@ -137,7 +139,7 @@ class SpherePlaneContact {
   MPI_Comm comm_;
   unsigned n_processes_ = 1, this_process_ = 0;
   RowPartition rows_;  // this process's rows of the Newton system
-  NeoHookean<3> material_;
+  std::unique_ptr<ElasticLaw> material_;
   LJHalfSpace adhesion_;
   dealii::Triangulation<2> triangulation_;
   dealii::FESystem<2> fe_;
