@@ -123,6 +123,16 @@ if(MADEM_MPIEXEC)
                    run ${fe_fixtures}/small.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/cli_small_np2_split.h5
                    --processes-per-radius 2 --quiet)
   set_tests_properties(fe.cli.two_ranks_per_radius PROPERTIES LABELS "fe;cli" TIMEOUT 600 PROCESSORS 2 FIXTURES_SETUP fe_cli_table)
+  # Bad input under mpirun: the message once (every rank finds it; the first reports it), exit 1,
+  # no output file.
+  add_test(NAME fe.cli.two_ranks_rejects_unknown_key
+           COMMAND ${CMAKE_COMMAND} -DCMD=${MADEM_MPIEXEC}
+                   -DARGS=-np^2^--oversubscribe^$<TARGET_FILE:fe_contact>^run^${fe_fixtures}/bad_unknown_key.yaml^-o^${CMAKE_CURRENT_BINARY_DIR}/bad_np2.h5
+                   -DEXPECT_RC=1 "-DEXPECT_REGEX=bad_unknown_key.yaml:[0-9]+:[0-9]+: error: [^\n]*\\[unknown_key\\]" -DEXPECT_COUNT=1
+                   -DEXPECT_ABSENT=${CMAKE_CURRENT_BINARY_DIR}/bad_np2.h5
+                   -P ${MADEM_SOURCE_DIR}/tests/run_expect.cmake)
+  set_tests_properties(fe.cli.two_ranks_rejects_unknown_key PROPERTIES LABELS "unit;fe;cli" PROCESSORS 2
+                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
   # One radius with its cells split over two ranks gives the serial path (test_linear_solvers).
   add_test(NAME fe.test_linear_solvers.two_ranks
            COMMAND ${CMAKE_COMMAND} -E env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1

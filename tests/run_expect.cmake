@@ -1,6 +1,6 @@
 # Runs CMD with ^-separated ARGS (then optionally THEN as a second invocation), and checks the
-# exit code (EXPECT_RC), the combined output against EXPECT_REGEX, and that EXPECT_ABSENT does
-# not exist afterwards (no partial output).
+# exit code (EXPECT_RC), the combined output against EXPECT_REGEX (if EXPECT_COUNT is given: that
+# many matches), and that EXPECT_ABSENT does not exist afterwards (no partial output).
 string(REPLACE "^" ";" args "${ARGS}")
 execute_process(COMMAND ${CMD} ${args} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 set(all "${out}${err}")
@@ -15,6 +15,13 @@ if(NOT rc EQUAL EXPECT_RC)
 endif()
 if(NOT all MATCHES "${EXPECT_REGEX}")
   message(FATAL_ERROR "output does not match: ${EXPECT_REGEX}")
+endif()
+if(DEFINED EXPECT_COUNT)
+  string(REGEX MATCHALL "${EXPECT_REGEX}" matches "${all}")
+  list(LENGTH matches n_matches)
+  if(NOT n_matches EQUAL EXPECT_COUNT)
+    message(FATAL_ERROR "${n_matches} matches of ${EXPECT_REGEX}, expected ${EXPECT_COUNT}")
+  endif()
 endif()
 if(DEFINED EXPECT_ABSENT AND EXISTS "${EXPECT_ABSENT}")
   message(FATAL_ERROR "partial output left behind: ${EXPECT_ABSENT}")

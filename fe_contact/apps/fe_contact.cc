@@ -55,8 +55,11 @@ int main(int argc, char** argv) {
   app.footer("Specification keys:\n" + config::describe(fe::fe_calibration_schema(), 2));
   CLI11_PARSE(app, argc, argv);
 
+  // Until the radii are handed out every rank does the same work and meets the same errors
+  // (input, output directory): only the first rank reports those.
+  const unsigned rank = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
+  bool same_on_every_rank = true;
   try {
-    const unsigned rank = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
     config::Document doc = config::Document::load_file(spec_path, fe::fe_calibration_schema());
     fe::FeCalibrationSpec spec = fe::fe_calibration_spec_from(doc);
     if (*check) {
@@ -92,6 +95,7 @@ int main(int argc, char** argv) {
         write_path_csv((std::filesystem::path(paths_dir) / name).string(), r.path);
       }
     };
+    same_on_every_rank = false;
     const table::ContactTable t = fe::make_fe_table_distributed(spec, doc.resolved_yaml(), MPI_COMM_WORLD, progress, done, per_radius);
     if (rank == 0) {
       table::write_table(t, spec.output);
@@ -99,10 +103,10 @@ int main(int argc, char** argv) {
     }
     return 0;
   } catch (const config::ConfigError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
+    if (rank == 0 || !same_on_every_rank) std::fprintf(stderr, "%s\n", e.what());
     return 1;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "fe_contact: error: %s\n", e.what());
+    if (rank == 0 || !same_on_every_rank) std::fprintf(stderr, "fe_contact: error: %s\n", e.what());
     return 1;
   }
 }
