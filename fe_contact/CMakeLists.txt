@@ -99,12 +99,18 @@ set_tests_properties(fe.cli.unwritable_output PROPERTIES LABELS "unit;fe;cli")
 # Full-resolution physics checks (ctest -L slow; not in CI)
 fe_test(test_fe_vs_lj_oracle slow fe physics)
 set_tests_properties(fe.test_fe_vs_lj_oracle PROPERTIES TIMEOUT 7200)
-# Analytic limits: the DMT side is small enough for CI, Hertz (R/z0 = 3000) and JKR (λ ≈ 5) are not.
+# Analytic limits: the DMT side is small enough for CI, Hertz (R/z0 = 3000) and JKR (λ ≈ 5) are
+# not (separate entries, so that `ctest -L slow -j2` runs them side by side).
 fe_test(test_fe_analytic_limits fe physics)
 set_tests_properties(fe.test_fe_analytic_limits PROPERTIES ENVIRONMENT "GTEST_FILTER=*DmtSide*")
-add_test(NAME fe.test_fe_analytic_limits.large_meshes COMMAND test_fe_analytic_limits --gtest_filter=*Hertz*:*JkrSide*
-         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(fe.test_fe_analytic_limits.large_meshes PROPERTIES LABELS "slow;fe;physics" TIMEOUT 7200)
+foreach(part hertz:*Hertz* jkr_side:*JkrSide* jkr_limit:*JkrLimit*)
+  string(REPLACE ":" ";" part "${part}")
+  list(GET part 0 name)
+  list(GET part 1 filter)
+  add_test(NAME fe.test_fe_analytic_limits.${name} COMMAND test_fe_analytic_limits --gtest_filter=${filter}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(fe.test_fe_analytic_limits.${name} PROPERTIES LABELS "slow;fe;physics" TIMEOUT 7200)
+endforeach()
 
 # Radii distributed over two MPI ranks give the same table as the serial run (compared by the
 # top-level test test_fe_table_exchange). Open MPI refuses root without these variables.

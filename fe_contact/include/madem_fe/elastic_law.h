@@ -8,10 +8,11 @@
 //   linear_elastic  Hooke's law at small strain, geometrically linear: ε = sym(F − I),
 //                   P = σ = Λ tr(ε) I + 2μ ε, Ψ = ½Λ tr(ε)² + μ ε:ε, 𝔸_iJkL = Λ δ_iJ δ_kL +
 //                   μ (δ_ik δ_JL + δ_iL δ_Jk) (e.g. Hughes, The Finite Element Method, 1987, §2.7).
-//                   The adhesion still acts at the current position of each point (the gap
-//                   is nonlinear), so this is small-strain contact theory's elastic body in
-//                   the same mesh — the control that tells finite-strain effects from the
-//                   finite sphere's (VALIDATION.md).
+//                   The adhesion acts as before at the displaced height Z + u_z of each
+//                   point, per reference volume — as in small-displacement theory — so this
+//                   is small-strain elasticity in the same mesh: the control that tells
+//                   finite-strain effects from others (the finite sphere, the LJ body force
+//                   acting through a layer rather than on a surface; VALIDATION.md).
 #include <deal.II/base/tensor.h>
 
 #include <memory>
