@@ -10,6 +10,7 @@
 #include "madem/error.hpp"
 #include "madem_fe/elastic_law.h"
 #include "madem_fe/neo_hookean.h"
+#include "sample_deformation.h"
 
 using dealii::Tensor;
 namespace fe = madem::fe;
@@ -17,13 +18,7 @@ namespace fe = madem::fe;
 namespace {
 constexpr double E = 72.0, nu = 0.17;
 
-Tensor<2, 3> sample_F() {
-  Tensor<2, 3> F;
-  const double v[3][3] = {{1.08, 0.05, -0.02}, {0.03, 0.93, 0.04}, {-0.01, 0.06, 1.12}};
-  for (unsigned i = 0; i < 3; ++i)
-    for (unsigned j = 0; j < 3; ++j) F[i][j] = v[i][j];
-  return F;
-}
+Tensor<2, 3> sample_F() { return fe::testing::sample_deformation_gradient(); }
 
 Tensor<2, 3> identity() {
   Tensor<2, 3> I;

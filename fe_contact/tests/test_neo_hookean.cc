@@ -1,53 +1,20 @@
-// Compressible Neo-Hookean law: stress is the derivative of the energy, tangent the
-// derivative of the stress, small-strain limit is Hooke's law, and it is frame indifferent.
+// Compressible Neo-Hookean law: small-strain limit is Hooke's law, it is frame indifferent, and
+// the plane-strain modulus mapping holds (its stress and tangent: test_elastic_laws).
 #include <deal.II/base/tensor.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "madem_fe/neo_hookean.h"
+#include "sample_deformation.h"
 
 using dealii::Tensor;
 using madem::fe::NeoHookean;
 
 namespace {
-Tensor<2, 3> sample_F() {
-  Tensor<2, 3> F;
-  const double v[3][3] = {{1.08, 0.05, -0.02}, {0.03, 0.93, 0.04}, {-0.01, 0.06, 1.12}};
-  for (unsigned i = 0; i < 3; ++i)
-    for (unsigned j = 0; j < 3; ++j) F[i][j] = v[i][j];
-  return F;
-}
+// (stress = dΨ/dF and tangent = dP/dF: test_elastic_laws, for every registered law)
+Tensor<2, 3> sample_F() { return madem::fe::testing::sample_deformation_gradient(); }
 }  // namespace
-
-TEST(NeoHookean, StressIsEnergyDerivative) {
-  const NeoHookean<3> m(72.0, 0.17);
-  const Tensor<2, 3> F = sample_F(), P = m.first_piola_kirchhoff(F);
-  const double h = 1e-6;
-  for (unsigned i = 0; i < 3; ++i)
-    for (unsigned j = 0; j < 3; ++j) {
-      Tensor<2, 3> Fp = F, Fm = F;
-      Fp[i][j] += h;
-      Fm[i][j] -= h;
-      EXPECT_NEAR(P[i][j], (m.energy_density(Fp) - m.energy_density(Fm)) / (2 * h), 1e-6 * 72.0);
-    }
-}
-
-TEST(NeoHookean, TangentIsStressDerivative) {
-  const NeoHookean<3> m(72.0, 0.17);
-  const Tensor<2, 3> F = sample_F();
-  const Tensor<4, 3> A = m.tangent(F);
-  const double h = 1e-6;
-  for (unsigned k = 0; k < 3; ++k)
-    for (unsigned l = 0; l < 3; ++l) {
-      Tensor<2, 3> Fp = F, Fm = F;
-      Fp[k][l] += h;
-      Fm[k][l] -= h;
-      const Tensor<2, 3> dP = (m.first_piola_kirchhoff(Fp) - m.first_piola_kirchhoff(Fm)) / (2 * h);
-      for (unsigned i = 0; i < 3; ++i)
-        for (unsigned j = 0; j < 3; ++j) EXPECT_NEAR(A[i][j][k][l], dP[i][j], 1e-6 * 72.0);
-    }
-}
 
 TEST(NeoHookean, SmallStrainLimitIsHooke) {
   const double E = 72.0, nu = 0.17;
