@@ -287,7 +287,8 @@ TEST(FeAnalyticLimits, JkrSideSmallStrainLaw) {
 // The JKR limit where the FE can reach it: the same μ = 4.5 (λ = 5.2) at a cohesive strain
 // σ0/E* = 0.06 — R/z0 = 26 700, a0/R = 0.031, surface cells z0 (the cohesive zone, ~0.4 z0 E*/σ0
 // ≈ 6 z0 wide, is resolved as finely as at σ0/E* = 0.29 with z0/2, where z0/4 changed the
-// pull-off by 0.06 %). Measured 2026-12-15: −1.5497 πwR, 3.3 % beyond JKR (the LJ oracle:
+// pull-off by 0.06 %; here 2 z0 cells give −1.5551, i.e. refinement moves it towards JKR).
+// Measured 2026-12-15: −1.5497 πwR, 3.3 % beyond JKR (the LJ oracle:
 // −1.530 at 901 nodes; the excess over it, 1.3 %, is 22 σ0/E* per cent as predicted), 124 k
 // dofs, 38 min on one core. Asserted: within 4 % of −1.5 πwR, more adhesive than JKR, the loop.
 TEST(FeAnalyticLimits, JkrLimitAtSmallCohesiveStrain) {
