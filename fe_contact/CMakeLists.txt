@@ -88,6 +88,12 @@ foreach(kind unknown_key out_of_range invalid_reference missing_key invalid_choi
                    -P ${MADEM_SOURCE_DIR}/tests/run_expect.cmake)
   set_tests_properties(fe.cli.rejects_${kind} PROPERTIES LABELS "unit;fe;cli")
 endforeach()
+# `fe_contact run --help` lists every specification key (the README points users there).
+add_test(NAME fe.cli.run_help_lists_keys
+         COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:fe_contact> -DARGS=run^--help -DEXPECT_RC=0
+                 "-DEXPECT_REGEX=Specification keys:.*fe_material: one of neo_hookean linear_elastic.*surface_element_over_z0"
+                 -P ${MADEM_SOURCE_DIR}/tests/run_expect.cmake)
+set_tests_properties(fe.cli.run_help_lists_keys PROPERTIES LABELS "unit;fe;cli")
 add_test(NAME fe.cli.unwritable_output
          COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:fe_contact>
                  -DARGS=run^${fe_fixtures}/small.yaml^-o^${CMAKE_CURRENT_BINARY_DIR}/no_such_dir/out.h5

@@ -52,7 +52,10 @@ int main(int argc, char** argv) {
   run->add_flag("-q,--quiet", quiet, "no progress output");
   auto* check = app.add_subcommand("check", "validate a YAML specification without computing");
   check->add_option("spec", spec_path, "YAML specification")->required();
-  app.footer("Specification keys:\n" + config::describe(fe::fe_calibration_schema(), 2));
+  const std::string keys = "Specification keys:\n" + config::describe(fe::fe_calibration_schema(), 2);
+  app.footer(keys);
+  run->footer(keys);
+  check->footer(keys);
   CLI11_PARSE(app, argc, argv);
 
   // Until the radii are handed out every rank does the same work and meets the same errors
