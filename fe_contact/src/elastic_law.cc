@@ -3,6 +3,8 @@
 #include <utility>
 
 #include "madem/error.hpp"
+#include "madem_fe/lame_constants.h"
+#include "madem_fe/named_registry.h"
 #include "madem_fe/neo_hookean.h"
 
 namespace madem::fe {
@@ -10,7 +12,7 @@ namespace madem::fe {
 using dealii::Tensor;
 
 LinearElasticSmallStrain::LinearElasticSmallStrain(double E, double nu)
-    : lambda_(E * nu / ((1.0 + nu) * (1.0 - 2.0 * nu))), mu_(E / (2.0 * (1.0 + nu))) {
+    : lambda_(lame_constants(E, nu).lambda), mu_(lame_constants(E, nu).mu) {
   if (!(E > 0.0) || !(nu > -1.0 && nu < 0.5)) throw Error("linear_elastic: need E > 0 and -1 < nu < 0.5");
 }
 
@@ -67,25 +69,20 @@ std::unique_ptr<ElasticLaw> adapt(double E, double nu) {
 }
 
 using Factory = std::unique_ptr<ElasticLaw> (*)(double, double);
-const std::vector<std::pair<std::string, Factory>>& registry() {
-  static const std::vector<std::pair<std::string, Factory>> r{{"neo_hookean", adapt<NeoHookean<3>>},
-                                                              {"linear_elastic", adapt<LinearElasticSmallStrain>}};
+const NamedRegistry<Factory>& registry() {
+  static const NamedRegistry<Factory> r{{"neo_hookean", adapt<NeoHookean<3>>},
+                                        {"linear_elastic", adapt<LinearElasticSmallStrain>}};
   return r;
 }
 }  // namespace
 
 const std::vector<std::string>& elastic_law_names() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> n;
-    for (const auto& [name, make] : registry()) n.push_back(name);
-    return n;
-  }();
+  static const std::vector<std::string> names = registry_names(registry());
   return names;
 }
 
 std::unique_ptr<ElasticLaw> make_elastic_law(const std::string& name, double E, double nu) {
-  for (const auto& [n, make] : registry())
-    if (n == name) return make(E, nu);
+  if (const Factory* make = registry_find(registry(), name)) return (*make)(E, nu);
   std::string known;
   for (const auto& n : elastic_law_names()) known += (known.empty() ? "" : ", ") + n;
   throw Error("fe_contact: unknown elastic law '" + name + "' (known: " + known + ")");

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "madem/error.hpp"
+#include "madem_fe/named_registry.h"
 
 namespace madem::fe {
 
@@ -161,8 +162,8 @@ class PetscMumpsSolver final : public LinearSolver {
 };
 
 using Factory = std::unique_ptr<LinearSolver> (*)(MPI_Comm);
-const std::vector<std::pair<std::string, Factory>>& registry() {
-  static const std::vector<std::pair<std::string, Factory>> r{
+const NamedRegistry<Factory>& registry() {
+  static const NamedRegistry<Factory> r{
       {"umfpack",
        [](MPI_Comm comm) {
          if (comm_size(comm) > 1)
@@ -176,11 +177,7 @@ const std::vector<std::pair<std::string, Factory>>& registry() {
 }  // namespace
 
 const std::vector<std::string>& linear_solver_names() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> n;
-    for (const auto& [name, make] : registry()) n.push_back(name);
-    return n;
-  }();
+  static const std::vector<std::string> names = registry_names(registry());
   return names;
 }
 
@@ -209,8 +206,7 @@ std::string loaded_blas_library() {
 }
 
 std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name, MPI_Comm comm) {
-  for (const auto& [n, make] : registry())
-    if (n == name) return make(comm);
+  if (const Factory* make = registry_find(registry(), name)) return (*make)(comm);
   throw Error("fe_contact: unknown linear solver '" + name + "'");
 }
 

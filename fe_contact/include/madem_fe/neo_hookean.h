@@ -11,14 +11,16 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "madem_fe/lame_constants.h"
+
 namespace madem::fe {
 
 template <int dim>
 class NeoHookean {
  public:
   NeoHookean(double youngs_modulus_GPa, double poisson_ratio)
-      : lambda_(youngs_modulus_GPa * poisson_ratio / ((1.0 + poisson_ratio) * (1.0 - 2.0 * poisson_ratio))),
-        mu_(youngs_modulus_GPa / (2.0 * (1.0 + poisson_ratio))) {
+      : lambda_(lame_constants(youngs_modulus_GPa, poisson_ratio).lambda),
+        mu_(lame_constants(youngs_modulus_GPa, poisson_ratio).mu) {
     if (!(youngs_modulus_GPa > 0.0) || !(poisson_ratio > -1.0 && poisson_ratio < 0.5))
       throw std::invalid_argument("NeoHookean: need E > 0 and -1 < nu < 0.5");
   }
