@@ -128,7 +128,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     const YAML::Node& c = rc.root["export"];
-    const PackingFile pf = tile(read_packing(resolve_config_path(rc.file, config::string(c, "packing")), rc.particle_density), tile_k);
+    // the order the indent protocol runs in (spatial_order.hpp)
+    const PackingFile pf = in_spatial_order(tile(read_packing(resolve_config_path(rc.file, config::string(c, "packing")), rc.particle_density), tile_k));
     Engine e(pf.particles, pf.box, std::make_shared<const ContactModel>(rc.particle_particle), rc.engine);
     e.set_substrate(pf.substrate_height_nm, std::make_shared<const ContactModel>(rc.particle_substrate));
     e.restore_pair_histories(pf.pair_histories);

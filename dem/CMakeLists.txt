@@ -2,6 +2,7 @@
 add_library(madem_dem STATIC
   src/particles.cpp
   src/neighbor/neighbor_list.cpp
+  src/neighbor/spatial_order.cpp
   src/contact/normal_law.cpp
   src/contact/friction_laws.cpp
   src/contact/contact_model.cpp

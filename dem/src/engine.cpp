@@ -24,10 +24,14 @@ inline void lap(Clock::time_point& t, double& acc) {
 constexpr double inf = std::numeric_limits<double>::infinity();
 
 // Loops shorter than these run on the calling thread: forking a team costs microseconds,
-// more than a few hundred contact evaluations or tens of thousands of kicks. The results
-// do not depend on it (every loop writes its own slots; sums go through block_sum).
+// more than a few hundred contact evaluations or a thousand kicks. The results do not
+// depend on it (every loop writes its own slots; sums go through block_sum). Every loop
+// over particles or pairs is split statically (contiguous ranges per thread): with the
+// particles in spatial order (indent protocol) each thread then integrates mostly the
+// particles its pairs read, and keeps its pairs' histories in its own cache from step to
+// step — on a 2-core VM, 2 threads went from 1.0× to 1.66× one (bench/RESULTS.md).
 constexpr std::ptrdiff_t heavy_parallel_min = 256;
-constexpr std::ptrdiff_t light_parallel_min = 32768;
+constexpr std::ptrdiff_t light_parallel_min = 1024;
 
 // Exceptions may not leave an OpenMP region: keep the one of the lowest index (so the
 // message does not depend on the thread count) and rethrow after the loop.
@@ -359,8 +363,9 @@ void Engine::compute_forces() {
   // 1. every listed pair once, into its own slot (force and torques, force-chain record).
   //    Blocks of block_sum's size also sum their energies (in pair order, so the total has
   //    block_sum's bits at any thread count) and collect their events (in pair order).
-  //    Blocks are handed out dynamically (their cost varies with the contacts they hold):
-  //    which thread runs a block never changes what it writes.
+  //    Blocks are split statically (see light_parallel_min; dynamic hand-out moved each
+  //    block's pair state between cores every step): which thread runs a block never
+  //    changes what it writes.
   FirstError pair_error, wall_error;
   const double range = neighbors_.range_nm();
   const std::ptrdiff_t block = static_cast<std::ptrdiff_t>(sum_block);
@@ -368,7 +373,7 @@ void Engine::compute_forces() {
   auto block_end = [&](std::ptrdiff_t b) { return std::min(n_pairs, (b + 1) * block); };
   std::vector<ContactEnergy> block_energy(static_cast<std::size_t>(n_blocks));
   std::vector<std::vector<BondEventRecord>> block_events(static_cast<std::size_t>(n_blocks));
-#pragma omp parallel for schedule(dynamic, 1) if (n_pairs > heavy_parallel_min)
+#pragma omp parallel for schedule(static) if (n_pairs > heavy_parallel_min)
   for (std::ptrdiff_t b = 0; b < n_blocks; ++b) {
     ContactEnergy sum{};
     for (std::ptrdiff_t q = b * block, end = block_end(b); q < end; ++q) {

@@ -7,10 +7,12 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <map>
 #include <memory>
 
 #include "madem/contact_theory/hertz.hpp"
 #include "madem/dem/io/checkpoint_io.hpp"
+#include "madem/dem/neighbor/spatial_order.hpp"
 #include "madem/error.hpp"
 #include "support/dem_fixtures.hpp"
 
@@ -122,6 +124,39 @@ TEST(Engine, MomentumConservedWithoutWalls) {
   e.run(4000);
   EXPECT_GT(e.energy().sliding_dissipated + e.energy().hysteresis_dissipated, 0.0);
   EXPECT_LT((momentum(e.particles()).first - p0).norm(), 1e-12 * scale);
+}
+
+TEST(Engine, ParticleOrderIsOnlyAPermutation) {
+  // The same packing in its given order and in spatial order (what the indent protocol runs):
+  // each particle (by id) follows the same trajectory and the energy budget is the same, up to
+  // the round-off of summing in another order.
+  Particles p = test::random_packing(150, 110.0, 110.0, 60.0, 31, -0.3);  // overlaps: contacts from the start
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    p.velocity[k] = Vec3(std::sin(1.0 * static_cast<double>(k)), std::cos(2.0 * static_cast<double>(k)), -0.5);
+    p.angular_velocity[k] = Vec3(0.01 * std::cos(3.0 * static_cast<double>(k)), 0.0, 0.01);
+  }
+  const auto m = model("tabulated", 0.3, 0.05);
+  auto run = [&](const Particles& q) {
+    auto e = std::make_unique<Engine>(q, Box{110.0, 110.0}, m, settings(5e-4));
+    e->set_substrate(0.0, m);
+    e->run(400);
+    return e;
+  };
+  const auto a = run(p), b = run(permuted(p, spatial_order(p)));
+  ASSERT_GT(a->contact_count(), 20u);
+  std::map<ParticleId, std::size_t> index_b;
+  for (std::size_t k = 0; k < b->particles().size(); ++k) index_b[b->particles().id[k]] = k;
+  double moved = 0.0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const std::size_t kb = index_b.at(a->particles().id[k]);
+    moved = std::max(moved, (a->particles().position_nm[k] - p.position_nm[k]).norm());
+    EXPECT_NEAR((a->particles().position_nm[k] - b->particles().position_nm[kb]).norm(), 0.0, 1e-9) << "id " << p.id[k];
+    EXPECT_NEAR((a->particles().velocity[k] - b->particles().velocity[kb]).norm(), 0.0, 1e-9) << "id " << p.id[k];
+  }
+  EXPECT_GT(moved, 0.1);  // the run did something
+  const double scale = std::fabs(a->energy().sliding_dissipated) + std::fabs(total_energy(*a));
+  EXPECT_NEAR(a->energy().sliding_dissipated, b->energy().sliding_dissipated, 1e-9 * scale);
+  EXPECT_NEAR(total_energy(*a), total_energy(*b), 1e-9 * scale);
 }
 
 TEST(Engine, PairAcrossPeriodicBoundaryMatchesBulk) {

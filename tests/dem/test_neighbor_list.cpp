@@ -1,7 +1,13 @@
-// Neighbour list against brute force O(N²), periodic and polydisperse, several seeds.
+// Neighbour list against brute force O(N²), periodic and polydisperse, several seeds; the
+// spatial order of particles.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
 #include "madem/dem/neighbor/neighbor_list.hpp"
+#include "madem/dem/neighbor/spatial_order.hpp"
 #include "support/dem_fixtures.hpp"
 
 using namespace madem;
@@ -56,4 +62,55 @@ TEST(NeighborList, RebuildCriterionIsHalfTheSkin) {
   EXPECT_FALSE(list.needs_rebuild(p, box));
   p.position_nm[7].x() += 0.02;
   EXPECT_TRUE(list.needs_rebuild(p, box));
+}
+
+// Spatial order (neighbor/spatial_order.hpp): a permutation that keeps every particle's fields
+// together and puts the two particles of a pair close in memory.
+TEST(SpatialOrder, IsAPermutationThatKeepsEachParticleWhole) {
+  Particles p = test::random_packing(500, 150.0, 150.0, 80.0, 5);
+  for (std::size_t k = 0; k < p.size(); ++k) p.velocity[k] = Vec3(double(k), 0.5 * double(k), 0.0);
+  const std::vector<std::size_t> order = spatial_order(p);
+  std::vector<std::size_t> sorted = order;
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t k = 0; k < sorted.size(); ++k) ASSERT_EQ(sorted[k], k);
+  const Particles q = permuted(p, order);
+  ASSERT_EQ(q.size(), p.size());
+  for (std::size_t k = 0; k < q.size(); ++k) {
+    const std::size_t s = order[k];
+    EXPECT_EQ(q.id[k], p.id[s]);
+    EXPECT_EQ(q.position_nm[k], p.position_nm[s]);
+    EXPECT_EQ(q.velocity[k], p.velocity[s]);
+    EXPECT_EQ(q.radius_nm[k], p.radius_nm[s]);
+    EXPECT_EQ(q.mass_ag[k], p.mass_ag[s]);
+    EXPECT_EQ(q.inertia[k], p.inertia[s]);
+  }
+  EXPECT_NE(order, sorted);  // the random packing was not already in that order
+  EXPECT_EQ(spatial_order(q), sorted);  // sorting a sorted packing changes nothing
+}
+
+TEST(SpatialOrder, PairsSitCloseInMemory) {
+  // In a random order a pair's partner is anywhere (mean |i − j| ≈ N/3; half of the pairs
+  // join the two halves of the array, which the pair loop gives to two threads); in Morton
+  // order neighbours sit near each other. Counted on the brute-force pair list.
+  const Particles p = test::random_packing(1500, 300.0, 300.0, 150.0, 9);
+  const std::size_t n = p.size();
+  ASSERT_GT(n, 1000u);
+  const Box box{300.0, 300.0};
+  auto stats = [&](const Particles& q) {
+    const auto pairs = brute_force_pairs(q, box, 1.0, 0.5);
+    double mean_gap = 0.0, across = 0.0;
+    for (const auto& pr : pairs) {
+      mean_gap += std::fabs(double(pr.i) - double(pr.j));
+      across += (pr.i < n / 2) != (pr.j < n / 2) ? 1.0 : 0.0;
+    }
+    return std::make_pair(mean_gap / double(pairs.size()), across / double(pairs.size()));
+  };
+  const auto [gap_random, across_random] = stats(p);
+  const auto [gap_sorted, across_sorted] = stats(permuted(p, spatial_order(p)));
+  std::printf("mean |i - j|: %.0f random, %.0f sorted; pairs across the halves: %.1f %% random, %.1f %% sorted\n",
+              gap_random, gap_sorted, 100 * across_random, 100 * across_sorted);
+  EXPECT_GT(gap_random, 0.25 * double(n));
+  EXPECT_LT(gap_sorted, 0.2 * gap_random);
+  EXPECT_GT(across_random, 0.4);
+  EXPECT_LT(across_sorted, 0.15);  // a plane cuts ~ diameter / box length of the pairs: 7 % here
 }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "madem/dem/neighbor/spatial_order.hpp"
 #include "madem/error.hpp"
 #include "madem/hdf5/h5.hpp"
 #include "array_io.hpp"
@@ -108,6 +109,18 @@ PackingFile read_packing(const std::string& path, double density) {
   }
   const h5::Group st = root.open_group("statistics");
   (void)st;
+  return p;
+}
+
+PackingFile in_spatial_order(PackingFile p) {
+  const std::vector<std::size_t> order = spatial_order(p.particles);
+  p.particles = permuted(p.particles, order);
+  if (!p.substrate_histories.empty()) {
+    std::vector<ContactHistory> h;
+    h.reserve(order.size());
+    for (std::size_t k : order) h.push_back(p.substrate_histories.at(k));
+    p.substrate_histories = std::move(h);
+  }
   return p;
 }
 

@@ -222,7 +222,8 @@ int run_indent(const RunConfig& rc, const ProtocolOptions& opt) {
   const YAML::Node& c = rc.root["indent"];
   const fs::path packing_path = resolve_config_path(rc.file, config::string(c, "packing"));
   const fs::path out_dir = resolve_config_path(rc.file, config::string(c, "output_dir"));
-  const PackingFile pf = read_packing(packing_path.string(), rc.particle_density);
+  // particles in spatial order (a permutation: pairs' particles close in memory; see spatial_order.hpp)
+  const PackingFile pf = in_spatial_order(read_packing(packing_path.string(), rc.particle_density));
   const Settings settings = read_settings(c);
   const std::vector<Location> locations = read_locations(rc, c);
   std::vector<std::size_t> targets;  // all checked before anything is written

@@ -34,6 +34,10 @@ void write_packing(const PackingFile& p, const std::string& path);
 /// Reads and checks a packing; density sets masses (ag/nm³).
 PackingFile read_packing(const std::string& path, double density);
 
+/// The packing with its particles (and substrate histories) in spatial_order — the order the
+/// runs use (neighbor/spatial_order.hpp); pair histories are keyed by id and stay as they are.
+PackingFile in_spatial_order(PackingFile p);
+
 /// SHA-256 of a file, hex (provenance of tables used).
 std::string sha256_of_file(const std::string& path);
 
