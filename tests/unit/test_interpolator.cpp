@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "madem/contact_theory/dmt.hpp"
 #include "madem/contact_theory/jkr.hpp"
@@ -112,6 +113,39 @@ TEST(Interpolator, ShapePreservingNearPullOffWell) {
         EXPECT_LE(f, hi + 1e-9 * (1 + std::fabs(hi)));
       }
     }
+  }
+}
+
+TEST(Interpolator, BoundedAndEnergyConsistentNextToTheJumps) {
+  // Between grid radii the blended jump points lie past one radius's own end of a branch; there
+  // that radius's curve must be continued sensibly. On the bonded side of both jumps, up to
+  // δ = 0, the Maugis–Dugdale and JKR forces never exceed the pull-off force in magnitude, and
+  // the energy changes by the work of the force (Π' = F) — before the fix an end cubic
+  // extrapolated past a pull-off gave −3000 nN (170 × F_po) within 1e-4 nm of it.
+  for (AnalyticLaw law : {AnalyticLaw::maugis_dugdale, AnalyticLaw::jkr}) {
+    const ContactTable t = test::silica_table(law);
+    const PairInterpolator ip(t.pairs[0], "test");
+    double worst = 0.0, worst_energy = 0.0;
+    for (int i = 0; i <= 300; ++i) {
+      const double R = ip.min_radius_nm() * std::pow(ip.max_radius_nm() / ip.min_radius_nm(), i / 300.0);
+      const double f_po = ip.pull_off_force_nN(R);
+      for (Branch b : {Branch::loading, Branch::retraction}) {
+        const double d0 = b == Branch::loading ? ip.jump_in_approach_nm(R) : ip.pull_off_approach_nm(R);
+        const double h = 1e-5;
+        for (int k = 1; k <= 400; ++k) {  // (d0 itself may round to the other side of the jump)
+          const double d = d0 + (0.0 - d0) * (k / 400.0) * (k / 400.0);  // dense next to the jump
+          const NormalResponse r0 = ip.evaluate(R, d, b), r1 = ip.evaluate(R, d + h, b);
+          worst = std::max(worst, std::fabs(r0.force_nN) / f_po);
+          const double work = 0.5 * (r0.force_nN + r1.force_nN) * h;
+          const double e_err = std::fabs((r1.energy_aJ - r0.energy_aJ) - work) / (f_po * h);
+          worst_energy = std::max(worst_energy, e_err);
+        }
+      }
+    }
+    std::printf("%s: max |F| / F_po = %.4f, max |dPi - F d(delta)| / (F_po d(delta)) = %.2e\n",
+                law == AnalyticLaw::jkr ? "JKR" : "Maugis-Dugdale", worst, worst_energy);
+    EXPECT_LT(worst, 1.01);
+    EXPECT_LT(worst_energy, 1e-2);  // the Hermite energy cubic itself: ≈ 3.5e-3 near the pull-off
   }
 }
 

@@ -234,6 +234,7 @@ void PairInterpolator::build_piece(const RadiusContext& c, Branch b, bool after_
   p.lo = -infinity;
   p.hi = infinity;
   const HermiteSegment::Cubic* cubic[2] = {nullptr, nullptr};
+  HermiteSegment::Cubic continued[2];  // a radius's curve continued past its end (below)
   const double weight[2] = {1.0 - c.t, c.t};
   for (int k = 0; k < 2; ++k) {
     if (!(weight[k] > 0.0)) continue;
@@ -244,9 +245,36 @@ void PairInterpolator::build_piece(const RadiusContext& c, Branch b, bool after_
     }
     const BranchPieces& pieces = b == Branch::loading ? r.loading : r.retraction;
     const HermiteSegment& seg = (after_jump || pieces.before.empty()) ? pieces.after : pieces.before;
-    cubic[k] = &seg.interval(x, hint.interval[k]);
-    p.lo = std::max({p.lo, r.x_min, cubic[k]->x0});
-    p.hi = std::min(p.hi, cubic[k]->x1);
+    const HermiteSegment::Cubic& q = seg.interval(x, hint.interval[k]);
+    if (x < seg.x_front() || x > seg.x_back()) {
+      // Beyond this radius's own end of the branch (next to a jump, where the blended jump
+      // point lies past this radius's): its curve is continued at its end value — constant
+      // force and contact radius, energy growing with that force — not by its end cubic,
+      // which near a pull-off (vertical tangent) reached thousands of times the pull-off force
+      // within 1e-4 nm.
+      const bool front = x < seg.x_front();
+      const double t = front ? 0.0 : 1.0;
+      HermiteSegment::Cubic& c_end = continued[k];
+      c_end = HermiteSegment::Cubic{};
+      c_end.x0 = front ? q.x0 : q.x1;
+      c_end.x1 = c_end.x0;
+      c_end.inv_h = q.inv_h;
+      c_end.y[0] = q.y[0] + t * (q.y[1] + t * (q.y[2] + t * q.y[3]));
+      c_end.e[0] = q.e[0] + t * (q.e[1] + t * (q.e[2] + t * q.e[3]));
+      c_end.e[1] = q.e[1] + t * (2.0 * q.e[2] + t * 3.0 * q.e[3]);  // dΠ/dt at the end (∝ its force)
+      c_end.a[0] = q.a[0] + t * (q.a[1] + t * (q.a[2] + t * q.a[3]));
+      cubic[k] = &c_end;
+      if (front) {
+        p.lo = std::max(p.lo, r.x_min);
+        p.hi = std::min(p.hi, seg.x_front());
+      } else {  // (x_back itself belongs to the end cubic)
+        p.lo = std::max({p.lo, r.x_min, std::nextafter(seg.x_back(), infinity)});
+      }
+      continue;
+    }
+    cubic[k] = &q;
+    p.lo = std::max({p.lo, r.x_min, q.x0});
+    p.hi = std::min(p.hi, q.x1);
   }
   p.base = std::isfinite(p.lo) ? p.lo : 0.0;  // lo = −∞ only if nothing contributes
   auto add = [](const double* cj, double w, double alpha, double beta, double* d) {

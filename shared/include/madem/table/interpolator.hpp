@@ -50,9 +50,11 @@ class IntervalLocator {
 /// bracketing radii's cubics (normalised variables) in power form in u = x − base, for one
 /// branch and side of the jump (`key`). It is a pure function of the intervals the approach
 /// falls in, so the next lookup in [lo, hi) reuses it with the same bits as rebuilding it.
-/// (The contact radius is clamped at zero after the blend; Steffen's slopes keep each radius's
-/// cubic ≥ 0 inside its interval, so this differs from clamping each radius only where an end
-/// cubic is continued next to a jump.)
+/// Next to a jump the blended jump point can lie past one radius's own end of the branch;
+/// there that radius's curve is continued at its end value (constant force and contact
+/// radius, energy linear with that force), never by extrapolating its end cubic. (The contact
+/// radius is clamped at zero after the blend; Steffen's slopes keep each radius's cubic ≥ 0
+/// inside its interval.)
 struct BlendedPiece {
   double lo = 0.0, hi = -1.0, base = 0.0;  // empty until built
   int key = -1;                             // 2 × branch + side of the jump
@@ -86,8 +88,9 @@ class HermiteSegment {
   bool empty() const { return x_.empty(); }
   double x_front() const { return x_.front(); }
   double x_back() const { return x_.back(); }
-  /// The interval holding x; outside [x_front, x_back] the end one, whose cubic is continued
-  /// (used only next to a jump, where neighbouring radii disagree slightly on its position).
+  /// The interval holding x; outside [x_front, x_back] the end one (the caller continues the
+  /// curve from its end node: next to a jump, where neighbouring radii disagree slightly on
+  /// its position; see BlendedPiece).
   /// Tries interval `hint` first and leaves the interval used in it.
   const Cubic& interval(double x, std::uint32_t& hint) const {
     std::size_t i = hint;  // if it holds x, locate() would return it too
