@@ -18,6 +18,7 @@
 
 #include "madem/dem/io/checkpoint_io.hpp"
 #include "madem/dem/io/packing_io.hpp"
+#include "madem/dem/neighbor/spatial_order.hpp"
 #include "madem/hdf5/h5.hpp"
 #include "madem/dem/protocols/protocols.hpp"
 #include "madem/error.hpp"
@@ -291,6 +292,7 @@ int run_prepare(const RunConfig& rc, const ProtocolOptions& opt) {
       const std::vector<double> diameters = draw_diameters(rc, c, u);
       p = insert_particles(diameters, config::real(c, "box_x_nm"), config::real(c, "box_y_nm"),
                            config::real(c, "insertion_volume_fraction"), u, rc.particle_density, substrate);
+      p = permuted(p, spatial_order(p));  // memory order along space (neighbor/spatial_order.hpp)
     }
     Engine compaction(std::move(p), box, compaction_model(rc.particle_particle), es);
     compaction.set_substrate(substrate, compaction_model(rc.particle_substrate));
@@ -312,10 +314,12 @@ int run_prepare(const RunConfig& rc, const ProtocolOptions& opt) {
         [&] { write_prepare_checkpoint(checkpoint_path, rc.resolved_yaml, {0, 0.0, compaction.state()}); });
     progress.finish();
     t_compaction = compaction.time_ns();
-    settled = compaction.particles();
+    // the particles moved during compaction: sorted again (the written packing keeps this order)
+    const std::vector<std::size_t> order = spatial_order(compaction.particles());
+    settled = permuted(compaction.particles(), order);
     if (!frictionless) {  // configured laws during compaction: their contacts carry over
-      carried_pairs = compaction.pair_history_records();
-      carried_substrate = compaction.substrate()->history;
+      carried_pairs = compaction.pair_history_records();  // by particle id
+      for (std::size_t k : order) carried_substrate.push_back(compaction.substrate()->history[k]);
     }
   }
 
