@@ -29,7 +29,7 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 // over particles or pairs is split statically (contiguous ranges per thread): with the
 // particles in spatial order (indent protocol) each thread then integrates mostly the
 // particles its pairs read, and keeps its pairs' histories in its own cache from step to
-// step — on a 2-core VM, 2 threads went from 1.0× to 1.66× one (bench/RESULTS.md).
+// step — on a 2-core VM, 2 threads went from 0.8× one thread to 1.3–1.7× (bench/RESULTS.md).
 constexpr std::ptrdiff_t heavy_parallel_min = 256;
 constexpr std::ptrdiff_t light_parallel_min = 1024;
 

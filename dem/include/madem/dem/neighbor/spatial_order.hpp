@@ -3,7 +3,8 @@
 // largest diameter), as LAMMPS's `atom_modify sort` does: the two particles of a pair then
 // sit close in memory, and with the pair loop split into contiguous halves per thread each
 // thread mostly reads particles that it also integrates (on a 2-core VM, 2 threads on the
-// packing in its preparation order ran no faster than 1; sorted, ~1.6× — bench/RESULTS.md).
+// packing in its preparation order ran slower than 1 thread; sorted, 1.3–1.7× faster than 1 —
+// bench/RESULTS.md).
 // A permutation only: the physics does not depend on it; sums follow the new order, so the
 // round-off does (reproducibly: the order is a pure function of the positions and radii).
 #include <cstddef>
