@@ -135,6 +135,14 @@ if(MADEM_MPIEXEC)
                    run ${fe_fixtures}/small.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/cli_small_np2_split.h5
                    --processes-per-radius 2 --quiet)
   set_tests_properties(fe.cli.two_ranks_per_radius PROPERTIES LABELS "fe;cli" TIMEOUT 600 PROCESSORS 2 FIXTURES_SETUP fe_cli_table)
+  # ... and run again, the same bits (test_fe_table_exchange compares the two)
+  add_test(NAME fe.cli.two_ranks_per_radius_again
+           COMMAND ${CMAKE_COMMAND} -E env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+                   ${MADEM_MPIEXEC} -np 2 --oversubscribe $<TARGET_FILE:fe_contact>
+                   run ${fe_fixtures}/small.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/cli_small_np2_split_again.h5
+                   --processes-per-radius 2 --quiet)
+  set_tests_properties(fe.cli.two_ranks_per_radius_again PROPERTIES LABELS "fe;cli" TIMEOUT 600 PROCESSORS 2
+                       FIXTURES_SETUP fe_cli_table DEPENDS fe.cli.two_ranks_per_radius)
   # Bad input under mpirun: the message once (every rank finds it; the first reports it), exit 1,
   # no output file.
   add_test(NAME fe.cli.two_ranks_rejects_unknown_key

@@ -40,7 +40,8 @@ int comm_size(MPI_Comm comm) {
 // Each process adds its contributed rows of its partial matrix into one AIJ matrix (sequential
 // on one process, MPIAIJ with the partition's row ownership on several; every entry of the
 // sparsity pattern is added, zeros included, so the pattern is the same every time), which
-// MUMPS factorises at KSPSetUp as L D Lᵀ (PCCHOLESKY on a matrix flagged symmetric: MUMPS
+// MUMPS factorises at KSPSetUp (on several processes each factorises all of it, see create())
+// as L D Lᵀ (PCCHOLESKY on a matrix flagged symmetric: MUMPS
 // SYM = 2, general symmetric with 2×2 pivots, so the indefinite tangent of the unstable
 // branches is fine). The tangent is symmetric by construction (hyperelastic material and a
 // conservative body force); the first factorisation checks it to 1e-12 of the largest entry.
@@ -137,6 +138,19 @@ class PetscMumpsSolver final : public LinearSolver {
     check(KSPSetType(ksp_, KSPPREONLY), "KSPSetType");
     PC pc;
     check(KSPGetPC(ksp_, &pc), "KSPGetPC");
+    if (!serial_) {
+      // Several processes: the matrix is assembled in parallel (each adds its cells' rows),
+      // then every process factorises the whole of it with sequential MUMPS (PCREDUNDANT with
+      // one process per sub-communicator) — distributed MUMPS gave results that differed from
+      // run to run by ~1e-12 (its parallel factorisation schedules work dynamically), and it
+      // did not factorise these 8–21 k dof systems faster than one process does.
+      check(PCSetType(pc, PCREDUNDANT), "PCSetType");
+      check(PCRedundantSetNumber(pc, static_cast<PetscInt>(comm_size(comm_))), "PCRedundantSetNumber");
+      KSP inner;
+      check(PCRedundantGetKSP(pc, &inner), "PCRedundantGetKSP");
+      check(KSPSetType(inner, KSPPREONLY), "KSPSetType");
+      check(KSPGetPC(inner, &pc), "KSPGetPC");
+    }
     check(PCSetType(pc, PCCHOLESKY), "PCSetType");
     check(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS), "PCFactorSetMatSolverType");
     if (!serial_) {

@@ -79,3 +79,9 @@ TEST(TableExchange, RadiusSplitOverTwoRanksEqualsSerialTableToRoundOff) {
     EXPECT_NE(r.convergence_info.find("on 2 MPI processes"), std::string::npos) << r.convergence_info;
   expect_same_curves(read_table(MADEM_FE_CLI_TABLE), split, 1e-9);
 }
+
+// ... and the same command again gives the same bits (every process factorises the whole
+// matrix with sequential MUMPS; distributed MUMPS differed from run to run by ~1e-12).
+TEST(TableExchange, RadiusSplitOverTwoRanksRepeatsItsBits) {
+  expect_same_curves(read_table(MADEM_FE_CLI_SPLIT_TABLE), read_table(MADEM_FE_CLI_SPLIT_AGAIN_TABLE), 0.0);
+}

@@ -5,8 +5,9 @@
 // cells split over the processes of a communicator, on several (parallel_radii.h): each process
 // then passes the matrix of its own cells and the rows those cells contribute to (RowPartition).
 //   petsc_mumps  PETSc 3.18 (Balay et al.) KSPPREONLY + PCCHOLESKY (L D Lᵀ) with MUMPS (Amestoy et al. 2001):
-//                sequential AIJ on one process, MPIAIJ and distributed MUMPS on several; needs
-//                PETSc initialised (deal.II's MPI_InitFinalize).
+//                sequential AIJ on one process; on several an MPIAIJ matrix assembled in
+//                parallel and factorised by sequential MUMPS on every process (PCREDUNDANT:
+//                the same bits every run); needs PETSc initialised (deal.II's MPI_InitFinalize).
 //                Default: 1.6–1.8× faster than UMFPACK on production meshes (2 radii of
 //                14 000 dofs: 78 s against 124–139 s), paths equal to 5e-12 πwR
 //   umfpack      SuiteSparse UMFPACK through deal.II (one process only)

@@ -4,8 +4,8 @@
 // ranks share that radius' cells (sphere_plane_contact.h). Rank 0 gathers the finished radii in
 // job order from the groups' first ranks and assembles the table. With P = 1 (radii over
 // ranks) the file does not depend on N and is the same bit for bit every run; with P > 1 the
-// numbers differ from a serial run by round-off only (~1e-11: sums in another order,
-// distributed MUMPS) and are not bit for bit reproducible from run to run (bench/RESULTS.md).
+// numbers differ from a serial run by round-off only (~1e-12: sums in another order) and are
+// the same bit for bit every run (each rank factorises the whole tangent, linear_solver.h).
 // One rank = serial run.
 //   P = processes_per_radius, or if 0: 1 when there are at least N jobs, else N / G with G the
 //   largest divisor of N not above the number of jobs (one radius on 2 ranks: P = 2).
