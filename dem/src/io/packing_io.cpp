@@ -115,12 +115,7 @@ PackingFile read_packing(const std::string& path, double density) {
 PackingFile in_spatial_order(PackingFile p) {
   const std::vector<std::size_t> order = spatial_order(p.particles);
   p.particles = permuted(p.particles, order);
-  if (!p.substrate_histories.empty()) {
-    std::vector<ContactHistory> h;
-    h.reserve(order.size());
-    for (std::size_t k : order) h.push_back(p.substrate_histories.at(k));
-    p.substrate_histories = std::move(h);
-  }
+  p.substrate_histories = permuted(p.substrate_histories, order);
   return p;
 }
 

@@ -20,15 +20,6 @@ std::uint64_t spread_bits(std::uint64_t v) {
   return x;
 }
 
-template <class T>
-std::vector<T> gather(const std::vector<T>& v, const std::vector<std::size_t>& order) {
-  std::vector<T> out;
-  if (v.empty()) return out;  // an optional field left empty stays empty
-  out.reserve(order.size());
-  for (std::size_t k : order) out.push_back(v[k]);
-  return out;
-}
-
 }  // namespace
 
 std::vector<std::size_t> spatial_order(const Particles& p) {
@@ -53,17 +44,17 @@ std::vector<std::size_t> spatial_order(const Particles& p) {
 Particles permuted(const Particles& p, const std::vector<std::size_t>& order) {
   if (order.size() != p.size()) throw std::invalid_argument("permuted: order has the wrong size");
   Particles out;
-  out.id = gather(p.id, order);
-  out.position_nm = gather(p.position_nm, order);
-  out.velocity = gather(p.velocity, order);
-  out.angular_velocity = gather(p.angular_velocity, order);
-  out.force_nN = gather(p.force_nN, order);
-  out.torque_aJ = gather(p.torque_aJ, order);
-  out.radius_nm = gather(p.radius_nm, order);
-  out.mass_ag = gather(p.mass_ag, order);
-  out.inertia = gather(p.inertia, order);
-  out.image = gather(p.image, order);
-  out.material = gather(p.material, order);
+  out.id = permuted(p.id, order);
+  out.position_nm = permuted(p.position_nm, order);
+  out.velocity = permuted(p.velocity, order);
+  out.angular_velocity = permuted(p.angular_velocity, order);
+  out.force_nN = permuted(p.force_nN, order);
+  out.torque_aJ = permuted(p.torque_aJ, order);
+  out.radius_nm = permuted(p.radius_nm, order);
+  out.mass_ag = permuted(p.mass_ag, order);
+  out.inertia = permuted(p.inertia, order);
+  out.image = permuted(p.image, order);
+  out.material = permuted(p.material, order);
   return out;
 }
 

@@ -319,7 +319,7 @@ int run_prepare(const RunConfig& rc, const ProtocolOptions& opt) {
     settled = permuted(compaction.particles(), order);
     if (!frictionless) {  // configured laws during compaction: their contacts carry over
       carried_pairs = compaction.pair_history_records();  // by particle id
-      for (std::size_t k : order) carried_substrate.push_back(compaction.substrate()->history[k]);
+      carried_substrate = permuted(compaction.substrate()->history, order);
     }
   }
 

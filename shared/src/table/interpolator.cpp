@@ -250,8 +250,8 @@ void PairInterpolator::build_piece(const RadiusContext& c, Branch b, bool after_
       // Beyond this radius's own end of the branch (next to a jump, where the blended jump
       // point lies past this radius's): its curve is continued at its end value — constant
       // force and contact radius, energy growing with that force — not by its end cubic,
-      // which near a pull-off (vertical tangent) reached thousands of times the pull-off force
-      // within 1e-4 nm.
+      // which near a pull-off (vertical tangent) reached up to 819 times the pull-off force on
+      // the shipped Maugis–Dugdale table (168 times within 1e-5 nm of one).
       const bool front = x < seg.x_front();
       const double t = front ? 0.0 : 1.0;
       HermiteSegment::Cubic& c_end = continued[k];

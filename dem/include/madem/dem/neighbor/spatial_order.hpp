@@ -21,5 +21,14 @@ std::vector<std::size_t> spatial_order(const Particles& p);
 
 /// `p` reordered: out[k] = p[order[k]], every per-particle field.
 Particles permuted(const Particles& p, const std::vector<std::size_t>& order);
+/// Per-particle values reordered the same way (out[k] = v[order[k]]); empty stays empty.
+template <class T>
+std::vector<T> permuted(const std::vector<T>& v, const std::vector<std::size_t>& order) {
+  std::vector<T> out;
+  if (v.empty()) return out;
+  out.reserve(order.size());
+  for (std::size_t k : order) out.push_back(v.at(k));
+  return out;
+}
 
 }  // namespace madem::dem
