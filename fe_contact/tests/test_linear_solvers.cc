@@ -3,7 +3,8 @@
 // UMFPACK and with MUMPS through PETSc agrees to 1e-8 of the force scale πwR at every path point
 // (both factorise exactly; only round-off differs). Under `mpirun -np 2` (ctest
 // fe.test_linear_solvers.two_ranks): the same radius with its cells split over the two ranks
-// (distributed MUMPS, sums reduced over ranks) gives the serial path to round-off.
+// (matrix assembled over ranks, factorised whole on each; sums reduced over ranks) gives the
+// serial path to round-off.
 #include <gtest/gtest.h>
 #include <mpi.h>
 

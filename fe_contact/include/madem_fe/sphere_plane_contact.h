@@ -22,7 +22,8 @@
 // On several MPI processes (the communicator of the constructor) the cells are split between
 // them (z-order partition, dofs numbered by subdomain): each process assembles its own cells,
 // residuals and state integrals are summed (reduced on process 0 and broadcast, so every
-// process holds the same bits), the tangent is factorised by distributed MUMPS
+// process holds the same bits), the tangent is assembled over them and factorised whole by
+// sequential MUMPS on each
 // (linear_solver.h), and every process keeps the whole displacement vector (a 2D mesh: a few
 // 10⁴ dofs) and takes the same Newton and path decisions.
 #include <deal.II/base/quadrature_lib.h>
