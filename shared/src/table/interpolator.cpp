@@ -254,15 +254,15 @@ void PairInterpolator::build_piece(const RadiusContext& c, Branch b, bool after_
       // the shipped Maugis–Dugdale table (168 times within 1e-5 nm of one).
       const bool front = x < seg.x_front();
       const double t = front ? 0.0 : 1.0;
+      auto at_end = [t](const double* w) { return w[0] + t * (w[1] + t * (w[2] + t * w[3])); };
       HermiteSegment::Cubic& c_end = continued[k];
-      c_end = HermiteSegment::Cubic{};
+      c_end = HermiteSegment::Cubic{};  // x1 unused: add() below reads x0 and inv_h
       c_end.x0 = front ? q.x0 : q.x1;
-      c_end.x1 = c_end.x0;
       c_end.inv_h = q.inv_h;
-      c_end.y[0] = q.y[0] + t * (q.y[1] + t * (q.y[2] + t * q.y[3]));
-      c_end.e[0] = q.e[0] + t * (q.e[1] + t * (q.e[2] + t * q.e[3]));
+      c_end.y[0] = at_end(q.y);
+      c_end.e[0] = at_end(q.e);
       c_end.e[1] = q.e[1] + t * (2.0 * q.e[2] + t * 3.0 * q.e[3]);  // dΠ/dt at the end (∝ its force)
-      c_end.a[0] = q.a[0] + t * (q.a[1] + t * (q.a[2] + t * q.a[3]));
+      c_end.a[0] = at_end(q.a);
       cubic[k] = &c_end;
       if (front) {
         p.lo = std::max(p.lo, r.x_min);
