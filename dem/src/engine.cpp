@@ -94,9 +94,11 @@ struct ContactEnergy {
     hysteresis += o.hysteresis; damping += o.damping;
     return *this;
   }
-  static ContactEnergy of(const ContactResult& r) {
-    return {r.stored_normal, r.stored_sliding, r.stored_rolling, r.stored_twisting, r.dissipated_sliding,
-            r.dissipated_rolling, r.dissipated_twisting, r.dissipated_hysteresis, r.dissipated_damping};
+  ContactEnergy& operator+=(const ContactResult& r) {
+    stored_normal += r.stored_normal; stored_sliding += r.stored_sliding; stored_rolling += r.stored_rolling;
+    stored_twisting += r.stored_twisting; sliding += r.dissipated_sliding; rolling += r.dissipated_rolling;
+    twisting += r.dissipated_twisting; hysteresis += r.dissipated_hysteresis; damping += r.dissipated_damping;
+    return *this;
   }
 };
 
@@ -373,33 +375,41 @@ void Engine::compute_forces() {
   auto block_end = [&](std::ptrdiff_t b) { return std::min(n_pairs, (b + 1) * block); };
   std::vector<ContactEnergy> block_energy(static_cast<std::size_t>(n_blocks));
   std::vector<std::vector<BondEventRecord>> block_events(static_cast<std::size_t>(n_blocks));
+  // The loop reads the particle arrays through plain pointers: its writes (histories, loads)
+  // could otherwise alias the vectors' own pointers, which the compiler then reloads per use.
+  const PairIndex* pair = pairs.data();
+  const Vec3 *pos = p_.position_nm.data(), *vel = p_.velocity.data(), *spin = p_.angular_velocity.data();
+  const double *radius = p_.radius_nm.data(), *mass = p_.mass_ag.data();
+  ContactHistory* history = pair_history_.data();
+  LawCache* law_cache = pair_law_cache_.data();
+  PairLoad* loads = pair_loads_.data();
+  PairForce* chain = pair_forces_.data();
+  const ContactModel& model = *pair_model_;
 #pragma omp parallel for schedule(static) if (n_pairs > heavy_parallel_min)
   for (std::ptrdiff_t b = 0; b < n_blocks; ++b) {
     ContactEnergy sum{};
     for (std::ptrdiff_t q = b * block, end = block_end(b); q < end; ++q) {
-      PairLoad& load = pair_loads_[q];
       try {
-        const std::uint32_t i = pairs[q].i, j = pairs[q].j;
-        const Vec3 d = box_.separation(p_.position_nm[i], p_.position_nm[j]);
-        ContactHistory& h = pair_history_[q];
-        const double reach = p_.radius_nm[i] + p_.radius_nm[j] + range;
+        const std::uint32_t i = pair[q].i, j = pair[q].j;
+        const Vec3 d = box_.separation(pos[i], pos[j]);
+        ContactHistory& h = history[q];
+        const double reach = radius[i] + radius[j] + range;
         if (d.squaredNorm() >= reach * reach && !h.has_state()) {  // listed (skin) but out of range
-          load = PairLoad{};
-          pair_forces_[q] = PairForce{};
+          loads[q] = PairLoad{};
+          chain[q] = PairForce{};
           continue;
         }
-        ContactGeometry g = contact_normal_geometry(d, p_.radius_nm[i], p_.radius_nm[j]);
-        const ContactBodies bodies{p_.velocity[i],  p_.velocity[j],  p_.angular_velocity[i], p_.angular_velocity[j],
-                                   p_.radius_nm[i], p_.radius_nm[j], p_.mass_ag[i],          p_.mass_ag[j]};
-        const ContactResult r = pair_model_->evaluate(g, bodies, pair_law_cache_[q], h, dt);
-        load = PairLoad{r.force_on_i_nN, r.torque_on_i_aJ, r.torque_on_j_aJ};
-        pair_forces_[q] = PairForce{r.normal_force_nN, r.sliding_force_nN, r.in_contact};
-        sum += ContactEnergy::of(r);
+        ContactGeometry g = contact_normal_geometry(d, radius[i], radius[j], law_cache[q].radius_nm);
+        const ContactBodies bodies{vel[i], vel[j], spin[i], spin[j], radius[i], radius[j], mass[i], mass[j]};
+        const ContactResult r = model.evaluate(g, bodies, law_cache[q], h, dt);
+        loads[q] = PairLoad{r.force_on_i_nN, r.torque_on_i_aJ, r.torque_on_j_aJ};
+        chain[q] = PairForce{r.normal_force_nN, r.sliding_force_nN, r.in_contact};
+        sum += r;
         if (r.event != BondEvent::none || r.sign_switch || r.slip_switch)
           append_events(r, p_.id[i], p_.id[j], block_events[static_cast<std::size_t>(b)]);
       } catch (...) {
         pair_error.capture(q);
-        load = PairLoad{};
+        loads[q] = PairLoad{};
       }
     }
     block_energy[static_cast<std::size_t>(b)] = sum;
@@ -454,7 +464,7 @@ void Engine::compute_forces() {
       WallLoad* slot = &wall_loads_[n_walls * k];
       auto account = [&](int w, const ContactResult& r) {
         slot[w] = WallLoad{r.force_on_i_nN, r.torque_on_i_aJ};
-        energy += ContactEnergy::of(r);
+        energy += r;
         if (w == 2) reaction.indenter -= r.force_on_i_nN;
         else (w == 0 ? reaction.substrate : reaction.top) -= r.force_on_i_nN.z();
         if (r.event != BondEvent::none || r.sign_switch || r.slip_switch) append_events(r, p_.id[k], -1 - w, events);

@@ -88,10 +88,21 @@ TEST(Protocols, PrepareReachesRelaxationCriteriaNearRandomClosePacking) {
   for (const auto& h : p.pair_histories) bonded += h.history.bonded;
   EXPECT_GT(bonded, 150);  // an adhesive, bonded network
   // statistics are written as attributes; recompute independently from the particles here
+  // at rest: the relaxation criterion (KE/N below the default 1e-5 aJ) recomputed from the
+  // written velocities and spins, and no particle holding more than ten times that share
+  // (a bound on each speed, e.g. 0.05 m/s, would test round-off: the criterion bounds the
+  // mean, and at KE/N ≈ 8e-6 aJ the fastest particles move at ≈ 0.05–0.06 m/s)
+  const double ke_max_aJ = 1e-5;
+  double kinetic_aJ = 0.0, particle_max_aJ = 0.0;
   for (std::size_t k = 0; k < p.particles.size(); ++k) {
     EXPECT_GT(p.particles.position_nm[k].z() - p.particles.radius_nm[k], -0.5);  // on or above the substrate
-    EXPECT_LT(p.particles.velocity[k].norm(), 0.05);                           // at rest (m/s)
+    const double ke = 0.5 * p.particles.mass_ag[k] * p.particles.velocity[k].squaredNorm() +
+                      0.5 * p.particles.inertia[k] * p.particles.angular_velocity[k].squaredNorm();
+    kinetic_aJ += ke;
+    particle_max_aJ = std::max(particle_max_aJ, ke);
   }
+  EXPECT_LT(kinetic_aJ / static_cast<double>(p.particles.size()), ke_max_aJ);
+  EXPECT_LT(particle_max_aJ, 10.0 * ke_max_aJ);
   double v = 0.0, z_top = 0.0;
   for (std::size_t k = 0; k < p.particles.size(); ++k) {
     v += 4.0 / 3.0 * units::pi * std::pow(p.particles.radius_nm[k], 3);

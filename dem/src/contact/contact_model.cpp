@@ -17,28 +17,23 @@ ContactResult ContactModel::evaluate(ContactGeometry& g, const ContactBodies* bo
   if (k.radius_nm == 0.0) k = normal_->cache(g.radius_nm);  // first evaluation of this contact
   ContactResult r;
   const NormalResponse n = normal_->evaluate(k, g.approach_nm, h.bonded);
-  if (n.in_contact && bodies) add_contact_kinematics(g, *bodies);
   r.event = n.event;
   r.in_contact = n.in_contact;
   r.stored_normal = n.stored_energy_aJ;
-  // A bond event is a force discontinuity crossed within one step: book as dissipated the work
-  // the elastic normal force did over that step (trapezoidal, as the integrator applies it)
-  // minus the change of stored energy, rather than the law's nominal Π_before − Π_after, which
-  // differs from it by ~ΔF·Δδ/2. Smooth steps book nothing.
-  if (n.event != BondEvent::none && h.has_previous) {
-    const double work = 0.5 * (h.previous_normal_force_nN + n.force_nN) * (g.approach_nm - h.previous_approach_nm);
-    r.dissipated_hysteresis = work - (n.stored_energy_aJ - h.previous_normal_energy_aJ);
-  } else {
-    r.dissipated_hysteresis = n.hysteresis_loss_aJ;
+  book_normal_work(n, g.approach_nm, h, r);
+  if (!n.in_contact) {  // separated (within the range): the normal force only
+    r.normal_force_nN = n.force_nN;
+    r.force_on_i_nN = n.force_nN * g.normal;
+    release_friction(h, r);
+    h.compressive = r.normal_force_nN > 0.0;
+    h.slipping = false;
+    return r;
   }
-  h.has_previous = true;
-  h.previous_approach_nm = g.approach_nm;
-  h.previous_normal_force_nN = n.force_nN;
-  h.previous_normal_energy_aJ = n.stored_energy_aJ;
+  if (bodies) add_contact_kinematics(g, *bodies);
 
   // Viscoelastic normal damping, only in contact.
   double eta_n = 0.0, f_damp = 0.0;
-  if (n.in_contact && spec_.normal_damping_coefficient != 0.0) {
+  if (spec_.normal_damping_coefficient != 0.0) {
     eta_n = spec_.normal_damping_coefficient * g.effective_mass_ag * n.contact_radius_nm;
     f_damp = -eta_n * g.normal_velocity;
     r.dissipated_damping += eta_n * g.normal_velocity * g.normal_velocity * dt;
@@ -46,31 +41,48 @@ ContactResult ContactModel::evaluate(ContactGeometry& g, const ContactBodies* bo
   r.normal_force_nN = n.force_nN + f_damp;
   r.force_on_i_nN = r.normal_force_nN * g.normal;
 
-  if (n.in_contact) {
-    const double fn0 = cohesive_ ? std::fabs(n.force_nN + 2.0 * n.pull_off_force_nN) : std::fabs(r.normal_force_nN);
-    const TangentialInput in{g, n.contact_radius_nm, fn0, n.pull_off_force_nN, n.zero_load_contact_radius_nm, eta_n, dt};
-    sliding_->apply(in, spec_.friction, h, r);
-    rolling_->apply(in, spec_.friction, h, r);
-    twisting_->apply(in, spec_.friction, h, r);
-  } else {
-    // Out of contact: friction springs released, their stored energy counts as dissipated.
-    r.dissipated_sliding = h.stored_sliding;
-    r.dissipated_rolling = h.stored_rolling;
-    r.dissipated_twisting = h.stored_twisting;
-    h.sliding_force = Vec3::Zero();
-    h.rolling_displacement = Vec3::Zero();
-    h.twist_angle = 0.0;
-    h.stored_sliding = h.stored_rolling = h.stored_twisting = 0.0;
-  }
+  const double fn0 = cohesive_ ? std::fabs(n.force_nN + 2.0 * n.pull_off_force_nN) : std::fabs(r.normal_force_nN);
+  const TangentialInput in{g, n.contact_radius_nm, fn0, n.pull_off_force_nN, n.zero_load_contact_radius_nm, eta_n, dt};
+  sliding_->apply(in, spec_.friction, h, r);
+  rolling_->apply(in, spec_.friction, h, r);
+  twisting_->apply(in, spec_.friction, h, r);
   r.stored_sliding = h.stored_sliding;
   r.stored_rolling = h.stored_rolling;
   r.stored_twisting = h.stored_twisting;
   const bool compressive = r.normal_force_nN > 0.0;
-  r.sign_switch = n.in_contact && compressive != h.compressive && r.event == BondEvent::none;
-  r.slip_switch = n.in_contact && r.slipping != h.slipping;
+  r.sign_switch = compressive != h.compressive && r.event == BondEvent::none;
+  r.slip_switch = r.slipping != h.slipping;
   h.compressive = compressive;
   h.slipping = r.slipping;
   return r;
+}
+
+// A bond event is a force discontinuity crossed within one step: book as dissipated the work
+// the elastic normal force did over that step (trapezoidal, as the integrator applies it)
+// minus the change of stored energy, rather than the law's nominal Π_before − Π_after, which
+// differs from it by ~ΔF·Δδ/2. Smooth steps book nothing.
+void ContactModel::book_normal_work(const NormalResponse& n, double approach_nm, ContactHistory& h, ContactResult& r) {
+  if (n.event != BondEvent::none && h.has_previous) {
+    const double work = 0.5 * (h.previous_normal_force_nN + n.force_nN) * (approach_nm - h.previous_approach_nm);
+    r.dissipated_hysteresis = work - (n.stored_energy_aJ - h.previous_normal_energy_aJ);
+  } else {
+    r.dissipated_hysteresis = n.hysteresis_loss_aJ;
+  }
+  h.has_previous = true;
+  h.previous_approach_nm = approach_nm;
+  h.previous_normal_force_nN = n.force_nN;
+  h.previous_normal_energy_aJ = n.stored_energy_aJ;
+}
+
+// Out of contact the friction springs are released: their stored energy counts as dissipated.
+void ContactModel::release_friction(ContactHistory& h, ContactResult& r) {
+  r.dissipated_sliding = h.stored_sliding;
+  r.dissipated_rolling = h.stored_rolling;
+  r.dissipated_twisting = h.stored_twisting;
+  h.sliding_force = Vec3::Zero();
+  h.rolling_displacement = Vec3::Zero();
+  h.twist_angle = 0.0;
+  h.stored_sliding = h.stored_rolling = h.stored_twisting = 0.0;
 }
 
 }  // namespace madem::dem

@@ -24,15 +24,16 @@ class MindlinSliding final : public SlidingLaw {
     const Vec3 ds = g.slip_velocity * in.dt_ns;
     Vec3 f = f_old - k * ds;
     const double f_crit = p.sliding_friction * in.fn0_nN;
-    const double mag = f.norm();
-    if (mag > f_crit) {
-      f *= mag > 0.0 ? f_crit / mag : 0.0;
+    double mag2 = f.squaredNorm();
+    if (mag2 > f_crit * f_crit) {
+      f *= f_crit / std::sqrt(mag2);  // mag2 > 0 here
+      mag2 = f.squaredNorm();
       r.slipping = true;
     }
     // work done on the spring–slider by the relative motion, with the force applied at the
     // start (f_old) and end (f, capped) of the step — as the integrator applies them
     const double work_in = -0.5 * (f_old + f).dot(ds);
-    const double stored = k > 0.0 ? 0.5 * f.squaredNorm() / k : 0.0;
+    const double stored = k > 0.0 ? 0.5 * mag2 / k : 0.0;
     r.dissipated_sliding = work_in - (stored - h.stored_sliding);
     h.sliding_force = f;
     h.stored_sliding = stored;
@@ -41,12 +42,14 @@ class MindlinSliding final : public SlidingLaw {
     if (eta_t != 0.0) {
       force -= eta_t * g.slip_velocity;
       r.dissipated_damping += eta_t * g.slip_velocity.squaredNorm() * in.dt_ns;
+      mag2 = force.squaredNorm();
     }
     r.force_on_i_nN += force;
-    r.sliding_force_nN = force.norm();
+    r.sliding_force_nN = std::sqrt(mag2);
     // torque about each centre: the contact point lies at −ℓ_i n from i and +ℓ_j n from j
-    r.torque_on_i_aJ -= g.lever_i_nm * g.normal.cross(force);
-    r.torque_on_j_aJ -= g.lever_j_nm * g.normal.cross(force);
+    const Vec3 n_cross_f = g.normal.cross(force);
+    r.torque_on_i_aJ -= g.lever_i_nm * n_cross_f;
+    r.torque_on_j_aJ -= g.lever_j_nm * n_cross_f;
   }
   const char* name() const override { return "mindlin"; }
 };
@@ -68,8 +71,9 @@ void rolling_spring(const TangentialInput& in, double k, double f_crit, double d
   const Vec3 ds = g.rolling_velocity * in.dt_ns;
   Vec3 xi = xi_old + ds;
   Vec3 f = -k * xi;
-  if (f.norm() > f_crit) {
-    f *= f_crit / f.norm();
+  const double f2 = f.squaredNorm();
+  if (f2 > f_crit * f_crit) {
+    f *= f_crit / std::sqrt(f2);
     xi = -f / k;
   }
   const double work_in = 0.5 * k * (xi_old + xi).dot(ds);  // −½(F_old + F_new)·ds, as for sliding

@@ -121,6 +121,8 @@ class PairInterpolator {
     double jump_in_approach_nm = 0.0, pull_off_approach_nm = 0.0;
     double pull_off_force_nN = 0.0, jump_in_loss_aJ = 0.0, pull_off_loss_aJ = 0.0;
     double zero_load_contact_radius_nm = 0.0;
+    // s folded for the inner loop: F_s/Δ_s (stiffness), F_s Δ_s (energy)
+    double stiffness_scale = 0.0, energy_scale = 0.0;
   };
   RadiusContext context(double radius_nm) const;
   NormalResponse evaluate(const RadiusContext& c, double approach_nm, Branch branch) const {
@@ -131,7 +133,7 @@ class PairInterpolator {
   /// inner loop calls it for every contact and step.
   NormalResponse evaluate(const RadiusContext& c, double approach_nm, Branch branch, LookupHint& hint) const {
     if (!(approach_nm <= c.max_approach_nm)) beyond_compression(c, approach_nm);
-    const double x = approach_nm / c.s.approach_nm;
+    const double x = approach_nm / c.s.approach_nm;  // a division: grid nodes exact
     const bool after_jump = !(x < (branch == Branch::loading ? c.x_jump_loading : c.x_jump_retraction));
     const int key = piece_key(branch, after_jump);
     const BlendedPiece& p = hint.piece;
@@ -139,8 +141,8 @@ class PairInterpolator {
     const double u = x - p.base;
     NormalResponse out;
     out.force_nN = (p.y[0] + u * (p.y[1] + u * (p.y[2] + u * p.y[3]))) * c.s.force_nN;
-    out.stiffness_nN_per_nm = (p.y[1] + u * (2.0 * p.y[2] + u * (3.0 * p.y[3]))) * (c.s.force_nN / c.s.approach_nm);
-    out.energy_aJ = (p.e[0] + u * (p.e[1] + u * (p.e[2] + u * p.e[3]))) * c.s.energy_aJ();
+    out.stiffness_nN_per_nm = (p.y[1] + u * (2.0 * p.y[2] + u * (3.0 * p.y[3]))) * c.stiffness_scale;
+    out.energy_aJ = (p.e[0] + u * (p.e[1] + u * (p.e[2] + u * p.e[3]))) * c.energy_scale;
     out.contact_radius_nm =
         std::max(0.0, p.a[0] + u * (p.a[1] + u * (p.a[2] + u * p.a[3]))) * c.s.contact_radius_nm;
     return out;

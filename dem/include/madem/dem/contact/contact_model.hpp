@@ -48,6 +48,8 @@ class ContactModel {
  private:
   ContactResult evaluate(ContactGeometry& g, const ContactBodies* bodies, LawCache& k, ContactHistory& h,
                          double dt_ns) const;
+  static void book_normal_work(const NormalResponse& n, double approach_nm, ContactHistory& h, ContactResult& r);
+  static void release_friction(ContactHistory& h, ContactResult& r);
   ContactModelSpec spec_;
   std::unique_ptr<NormalLaw> normal_;
   std::unique_ptr<SlidingLaw> sliding_;

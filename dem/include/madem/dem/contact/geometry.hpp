@@ -33,14 +33,21 @@ struct ContactBodies {
   bool lammps_slip = false;
 };
 
-/// The normal part of the geometry — n, δ, R* — all a normal law needs.
-inline ContactGeometry contact_normal_geometry(const Vec3& d_ij, double radius_i, double radius_j) {
+/// R* of two spheres (body j a plane: radius_j = ∞).
+inline double effective_radius_nm(double radius_i, double radius_j) {
+  return radius_j == std::numeric_limits<double>::infinity() ? radius_i : radius_i * radius_j / (radius_i + radius_j);
+}
+
+/// The normal part of the geometry — n, δ, R* — all a normal law needs. `radius_nm`: R* if
+/// known (a pair's never changes: the engine keeps it in the contact's law cache), else 0.
+inline ContactGeometry contact_normal_geometry(const Vec3& d_ij, double radius_i, double radius_j,
+                                               double radius_nm = 0.0) {
   ContactGeometry g;
   const double dist = d_ij.norm();
-  g.normal = d_ij / dist;
+  g.normal = d_ij * (1.0 / dist);
   const bool plane = radius_j == std::numeric_limits<double>::infinity();
   g.approach_nm = plane ? radius_i - dist : radius_i + radius_j - dist;
-  g.radius_nm = plane ? radius_i : radius_i * radius_j / (radius_i + radius_j);
+  g.radius_nm = radius_nm != 0.0 ? radius_nm : effective_radius_nm(radius_i, radius_j);
   return g;
 }
 
