@@ -45,7 +45,7 @@ PackingFile tile(const PackingFile& in, int k) {
       for (std::size_t j = 0; j < p.size(); ++j) {
         const std::size_t n = out.particles.size();
         out.particles.add(p.id[j] + offset, p.position_nm[j] + shift, p.radius_nm[j], 1.0);
-        out.particles.mass_ag[n] = p.mass_ag[j];
+        out.particles.mass_fg[n] = p.mass_fg[j];
         out.particles.inertia[n] = p.inertia[j];
         out.particles.velocity[n] = p.velocity[j];
         out.particles.angular_velocity[n] = p.angular_velocity[j];

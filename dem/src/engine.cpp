@@ -170,7 +170,7 @@ void Engine::set_global_damping(double viscous, double cundall) {
 }
 void Engine::set_body_acceleration(const Vec3& g) {
   if (forces_valid_)
-    for (std::size_t k = 0; k < p_.size(); ++k) p_.force_nN[k] += p_.mass_ag[k] * (g - settings_.body_acceleration);
+    for (std::size_t k = 0; k < p_.size(); ++k) p_.force_nN[k] += p_.mass_fg[k] * (g - settings_.body_acceleration);
   settings_.body_acceleration = g;
 }
 // Boundaries and histories change the forces; recomputing them mid-run would advance the
@@ -328,8 +328,8 @@ double Engine::contact_time_scale_ns() const {
   if (p_.size() == 0) return t;
   std::size_t k_min = 0;
   for (std::size_t k = 1; k < p_.size(); ++k)
-    if (p_.mass_ag[k] < p_.mass_ag[k_min]) k_min = k;
-  const double R = p_.radius_nm[k_min], m = p_.mass_ag[k_min];
+    if (p_.mass_fg[k] < p_.mass_fg[k_min]) k_min = k;
+  const double R = p_.radius_nm[k_min], m = p_.mass_fg[k_min];
   auto scale = [&](const ContactModel& model, double r_eff, double m_eff) {
     bool bonded = true;
     try {
@@ -379,7 +379,7 @@ void Engine::compute_forces() {
   // could otherwise alias the vectors' own pointers, which the compiler then reloads per use.
   const PairIndex* pair = pairs.data();
   const Vec3 *pos = p_.position_nm.data(), *vel = p_.velocity.data(), *spin = p_.angular_velocity.data();
-  const double *radius = p_.radius_nm.data(), *mass = p_.mass_ag.data();
+  const double *radius = p_.radius_nm.data(), *mass = p_.mass_fg.data();
   ContactHistory* history = pair_history_.data();
   LawCache* law_cache = pair_law_cache_.data();
   PairLoad* loads = pair_loads_.data();
@@ -427,7 +427,7 @@ void Engine::compute_forces() {
     const Vec3 d(0.0, 0.0, w.facing_up ? dz : -dz);
     ContactGeometry g = contact_normal_geometry(d, R, inf);
     const Vec3 wall_velocity(0.0, 0.0, w.velocity_z), no_spin = Vec3::Zero();
-    const ContactBodies bodies{p_.velocity[k], wall_velocity, p_.angular_velocity[k], no_spin, R, inf, p_.mass_ag[k], inf};
+    const ContactBodies bodies{p_.velocity[k], wall_velocity, p_.angular_velocity[k], no_spin, R, inf, p_.mass_fg[k], inf};
     return w.model->evaluate(g, bodies, w.law_cache[k], h, dt);
   };
   auto indenter_contact = [&](std::ptrdiff_t k) -> std::optional<ContactResult> {
@@ -439,7 +439,7 @@ void Engine::compute_forces() {
     ContactGeometry g = contact_normal_geometry(d, R, indenter_->radius_nm);
     const Vec3 no_spin = Vec3::Zero();
     const ContactBodies bodies{p_.velocity[k], indenter_->velocity, p_.angular_velocity[k], no_spin,
-                               R,              indenter_->radius_nm, p_.mass_ag[k],        inf};
+                               R,              indenter_->radius_nm, p_.mass_fg[k],        inf};
     return indenter_->model->evaluate(g, bodies, indenter_->law_cache[k], h, dt);
   };
   struct WallForces {
@@ -505,14 +505,14 @@ void Engine::compute_forces() {
       f += wall_loads_[n_walls * k + w].force_on_i_nN;
       t += wall_loads_[n_walls * k + w].torque_on_i_aJ;
     }
-    f += p_.mass_ag[k] * settings_.body_acceleration;
+    f += p_.mass_fg[k] * settings_.body_acceleration;
     const Vec3& v = p_.velocity[k];
     const Vec3& w = p_.angular_velocity[k];
     double diss = 0.0;
     if (gamma > 0.0) {
-      f -= gamma * p_.mass_ag[k] * v;
+      f -= gamma * p_.mass_fg[k] * v;
       t -= gamma * p_.inertia[k] * w;
-      diss += gamma * (p_.mass_ag[k] * v.squaredNorm() + p_.inertia[k] * w.squaredNorm()) * dt;
+      diss += gamma * (p_.mass_fg[k] * v.squaredNorm() + p_.inertia[k] * w.squaredNorm()) * dt;
     }
     if (alpha > 0.0) {
       for (int c = 0; c < 3; ++c) {
@@ -560,7 +560,7 @@ void Engine::update_kinetic() {
     Kinetic& operator+=(const Kinetic& o) { t += o.t; r += o.r; return *this; }
   };
   const Kinetic k = block_sum<Kinetic>(p_.size(), [&](std::size_t i) {
-    return Kinetic{0.5 * p_.mass_ag[i] * p_.velocity[i].squaredNorm(), 0.5 * p_.inertia[i] * p_.angular_velocity[i].squaredNorm()};
+    return Kinetic{0.5 * p_.mass_fg[i] * p_.velocity[i].squaredNorm(), 0.5 * p_.inertia[i] * p_.angular_velocity[i].squaredNorm()};
   });
   energy_.kinetic_translational = k.t;
   energy_.kinetic_rotational = k.r;
@@ -588,12 +588,12 @@ void Engine::step() {
   // half kick + drift
 #pragma omp parallel for schedule(static) if (static_cast<std::ptrdiff_t>(n) > light_parallel_min)
   for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(n); ++k) {
-    p_.velocity[k] += 0.5 * dt / p_.mass_ag[k] * p_.force_nN[k];
+    p_.velocity[k] += 0.5 * dt / p_.mass_fg[k] * p_.force_nN[k];
     p_.angular_velocity[k] += 0.5 * dt / p_.inertia[k] * p_.torque_aJ[k];
   }
   if (settings_.body_acceleration != Vec3::Zero())  // work of the body force over the drift
     energy_.body_force_work += block_sum<double>(n, [&](std::size_t k) {
-      return p_.mass_ag[k] * settings_.body_acceleration.dot(dt * p_.velocity[k]);
+      return p_.mass_fg[k] * settings_.body_acceleration.dot(dt * p_.velocity[k]);
     });
 #pragma omp parallel for schedule(static) if (static_cast<std::ptrdiff_t>(n) > light_parallel_min)
   for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(n); ++k) {
@@ -622,7 +622,7 @@ void Engine::step() {
   if (top_wall_) energy_.wall_work -= 0.5 * (f_top_old + top_wall_->force_on_wall_z_nN) * dt * top_wall_->velocity_z;
 #pragma omp parallel for schedule(static) if (static_cast<std::ptrdiff_t>(n) > light_parallel_min)
   for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(n); ++k) {
-    p_.velocity[k] += 0.5 * dt / p_.mass_ag[k] * p_.force_nN[k];
+    p_.velocity[k] += 0.5 * dt / p_.mass_fg[k] * p_.force_nN[k];
     p_.angular_velocity[k] += 0.5 * dt / p_.inertia[k] * p_.torque_aJ[k];
   }
   update_kinetic();

@@ -12,7 +12,7 @@ void Particles::add(ParticleId pid, const Vec3& x, double radius, double density
   torque_aJ.push_back(Vec3::Zero());
   radius_nm.push_back(radius);
   const double m = density * 4.0 / 3.0 * units::pi * radius * radius * radius;
-  mass_ag.push_back(m);
+  mass_fg.push_back(m);
   inertia.push_back(0.4 * m * radius * radius);
   image.push_back(Eigen::Vector3i::Zero());
   material.push_back(mat);

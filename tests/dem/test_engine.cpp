@@ -44,7 +44,7 @@ TEST(Engine, HertzHeadOnCollision) {
   p.add(2, Vec3(100.0 + 2 * R + 0.2, 100.0, 50.0), R, test::silica_density);
   p.velocity[0] = Vec3(v0, 0, 0);
   p.velocity[1] = Vec3(-v0, 0, 0);
-  const double m = p.mass_ag[0];
+  const double m = p.mass_fg[0];
   const auto hertz = model("hertz", 0.0, 0.0, "none", "none");
   Engine e(p, Box{400.0, 400.0}, hertz, settings(2e-5));
   double t_start = -1, t_end = -1;
@@ -114,8 +114,8 @@ TEST(Engine, MomentumConservedWithoutWalls) {
     Vec3 s = Vec3::Zero();
     double scale = 0;
     for (std::size_t k = 0; k < q.size(); ++k) {
-      s += q.mass_ag[k] * q.velocity[k];
-      scale += q.mass_ag[k] * q.velocity[k].norm();
+      s += q.mass_fg[k] * q.velocity[k];
+      scale += q.mass_fg[k] * q.velocity[k].norm();
     }
     return std::make_pair(s, scale);
   };

@@ -81,7 +81,7 @@ TEST(SpatialOrder, IsAPermutationThatKeepsEachParticleWhole) {
     EXPECT_EQ(q.position_nm[k], p.position_nm[s]);
     EXPECT_EQ(q.velocity[k], p.velocity[s]);
     EXPECT_EQ(q.radius_nm[k], p.radius_nm[s]);
-    EXPECT_EQ(q.mass_ag[k], p.mass_ag[s]);
+    EXPECT_EQ(q.mass_fg[k], p.mass_fg[s]);
     EXPECT_EQ(q.inertia[k], p.inertia[s]);
   }
   EXPECT_NE(order, sorted);  // the random packing was not already in that order

@@ -96,7 +96,7 @@ TEST(Protocols, PrepareReachesRelaxationCriteriaNearRandomClosePacking) {
   double kinetic_aJ = 0.0, particle_max_aJ = 0.0;
   for (std::size_t k = 0; k < p.particles.size(); ++k) {
     EXPECT_GT(p.particles.position_nm[k].z() - p.particles.radius_nm[k], -0.5);  // on or above the substrate
-    const double ke = 0.5 * p.particles.mass_ag[k] * p.particles.velocity[k].squaredNorm() +
+    const double ke = 0.5 * p.particles.mass_fg[k] * p.particles.velocity[k].squaredNorm() +
                       0.5 * p.particles.inertia[k] * p.particles.angular_velocity[k].squaredNorm();
     kinetic_aJ += ke;
     particle_max_aJ = std::max(particle_max_aJ, ke);

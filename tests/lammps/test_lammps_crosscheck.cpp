@@ -1,6 +1,6 @@
 // Cross-check against LAMMPS `pair granular` (Debian's lammps, 29 Sep 2021): the same two
 // spheres, the same prescribed motion (fix move), the same laws — jkr, mindlin/force,
-// rolling sds, twisting marshall — in LAMMPS "nano" units, which are ours (nm, ag, ns → nN).
+// rolling sds, twisting marshall — in LAMMPS "nano" units, whose numbers are ours (LAMMPS labels them ag, pN, zJ, MPa; we read fg, nN, aJ, GPa — madem/units.hpp).
 // Our contact model is driven with the positions, velocities and spins LAMMPS dumped at
 // every step; forces and torques on both spheres must agree within 0.5 % of their peak.
 #include <gtest/gtest.h>

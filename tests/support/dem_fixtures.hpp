@@ -12,7 +12,7 @@
 namespace madem::test {
 
 inline const contact_theory::ElasticMaterial silica_material{"silica", 72.0, 0.17};
-inline constexpr double silica_density = 2200.0 * 1e-9;  // ag/nm³
+inline constexpr double silica_density = 2200.0 * 1e-9;  // fg/nm³
 
 inline std::shared_ptr<const table::TableInterpolator> silica_interpolator(table::AnalyticLaw law) {
   static std::map<int, std::shared_ptr<const table::TableInterpolator>> cache;

@@ -34,7 +34,7 @@ ContactResult ContactModel::evaluate(ContactGeometry& g, const ContactBodies* bo
   // Viscoelastic normal damping, only in contact.
   double eta_n = 0.0, f_damp = 0.0;
   if (spec_.normal_damping_coefficient != 0.0) {
-    eta_n = spec_.normal_damping_coefficient * g.effective_mass_ag * n.contact_radius_nm;
+    eta_n = spec_.normal_damping_coefficient * g.effective_mass_fg * n.contact_radius_nm;
     f_damp = -eta_n * g.normal_velocity;
     r.dissipated_damping += eta_n * g.normal_velocity * g.normal_velocity * dt;
   }

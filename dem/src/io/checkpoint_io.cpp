@@ -43,8 +43,8 @@ void write_engine_state(const h5::Group& g, const EngineState& s) {
   const h5::Group pg = g.create_group("particles");
   pg.write_int_dataset("id", p.id, "1");
   pg.write_dataset("radius", p.radius_nm, "nm");
-  pg.write_dataset("mass", p.mass_ag, "ag");
-  pg.write_dataset("inertia", p.inertia, "ag nm2");
+  pg.write_dataset("mass", p.mass_fg, "fg");
+  pg.write_dataset("inertia", p.inertia, "fg nm2");
   pg.write_int_dataset("material", std::vector<std::int64_t>(p.material.begin(), p.material.end()), "1");
   write_vec3(pg, "position", p.position_nm, "nm");
   write_vec3(pg, "velocity", p.velocity, "nm ns-1");
@@ -122,8 +122,8 @@ EngineState read_engine_state(const h5::Group& g) {
   p.id = pg.read_int_dataset("id", "1");
   const std::size_t n = p.id.size();
   p.radius_nm = read_reals(pg, "radius", "nm", n);
-  p.mass_ag = read_reals(pg, "mass", "ag", n);
-  p.inertia = read_reals(pg, "inertia", "ag nm2", n);
+  p.mass_fg = read_reals(pg, "mass", "fg", n);
+  p.inertia = read_reals(pg, "inertia", "fg nm2", n);
   const auto mat = read_ints(pg, "material", n);
   p.material.assign(mat.begin(), mat.end());
   p.position_nm = read_vec3(pg, "position", "nm", n);

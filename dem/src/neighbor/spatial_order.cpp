@@ -51,7 +51,7 @@ Particles permuted(const Particles& p, const std::vector<std::size_t>& order) {
   out.force_nN = permuted(p.force_nN, order);
   out.torque_aJ = permuted(p.torque_aJ, order);
   out.radius_nm = permuted(p.radius_nm, order);
-  out.mass_ag = permuted(p.mass_ag, order);
+  out.mass_fg = permuted(p.mass_fg, order);
   out.inertia = permuted(p.inertia, order);
   out.image = permuted(p.image, order);
   out.material = permuted(p.material, order);

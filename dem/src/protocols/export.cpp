@@ -1,4 +1,4 @@
-// `export`: a packing to a LAMMPS data file (atom_style sphere; LAMMPS "nano" units are ours)
+// `export`: a packing to a LAMMPS data file (atom_style sphere, units nano: the same numbers as ours, LAMMPS reading masses as ag and forces as pN — madem/units.hpp)
 // and to extended XYZ (OVITO, ASE), with ids, radii, velocities and spins.
 #include <cstdio>
 #include <filesystem>

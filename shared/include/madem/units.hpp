@@ -1,15 +1,20 @@
 #pragma once
 // The one unit system of MADEM (shared by tables, DEM, FE output and YAML).
 //
-//   length  nm            time      ns           mass   ag (attogram, 1e-18 kg)
+//   length  nm            time      ns           mass   fg (femtogram, 1e-18 kg)
 //   force   nN            energy    aJ = nN·nm   (1e-18 J)
 //   stress  GPa = nN/nm²  velocity  m/s = nm/ns  surface energy  J/m² = nN/nm
-//   density ag/nm³ (= 1e9 kg/m³)
+//   density fg/nm³ (= 1e9 kg/m³)
 //
-// It is self-consistent: F[nN] = m[ag]·a[nm/ns²], so no conversion factor appears
+// It is self-consistent: F[nN] = m[fg]·a[nm/ns²], so no conversion factor appears
 // in the equations of motion. YAML keys carry their unit as a suffix
 // (`radius_nm`, `youngs_modulus_GPa`, `work_of_adhesion_mJ_per_m2`); the readers
 // convert to this system once, at parse time, with the factors below.
+//
+// LAMMPS "nano" units (ag, nm, ns → pN, zJ, MPa) give the same numbers: every mass, force,
+// energy and pressure is 1000 × smaller there, so F = ma and every trajectory are identical
+// and a data file or a `pair granular` run is compared number for number — but LAMMPS's
+// labels (ag, pN, zJ, MPa) are not ours (fg, nN, aJ, GPa).
 
 
 namespace madem::units {
@@ -19,7 +24,7 @@ inline constexpr double pi = 3.141592653589793238462643383279502884;
 // Conversions from common inputs into the internal system.
 inline constexpr double mJ_per_m2 = 1e-3;        // → J/m² = nN/nm
 inline constexpr double J_per_m2 = 1.0;          // → nN/nm
-inline constexpr double kg_per_m3 = 1e-9;        // → ag/nm³
+inline constexpr double kg_per_m3 = 1e-9;        // → fg/nm³
 inline constexpr double GPa = 1.0;               // → nN/nm²
 inline constexpr double MPa = 1e-3;              // → nN/nm²
 inline constexpr double nm = 1.0;

@@ -123,7 +123,7 @@ void write_table(const ContactTable& t, const std::string& path) {
   root.write_attribute("source", t.provenance.source);
   root.write_attribute("input_config", t.provenance.input_config);
   root.write_attribute("description", t.provenance.description);
-  root.write_attribute("unit_system", std::string("nm, ns, ag; force nN, energy aJ, stress GPa, surface energy J m-2"));
+  root.write_attribute("unit_system", std::string("nm, ns, fg; force nN, energy aJ, stress GPa, surface energy J m-2"));
   const h5::Group pairs = root.create_group("pairs");
   for (const auto& p : t.pairs) {
     const h5::Group g = pairs.create_group(p.name);

@@ -1,5 +1,5 @@
 #pragma once
-// Basic types of the DEM engine. Units: madem/units.hpp (nm, ns, ag; nN, aJ, GPa, m/s).
+// Basic types of the DEM engine. Units: madem/units.hpp (nm, ns, fg; nN, aJ, GPa, m/s).
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // cross products
 
@@ -19,12 +19,12 @@ struct Particles {
   std::vector<ParticleId> id;
   std::vector<Vec3> position_nm, velocity, angular_velocity;  // m/s = nm/ns; rad/ns
   std::vector<Vec3> force_nN, torque_aJ;
-  std::vector<double> radius_nm, mass_ag, inertia;             // inertia in ag nm²
+  std::vector<double> radius_nm, mass_fg, inertia;             // inertia in fg nm²
   std::vector<Eigen::Vector3i> image;                          // periodic image counters (x, y)
   std::vector<int> material;                                   // index into the material list
 
   std::size_t size() const { return id.size(); }
-  void add(ParticleId pid, const Vec3& x, double radius, double density_ag_per_nm3, int mat = 0);
+  void add(ParticleId pid, const Vec3& x, double radius, double density_fg_per_nm3, int mat = 0);
 };
 
 }  // namespace madem::dem

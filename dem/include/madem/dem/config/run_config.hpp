@@ -19,7 +19,7 @@ struct RunConfig {
   std::string table_file;
   std::shared_ptr<const table::TableInterpolator> table;
   contact_theory::ElasticMaterial particle_material, substrate_material, indenter_material;
-  double particle_density = 0.0;     // ag/nm³
+  double particle_density = 0.0;     // fg/nm³
   ContactModelSpec particle_particle, particle_substrate, particle_indenter;
   EngineSettings engine;
   int threads = 0;                   // 0: OpenMP default

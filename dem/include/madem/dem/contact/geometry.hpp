@@ -13,7 +13,7 @@ struct ContactGeometry {
   Vec3 normal = Vec3::UnitZ();   // unit, from j to i
   double approach_nm = 0.0;      // δ (> 0 overlap)
   double radius_nm = 0.0;        // R*
-  double effective_mass_ag = 0.0;
+  double effective_mass_fg = 0.0;
   double normal_velocity = 0.0;  // (vi − vj)·n, < 0 approaching
   Vec3 slip_velocity = Vec3::Zero();
   Vec3 rolling_velocity = Vec3::Zero();
@@ -55,7 +55,7 @@ inline ContactGeometry contact_normal_geometry(const Vec3& d_ij, double radius_i
 /// rate, lever arms) to a normal geometry: computed only for contacts.
 inline void add_contact_kinematics(ContactGeometry& g, const ContactBodies& b) {
   const bool plane = b.radius_j == std::numeric_limits<double>::infinity();
-  g.effective_mass_ag = std::isinf(b.mass_j) ? b.mass_i : b.mass_i * b.mass_j / (b.mass_i + b.mass_j);
+  g.effective_mass_fg = std::isinf(b.mass_j) ? b.mass_i : b.mass_i * b.mass_j / (b.mass_i + b.mass_j);
   const Vec3 v_rel = b.v_i - b.v_j;
   g.normal_velocity = v_rel.dot(g.normal);
   const Vec3 v_t = v_rel - g.normal_velocity * g.normal;

@@ -31,7 +31,7 @@ struct PackingFile {
 };
 
 void write_packing(const PackingFile& p, const std::string& path);
-/// Reads and checks a packing; density sets masses (ag/nm³).
+/// Reads and checks a packing; density sets masses (fg/nm³).
 PackingFile read_packing(const std::string& path, double density);
 
 /// The packing with its particles (and substrate histories) in spatial_order — the order the

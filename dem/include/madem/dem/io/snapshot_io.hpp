@@ -1,7 +1,7 @@
 #pragma once
 // Snapshots of a run for visualisation:
 //  * LAMMPS dump text (OVITO, `ITEM: ATOMS id type radius x y z vx vy vz omegax omegay
-//    omegaz u_z von_mises coordination`, type = material + 1; LAMMPS "nano" units: nm, m/s = nm/ns, rad/ns);
+//    omegaz u_z von_mises coordination`, type = material + 1; nm, m/s = nm/ns, rad/ns — the same numbers in LAMMPS "nano" units);
 //  * legacy VTK PolyData (ParaView): one vertex per particle (point data: id, radius, velocity,
 //    angular velocity, u_z, von Mises strain, coordination) and one line per pair contact
 //    (cell data: f_n signed, > 0 repulsive; |f_s|; bonded; slipping). A contact across the
