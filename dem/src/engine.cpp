@@ -1,6 +1,7 @@
 #include "madem/dem/engine.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -9,6 +10,11 @@
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
+#include <utility>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include "madem/error.hpp"
 
@@ -32,6 +38,15 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 // step — on a 2-core VM, 2 threads went from 0.8× one thread to 1.3–1.7× (bench/RESULTS.md).
 constexpr std::ptrdiff_t heavy_parallel_min = 256;
 constexpr std::ptrdiff_t light_parallel_min = 1024;
+
+// This thread's number and the team size (0 and 1 outside a parallel region or without OpenMP).
+std::pair<int, int> thread_and_team() {
+#ifdef _OPENMP
+  return {omp_get_thread_num(), omp_get_num_threads()};
+#else
+  return {0, 1};
+#endif
+}
 
 // Exceptions may not leave an OpenMP region: keep the one of the lowest index (so the
 // message does not depend on the thread count) and rethrow after the loop.
@@ -363,16 +378,17 @@ void Engine::compute_forces() {
 
   auto phase = Clock::now();
   // 1. every listed pair once, into its own slot (force and torques, force-chain record).
-  //    Blocks of block_sum's size also sum their energies (in pair order, so the total has
-  //    block_sum's bits at any thread count) and collect their events (in pair order).
+  //    Blocks of pair_block pairs also sum their energies (in pair order, then the blocks in
+  //    order: the same bits at any thread count) and collect their events (in pair order).
   //    Blocks are split statically (see light_parallel_min; dynamic hand-out moved each
   //    block's pair state between cores every step): which thread runs a block never
-  //    changes what it writes.
+  //    changes what it writes. Blocks are small so that the threads' contiguous shares are
+  //    equal to within a block (with 1024-pair blocks, 25 blocks split 13 : 12 over two
+  //    threads left the second idle 14 % of the step).
   FirstError pair_error, wall_error;
   const double range = neighbors_.range_nm();
-  const std::ptrdiff_t block = static_cast<std::ptrdiff_t>(sum_block);
-  const std::ptrdiff_t n_blocks = (n_pairs + block - 1) / block;
-  auto block_end = [&](std::ptrdiff_t b) { return std::min(n_pairs, (b + 1) * block); };
+  const std::ptrdiff_t pair_block = 128, n_blocks = (n_pairs + pair_block - 1) / pair_block;
+  auto block_end = [&](std::ptrdiff_t b) { return std::min(n_pairs, (b + 1) * pair_block); };
   std::vector<ContactEnergy> block_energy(static_cast<std::size_t>(n_blocks));
   std::vector<std::vector<BondEventRecord>> block_events(static_cast<std::size_t>(n_blocks));
   // The loop reads the particle arrays through plain pointers: its writes (histories, loads)
@@ -385,10 +401,9 @@ void Engine::compute_forces() {
   PairLoad* loads = pair_loads_.data();
   PairForce* chain = pair_forces_.data();
   const ContactModel& model = *pair_model_;
-#pragma omp parallel for schedule(static) if (n_pairs > heavy_parallel_min)
-  for (std::ptrdiff_t b = 0; b < n_blocks; ++b) {
+  auto run_block = [&](std::ptrdiff_t b) {
     ContactEnergy sum{};
-    for (std::ptrdiff_t q = b * block, end = block_end(b); q < end; ++q) {
+    for (std::ptrdiff_t q = b * pair_block, end = block_end(b); q < end; ++q) {
       try {
         const std::uint32_t i = pair[q].i, j = pair[q].j;
         const Vec3 d = box_.separation(pos[i], pos[j]);
@@ -413,6 +428,23 @@ void Engine::compute_forces() {
       }
     }
     block_energy[static_cast<std::size_t>(b)] = sum;
+  };
+  // Each thread runs a contiguous run of blocks (its pairs' state stays in its cache from step
+  // to step); a thread done early takes the remaining blocks of another from their far end, so
+  // a slower core (a shared VM's vCPUs differed by 30 % in one run) does not hold the step.
+  // Each block is claimed once; who runs it never changes what it writes.
+  std::vector<std::atomic<std::uint8_t>> claimed(static_cast<std::size_t>(n_blocks));
+  for (auto& c : claimed) c.store(0, std::memory_order_relaxed);
+  auto claim = [&](std::ptrdiff_t b) { return claimed[static_cast<std::size_t>(b)].exchange(1, std::memory_order_acq_rel) == 0; };
+#pragma omp parallel if (n_pairs > heavy_parallel_min)
+  {
+    const auto [t, n_threads] = thread_and_team();
+    auto first_block = [&](int k) { return n_blocks * k / n_threads; };
+    for (std::ptrdiff_t b = first_block(t), end = first_block(t + 1); b < end && claim(b); ++b) run_block(b);
+    for (int k = 1; k < n_threads; ++k) {  // help the others, from the ends of their runs
+      const int u = (t + k) % n_threads;
+      for (std::ptrdiff_t b = first_block(u + 1) - 1; b >= first_block(u) && claim(b); --b) run_block(b);
+    }
   }
   pair_error.rethrow();
   lap(phase, timings_.pair_kernel_s);
@@ -450,6 +482,7 @@ void Engine::compute_forces() {
       return *this;
     }
   };
+  const std::ptrdiff_t block = static_cast<std::ptrdiff_t>(sum_block);
   const std::ptrdiff_t n_particle_blocks = (n + block - 1) / block;
   std::vector<ContactEnergy> wall_block_energy(static_cast<std::size_t>(n_particle_blocks));
   std::vector<WallForces> wall_block_force(static_cast<std::size_t>(n_particle_blocks));
