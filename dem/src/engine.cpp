@@ -48,6 +48,30 @@ std::pair<int, int> thread_and_team() {
 #endif
 }
 
+// Runs f(b) for every b in [0, n_blocks): each thread first its contiguous share (so a
+// thread's pairs and particles stay in its cache from step to step), then the blocks the
+// others have not reached yet, from the far end of their shares — a slower core (one vCPU of
+// a shared VM ran 30 % slower than the other, bench/RESULTS.md) does not hold the step. Each
+// block is claimed once; which thread runs it never changes what it writes.
+template <class F>
+void for_each_block(std::ptrdiff_t n_blocks, bool parallel, F&& f) {
+  std::vector<std::atomic<std::uint8_t>> claimed(static_cast<std::size_t>(n_blocks));
+  for (auto& c : claimed) c.store(0, std::memory_order_relaxed);
+  auto claim = [&](std::ptrdiff_t b) {
+    return claimed[static_cast<std::size_t>(b)].exchange(1, std::memory_order_acq_rel) == 0;
+  };
+#pragma omp parallel if (parallel)
+  {
+    const auto [t, n_threads] = thread_and_team();
+    auto first_block = [&](int k) { return n_blocks * k / n_threads; };
+    for (std::ptrdiff_t b = first_block(t), end = first_block(t + 1); b < end && claim(b); ++b) f(b);
+    for (int k = 1; k < n_threads; ++k) {
+      const int u = (t + k) % n_threads;
+      for (std::ptrdiff_t b = first_block(u + 1) - 1; b >= first_block(u) && claim(b); --b) f(b);
+    }
+  }
+}
+
 // Exceptions may not leave an OpenMP region: keep the one of the lowest index (so the
 // message does not depend on the thread count) and rethrow after the loop.
 class FirstError {
@@ -382,9 +406,8 @@ void Engine::compute_forces() {
   //    order: the same bits at any thread count) and collect their events (in pair order).
   //    Blocks are split statically (see light_parallel_min; dynamic hand-out moved each
   //    block's pair state between cores every step): which thread runs a block never
-  //    changes what it writes. Blocks are small so that the threads' contiguous shares are
-  //    equal to within a block (with 1024-pair blocks, 25 blocks split 13 : 12 over two
-  //    threads left the second idle 14 % of the step).
+  //    changes what it writes. Blocks are small (128 pairs) so that for_each_block evens
+  //    the threads out to within a block.
   FirstError pair_error, wall_error;
   const double range = neighbors_.range_nm();
   const std::ptrdiff_t pair_block = 128, n_blocks = (n_pairs + pair_block - 1) / pair_block;
@@ -429,23 +452,7 @@ void Engine::compute_forces() {
     }
     block_energy[static_cast<std::size_t>(b)] = sum;
   };
-  // Each thread runs a contiguous run of blocks (its pairs' state stays in its cache from step
-  // to step); a thread done early takes the remaining blocks of another from their far end, so
-  // a slower core (a shared VM's vCPUs differed by 30 % in one run) does not hold the step.
-  // Each block is claimed once; who runs it never changes what it writes.
-  std::vector<std::atomic<std::uint8_t>> claimed(static_cast<std::size_t>(n_blocks));
-  for (auto& c : claimed) c.store(0, std::memory_order_relaxed);
-  auto claim = [&](std::ptrdiff_t b) { return claimed[static_cast<std::size_t>(b)].exchange(1, std::memory_order_acq_rel) == 0; };
-#pragma omp parallel if (n_pairs > heavy_parallel_min)
-  {
-    const auto [t, n_threads] = thread_and_team();
-    auto first_block = [&](int k) { return n_blocks * k / n_threads; };
-    for (std::ptrdiff_t b = first_block(t), end = first_block(t + 1); b < end && claim(b); ++b) run_block(b);
-    for (int k = 1; k < n_threads; ++k) {  // help the others, from the ends of their runs
-      const int u = (t + k) % n_threads;
-      for (std::ptrdiff_t b = first_block(u + 1) - 1; b >= first_block(u) && claim(b); --b) run_block(b);
-    }
-  }
+  for_each_block(n_blocks, n_pairs > heavy_parallel_min, run_block);
   pair_error.rethrow();
   lap(phase, timings_.pair_kernel_s);
 
