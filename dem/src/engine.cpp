@@ -32,10 +32,11 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 // Loops shorter than these run on the calling thread: forking a team costs microseconds,
 // more than a few hundred contact evaluations or a thousand kicks. The results do not
 // depend on it (every loop writes its own slots; sums go through block_sum). Every loop
-// over particles or pairs is split statically (contiguous ranges per thread): with the
+// over particles or pairs is split into contiguous ranges per thread (static; the pair loop
+// also lets a thread take over the other's unreached blocks, for_each_block): with the
 // particles in spatial order (indent protocol) each thread then integrates mostly the
 // particles its pairs read, and keeps its pairs' histories in its own cache from step to
-// step — on a 2-core VM, 2 threads went from 0.8× one thread to 1.3–1.7× (bench/RESULTS.md).
+// step — on a 2-core VM, 2 threads went from 0.8× one thread to 1.3–1.9× (bench/RESULTS.md).
 constexpr std::ptrdiff_t heavy_parallel_min = 256;
 constexpr std::ptrdiff_t light_parallel_min = 1024;
 
