@@ -199,6 +199,20 @@ Checkpoint read_checkpoint(const fs::path& path, const std::string& resolved, co
   return c;
 }
 
+// Where one location's wall time went (stderr only: timings are not results, and differ
+// from run to run). "sampling, snapshots, progress" is what the protocol does between steps.
+void report_time(std::size_t location, double total_s, const EngineTimings& t, double checkpoint_s, double results_s) {
+  const double engine_s =
+      t.neighbor_s + t.pair_kernel_s + t.wall_kernel_s + t.force_sum_s + t.bookkeeping_s + t.integrate_s;
+  std::fprintf(stderr,
+               "indent: location %zu took %.1f s: engine %.1f s (contact pairs %.1f, walls and indenter %.1f, force sums "
+               "%.1f, energies and events %.1f, neighbour list %.1f, integration %.1f), sampling, snapshots and progress "
+               "%.1f s, checkpoints %.1f s, writing the results %.1f s\n",
+               location + 1, total_s, engine_s, t.pair_kernel_s, t.wall_kernel_s, t.force_sum_s, t.bookkeeping_s,
+               t.neighbor_s, t.integrate_s, std::max(0.0, total_s - engine_s - checkpoint_s - results_s), checkpoint_s,
+               results_s);
+}
+
 }  // namespace
 
 void check_protocol_inputs(const RunConfig& rc, const std::string& key) {
@@ -275,9 +289,13 @@ int run_indent(const RunConfig& rc, const ProtocolOptions& opt) {
                  settings.velocity_m_per_s, es.time_step_ns * 1e3);
     IndentSpot spot(e, settings, dir, pf.particles.position_nm, pf.particles.image, pid, std::move(st));
     const double sim_start = e.time_ns(), wall_start = progress.elapsed_s();  // simulated ns per wall second
+    double checkpoint_s = 0.0;
     while (!spot.advance()) {
-      if (settings.checkpoint_every_steps > 0 && e.step_count() % settings.checkpoint_every_steps == 0)
+      if (settings.checkpoint_every_steps > 0 && e.step_count() % settings.checkpoint_every_steps == 0) {
+        const double t0 = progress.elapsed_s();
         write_checkpoint(checkpoint_path, rc.resolved_yaml, prov.packing_sha256, loc, e, spot.state(), done);
+        checkpoint_s += progress.elapsed_s() - t0;
+      }
       if (e.step_count() % 64 == 0) {
         const SpotState& s = spot.state();
         const double depth = std::isnan(s.z_contact_nm) ? 0.0 : s.z_contact_nm - e.indenter()->center_nm.z();
@@ -288,7 +306,9 @@ int run_indent(const RunConfig& rc, const ProtocolOptions& opt) {
         progress.update((static_cast<double>(loc) + spot.fraction_done()) / static_cast<double>(n_loc), extra.str());
       }
     }
+    const double results_start = progress.elapsed_s();
     spot.write_outputs(prov);
+    report_time(loc, progress.elapsed_s() - wall_start, e.timings(), checkpoint_s, progress.elapsed_s() - results_start);
     done.push_back({static_cast<std::int64_t>(loc), pid, start, spot.state().cycles});
   }
   progress.finish();
