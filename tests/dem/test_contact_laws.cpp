@@ -251,3 +251,38 @@ TEST(Rolling, MarshallAdhesiveStiffnessAndCriticalMoment) {
   for (int k = 0; k < 20000; ++k) r = m.evaluate(pair_geometry(R, d, Vec3::Zero(), wi, wj), h, dt);
   EXPECT_NEAR(r.torque_on_i_aJ.norm(), k_R * 0.2, 1e-9 * k_R * 0.2);  // M_crit = k_R ξ_crit
 }
+
+// f_n sign switches are load reversals: an adhesive contact held near zero load (where it rests)
+// with force wobbles of ±1 % of F_po records none; pushing it to +0.3 F_po and pulling it to
+// −0.3 F_po records two. (Without the ±5 % F_po band every wobble through zero was one.)
+TEST(NormalHysteresis, SignSwitchesAreLoadReversalsNotWobblesAroundZero) {
+  const ContactModel m(test::silica_spec("jkr", 0.3));
+  const double R = 10.0, R_eff = 5.0;
+  const ct::AdhesivePair p{R_eff, m.spec().normal.effective_modulus_GPa, m.spec().normal.work_of_adhesion};
+  const double f_po = 1.5 * pi * p.work_of_adhesion * R_eff;
+  auto approach_at = [&](double force) {  // bisection on the stable JKR branch, δ in [0, 1] nm
+    double lo = 0.0, hi = 1.0;
+    for (int k = 0; k < 100; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (ct::jkr::force_from_approach_nN(p, mid) < force ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  };
+  ContactHistory hist;
+  int switches = 0;
+  auto visit = [&](double delta) {
+    const ContactResult r = m.evaluate(pair_geometry(R, 2 * R - delta), hist, 1e-3);
+    ASSERT_TRUE(r.in_contact) << delta;
+    switches += r.sign_switch ? 1 : 0;
+  };
+  const double d_zero = approach_at(0.0), d_up = approach_at(0.01 * f_po), d_down = approach_at(-0.01 * f_po);
+  visit(1e-3);  // jump-in (tensile)
+  for (int k = 0; k < 50; ++k) visit(k % 2 ? d_up : d_down);
+  EXPECT_EQ(switches, 0) << "wobbles within ±1 % F_po around δ0 = " << d_zero << " nm";
+  visit(approach_at(0.3 * f_po));
+  EXPECT_EQ(switches, 1);
+  for (int k = 0; k < 50; ++k) visit(k % 2 ? d_up : d_down);
+  EXPECT_EQ(switches, 1);
+  visit(approach_at(-0.3 * f_po));
+  EXPECT_EQ(switches, 2);
+}

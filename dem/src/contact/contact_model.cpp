@@ -3,6 +3,10 @@
 #include <cmath>
 
 namespace madem::dem {
+namespace {
+// Width of the f_n sign-switch hysteresis, as a fraction of the contact's pull-off force.
+constexpr double sign_switch_band = 0.05;
+}  // namespace
 
 ContactModel::ContactModel(const ContactModelSpec& spec)
     : spec_(spec),
@@ -49,7 +53,12 @@ ContactResult ContactModel::evaluate(ContactGeometry& g, const ContactBodies* bo
   r.stored_sliding = h.stored_sliding;
   r.stored_rolling = h.stored_rolling;
   r.stored_twisting = h.stored_twisting;
-  const bool compressive = r.normal_force_nN > 0.0;
+  // f_n sign switch with hysteresis: the recorded sign flips only once the force has passed
+  // ±sign_switch_band × F_po. An adhesive contact at rest sits at zero load, where the bare
+  // sign flips every few steps: 8.8 M of the 9.8 M events of a 5-cycle indent of the default
+  // packing were that chatter, not load reversals.
+  const double band = sign_switch_band * n.pull_off_force_nN;
+  const bool compressive = r.normal_force_nN > band ? true : (r.normal_force_nN < -band ? false : h.compressive);
   r.sign_switch = compressive != h.compressive && r.event == BondEvent::none;
   r.slip_switch = r.slipping != h.slipping;
   h.compressive = compressive;
