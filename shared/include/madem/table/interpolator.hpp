@@ -111,7 +111,7 @@ class PairInterpolator {
  public:
   /// Everything that depends only on R*: the radius bracket, blending weight and scales, and
   /// the blended jump points, limits and losses. A DEM pair's R* never changes, so the engine
-  /// computes it once per pair and keeps it (a plain value, 120 bytes).
+  /// computes it once per pair and keeps it (a plain value, 136 bytes).
   struct RadiusContext {
     std::size_t i = 0;
     double t = 0.0;
