@@ -197,7 +197,7 @@ void Engine::set_indenter(const Vec3& c, double radius_nm, const Vec3& v, std::s
   require_not_started("set_indenter");
   indenter_ = SphericalIndenter{c, radius_nm, v, std::move(model), std::vector<ContactHistory>(p_.size()), {}, Vec3::Zero(),
                                 std::vector<LawCache>(p_.size())};
-  for (double R : p_.radius_nm) indenter_->range_nm.push_back(indenter_->model->interaction_range_nm(R * radius_nm / (R + radius_nm)));
+  for (double R : p_.radius_nm) indenter_->range_nm.push_back(indenter_->model->interaction_range_nm(contact_theory::effective_radius_nm(R, radius_nm)));
   forces_valid_ = false;
 }
 void Engine::set_indenter_velocity(const Vec3& v) {
@@ -381,7 +381,7 @@ double Engine::contact_time_scale_ns() const {
   scale(*pair_model_, 0.5 * R, 0.5 * m);
   if (substrate_) scale(*substrate_->model, R, m);
   if (top_wall_) scale(*top_wall_->model, R, m);
-  if (indenter_) scale(*indenter_->model, R * indenter_->radius_nm / (R + indenter_->radius_nm), m);
+  if (indenter_) scale(*indenter_->model, contact_theory::effective_radius_nm(R, indenter_->radius_nm), m);
   return t;
 }
 

@@ -190,7 +190,6 @@ PairInterpolator::RadiusContext PairInterpolator::context(double radius_nm) cons
   if (radius_nm == radius_[b.i + 1]) b.t = 1.0;
   b.s = scale_factors_.at(radius_nm, s);
   b.stiffness_scale = b.s.force_nN / b.s.approach_nm;
-  b.energy_scale = b.s.energy_aJ();
   const Radius& r0 = curves_[b.i];
   const Radius& r1 = curves_[b.i + 1];
   // Side of a jump: the blended jump position where both radii have one, else the one there is.

@@ -111,7 +111,7 @@ class PairInterpolator {
  public:
   /// Everything that depends only on R*: the radius bracket, blending weight and scales, and
   /// the blended jump points, limits and losses. A DEM pair's R* never changes, so the engine
-  /// computes it once per pair and keeps it (a plain value, 136 bytes).
+  /// computes it once per pair and keeps it (a plain value, 128 bytes).
   struct RadiusContext {
     std::size_t i = 0;
     double t = 0.0;
@@ -121,8 +121,7 @@ class PairInterpolator {
     double jump_in_approach_nm = 0.0, pull_off_approach_nm = 0.0;
     double pull_off_force_nN = 0.0, jump_in_loss_aJ = 0.0, pull_off_loss_aJ = 0.0;
     double zero_load_contact_radius_nm = 0.0;
-    // s folded for the inner loop: F_s/Δ_s (stiffness), F_s Δ_s (energy)
-    double stiffness_scale = 0.0, energy_scale = 0.0;
+    double stiffness_scale = 0.0;  // F_s/Δ_s, folded for the inner loop
   };
   RadiusContext context(double radius_nm) const;
   NormalResponse evaluate(const RadiusContext& c, double approach_nm, Branch branch) const {
@@ -142,7 +141,7 @@ class PairInterpolator {
     NormalResponse out;
     out.force_nN = (p.y[0] + u * (p.y[1] + u * (p.y[2] + u * p.y[3]))) * c.s.force_nN;
     out.stiffness_nN_per_nm = (p.y[1] + u * (2.0 * p.y[2] + u * (3.0 * p.y[3]))) * c.stiffness_scale;
-    out.energy_aJ = (p.e[0] + u * (p.e[1] + u * (p.e[2] + u * p.e[3]))) * c.energy_scale;
+    out.energy_aJ = (p.e[0] + u * (p.e[1] + u * (p.e[2] + u * p.e[3]))) * c.s.energy_aJ();
     out.contact_radius_nm =
         std::max(0.0, p.a[0] + u * (p.a[1] + u * (p.a[2] + u * p.a[3]))) * c.s.contact_radius_nm;
     return out;

@@ -5,6 +5,7 @@
 // Ω = (ωi − ωj)·n, rolling velocity v_roll = R* (ωi − ωj) × n (Wang et al. 2015 eq. 31).
 #include <limits>
 
+#include "madem/contact_theory/elastic_pair.hpp"  // effective_radius_nm
 #include "madem/dem/types.hpp"
 
 namespace madem::dem {
@@ -33,11 +34,6 @@ struct ContactBodies {
   bool lammps_slip = false;
 };
 
-/// R* of two spheres (body j a plane: radius_j = ∞).
-inline double effective_radius_nm(double radius_i, double radius_j) {
-  return radius_j == std::numeric_limits<double>::infinity() ? radius_i : radius_i * radius_j / (radius_i + radius_j);
-}
-
 /// The normal part of the geometry — n, δ, R* — all a normal law needs. `radius_nm`: R* if
 /// known (a pair's never changes: the engine keeps it in the contact's law cache), else 0.
 inline ContactGeometry contact_normal_geometry(const Vec3& d_ij, double radius_i, double radius_j,
@@ -47,7 +43,7 @@ inline ContactGeometry contact_normal_geometry(const Vec3& d_ij, double radius_i
   g.normal = d_ij * (1.0 / dist);
   const bool plane = radius_j == std::numeric_limits<double>::infinity();
   g.approach_nm = plane ? radius_i - dist : radius_i + radius_j - dist;
-  g.radius_nm = radius_nm != 0.0 ? radius_nm : effective_radius_nm(radius_i, radius_j);
+  g.radius_nm = radius_nm != 0.0 ? radius_nm : contact_theory::effective_radius_nm(radius_i, radius_j);
   return g;
 }
 
