@@ -1,8 +1,9 @@
 // madem-bench: throughput of the DEM engine and of the contact-table lookup (on demand; see
 // bench/README.md). Not a test: it reports figures, it asserts nothing.
-//   madem-bench dem RUN.yaml [--steps N] [--warmup W] [--tile K] [--threads T]
+//   madem-bench dem RUN.yaml [--steps N] [--warmup W] [--tile K] [--tile-y KY] [--threads T]
 //       RUN.yaml: a madem-dem run configuration with an `export` section naming the packing.
-//       The packing is tiled K × K in x and y (a periodic packing tiles exactly), run W steps,
+//       The packing is tiled K × KY in x and y (KY = K unless given; a periodic packing tiles
+//       exactly: 4 × 2 copies of the 4000-particle packing make 32 000), run W steps,
 //       then N timed steps; one line with particle-steps per second and the time breakdown.
 //   madem-bench lookup RUN.yaml [--calls N]
 //       ns per interpolator call (particle–particle table) over the approach range of contacts.
@@ -24,23 +25,23 @@ using namespace madem::dem;
 
 namespace {
 
-// K × K periodic copies of a packing (ids offset by the copy index × max id).
-PackingFile tile(const PackingFile& in, int k) {
-  if (k <= 1) return in;
+// kx × ky periodic copies of a packing (ids offset by the copy index × max id).
+PackingFile tile(const PackingFile& in, int kx, int ky) {
+  if (kx <= 1 && ky <= 1) return in;
   PackingFile out = in;
   out.particles = Particles{};
   out.pair_histories.clear();
   out.substrate_histories.clear();
-  out.box.length_x_nm = in.box.length_x_nm * k;
-  out.box.length_y_nm = in.box.length_y_nm * k;
+  out.box.length_x_nm = in.box.length_x_nm * kx;
+  out.box.length_y_nm = in.box.length_y_nm * ky;
   ParticleId max_id = 0;
   for (ParticleId id : in.particles.id) max_id = std::max(max_id, id);
   const Particles& p = in.particles;
   std::unordered_map<ParticleId, std::size_t> index;
   for (std::size_t j = 0; j < p.size(); ++j) index[p.id[j]] = j;
-  for (int ix = 0; ix < k; ++ix)
-    for (int iy = 0; iy < k; ++iy) {
-      const ParticleId offset = (ix * k + iy) * max_id;
+  for (int ix = 0; ix < kx; ++ix)
+    for (int iy = 0; iy < ky; ++iy) {
+      const ParticleId offset = (ix * ky + iy) * max_id;
       const Vec3 shift(ix * in.box.length_x_nm, iy * in.box.length_y_nm, 0.0);
       for (std::size_t j = 0; j < p.size(); ++j) {
         const std::size_t n = out.particles.size();
@@ -54,10 +55,10 @@ PackingFile tile(const PackingFile& in, int k) {
       for (PairHistoryRecord r : in.pair_histories) {
         // a pair across the original box boundary joins this copy to its neighbour copy
         const Vec3 d = p.position_nm[index.at(r.id_j)] - p.position_nm[index.at(r.id_i)];
-        const int jx = (ix + (d.x() > 0.5 * in.box.length_x_nm ? -1 : d.x() < -0.5 * in.box.length_x_nm ? 1 : 0) + k) % k;
-        const int jy = (iy + (d.y() > 0.5 * in.box.length_y_nm ? -1 : d.y() < -0.5 * in.box.length_y_nm ? 1 : 0) + k) % k;
+        const int jx = (ix + (d.x() > 0.5 * in.box.length_x_nm ? -1 : d.x() < -0.5 * in.box.length_x_nm ? 1 : 0) + kx) % kx;
+        const int jy = (iy + (d.y() > 0.5 * in.box.length_y_nm ? -1 : d.y() < -0.5 * in.box.length_y_nm ? 1 : 0) + ky) % ky;
         r.id_i += offset;
-        r.id_j += (jx * k + jy) * max_id;
+        r.id_j += (jx * ky + jy) * max_id;
         out.pair_histories.push_back(r);
       }
     }
@@ -92,12 +93,13 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::string config;
   long steps = 2000, warmup = 200, calls = 10000000;
-  int tile_k = 1, threads = 0;
+  int tile_k = 1, tile_y = 0, threads = 0;
   CLI::App* dem_cmd = app.add_subcommand("dem", "engine throughput on a (tiled) packing");
   dem_cmd->add_option("config", config, "run configuration with an export section")->required();
   dem_cmd->add_option("--steps", steps, "timed steps");
   dem_cmd->add_option("--warmup", warmup, "untimed steps first");
-  dem_cmd->add_option("--tile", tile_k, "K x K periodic copies of the packing");
+  dem_cmd->add_option("--tile", tile_k, "K periodic copies of the packing in x (and in y, unless --tile-y)")->check(CLI::Range(1, 1024));
+  dem_cmd->add_option("--tile-y", tile_y, "copies in y (default: as --tile)")->check(CLI::Range(1, 1024));
   dem_cmd->add_option("--threads", threads, "OpenMP threads (0: OMP_NUM_THREADS)");
   CLI::App* lookup_cmd = app.add_subcommand("lookup", "interpolator calls per second");
   lookup_cmd->add_option("config", config, "run configuration")->required();
@@ -129,7 +131,7 @@ int main(int argc, char** argv) {
     }
     const YAML::Node& c = rc.root["export"];
     // the order the indent protocol runs in (spatial_order.hpp)
-    const PackingFile pf = in_spatial_order(tile(read_packing(resolve_config_path(rc.file, config::string(c, "packing")), rc.particle_density), tile_k));
+    const PackingFile pf = in_spatial_order(tile(read_packing(resolve_config_path(rc.file, config::string(c, "packing")), rc.particle_density), tile_k, tile_y > 0 ? tile_y : tile_k));
     Engine e(pf.particles, pf.box, std::make_shared<const ContactModel>(rc.particle_particle), rc.engine);
     e.set_substrate(pf.substrate_height_nm, std::make_shared<const ContactModel>(rc.particle_substrate));
     e.restore_pair_histories(pf.pair_histories);

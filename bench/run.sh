@@ -2,7 +2,7 @@
 # On-demand benchmarks (not part of the test suite). Builds Release into build-bench and prints tables.
 #   bench/run.sh dem      our DEM (analytic JKR and the FE table) vs LAMMPS pair granular on the default
 #                         4000-particle packing, 1 and 2 threads / MPI ranks, alternating runs (3 rounds)
-#   bench/run.sh scaling  cost per particle-step at 4k, 16k, 64k, 256k particles (tiled packing), 1 and 2 threads
+#   bench/run.sh scaling  cost per particle-step at 4k, 16k, 32k, 64k, 256k particles (tiled packing), 1 and 2 threads
 #   bench/run.sh lookup   ns per contact-table interpolation
 #   bench/run.sh instructions  instructions per particle-step (valgrind), ours vs LAMMPS, 1 thread: a
 #                         machine-independent figure where wall times are noisy (no memory stalls in it)
@@ -72,8 +72,8 @@ run $steps
 LMP
 }
 
-ours() {  # config threads tile
-  "$bdir/bench/madem-bench" dem "$1.yaml" --steps "$steps" --threads "$2" --tile "${3:-1}"
+ours() {  # config threads tile-x [tile-y]
+  "$bdir/bench/madem-bench" dem "$1.yaml" --steps "$steps" --threads "$2" --tile "${3:-1}" --tile-y "${4:-${3:-1}}"
 }
 lammps() {  # ranks
   if ! command -v lmp > /dev/null; then echo "lmp: not installed (apt-get install lammps)" >&2; return 1; fi
@@ -109,9 +109,9 @@ case "$what" in
   scaling)
     echo "| particles | threads | particle-steps/s | µs per particle-step | breakdown |"
     echo "|---|---|---|---|---|"
-    for k in 1 2 4 8; do
+    for k in 1x1 2x2 4x2 4x4 8x8; do  # copies in x × y of the 4000-particle packing
       for t in 1 2; do
-        line=$(ours tabulated $t $k)
+        line=$(ours tabulated $t ${k%x*} ${k#*x})
         echo "$line" >> log.txt
         n=$(echo "$line" | sed -n 's/^dem: \([0-9]*\) particles.*/\1/p')
         r=$(echo "$line" | rate)
