@@ -72,12 +72,16 @@ run $steps
 LMP
 }
 
+# Both codes are bound to cores the same way (1 core: core 0; 2: cores 0 and 1) — mpirun binds
+# ranks to cores by default, OpenMP threads are bound here: on a shared VM the two vCPUs can
+# differ in speed, and an unbound single-thread run landed on either (bench/RESULTS.md).
 ours() {  # config threads tile-x [tile-y]
-  "$bdir/bench/madem-bench" dem "$1.yaml" --steps "$steps" --threads "$2" --tile "${3:-1}" --tile-y "${4:-${3:-1}}"
+  OMP_PLACES=cores OMP_PROC_BIND=close \
+    "$bdir/bench/madem-bench" dem "$1.yaml" --steps "$steps" --threads "$2" --tile "${3:-1}" --tile-y "${4:-${3:-1}}"
 }
 lammps() {  # ranks
   if ! command -v lmp > /dev/null; then echo "lmp: not installed (apt-get install lammps)" >&2; return 1; fi
-  OMP_NUM_THREADS=1 mpirun --allow-run-as-root --oversubscribe -np "$1" lmp -in in.bench -log none -screen lammps_$1.out > /dev/null
+  OMP_NUM_THREADS=1 mpirun --allow-run-as-root --oversubscribe --bind-to core -np "$1" lmp -in in.bench -log none -screen lammps_$1.out > /dev/null
   # Loop time of the timed run (the second `run`), particle-steps per second
   awk -v s="$steps" '/^Loop time of/ {t=$4; n=$(NF-1)} END {printf "lammps: %d particles, %d steps, %s ranks, %.3f s, %.4g particle-steps/s\n", n, s, r, t, n * s / t}' r="$1" lammps_$1.out
 }
