@@ -121,6 +121,52 @@ TEST(Sliding, SaturatesAtCoulombLimitAndDissipatesForceTimesSlip) {
   EXPECT_NEAR(r.stored_sliding, 0.5 * f_crit * f_crit / k_t, 1e-12 * r.stored_sliding);
 }
 
+// The recorded stick/slip state has a 5 % band: a sliding contact whose slip wobbles (the
+// spring unloads by 2 % of its limit and reloads, so the bare state alternates stick and slip
+// every step) gives one stick→slip event, not one pair of events per wobble; unloading below
+// 95 % of the limit gives slip→stick.
+TEST(Sliding, StickSlipEventsAreLimitCrossingsNotWobblesAtTheLimit) {
+  const double mu = 0.3;
+  const ContactModel m(test::silica_spec("jkr", mu));
+  const double R = 10.0, d = 2 * R - 0.3, dt = 1e-4;
+  const ct::AdhesivePair p{5.0, m.spec().normal.effective_modulus_GPa, m.spec().normal.work_of_adhesion};
+  const double a = ct::jkr::contact_radius_from_approach_nm(p, 0.3);
+  const double f_crit = mu * std::fabs(ct::jkr::force_from_contact_radius_nN(p, a) + 2.0 * 1.5 * pi * p.work_of_adhesion * 5.0);
+  const double k_t = 8.0 * m.spec().friction.shear_modulus_GPa * a;
+  // slip velocity (along y) that moves the spring by a fraction x of its limit in one step
+  auto velocity_for = [&](double x) { return x * f_crit / k_t / dt; };
+  ContactHistory h;
+  int to_slip = 0, to_stick = 0, bare_switches = 0;
+  bool bare = false;
+  auto step = [&](double v) {
+    const ContactResult r = m.evaluate(pair_geometry(R, d, Vec3(0, v, 0)), h, dt);
+    to_slip += r.slip_switch == SlipSwitch::to_slip ? 1 : 0;
+    to_stick += r.slip_switch == SlipSwitch::to_stick ? 1 : 0;
+    bare_switches += r.slipping != bare ? 1 : 0;
+    bare = r.slipping;
+    return r;
+  };
+  for (int k = 0; k < 200; ++k) step(velocity_for(0.02));  // loads to the limit in 50 steps
+  ASSERT_TRUE(h.slipping);
+  EXPECT_EQ(to_slip, 1);
+  bare_switches = 0;
+  for (int k = 0; k < 50; ++k) {  // wobble: back by 2 % of the limit, forward by 4 %
+    const ContactResult back = step(-velocity_for(0.02));
+    EXPECT_NEAR(back.sliding_load_ratio, 0.98, 1e-9);
+    step(velocity_for(0.04));
+  }
+  EXPECT_EQ(bare_switches, 100) << "the bare state alternates every step";
+  EXPECT_EQ(to_slip, 1);
+  EXPECT_EQ(to_stick, 0);
+  EXPECT_TRUE(h.slipping);
+  const ContactResult r = step(-velocity_for(0.10));  // unloads to 90 % of the limit
+  EXPECT_NEAR(r.sliding_load_ratio, 0.90, 1e-9);
+  EXPECT_EQ(to_stick, 1);
+  EXPECT_FALSE(h.slipping);
+  step(velocity_for(0.2));  // back to the limit
+  EXPECT_EQ(to_slip, 2);
+}
+
 TEST(Rolling, SaturatesAtCriticalMomentAndRecoversBelowIt) {
   const double mu_r = 0.05;
   const ContactModel m(test::silica_spec("jkr", 0.3, mu_r));

@@ -6,6 +6,8 @@ namespace madem::dem {
 namespace {
 // Width of the f_n sign-switch hysteresis, as a fraction of the contact's pull-off force.
 constexpr double sign_switch_band = 0.05;
+// Width of the stick/slip hysteresis, as a fraction of the sliding limit.
+constexpr double slip_band = 0.05;
 }  // namespace
 
 ContactModel::ContactModel(const ContactModelSpec& spec)
@@ -60,9 +62,14 @@ ContactResult ContactModel::evaluate(ContactGeometry& g, const ContactBodies* bo
   const double band = sign_switch_band * n.pull_off_force_nN;
   const bool compressive = r.normal_force_nN > band ? true : (r.normal_force_nN < -band ? false : h.compressive);
   r.sign_switch = compressive != h.compressive && r.event == BondEvent::none;
-  r.slip_switch = r.slipping != h.slipping;
+  // Stick/slip with hysteresis: a contact is recorded as slipping from the step its sliding
+  // spring reaches the limit until the spring has unloaded below (1 − slip_band) of it. At the
+  // limit, small vibrations alternate capped and uncapped steps: of the main job's
+  // (silica_fe_w7_indent_quick) 105.7 k stick/slip events, 39 k were such wobbles.
+  const bool slipping = r.slipping || (h.slipping && r.sliding_load_ratio > 1.0 - slip_band);
+  r.slip_switch = slipping == h.slipping ? SlipSwitch::none : (slipping ? SlipSwitch::to_slip : SlipSwitch::to_stick);
   h.compressive = compressive;
-  h.slipping = r.slipping;
+  h.slipping = slipping;
   return r;
 }
 

@@ -30,6 +30,7 @@ class MindlinSliding final : public SlidingLaw {
       mag2 = f.squaredNorm();
       r.slipping = true;
     }
+    r.sliding_load_ratio = f_crit > 0.0 ? std::sqrt(mag2) / f_crit : (r.slipping ? 1.0 : 0.0);
     // work done on the spring–slider by the relative motion, with the force applied at the
     // start (f_old) and end (f, capped) of the step — as the integrator applies them
     const double work_in = -0.5 * (f_old + f).dot(ds);

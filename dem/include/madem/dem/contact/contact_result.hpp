@@ -7,15 +7,20 @@
 
 namespace madem::dem {
 
+/// A change of the recorded stick/slip state (ContactHistory::slipping) in this step.
+enum class SlipSwitch { none = 0, to_slip = 1, to_stick = -1 };
+
 struct ContactResult {
   Vec3 force_on_i_nN = Vec3::Zero();
   Vec3 torque_on_i_aJ = Vec3::Zero();
   Vec3 torque_on_j_aJ = Vec3::Zero();
   double normal_force_nN = 0.0;   // total normal force (elastic + damping), > 0 repulsive
   double sliding_force_nN = 0.0;  // |tangential force|
-  bool in_contact = false, slipping = false;
+  bool in_contact = false, slipping = false;  // slipping: the sliding spring is at its limit this step
+  double sliding_load_ratio = 0.0;  // |elastic tangential force| / its limit (1 while slipping; 0 without a limit)
   BondEvent event = BondEvent::none;
-  bool sign_switch = false, slip_switch = false;
+  bool sign_switch = false;
+  SlipSwitch slip_switch = SlipSwitch::none;
   // energy (aJ): stored state and this step's dissipation by channel
   double stored_normal = 0.0, stored_sliding = 0.0, stored_rolling = 0.0, stored_twisting = 0.0;
   double dissipated_sliding = 0.0, dissipated_rolling = 0.0, dissipated_twisting = 0.0;

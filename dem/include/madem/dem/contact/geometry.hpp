@@ -78,7 +78,8 @@ inline ContactGeometry make_contact_geometry(const Vec3& d_ij, const Vec3& v_i, 
 /// Per-contact history (lives across steps and neighbour rebuilds, keyed by particle ids).
 struct ContactHistory {
   bool bonded = false;          // normal-law contact state (adhesive hysteresis)
-  bool slipping = false;        // sliding spring at its Coulomb limit last step
+  bool slipping = false;        // recorded stick/slip state: set when the sliding spring reaches its
+                                // Coulomb limit, cleared once it has unloaded below 95 % of it
   bool compressive = false;     // sign of the normal force last step
   Vec3 sliding_force = Vec3::Zero();     // elastic tangential force (Mindlin, incremental)
   Vec3 rolling_displacement = Vec3::Zero();
