@@ -39,7 +39,9 @@ struct TangentialInput {
 class SlidingLaw {
  public:
   virtual ~SlidingLaw() = default;
-  /// Updates the history and adds this law's force/torques, dissipation and damping to `r`.
+  /// Updates the history and adds this law's force/torques, dissipation and damping to `r`;
+  /// sets r.slipping (at the limit this step) and r.sliding_load_ratio (|elastic force| / limit),
+  /// from which the contact model records stick/slip with its hysteresis band.
   virtual void apply(const TangentialInput& in, const FrictionParams& p, ContactHistory& h, ContactResult& r) const = 0;
   virtual const char* name() const = 0;
 };
