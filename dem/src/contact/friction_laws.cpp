@@ -30,7 +30,8 @@ class MindlinSliding final : public SlidingLaw {
       mag2 = f.squaredNorm();
       r.slipping = true;
     }
-    r.sliding_load_ratio = f_crit > 0.0 ? std::sqrt(mag2) / f_crit : (r.slipping ? 1.0 : 0.0);
+    const double f_elastic = std::sqrt(mag2);
+    r.sliding_load_ratio = f_crit > 0.0 ? f_elastic / f_crit : (r.slipping ? 1.0 : 0.0);
     // work done on the spring–slider by the relative motion, with the force applied at the
     // start (f_old) and end (f, capped) of the step — as the integrator applies them
     const double work_in = -0.5 * (f_old + f).dot(ds);
@@ -40,13 +41,13 @@ class MindlinSliding final : public SlidingLaw {
     h.stored_sliding = stored;
     const double eta_t = p.tangential_damping_ratio * in.normal_damping;
     Vec3 force = f;  // elastic + viscous
+    r.sliding_force_nN = f_elastic;
     if (eta_t != 0.0) {
       force -= eta_t * g.slip_velocity;
       r.dissipated_damping += eta_t * g.slip_velocity.squaredNorm() * in.dt_ns;
-      mag2 = force.squaredNorm();
+      r.sliding_force_nN = force.norm();
     }
     r.force_on_i_nN += force;
-    r.sliding_force_nN = std::sqrt(mag2);
     // torque about each centre: the contact point lies at −ℓ_i n from i and +ℓ_j n from j
     const Vec3 n_cross_f = g.normal.cross(force);
     r.torque_on_i_aJ -= g.lever_i_nm * n_cross_f;
