@@ -445,7 +445,7 @@ void Engine::compute_forces() {
         loads[q] = PairLoad{r.force_on_i_nN, r.torque_on_i_aJ, r.torque_on_j_aJ};
         chain[q] = PairForce{r.normal_force_nN, r.sliding_force_nN, r.in_contact};
         sum += r;
-        if (r.event != BondEvent::none || r.sign_switch || r.slip_switch != SlipSwitch::none)
+        if (r.has_event())
           append_events(r, p_.id[i], p_.id[j], block_events[static_cast<std::size_t>(b)]);
       } catch (...) {
         pair_error.capture(q);
@@ -509,7 +509,7 @@ void Engine::compute_forces() {
         energy += r;
         if (w == 2) reaction.indenter -= r.force_on_i_nN;
         else (w == 0 ? reaction.substrate : reaction.top) -= r.force_on_i_nN.z();
-        if (r.event != BondEvent::none || r.sign_switch || r.slip_switch != SlipSwitch::none) append_events(r, p_.id[k], -1 - w, events);
+        if (r.has_event()) append_events(r, p_.id[k], -1 - w, events);
       };
       for (int w = 0; w < n_walls; ++w) slot[w] = WallLoad{};
       if (substrate_)

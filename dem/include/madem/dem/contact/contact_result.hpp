@@ -25,6 +25,8 @@ struct ContactResult {
   double stored_normal = 0.0, stored_sliding = 0.0, stored_rolling = 0.0, stored_twisting = 0.0;
   double dissipated_sliding = 0.0, dissipated_rolling = 0.0, dissipated_twisting = 0.0;
   double dissipated_hysteresis = 0.0, dissipated_damping = 0.0;
+  /// Anything for the bond-event log: a bond formed or broken, an f_n sign switch, a stick/slip switch.
+  bool has_event() const { return event != BondEvent::none || sign_switch || slip_switch != SlipSwitch::none; }
 };
 
 }  // namespace madem::dem
