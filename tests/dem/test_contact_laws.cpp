@@ -22,6 +22,19 @@ ContactGeometry pair_geometry(double R, double d, const Vec3& v_i = Vec3::Zero()
   return make_contact_geometry(Vec3(d, 0, 0), v_i, Vec3::Zero(), w_i, w_j, R, R, m, m);
 }
 
+// The Mindlin spring of a JKR contact (R* = 5 nm, two R = 10 nm spheres) at approach δ:
+// contact radius a, sliding limit μ|F_ne + 2F_po| (F_po = 1.5πwR*) and stiffness k_t = 8G*a.
+struct MindlinLimit {
+  double a, f_crit, k_t;
+};
+MindlinLimit mindlin_limit(const ContactModel& m, double mu, double delta) {
+  const ct::AdhesivePair p{5.0, m.spec().normal.effective_modulus_GPa, m.spec().normal.work_of_adhesion};
+  const double a = ct::jkr::contact_radius_from_approach_nm(p, delta);
+  const double f_ne = ct::jkr::force_from_contact_radius_nN(p, a);
+  return {a, mu * std::fabs(f_ne + 2.0 * 1.5 * pi * p.work_of_adhesion * 5.0),
+          8.0 * m.spec().friction.shear_modulus_GPa * a};
+}
+
 struct Sweep {
   std::vector<double> delta, force;
   double hysteresis = 0.0;
@@ -107,15 +120,12 @@ TEST(Sliding, SaturatesAtCoulombLimitAndDissipatesForceTimesSlip) {
     r = m.evaluate(pair_geometry(R, d, Vec3(0, v, 0)), h, dt);
     dissipated += r.dissipated_sliding;
   }
-  const ct::AdhesivePair p{5.0, m.spec().normal.effective_modulus_GPa, m.spec().normal.work_of_adhesion};
-  const double a = ct::jkr::contact_radius_from_approach_nm(p, 0.3);
-  const double f_ne = ct::jkr::force_from_contact_radius_nN(p, a);
-  const double f_crit = mu * std::fabs(f_ne + 2.0 * 1.5 * pi * p.work_of_adhesion * 5.0);
+  const MindlinLimit spring = mindlin_limit(m, mu, 0.3);
+  const double f_crit = spring.f_crit, k_t = spring.k_t;
   EXPECT_NEAR(r.sliding_force_nN, f_crit, 1e-12 * f_crit);
   EXPECT_NEAR(-r.force_on_i_nN.y(), f_crit, 1e-12 * f_crit);  // opposes the slip
   EXPECT_TRUE(h.slipping);
   // dissipated = F_crit × (total slip − elastic spring displacement), within 0.1 %
-  const double k_t = 8.0 * m.spec().friction.shear_modulus_GPa * a;
   const double slip = n * v * dt - f_crit / k_t;
   EXPECT_NEAR(dissipated, f_crit * slip, 1e-3 * f_crit * slip);
   EXPECT_NEAR(r.stored_sliding, 0.5 * f_crit * f_crit / k_t, 1e-12 * r.stored_sliding);
@@ -129,10 +139,8 @@ TEST(Sliding, StickSlipEventsAreLimitCrossingsNotWobblesAtTheLimit) {
   const double mu = 0.3;
   const ContactModel m(test::silica_spec("jkr", mu));
   const double R = 10.0, d = 2 * R - 0.3, dt = 1e-4;
-  const ct::AdhesivePair p{5.0, m.spec().normal.effective_modulus_GPa, m.spec().normal.work_of_adhesion};
-  const double a = ct::jkr::contact_radius_from_approach_nm(p, 0.3);
-  const double f_crit = mu * std::fabs(ct::jkr::force_from_contact_radius_nN(p, a) + 2.0 * 1.5 * pi * p.work_of_adhesion * 5.0);
-  const double k_t = 8.0 * m.spec().friction.shear_modulus_GPa * a;
+  const MindlinLimit spring = mindlin_limit(m, mu, 0.3);
+  const double f_crit = spring.f_crit, k_t = spring.k_t;
   // slip velocity (along y) that moves the spring by a fraction x of its limit in one step
   auto velocity_for = [&](double x) { return x * f_crit / k_t / dt; };
   ContactHistory h;
