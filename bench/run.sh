@@ -30,11 +30,11 @@ cd "$work"
 w=$(awk 'BEGIN { printf "%.6g", 7 * 109.62 }')            # mJ/m², 7 w0
 packing="$repo/tables/default_packing_silica_w7_mu0.3.h5"
 
-config() {  # name normal substrate-material table-pair-substrate
+config() {  # name normal substrate-material table-pair-substrate [table]
 
   cat > "$1.yaml" <<YAML
 version: 1
-table: $repo/tables/silica_fe_w7.h5
+table: ${5:-$repo/tables/silica_fe_w7.h5}
 particles: {density_kg_per_m3: 2200, youngs_modulus_GPa: 72.0, poisson_ratio: 0.17}
 substrate: $3
 indenter: {name: diamond, youngs_modulus_GPa: 1140.0, poisson_ratio: 0.07}
@@ -47,8 +47,14 @@ export: {packing: $packing, lammps_data: $work/packing.data}
 YAML
 }
 # JKR: the LAMMPS setup (substrate of the particle material, as fix wall/gran assumes);
-# tabulated: the FE table with its own pairs (silicon substrate), the production configuration.
-config jkr jkr "{name: silica, youngs_modulus_GPa: 72.0, poisson_ratio: 0.17}" ""
+# jkr_table: the same physics through the tabulated law, a JKR table built here by madem-table
+#   from bench/jkr_table.yaml (the pairs LAMMPS evaluates, no more);
+# tabulated: the FE table with its own pairs (silicon substrate), the production configuration
+#   (Sauer–Li: its van der Waals tail reaches 6–7.4 nm, ≈ 1.7× the pairs of JKR).
+silica="{name: silica, youngs_modulus_GPa: 72.0, poisson_ratio: 0.17}"
+config jkr jkr "$silica" ""
+"$bdir/shared/madem-table" write "$repo/bench/jkr_table.yaml" -o "$work/jkr_table.h5" > /dev/null
+config jkr_table tabulated "$silica" "" "$work/jkr_table.h5"
 config tabulated tabulated "{name: silicon, youngs_modulus_GPa: 130.0, poisson_ratio: 0.28}" ""
 
 lammps_input() {
@@ -96,17 +102,19 @@ case "$what" in
     for r in $(seq 1 "$rounds"); do   # alternating, so that machine noise hits every code alike
       for t in 1 2; do
         echo "jkr $t $(ours jkr $t | tee -a log.txt | rate)" >> runs.txt
+        echo "jkr_table $t $(ours jkr_table $t | tee -a log.txt | rate)" >> runs.txt
         echo "tabulated $t $(ours tabulated $t | tee -a log.txt | rate)" >> runs.txt
         echo "lammps $t $(lammps $t | tee -a log.txt | rate)" >> runs.txt
       done
     done
-    echo "| cores | madem JKR | madem FE table | LAMMPS pair granular | JKR / LAMMPS | table / LAMMPS |"
-    echo "|---|---|---|---|---|---|"
+    echo "| cores | madem JKR | madem JKR table | madem FE table | LAMMPS pair granular (JKR) | JKR / LAMMPS | JKR table / LAMMPS | FE table / LAMMPS |"
+    echo "|---|---|---|---|---|---|---|---|"
     for t in 1 2; do
       j=$(awk -v t=$t '$1=="jkr" && $2==t {print $3}' runs.txt | median)
+      k=$(awk -v t=$t '$1=="jkr_table" && $2==t {print $3}' runs.txt | median)
       b=$(awk -v t=$t '$1=="tabulated" && $2==t {print $3}' runs.txt | median)
       l=$(awk -v t=$t '$1=="lammps" && $2==t {print $3}' runs.txt | median)
-      awk -v t=$t -v j=$j -v b=$b -v l=$l 'BEGIN { printf "| %d | %.3g | %.3g | %.3g | %.2f | %.2f |\n", t, j, b, l, j / l, b / l }'
+      awk -v t=$t -v j=$j -v k=$k -v b=$b -v l=$l 'BEGIN { printf "| %d | %.3g | %.3g | %.3g | %.3g | %.2f | %.2f | %.2f |\n", t, j, k, b, l, j / l, k / l, b / l }'
     done
     echo "(particle-steps per second, median of $rounds alternating rounds of $steps steps; details: $work/log.txt)"
     ;;
@@ -138,7 +146,7 @@ case "$what" in
     lammps_input
     for s in 10 40; do { grep -v '^run ' in.bench; echo "run $s"; } > in.ir$s; done
     l=$(( $(ir lmp -in in.ir40 -log none -screen none) - $(ir lmp -in in.ir10 -log none -screen none) ))
-    for c in jkr tabulated; do
+    for c in jkr jkr_table tabulated; do
       o=$(( $(ir "$bdir/bench/madem-bench" dem $c.yaml --steps 40 --warmup 0 --threads 1) -
             $(ir "$bdir/bench/madem-bench" dem $c.yaml --steps 10 --warmup 0 --threads 1) ))
       awk -v c=$c -v o=$o -v l=$l -v n=$n 'BEGIN { printf "| madem %s | %.0f | %.2f |\n", c, o / 30 / n, o / l }'
@@ -149,9 +157,9 @@ case "$what" in
     command -v valgrind > /dev/null || { echo "valgrind: not installed (apt-get install valgrind)" >&2; exit 1; }
     "$bdir/dem/madem-dem" export jkr.yaml > /dev/null
     n=$(awk '/atoms/ {print $1; exit}' packing.data)
-    echo "| part (instructions per particle-step, inclusive) | madem jkr | madem tabulated |"
-    echo "|---|---|---|"
-    for c in jkr tabulated; do  # 40 − 10 steps, so that what the setup calls (a first list build) cancels
+    echo "| part (instructions per particle-step, inclusive) | madem jkr | madem JKR table | madem FE table |"
+    echo "|---|---|---|---|"
+    for c in jkr jkr_table tabulated; do  # 40 − 10 steps, so that what the setup calls (a first list build) cancels
       for s in 10 40; do
         OMP_NUM_THREADS=1 valgrind --tool=callgrind --callgrind-out-file=profile_$c$s.out \
           "$bdir/bench/madem-bench" dem $c.yaml --steps $s --warmup 0 --threads 1 > /dev/null 2>&1
@@ -172,7 +180,7 @@ def part(t, *patterns):
     return sum(v for k, v in t.items() if any(re.search(p, k) for p in patterns))
 n, steps = int(sys.argv[1]), 30
 cols = []
-for c in ("jkr", "tabulated"):
+for c in ("jkr", "jkr_table", "tabulated"):
     t40, t10 = totals(f"profile_{c}40.txt"), totals(f"profile_{c}10.txt")
     t = {k: v - t10.get(k, 0) for k, v in t40.items()}
     step = part(t, r"^madem::dem::Engine::step\(\)$")
@@ -190,8 +198,8 @@ for c in ("jkr", "tabulated"):
             ("neighbour list rebuilds", neighbour),
             ("integration, rebuild criterion, rest of the step", step - forces - neighbour)]
     cols.append([(name, v / steps / n) for name, v in rows])
-for (name, a), (_, b) in zip(*cols):
-    print(f"| {name} | {a:.0f} | {b:.0f} |")
+for row in zip(*cols):
+    print(f"| {row[0][0] } | " + " | ".join(f"{v:.0f}" for _, v in row) + " |")
 PY
     ;;
   fe)

@@ -342,19 +342,23 @@ void Engine::rebuild_neighbors() {
   const std::vector<PairIndex> old_pairs = neighbors_.pairs();
   std::vector<ContactHistory> old_history;
   old_history.swap(pair_history_);
-  neighbors_.build(p_, box_);
-  const auto& pairs = neighbors_.pairs();
   std::vector<LawCache> old_cache;
   old_cache.swap(pair_law_cache_);
-  pair_history_.assign(pairs.size(), ContactHistory{});
-  pair_law_cache_.assign(pairs.size(), LawCache{});
-  // carry histories (and the law caches) over by pair key (indices are stable, both lists sorted)
+  neighbors_.build(p_, box_);
+  const auto& pairs = neighbors_.pairs();
+  // carry histories (and the law caches) over by pair key (both lists sorted); new pairs
+  // start empty. One pass, each slot written once.
+  pair_history_.reserve(pairs.size());
+  pair_law_cache_.reserve(pairs.size());
   std::size_t a = 0;
-  for (std::size_t b = 0; b < pairs.size() && a < old_pairs.size(); ++b) {
-    while (a < old_pairs.size() && old_pairs[a] < pairs[b]) ++a;
-    if (a < old_pairs.size() && old_pairs[a] == pairs[b]) {
-      pair_history_[b] = old_history[a];
-      pair_law_cache_[b] = old_cache[a];
+  for (const PairIndex& key : pairs) {
+    while (a < old_pairs.size() && old_pairs[a] < key) ++a;
+    if (a < old_pairs.size() && old_pairs[a] == key) {
+      pair_history_.push_back(old_history[a]);
+      pair_law_cache_.push_back(old_cache[a]);
+    } else {
+      pair_history_.emplace_back();
+      pair_law_cache_.emplace_back();
     }
   }
   // a pair dropped from the list is out of range: its stored friction energy is released

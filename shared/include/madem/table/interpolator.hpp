@@ -91,13 +91,19 @@ class HermiteSegment {
   /// The interval holding x; outside [x_front, x_back] the end one (the caller continues the
   /// curve from its end node: next to a jump, where neighbouring radii disagree slightly on
   /// its position; see BlendedPiece).
-  /// Tries interval `hint` first and leaves the interval used in it.
+  /// Tries interval `hint` and its two neighbours first (a moving contact mostly steps into
+  /// the next interval) and leaves the interval used in it.
   const Cubic& interval(double x, std::uint32_t& hint) const {
-    std::size_t i = hint;  // if it holds x, locate() would return it too
-    if (!(i < cubic_.size() && cubic_[i].x0 <= x && x < cubic_[i].x1)) {
-      i = locator_.locate(x);
-      hint = static_cast<std::uint32_t>(i);
+    std::size_t i = hint;  // an interval that holds x is the one locate() would return
+    const std::size_t n = cubic_.size();
+    if (i < n && cubic_[i].x0 <= x) {
+      if (x < cubic_[i].x1) return cubic_[i];
+      if (i + 1 < n && x < cubic_[i + 1].x1) return cubic_[hint = static_cast<std::uint32_t>(i + 1)];
+    } else if (i < n && i > 0 && cubic_[i - 1].x0 <= x) {
+      return cubic_[hint = static_cast<std::uint32_t>(i - 1)];
     }
+    i = locator_.locate(x);
+    hint = static_cast<std::uint32_t>(i);
     return cubic_[i];
   }
 
