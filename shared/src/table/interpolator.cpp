@@ -230,7 +230,6 @@ NormalResponse PairInterpolator::evaluate(double radius_nm, double approach_nm, 
 void PairInterpolator::build_piece(const RadiusContext& c, Branch b, bool after_jump, double x, LookupHint& hint) const {
   constexpr double infinity = std::numeric_limits<double>::infinity();
   BlendedPiece& p = hint.piece;
-  p = BlendedPiece{};
   p.key = piece_key(b, after_jump);
   p.lo = -infinity;
   p.hi = infinity;
@@ -256,14 +255,14 @@ void PairInterpolator::build_piece(const RadiusContext& c, Branch b, bool after_
       const bool front = x < seg.x_front();
       const double t = front ? 0.0 : 1.0;
       auto at_end = [t](const double* w) { return w[0] + t * (w[1] + t * (w[2] + t * w[3])); };
-      HermiteSegment::Cubic& c_end = continued[k];
-      c_end = HermiteSegment::Cubic{};  // x1 unused: add() below reads x0 and inv_h
+      HermiteSegment::Cubic& c_end = continued[k];  // x1 unused: add() below reads x0 and inv_h
       c_end.x0 = front ? q.x0 : q.x1;
       c_end.inv_h = q.inv_h;
       c_end.y[0] = at_end(q.y);
       c_end.e[0] = at_end(q.e);
       c_end.e[1] = q.e[1] + t * (2.0 * q.e[2] + t * 3.0 * q.e[3]);  // dΠ/dt at the end (∝ its force)
       c_end.a[0] = at_end(q.a);
+      c_end.y[1] = c_end.y[2] = c_end.y[3] = c_end.e[2] = c_end.e[3] = c_end.a[1] = c_end.a[2] = c_end.a[3] = 0.0;
       cubic[k] = &c_end;
       if (front) {
         p.lo = std::max(p.lo, r.x_min);
@@ -285,13 +284,22 @@ void PairInterpolator::build_piece(const RadiusContext& c, Branch b, bool after_
     d[2] += w * (b2 * (cj[2] + 3.0 * cj[3] * alpha));
     d[3] += w * (b2 * beta * cj[3]);
   };
+  // summed in registers, then stored: clearing the piece in place (`p = BlendedPiece{}`)
+  // compiled to `rep stos`, whose start-up cost was a sixth of this function's time on the
+  // benchmark's moving contacts
+  double y[4] = {0.0, 0.0, 0.0, 0.0}, e[4] = {0.0, 0.0, 0.0, 0.0}, a[4] = {0.0, 0.0, 0.0, 0.0};
   for (int k = 0; k < 2; ++k) {
     if (!cubic[k]) continue;
     const HermiteSegment::Cubic& q = *cubic[k];
     const double alpha = (p.base - q.x0) * q.inv_h, beta = q.inv_h;
-    add(q.y, weight[k], alpha, beta, p.y);
-    add(q.e, weight[k], alpha, beta, p.e);
-    add(q.a, weight[k], alpha, beta, p.a);
+    add(q.y, weight[k], alpha, beta, y);
+    add(q.e, weight[k], alpha, beta, e);
+    add(q.a, weight[k], alpha, beta, a);
+  }
+  for (int j = 0; j < 4; ++j) {
+    p.y[j] = y[j];
+    p.e[j] = e[j];
+    p.a[j] = a[j];
   }
 }
 
