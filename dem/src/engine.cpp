@@ -430,9 +430,19 @@ void Engine::compute_forces() {
   PairLoad* loads = pair_loads_.data();
   PairForce* chain = pair_forces_.data();
   const ContactModel& model = *pair_model_;
+  // The loop's cost is mostly the first touch of each pair's history and law cache (≈ 400 B,
+  // streamed once per step; bench/RESULTS.md 2026-12-17): ask for a pair's lines a few pairs
+  // ahead. 6 ahead: 1–8 % less time per step than none (12 ahead: about the same), same bits.
+  constexpr std::ptrdiff_t prefetch_distance = 6;
   auto run_block = [&](std::ptrdiff_t b) {
     ContactEnergy sum{};
     for (std::ptrdiff_t q = b * pair_block, end = block_end(b); q < end; ++q) {
+      if (q + prefetch_distance < n_pairs) {  // the per-pair state of a pair a few ahead
+        const char* h_ahead = reinterpret_cast<const char*>(history + q + prefetch_distance);
+        const char* k_ahead = reinterpret_cast<const char*>(law_cache + q + prefetch_distance);
+        for (std::size_t o = 0; o < sizeof(ContactHistory); o += 64) __builtin_prefetch(h_ahead + o);
+        for (std::size_t o = 0; o < sizeof(LawCache); o += 64) __builtin_prefetch(k_ahead + o);
+      }
       try {
         const std::uint32_t i = pair[q].i, j = pair[q].j;
         const Vec3 d = box_.separation(pos[i], pos[j]);
