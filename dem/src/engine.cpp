@@ -339,15 +339,21 @@ std::size_t Engine::contact_count() const {
 }
 
 void Engine::rebuild_neighbors() {
-  const std::vector<PairIndex> old_pairs = neighbors_.pairs();
-  std::vector<ContactHistory> old_history;
-  old_history.swap(pair_history_);
-  std::vector<LawCache> old_cache;
-  old_cache.swap(pair_law_cache_);
+  // The previous list's pairs, histories and law caches move to the spare buffers, which
+  // keep their capacity from build to build: a rebuild then writes into memory the process
+  // already has (fresh allocations page-faulted ≈ 2 % of a step on this VM, bench/RESULTS.md).
+  rebuild_spare_.pairs = neighbors_.pairs();
+  rebuild_spare_.history.swap(pair_history_);
+  rebuild_spare_.law_cache.swap(pair_law_cache_);
+  const std::vector<PairIndex>& old_pairs = rebuild_spare_.pairs;
+  const std::vector<ContactHistory>& old_history = rebuild_spare_.history;
+  const std::vector<LawCache>& old_cache = rebuild_spare_.law_cache;
   neighbors_.build(p_, box_);
   const auto& pairs = neighbors_.pairs();
   // carry histories (and the law caches) over by pair key (both lists sorted); new pairs
   // start empty. One pass, each slot written once.
+  pair_history_.clear();
+  pair_law_cache_.clear();
   pair_history_.reserve(pairs.size());
   pair_law_cache_.reserve(pairs.size());
   std::size_t a = 0;

@@ -162,6 +162,12 @@ class Engine {
   NeighborList neighbors_;
   std::vector<ContactHistory> pair_history_;  // aligned with neighbors_.pairs()
   std::vector<LawCache> pair_law_cache_;  // aligned with pairs: R*-constants and lookup hints, filled on first use
+  struct RebuildSpare {  // the previous list's state during a rebuild; capacity kept between rebuilds
+    std::vector<PairIndex> pairs;
+    std::vector<ContactHistory> history;
+    std::vector<LawCache> law_cache;
+  };
+  RebuildSpare rebuild_spare_;
   struct PairLoad {  // what a pair applies to its two particles this step
     Vec3 force_on_i_nN = Vec3::Zero(), torque_on_i_aJ = Vec3::Zero(), torque_on_j_aJ = Vec3::Zero();
   };
