@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # On-demand benchmarks (not part of the test suite). Builds Release into build-bench and prints tables.
-#   bench/run.sh dem      our DEM (analytic JKR and the FE table) vs LAMMPS pair granular on the default
+#   bench/run.sh dem      our DEM (analytic JKR, a JKR table, the FE table) vs LAMMPS pair granular on the default
 #                         4000-particle packing, 1 and 2 threads / MPI ranks, alternating runs (3 rounds)
 #   bench/run.sh scaling  cost per particle-step at 4k, 16k, 32k, 64k, 256k particles (tiled packing), 1 and 2 threads
 #   bench/run.sh lookup   ns per contact-table interpolation
