@@ -167,7 +167,7 @@ Engine::Engine(Particles particles, Box box, std::shared_ptr<const ContactModel>
   if (settings_.cundall_damping < 0.0 || settings_.cundall_damping >= 1.0)
     throw Error("engine: Cundall damping must be in [0, 1)");
   neighbors_ = NeighborList(max_pair_range(p_, *pair_model_), settings_.skin_nm);
-  wall_loads_.resize(n_walls * p_.size());
+  wall_loads_.resize(p_.size());
   rebuild_neighbors();
 }
 
@@ -478,7 +478,7 @@ void Engine::compute_forces() {
   pair_error.rethrow();
   lap(phase, timings_.pair_kernel_s);
 
-  // 2. walls, one slot per particle and present wall, in blocks of particles that sum their
+  // 2. walls, into one slot per particle (the present walls' sum), in blocks of particles that sum their
   //    energies, reactions and events in particle order (deterministic, as for the pairs)
   auto plane_contact = [&](PlaneWall& w, std::ptrdiff_t k) -> std::optional<ContactResult> {
     ContactHistory& h = w.history[k];
@@ -523,15 +523,16 @@ void Engine::compute_forces() {
     WallForces reaction{};
     auto& events = wall_block_events[static_cast<std::size_t>(b)];
     for (std::ptrdiff_t k = b * block, end = std::min(n, (b + 1) * block); k < end; ++k) try {
-      WallLoad* slot = &wall_loads_[n_walls * k];
+      WallLoad& load = wall_loads_[k];  // the walls' sum, in the order substrate, top wall, indenter
       auto account = [&](int w, const ContactResult& r) {
-        slot[w] = WallLoad{r.force_on_i_nN, r.torque_on_i_aJ};
+        load.force_on_i_nN += r.force_on_i_nN;
+        load.torque_on_i_aJ += r.torque_on_i_aJ;
         energy += r;
         if (w == 2) reaction.indenter -= r.force_on_i_nN;
         else (w == 0 ? reaction.substrate : reaction.top) -= r.force_on_i_nN.z();
         if (r.has_event()) append_events(r, p_.id[k], -1 - w, events);
       };
-      for (int w = 0; w < n_walls; ++w) slot[w] = WallLoad{};
+      load = WallLoad{};
       if (substrate_)
         if (const auto r = plane_contact(*substrate_, k)) account(0, *r);
       if (top_wall_)
@@ -563,10 +564,8 @@ void Engine::compute_forces() {
       f += pair_loads_[*q].force_on_i_nN;
       t += pair_loads_[*q].torque_on_i_aJ;
     }
-    for (int w = 0; w < n_walls; ++w) {
-      f += wall_loads_[n_walls * k + w].force_on_i_nN;
-      t += wall_loads_[n_walls * k + w].torque_on_i_aJ;
-    }
+    f += wall_loads_[k].force_on_i_nN;
+    t += wall_loads_[k].torque_on_i_aJ;
     f += p_.mass_fg[k] * settings_.body_acceleration;
     const Vec3& v = p_.velocity[k];
     const Vec3& w = p_.angular_velocity[k];

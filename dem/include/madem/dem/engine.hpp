@@ -178,8 +178,10 @@ class Engine {
   std::vector<PairForce> pair_forces_;
   std::optional<PlaneWall> substrate_, top_wall_;
   std::optional<SphericalIndenter> indenter_;
-  static constexpr int n_walls = 3;           // substrate, top wall, indenter
-  std::vector<WallLoad> wall_loads_;          // per particle, n_walls slots
+  // per particle: what the walls (substrate, top wall, indenter, added in that order) apply
+  // this step — one slot, not one per wall (the per-particle sum read 3 × 48 B per step; only
+  // a particle touching two walls at once sees different rounding from that)
+  std::vector<WallLoad> wall_loads_;
   std::vector<double> particle_damping_;      // per particle global-damping work this step
   EnergyBudget energy_;
   std::vector<BondEventRecord> events_;
