@@ -15,10 +15,10 @@ void require_valid(const AdhesivePair& p) {
     throw std::invalid_argument("JKR: need R* > 0, E* > 0, w >= 0");
 }
 
-// Cube root for the resolvent below: an exponent-third first guess (bits / 3 + the bias
-// constant of Kahan's cbrt; ≈ 3 % error) and two Halley steps y ← y(y³ + 2v)/(2y³ + v), cubic
-// convergence: relative error ≈ 1e-15, which the Newton step on the quartic then polishes
-// anyway. glibc's cbrt (frexp, scalbn and a division chain) was 15 % of a JKR-mode DEM step.
+// Cube root for the resolvent below: an exponent-third first guess (bits / 3 + a bias, the
+// 64-bit form of fdlibm's B1 = 0x2A9F7893 after Kahan; ≈ 3 % error) and two Halley steps
+// y ← y(y³ + 2v)/(2y³ + v), cubic convergence: relative error ≤ 7e-15, which the Newton
+// step on the quartic then polishes anyway. glibc's cbrt (frexp, scalbn and a division chain) was 15 % of a JKR-mode DEM step.
 // Zero, subnormal, infinite and NaN arguments go to std::cbrt.
 double cube_root(double v) {
   const double m = std::fabs(v);
