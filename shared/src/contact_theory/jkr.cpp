@@ -18,8 +18,9 @@ void require_valid(const AdhesivePair& p) {
 // Cube root for the resolvent below: an exponent-third first guess (bits / 3 + a bias, the
 // 64-bit form of fdlibm's B1 = 0x2A9F7893 after Kahan; ≈ 3 % error) and two Halley steps
 // y ← y(y³ + 2v)/(2y³ + v), cubic convergence: relative error ≤ 7e-15, which the Newton
-// step on the quartic then polishes anyway. glibc's cbrt (frexp, scalbn and a division chain) was 15 % of a JKR-mode DEM step.
-// Zero, subnormal, infinite and NaN arguments go to std::cbrt.
+// step on the quartic then polishes anyway. glibc's cbrt (frexp, scalbn and a division
+// chain) was 15 % of a JKR-mode DEM step. Zero, subnormal, infinite and NaN arguments go to
+// std::cbrt.
 double cube_root(double v) {
   const double m = std::fabs(v);
   if (!(m >= 1e-300 && m <= 1e300)) return std::cbrt(v);
