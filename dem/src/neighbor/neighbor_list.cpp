@@ -125,7 +125,8 @@ bool NeighborList::needs_rebuild(const Particles& p, const Box& box) const {
   if (position_at_build_.size() != p.size()) return true;
   const double limit = 0.25 * skin_ * skin_;  // (skin/2)²
   bool moved = false;
-#pragma omp parallel for schedule(static) reduction(|| : moved) if (p.size() > 32768)
+  // (in parallel from 1024 particles: serial, it was 3 % of a 2-thread step at 4000 particles)
+#pragma omp parallel for schedule(static) reduction(|| : moved) if (p.size() > 1024)
   for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(p.size()); ++k)
     moved = moved || box.separation(p.position_nm[k], position_at_build_[k]).squaredNorm() > limit;
   return moved;
