@@ -12,10 +12,8 @@
 #include <unordered_map>
 #include <utility>
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
+#include "madem/dem/parallel.hpp"
 #include "madem/error.hpp"
 
 namespace madem::dem {
@@ -39,15 +37,6 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 // step — on a 2-core VM, 2 threads went from 0.8× one thread to 1.3–1.9× (bench/RESULTS.md).
 constexpr std::ptrdiff_t heavy_parallel_min = 256;
 constexpr std::ptrdiff_t light_parallel_min = 1024;
-
-// This thread's number and the team size (0 and 1 outside a parallel region or without OpenMP).
-std::pair<int, int> thread_and_team() {
-#ifdef _OPENMP
-  return {omp_get_thread_num(), omp_get_num_threads()};
-#else
-  return {0, 1};
-#endif
-}
 
 // Runs f(b) for every b in [0, n_blocks): each thread first its contiguous share (so a
 // thread's pairs and particles stay in its cache from step to step), then the blocks the
@@ -351,20 +340,27 @@ void Engine::rebuild_neighbors() {
   neighbors_.build(p_, box_);
   const auto& pairs = neighbors_.pairs();
   // carry histories (and the law caches) over by pair key (both lists sorted); new pairs
-  // start empty. One pass, each slot written once.
-  pair_history_.clear();
-  pair_law_cache_.clear();
-  pair_history_.reserve(pairs.size());
-  pair_law_cache_.reserve(pairs.size());
-  std::size_t a = 0;
-  for (const PairIndex& key : pairs) {
-    while (a < old_pairs.size() && old_pairs[a] < key) ++a;
-    if (a < old_pairs.size() && old_pairs[a] == key) {
-      pair_history_.push_back(old_history[a]);
-      pair_law_cache_.push_back(old_cache[a]);
-    } else {
-      pair_history_.emplace_back();
-      pair_law_cache_.emplace_back();
+  // start empty. Each slot is assigned once (the buffers hold the state of two builds ago,
+  // overwritten in place), over contiguous ranges of the new list in parallel.
+  const std::size_t n_new = pairs.size();
+  pair_history_.resize(n_new);
+  pair_law_cache_.resize(n_new);
+#pragma omp parallel if (n_new > static_cast<std::size_t>(light_parallel_min))
+  {
+    const auto [t, n_threads] = thread_and_team();
+    const std::size_t b_begin = n_new * static_cast<std::size_t>(t) / static_cast<std::size_t>(n_threads);
+    const std::size_t b_end = n_new * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(n_threads);
+    std::size_t a = b_begin < n_new
+                        ? static_cast<std::size_t>(std::lower_bound(old_pairs.begin(), old_pairs.end(), pairs[b_begin]) -
+                                                   old_pairs.begin())
+                        : old_pairs.size();
+    for (std::size_t b = b_begin; b < b_end; ++b) {
+      const PairIndex& key = pairs[b];
+      while (a < old_pairs.size() && old_pairs[a] < key) ++a;
+      const bool kept = a < old_pairs.size() && old_pairs[a] == key;
+      pair_history_[b] = kept ? old_history[a] : ContactHistory{};
+      if (kept) pair_law_cache_[b] = old_cache[a];
+      else pair_law_cache_[b] = LawCache{};
     }
   }
   // a pair dropped from the list is out of range: its stored friction energy is released

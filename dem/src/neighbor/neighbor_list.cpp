@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "madem/dem/parallel.hpp"
+
 namespace madem::dem {
 
 void NeighborList::build(const Particles& p, const Box& box) {
@@ -61,26 +63,40 @@ void NeighborList::build(const Particles& p, const Box& box) {
         out.push_back(k);
       }
     };
-    std::vector<int> ax, ay, az;
-    for (std::size_t i = 0; i < n; ++i) {
-      int cx, cy, cz;
-      cell_of(p.position_nm[i], cx, cy, cz);
-      neighbours_1d(cx, nx, true, ax);
-      neighbours_1d(cy, ny, true, ay);
-      neighbours_1d(cz, nz, false, az);
-      for (int kz : az)
-        for (int ky : ay)
-          for (int kx : ax) {
-            const std::size_t c = static_cast<std::size_t>((kz * ny + ky) * nx + kx);
-            for (std::uint32_t m = cell_start[c]; m < cell_start[c + 1]; ++m) {
-              const std::uint32_t j = cell_members[m];
-              if (j <= i) continue;
-              const double reach = p.radius_nm[i] + p.radius_nm[j] + range_ + skin_;
-              if (box.separation(p.position_nm[i], p.position_nm[j]).squaredNorm() < reach * reach)
-                pairs_.push_back({static_cast<std::uint32_t>(i), j});
+    // the search runs over contiguous ranges of i, one per thread, each into its own list;
+    // the lists are joined in range order and sorted, so the result does not depend on the
+    // number of threads
+    std::vector<std::vector<PairIndex>> found;
+#pragma omp parallel if (n > 1024)
+    {
+      const auto [t, n_threads] = thread_and_team();
+#pragma omp single
+      found.resize(static_cast<std::size_t>(n_threads));
+      std::vector<PairIndex>& out = found[static_cast<std::size_t>(t)];
+      std::vector<int> ax, ay, az;
+      const std::size_t i_begin = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(n_threads);
+      const std::size_t i_end = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(n_threads);
+      for (std::size_t i = i_begin; i < i_end; ++i) {
+        int cx, cy, cz;
+        cell_of(p.position_nm[i], cx, cy, cz);
+        neighbours_1d(cx, nx, true, ax);
+        neighbours_1d(cy, ny, true, ay);
+        neighbours_1d(cz, nz, false, az);
+        for (int kz : az)
+          for (int ky : ay)
+            for (int kx : ax) {
+              const std::size_t c = static_cast<std::size_t>((kz * ny + ky) * nx + kx);
+              for (std::uint32_t m = cell_start[c]; m < cell_start[c + 1]; ++m) {
+                const std::uint32_t j = cell_members[m];
+                if (j <= i) continue;
+                const double reach = p.radius_nm[i] + p.radius_nm[j] + range_ + skin_;
+                if (box.separation(p.position_nm[i], p.position_nm[j]).squaredNorm() < reach * reach)
+                  out.push_back({static_cast<std::uint32_t>(i), j});
+              }
             }
-          }
+      }
     }
+    for (const auto& list : found) pairs_.insert(pairs_.end(), list.begin(), list.end());
     std::sort(pairs_.begin(), pairs_.end());
   }
   index_incident_pairs(n);
