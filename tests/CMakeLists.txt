@@ -45,7 +45,7 @@ if(MADEM_HAVE_FE_CONTACT)
 endif()
 
 # DEM engine
-madem_add_gtest(NAME test_neighbor_list SOURCES dem/test_neighbor_list.cpp LIBS madem_dem LABELS "unit;dem")
+madem_add_gtest(NAME test_neighbor_list SOURCES dem/test_neighbor_list.cpp LIBS madem_dem LABELS "unit;dem" THREADS 1 2)
 madem_add_gtest(NAME test_contact_laws SOURCES dem/test_contact_laws.cpp LIBS madem_dem LABELS "unit;dem;physics")
 madem_add_gtest(NAME test_engine SOURCES dem/test_engine.cpp LIBS madem_dem LABELS "unit;dem;physics" THREADS 1 2)
 

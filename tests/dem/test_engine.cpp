@@ -243,14 +243,17 @@ TEST(Engine, RefusesTooLargeTimeStep) {
 TEST(Engine, BitwiseIdenticalAtOneAndTwoThreads) {
   auto run = [](int threads) {
     omp_set_num_threads(threads);
-    Particles p = test::random_packing(1000, 250.0, 250.0, 120.0, 77, 0.1);
+    // 1500 particles: above the sizes from which the list build and rebuild criterion run in
+    // parallel (1024), so that their threaded paths are compared too
+    Particles p = test::random_packing(1500, 300.0, 300.0, 120.0, 77, 0.1);
     for (int k = 0; k < static_cast<int>(p.size()); ++k) p.velocity[k] = Vec3(std::sin(1.7 * k), std::cos(0.9 * k), -1.0);
     const auto m = model("tabulated", 0.3, 0.05);
     EngineSettings s = settings(5e-4);
     s.body_acceleration = Vec3(0, 0, -5.0);
-    Engine e(p, Box{250.0, 250.0}, m, s);
+    Engine e(p, Box{300.0, 300.0}, m, s);
     e.set_substrate(0.0, m);
     e.run(600);
+    EXPECT_GT(e.neighbors().n_builds(), 2u);  // rebuilds (and their carry-over) happened
     return std::make_pair(e.particles(), e.energy());
   };
   const int threads_before = omp_get_max_threads();

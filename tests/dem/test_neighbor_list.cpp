@@ -37,6 +37,18 @@ TEST(NeighborList, IdenticalToBruteForce) {
   }
 }
 
+// Above 1024 particles the search runs in parallel (one range of i per thread, joined in
+// order): the same list as the O(N²) reference (this test runs at 1 and 2 threads).
+TEST(NeighborList, IdenticalToBruteForceWhenBuiltInParallel) {
+  Particles p = test::random_packing(3000, 300.0, 300.0, 150.0, 7, -4.0);
+  const Box box{300.0, 300.0};
+  NeighborList list(1.3, 0.7);
+  list.build(p, box);
+  const auto ref = brute_force_pairs(p, box, 1.3, 0.7);
+  EXPECT_GT(ref.size(), 3000u);
+  ASSERT_EQ(list.pairs(), ref);
+}
+
 TEST(NeighborList, SmallPeriodicBoxFewCells) {
   // two cells along x: every neighbour cell visited once, still equal to brute force
   Particles p = test::random_packing(60, 110.0, 200.0, 60.0, 7, -4.0);
