@@ -12,7 +12,6 @@
 #include <unordered_map>
 #include <utility>
 
-
 #include "madem/dem/parallel.hpp"
 #include "madem/error.hpp"
 
