@@ -34,8 +34,8 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 // particles in spatial order (indent protocol) each thread then integrates mostly the
 // particles its pairs read, and keeps its pairs' histories in its own cache from step to
 // step — on a 2-core VM, 2 threads went from 0.8× one thread to 1.3–1.9× (bench/RESULTS.md).
+// (light_parallel_min: dem/parallel.hpp, shared with the neighbour list.)
 constexpr std::ptrdiff_t heavy_parallel_min = 256;
-constexpr std::ptrdiff_t light_parallel_min = 1024;
 
 // Runs f(b) for every b in [0, n_blocks): each thread first its contiguous share (so a
 // thread's pairs and particles stay in its cache from step to step), then the blocks the
@@ -346,9 +346,7 @@ void Engine::rebuild_neighbors() {
   pair_law_cache_.resize(n_new);
 #pragma omp parallel if (n_new > static_cast<std::size_t>(light_parallel_min))
   {
-    const auto [t, n_threads] = thread_and_team();
-    const std::size_t b_begin = n_new * static_cast<std::size_t>(t) / static_cast<std::size_t>(n_threads);
-    const std::size_t b_end = n_new * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(n_threads);
+    const auto [b_begin, b_end] = thread_share(n_new);
     std::size_t a = b_begin < n_new
                         ? static_cast<std::size_t>(std::lower_bound(old_pairs.begin(), old_pairs.end(), pairs[b_begin]) -
                                                    old_pairs.begin())
@@ -356,10 +354,13 @@ void Engine::rebuild_neighbors() {
     for (std::size_t b = b_begin; b < b_end; ++b) {
       const PairIndex& key = pairs[b];
       while (a < old_pairs.size() && old_pairs[a] < key) ++a;
-      const bool kept = a < old_pairs.size() && old_pairs[a] == key;
-      pair_history_[b] = kept ? old_history[a] : ContactHistory{};
-      if (kept) pair_law_cache_[b] = old_cache[a];
-      else pair_law_cache_[b] = LawCache{};
+      if (a < old_pairs.size() && old_pairs[a] == key) {
+        pair_history_[b] = old_history[a];
+        pair_law_cache_[b] = old_cache[a];
+      } else {
+        pair_history_[b] = ContactHistory{};
+        pair_law_cache_[b] = LawCache{};
+      }
     }
   }
   // a pair dropped from the list is out of range: its stored friction energy is released

@@ -67,15 +67,14 @@ void NeighborList::build(const Particles& p, const Box& box) {
     // the lists are joined in range order and sorted, so the result does not depend on the
     // number of threads
     std::vector<std::vector<PairIndex>> found;
-#pragma omp parallel if (n > 1024)
+#pragma omp parallel if (static_cast<std::ptrdiff_t>(n) > light_parallel_min)
     {
       const auto [t, n_threads] = thread_and_team();
 #pragma omp single
       found.resize(static_cast<std::size_t>(n_threads));
       std::vector<PairIndex>& out = found[static_cast<std::size_t>(t)];
       std::vector<int> ax, ay, az;
-      const std::size_t i_begin = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(n_threads);
-      const std::size_t i_end = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(n_threads);
+      const auto [i_begin, i_end] = thread_share(n);
       for (std::size_t i = i_begin; i < i_end; ++i) {
         int cx, cy, cz;
         cell_of(p.position_nm[i], cx, cy, cz);
@@ -141,8 +140,10 @@ bool NeighborList::needs_rebuild(const Particles& p, const Box& box) const {
   if (position_at_build_.size() != p.size()) return true;
   const double limit = 0.25 * skin_ * skin_;  // (skin/2)²
   bool moved = false;
-  // (in parallel from 1024 particles: serial, it was 3 % of a 2-thread step at 4000 particles)
-#pragma omp parallel for schedule(static) reduction(|| : moved) if (p.size() > 1024)
+  // (in parallel from light_parallel_min particles: serial, it was 3 % of a 2-thread step at
+  // 4000 particles)
+#pragma omp parallel for schedule(static) reduction(|| : moved) \
+    if (static_cast<std::ptrdiff_t>(p.size()) > light_parallel_min)
   for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(p.size()); ++k)
     moved = moved || box.separation(p.position_nm[k], position_at_build_[k]).squaredNorm() > limit;
   return moved;

@@ -1,5 +1,6 @@
 #pragma once
 // OpenMP helpers shared by the engine and the neighbour list.
+#include <cstddef>
 #include <utility>
 
 #ifdef _OPENMP
@@ -15,6 +16,17 @@ inline std::pair<int, int> thread_and_team() {
 #else
   return {0, 1};
 #endif
+}
+
+/// Loops over fewer items than this run on the calling thread: forking a team costs
+/// microseconds, more than a thousand light iterations (kicks, list searches; engine.cpp).
+inline constexpr std::ptrdiff_t light_parallel_min = 1024;
+
+/// This thread's contiguous share [begin, end) of [0, n): the team splits it in thread order.
+inline std::pair<std::size_t, std::size_t> thread_share(std::size_t n) {
+  const auto [t, n_threads] = thread_and_team();
+  const auto part = [&](int k) { return n * static_cast<std::size_t>(k) / static_cast<std::size_t>(n_threads); };
+  return {part(t), part(t + 1)};
 }
 
 }  // namespace madem::dem
