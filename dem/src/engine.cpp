@@ -105,7 +105,9 @@ T block_sum(std::size_t n, F&& f) {
 #pragma omp parallel for schedule(static) if (static_cast<std::ptrdiff_t>(n) > light_parallel_min)
   for (std::ptrdiff_t b = 0; b < static_cast<std::ptrdiff_t>(n_blocks); ++b) {
     const std::size_t lo = static_cast<std::size_t>(b) * block, hi = std::min(n, lo + block);
-    for (std::size_t k = lo; k < hi; ++k) partial[static_cast<std::size_t>(b)] += f(k);
+    T sum{};  // in a local: the blocks' partials share cache lines between the threads
+    for (std::size_t k = lo; k < hi; ++k) sum += f(k);
+    partial[static_cast<std::size_t>(b)] = sum;
   }
   T total{};
   for (const T& t : partial) total += t;
@@ -436,7 +438,9 @@ void Engine::compute_forces() {
   // streamed once per step; bench/RESULTS.md 2026-12-17): ask for a pair's lines a few pairs
   // ahead. 6 ahead: 1–8 % less time per step than none (12 ahead: about the same), same bits.
   constexpr std::ptrdiff_t prefetch_distance = 6;
-  auto run_block = [&](std::ptrdiff_t b) {
+  // (The pointers by value: captured by reference they were reloaded from the caller's frame for every pair.)
+  auto run_block = [&, pair, pos, vel, spin, radius, mass, history, law_cache, loads, chain, dt, range,
+                    n_pairs](std::ptrdiff_t b) {
     ContactEnergy sum{};
     for (std::ptrdiff_t q = b * pair_block, end = block_end(b); q < end; ++q) {
       if (q + prefetch_distance < n_pairs) {  // the per-pair state of a pair a few ahead
@@ -545,48 +549,55 @@ void Engine::compute_forces() {
   lap(phase, timings_.wall_kernel_s);
 
   // 3. each particle sums its pairs in ascending pair order (deterministic), plus walls,
-  //    body force and global damping
+  //    body force and global damping; and is checked for finite results. In chunks handed
+  //    out as the pair blocks are (for_each_block): on the 2-vCPU VM one core took 2–3× as
+  //    long as the other over its static half (bench/RESULTS.md 2026-12-18b).
   const double gamma = settings_.viscous_damping_per_ns, alpha = settings_.cundall_damping;
   particle_damping_.resize(p_.size());
-#pragma omp parallel for schedule(static) if (n > heavy_parallel_min)
-  for (std::ptrdiff_t k = 0; k < n; ++k) {
-    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-    const std::uint32_t* split = neighbors_.incident_split(k);
-    for (const std::uint32_t* q = neighbors_.incident_begin(k); q != split; ++q) {  // k is j
-      f -= pair_loads_[*q].force_on_i_nN;
-      t += pair_loads_[*q].torque_on_j_aJ;
-    }
-    for (const std::uint32_t* q = split; q != neighbors_.incident_end(k); ++q) {  // k is i
-      f += pair_loads_[*q].force_on_i_nN;
-      t += pair_loads_[*q].torque_on_i_aJ;
-    }
-    f += wall_loads_[k].force_on_i_nN;
-    t += wall_loads_[k].torque_on_i_aJ;
-    f += p_.mass_fg[k] * settings_.body_acceleration;
-    const Vec3& v = p_.velocity[k];
-    const Vec3& w = p_.angular_velocity[k];
-    double diss = 0.0;
-    if (gamma > 0.0) {
-      f -= gamma * p_.mass_fg[k] * v;
-      t -= gamma * p_.inertia[k] * w;
-      diss += gamma * (p_.mass_fg[k] * v.squaredNorm() + p_.inertia[k] * w.squaredNorm()) * dt;
-    }
-    if (alpha > 0.0) {
-      for (int c = 0; c < 3; ++c) {
-        const double fd = -alpha * std::fabs(f[c]) * (v[c] > 0.0 ? 1.0 : (v[c] < 0.0 ? -1.0 : 0.0));
-        const double td = -alpha * std::fabs(t[c]) * (w[c] > 0.0 ? 1.0 : (w[c] < 0.0 ? -1.0 : 0.0));
-        diss -= (fd * v[c] + td * w[c]) * dt;
-        f[c] += fd;
-        t[c] += td;
+  std::atomic<bool> non_finite{false};  // set only on failure: no traffic between the threads
+  const std::ptrdiff_t particle_chunk = 128, n_chunks = (n + particle_chunk - 1) / particle_chunk;
+  for_each_block(n_chunks, n > heavy_parallel_min, [&](std::ptrdiff_t chunk) {
+    for (std::ptrdiff_t k = chunk * particle_chunk, end = std::min(n, (chunk + 1) * particle_chunk); k < end; ++k) {
+      Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+      const std::uint32_t* split = neighbors_.incident_split(k);
+      for (const std::uint32_t* q = neighbors_.incident_begin(k); q != split; ++q) {  // k is j
+        f -= pair_loads_[*q].force_on_i_nN;
+        t += pair_loads_[*q].torque_on_j_aJ;
       }
+      for (const std::uint32_t* q = split; q != neighbors_.incident_end(k); ++q) {  // k is i
+        f += pair_loads_[*q].force_on_i_nN;
+        t += pair_loads_[*q].torque_on_i_aJ;
+      }
+      f += wall_loads_[k].force_on_i_nN;
+      t += wall_loads_[k].torque_on_i_aJ;
+      f += p_.mass_fg[k] * settings_.body_acceleration;
+      const Vec3& v = p_.velocity[k];
+      const Vec3& w = p_.angular_velocity[k];
+      double diss = 0.0;
+      if (gamma > 0.0) {
+        f -= gamma * p_.mass_fg[k] * v;
+        t -= gamma * p_.inertia[k] * w;
+        diss += gamma * (p_.mass_fg[k] * v.squaredNorm() + p_.inertia[k] * w.squaredNorm()) * dt;
+      }
+      if (alpha > 0.0) {
+        for (int c = 0; c < 3; ++c) {
+          const double fd = -alpha * std::fabs(f[c]) * (v[c] > 0.0 ? 1.0 : (v[c] < 0.0 ? -1.0 : 0.0));
+          const double td = -alpha * std::fabs(t[c]) * (w[c] > 0.0 ? 1.0 : (w[c] < 0.0 ? -1.0 : 0.0));
+          diss -= (fd * v[c] + td * w[c]) * dt;
+          f[c] += fd;
+          t[c] += td;
+        }
+      }
+      particle_damping_[k] = diss;
+      p_.force_nN[k] = f;
+      p_.torque_aJ[k] = t;
+      if (!f.allFinite() || !t.allFinite()) non_finite.store(true, std::memory_order_relaxed);
     }
-    particle_damping_[k] = diss;
-    p_.force_nN[k] = f;
-    p_.torque_aJ[k] = t;
-  }
+  });
   lap(phase, timings_.force_sum_s);
-  // 4. checks, energies and events, serially in a fixed order
-  for (std::ptrdiff_t k = 0; k < n; ++k)
+  // 4. checks, energies and events, serially in a fixed order (the first non-finite
+  //    particle in index order, whichever thread saw one)
+  for (std::ptrdiff_t k = 0; non_finite.load(std::memory_order_relaxed) && k < n; ++k)
     if (!p_.force_nN[k].allFinite() || !p_.torque_aJ[k].allFinite()) {
       std::ostringstream m;
       m << "non-finite force on particle id " << p_.id[k] << " at step " << step_ << " (t = " << time_ns_
