@@ -1,6 +1,7 @@
 // Engine-level invariants: Hertz collision (restitution, contact time), energy conservation
 // and time reversibility without dissipation, momentum conservation, periodic images, the
-// energy budget with dissipation, the time-step guard, and thread-count independence.
+// energy budget with dissipation, the time-step guard, the non-finite-force stop, and
+// thread-count independence.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -238,6 +239,29 @@ TEST(Engine, RefusesTooLargeTimeStep) {
   } catch (const Error& err) {
     EXPECT_NE(std::string(err.what()).find("exceeds a tenth of the shortest contact time scale"), std::string::npos);
   }
+}
+
+// Two particles at the same centre have no contact normal (0/0): the step must stop with the
+// first such particle (lowest index), at any thread count — with more particles than the
+// threaded force sums (where the check runs) start from.
+TEST(Engine, NonFiniteForceStopsTheStepNamingTheFirstParticle) {
+  const int threads_before = omp_get_max_threads();
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    Particles p = test::random_packing(1500, 300.0, 300.0, 120.0, 77, 0.1);
+    ASSERT_GT(p.size(), 600u);
+    const std::size_t k = p.size() - 100;  // gets the next particle's centre
+    p.position_nm[k] = p.position_nm[k + 1];
+    Engine e(p, Box{300.0, 300.0}, model("hertz", 0.0, 0.0, "none", "none"), settings(5e-4));
+    try {
+      e.step();
+      ADD_FAILURE() << "no error at " << threads << " threads";
+    } catch (const Error& err) {
+      const std::string expected = "non-finite force on particle id " + std::to_string(p.id[k]) + " at step 0";
+      EXPECT_NE(std::string(err.what()).find(expected), std::string::npos) << err.what();
+    }
+  }
+  omp_set_num_threads(threads_before);
 }
 
 TEST(Engine, BitwiseIdenticalAtOneAndTwoThreads) {
