@@ -199,7 +199,7 @@ for c in ("jkr", "jkr_table", "tabulated"):
             ("integration, rebuild criterion, rest of the step", step - forces - neighbour)]
     cols.append([(name, v / steps / n) for name, v in rows])
 for row in zip(*cols):
-    print(f"| {row[0][0] } | " + " | ".join(f"{v:.0f}" for _, v in row) + " |")
+    print(f"| {row[0][0]} | " + " | ".join(f"{v:.0f}" for _, v in row) + " |")
 PY
     ;;
   fe)

@@ -30,7 +30,8 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 // more than a few hundred contact evaluations or a thousand kicks. The results do not
 // depend on it (every loop writes its own slots; sums go through block_sum). Every loop
 // over particles or pairs is split into contiguous ranges per thread (static; the pair loop
-// also lets a thread take over the other's unreached blocks, for_each_block): with the
+// and the force sums also let a thread take over the other's unreached blocks,
+// for_each_block): with the
 // particles in spatial order (indent protocol) each thread then integrates mostly the
 // particles its pairs read, and keeps its pairs' histories in its own cache from step to
 // step — on a 2-core VM, 2 threads went from 0.8× one thread to 1.3–1.9× (bench/RESULTS.md).
@@ -52,7 +53,7 @@ void for_each_block(std::ptrdiff_t n_blocks, bool parallel, F&& f) {
 #pragma omp parallel if (parallel)
   {
     const auto [t, n_threads] = thread_and_team();
-    auto first_block = [&](int k) { return n_blocks * k / n_threads; };
+    auto first_block = [&](int k) { return share_start(n_blocks, k, n_threads); };
     for (std::ptrdiff_t b = first_block(t), end = first_block(t + 1); b < end && claim(b); ++b) f(b);
     for (int k = 1; k < n_threads; ++k) {
       const int u = (t + k) % n_threads;
@@ -597,13 +598,14 @@ void Engine::compute_forces() {
   lap(phase, timings_.force_sum_s);
   // 4. checks, energies and events, serially in a fixed order (the first non-finite
   //    particle in index order, whichever thread saw one)
-  for (std::ptrdiff_t k = 0; non_finite.load(std::memory_order_relaxed) && k < n; ++k)
-    if (!p_.force_nN[k].allFinite() || !p_.torque_aJ[k].allFinite()) {
-      std::ostringstream m;
-      m << "non-finite force on particle id " << p_.id[k] << " at step " << step_ << " (t = " << time_ns_
-        << " ns): the time step is probably too large or particles overlap far beyond the contact table";
-      throw Error(m.str());
-    }
+  if (non_finite.load(std::memory_order_relaxed))
+    for (std::ptrdiff_t k = 0; k < n; ++k)
+      if (!p_.force_nN[k].allFinite() || !p_.torque_aJ[k].allFinite()) {
+        std::ostringstream m;
+        m << "non-finite force on particle id " << p_.id[k] << " at step " << step_ << " (t = " << time_ns_
+          << " ns): the time step is probably too large or particles overlap far beyond the contact table";
+        throw Error(m.str());
+      }
   energy_.normal_stored = energy_.sliding_stored = energy_.rolling_stored = energy_.twisting_stored = 0.0;
   ContactEnergy pair_energy{}, wall_energy{};
   for (const ContactEnergy& e : block_energy) pair_energy += e;

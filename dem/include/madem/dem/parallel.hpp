@@ -22,11 +22,17 @@ inline std::pair<int, int> thread_and_team() {
 /// microseconds, more than a thousand light iterations (kicks, list searches; engine.cpp).
 inline constexpr std::ptrdiff_t light_parallel_min = 1024;
 
-/// This thread's contiguous share [begin, end) of [0, n): the team splits it in thread order.
+/// Where thread k's contiguous share of [0, n) starts when n_threads split it in thread order
+/// (thread k holds [share_start(n, k, …), share_start(n, k + 1, …))).
+template <class Index>
+Index share_start(Index n, int k, int n_threads) {
+  return n * static_cast<Index>(k) / static_cast<Index>(n_threads);
+}
+
+/// This thread's contiguous share [begin, end) of [0, n).
 inline std::pair<std::size_t, std::size_t> thread_share(std::size_t n) {
   const auto [t, n_threads] = thread_and_team();
-  const auto part = [&](int k) { return n * static_cast<std::size_t>(k) / static_cast<std::size_t>(n_threads); };
-  return {part(t), part(t + 1)};
+  return {share_start(n, t, n_threads), share_start(n, t + 1, n_threads)};
 }
 
 }  // namespace madem::dem
