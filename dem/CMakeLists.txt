@@ -8,6 +8,7 @@ add_library(madem_dem STATIC
   src/contact/contact_model.cpp
   src/engine.cpp
   src/config/run_config.cpp
+  src/config/protocol_settings.cpp
   src/io/packing_io.cpp
   src/io/sha256.cpp
   src/io/array_io.cpp
@@ -17,6 +18,7 @@ add_library(madem_dem STATIC
   src/protocols/prepare.cpp
   src/protocols/indent.cpp
   src/protocols/indent_spot.cpp
+  src/protocols/targeting.cpp
   src/protocols/export.cpp
   src/analysis/atomic_strain.cpp)
 add_library(madem::dem ALIAS madem_dem)

@@ -76,8 +76,8 @@ add_test(NAME cli.madem_dem.bad_packing
 set_tests_properties(cli.madem_dem.bad_packing PROPERTIES LABELS "unit;cli;dem")
 
 # bad input of the indent and export protocols (command:fixture:expected message)
-foreach(case "indent:bad_indent_particle:bad_indent_particle.yaml:14: particle_id 99999 is not in the packing"
-              "indent:bad_indent_locations:bad_indent_locations.yaml:14: indent.particle_id cannot be combined with indent.locations"
+foreach(case "indent:bad_indent_particle:bad_indent_particle.yaml:14:16: particle_id 99999 is not in the packing"
+              "indent:bad_indent_locations:bad_indent_locations.yaml:14:16: indent.particle_id cannot be combined with indent.locations"
               "indent:bad_indent_snapshot_key:bad_indent_snapshot_key.yaml:14:15: error: unknown key 'at_depth_nm' in section 'indent.snapshots'"
               "export:bad_export_nothing:bad_export_nothing.yaml: export: give lammps_data and/or xyz")
   string(REPLACE ":" ";" parts "${case}")

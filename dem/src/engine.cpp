@@ -435,13 +435,14 @@ void Engine::compute_forces() {
   PairLoad* loads = pair_loads_.data();
   PairForce* chain = pair_forces_.data();
   const ContactModel& model = *pair_model_;
+  const bool full_radius_slip = model.spec().full_radius_slip;
   // The loop's cost is mostly the first touch of each pair's history and law cache (≈ 400 B,
   // streamed once per step; bench/RESULTS.md 2026-12-17): ask for a pair's lines a few pairs
   // ahead. 6 ahead: 1–8 % less time per step than none (12 ahead: about the same), same bits.
   constexpr std::ptrdiff_t prefetch_distance = 6;
   // (The pointers by value: captured by reference they were reloaded from the caller's frame for every pair.)
-  auto run_block = [&, pair, pos, vel, spin, radius, mass, history, law_cache, loads, chain, dt, range,
-                    n_pairs](std::ptrdiff_t b) {
+  auto run_block = [&, pair, pos, vel, spin, radius, mass, history, law_cache, loads, chain, dt, range, n_pairs,
+                    full_radius_slip](std::ptrdiff_t b) {
     ContactEnergy sum{};
     for (std::ptrdiff_t q = b * pair_block, end = block_end(b); q < end; ++q) {
       if (q + prefetch_distance < n_pairs) {  // the per-pair state of a pair a few ahead
@@ -461,7 +462,7 @@ void Engine::compute_forces() {
           continue;
         }
         ContactGeometry g = contact_normal_geometry(d, radius[i], radius[j], law_cache[q].radius_nm);
-        const ContactBodies bodies{vel[i], vel[j], spin[i], spin[j], radius[i], radius[j], mass[i], mass[j]};
+        const ContactBodies bodies{vel[i], vel[j], spin[i], spin[j], radius[i], radius[j], mass[i], mass[j], full_radius_slip};
         const ContactResult r = model.evaluate(g, bodies, law_cache[q], h, dt);
         loads[q] = PairLoad{r.force_on_i_nN, r.torque_on_i_aJ, r.torque_on_j_aJ};
         chain[q] = PairForce{r.normal_force_nN, r.sliding_force_nN, r.in_contact};
@@ -489,7 +490,8 @@ void Engine::compute_forces() {
     const Vec3 d(0.0, 0.0, w.facing_up ? dz : -dz);
     ContactGeometry g = contact_normal_geometry(d, R, inf);
     const Vec3 wall_velocity(0.0, 0.0, w.velocity_z), no_spin = Vec3::Zero();
-    const ContactBodies bodies{p_.velocity[k], wall_velocity, p_.angular_velocity[k], no_spin, R, inf, p_.mass_fg[k], inf};
+    const ContactBodies bodies{p_.velocity[k], wall_velocity, p_.angular_velocity[k], no_spin, R, inf, p_.mass_fg[k], inf,
+                               w.model->spec().full_radius_slip};
     return w.model->evaluate(g, bodies, w.law_cache[k], h, dt);
   };
   auto indenter_contact = [&](std::ptrdiff_t k) -> std::optional<ContactResult> {
@@ -500,8 +502,8 @@ void Engine::compute_forces() {
     if (!(gap < indenter_->range_nm[k] || h.has_state())) return std::nullopt;
     ContactGeometry g = contact_normal_geometry(d, R, indenter_->radius_nm);
     const Vec3 no_spin = Vec3::Zero();
-    const ContactBodies bodies{p_.velocity[k], indenter_->velocity, p_.angular_velocity[k], no_spin,
-                               R,              indenter_->radius_nm, p_.mass_fg[k],        inf};
+    const ContactBodies bodies{p_.velocity[k], indenter_->velocity,  p_.angular_velocity[k], no_spin, R,
+                               indenter_->radius_nm, p_.mass_fg[k], inf, indenter_->model->spec().full_radius_slip};
     return indenter_->model->evaluate(g, bodies, indenter_->law_cache[k], h, dt);
   };
   struct WallForces {

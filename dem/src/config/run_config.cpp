@@ -33,7 +33,11 @@ const Schema& contact_schema() {
        optional_choice("twisting", "marshall", twisting_law_names(), "twisting law"),
        optional_real("twisting_friction", -1.0, -1.0, 10.0, "μt in nm (-1: (2/3) a μs)"),
        optional_real("normal_damping_per_ns_nm", 0.0, 0.0, 1e6, "η0 of F = −η0 m* a v_n (0: undamped)"),
-       optional_real("tangential_damping_ratio", 0.0, 0.0, 10.0, "η_t/η_n")}};
+       optional_real("tangential_damping_ratio", 0.0, 0.0, 10.0, "η_t/η_n"),
+       optional_choice("slip_lever_arms", "contact_point", {"contact_point", "full_radius"},
+                       "lever arms of the slip velocity v_t − (ℓi ωi + ℓj ωj) × n: contact_point ℓ = R − δ/2, as the "
+                       "torques (work-consistent: the friction energy budget closes), or full_radius ℓ = R, as LAMMPS "
+                       "pair granular (its fix wall/gran uses R − δ/2); the torques use R − δ/2 in both")}};
   return s;
 }
 
@@ -99,6 +103,7 @@ ContactModelSpec contact_spec(Document& doc, const YAML::Node& n, const std::str
   s.friction.tangential_damping_ratio = config::real(n, "tangential_damping_ratio");
   s.friction.shear_modulus_GPa = contact_theory::effective_shear_modulus_GPa(rc.particle_material, other);
   s.normal_damping_coefficient = config::real(n, "normal_damping_per_ns_nm");
+  s.full_radius_slip = config::string(n, "slip_lever_arms") == "full_radius";
   return s;
 }
 
@@ -128,6 +133,13 @@ const config::Schema& run_schema(const std::string& protocol_key) {
             optional_section("integration", integration_schema(), "time integration")}};
   s.keys.push_back(required_section(protocol_key, protocol_schema(protocol_key), protocol_key + " protocol"));
   return cache.emplace(protocol_key, std::move(s)).first->second;
+}
+
+void override_protocol_key(RunConfig& rc, const std::string& protocol_key, const std::string& key, const std::string& value) {
+  rc.root[protocol_key][key] = value;
+  YAML::Emitter e;
+  e << rc.root;
+  rc.resolved_yaml = std::string(e.c_str()) + "\n";
 }
 
 RunConfig load_run_config(const std::string& path, const std::string& protocol_key) {

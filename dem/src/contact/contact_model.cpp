@@ -76,13 +76,15 @@ ContactResult ContactModel::evaluate(ContactGeometry& g, const ContactBodies* bo
 // A bond event is a force discontinuity crossed within one step: book as dissipated the work
 // the elastic normal force did over that step (trapezoidal, as the integrator applies it)
 // minus the change of stored energy, rather than the law's nominal Π_before − Π_after, which
-// differs from it by ~ΔF·Δδ/2. Smooth steps book nothing.
+// differs from it by ~ΔF·Δδ/2. Smooth steps book nothing. A contact's first evaluation crosses
+// nothing: a pair that already overlaps then (a packing read without contact histories) is put
+// on its branch, and its Π belongs to the initial content of the budget, not to a jump.
 void ContactModel::book_normal_work(const NormalResponse& n, double approach_nm, ContactHistory& h, ContactResult& r) {
   if (n.event != BondEvent::none && h.has_previous) {
     const double work = 0.5 * (h.previous_normal_force_nN + n.force_nN) * (approach_nm - h.previous_approach_nm);
     r.dissipated_hysteresis = work - (n.stored_energy_aJ - h.previous_normal_energy_aJ);
   } else {
-    r.dissipated_hysteresis = n.hysteresis_loss_aJ;
+    r.dissipated_hysteresis = 0.0;  // a smooth step, or the first evaluation
   }
   h.has_previous = true;
   h.previous_approach_nm = approach_nm;

@@ -60,7 +60,10 @@ class MindlinSliding final : public SlidingLaw {
 // Rolling spring on the rolling displacement ξ_r (ξ_r += v_roll dt on the tangent plane,
 // v_roll = R*(ωi − ωj) × n, Wang et al. 2015 eq. 31), force F_r = −k ξ_r capped at f_crit
 // (ξ_r reset to the capped force), torque on i τ = R* n × F_r, on j −τ. Stored ½k|ξ_r|².
-void rolling_spring(const TangentialInput& in, double k, double f_crit, double damping, ContactHistory& h,
+// The work over a step is the trapezoid of the forces the integrator applied, the previous one
+// −k_prev ξ_old: a stiffness that follows the contact (Marshall) changes between steps, and the
+// work with the new k for both ends would miss ½(k − k_prev) ξ_old·ds.
+void rolling_spring(const TangentialInput& in, double k, double k_prev, double f_crit, double damping, ContactHistory& h,
                     ContactResult& r) {
   const ContactGeometry& g = in.geometry;
   if (!(k > 0.0)) {
@@ -78,7 +81,7 @@ void rolling_spring(const TangentialInput& in, double k, double f_crit, double d
     f *= f_crit / std::sqrt(f2);
     xi = -f / k;
   }
-  const double work_in = 0.5 * k * (xi_old + xi).dot(ds);  // −½(F_old + F_new)·ds, as for sliding
+  const double work_in = 0.5 * (k_prev * xi_old + k * xi).dot(ds);  // −½(F_old + F_new)·ds, as for sliding
   const double stored = 0.5 * k * xi.squaredNorm();
   r.dissipated_rolling = work_in - (stored - h.stored_rolling);
   h.rolling_displacement = xi;
@@ -97,7 +100,8 @@ void rolling_spring(const TangentialInput& in, double k, double f_crit, double d
 class SDSRolling final : public RollingLaw {
  public:
   void apply(const TangentialInput& in, const FrictionParams& p, ContactHistory& h, ContactResult& r) const override {
-    rolling_spring(in, p.rolling_stiffness_nN_per_nm, p.rolling_friction * in.fn0_nN, p.rolling_damping, h, r);
+    const double k = p.rolling_stiffness_nN_per_nm;
+    rolling_spring(in, k, k, p.rolling_friction * in.fn0_nN, p.rolling_damping, h, r);
   }
   const char* name() const override { return "sds"; }
 };
@@ -115,7 +119,10 @@ class MarshallRolling final : public RollingLaw {
     const double a0 = in.zero_load_contact_radius_nm;
     const double k_R = a0 > 0.0 ? 4.0 * in.pull_off_force_nN * std::pow(in.contact_radius_nm / a0, 1.5) : 0.0;
     const double R = in.geometry.radius_nm;
-    rolling_spring(in, k_R / R, k_R * p.critical_rolling_displacement_nm / R, p.rolling_damping, h, r);
+    // the stiffness of the last step, from what it stored: ½ k_prev |ξ_old|²
+    const double xi2 = h.rolling_displacement.squaredNorm();
+    const double k_prev = xi2 > 0.0 ? 2.0 * h.stored_rolling / xi2 : k_R / R;
+    rolling_spring(in, k_R / R, k_prev, k_R * p.critical_rolling_displacement_nm / R, p.rolling_damping, h, r);
   }
   const char* name() const override { return "marshall"; }
 };

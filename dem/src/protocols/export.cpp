@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "madem/dem/config/protocol_settings.hpp"
 #include "madem/dem/io/packing_io.hpp"
 #include "madem/dem/protocols/protocols.hpp"
 #include "madem/error.hpp"
@@ -16,19 +17,23 @@ namespace fs = std::filesystem;
 
 }  // namespace
 
+void check_export_inputs(const RunConfig& rc) {
+  const ExportSettings s = read_export_settings(rc);
+  (void)read_packing(s.packing, rc.particle_density);
+}
+
 int run_export(const RunConfig& rc, const ProtocolOptions&) {
-  const YAML::Node& c = rc.root["export"];
-  auto resolve = [&](const std::string& f) { return fs::path(resolve_config_path(rc.file, f)); };
-  const PackingFile pf = read_packing(resolve(config::string(c, "packing")).string(), rc.particle_density);
+  const ExportSettings c = read_export_settings(rc);
+  const PackingFile pf = read_packing(c.packing, rc.particle_density);
   const Particles& p = pf.particles;
   double z_lo = pf.substrate_height_nm, z_hi = pf.substrate_height_nm;
   for (std::size_t k = 0; k < p.size(); ++k) z_hi = std::max(z_hi, p.position_nm[k].z() + p.radius_nm[k]);
-  z_hi += config::real(c, "top_margin_nm");
+  z_hi += c.top_margin_nm;
   char line[512];
-  const std::string data_file = config::string(c, "lammps_data");
+  const std::string& data_file = c.lammps_data;
   if (!data_file.empty()) {
     std::string t = "LAMMPS data file from madem-dem export (atom_style sphere, units nano); packing " +
-                    config::string(c, "packing") + "\n\n";
+                    c.packing_as_given + "\n\n";
     std::snprintf(line, sizeof line, "%zu atoms\n1 atom types\n\n0 %.17g xlo xhi\n0 %.17g ylo yhi\n%.17g %.17g zlo zhi\n\nAtoms # sphere\n\n",
                   p.size(), pf.box.length_x_nm, pf.box.length_y_nm, z_lo, z_hi);
     t += line;
@@ -46,10 +51,10 @@ int run_export(const RunConfig& rc, const ProtocolOptions&) {
                     v.x(), v.y(), v.z(), w.x(), w.y(), w.z());
       t += line;
     }
-    write_file_atomically(resolve(data_file), t);
-    std::printf("wrote %s\n", resolve(data_file).string().c_str());
+    write_file_atomically(data_file, t);
+    std::printf("wrote %s\n", data_file.c_str());
   }
-  const std::string xyz_file = config::string(c, "xyz");
+  const std::string& xyz_file = c.xyz;
   if (!xyz_file.empty()) {
     std::snprintf(line, sizeof line,
                   "%zu\nLattice=\"%.17g 0 0 0 %.17g 0 0 0 %.17g\" Origin=\"0 0 %.17g\" pbc=\"T T F\" "
@@ -63,10 +68,9 @@ int run_export(const RunConfig& rc, const ProtocolOptions&) {
                     w.y(), w.z());
       t += line;
     }
-    write_file_atomically(resolve(xyz_file), t);
-    std::printf("wrote %s\n", resolve(xyz_file).string().c_str());
+    write_file_atomically(xyz_file, t);
+    std::printf("wrote %s\n", xyz_file.c_str());
   }
-  if (data_file.empty() && xyz_file.empty()) throw Error(rc.file + ": export: give lammps_data and/or xyz");
   return 0;
 }
 

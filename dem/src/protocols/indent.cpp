@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "indent_spot.hpp"
+#include "madem/dem/protocols/targeting.hpp"
 #include "madem/dem/io/checkpoint_io.hpp"
 #include "madem/dem/io/packing_io.hpp"
 #include "madem/dem/protocols/protocols.hpp"
@@ -24,103 +25,14 @@ namespace madem::dem {
 namespace {
 namespace fs = std::filesystem;
 
-// Surface particle nearest to (x, y): exposed from above (no other particle overlaps the
-// vertical column over its centre), then the smallest lateral distance.
-std::size_t surface_particle_near(const Particles& p, const Box& box, double x, double y) {
-  std::size_t best = p.size();
-  double best_d = std::numeric_limits<double>::infinity();
-  const Vec3 target(x, y, 0.0);
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    Vec3 lateral = box.separation(p.position_nm[k], target);
-    lateral.z() = 0.0;
-    const double d = lateral.norm();
-    if (d > best_d) continue;
-    bool exposed = true;
-    for (std::size_t j = 0; j < p.size() && exposed; ++j) {
-      if (j == k || p.position_nm[j].z() <= p.position_nm[k].z()) continue;
-      Vec3 s = box.separation(p.position_nm[j], p.position_nm[k]);
-      s.z() = 0.0;
-      exposed = s.norm() > p.radius_nm[j];
-    }
-    if (exposed) {
-      best = k;
-      best_d = d;
-    }
-  }
-  if (best == p.size()) throw Error("indent: no surface particle found");
-  return best;
-}
-
-
 using namespace indent_detail;
 
-struct Location {
-  ParticleId particle_id;  // 0: nearest surface particle to (x, y)
-  double x_nm, y_nm;       // -1: box centre
-  std::string where;       // file:line of its definition (messages)
-};
-
-std::string where(const RunConfig& rc, const YAML::Node& n) {
-  const int line = n.Mark().line;
-  return line >= 0 ? rc.file + ":" + std::to_string(line + 1) : rc.file;
-}
-
-std::vector<double> sorted_list(const YAML::Node& n) {
-  std::vector<double> v = n.as<std::vector<double>>();
-  std::sort(v.begin(), v.end());
-  return v;
-}
-
-Settings read_settings(const YAML::Node& c) {
-  Settings s;
-  s.radius_nm = config::real(c, "radius_nm");
-  s.velocity_m_per_s = config::real(c, "velocity_m_per_s");
-  s.start_gap_nm = config::real(c, "start_gap_nm");
-  s.max_load_nN = config::real(c, "max_load_nN");
-  s.max_depth_nm = config::real(c, "max_depth_nm");
-  s.max_withdrawal_nm = config::real(c, "max_withdrawal_nm");
-  s.hold_ns = config::real(c, "hold_ns");
-  s.max_time_ns = config::real(c, "max_time_ns");
-  s.cycles = config::integer(c, "cycles");
-  s.output_every_steps = config::integer(c, "output_every_steps");
-  s.checkpoint_every_steps = config::integer(c, "checkpoint_every_steps");
-  const YAML::Node& sn = c["snapshots"];
-  s.snapshot_times_ns = sorted_list(sn["at_times_ns"]);
-  s.snapshot_depths_nm = sorted_list(sn["at_depths_nm"]);
-  s.snapshot_loads_nN = sorted_list(sn["at_loads_nN"]);
-  s.snapshot_turning_points = config::boolean(sn, "at_turning_points");
-  const std::string format = config::string(sn, "format");
-  s.write_dump = format != "vtk";
-  s.write_vtk = format != "lammps_dump";
-  s.strain_cutoff_nm = config::real(sn, "strain_cutoff_nm");
-  return s;
-}
-
-// The single spot of the section, or its `locations` list (which may not be combined with
-// the single-spot keys).
-std::vector<Location> read_locations(const RunConfig& rc, const YAML::Node& c) {
-  auto loc = [&](const YAML::Node& n) {
-    return Location{static_cast<ParticleId>(config::integer(n, "particle_id")), config::real(n, "x_nm"), config::real(n, "y_nm"),
-                    where(rc, n["particle_id"])};
-  };
-  const YAML::Node& list = c["locations"];
-  if (list.size() == 0) return {loc(c)};
-  for (const char* key : {"particle_id", "x_nm", "y_nm"})
-    if (config::real(c, key) != (std::string(key) == "particle_id" ? 0.0 : -1.0))
-      throw Error(where(rc, c[key]) + ": indent." + key + " cannot be combined with indent.locations (give each spot there)");
-  std::vector<Location> out;
-  for (std::size_t k = 0; k < list.size(); ++k) out.push_back(loc(list[k]));
+// The spots of the section, each resolved into an indenter axis (targeting.hpp).
+std::vector<ResolvedSpot> resolve_spots(const Settings& s, const Particles& p, const Box& box) {
+  if (s.random_locations) return draw_random_spots(p, box, *s.random_locations, s.targeting, s.radius_nm);
+  std::vector<ResolvedSpot> out;
+  for (const LocationSpec& l : s.locations) out.push_back(resolve_spot(p, box, l, s.targeting, s.radius_nm, s.packing));
   return out;
-}
-
-std::size_t find_target(const Particles& p, const Box& box, const Location& l, const std::string& packing) {
-  if (l.particle_id > 0) {
-    for (std::size_t k = 0; k < p.size(); ++k)
-      if (p.id[k] == l.particle_id) return k;
-    throw Error(l.where + ": particle_id " + std::to_string(l.particle_id) + " is not in the packing " + packing);
-  }
-  return surface_particle_near(p, box, l.x_nm >= 0 ? l.x_nm : 0.5 * box.length_x_nm,
-                               l.y_nm >= 0 ? l.y_nm : 0.5 * box.length_y_nm);
 }
 
 // Start position: `start_gap` above the highest particle under the indenter's footprint (the
@@ -144,7 +56,18 @@ struct LocationResult {
   ParticleId particle_id;
   Vec3 indenter_start;
   std::vector<CycleResult> cycles;
+  ParticleId first_touched_id = 0;
+  double requested_x_nm = 0.0, requested_y_nm = 0.0;
+  std::vector<ParticleId> footprint;  // others in the footprint at cycle 1's maximum depth
 };
+
+LocationResult location_result(std::size_t loc, const Particles& p, const Box& box, const ResolvedSpot& s,
+                               const Settings& settings, const Vec3& start, std::vector<CycleResult> cycles) {
+  LocationResult r{static_cast<std::int64_t>(loc), p.id[s.target], start, std::move(cycles), p.id[s.first_touched],
+                   s.requested_x_nm, s.requested_y_nm, {}};
+  if (!r.cycles.empty()) r.footprint = footprint_particles(p, box, s, settings.radius_nm, r.cycles[0].max_depth_nm);
+  return r;
+}
 
 void write_checkpoint(const fs::path& path, const std::string& resolved, const std::string& packing_sha,
                       std::size_t location, const Engine& e, const SpotState& st, const std::vector<LocationResult>& done) {
@@ -215,40 +138,112 @@ void report_time(std::size_t location, double total_s, const EngineTimings& t, d
 
 }  // namespace
 
-void check_protocol_inputs(const RunConfig& rc, const std::string& key) {
-  const YAML::Node& c = rc.root[key];
-  if (key == "indent" || key == "export") {
-    const std::string packing = resolve_config_path(rc.file, config::string(c, "packing"));
-    const PackingFile pf = read_packing(packing, rc.particle_density);
-    if (key == "indent")
-      for (const Location& l : read_locations(rc, c)) (void)find_target(pf.particles, pf.box, l, packing);
-    if (key == "export" && config::string(c, "lammps_data").empty() && config::string(c, "xyz").empty())
-      throw Error(rc.file + ": export: give lammps_data and/or xyz");
-  } else if (key == "prepare") {
-    const fs::path out = resolve_config_path(rc.file, config::string(c, "output"));
-    if (!out.parent_path().empty() && !fs::is_directory(out.parent_path()))
-      throw Error(rc.file + ": prepare.output: directory '" + out.parent_path().string() + "' does not exist");
-  }
+void check_indent_inputs(const RunConfig& rc) {
+  const Settings s = read_indent_settings(rc);
+  const PackingFile pf = read_packing(s.packing, rc.particle_density);
+  (void)resolve_spots(s, pf.particles, pf.box);
 }
 
+namespace {
+// Min, median, max, mean and sample standard deviation of the finite values (NaN: not reached).
+struct Spread {
+  std::size_t n = 0;
+  double min = NAN, median = NAN, max = NAN, mean = NAN, sd = NAN;
+};
+Spread spread_of(std::vector<double> v) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
+  Spread s;
+  s.n = v.size();
+  if (v.empty()) return s;
+  std::sort(v.begin(), v.end());
+  s.min = v.front();
+  s.max = v.back();
+  s.median = v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  s.mean = sum / static_cast<double>(v.size());
+  double q = 0.0;
+  for (double x : v) q += (x - s.mean) * (x - s.mean);
+  s.sd = v.size() > 1 ? std::sqrt(q / static_cast<double>(v.size() - 1)) : 0.0;
+  return s;
+}
+
+// locations.csv (one row per location and cycle) and locations_summary.csv (the spread of each
+// measure over the locations, per cycle).
+void write_location_tables(const fs::path& out_dir, const Provenance& prov, const Settings& settings,
+                           const std::vector<LocationResult>& done) {
+  OutputFile table(out_dir / "locations.csv");
+  auto& t = table.stream();
+  t << prov.csv_header() << "# targeting " << targeting_name(settings.targeting)
+    << "; footprint_particles: others in the tip's footprint at cycle 1's maximum depth (undeformed packing)\n"
+    << "location,particle_id,first_touched_id,footprint_particles,requested_x_nm,requested_y_nm,indenter_x_nm,"
+       "indenter_y_nm,cycle,max_depth_nm,max_load_nN,residual_depth_nm,release_depth_nm,bonded_at_max,"
+       "indenter_work_aJ,dissipated_aJ";
+  for (double d : settings.measure_depths_nm) t << ",load_at_" << d << "nm_nN";
+  t << '\n';
+  for (const auto& r : done) {
+    std::string fp;
+    for (ParticleId id : r.footprint) fp += (fp.empty() ? "" : " ") + std::to_string(id);
+    for (std::size_t k = 0; k < r.cycles.size(); ++k) {
+      const CycleResult& c = r.cycles[k];
+      t << r.location + 1 << ',' << r.particle_id << ',' << r.first_touched_id << ',' << fp << ',' << r.requested_x_nm << ','
+        << r.requested_y_nm << ',' << r.indenter_start.x() << ',' << r.indenter_start.y() << ',' << k + 1 << ','
+        << c.max_depth_nm << ',' << c.max_load_nN << ',' << c.residual_depth_nm << ',' << c.release_depth_nm << ','
+        << c.bonded_at_turn << ',' << c.indenter_work_aJ << ',' << c.dissipated_aJ;
+      for (double f : c.loads_at_depths_nN) t << ',' << f;
+      t << '\n';
+    }
+  }
+  OutputFile summary(out_dir / "locations_summary.csv");
+  auto& m = summary.stream();
+  m << prov.csv_header() << "# spread over the locations (sd: sample standard deviation; n: locations that reached it)\n"
+    << "cycle,measure,n,min,median,max,mean,sd\n";
+  for (long cycle = 0; cycle < settings.cycles; ++cycle) {
+    auto row = [&](const std::string& name, auto get) {
+      std::vector<double> v;
+      for (const auto& r : done)
+        if (static_cast<std::size_t>(cycle) < r.cycles.size()) v.push_back(get(r.cycles[static_cast<std::size_t>(cycle)]));
+      const Spread s = spread_of(v);
+      m << cycle + 1 << ',' << name << ',' << s.n << ',' << s.min << ',' << s.median << ',' << s.max << ',' << s.mean << ','
+        << s.sd << '\n';
+    };
+    row("max_depth_nm", [](const CycleResult& c) { return c.max_depth_nm; });
+    row("residual_depth_nm", [](const CycleResult& c) { return c.residual_depth_nm; });
+    row("max_load_nN", [](const CycleResult& c) { return c.max_load_nN; });
+    row("dissipated_aJ", [](const CycleResult& c) { return c.dissipated_aJ; });
+    row("indenter_work_aJ", [](const CycleResult& c) { return c.indenter_work_aJ; });
+    for (std::size_t d = 0; d < settings.measure_depths_nm.size(); ++d) {
+      std::ostringstream name;
+      name << "load_at_" << settings.measure_depths_nm[d] << "nm_nN";
+      row(name.str(), [d](const CycleResult& c) { return c.loads_at_depths_nN[d]; });
+    }
+  }
+  {
+    std::vector<double> flagged;
+    for (const auto& r : done) flagged.push_back(r.footprint.empty() ? 0.0 : 1.0);
+    const Spread s = spread_of(flagged);
+    m << 1 << ",second_particle_in_footprint," << s.n << ',' << s.min << ',' << s.median << ',' << s.max << ',' << s.mean
+      << ',' << s.sd << '\n';
+  }
+  table.commit();
+  summary.commit();
+}
+}  // namespace
 
 int run_indent(const RunConfig& rc, const ProtocolOptions& opt) {
-  const YAML::Node& c = rc.root["indent"];
-  const fs::path packing_path = resolve_config_path(rc.file, config::string(c, "packing"));
-  const fs::path out_dir = resolve_config_path(rc.file, config::string(c, "output_dir"));
+  const Settings settings = read_indent_settings(rc);
+  const fs::path packing_path = settings.packing;
+  const fs::path out_dir = settings.output_dir;
   // particles in spatial order (a permutation: pairs' particles close in memory; see spatial_order.hpp)
   const PackingFile pf = in_spatial_order(read_packing(packing_path.string(), rc.particle_density));
-  const Settings settings = read_settings(c);
-  const std::vector<Location> locations = read_locations(rc, c);
-  std::vector<std::size_t> targets;  // all checked before anything is written
-  for (const Location& l : locations) targets.push_back(find_target(pf.particles, pf.box, l, packing_path.string()));
+  const std::vector<ResolvedSpot> spots = resolve_spots(settings, pf.particles, pf.box);  // all before anything is written
   const Provenance prov{rc.file, rc.resolved_yaml, rc.table_file, rc.table_file.empty() ? "" : sha256_of_file(rc.table_file),
                         packing_path.string(), sha256_of_file(packing_path.string())};
   const fs::path checkpoint_path = out_dir / "checkpoint.h5";
   Checkpoint resume;
   if (opt.restart) {  // before anything is created
     resume = read_checkpoint(checkpoint_path, rc.resolved_yaml, prov.packing_sha256);
-    if (resume.location >= locations.size()) throw Error(checkpoint_path.string() + ": location index out of range");
+    if (resume.location >= spots.size()) throw Error(checkpoint_path.string() + ": location index out of range");
     std::fprintf(stderr, "indent: restarting location %zu at step %lld (t = %.6g ns)\n", resume.location + 1,
                  static_cast<long long>(resume.engine.step), resume.engine.time_ns);
   }
@@ -257,13 +252,17 @@ int run_indent(const RunConfig& rc, const ProtocolOptions& opt) {
   if (ec || !fs::is_directory(out_dir)) throw Error(out_dir.string() + ": cannot create output directory");
   std::vector<LocationResult> done = resume.done;
   EngineSettings es = rc.engine;
-  es.viscous_damping_per_ns = config::real(c, "viscous_damping_per_ns");
+  es.viscous_damping_per_ns = settings.viscous_damping_per_ns;
   const auto pair_model = std::make_shared<const ContactModel>(rc.particle_particle);
   const auto substrate_model = std::make_shared<const ContactModel>(rc.particle_substrate);
   const auto indenter_model = std::make_shared<const ContactModel>(rc.particle_indenter);
   Progress progress = Progress::fraction("indent", opt.progress_on_terminal);
-  const std::size_t n_loc = locations.size();
+  const std::size_t n_loc = spots.size();
 
+  // the finished locations of a checkpoint, described again from the packing (deterministic)
+  for (auto& r : done)
+    r = location_result(static_cast<std::size_t>(r.location), pf.particles, pf.box, spots[static_cast<std::size_t>(r.location)],
+                        settings, r.indenter_start, r.cycles);
   for (std::size_t loc = opt.restart ? resume.location : 0; loc < n_loc; ++loc) {
     char name[32];
     std::snprintf(name, sizeof name, "location_%02zu", loc + 1);
@@ -275,7 +274,8 @@ int run_indent(const RunConfig& rc, const ProtocolOptions& opt) {
     e.set_substrate(pf.substrate_height_nm, substrate_model);
     e.restore_pair_histories(pf.pair_histories);
     if (!pf.substrate_histories.empty()) *e.substrate_histories() = pf.substrate_histories;
-    const std::size_t target = targets[loc];
+    const ResolvedSpot& spot_at = spots[loc];
+    const std::size_t target = spot_at.target;
     const Vec3 start = start_position(pf.particles, pf.box, target, settings.radius_nm, settings.start_gap_nm);
     e.set_indenter(start, settings.radius_nm, Vec3(0, 0, -settings.velocity_m_per_s), indenter_model);
     SpotState st;
@@ -284,8 +284,11 @@ int run_indent(const RunConfig& rc, const ProtocolOptions& opt) {
       st = std::move(resume.spot);
     }
     const ParticleId pid = pf.particles.id[target];
-    std::fprintf(stderr, "indent: location %zu/%zu above particle %lld at (%.2f, %.2f, %.2f) nm, R = %.3g nm, v = %.3g m/s, dt = %.3g ps\n",
-                 loc + 1, n_loc, static_cast<long long>(pid), start.x(), start.y(), start.z(), settings.radius_nm,
+    std::fprintf(stderr,
+                 "indent: location %zu/%zu above particle %lld (%s from (%.2f, %.2f) nm, %d re-centring(s)) at (%.2f, "
+                 "%.2f, %.2f) nm, R = %.3g nm, v = %.3g m/s, dt = %.3g ps\n",
+                 loc + 1, n_loc, static_cast<long long>(pid), targeting_name(settings.targeting), spot_at.requested_x_nm,
+                 spot_at.requested_y_nm, spot_at.moves, start.x(), start.y(), start.z(), settings.radius_nm,
                  settings.velocity_m_per_s, es.time_step_ns * 1e3);
     IndentSpot spot(e, settings, dir, pf.particles.position_nm, pf.particles.image, pid, std::move(st));
     const double sim_start = e.time_ns(), wall_start = progress.elapsed_s();  // simulated ns per wall second
@@ -307,24 +310,15 @@ int run_indent(const RunConfig& rc, const ProtocolOptions& opt) {
       }
     }
     const double results_start = progress.elapsed_s();
-    spot.write_outputs(prov);
+    const LocationResult result = location_result(loc, pf.particles, pf.box, spot_at, settings, start, spot.state().cycles);
+    spot.write_outputs(prov, {settings.targeting, spot_at.requested_x_nm, spot_at.requested_y_nm, spot_at.axis_x_nm,
+                              spot_at.axis_y_nm, result.first_touched_id, spot_at.moves, result.footprint});
     report_time(loc, progress.elapsed_s() - wall_start, e.timings(), checkpoint_s, progress.elapsed_s() - results_start);
-    done.push_back({static_cast<std::int64_t>(loc), pid, start, spot.state().cycles});
+    done.push_back(result);
   }
   progress.finish();
 
-  if (n_loc > 1) {
-    OutputFile table(out_dir / "locations.csv");
-    table.stream() << prov.csv_header()
-                   << "location,particle_id,indenter_x_nm,indenter_y_nm,cycle,max_depth_nm,max_load_nN,residual_depth_nm,"
-                      "release_depth_nm\n";
-    for (const auto& r : done)
-      for (std::size_t k = 0; k < r.cycles.size(); ++k)
-        table.stream() << r.location + 1 << ',' << r.particle_id << ',' << r.indenter_start.x() << ',' << r.indenter_start.y()
-                       << ',' << k + 1 << ',' << r.cycles[k].max_depth_nm << ',' << r.cycles[k].max_load_nN << ','
-                       << r.cycles[k].residual_depth_nm << ',' << r.cycles[k].release_depth_nm << '\n';
-    table.commit();
-  }
+  if (n_loc > 1) write_location_tables(out_dir, prov, settings, done);
   fs::remove(checkpoint_path, ec);  // the run is complete: its outputs replace the checkpoint
 
   if (n_loc == 1) {

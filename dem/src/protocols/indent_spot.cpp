@@ -95,6 +95,13 @@ void write_cycles(const h5::Group& g, const std::vector<CycleResult>& rows) {
                       column<CycleResult, std::int64_t>(rows, [](const CycleResult& r) { return std::int64_t(r.free_at_end); }), "1");
   g.write_int_dataset("adhering_particles",
                       column<CycleResult, std::int64_t>(rows, [](const CycleResult& r) { return r.adhering_particles; }), "1");
+  g.write_int_dataset("bonded_at_turn",
+                      column<CycleResult, std::int64_t>(rows, [](const CycleResult& r) { return r.bonded_at_turn; }), "1");
+  g.write_dataset("indenter_work", column<CycleResult, double>(rows, [](const CycleResult& r) { return r.indenter_work_aJ; }), "aJ");
+  g.write_dataset("dissipated", column<CycleResult, double>(rows, [](const CycleResult& r) { return r.dissipated_aJ; }), "aJ");
+  std::vector<double> loads;  // cycles × depths, row by row
+  for (const auto& r : rows) loads.insert(loads.end(), r.loads_at_depths_nN.begin(), r.loads_at_depths_nN.end());
+  g.write_dataset("loads_at_depths", loads, "nN");
 }
 
 }  // namespace
@@ -140,6 +147,12 @@ void write_spot_state(const h5::Group& g, const SpotState& s) {
   g.write_attribute("cycle_max_depth_nm", s.cycle_max_depth_nm);
   g.write_attribute("cycle_max_load_nN", s.cycle_max_load_nN);
   g.write_attribute("zero_load_depth_nm", s.zero_load_depth_nm);
+  g.write_attribute("previous_depth_nm", s.previous_depth_nm);
+  g.write_attribute("previous_load_nN", s.previous_load_nN);
+  g.write_attribute("cycle_start_work_aJ", s.cycle_start_work_aJ);
+  g.write_attribute("cycle_start_dissipated_aJ", s.cycle_start_dissipated_aJ);
+  g.write_attribute("cycle_bonded_at_turn", s.cycle_bonded_at_turn);
+  g.write_dataset("cycle_loads_at_depths", s.cycle_loads_at_depths_nN, "nN");
   g.write_attribute("next_time_snapshot", std::int64_t(s.next_time_snapshot));
   g.write_attribute("next_depth_snapshot", std::int64_t(s.next_depth_snapshot));
   g.write_attribute("next_load_snapshot", std::int64_t(s.next_load_snapshot));
@@ -166,6 +179,12 @@ SpotState read_spot_state(const h5::Group& g) {
   s.cycle_max_depth_nm = g.read_double_attribute("cycle_max_depth_nm");
   s.cycle_max_load_nN = g.read_double_attribute("cycle_max_load_nN");
   s.zero_load_depth_nm = g.read_double_attribute("zero_load_depth_nm");
+  s.previous_depth_nm = g.read_double_attribute("previous_depth_nm");
+  s.previous_load_nN = g.read_double_attribute("previous_load_nN");
+  s.cycle_start_work_aJ = g.read_double_attribute("cycle_start_work_aJ");
+  s.cycle_start_dissipated_aJ = g.read_double_attribute("cycle_start_dissipated_aJ");
+  s.cycle_bonded_at_turn = g.read_int_attribute("cycle_bonded_at_turn");
+  s.cycle_loads_at_depths_nN = g.read_dataset("cycle_loads_at_depths", "nN");
   s.next_time_snapshot = static_cast<std::uint64_t>(g.read_int_attribute("next_time_snapshot"));
   s.next_depth_snapshot = static_cast<std::uint64_t>(g.read_int_attribute("next_depth_snapshot"));
   s.next_load_snapshot = static_cast<std::uint64_t>(g.read_int_attribute("next_load_snapshot"));
@@ -215,7 +234,15 @@ SpotState read_spot_state(const h5::Group& g) {
   const auto ml = read_reals(cy, "max_load", "nN", md.size()), rd = read_reals(cy, "residual_depth", "nm", md.size()),
              rel = read_reals(cy, "release_depth", "nm", md.size());
   const auto fr = read_ints(cy, "free_at_end", md.size()), adh = read_ints(cy, "adhering_particles", md.size());
-  for (std::size_t k = 0; k < md.size(); ++k) s.cycles.push_back({md[k], ml[k], rd[k], rel[k], fr[k] != 0, adh[k]});
+  const auto turn = read_ints(cy, "bonded_at_turn", md.size());
+  const auto work = read_reals(cy, "indenter_work", "aJ", md.size()), diss = read_reals(cy, "dissipated", "aJ", md.size());
+  const auto loads = cy.read_dataset("loads_at_depths", "nN");
+  const std::size_t nd = md.empty() ? 0 : loads.size() / md.size();
+  if (nd * md.size() != loads.size()) cy.fail(cy.path(), "loads_at_depths is not cycles × depths");
+  for (std::size_t k = 0; k < md.size(); ++k)
+    s.cycles.push_back({md[k], ml[k], rd[k], rel[k], fr[k] != 0, adh[k], turn[k], work[k], diss[k],
+                        std::vector<double>(loads.begin() + static_cast<std::ptrdiff_t>(k * nd),
+                                            loads.begin() + static_cast<std::ptrdiff_t>((k + 1) * nd))});
   return s;
 }
 
@@ -232,8 +259,11 @@ IndentSpot::IndentSpot(Engine& engine, const Settings& settings, std::filesystem
   if (!e_.indenter()) throw Error("indent: the engine has no indenter");
   if (e_.step_count() == 0) {  // a fresh start (a restored engine carries its velocity)
     state_.start_time_ns = state_.cycle_start_ns = e_.time_ns();
+    state_.cycle_loads_at_depths_nN.assign(s_.measure_depths_nm.size(), std::numeric_limits<double>::quiet_NaN());
     e_.set_indenter_velocity(Vec3(0, 0, -s_.velocity_m_per_s));
   }
+  if (state_.cycle_loads_at_depths_nN.size() != s_.measure_depths_nm.size())
+    throw Error("indent: the checkpoint's depth measures do not match measure_depths_nm");
 }
 
 void IndentSpot::snapshot(SnapshotReason reason, double value, double depth, double load) {
@@ -273,7 +303,17 @@ bool IndentSpot::advance() {
   st.cycle_max_load_nN = std::max(st.cycle_max_load_nN, load);
 
   const Phase before = st.phase;
+  if (before == Phase::loading && !std::isnan(st.z_contact_nm))  // load at fixed depths, within the step
+    for (std::size_t k = 0; k < s_.measure_depths_nm.size(); ++k) {
+      const double d = s_.measure_depths_nm[k];
+      if (!std::isnan(st.cycle_loads_at_depths_nN[k]) || depth < d) continue;
+      const double f = depth > st.previous_depth_nm ? (d - st.previous_depth_nm) / (depth - st.previous_depth_nm) : 1.0;
+      st.cycle_loads_at_depths_nN[k] = st.previous_load_nN + std::clamp(f, 0.0, 1.0) * (load - st.previous_load_nN);
+    }
+  st.previous_depth_nm = depth;
+  st.previous_load_nN = load;
   if (st.phase == Phase::loading && (load >= s_.max_load_nN || (s_.max_depth_nm > 0 && depth >= s_.max_depth_nm))) {
+    st.cycle_bonded_at_turn = particles_on_indenter(e_);
     st.phase = s_.hold_ns > 0 ? Phase::holding : Phase::unloading;
     st.hold_until_ns = t + s_.hold_ns;
     st.turn_time_ns = t;
@@ -310,9 +350,15 @@ bool IndentSpot::advance() {
 
   if (done) {
     if (s_.snapshot_turning_points) snapshot(SnapshotReason::withdrawn, depth, depth, load);
+    const EnergyBudget& b = e_.energy();
     st.cycles.push_back({st.cycle_max_depth_nm, st.cycle_max_load_nN,
                          std::isnan(st.zero_load_depth_nm) ? depth : st.zero_load_depth_nm, depth, free,
-                         particles_on_indenter(e_)});
+                         particles_on_indenter(e_), st.cycle_bonded_at_turn, b.indenter_work - st.cycle_start_work_aJ,
+                         b.dissipated() - st.cycle_start_dissipated_aJ, st.cycle_loads_at_depths_nN});
+    st.cycle_start_work_aJ = b.indenter_work;
+    st.cycle_start_dissipated_aJ = b.dissipated();
+    st.cycle_bonded_at_turn = 0;
+    st.cycle_loads_at_depths_nN.assign(s_.measure_depths_nm.size(), std::numeric_limits<double>::quiet_NaN());
     if (st.cycle >= s_.cycles) {
       st.finished = true;
       return true;
@@ -357,7 +403,7 @@ double IndentSpot::fraction_done() const {
 }
 
 // ------------------------------------------------------------------ outputs
-void IndentSpot::write_outputs(const Provenance& prov) const {
+void IndentSpot::write_outputs(const Provenance& prov, const SpotDescription& where) const {
   const SpotState& st = state_;
   OutputFile curve(out_dir_ / "load_curve.csv"), energy(out_dir_ / "energy.csv"), events(out_dir_ / "bond_events.csv"),
       snaps(out_dir_ / "snapshots.csv"), summary(out_dir_ / "summary.txt");
@@ -392,9 +438,16 @@ void IndentSpot::write_outputs(const Provenance& prov) const {
     snaps.stream() << '\n';
   }
   auto& sm = summary.stream();
-  sm << head << "particle: " << particle_id_ << "\nindenter_radius_nm: " << s_.radius_nm
-     << "\nvelocity_m_per_s: " << s_.velocity_m_per_s << "\nmax_load_nN: " << s_.max_load_nN << "\n";
-  for (std::size_t k = 0; k < st.cycles.size(); ++k)
+  sm << head << "particle: " << particle_id_ << "\ntargeting: " << targeting_name(where.targeting) << " (requested ("
+     << where.requested_x_nm << ", " << where.requested_y_nm << ") nm, axis (" << where.axis_x_nm << ", " << where.axis_y_nm
+     << ") nm, " << where.moves << " re-centring(s))\nfirst touched: " << where.first_touched_id
+     << (where.first_touched_id == particle_id_ ? " (the target)" : " (not the target: the tip meets a flank first)")
+     << "\nfootprint at cycle 1 maximum depth: ";
+  if (where.footprint_at_max.empty()) sm << "only the target";
+  for (std::size_t k = 0; k < where.footprint_at_max.size(); ++k) sm << (k ? " " : "FLAG: also ") << where.footprint_at_max[k];
+  sm << "\nindenter_radius_nm: " << s_.radius_nm << "\nvelocity_m_per_s: " << s_.velocity_m_per_s
+     << "\nmax_load_nN: " << s_.max_load_nN << "\n";
+  for (std::size_t k = 0; k < st.cycles.size(); ++k) {
     sm << "cycle " << k + 1 << ": max depth " << st.cycles[k].max_depth_nm << " nm, max load " << st.cycles[k].max_load_nN
        << " nN, residual depth " << st.cycles[k].residual_depth_nm << " nm (load back to zero), "
        << (st.cycles[k].free_at_end ? "released at depth " : "withdrawal stopped at its limit at depth ")
@@ -403,7 +456,12 @@ void IndentSpot::write_outputs(const Provenance& prov) const {
            : st.cycles[k].adhering_particles > 0 ? " with " + std::to_string(st.cycles[k].adhering_particles) +
                                                         " particle(s) still bonded to the indenter (picked up)"
                                                   : std::string(" with particles still in its van der Waals range"))
-       << "\n";
+       << "; " << st.cycles[k].bonded_at_turn << " particle(s) bonded to the indenter at the maximum; indenter work "
+       << st.cycles[k].indenter_work_aJ << " aJ, dissipated " << st.cycles[k].dissipated_aJ << " aJ";
+    for (std::size_t d = 0; d < s_.measure_depths_nm.size(); ++d)
+      sm << (d ? ", " : "; load at depth ") << s_.measure_depths_nm[d] << " nm: " << st.cycles[k].loads_at_depths_nN[d] << " nN";
+    sm << "\n";
+  }
   const EnergyBudget& b = e_.energy();
   sm << "energy [aJ]: input " << b.input() << ", dissipated " << b.dissipated() << " (sliding " << b.sliding_dissipated
      << ", rolling " << b.rolling_dissipated << ", twisting " << b.twisting_dissipated << ", hysteresis "
@@ -417,6 +475,13 @@ void IndentSpot::write_outputs(const Provenance& prov) const {
   root.write_attribute("format_version", std::string("1.0"));
   prov.write(root);
   root.write_attribute("particle_id", std::int64_t(particle_id_));
+  root.write_attribute("targeting", std::string(targeting_name(where.targeting)));
+  root.write_attribute("requested_x_nm", where.requested_x_nm);
+  root.write_attribute("requested_y_nm", where.requested_y_nm);
+  root.write_attribute("first_touched_particle_id", std::int64_t(where.first_touched_id));
+  root.write_attribute("recentrings", std::int64_t(where.moves));
+  root.write_int_dataset("footprint_particles_at_max_depth", std::vector<std::int64_t>(where.footprint_at_max.begin(), where.footprint_at_max.end()), "1");
+  root.write_dataset("measure_depths", s_.measure_depths_nm, "nm");
   root.write_attribute("indenter_radius_nm", s_.radius_nm);
   root.write_attribute("indenter_x_nm", e_.indenter()->center_nm.x());  // the indenter axis
   root.write_attribute("indenter_y_nm", e_.indenter()->center_nm.y());

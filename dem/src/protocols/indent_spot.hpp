@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "madem/dem/config/protocol_settings.hpp"
 #include "madem/dem/engine.hpp"
 #include "madem/hdf5/h5.hpp"
 
@@ -22,19 +23,8 @@ namespace madem::dem::indent_detail {
 enum class Phase : int { loading = 0, holding = 1, unloading = 2 };
 const char* phase_name(Phase p);
 
-/// The protocol settings of the `indent` section.
-struct Settings {
-  double radius_nm = 8.0, velocity_m_per_s = 0.1, start_gap_nm = 1.0;
-  double max_load_nN = 800.0, max_depth_nm = 0.0, hold_ns = 0.0, max_time_ns = 1e5;
-  double max_withdrawal_nm = 30.0;  // withdrawal ends this far above first contact (0: only when free)
-  long cycles = 1;
-  std::int64_t output_every_steps = 100;
-  std::int64_t checkpoint_every_steps = 0;
-  // snapshots
-  std::vector<double> snapshot_times_ns, snapshot_depths_nm, snapshot_loads_nN;  // ascending
-  bool snapshot_turning_points = true, write_dump = true, write_vtk = true;
-  double strain_cutoff_nm = 0.0;
-};
+/// The protocol settings of the `indent` section (config/protocol_settings.hpp).
+using Settings = IndentSettings;
 
 enum class SnapshotReason : int { time = 0, depth = 1, load = 2, maximum = 3, withdrawn = 4 };
 
@@ -62,6 +52,10 @@ struct CycleResult {
   double max_depth_nm, max_load_nN, residual_depth_nm, release_depth_nm;
   bool free_at_end;                 // the indenter came free (else the withdrawal limit ended the cycle)
   std::int64_t adhering_particles;  // still bonded to the indenter when the withdrawal ended (picked up)
+  std::int64_t bonded_at_turn = 0;  // particles bonded to the indenter at the turning point (maximum)
+  double indenter_work_aJ = 0.0;    // work of the indenter over the cycle
+  double dissipated_aJ = 0.0;       // energy dissipated over the cycle (all channels)
+  std::vector<double> loads_at_depths_nN;  // at Settings::measure_depths_nm while loading (NaN: not reached)
 };
 
 /// Everything of a location's run besides the engine (checkpointed with it).
@@ -73,6 +67,10 @@ struct SpotState {
   double z_contact_nm = std::numeric_limits<double>::quiet_NaN();
   double cycle_max_depth_nm = 0.0, cycle_max_load_nN = 0.0;
   double zero_load_depth_nm = std::numeric_limits<double>::quiet_NaN();
+  double previous_depth_nm = 0.0, previous_load_nN = 0.0;  // last step (depth measures interpolate within a step)
+  double cycle_start_work_aJ = 0.0, cycle_start_dissipated_aJ = 0.0;
+  std::int64_t cycle_bonded_at_turn = 0;
+  std::vector<double> cycle_loads_at_depths_nN;  // this cycle's, as measured so far
   std::uint64_t next_time_snapshot = 0, next_depth_snapshot = 0, next_load_snapshot = 0;
   bool finished = false;
   std::vector<CurveRow> curve;
@@ -92,6 +90,15 @@ struct Provenance {
   void write(const h5::Group& root) const;
 };
 
+/// How the location was chosen (targeting.hpp), for the outputs.
+struct SpotDescription {
+  Targeting targeting = Targeting::first_touch;
+  double requested_x_nm = 0.0, requested_y_nm = 0.0, axis_x_nm = 0.0, axis_y_nm = 0.0;
+  ParticleId first_touched_id = 0;  // the particle the tip meets first on the axis (≠ particle_id: a flank)
+  int moves = 0;                    // first touch: re-centrings
+  std::vector<ParticleId> footprint_at_max;  // other particles in the tip's footprint at cycle 1's maximum depth
+};
+
 /// Runs one location. The engine is set up (packing, substrate, indenter at its start);
 /// `reference_*` is the configuration strains and u_z refer to (the packing's).
 class IndentSpot {
@@ -105,7 +112,7 @@ class IndentSpot {
   double fraction_done() const;
   /// Writes load_curve.csv, energy.csv, bond_events.csv, snapshots.csv, summary.txt and
   /// indent.h5 into the output directory (each atomically).
-  void write_outputs(const Provenance& prov) const;
+  void write_outputs(const Provenance& prov, const SpotDescription& where) const;
 
  private:
   void snapshot(SnapshotReason reason, double value, double depth, double load);

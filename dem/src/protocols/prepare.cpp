@@ -13,10 +13,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <sstream>
 
+#include "madem/dem/config/protocol_settings.hpp"
 #include "madem/dem/io/checkpoint_io.hpp"
+#include "madem/dem/random.hpp"
 #include "madem/dem/io/packing_io.hpp"
 #include "madem/dem/neighbor/spatial_order.hpp"
 #include "madem/hdf5/h5.hpp"
@@ -26,14 +27,6 @@
 
 namespace madem::dem {
 namespace {
-
-// Portable uniform [0, 1) from a 64-bit Mersenne twister (independent of the C++ library's
-// distribution implementation, so a seed gives the same packing everywhere).
-struct Uniform {
-  std::mt19937_64 rng;
-  explicit Uniform(std::uint64_t seed) : rng(seed) {}
-  double operator()() { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-};
 
 // Standard normal deviate by Box–Muller from two portable uniforms (std::normal_distribution
 // differs between standard libraries).
@@ -66,23 +59,21 @@ std::vector<double> read_diameter_file(const std::string& path) {
   return d;
 }
 
-// Particle diameters of the `prepare` section (see its schema for the distributions).
-std::vector<double> draw_diameters(const RunConfig& rc, const YAML::Node& c, Uniform& u) {
-  const auto n = static_cast<std::size_t>(config::integer(c, "count"));
-  const std::string dist = config::string(c, "diameter_distribution");
-  const double mean = config::real(c, "diameter_mean_nm");
+// Particle diameters of the `prepare` section (see its schema for the distributions; the
+// settings reader has checked the combinations).
+std::vector<double> draw_diameters(const PrepareSettings& s, Uniform& u) {
+  const auto n = static_cast<std::size_t>(s.count);
+  const std::string& dist = s.diameter_distribution;
+  const double mean = s.diameter_mean_nm;
   std::vector<double> d(n);
   if (dist == "uniform") {
-    const double half = config::real(c, "diameter_half_width_nm");
-    if (!(half < mean)) throw Error(rc.file + ": prepare.diameter_half_width_nm must be smaller than diameter_mean_nm");
+    const double half = s.diameter_half_width_nm;
     for (auto& x : d) x = mean - half + 2.0 * half * u();
   } else if (dist == "normal" || dist == "lognormal") {
-    const double sd = config::real(c, "diameter_std_nm");
+    const double sd = s.diameter_std_nm;
     // log-normal with the given mean and standard deviation of the diameter:
     // σ² = ln(1 + (sd/mean)²), μ = ln(mean) − σ²/2
     const double s2 = std::log(1.0 + (sd / mean) * (sd / mean)), mu = std::log(mean) - 0.5 * s2;
-    if (dist == "normal" && !(3.0 * sd < mean))
-      throw Error(rc.file + ": prepare.diameter_std_nm: a normal distribution truncated at 3 sd needs sd < mean / 3");
     for (auto& x : d) {
       double z;
       do z = standard_normal(u);
@@ -90,9 +81,7 @@ std::vector<double> draw_diameters(const RunConfig& rc, const YAML::Node& c, Uni
       x = dist == "normal" ? mean + sd * z : std::exp(mu + std::sqrt(s2) * z);
     }
   } else {  // file: an empirical distribution, sampled with replacement
-    const std::string file = config::string(c, "diameter_file");
-    if (file.empty()) throw Error(rc.file + ": prepare.diameter_file is required with diameter_distribution: file");
-    const std::vector<double> sample = read_diameter_file(resolve_config_path(rc.file, file));
+    const std::vector<double> sample = read_diameter_file(s.diameter_file);
     for (auto& x : d) x = sample[std::min(sample.size() - 1, static_cast<std::size_t>(u() * static_cast<double>(sample.size())))];
   }
   return d;
@@ -159,9 +148,18 @@ double quantile(std::vector<double> v, double q) {
 }  // namespace
 
 std::vector<double> draw_particle_diameters(const RunConfig& rc) {
-  const YAML::Node& c = rc.root["prepare"];
-  Uniform u(static_cast<std::uint64_t>(config::integer(c, "seed")));
-  return draw_diameters(rc, c, u);
+  const PrepareSettings s = read_prepare_settings(rc);
+  Uniform u(s.seed);
+  return draw_diameters(s, u);
+}
+
+void check_prepare_inputs(const RunConfig& rc) {
+  namespace fs = std::filesystem;
+  const PrepareSettings s = read_prepare_settings(rc);
+  const fs::path out(s.output);
+  if (!out.parent_path().empty() && !fs::is_directory(out.parent_path()))
+    throw Error(rc.file + ": prepare.output: directory '" + out.parent_path().string() + "' does not exist");
+  if (s.diameter_distribution == "file") (void)read_diameter_file(s.diameter_file);
 }
 
 double sphere_slab_volume(double c, double R, double z1, double z2) {
@@ -203,6 +201,29 @@ PackingStatistics packing_statistics(const Engine& e, double substrate_height) {
     }
   s.unbalanced_force_ratio =
       n_contact > 0 && f_contact > 0 ? (f_net / static_cast<double>(p.size())) / (f_contact / static_cast<double>(n_contact)) : 1.0;
+  return s;
+}
+
+ContactForceStatistics contact_force_statistics(const Engine& e) {
+  ContactForceStatistics s;
+  std::vector<double> fn, fs, ratio;
+  for (const auto& f : e.pair_forces())
+    if (f.in_contact) {
+      fn.push_back(f.normal_force_nN);
+      fs.push_back(f.sliding_force_nN);
+      if (f.normal_force_nN != 0.0) ratio.push_back(f.sliding_force_nN / std::fabs(f.normal_force_nN));
+    }
+  for (const auto& h : e.pair_histories()) {
+    s.stored_sliding_aJ += h.stored_sliding;
+    s.stored_rolling_aJ += h.stored_rolling;
+  }
+  s.contacts = fn.size();
+  s.normal_q05_nN = quantile(fn, 0.05);
+  s.normal_median_nN = quantile(fn, 0.5);
+  s.normal_q95_nN = quantile(fn, 0.95);
+  s.sliding_median_nN = quantile(fs, 0.5);
+  s.sliding_q95_nN = quantile(fs, 0.95);
+  s.sliding_ratio_median = quantile(ratio, 0.5);
   return s;
 }
 
@@ -250,14 +271,13 @@ void run_in_chunks(Engine& e, std::int64_t total, std::int64_t every, F&& after_
 }  // namespace
 
 int run_prepare(const RunConfig& rc, const ProtocolOptions& opt) {
-  const YAML::Node& c = rc.root["prepare"];
   namespace fs = std::filesystem;
-  const fs::path out = resolve_config_path(rc.file, config::string(c, "output"));
-  if (!out.parent_path().empty() && !fs::is_directory(out.parent_path()))
-    throw Error(rc.file + ": prepare.output: directory '" + out.parent_path().string() + "' does not exist");
+  check_prepare_inputs(rc);
+  const PrepareSettings c = read_prepare_settings(rc);
+  const fs::path out = c.output;
   const double substrate = 0.0;
   const std::string checkpoint_path = fs::path(out).replace_extension(".checkpoint.h5").string();
-  const auto every = static_cast<std::int64_t>(config::integer(c, "checkpoint_every_steps"));
+  const auto every = c.checkpoint_every_steps;
   PrepareCheckpoint resume;
   if (opt.restart) {
     resume = read_prepare_checkpoint(checkpoint_path, rc.resolved_yaml);
@@ -265,11 +285,11 @@ int run_prepare(const RunConfig& rc, const ProtocolOptions& opt) {
                  static_cast<long long>(resume.engine.step));
   }
   EngineSettings es = rc.engine;
-  es.viscous_damping_per_ns = config::real(c, "viscous_damping_per_ns");
-  es.cundall_damping = config::real(c, "cundall_damping");
-  es.body_acceleration = Vec3(0.0, 0.0, -config::real(c, "compaction_acceleration_nm_per_ns2"));
-  const Box box{config::real(c, "box_x_nm"), config::real(c, "box_y_nm")};
-  const bool frictionless = config::string(c, "compaction_contacts") == "frictionless_hertz";
+  es.viscous_damping_per_ns = c.viscous_damping_per_ns;
+  es.cundall_damping = c.cundall_damping;
+  es.body_acceleration = Vec3(0.0, 0.0, -c.compaction_acceleration_nm_per_ns2);
+  const Box box{c.box_x_nm, c.box_y_nm};
+  const bool frictionless = c.compaction_frictionless;
   auto compaction_model = [&](const ContactModelSpec& configured) {
     if (!frictionless) return std::make_shared<const ContactModel>(configured);
     ContactModelSpec s;
@@ -288,10 +308,9 @@ int run_prepare(const RunConfig& rc, const ProtocolOptions& opt) {
     if (opt.restart) {
       p = resume.engine.particles;
     } else {
-      Uniform u(static_cast<std::uint64_t>(config::integer(c, "seed")));
-      const std::vector<double> diameters = draw_diameters(rc, c, u);
-      p = insert_particles(diameters, config::real(c, "box_x_nm"), config::real(c, "box_y_nm"),
-                           config::real(c, "insertion_volume_fraction"), u, rc.particle_density, substrate);
+      Uniform u(c.seed);
+      const std::vector<double> diameters = draw_diameters(c, u);
+      p = insert_particles(diameters, c.box_x_nm, c.box_y_nm, c.insertion_volume_fraction, u, rc.particle_density, substrate);
       p = permuted(p, spatial_order(p));  // memory order along space (neighbor/spatial_order.hpp)
     }
     Engine compaction(std::move(p), box, compaction_model(rc.particle_particle), es);
@@ -300,7 +319,7 @@ int run_prepare(const RunConfig& rc, const ProtocolOptions& opt) {
     std::fprintf(stderr, "prepare: %zu particles in %.0f x %.0f nm, dt = %.3g ps, contact time scale %.3g ps\n",
                  compaction.particles().size(), box.length_x_nm, box.length_y_nm, es.time_step_ns * 1e3,
                  compaction.contact_time_scale_ns() * 1e3);
-    const auto compaction_steps = static_cast<std::int64_t>(config::real(c, "compaction_time_ns") / dt);
+    const auto compaction_steps = static_cast<std::int64_t>(c.compaction_time_ns / dt);
     Progress progress("compaction [ns]", static_cast<double>(compaction_steps) * dt, opt.progress_on_terminal);
     run_in_chunks(
         compaction, compaction_steps, every,
@@ -330,18 +349,33 @@ int run_prepare(const RunConfig& rc, const ProtocolOptions& opt) {
     for (auto& v : settled.velocity) v = Vec3::Zero();
     for (auto& w : settled.angular_velocity) w = Vec3::Zero();
   }
-  Engine relaxed(resume_relaxation ? resume.engine.particles : settled, box,
-                 std::make_shared<const ContactModel>(rc.particle_particle), es);
-  relaxed.set_substrate(substrate, std::make_shared<const ContactModel>(rc.particle_substrate));
+  // relaxation laws: the configured normal law; friction as configured (production) or none —
+  // then the packing holds no tangential preload and its springs start at zero in the indent
+  const bool relax_frictionless = c.relaxation_friction == RelaxationFriction::none;
+  auto relaxation_model = [&](const ContactModelSpec& configured) {
+    ContactModelSpec m = configured;
+    if (relax_frictionless) m.sliding = m.rolling = m.twisting = "none";
+    return std::make_shared<const ContactModel>(m);
+  };
+  auto without_springs = [](ContactHistory& h) {
+    h.sliding_force = h.rolling_displacement = Vec3::Zero();
+    h.twist_angle = h.stored_sliding = h.stored_rolling = h.stored_twisting = 0.0;
+  };
+  if (relax_frictionless) {  // carried from configured compaction laws: no spring survives
+    for (auto& r : carried_pairs) without_springs(r.history);
+    for (auto& h : carried_substrate) without_springs(h);
+  }
+  Engine relaxed(resume_relaxation ? resume.engine.particles : settled, box, relaxation_model(rc.particle_particle), es);
+  relaxed.set_substrate(substrate, relaxation_model(rc.particle_substrate));
   if (resume_relaxation) {
     relaxed.restore_state(std::move(resume.engine));
   } else if (!frictionless) {
     relaxed.restore_pair_histories(carried_pairs);
     *relaxed.substrate_histories() = carried_substrate;
   }
-  const double ke_max = config::real(c, "kinetic_energy_per_particle_aJ");
-  const double ufr_max = config::real(c, "unbalanced_force_ratio");
-  const auto relax_steps = static_cast<std::int64_t>(config::real(c, "relaxation_max_time_ns") / dt);
+  const double ke_max = c.kinetic_energy_per_particle_aJ;
+  const double ufr_max = c.unbalanced_force_ratio;
+  const auto relax_steps = static_cast<std::int64_t>(c.relaxation_max_time_ns / dt);
   Progress relax_progress("relaxation [ns]", static_cast<double>(relax_steps) * dt, opt.progress_on_terminal);
   PackingStatistics st;
   bool relaxed_ok = false;
@@ -380,14 +414,29 @@ int run_prepare(const RunConfig& rc, const ProtocolOptions& opt) {
                    {"kinetic_energy_per_particle_aJ", st.kinetic_energy_per_particle_aJ},
                    {"unbalanced_force_ratio", st.unbalanced_force_ratio},
                    {"compaction_time_ns", t_compaction},
-                   {"relaxation_time_ns", relaxed.time_ns()}};
+                   {"relaxation_time_ns", relaxed.time_ns()},
+                   {"relaxation_friction_production", relax_frictionless ? 0.0 : 1.0}};
+  const ContactForceStatistics cf = contact_force_statistics(relaxed);
+  pf.statistics.insert({{"contacts", static_cast<double>(cf.contacts)},
+                        {"normal_force_q05_nN", cf.normal_q05_nN},
+                        {"normal_force_median_nN", cf.normal_median_nN},
+                        {"normal_force_q95_nN", cf.normal_q95_nN},
+                        {"sliding_force_median_nN", cf.sliding_median_nN},
+                        {"sliding_force_q95_nN", cf.sliding_q95_nN},
+                        {"sliding_load_ratio_median", cf.sliding_ratio_median},
+                        {"stored_rolling_aJ", cf.stored_rolling_aJ},
+                        {"stored_sliding_aJ", cf.stored_sliding_aJ}});
   write_packing(pf, out.string());
   std::error_code ec;
   fs::remove(checkpoint_path, ec);  // complete: the packing replaces the checkpoint
   std::printf("packing: %zu particles, thickness %.2f nm, packing fraction %.4f (slab %.1f–%.1f nm), "
-              "coordination %.3f, KE/N %.3g aJ, unbalanced-force ratio %.3g\nwrote %s\n",
+              "coordination %.3f, KE/N %.3g aJ, unbalanced-force ratio %.3g\n"
+              "contacts: %zu, normal force 5/50/95 %% %.3g / %.3g / %.3g nN, sliding force median %.3g nN (95 %% %.3g), "
+              "median |F_s|/|F_n| %.3g; relaxed %s friction\nwrote %s\n",
               pf.particles.size(), st.thickness_nm, st.packing_fraction, st.slab_bottom_nm, st.slab_top_nm,
-              st.coordination, st.kinetic_energy_per_particle_aJ, st.unbalanced_force_ratio, out.string().c_str());
+              st.coordination, st.kinetic_energy_per_particle_aJ, st.unbalanced_force_ratio, cf.contacts,
+              cf.normal_q05_nN, cf.normal_median_nN, cf.normal_q95_nN, cf.sliding_median_nN, cf.sliding_q95_nN,
+              cf.sliding_ratio_median, relax_frictionless ? "without" : "with the production", out.string().c_str());
   return 0;
 }
 

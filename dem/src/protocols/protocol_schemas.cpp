@@ -1,12 +1,28 @@
 // Schemas of the protocol sections (one per protocol; registry by key).
-#include <map>
 #include <stdexcept>
 
 #include "madem/dem/config/run_config.hpp"
+#include "madem/dem/protocols/protocols.hpp"
 
 namespace madem::dem {
 namespace {
 using namespace madem::config;
+
+Key with_default(Key k, std::string yaml) {
+  k.default_value = std::move(yaml);
+  return k;
+}
+
+const Schema& relaxation_schema() {
+  static const Schema s{
+      "relaxation",
+      {optional_choice("friction", "none", {"none", "production"},
+                       "friction during relaxation: none (adhesive normal law only; sliding, rolling and twisting "
+                       "springs start at zero when the indent switches the configured laws on — the paper prepares "
+                       "one packing per w for every μs, so preparation must not depend on μs) or production (the "
+                       "configured laws: the packing keeps the tangential preload built while it settles)")}};
+  return s;
+}
 
 const Schema& prepare_schema() {
   static const Schema s{
@@ -31,6 +47,7 @@ const Schema& prepare_schema() {
        optional_real("compaction_time_ns", 40.0, 0.0, 1e6, "duration of the compaction stage"),
        optional_real("viscous_damping_per_ns", 1.0, 0.0, 1e3, "global viscous damping during preparation"),
        optional_real("cundall_damping", 0.1, 0.0, 0.99, "global non-viscous damping during preparation"),
+       optional_section("relaxation", relaxation_schema(), "contact laws of the relaxation stage"),
        optional_real("relaxation_max_time_ns", 40.0, 0.0, 1e6, "upper bound of the relaxation stage"),
        optional_real("kinetic_energy_per_particle_aJ", 1e-5, 0.0, 1e6, "relaxed when KE/N is below this ...", true),
        optional_real("unbalanced_force_ratio", 1e-2, 0.0, 1.0, "... and mean|F_net|/mean|F_contact| below this", true),
@@ -46,6 +63,16 @@ const Schema& location_schema() {
       {optional_integer("particle_id", 0, 0, 1000000000000L, "indent above this particle (0: nearest surface particle to x, y)"),
        optional_real("x_nm", -1.0, -1.0, 1e6, "lateral position (-1: box centre)"),
        optional_real("y_nm", -1.0, -1.0, 1e6, "lateral position (-1: box centre)")}};
+  return s;
+}
+
+const Schema& random_locations_schema() {
+  static const Schema s{
+      "random locations",
+      {required_integer("random", 1, 10000, "number of spots, drawn uniformly over the surface"),
+       optional_integer("seed", 1, 0, 4294967295L, "random seed (the same seed gives the same spots)"),
+       optional_real("min_distance_nm", 30.0, 0.0, 1e6,
+                     "least lateral distance (periodic) between the indenter axes of two spots")}};
   return s;
 }
 
@@ -70,9 +97,18 @@ const Schema& indent_schema() {
        optional_integer("particle_id", 0, 0, 1000000000000L, "indent above this particle (0: nearest surface particle to x, y)"),
        optional_real("x_nm", -1.0, -1.0, 1e6, "lateral position (-1: box centre)"),
        optional_real("y_nm", -1.0, -1.0, 1e6, "lateral position (-1: box centre)"),
-       optional_section_list("locations", location_schema(),
-                             "several spots, each indented from the same packing (instead of particle_id / x_nm / y_nm); "
-                             "results in output_dir/location_NN/"),
+       optional_section_list_or("locations", location_schema(), random_locations_schema(),
+                                "several spots, each indented from the same packing (instead of particle_id / x_nm / "
+                                "y_nm), as a list or as {random: N, seed: S, min_distance_nm: D}; results in "
+                                "output_dir/location_NN/, locations.csv and locations_summary.csv"),
+       optional_choice("targeting", "first_touch", {"first_touch", "nearest_centre"},
+                       "how a location becomes the indenter axis: first_touch (lower the tip there, centre it on the "
+                       "particle it touches first, repeat until that particle no longer changes) or nearest_centre "
+                       "(the axis through the given particle, or the exposed particle whose centre is nearest to x, y)"),
+       with_default(optional_real_list("measure_depths_nm", 0.0, 1e4,
+                                       "the load is recorded where the depth first reaches these values while loading "
+                                       "(every cycle; interpolated within the step; 9.27 nm: the paper's Fig. 1b depth)"),
+                    "[2, 5, 9.27]"),
        optional_real("velocity_m_per_s", 0.1, 0.0, 1e4, "approach and withdrawal speed", true),
        optional_real("start_gap_nm", 1.0, 0.0, 1e3, "initial gap between indenter and particle surfaces"),
        optional_real("max_load_nN", 800.0, 0.0, 1e7, "load limit of each cycle", true),
@@ -103,13 +139,21 @@ const Schema& export_schema() {
 
 }  // namespace
 
+const std::vector<Protocol>& protocols() {
+  static const std::vector<Protocol> table{
+      {"prepare", "prepare a packing: insertion, compaction, relaxation", prepare_schema, "output",
+       "<output>.checkpoint.h5", check_prepare_inputs, run_prepare},
+      {"indent", "indent a packing with a spherical indenter", indent_schema, "output_dir", "output_dir/checkpoint.h5",
+       check_indent_inputs, run_indent},
+      {"export", "export a packing to a LAMMPS data file and/or extended XYZ", export_schema, "lammps_data", "",
+       check_export_inputs, run_export}};
+  return table;
+}
+
 const config::Schema& protocol_schema(const std::string& key) {
-  static const std::map<std::string, const Schema*> registry{{"prepare", &prepare_schema()},
-                                                             {"indent", &indent_schema()},
-                                                             {"export", &export_schema()}};
-  const auto it = registry.find(key);
-  if (it == registry.end()) throw std::invalid_argument("unknown protocol '" + key + "'");
-  return *it->second;
+  for (const Protocol& p : protocols())
+    if (key == p.name) return p.schema();
+  throw std::invalid_argument("unknown protocol '" + key + "'");
 }
 
 }  // namespace madem::dem

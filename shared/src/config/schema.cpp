@@ -141,6 +141,11 @@ Key optional_section_list(std::string n, const Schema& s, std::string h) {
   k.default_value = "[]";
   return k;
 }
+Key optional_section_list_or(std::string n, const Schema& s, const Schema& alternative, std::string h) {
+  Key k = optional_section_list(std::move(n), s, std::move(h));
+  k.alternative = &alternative;
+  return k;
+}
 Key required_section_map(std::string n, const Schema& s, std::string h) {
   Key k = make(std::move(n), Kind::section_map, true, std::move(h));
   k.section = &s;
@@ -289,9 +294,14 @@ class Validator {
         section(n, *k.section, path);
         return;
       case Kind::section_list:
+        if (k.alternative && n.IsMap()) {
+          section(n, *k.alternative, path);
+          return;
+        }
         if (!n.IsSequence() || (k.required && n.size() == 0)) {
           error(n, ErrorCode::wrong_type, "'" + path + "' must be a " + (k.required ? "non-empty " : "") + "list of " +
-                                              k.section->name + " sections");
+                                              k.section->name + " sections" +
+                                              (k.alternative ? " or one " + k.alternative->name + " section" : ""));
           return;
         }
         for (std::size_t i = 0; i < n.size(); ++i) section(n[i], *k.section, path + "[" + std::to_string(i) + "]");
@@ -395,6 +405,7 @@ std::string describe(const Schema& s, int indent) {
     if (!k.help.empty()) o << " — " << k.help;
     o << "\n";
     if (k.section) o << describe(*k.section, indent + 2);
+    if (k.alternative) o << pad << "  or, in place of the list, one section:\n" << describe(*k.alternative, indent + 2);
   }
   return o.str();
 }

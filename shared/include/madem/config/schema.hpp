@@ -52,6 +52,7 @@ struct Key {
   bool min_exclusive = false;
   std::vector<std::string> choices;  // Kind::choice
   const Schema* section = nullptr;   // Kind::section / section_list / section_map
+  const Schema* alternative = nullptr;  // Kind::section_list: a single section of this schema instead of a list
   std::string help;
 };
 
@@ -77,6 +78,9 @@ Key required_section_list(std::string name, const Schema& s, std::string help);
 Key optional_real_list(std::string name, double min, double max, std::string help);
 /// Optional list of sections (default: empty; an empty list is allowed).
 Key optional_section_list(std::string name, const Schema& s, std::string help);
+/// Optional list of `s` sections, or one section of `alternative` in its place (a mapping);
+/// default: an empty list. The program tells the two forms apart with IsMap().
+Key optional_section_list_or(std::string name, const Schema& s, const Schema& alternative, std::string help);
 Key required_section_map(std::string name, const Schema& s, std::string help);
 
 /// A loaded, validated configuration file.

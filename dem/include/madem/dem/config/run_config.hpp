@@ -35,6 +35,10 @@ const config::Schema& protocol_schema(const std::string& protocol_key);
 /// The schema, with `protocol_key` ("prepare", "indent", "export") as the one protocol section.
 const config::Schema& run_schema(const std::string& protocol_key);
 
+/// Sets `protocol_key.key` to `value` (a command-line override such as `-o`) and rewrites the
+/// resolved configuration, so the provenance of every output records what was run.
+void override_protocol_key(RunConfig& rc, const std::string& protocol_key, const std::string& key, const std::string& value);
+
 /// Loads, validates (schema, cross-references, table file) and builds the contact models.
 /// Throws config::ConfigError / TableError with file and line.
 RunConfig load_run_config(const std::string& path, const std::string& protocol_key);

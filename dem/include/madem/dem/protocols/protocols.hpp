@@ -22,9 +22,25 @@ int run_indent(const RunConfig& rc, const ProtocolOptions& opt);
 /// `export`: a packing to a LAMMPS data file (atom_style sphere) and/or extended XYZ.
 int run_export(const RunConfig& rc, const ProtocolOptions& opt);
 
-/// Checks the files a protocol section names (packing readable, output directory usable)
-/// without running: what `--check` adds to the schema validation. Throws with file names.
-void check_protocol_inputs(const RunConfig& rc, const std::string& protocol_key);
+/// What `--check` adds to the schema validation: reads the section's settings and the files it
+/// names (packing readable, spots resolvable, output directory usable) without running.
+/// Throws with file names.
+void check_prepare_inputs(const RunConfig& rc);
+void check_indent_inputs(const RunConfig& rc);
+void check_export_inputs(const RunConfig& rc);
+
+/// The protocols of madem-dem, one row each: the section key (= subcommand), its help, its
+/// schema, the key that `-o` overrides, the input check and the run.
+struct Protocol {
+  const char* name;
+  const char* help;
+  const config::Schema& (*schema)();
+  const char* output_key;
+  const char* checkpoint;  // where --restart reads from (empty: no restart)
+  void (*check)(const RunConfig&);
+  int (*run)(const RunConfig&, const ProtocolOptions&);
+};
+const std::vector<Protocol>& protocols();
 
 /// Statistics of a packing on a substrate.
 struct PackingStatistics {
@@ -36,6 +52,17 @@ struct PackingStatistics {
   double unbalanced_force_ratio = 0.0;  // mean |F_net| / mean |F_n| over contacts
 };
 PackingStatistics packing_statistics(const Engine& e, double substrate_height_nm);
+
+/// Distribution of the pair contact forces (in contact: bonded): normal force quantiles (> 0
+/// compressive), elastic sliding force quantiles, median |F_s|/|F_n|, stored spring energies.
+/// The tangential preload a packing carries into an indent.
+struct ContactForceStatistics {
+  std::size_t contacts = 0;
+  double normal_q05_nN = 0.0, normal_median_nN = 0.0, normal_q95_nN = 0.0;
+  double sliding_median_nN = 0.0, sliding_q95_nN = 0.0, sliding_ratio_median = 0.0;
+  double stored_sliding_aJ = 0.0, stored_rolling_aJ = 0.0;
+};
+ContactForceStatistics contact_force_statistics(const Engine& e);
 
 /// The particle diameters (nm) `prepare` draws for its section of `rc` (distribution, count, seed).
 std::vector<double> draw_particle_diameters(const RunConfig& rc);
