@@ -47,6 +47,7 @@ endif()
 # DEM engine
 madem_add_gtest(NAME test_neighbor_list SOURCES dem/test_neighbor_list.cpp LIBS madem_dem LABELS "unit;dem" THREADS 1 2)
 madem_add_gtest(NAME test_contact_laws SOURCES dem/test_contact_laws.cpp LIBS madem_dem LABELS "unit;dem;physics")
+madem_add_gtest(NAME test_targeting SOURCES dem/test_targeting.cpp LIBS madem_dem LABELS "unit;dem;protocol")
 madem_add_gtest(NAME test_engine SOURCES dem/test_engine.cpp LIBS madem_dem LABELS "unit;dem;physics" THREADS 1 2)
 
 # Cross-check against Debian's LAMMPS (installed by the wrapper if missing; label `lammps`).

@@ -490,8 +490,7 @@ void Engine::compute_forces() {
     const Vec3 d(0.0, 0.0, w.facing_up ? dz : -dz);
     ContactGeometry g = contact_normal_geometry(d, R, inf);
     const Vec3 wall_velocity(0.0, 0.0, w.velocity_z), no_spin = Vec3::Zero();
-    const ContactBodies bodies{p_.velocity[k], wall_velocity, p_.angular_velocity[k], no_spin, R, inf, p_.mass_fg[k], inf,
-                               w.model->spec().full_radius_slip};
+    const ContactBodies bodies{p_.velocity[k], wall_velocity, p_.angular_velocity[k], no_spin, R, inf, p_.mass_fg[k], inf};
     return w.model->evaluate(g, bodies, w.law_cache[k], h, dt);
   };
   auto indenter_contact = [&](std::ptrdiff_t k) -> std::optional<ContactResult> {
@@ -502,8 +501,8 @@ void Engine::compute_forces() {
     if (!(gap < indenter_->range_nm[k] || h.has_state())) return std::nullopt;
     ContactGeometry g = contact_normal_geometry(d, R, indenter_->radius_nm);
     const Vec3 no_spin = Vec3::Zero();
-    const ContactBodies bodies{p_.velocity[k], indenter_->velocity,  p_.angular_velocity[k], no_spin, R,
-                               indenter_->radius_nm, p_.mass_fg[k], inf, indenter_->model->spec().full_radius_slip};
+    const ContactBodies bodies{p_.velocity[k], indenter_->velocity, p_.angular_velocity[k], no_spin,
+                               R,              indenter_->radius_nm, p_.mass_fg[k],        inf};
     return indenter_->model->evaluate(g, bodies, indenter_->law_cache[k], h, dt);
   };
   struct WallForces {

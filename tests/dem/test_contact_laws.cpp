@@ -340,3 +340,101 @@ TEST(NormalHysteresis, SignSwitchesAreLoadReversalsNotWobblesAroundZero) {
   visit(approach_at(-0.3 * f_po));
   EXPECT_EQ(switches, 2);
 }
+
+// A contact's first evaluation crosses no jump: a pair already overlapping when it is first seen
+// (a packing read without contact histories) is put on its branch — no hysteresis loss booked,
+// its stored energy that of the branch — while a later pull-off books what it books after a
+// jump-in crossed on the way in.
+TEST(NormalHysteresis, FirstEvaluationOfAnOverlappingContactBooksNoJump) {
+  for (const char* law : {"tabulated", "jkr"}) {
+    const ContactModel m(test::silica_spec(law, 0.0));
+    const double R = 10.0;
+    ContactHistory h;
+    const ContactResult first = m.evaluate(pair_geometry(R, 2 * R - 0.3), h, 1e-3);
+    EXPECT_EQ(first.event, BondEvent::formed) << law;
+    EXPECT_TRUE(h.bonded) << law;
+    EXPECT_EQ(first.dissipated_hysteresis, 0.0) << law;
+    // the same state reached smoothly from a bonded contact at 0.31 nm stores the same energy
+    ContactHistory g;
+    g.bonded = true;
+    (void)m.evaluate(pair_geometry(R, 2 * R - 0.31), g, 1e-3);
+    const ContactResult smooth = m.evaluate(pair_geometry(R, 2 * R - 0.3), g, 1e-3);
+    EXPECT_NEAR(first.stored_normal, smooth.stored_normal, 1e-12 * std::fabs(smooth.stored_normal)) << law;
+    // pull-off: from 0.3 nm down in steps of 1e-4 nm, from the first evaluation and after an
+    // approach from −0.6 nm that crossed jump-in (same steps)
+    auto pull_off_loss = [&](ContactHistory& c) {
+      double lost = 0.0;
+      for (int k = 0; k <= 13000; ++k) lost += m.evaluate(pair_geometry(R, 2 * R - (0.3 - 1e-4 * k)), c, 1e-3).dissipated_hysteresis;
+      return lost;
+    };
+    ContactHistory crossed;
+    double jump_in = 0.0;
+    for (int k = 0; k <= 9000; ++k) jump_in += m.evaluate(pair_geometry(R, 2 * R - (-0.6 + 1e-4 * k)), crossed, 1e-3).dissipated_hysteresis;
+    ASSERT_TRUE(crossed.bonded) << law;
+    EXPECT_NE(jump_in, 0.0) << law << ": crossing jump-in books its loss";
+    const double lost = pull_off_loss(h), reference = pull_off_loss(crossed);
+    EXPECT_FALSE(h.bonded) << law;
+    EXPECT_NE(lost, 0.0) << law << ": the pull-off jump is booked";
+    EXPECT_NEAR(lost, reference, 1e-9 * std::fabs(reference)) << law;
+  }
+}
+
+// The work of the torques a rolling spring applies (trapezoid of the torques returned at the
+// start and end of each step, as the integrator applies them) equals its stored plus dissipated
+// energy — also for Marshall's stiffness k_R(a), which changes with the approach while the
+// history is a displacement. Driven by an oscillating approach and an oscillating rolling rate
+// that saturates the spring on and off.
+TEST(Rolling, WorkOfTheAppliedTorquesIsStoredPlusDissipated) {
+  for (const char* law : {"marshall", "sds"}) {
+    ContactModelSpec spec = test::silica_spec("jkr", 0.3, 0.05);
+    spec.sliding = "none";
+    spec.twisting = "none";
+    spec.rolling = law;
+    spec.friction.critical_rolling_displacement_nm = 0.05;
+    const ContactModel m(spec);
+    const double R = 10.0, dt = 1e-4;
+    ContactHistory h;
+    Vec3 tau_i_prev = Vec3::Zero(), tau_j_prev = Vec3::Zero();
+    double work = 0.0, dissipated = 0.0, peak = 0.0;
+    const int n = 40000;
+    for (int k = 0; k < n; ++k) {
+      const double s = static_cast<double>(k) / n;
+      const double delta = 0.3 + 0.2 * std::sin(2 * pi * 7 * s);
+      const double w = 0.3 * std::sin(2 * pi * 3 * s);
+      const Vec3 wi(0, 0, w), wj(0, 0, -0.5 * w);
+      const ContactResult r = m.evaluate(pair_geometry(R, 2 * R - delta, Vec3::Zero(), wi, wj), h, dt);
+      ASSERT_TRUE(r.in_contact);
+      // energy the rotations deliver to the contact over this step
+      work -= 0.5 * ((tau_i_prev + r.torque_on_i_aJ).dot(wi) + (tau_j_prev + r.torque_on_j_aJ).dot(wj)) * dt;
+      tau_i_prev = r.torque_on_i_aJ;
+      tau_j_prev = r.torque_on_j_aJ;
+      dissipated += r.dissipated_rolling;
+      peak = std::max(peak, r.stored_rolling);
+    }
+    EXPECT_GT(peak, 0.0) << law;
+    EXPECT_GT(dissipated, 10.0 * peak) << law << ": the spring saturates";
+    EXPECT_NEAR(work, h.stored_rolling + dissipated, 1e-9 * (std::fabs(work) + dissipated)) << law;
+  }
+}
+
+// Slip velocity v_t − (ℓi ωi + ℓj ωj) × n: lever arms at the contact point (ℓ = R − δ/2) by
+// default, the full radii with lammps_slip (LAMMPS pair granular); at a wall ℓi = R and ℓj = 0
+// either way. Two spheres on the x axis spinning the same way about z: the surfaces move
+// oppositely at the contact.
+TEST(Geometry, SlipVelocityLeverArms) {
+  const double R1 = 10.0, R2 = 7.0, delta = 0.4, w = 0.2;
+  const Vec3 d(R1 + R2 - delta, 0, 0), wz(0, 0, w), zero = Vec3::Zero();
+  // n points from j to i (+x); (ωz) × x̂ = ω ŷ, so the slip is −(ℓi + ℓj) ω ŷ
+  const ContactGeometry g = make_contact_geometry(d, zero, zero, wz, wz, R1, R2, 1.0, 1.0);
+  EXPECT_NEAR(g.slip_velocity.y(), -((R1 - 0.5 * delta) + (R2 - 0.5 * delta)) * w, 1e-14);
+  const ContactGeometry l = make_contact_geometry(d, zero, zero, wz, wz, R1, R2, 1.0, 1.0, true);
+  EXPECT_NEAR(l.slip_velocity.y(), -(R1 + R2) * w, 1e-14);
+  EXPECT_NEAR(l.lever_i_nm, R1 - 0.5 * delta, 1e-14) << "torque arms stay at the contact point";
+  const double inf = std::numeric_limits<double>::infinity();
+  const Vec3 up(0, 0, R1 - delta), wx(w, 0, 0);  // on a plane; (ωx) × ẑ = −ω ŷ
+  const ContactGeometry p = make_contact_geometry(up, zero, zero, wx, zero, R1, inf, 1.0, inf);
+  EXPECT_NEAR(p.slip_velocity.y(), R1 * w, 1e-14);
+  EXPECT_NEAR(p.lever_i_nm, R1, 1e-14);
+  const ContactGeometry q = make_contact_geometry(up, zero, zero, wx, zero, R1, inf, 1.0, inf, true);
+  EXPECT_NEAR(q.slip_velocity.y(), R1 * w, 1e-14);
+}

@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "madem/contact_theory/hertz.hpp"
+#include "madem/contact_theory/jkr.hpp"
 #include "madem/dem/io/checkpoint_io.hpp"
 #include "madem/dem/neighbor/spatial_order.hpp"
 #include "madem/error.hpp"
@@ -344,4 +345,37 @@ TEST(Engine, CheckpointRestoredRunIsBitIdentical) {
   other.radius_nm[0] *= 1.01;
   Engine wrong(other, Box{120.0, 120.0}, m, s);
   EXPECT_THROW(wrong.restore_state(first->state()), Error);
+}
+
+// `slip_lever_arms` reaches the pair loop: two bonded spheres spinning the same way slide at
+// their contact. With the contact-point arms (the default) the slip is what the torques act
+// through, and the budget closes; with the full radii (LAMMPS) the springs see the spin's part
+// of the slip larger by δ ω, and the budget misses a share of order δ/(2R − δ) of the sliding
+// work (the translation the friction force drives is part of the slip too: an order, not a value).
+TEST(Engine, SlipLeverArmsReachThePairLoop) {
+  auto run = [](bool full_radius) {
+    Particles p;
+    ContactModelSpec s = test::silica_spec("jkr", 0.05, 0.0);
+    const double R = 10.0, w = 2.0;  // rad/ns
+    // at rest at zero load (JKR): δ0 = δ(a0)
+    const contact_theory::AdhesivePair pair{5.0, s.normal.effective_modulus_GPa, s.normal.work_of_adhesion};
+    const double delta = contact_theory::jkr::approach_from_contact_radius_nm(pair, contact_theory::jkr::contact_radius_from_force_nm(pair, 0.0));
+    p.add(1, Vec3(100.0, 100.0, 50.0), R, test::silica_density);
+    p.add(2, Vec3(100.0 + 2 * R - delta, 100.0, 50.0), R, test::silica_density);
+    p.angular_velocity[0] = p.angular_velocity[1] = Vec3(0, 0, w);
+    s.twisting = "none";
+    s.full_radius_slip = full_radius;
+    Engine e(p, Box{400.0, 400.0}, std::make_shared<const ContactModel>(s), settings(2e-5));
+    e.run(20000);
+    return std::make_pair(e.energy(), delta);
+  };
+  const auto [a, delta] = run(false);
+  const EnergyBudget b = run(true).first;
+  ASSERT_GT(a.sliding_dissipated, 0.0);
+  const double share = delta / (20.0 - delta);
+  std::printf("contact point: imbalance %.3g of sliding %.4g aJ; full radius: %.3g of %.4g aJ (expected ~%.3g)\n",
+              a.imbalance(), a.sliding_dissipated, b.imbalance(), b.sliding_dissipated, share * b.sliding_dissipated);
+  EXPECT_LT(std::fabs(a.imbalance()), 1e-4 * a.sliding_dissipated);
+  EXPECT_GT(std::fabs(b.imbalance()), 0.5 * share * b.sliding_dissipated);
+  EXPECT_LT(std::fabs(b.imbalance()), 2.0 * share * b.sliding_dissipated);
 }

@@ -9,7 +9,9 @@
 #include <sstream>
 #include <map>
 #include <algorithm>
+#include <set>
 
+#include "madem/dem/config/protocol_settings.hpp"
 #include "madem/dem/config/run_config.hpp"
 #include "madem/dem/io/packing_io.hpp"
 #include "madem/dem/protocols/protocols.hpp"
@@ -24,7 +26,9 @@ namespace {
 const fs::path fixtures = fs::path(MADEM_TEST_FIXTURES) / "dem";
 
 // Writes a run file into a fresh temporary directory from the small fixture, with the
-// protocol section replaced.
+// protocol section replaced. Indents run at 0.5 ps: the budget's residual is the integrator's
+// O(dt²) error (150 nN indent of the small packing: 0.063 % of the indenter work at 1 ps,
+// 0.014 % at 0.5 ps), and the budget tests hold it to 0.05 %.
 fs::path make_run(const std::string& name, const std::string& protocol_section,
                   const std::string& table = "tables/silica_md_w7.h5") {
   const fs::path dir = fs::temp_directory_path() / ("madem_protocol_" + name + "_" + std::to_string(::getpid()));
@@ -36,6 +40,8 @@ fs::path make_run(const std::string& name, const std::string& protocol_section,
   while (std::getline(in, line)) {
     if (line.rfind("prepare:", 0) == 0) break;
     if (line.rfind("table:", 0) == 0) line = "table: " + (fs::path(MADEM_SOURCE_DIR) / table).string();
+    if (line.rfind("integration:", 0) == 0 && protocol_section.rfind("indent:", 0) == 0)
+      line = "integration: {time_step_ps: 0.5}";
     text << line << '\n';
   }
   text << protocol_section;
@@ -142,7 +148,8 @@ TEST(Protocols, IndentReachesLoadUnloadsAndBudgetCloses) {
                             col("hysteresis_dissipated") + col("contact_damping_dissipated") + col("global_damping_dissipated");
   EXPECT_GT(input, 0.0);
   EXPECT_GT(col("sliding_dissipated"), 0.0);
-  EXPECT_LT(std::fabs(imbalance), 5e-3 * (std::fabs(input) + dissipated)) << "imbalance " << imbalance;
+  EXPECT_LT(std::fabs(imbalance), 5e-4 * input) << "imbalance " << imbalance << " aJ of " << input << " aJ (dissipated "
+                                                 << dissipated << " aJ)";
   for (const char* f : {"load_curve.csv", "energy.csv", "bond_events.csv", "summary.txt"}) {
     EXPECT_TRUE(fs::exists(out / f)) << f;
     EXPECT_FALSE(fs::exists(out / (std::string(f) + ".tmp"))) << f;
@@ -265,4 +272,151 @@ TEST(Protocols, DiameterDistributions) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("sizes.txt:2: not a number"), std::string::npos) << e.what();
   }
+}
+
+namespace {
+// The last row of energy.csv as name → value.
+std::map<std::string, double> final_energy(const fs::path& dir) {
+  const auto rows = read_csv(dir / "energy.csv");
+  std::map<std::string, double> out;
+  for (std::size_t k = 0; k < rows.front().size(); ++k) out[rows.front()[k]] = std::stod(rows.back()[k]);
+  return out;
+}
+// Rows of a CSV as maps header → cell.
+std::vector<std::map<std::string, std::string>> csv_records(const fs::path& p) {
+  const auto rows = read_csv(p);
+  std::vector<std::map<std::string, std::string>> out;
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    std::map<std::string, std::string> m;
+    for (std::size_t k = 0; k < rows[0].size() && k < rows[r].size(); ++k) m[rows[0][k]] = rows[r][k];
+    out.push_back(m);
+  }
+  return out;
+}
+}  // namespace
+
+// A packing read without contact histories: the ~all contacts that overlap at step 0 are put on
+// their branches, not booked as jump-ins (that energy is in the initial content): the budget of
+// the indent closes to 0.05 % of the indenter work, as with the histories.
+TEST(Protocols, IndentBudgetClosesWithAndWithoutContactHistories) {
+  PackingFile pf = read_packing(small_packing().string(), 2200 * 1e-9);
+  ASSERT_FALSE(pf.pair_histories.empty());
+  pf.pair_histories.clear();
+  pf.substrate_histories.clear();
+  const fs::path bare = small_packing().parent_path() / "packing_without_histories.h5";
+  write_packing(pf, bare.string());
+  for (const fs::path& packing : {small_packing(), bare}) {
+    const std::string name = packing == bare ? "budget_bare" : "budget_histories";
+    const fs::path run = make_run(name, "indent:\n  packing: " + packing.string() +
+                                            "\n  velocity_m_per_s: 2.0\n  max_load_nN: 150\n"
+                                            "  output_every_steps: 50\n  output_dir: out\n");
+    ASSERT_EQ(run_indent(load_run_config(run.string(), "indent"), ProtocolOptions{false}), 0);
+    auto e = final_energy(run.parent_path() / "out");
+    ASSERT_GT(e["indenter_work"], 0.0);
+    EXPECT_LT(std::fabs(e["imbalance"]), 5e-4 * e["indenter_work"])
+        << name << ": imbalance " << e["imbalance"] << " aJ of " << e["indenter_work"] << " aJ";
+  }
+}
+
+// First touch at the protocol level: the particle the indenter bonds to first (bond_events.csv,
+// id_j = −3) is the one the location was resolved to, and the outputs say how it was chosen.
+// Random spots: as many as asked, distinct, with their spread in locations_summary.csv.
+TEST(Protocols, IndentFirstTouchAndRandomSpots) {
+  const fs::path run = make_run("indent_random", "indent:\n  packing: " + small_packing().string() +
+                                                     "\n  velocity_m_per_s: 2.0\n  max_load_nN: 100\n"
+                                                     "  locations: {random: 3, seed: 5, min_distance_nm: 20}\n"
+                                                     "  measure_depths_nm: [0.5, 1]\n"
+                                                     "  snapshots: {at_turning_points: false}\n"
+                                                     "  output_every_steps: 50\n  output_dir: out\n");
+  ASSERT_EQ(run_indent(load_run_config(run.string(), "indent"), ProtocolOptions{false}), 0);
+  const fs::path out = run.parent_path() / "out";
+  const auto rows = csv_records(out / "locations.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  std::set<std::string> ids;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const auto& r = rows[k];
+    ids.insert(r.at("particle_id"));
+    EXPECT_EQ(r.at("first_touched_id"), r.at("particle_id")) << "a first-touch spot is centred on what it touches first";
+    char loc[32];
+    std::snprintf(loc, sizeof loc, "location_%02zu", k + 1);
+    std::string first_bond;
+    for (const auto& ev : csv_records(out / loc / "bond_events.csv"))
+      if (ev.at("event") == "formed" && ev.at("id_j") == "-3") {
+        first_bond = ev.at("id_i");
+        break;
+      }
+    EXPECT_EQ(first_bond, r.at("particle_id")) << loc << ": the tip bonds first to the target";
+    const double l1 = std::stod(r.at("load_at_0.5nm_nN")), l2 = std::stod(r.at("load_at_1nm_nN"));
+    EXPECT_TRUE(std::isfinite(l1) && std::isfinite(l2)) << loc;
+    // the measure at 1 nm against the sampled curve: between the loads of the rows around it
+    const auto curve = csv_records(out / loc / "load_curve.csv");
+    for (std::size_t c = 1; c < curve.size(); ++c)
+      if (std::stod(curve[c].at("depth_nm")) >= 1.0) {
+        const double a = std::stod(curve[c - 1].at("load_nN")), b = std::stod(curve[c].at("load_nN"));
+        EXPECT_GE(l2, std::min(a, b) - 2.0) << loc;
+        EXPECT_LE(l2, std::max(a, b) + 2.0) << loc;
+        break;
+      }
+  }
+  EXPECT_EQ(ids.size(), 3u);
+  bool has_depth_row = false;
+  for (const auto& r : csv_records(out / "locations_summary.csv"))
+    if (r.at("measure") == "max_depth_nm") {
+      has_depth_row = true;
+      EXPECT_EQ(r.at("n"), "3");
+      EXPECT_LE(std::stod(r.at("min")), std::stod(r.at("median")));
+      EXPECT_LE(std::stod(r.at("median")), std::stod(r.at("max")));
+    }
+  EXPECT_TRUE(has_depth_row);
+}
+
+// relaxation.friction: none (the default) leaves no tangential spring loaded in the packing;
+// production keeps the preload built while the packing settles.
+TEST(Protocols, RelaxationFrictionOption) {
+  const PackingFile none = read_packing(small_packing().string(), 2200 * 1e-9);
+  double stored_none = 0.0;
+  for (const auto& r : none.pair_histories) stored_none += r.history.stored_sliding + r.history.stored_rolling;
+  EXPECT_EQ(stored_none, 0.0);
+  EXPECT_EQ(none.statistics.at("relaxation_friction_production"), 0.0);
+  const fs::path run = make_run("prepare_production", "prepare:\n  count: 150\n  box_x_nm: 100\n  box_y_nm: 100\n"
+                                                      "  compaction_time_ns: 15\n  relaxation: {friction: production}\n"
+                                                      "  output: packing.h5\n");
+  ASSERT_EQ(run_prepare(load_run_config(run.string(), "prepare"), ProtocolOptions{false}), 0);
+  const PackingFile prod = read_packing((run.parent_path() / "packing.h5").string(), 2200 * 1e-9);
+  double stored_prod = 0.0;
+  std::size_t loaded = 0;
+  for (const auto& r : prod.pair_histories) {
+    stored_prod += r.history.stored_sliding + r.history.stored_rolling;
+    loaded += r.history.sliding_force.norm() > 0.0;
+  }
+  EXPECT_GT(stored_prod, 0.0);
+  EXPECT_GT(loaded, prod.pair_histories.size() / 2);
+  EXPECT_EQ(prod.statistics.at("relaxation_friction_production"), 1.0);
+  EXPECT_GT(prod.statistics.at("sliding_force_median_nN"), 0.0);
+}
+
+// The contact section's slip_lever_arms reaches the contact models; -o is recorded in the
+// resolved configuration that every output carries.
+TEST(Protocols, SlipLeverArmsKeyAndOutputOverrideInProvenance) {
+  fs::path run = make_run("slip_key", "indent:\n  packing: " + small_packing().string() + "\n  output_dir: out\n");
+  std::string text;
+  {
+    std::ifstream in(run);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    text = ss.str();
+  }
+  const auto at = text.find("particle_particle:");
+  ASSERT_NE(at, std::string::npos);
+  const auto brace = text.find('{', at);
+  ASSERT_NE(brace, std::string::npos) << "the fixture's contact sections are flow mappings";
+  text.insert(brace + 1, "slip_lever_arms: full_radius, ");
+  std::ofstream(run) << text;
+  RunConfig rc = load_run_config(run.string(), "indent");
+  EXPECT_TRUE(rc.particle_particle.full_radius_slip);
+  EXPECT_FALSE(rc.particle_substrate.full_radius_slip);
+  const std::string moved = (run.parent_path() / "moved_here").string();
+  override_protocol_key(rc, "indent", "output_dir", moved);
+  EXPECT_NE(rc.resolved_yaml.find(moved), std::string::npos);
+  EXPECT_EQ(read_indent_settings(rc).output_dir, moved);
 }

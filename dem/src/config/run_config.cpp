@@ -35,9 +35,11 @@ const Schema& contact_schema() {
        optional_real("normal_damping_per_ns_nm", 0.0, 0.0, 1e6, "η0 of F = −η0 m* a v_n (0: undamped)"),
        optional_real("tangential_damping_ratio", 0.0, 0.0, 10.0, "η_t/η_n"),
        optional_choice("slip_lever_arms", "contact_point", {"contact_point", "full_radius"},
-                       "lever arms of the slip velocity v_t − (ℓi ωi + ℓj ωj) × n: contact_point ℓ = R − δ/2, as the "
-                       "torques (work-consistent: the friction energy budget closes), or full_radius ℓ = R, as LAMMPS "
-                       "pair granular (its fix wall/gran uses R − δ/2); the torques use R − δ/2 in both")}};
+                       "particle pairs: lever arms of the slip velocity v_t − (ℓi ωi + ℓj ωj) × n — contact_point "
+                       "ℓ = R − δ/2, as the torques (work-consistent: the friction energy budget closes), or "
+                       "full_radius ℓ = R, as LAMMPS pair granular (torques keep R − δ/2: not work-consistent, the "
+                       "budget is off by ~δ/2R of the sliding work); walls (substrate, indenter) use R for both "
+                       "in either case")}};
   return s;
 }
 

@@ -108,7 +108,7 @@ PackingFile read_packing(const std::string& path, double density) {
     for (const auto& r : sub) p.substrate_histories.push_back(r.history);
   }
   const h5::Group st = root.open_group("statistics");
-  (void)st;
+  for (const std::string& name : st.attribute_names()) p.statistics[name] = st.read_double_attribute(name);
   return p;
 }
 

@@ -69,6 +69,21 @@ std::vector<std::string> Group::child_names() const {
   return names;
 }
 
+namespace {
+herr_t attribute_name(hid_t, const char* name, const H5A_info_t*, void* out) {
+  static_cast<std::vector<std::string>*>(out)->push_back(name);
+  return 0;
+}
+}  // namespace
+
+std::vector<std::string> Group::attribute_names() const {
+  std::vector<std::string> names;
+  hsize_t idx = 0;
+  if (H5Aiterate2(id(), H5_INDEX_NAME, H5_ITER_INC, &idx, attribute_name, &names) < 0)
+    fail(path_, "cannot list attributes (file corrupt?)");
+  return names;
+}
+
 bool Group::has_attribute(const std::string& name) const {
   const htri_t r = H5Aexists(id(), name.c_str());
   if (r < 0) fail(path_, "cannot query attribute '" + name + "'");

@@ -54,6 +54,7 @@ class Group {
   std::int64_t read_int_attribute(const std::string& name) const;
   std::string read_string_attribute(const std::string& name) const;
   bool has_attribute(const std::string& name) const;
+  std::vector<std::string> attribute_names() const;
 
   // 1-D double datasets with a `unit` attribute (H5MD convention).
   void write_dataset(const std::string& name, const std::vector<double>& values, const std::string& unit) const;

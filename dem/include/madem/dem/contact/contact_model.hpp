@@ -18,9 +18,9 @@ struct ContactModelSpec {
   /// Viscoelastic normal damping (LAMMPS "viscoelastic"): F_d = −η0 m* a v_n, η0 in
   /// 1/(ns·nm). Default 0: undamped contacts (relaxation uses global damping instead).
   double normal_damping_coefficient = 0.0;
-  /// Lever arms of the slip velocity (ContactBodies::lammps_slip): false — the contact point,
-  /// ℓ = R − δ/2, as the torques (work-consistent, the default); true — the full radii, as LAMMPS
-  /// `pair granular` (its `fix wall/gran` uses ℓ at walls).
+  /// Lever arms of a particle pair's slip velocity (ContactBodies::lammps_slip): false — the
+  /// contact point, ℓ = R − δ/2, as the torques (work-consistent, the default); true — the full
+  /// radii, as LAMMPS `pair granular`. Walls use R for slip and torque either way.
   bool full_radius_slip = false;
 };
 
