@@ -23,11 +23,11 @@ integration: {time_step_ps: 1.0, skin_nm: 0.5}
 packing: {count: 4000, diameter_mean_nm: 20.0, diameter_half_width_nm: 4.8, seed: 1, box_x_nm: 370, box_y_nm: 370,
           compaction_time_ns: 20}
 indent: {radius_nm: 8.0, velocity_m_per_s: 1.0, start_gap_nm: 0.5, max_load_nN: 800, output_every_steps: 200,
-         checkpoint_every_steps: 20000}   # ≈ every 1.5 min of compute: an interrupted campaign resumes
+         checkpoint_every_steps: 20000,   # ≈ every 1.5 min of compute: an interrupted campaign resumes
+         measure_depths_nm: [2, 5, 9.27]} # load at fixed depths (9.27 nm: the paper's Fig. 1b depth)
 reference: {w: 7, mu: 0.3}
 fig1b: {snapshot_loads_nN: [150, 450]}       # before yield, at the inflection (then maximum, after withdrawal)
-fig2a:
-  locations_nm: [[92, 92], [277, 92], [92, 277], [277, 277], [185, 60], [60, 185], [310, 185]]
+fig2a: {random: 8, seed: 1, min_distance_nm: 40}   # first-touch spots drawn uniformly over the surface
 fig2b: {cycles: 5}
 fig5:
   load_ceiling_nN: 5000                      # depth-controlled: stop at the Fig. 1b depth
@@ -36,9 +36,20 @@ fig5:
 packing_fraction_scan: {w: [0.1, 1, 3, 7, 11]}
 # velocity: the paper's range is 0.01–1 m/s; 0.01 m/s is left out here (≈ 10 h for one indent on one core,
 # 10 × the 0.1 m/s run); add it to the list to run it
-sensitivity: {radius_nm: [6, 8, 12, 16.7], velocity_m_per_s: [0.1, 0.3, 1.0]}
+sensitivity:
+  radius_nm: [6, 8, 12, 16.7]
+  velocity_m_per_s: [0.1, 0.3, 1.0]
+  contacts:                                  # contact-law variants over the Fig. 2a spots
+    rolling_none: {rolling: none}
+    rolling_mu0.2: {rolling_friction: 0.2}
+    rolling_marshall: {rolling: marshall}
+    twisting_none: {twisting: none}
+    normal_damping: {normal_damping_per_ns_nm: 20}   # ≈ 0.1 of critical for a 20 nm pair (k ≈ 500 nN/nm)
 paper:                                       # values the report sets beside ours
   depth_at_800nN_nm: 9.27
   location_depths_nm: [6.0, 13.6]
   experiment_depths_nm: [3.4, 12.5]
   random_close_packing: 0.64
+  depth_band_nm: [6, 14]      # report band of the median maximum depth over the Fig. 2a spots
+  repeat_ratio: 3             # Fig. 2b: first residual depth ≥ 3 × each later increment
+  kinetic_fraction_max: 0.05  # Fig. 3: kinetic energy below 5 % of the indenter work

@@ -14,19 +14,25 @@ contacts: {rolling_friction: 0.05}
 integration: {time_step_ps: 1.0, skin_nm: 0.5}
 packing: {count: 150, box_x_nm: 100, box_y_nm: 100, compaction_time_ns: 15, seed: 1}
 indent: {radius_nm: 8.0, velocity_m_per_s: 2.0, start_gap_nm: 0.5, max_load_nN: 150, output_every_steps: 50,
-         checkpoint_every_steps: 0}
+         checkpoint_every_steps: 0, measure_depths_nm: [0.5, 1.0]}
 reference: {w: 7, mu: 0.3}
 fig1b: {snapshot_loads_nN: [30, 90]}
-fig2a: {locations_nm: [[25, 25], [75, 25], [50, 75]]}
+fig2a: {random: 3, seed: 1, min_distance_nm: 20}   # first-touch spots drawn uniformly over the surface
 fig2b: {cycles: 3}
 fig5:
   load_ceiling_nN: 2000
   mu_scan: {values: [0, 0.3], w: [7]}
   w_scan: {values: [1, 7, 11], mu: [0.3]}
 packing_fraction_scan: {w: [1, 7, 11]}
-sensitivity: {radius_nm: [6, 8], velocity_m_per_s: [2.0, 4.0]}
+sensitivity:
+  radius_nm: [6, 8]
+  velocity_m_per_s: [2.0, 4.0]
+  contacts: {rolling_none: {rolling: none}}   # contact-law variants over the Fig. 2a spots
 paper:
   depth_at_800nN_nm: 9.27
   location_depths_nm: [6.0, 13.6]
   experiment_depths_nm: [3.4, 12.5]
   random_close_packing: 0.64
+  depth_band_nm: [6, 14]      # report bands (the smoke campaign's 150 nN indents of 150 particles do not meet them)
+  repeat_ratio: 3
+  kinetic_fraction_max: 0.05

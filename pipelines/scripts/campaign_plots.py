@@ -51,6 +51,44 @@ def cycles(h5file):
         return {k: g[k][()] for k in ("max_depth", "max_load", "residual_depth", "release_depth")}
 
 
+def spot_results(run_dir):
+    """One dict per location of a run (cycle 1 unless noted): depths, loads at the measure depths,
+    energies, the spot (particle, first touched, others in the footprint at the maximum depth)."""
+    out = []
+    for h5 in indent_files(run_dir):
+        with h5py.File(h5, "r") as f:
+            g = f["cycles"]
+            depths = [float(x) for x in f["measure_depths"][()]] if "measure_depths" in f else []
+            loads = g["loads_at_depths"][()].reshape(len(g["max_depth"][()]), -1) if depths else None
+            out.append(dict(
+                max_depth=g["max_depth"][()], residual=g["residual_depth"][()], max_load=g["max_load"][()],
+                dissipated=g["dissipated"][()] if "dissipated" in g else None,
+                work=g["indenter_work"][()] if "indenter_work" in g else None,
+                loads={d: loads[:, k] for k, d in enumerate(depths)} if depths else {},
+                particle=int(f.attrs["particle_id"]),
+                first_touched=int(f.attrs["first_touched_particle_id"]) if "first_touched_particle_id" in f.attrs else None,
+                footprint=[int(x) for x in f["footprint_particles_at_max_depth"][()]]
+                if "footprint_particles_at_max_depth" in f else []))
+    return out
+
+
+def spread(values):
+    """(n, min, median, max, mean, sd) of the finite values."""
+    v = np.array([x for x in values if x is not None and np.isfinite(x)], dtype=float)
+    if v.size == 0:
+        return (0, math.nan, math.nan, math.nan, math.nan, math.nan)
+    return (v.size, v.min(), float(np.median(v)), v.max(), v.mean(), v.std(ddof=1) if v.size > 1 else 0.0)
+
+
+def spread_text(values, unit, digits=2):
+    n, lo, med, hi, mean, sd = spread(values)
+    if n == 0:
+        return "—"
+    f = f"{{:.{digits}f}}"
+    return (f"median {f.format(med)} {unit} (range {f.format(lo)}–{f.format(hi)}, mean {f.format(mean)} ± "
+            f"{f.format(sd)}, n = {n})")
+
+
 def energy(h5file):
     with h5py.File(h5file, "r") as f:
         return {k: f["energy"][k][()] for k in f["energy"]}
@@ -121,8 +159,10 @@ def fig2a(cfg, out, png):
     fig, ax = plt.subplots(figsize=(5.5, 4.2))
     for k, h5 in enumerate(indent_files(out / "indents" / "fig2a")):
         c = curves(h5)[0]
-        ax.plot(c[1], c[2], label=f"location {k + 1}: {cycles(h5)['max_depth'][0]:.1f} nm")
-    ax.set(xlabel="depth (nm)", ylabel="load (nN)", title="Fig. 2a: locations on one packing")
+        with h5py.File(h5, "r") as f:
+            pid = int(f.attrs["particle_id"])
+        ax.plot(c[1], c[2], label=f"spot {k + 1} (particle {pid}): {cycles(h5)['max_depth'][0]:.1f} nm")
+    ax.set(xlabel="depth (nm)", ylabel="load (nN)", title="Fig. 2a: first-touch spots on one packing")
     ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(png, dpi=150)
@@ -199,7 +239,7 @@ def fig5(cfg, out, png):
     for ax, (scan, key, fixed_key, fixed) in zip(axes[0], panels):
         for v in cfg["fig5"][scan]["values"]:
             w, mu = (fixed, v) if scan == "mu_scan" else (v, fixed)
-            name = f"depth_{C.packing_name(w, mu)}"
+            name = f"depth_{C.run_name(w, mu)}"
             c = curves(indent_files(out / "indents" / name)[0])[0]
             ax.plot(c[1], c[2], label=f"{'μs' if key == 'mu' else 'w/w0'} = {v:g}")
         ax.set(xlabel="depth (nm)", ylabel="load (nN)",
@@ -213,7 +253,7 @@ def fig5(cfg, out, png):
 def packing_fraction_data(cfg, out):
     rows = []
     for w in cfg["packing_fraction_scan"]["w"]:
-        p = out / "packings" / f"{C.packing_name(w, cfg['reference']['mu'])}.h5"
+        p = out / "packings" / f"{C.packing_name(w)}.h5"
         with h5py.File(p, "r") as f:
             st = f["statistics"].attrs
             rows.append((w, float(st["packing_fraction"]), float(st["coordination"])))
@@ -226,7 +266,7 @@ def packing_fraction(cfg, out, png):
     ax.plot([r[0] for r in rows], [r[1] for r in rows], "o-")
     ax.axhline(cfg["paper"]["random_close_packing"], color="0.6", ls="--", label="random close packing")
     ax.set_xscale("log")
-    ax.set(xlabel="w / w0", ylabel="packing fraction", title=f"Packing fraction vs w (μs = {cfg['reference']['mu']})")
+    ax.set(xlabel="w / w0", ylabel="packing fraction", title="Packing fraction vs w (relaxed without friction)")
     ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(png, dpi=150)
@@ -240,9 +280,24 @@ def sensitivity_data(cfg, out):
             [(v, depth("velocity_m_per_s", v)) for v in cfg["sensitivity"]["velocity_m_per_s"]])
 
 
+def law_sensitivity_data(cfg, out):
+    """[(variant, spot results)] for the baseline (Fig. 2a) and each contact-law variant."""
+    rows = [("baseline", spot_results(out / "indents" / "fig2a"))]
+    for name in cfg["sensitivity"].get("contacts", {}):
+        rows.append((name, spot_results(out / "indents" / f"law_{name}")))
+    return rows
+
+
 def sensitivity(cfg, out, png):
     rad, vel = sensitivity_data(cfg, out)
-    fig, axes = plt.subplots(1, 2, figsize=(9, 3.8))
+    laws = law_sensitivity_data(cfg, out)
+    fig, axes = plt.subplots(1, 3, figsize=(13.5, 3.8))
+    for k, (name, spots) in enumerate(laws):
+        d = [s["max_depth"][0] for s in spots]
+        axes[2].plot([k] * len(d), d, "o", color="0.6", ms=3)
+        axes[2].plot([k], [np.median(d)], "s", color="C3")
+    axes[2].set_xticks(range(len(laws)), [n for n, _ in laws], rotation=30, fontsize=7)
+    axes[2].set(ylabel=f"depth at {cfg['indent']['max_load_nN']:g} nN (nm)", title="contact-law variants (spots, median)")
     axes[0].plot(*zip(*rad), "o-")
     axes[0].set(xlabel="indenter radius (nm)", ylabel=f"depth at {cfg['indent']['max_load_nN']:g} nN (nm)")
     axes[1].plot(*zip(*vel), "o-")
@@ -286,29 +341,39 @@ def validate_table(path):
 
 
 # ------------------------------------------------------------------ report
+def verdict(ok):
+    return "**pass**" if ok else "**FAIL**"
+
+
 def report(cfg, out):
+    """Each paper quantity with the campaign's value and spread, and a pass/fail against a band
+    stated in the campaign (`paper:`); a band missed is said so."""
     paper = cfg["paper"]
+    load = cfg["indent"]["max_load_nN"]
+    band = paper.get("depth_band_nm", [6.0, 14.0])
     ref = indent_files(out / "indents" / "fig1b")[0]
-    c1 = cycles(ref)
-    loc = [cycles(h)["max_depth"][0] for h in indent_files(out / "indents" / "fig2a")]
+    fig1b_spot = spot_results(out / "indents" / "fig1b")[0]
+    spots = spot_results(out / "indents" / "fig2a")
+    depths = [s["max_depth"][0] for s in spots]
     rep = cycles(indent_files(out / "indents" / "fig2b")[0])
     e = energy(indent_files(out / "indents" / "fig2b")[0])
     diss = {k: e[k][-1] for k in ("sliding_dissipated", "rolling_dissipated", "twisting_dissipated",
                                    "hysteresis_dissipated", "contact_damping_dissipated", "global_damping_dissipated")}
     total = sum(diss.values())
     dominant = max(diss, key=diss.get)
+    kinetic_max = float(np.max(e["kinetic_translational"] + e["kinetic_rotational"]))
+    work = float(e["indenter_work"][-1])
     imbalance = e["kinetic_translational"][-1] + e["kinetic_rotational"][-1] + sum(
         e[k][-1] for k in ("normal_stored", "sliding_stored", "rolling_stored", "twisting_stored")) + total - \
         e["initial_content"][-1] - e["indenter_work"][-1]
 
-    def load_at_depth(name):
-        c = curves(indent_files(out / "indents" / name)[0])[0]
-        return float(c[2].max())
+    def load_at_depth(name):  # the depth-controlled run's load at its turning point (the Fig. 1b depth)
+        return float(cycles(indent_files(out / "indents" / name)[0])["max_load"][0])
 
     f5 = cfg["fig5"]
-    mu_rows = [(w, [(mu, load_at_depth(f"depth_{C.packing_name(w, mu)}")) for mu in f5["mu_scan"]["values"]])
+    mu_rows = [(w, [(mu, load_at_depth(f"depth_{C.run_name(w, mu)}")) for mu in f5["mu_scan"]["values"]])
                for w in f5["mu_scan"]["w"]]
-    w_rows = [(mu, [(w, load_at_depth(f"depth_{C.packing_name(w, mu)}")) for w in f5["w_scan"]["values"]])
+    w_rows = [(mu, [(w, load_at_depth(f"depth_{C.run_name(w, mu)}")) for w in f5["w_scan"]["values"]])
               for mu in f5["w_scan"]["mu"]]
     phi = packing_fraction_data(cfg, out)
     rad, vel = sensitivity_data(cfg, out)
@@ -316,39 +381,94 @@ def report(cfg, out):
     for b in (out / "benchmarks").glob("*.tsv"):
         seconds += float(b.read_text().split("\n")[1].split("\t")[0])
 
+    def rising(rows):
+        return all(b[1] >= a[1] for a, b in zip(rows, rows[1:]))
+
     def ordering(rows):
-        return ", ".join(f"{x:g}: {l:.0f} nN" for x, l in rows) + (
-            " (rising)" if all(b[1] >= a[1] for a, b in zip(rows, rows[1:])) else " (not monotone)")
+        return ", ".join(f"{x:g}: {l:.0f} nN" for x, l in rows)
 
     r = cfg["reference"]
     p = print
     p(f"# Campaign `{cfg['name']}`: results beside the paper\n")
     p(f"Packings of {cfg['packing']['count']} particles in {cfg['packing']['box_x_nm']} × {cfg['packing']['box_y_nm']} nm, "
-      f"indenter R = {cfg['indent']['radius_nm']} nm at {cfg['indent']['velocity_m_per_s']} m/s to "
-      f"{cfg['indent']['max_load_nN']} nN. Reference μs = {r['mu']}, w = {r['w']} w0. "
-      f"Sum of the steps' wall times (Snakemake benchmarks; {cfg.get('threads_per_run', 2)} thread(s) per step, "
-      f"steps side by side on the machine's cores): {seconds / 60:.1f} min.\n")
-    p("| quantity | this campaign | paper |\n|---|---|---|")
-    at_paper_speed = [f"; {d:.2f} nm at {v:g} m/s" for v, d in vel if v == 0.1]
-    p(f"| maximum depth at {cfg['indent']['max_load_nN']:g} nN | {c1['max_depth'][0]:.2f} nm at "
-      f"{cfg['indent']['velocity_m_per_s']:g} m/s{''.join(at_paper_speed)} | {paper['depth_at_800nN_nm']} nm (800 nN, 0.1 m/s) |")
-    p(f"| depth range over {len(loc)} locations | {min(loc):.2f}–{max(loc):.2f} nm | {paper['location_depths_nm'][0]}–"
-      f"{paper['location_depths_nm'][1]} nm (experiment {paper['experiment_depths_nm'][0]}–{paper['experiment_depths_nm'][1]} nm) |")
-    p(f"| residual depths of {len(rep['residual_depth'])} repeated indents | "
-      + ", ".join(f"{x:.2f}" for x in rep["residual_depth"]) + " nm; increments "
-      + ", ".join(f"{b - a:.2f}" for a, b in zip(rep["residual_depth"], rep["residual_depth"][1:]))
-      + " nm | plastic first, then nearly elastic |")
-    p(f"| dominant dissipation channel | {dominant.replace('_dissipated', '')} ({100 * diss[dominant] / max(total, 1e-30):.0f} % "
-      f"of {total * TO_KEV:.2f} keV over the cycles) | sliding friction |")
+      f"one per w for every μs (relaxed without friction), indenter R = {cfg['indent']['radius_nm']} nm at "
+      f"{cfg['indent']['velocity_m_per_s']} m/s to {load:g} nN, every spot by first touch. Reference μs = {r['mu']}, "
+      f"w = {r['w']} w0. Sum of the steps' wall times (Snakemake benchmarks; {cfg.get('threads_per_run', 2)} thread(s) "
+      f"per step, steps side by side on the machine's cores): {seconds / 60:.1f} min.\n")
+    p("## Against the paper\n")
+    p("| paper quantity | this campaign | band | verdict |\n|---|---|---|---|")
+    n_spots = len(depths)
+    med = spread(depths)[2]
+    p(f"| Fig. 1b: maximum depth at {load:g} nN (paper {paper['depth_at_800nN_nm']} nm at 800 nN, 0.1 m/s) | "
+      f"over the {n_spots} Fig. 2a spots {spread_text(depths, 'nm')}; the Fig. 1b spot (particle "
+      f"{fig1b_spot['particle']}) {fig1b_spot['max_depth'][0]:.2f} nm | median in {band[0]:g}–{band[1]:g} nm | "
+      f"{verdict(band[0] <= med <= band[1])} |")
+    lo, hi = paper["location_depths_nm"]
+    p(f"| Fig. 2a: depth range over spots (paper {lo}–{hi} nm; experiment {paper['experiment_depths_nm'][0]}–"
+      f"{paper['experiment_depths_nm'][1]} nm) | {min(depths):.2f}–{max(depths):.2f} nm over {n_spots} spots | "
+      f"overlaps {lo}–{hi} nm | {verdict(min(depths) <= hi and max(depths) >= lo)} |")
+    res = list(rep["residual_depth"])
+    inc = [b - a for a, b in zip(res, res[1:])]
+    ratio = paper.get("repeat_ratio", 3.0)
+    ok2b = len(inc) > 0 and all(res[0] >= ratio * abs(d) for d in inc)
+    p(f"| Fig. 2b: repeated indents at the Fig. 1b spot, plastic first then nearly elastic | residual depths "
+      + ", ".join(f"{x:.2f}" for x in res) + " nm; increments " + ", ".join(f"{d:+.2f}" for d in inc)
+      + f" nm | first residual ≥ {ratio:g} × each later increment | {verdict(ok2b)} |")
+    kin = paper.get("kinetic_fraction_max", 0.05)
+    ok3 = dominant == "sliding_dissipated" and kinetic_max < kin * work
+    p(f"| Fig. 3: sliding friction dissipates most; kinetic energy small | {dominant.replace('_dissipated', '')} "
+      f"{100 * diss[dominant] / max(total, 1e-30):.0f} % of {total * TO_KEV:.2f} keV dissipated; kinetic at most "
+      f"{100 * kinetic_max / max(work, 1e-30):.2f} % of the work | sliding largest, kinetic < {100 * kin:g} % | "
+      f"{verdict(ok3)} |")
     for w, rows in mu_rows:
-        p(f"| load at the Fig. 1b depth vs μs (w = {w:g} w0) | {ordering(rows)} | rises with μs |")
+        p(f"| Fig. 5a: load at the Fig. 1b depth rises with μs (w = {w:g} w0) | {ordering(rows)} | rising | "
+          f"{verdict(rising(rows))} |")
     for mu, rows in w_rows:
-        p(f"| load at the Fig. 1b depth vs w/w0 (μs = {mu:g}) | {ordering(rows)} | rises with w (with friction) |")
-    p(f"| packing fraction vs w/w0 (μs = {r['mu']}) | " + ", ".join(f"{w:g}: {x:.3f}" for w, x, _ in phi)
-      + f" | near or above random close packing ({paper['random_close_packing']}), rising with w |")
-    p("| depth vs indenter radius | " + ", ".join(f"{x:g} nm: {d:.2f}" for x, d in rad) + " nm | — |")
-    p("| depth vs velocity | " + ", ".join(f"{x:g} m/s: {d:.2f}" for x, d in vel) + " nm | — |")
-    p(f"| energy budget over the repeated indents | imbalance {imbalance:.3g} aJ of {e['indenter_work'][-1]:.4g} aJ input | — |")
+        required = abs(mu - r["mu"]) < 1e-12
+        p(f"| Fig. 5c: load at the Fig. 1b depth vs w/w0 (μs = {mu:g}) | {ordering(rows)} | "
+          + ("rising" if required else "(paper: rises with w with friction; no band at μs = 0)") + " | "
+          + (verdict(rising(rows)) if required else ("rising" if rising(rows) else "not monotone")) + " |")
+    rcp = paper["random_close_packing"]
+    okphi = all(x >= rcp for _, x, _ in phi) and rising([(w, x) for w, x, _ in phi])
+    p("| packing fraction vs w/w0 | " + ", ".join(f"{w:g}: {x:.3f}" for w, x, _ in phi)
+      + f" | ≥ {rcp} and rising with w | {verdict(okphi)} |")
+    p(f"| energy budget over the repeated indents | imbalance {imbalance:.3g} aJ of {work:.4g} aJ input "
+      f"({100 * abs(imbalance) / max(work, 1e-30):.3f} %) | ≤ 0.05 % | {verdict(abs(imbalance) <= 5e-4 * work)} |")
+    p("")
+    p(f"## Spread over the Fig. 2a spots (cycle 1, {n_spots} spots)\n")
+    p("| measure | spread |\n|---|---|")
+    p(f"| maximum depth | {spread_text(depths, 'nm')} |")
+    p(f"| residual depth | {spread_text([s['residual'][0] for s in spots], 'nm')} |")
+    for d in (spots[0]["loads"] if spots else {}):
+        p(f"| load at {d:g} nm | {spread_text([s['loads'][d][0] for s in spots], 'nN', 0)} |")
+    if spots and spots[0]["dissipated"] is not None:
+        p(f"| dissipated energy | {spread_text([s['dissipated'][0] for s in spots], 'aJ', 0)} |")
+    flagged = [(k + 1, s) for k, s in enumerate(spots) if s["footprint"]]
+    p(f"| spots with a second particle in the tip's footprint at the maximum depth | {len(flagged)} of {n_spots}"
+      + ("".join(f"; spot {k} (particle {s['particle']}): {' '.join(map(str, s['footprint']))}" for k, s in flagged))
+      + " |")
+    p("")
+    p("## Sensitivity to the contact-law assumptions (same spots)\n")
+    p("Rolling (SDS, μr and k_roll = 20 nN/nm, LAMMPS `rolling sds` after Luding 2008) and twisting (Marshall 2009)"
+      " are assumptions of this toolchain, not taken from the paper; the variants below change one of them over"
+      " the Fig. 2a spots.\n")
+    laws = law_sensitivity_data(cfg, out)
+    depths_keys = list(spots[0]["loads"]) if spots else []
+    p("| variant | change | median max depth (nm) | " + " | ".join(f"mean load at {d:g} nm (nN)" for d in depths_keys)
+      + " |\n|---|---|---|" + "---|" * len(depths_keys))
+    for name, ss in laws:
+        change = json.dumps(cfg["sensitivity"].get("contacts", {}).get(name, {})) if name != "baseline" else "—"
+        loads = []
+        for d in depths_keys:
+            v = [s["loads"][d][0] for s in ss if d in s["loads"]]
+            v = [x for x in v if np.isfinite(x)]
+            loads.append(f"{np.mean(v):.0f}" if v else "—")
+        p(f"| {name} | `{change}` | {spread([s['max_depth'][0] for s in ss])[2]:.2f} | " + " | ".join(loads) + " |")
+    p("")
+    p("## Indenter radius and velocity (the Fig. 1b spot)\n")
+    p("| quantity | this campaign |\n|---|---|")
+    p("| depth vs indenter radius | " + ", ".join(f"{x:g} nm: {d:.2f}" for x, d in rad) + " nm |")
+    p("| depth vs velocity | " + ", ".join(f"{x:g} m/s: {d:.2f}" for x, d in vel) + " nm |")
     p("")
     for f in ["fig1b", "fig2a", "fig2b", "fig3", "fig4", "fig5", "packing_fraction", "sensitivity"]:
         p(f"![{f}](figures/{f}.png)\n")

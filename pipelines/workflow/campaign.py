@@ -2,8 +2,14 @@
 
 A campaign (pipelines/campaigns/*.yaml) names the tables per work of adhesion, the materials,
 the packing recipe and the indentation settings; `runs(cfg)` expands it into the named
-indentation runs of the paper's figures, `packings(cfg)` into the (w, mu) packings they need,
-and `run_yaml()` / `prepare_yaml()` write complete madem-dem run files for them.
+indentation runs of the paper's figures, `packings(cfg)` into the packings they need — one per
+w, used for every μs (the paper prepares one packing per w; the relaxation runs without friction,
+so the packing does not depend on μs, and the indent's friction springs start at zero) — and
+`run_yaml()` / `prepare_yaml()` write complete madem-dem run files for them.
+Spots: every run indents by first touch (madem-dem `targeting: first_touch`). Fig. 1b indents the
+first-touch spot from the box centre; Figs. 2b and 5 and the radius/velocity sensitivity indent
+the particle Fig. 1b landed on (`needs_spot_of`), so one spot and one packing serve every μs;
+Fig. 2a and the contact-law sensitivity indent the same random first-touch spots.
 Units follow madem-dem's keys (nm, nN, m/s, ns).
 """
 import json
@@ -24,8 +30,20 @@ def tag(x):
     return f"{float(x):g}"
 
 
-def packing_name(w, mu):
+def packing_name(w):
+    return f"w{tag(w)}"
+
+
+def run_name(w, mu):
     return f"w{tag(w)}_mu{tag(mu)}"
+
+
+def fig2a_locations(cfg):
+    """The Fig. 2a spots: {random: N, seed: S, min_distance_nm: D} or a list of (x, y) in nm."""
+    f = cfg["fig2a"]
+    if "random" in f:
+        return {k: f[k] for k in ("random", "seed", "min_distance_nm") if k in f}
+    return [{"x_nm": x, "y_nm": y} for x, y in f["locations_nm"]]
 
 
 def runs(cfg):
@@ -35,20 +53,25 @@ def runs(cfg):
     base = {"w": w0, "mu": mu0}
     out = {}
     out["fig1b"] = dict(base, indent={"snapshots": {"at_loads_nN": cfg["fig1b"]["snapshot_loads_nN"]}})
-    out["fig2a"] = dict(base, indent={"locations": [{"x_nm": x, "y_nm": y} for x, y in cfg["fig2a"]["locations_nm"]]})
-    out["fig2b"] = dict(base, indent={"cycles": cfg["fig2b"]["cycles"]})
-    # Fig. 5: depth-controlled indents to the Fig. 1b maximum depth
+    out["fig2a"] = dict(base, indent={"locations": fig2a_locations(cfg)})
+    out["fig2b"] = dict(base, indent={"cycles": cfg["fig2b"]["cycles"]}, needs_spot_of="fig1b")
+    # Fig. 5: depth-controlled indents to the Fig. 1b maximum depth at the Fig. 1b spot
     for scan, values_key, fixed_key in (("mu_scan", "mu", "w"), ("w_scan", "w", "mu")):
         s = cfg["fig5"][scan]
         for fixed in s[fixed_key]:
             for v in s["values"]:
                 w, mu = (fixed, v) if scan == "mu_scan" else (v, fixed)
-                out[f"depth_{packing_name(w, mu)}"] = {"w": w, "mu": mu, "indent": {}, "needs_depth_of": "fig1b"}
+                out[f"depth_{run_name(w, mu)}"] = {"w": w, "mu": mu, "indent": {}, "needs_depth_of": "fig1b",
+                                                   "needs_spot_of": "fig1b"}
     for key, values in cfg["sensitivity"].items():
+        if key == "contacts":  # contact-law variants over the Fig. 2a spots
+            for name, change in values.items():
+                out[f"law_{name}"] = dict(base, indent={"locations": fig2a_locations(cfg)}, contacts=change)
+            continue
         for v in values:
             name = sensitivity_run(cfg, key, v)
             if name != "fig1b":
-                out[name] = dict(base, indent={key: v})
+                out[name] = dict(base, indent={key: v}, needs_spot_of="fig1b")
     return out
 
 
@@ -61,9 +84,9 @@ def sensitivity_run(cfg, key, value):
 
 
 def packings(cfg):
-    """(w, mu) of every packing the runs need, plus the packing-fraction scan at the reference mu."""
-    need = {(r["w"], r["mu"]) for r in runs(cfg).values()}
-    need |= {(w, cfg["reference"]["mu"]) for w in cfg["packing_fraction_scan"]["w"]}
+    """w of every packing the runs need, plus the packing-fraction scan."""
+    need = {r["w"] for r in runs(cfg).values()}
+    need |= set(cfg["packing_fraction_scan"]["w"])
     return sorted(need)
 
 
@@ -73,10 +96,14 @@ def table_path(cfg, w):
     return (REPO / table).resolve()
 
 
-def _common(cfg, w, mu):
-    """The sections shared by prepare and indent runs (absolute paths)."""
+def _common(cfg, w, mu, change=None):
+    """The sections shared by prepare and indent runs (absolute paths). Contact laws: Mindlin
+    sliding (μs), SDS rolling (μr, k_roll = 20 nN/nm: LAMMPS `rolling sds`, Luding 2008) and
+    Marshall twisting (Marshall 2009) — assumptions of this toolchain, not the paper's; `change`
+    overrides keys of every contact section (the sensitivity runs)."""
     contact = {"normal": "tabulated", "sliding_friction": mu, "rolling": "sds",
                "rolling_friction": cfg["contacts"]["rolling_friction"], "twisting": "marshall"}
+    contact.update(change or {})
     return {
         "version": 1,
         "table": str(table_path(cfg, w)),
@@ -88,9 +115,13 @@ def _common(cfg, w, mu):
     }
 
 
-def prepare_yaml(cfg, w, mu, output):
-    doc = _common(cfg, w, mu)
-    doc["prepare"] = dict(cfg["packing"], output=str(Path(output).resolve()))
+def prepare_yaml(cfg, w, output):
+    """The packing at w, for every μs: relaxed without friction (the friction coefficients in
+    the file are the reference μs, unused by the relaxation)."""
+    if cfg["packing"].get("relaxation", {}).get("friction", "none") != "none":
+        raise ValueError("campaign packing.relaxation.friction must be none: one packing per w serves every μs")
+    doc = _common(cfg, w, cfg["reference"]["mu"])
+    doc["prepare"] = dict(cfg["packing"], relaxation={"friction": "none"}, output=str(Path(output).resolve()))
     return doc
 
 
@@ -100,11 +131,20 @@ def max_depth_of(summary_h5):
         return float(f["cycles/max_depth"][0])
 
 
-def run_yaml(cfg, name, packing, output_dir, depth_source=None):
+def particle_of(summary_h5):
+    import h5py
+    with h5py.File(summary_h5, "r") as f:
+        return int(f.attrs["particle_id"])
+
+
+def run_yaml(cfg, name, packing, output_dir, depth_source=None, spot_source=None):
     spec = runs(cfg)[name]
-    doc = _common(cfg, spec["w"], spec["mu"])
+    doc = _common(cfg, spec["w"], spec["mu"], spec.get("contacts"))
     indent = dict(cfg["indent"])
+    indent.setdefault("targeting", "first_touch")
     indent.update(spec["indent"])
+    if spec.get("needs_spot_of"):
+        indent["particle_id"] = particle_of(spot_source)
     if spec.get("needs_depth_of"):
         indent["max_depth_nm"] = round(max_depth_of(depth_source), 4)
         indent["max_load_nN"] = cfg["fig5"]["load_ceiling_nN"]
@@ -125,7 +165,7 @@ def figure_inputs(cfg, fig):
     """The runs and packings a figure is drawn from."""
     r = runs(cfg)
     depth_runs = sorted(k for k in r if k.startswith("depth_"))
-    mu_ref = cfg["reference"]["mu"]
+    law_runs = sorted(k for k in r if k.startswith("law_"))
     table = {
         "fig1b": {"runs": ["fig1b"]},
         "fig2a": {"runs": ["fig2a"]},
@@ -133,7 +173,8 @@ def figure_inputs(cfg, fig):
         "fig3": {"runs": ["fig2b"]},
         "fig4": {"runs": ["fig1b"]},
         "fig5": {"runs": depth_runs},
-        "packing_fraction": {"packings": [(w, mu_ref) for w in cfg["packing_fraction_scan"]["w"]]},
-        "sensitivity": {"runs": sorted({sensitivity_run(cfg, k, v) for k, vs in cfg["sensitivity"].items() for v in vs})},
+        "packing_fraction": {"packings": list(cfg["packing_fraction_scan"]["w"])},
+        "sensitivity": {"runs": sorted({sensitivity_run(cfg, k, v) for k, vs in cfg["sensitivity"].items()
+                                        if k != "contacts" for v in vs}) + law_runs + ["fig2a"]},
     }[fig]
     return {"runs": table.get("runs", []), "packings": table.get("packings", [])}

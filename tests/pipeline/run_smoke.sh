@@ -15,7 +15,7 @@ cat "$report"
 for f in fig1b fig2a fig2b fig3 fig4 fig5 packing_fraction sensitivity; do
   [ -s "$work/results/figures/$f.png" ] || { echo "FAIL: figure $f missing"; exit 1; }
 done
-grep -q "maximum depth at" "$report" && grep -q "dominant dissipation channel" "$report" ||
+grep -q "Fig. 1b: maximum depth at" "$report" && grep -q "Fig. 3: sliding friction dissipates most" "$report" && grep -q "## Spread over the Fig. 2a spots" "$report" && grep -q "## Sensitivity to the contact-law" "$report" ||
   { echo "FAIL: report incomplete"; exit 1; }
 # a second invocation has nothing to do: only what changed reruns
 snakemake -s "$repo/pipelines/Snakefile" --configfile "$repo/pipelines/campaigns/smoke.yaml" \
