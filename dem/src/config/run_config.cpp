@@ -26,11 +26,16 @@ const Schema& contact_schema() {
        optional_real("work_of_adhesion_mJ_per_m2", 0.0, 0.0, 1e4, "w for analytic laws (dmt, jkr)"),
        optional_choice("sliding", "mindlin", sliding_law_names(), "sliding law"),
        optional_real("sliding_friction", 0.3, 0.0, 10.0, "μs"),
-       optional_choice("rolling", "sds", rolling_law_names(), "rolling law"),
-       optional_real("rolling_friction", 0.05, 0.0, 10.0, "μr (sds: moment limit μr F_n0 R*)"),
-       optional_real("rolling_stiffness_nN_per_nm", 20.0, 0.0, 1e6, "k_roll (sds)"),
+       optional_choice("rolling", "sds", rolling_law_names(),
+                       "rolling law: sds (spring–dashpot–slider, LAMMPS `rolling sds`, Luding 2008 Granul. Matter "
+                       "10:235; the default and its μr, k_roll are assumptions of this toolchain, not the paper's), "
+                       "marshall (adhesive, Dominik & Tielens 1995 / Marshall 2009), none"),
+       optional_real("rolling_friction", 0.05, 0.0, 10.0, "μr (sds: moment limit μr F_n0 R*; 0.05 assumed)"),
+       optional_real("rolling_stiffness_nN_per_nm", 20.0, 0.0, 1e6, "k_roll (sds; 20 nN/nm assumed)"),
        optional_real("critical_rolling_displacement_nm", 0.3, 0.0, 100.0, "ξ_crit (marshall rolling)"),
-       optional_choice("twisting", "marshall", twisting_law_names(), "twisting law"),
+       optional_choice("twisting", "marshall", twisting_law_names(),
+                       "twisting law: marshall (Marshall 2009 J. Comput. Phys. 228:1541, as LAMMPS `twisting "
+                       "marshall`; an assumption of this toolchain), none"),
        optional_real("twisting_friction", -1.0, -1.0, 10.0, "μt in nm (-1: (2/3) a μs)"),
        optional_real("normal_damping_per_ns_nm", 0.0, 0.0, 1e6, "η0 of F = −η0 m* a v_n (0: undamped)"),
        optional_real("tangential_damping_ratio", 0.0, 0.0, 10.0, "η_t/η_n"),
