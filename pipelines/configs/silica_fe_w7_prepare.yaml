@@ -1,6 +1,9 @@
 # Default packing of the paper's reference system: 4000 silica particles, diameter uniform in
 # 20.0 ± 4.8 nm, periodic 370 × 370 nm box on a silicon substrate, μs = 0.3, w = 7 w0.
-# Contact laws: the FE (Sauer–Li, fe_contact) table tables/silica_fe_w7.h5.
+# Contact laws: the FE (Sauer–Li, fe_contact) table tables/silica_fe_w7.h5. The relaxation runs
+# without friction (relaxation.friction: none, the default): the packing does not depend on μs,
+# as the paper's one packing per w for every μs implies, and an indent's friction springs start at
+# zero (a packing relaxed with friction keeps a tangential preload: median 0.45 of its limit).
 # Run: build/dem/madem-dem prepare <this file>   (writes the shipped default packing)
 version: 1
 table: ../../tables/silica_fe_w7.h5
@@ -21,3 +24,4 @@ prepare:
   box_y_nm: 370
   compaction_time_ns: 20
   output: ../../tables/default_packing_silica_w7_mu0.3.h5
+  relaxation: {friction: none}
