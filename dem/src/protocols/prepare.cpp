@@ -223,7 +223,7 @@ ContactForceStatistics contact_force_statistics(const Engine& e) {
   s.normal_q95_nN = quantile(fn, 0.95);
   s.sliding_median_nN = quantile(fs, 0.5);
   s.sliding_q95_nN = quantile(fs, 0.95);
-  s.sliding_ratio_median = quantile(ratio, 0.5);
+  s.sliding_to_normal_median = quantile(ratio, 0.5);
   return s;
 }
 
@@ -423,7 +423,7 @@ int run_prepare(const RunConfig& rc, const ProtocolOptions& opt) {
                         {"normal_force_q95_nN", cf.normal_q95_nN},
                         {"sliding_force_median_nN", cf.sliding_median_nN},
                         {"sliding_force_q95_nN", cf.sliding_q95_nN},
-                        {"sliding_load_ratio_median", cf.sliding_ratio_median},
+                        {"sliding_to_normal_force_median", cf.sliding_to_normal_median},
                         {"stored_rolling_aJ", cf.stored_rolling_aJ},
                         {"stored_sliding_aJ", cf.stored_sliding_aJ}});
   write_packing(pf, out.string());
@@ -436,7 +436,7 @@ int run_prepare(const RunConfig& rc, const ProtocolOptions& opt) {
               pf.particles.size(), st.thickness_nm, st.packing_fraction, st.slab_bottom_nm, st.slab_top_nm,
               st.coordination, st.kinetic_energy_per_particle_aJ, st.unbalanced_force_ratio, cf.contacts,
               cf.normal_q05_nN, cf.normal_median_nN, cf.normal_q95_nN, cf.sliding_median_nN, cf.sliding_q95_nN,
-              cf.sliding_ratio_median, relax_frictionless ? "without" : "with the production", out.string().c_str());
+              cf.sliding_to_normal_median, relax_frictionless ? "without" : "with the production", out.string().c_str());
   return 0;
 }
 

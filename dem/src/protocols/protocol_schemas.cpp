@@ -60,7 +60,7 @@ const Schema& prepare_schema() {
 const Schema& location_schema() {
   static const Schema s{
       "location",
-      {optional_integer("particle_id", 0, 0, 1000000000000L, "indent above this particle (0: nearest surface particle to x, y)"),
+      {optional_integer("particle_id", 0, 0, 1000000000000L, "lower the tip above this particle's centre (0: at x_nm, y_nm); the spot is then resolved by targeting"),
        optional_real("x_nm", -1.0, -1.0, 1e6, "lateral position (-1: box centre)"),
        optional_real("y_nm", -1.0, -1.0, 1e6, "lateral position (-1: box centre)")}};
   return s;
@@ -94,7 +94,7 @@ const Schema& indent_schema() {
       "indent",
       {required_string("packing", "packing file (from `prepare`), relative to this file"),
        optional_real("radius_nm", 8.0, 0.0, 1e4, "indenter radius", true),
-       optional_integer("particle_id", 0, 0, 1000000000000L, "indent above this particle (0: nearest surface particle to x, y)"),
+       optional_integer("particle_id", 0, 0, 1000000000000L, "lower the tip above this particle's centre (0: at x_nm, y_nm); the spot is then resolved by targeting"),
        optional_real("x_nm", -1.0, -1.0, 1e6, "lateral position (-1: box centre)"),
        optional_real("y_nm", -1.0, -1.0, 1e6, "lateral position (-1: box centre)"),
        optional_section_list_or("locations", location_schema(), random_locations_schema(),

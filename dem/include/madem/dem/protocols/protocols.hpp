@@ -59,7 +59,7 @@ PackingStatistics packing_statistics(const Engine& e, double substrate_height_nm
 struct ContactForceStatistics {
   std::size_t contacts = 0;
   double normal_q05_nN = 0.0, normal_median_nN = 0.0, normal_q95_nN = 0.0;
-  double sliding_median_nN = 0.0, sliding_q95_nN = 0.0, sliding_ratio_median = 0.0;
+  double sliding_median_nN = 0.0, sliding_q95_nN = 0.0, sliding_to_normal_median = 0.0;
   double stored_sliding_aJ = 0.0, stored_rolling_aJ = 0.0;
 };
 ContactForceStatistics contact_force_statistics(const Engine& e);
