@@ -80,6 +80,8 @@ set_tests_properties(cli.madem_dem.bad_packing PROPERTIES LABELS "unit;cli;dem")
 foreach(case "indent:bad_indent_particle:bad_indent_particle.yaml:14:16: particle_id 99999 is not in the packing"
               "indent:bad_indent_locations:bad_indent_locations.yaml:14:16: indent.particle_id cannot be combined with indent.locations"
               "indent:bad_indent_snapshot_key:bad_indent_snapshot_key.yaml:14:15: error: unknown key 'at_depth_nm' in section 'indent.snapshots'"
+              "indent:bad_indent_random:bad_indent_random.yaml:14:23: error: value 0 for 'indent.locations.random' is out of range.*\n.*bad_indent_random.yaml:14:26: error: unknown key 'sed'.*\n.*bad_indent_random.yaml:15:14: error: invalid value 'first' for 'indent.targeting'"
+              "indent:bad_indent_random_crowded:bad_indent_random_crowded.yaml:14:14: indent.locations: only [0-9]+ of 20 random spots could be placed 40.0+ nm apart"
               "export:bad_export_nothing:bad_export_nothing.yaml: export: give lammps_data and/or xyz")
   string(REPLACE ":" ";" parts "${case}")
   list(GET parts 0 command)
