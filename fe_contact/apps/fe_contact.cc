@@ -11,9 +11,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <unistd.h>
 
 #include "madem/config/schema.hpp"
+#include "madem/io/atomic_file.hpp"
 #include "madem/table/table_io.hpp"
 #include "madem_fe/calibration.h"
 #include "madem_fe/parallel_radii.h"
@@ -21,9 +23,10 @@
 namespace {
 using namespace madem;
 
+// One radius' equilibrium path as CSV, written atomically (madem/io/atomic_file.hpp): a full disk
+// is an error naming the file, never a truncated file under the final name.
 void write_path_csv(const std::string& path, const fe::PathRecord& rec) {
-  std::ofstream f(path);
-  if (!f) throw Error("cannot write " + path);
+  std::ostringstream f;
   f << "approach_nm,body_force_nN,reaction_nN,contact_radius_nm,min_gap_nm,pole_displacement_nm,"
        "equator_displacement_nm,elastic_energy_aJ,interaction_energy_aJ,max_green_strain\n";
   f.precision(12);
@@ -31,6 +34,7 @@ void write_path_csv(const std::string& path, const fe::PathRecord& rec) {
     f << s.approach_nm << ',' << s.body_force_nN << ',' << s.reaction_nN << ',' << s.contact_radius_nm << ','
       << s.min_gap_nm << ',' << s.pole_displacement_nm << ',' << s.equator_displacement_nm << ','
       << s.elastic_energy_aJ << ',' << s.interaction_energy_aJ << ',' << s.max_green_strain << '\n';
+  io::write_atomically(path, f.str());
 }
 
 }  // namespace

@@ -219,6 +219,6 @@ TEST(TableIO, UnwritableDirectoryIsReported) {
     write_table(t, "/nonexistent/dir/out.h5");
     FAIL();
   } catch (const TableError& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/out.h5: cannot create file"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/out.h5: cannot create the output file: No such file or directory"), std::string::npos) << e.what();
   }
 }

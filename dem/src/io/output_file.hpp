@@ -1,46 +1,31 @@
 #pragma once
-// An output file written as <name>.tmp and renamed into place by commit(): a failed or
-// killed run never leaves a half-written result under the final name.
+// A text output: composed in memory, then written in one piece under an exclusive temporary name
+// and renamed into place by commit() (madem/io/atomic_file.hpp): a failed or killed run never
+// leaves a half-written result under the final name, a failed write leaves no temporary, and
+// nothing planted at a temporary name is followed.
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 #include <string>
 
-#include "madem/error.hpp"
+#include "madem/io/atomic_file.hpp"
 
 namespace madem::dem {
 
 class OutputFile {
  public:
-  explicit OutputFile(const std::filesystem::path& path)
-      : path_(path), tmp_(path.string() + ".tmp"), out_(tmp_) {
-    if (!out_) throw Error(path.string() + ": cannot write output file");
-    out_.precision(10);
-  }
-  std::ofstream& stream() { return out_; }
-  void commit() {
-    out_.close();
-    if (!out_) throw Error(path_.string() + ": write failed");
-    std::filesystem::rename(tmp_, path_);
-  }
-  ~OutputFile() {
-    if (out_.is_open()) {
-      out_.close();
-      std::error_code ec;
-      std::filesystem::remove(tmp_, ec);
-    }
-  }
+  explicit OutputFile(std::filesystem::path path) : path_(std::move(path)) { out_.precision(10); }
+  std::ostream& stream() { return out_; }
+  /// Writes the file; throws Error with the file and the reason (e.g. "No space left on device").
+  void commit() { io::write_atomically(path_.string(), out_.str()); }
 
  private:
   std::filesystem::path path_;
-  std::string tmp_;
-  std::ofstream out_;
+  std::ostringstream out_;
 };
 
-/// `text` into `path` through an OutputFile (temporary name, renamed when complete).
+/// `text` into `path` atomically.
 inline void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
-  OutputFile out(path);
-  out.stream() << text;
-  out.commit();
+  io::write_atomically(path.string(), text);
 }
 
 }  // namespace madem::dem

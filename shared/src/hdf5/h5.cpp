@@ -1,10 +1,12 @@
 #include "madem/hdf5/h5.hpp"
 
+#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <system_error>
 
 #include "madem/error.hpp"
+#include "madem/io/atomic_file.hpp"
 
 namespace madem::h5 {
 namespace {
@@ -257,12 +259,21 @@ std::vector<double> Group::read_dataset(const std::string& name, const std::stri
   return out;
 }
 
+// A file being written lives in memory (HDF5's core driver, no backing store) and reaches the
+// disk only in commit(), as one image through the one write path (io/atomic_file.hpp: exclusive
+// unpredictable temporary, full write, rename). HDF5 itself never writes to disk, so a full disk
+// is an error of ours, with the reason, and never a failed H5Fclose that leaves the library with
+// an object it cannot close (that ended in a SIGSEGV at exit).
 File File::create(const std::string& path) {
   quiet_hdf5();
-  const std::string tmp = path + ".tmp";
-  hid_t f = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (f < 0) throw TableError(path + ": cannot create file (directory missing or not writable?)");
-  return File(Group(Handle(f, H5Fclose), path, "/"), path, tmp);
+  static std::atomic<unsigned long> serial{0};
+  const std::string memory_name = path + ".in-memory." + std::to_string(serial++);
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  if (!fapl.valid() || H5Pset_fapl_core(fapl.id(), 1 << 20, 0) < 0)
+    throw TableError(path + ": cannot set up the in-memory HDF5 file");
+  hid_t f = H5Fcreate(memory_name.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.id());
+  if (f < 0) throw TableError(path + ": cannot create the HDF5 file");
+  return File(Group(Handle(f, H5Fclose), path, "/"), path, memory_name);
 }
 
 File File::open_read_only(const std::string& path) {
@@ -279,19 +290,22 @@ File File::open_read_only(const std::string& path) {
 void File::commit() {
   if (tmp_path_.empty() || committed_) return;
   if (H5Fflush(root_.id(), H5F_SCOPE_GLOBAL) < 0) throw TableError(final_path_ + ": flush failed");
-  root_ = Group(Handle(), final_path_, "/");  // closes the file
-  std::error_code ec;
-  std::filesystem::rename(tmp_path_, final_path_, ec);
-  if (ec) throw TableError(final_path_ + ": cannot move finished file into place: " + ec.message());
+  const ssize_t size = H5Fget_file_image(root_.id(), nullptr, 0);
+  if (size < 0) throw TableError(final_path_ + ": cannot take the file image");
+  std::string image(static_cast<std::size_t>(size), '\0');
+  if (H5Fget_file_image(root_.id(), image.data(), image.size()) != size)
+    throw TableError(final_path_ + ": cannot take the file image");
+  root_ = Group(Handle(), final_path_, "/");  // closes the in-memory file
+  try {
+    io::write_atomically(final_path_, image);
+  } catch (const Error& e) {
+    throw TableError(e.what());
+  }
   committed_ = true;
 }
 
 File::~File() {
-  if (!tmp_path_.empty() && !committed_) {
-    root_ = Group(Handle(), final_path_, "/");
-    std::error_code ec;
-    std::filesystem::remove(tmp_path_, ec);  // never leave partial output behind
-  }
+  if (!tmp_path_.empty() && !committed_) root_ = Group(Handle(), final_path_, "/");  // nothing on disk to remove
 }
 
 }  // namespace madem::h5

@@ -75,15 +75,16 @@ class Group {
   std::string file_, path_;
 };
 
-/// An HDF5 file. create() writes to `path`.tmp and commit() renames it into place, so a
-/// crashed or failed writer never leaves a partial file under the final name.
+/// An HDF5 file. create() builds it in memory and commit() writes it through the atomic write
+/// path (madem/io/atomic_file.hpp): a crashed or failed writer never leaves a partial file under
+/// the final name, nor a temporary, and a full disk is an Error with the reason.
 class File {
  public:
   static File create(const std::string& path);
   static File open_read_only(const std::string& path);
   Group& root() { return root_; }
   const Group& root() const { return root_; }
-  /// Flushes, closes and atomically renames the temporary file to its final name.
+  /// Flushes, closes and writes the file to its final name atomically.
   void commit();
   ~File();
   File(File&& o) noexcept

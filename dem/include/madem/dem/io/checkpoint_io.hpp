@@ -18,7 +18,7 @@ namespace madem::dem {
 void write_engine_state(const h5::Group& g, const EngineState& s);
 EngineState read_engine_state(const h5::Group& g);
 
-/// A new checkpoint file (written as path.tmp, renamed by commit()) with its header: format
+/// A new checkpoint file (written under an exclusive temporary name, renamed by commit()) with its header: format
 /// name, program version, git commit, time and the resolved configuration of the run.
 h5::File create_checkpoint(const std::string& path, const std::string& format, const std::string& resolved_config);
 /// Opens a checkpoint for --restart; throws (naming the file) if it is missing, of another
