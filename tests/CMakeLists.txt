@@ -137,10 +137,15 @@ add_test(NAME cli.madem_dem.restart_after_sigkill
                  ${dembad}/small_indent_restart.yaml ${CMAKE_CURRENT_BINARY_DIR}/restart_test)
 set_tests_properties(cli.madem_dem.restart_after_sigkill PROPERTIES LABELS "dem;cli;protocol;restart"
                      PASS_REGULAR_EXPRESSION "restart reproduces the uninterrupted run")
-foreach(stage 0 1)
+# the fixture compacts for 15000 steps and checkpoints every 250: stopped 600 steps into a stage,
+# the last checkpoint is 100 steps back in that stage
+foreach(stage_stop "0:600" "1:15600")
+  string(REPLACE ":" ";" parts "${stage_stop}")
+  list(GET parts 0 stage)
+  list(GET parts 1 stop)
   add_test(NAME cli.madem_dem.prepare_restart_stage${stage}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dem/check_prepare_restart.sh $<TARGET_FILE:madem-dem>
-                   ${dembad}/small_prepare_restart.yaml ${CMAKE_CURRENT_BINARY_DIR}/prepare_restart_${stage} ${stage})
+                   ${dembad}/small_prepare_restart.yaml ${CMAKE_CURRENT_BINARY_DIR}/prepare_restart_${stage} ${stage} ${stop})
   set_tests_properties(cli.madem_dem.prepare_restart_stage${stage} PROPERTIES LABELS "dem;cli;protocol;restart"
                        PASS_REGULAR_EXPRESSION "restart reproduces the uninterrupted preparation")
 endforeach()

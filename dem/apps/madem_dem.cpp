@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::string config_path, output_override;
   bool check = false, quiet = false, restart = false;
+  std::int64_t stop_after_steps = 0;
   const auto& table = dem::protocols();
   std::vector<CLI::App*> apps;
   for (const dem::Protocol& p : table) {
@@ -25,9 +26,14 @@ int main(int argc, char** argv) {
     a->add_option("config", config_path, "YAML run configuration")->required();
     a->add_flag("--check", check, "validate the configuration (and the files it names) without running");
     a->add_flag("--quiet", quiet, "no progress lines");
-    if (*p.checkpoint)
+    if (*p.checkpoint) {
       a->add_flag("--restart", restart,
                   std::string("continue from the last checkpoint (") + p.checkpoint + ") of the same configuration");
+      a->add_option("--stop-after-steps", stop_after_steps,
+                    "stop as a kill would after this many steps of this invocation (no outputs; the last checkpoint "
+                    "is kept; exit status 3): for restart tests and job schedulers")
+          ->check(CLI::PositiveNumber);
+    }
     a->add_option("-o,--output", output_override,
                   std::string("override ") + p.name + "." + p.output_key +
                       " (relative to the working directory; recorded in the resolved configuration)");
@@ -48,7 +54,7 @@ int main(int argc, char** argv) {
         return 0;
       }
       if (rc.threads > 0) omp_set_num_threads(rc.threads);
-      return p.run(rc, dem::ProtocolOptions{!quiet, restart});
+      return p.run(rc, dem::ProtocolOptions{!quiet, restart, stop_after_steps});
     } catch (const std::exception& e) {
       std::fprintf(stderr, "madem-dem %s: %s\n", p.name, e.what());
       return 1;

@@ -257,6 +257,7 @@ int run_indent(const RunConfig& rc, const ProtocolOptions& opt) {
   const auto substrate_model = std::make_shared<const ContactModel>(rc.particle_substrate);
   const auto indenter_model = std::make_shared<const ContactModel>(rc.particle_indenter);
   Progress progress = Progress::fraction("indent", opt.progress_on_terminal);
+  std::int64_t steps_run = 0;  // by this invocation (--stop-after-steps)
   const std::size_t n_loc = spots.size();
 
   // the finished locations of a checkpoint, described again from the packing (deterministic)
@@ -299,6 +300,7 @@ int run_indent(const RunConfig& rc, const ProtocolOptions& opt) {
         write_checkpoint(checkpoint_path, rc.resolved_yaml, prov.packing_sha256, loc, e, spot.state(), done);
         checkpoint_s += progress.elapsed_s() - t0;
       }
+      if (opt.stop_after_steps > 0 && ++steps_run >= opt.stop_after_steps) stop_as_if_killed("indent", steps_run);
       if (e.step_count() % 64 == 0) {
         const SpotState& s = spot.state();
         const double depth = std::isnan(s.z_contact_nm) ? 0.0 : s.z_contact_nm - e.indenter()->center_nm.z();

@@ -255,17 +255,33 @@ PrepareCheckpoint read_prepare_checkpoint(const std::string& path, const std::st
   return c;
 }
 
-// Runs `e` in chunks from its current step to `total` steps; after each chunk `after_chunk`
-// (returns true to stop early) and a checkpoint when a multiple of `every` was passed.
+// Steps this invocation may still run (--stop-after-steps; < 0: no limit).
+struct StepBudget {
+  std::int64_t left = -1, done = 0;
+};
+
+// Runs `e` from its current step to `total` steps. `after_chunk` (returns true to stop early)
+// runs at every multiple of `chunk` steps (absolute, so its points do not depend on
+// checkpointing or restarts) and at `total`; a checkpoint is written at every multiple of
+// `every`; the step budget ends the process as a kill would, after any checkpoint due then.
 template <class F, class C>
-void run_in_chunks(Engine& e, std::int64_t total, std::int64_t every, F&& after_chunk, C&& checkpoint) {
+void run_in_chunks(Engine& e, std::int64_t total, std::int64_t every, StepBudget& budget, F&& after_chunk,
+                   C&& checkpoint) {
   constexpr std::int64_t chunk = 1000;
+  auto next_multiple = [](std::int64_t s, std::int64_t m) { return (s / m + 1) * m; };
   while (e.step_count() < total) {
-    const std::int64_t before = e.step_count();
-    e.run(std::min(chunk, total - before));
+    if (budget.left == 0) stop_as_if_killed("prepare", budget.done);
+    const std::int64_t now = e.step_count();
+    std::int64_t to = std::min(total, next_multiple(now, chunk));
+    if (every > 0) to = std::min(to, next_multiple(now, every));
+    if (budget.left >= 0) to = std::min(to, now + budget.left);
+    e.run(to - now);
     (void)e.take_events();  // preparation keeps no bond-event log
-    if (after_chunk()) return;
-    if (every > 0 && e.step_count() / every > before / every) checkpoint();
+    budget.done += to - now;
+    if (budget.left >= 0) budget.left -= to - now;
+    if ((to % chunk == 0 || to == total) && after_chunk()) return;
+    if (every > 0 && to % every == 0) checkpoint();
+    if (budget.left == 0) stop_as_if_killed("prepare", budget.done);
   }
 }
 }  // namespace
@@ -278,6 +294,7 @@ int run_prepare(const RunConfig& rc, const ProtocolOptions& opt) {
   const double substrate = 0.0;
   const std::string checkpoint_path = fs::path(out).replace_extension(".checkpoint.h5").string();
   const auto every = c.checkpoint_every_steps;
+  StepBudget budget{opt.stop_after_steps > 0 ? opt.stop_after_steps : -1, 0};
   PrepareCheckpoint resume;
   if (opt.restart) {
     resume = read_prepare_checkpoint(checkpoint_path, rc.resolved_yaml);
@@ -322,7 +339,7 @@ int run_prepare(const RunConfig& rc, const ProtocolOptions& opt) {
     const auto compaction_steps = static_cast<std::int64_t>(c.compaction_time_ns / dt);
     Progress progress("compaction [ns]", static_cast<double>(compaction_steps) * dt, opt.progress_on_terminal);
     run_in_chunks(
-        compaction, compaction_steps, every,
+        compaction, compaction_steps, every, budget,
         [&] {
           const auto st = packing_statistics(compaction, substrate);
           std::ostringstream extra;
@@ -380,7 +397,7 @@ int run_prepare(const RunConfig& rc, const ProtocolOptions& opt) {
   PackingStatistics st;
   bool relaxed_ok = false;
   run_in_chunks(
-      relaxed, relax_steps, every,
+      relaxed, relax_steps, every, budget,
       [&] {
         st = packing_statistics(relaxed, substrate);
         std::ostringstream extra;

@@ -1,4 +1,6 @@
 // Schemas of the protocol sections (one per protocol; registry by key).
+#include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "madem/dem/config/run_config.hpp"
@@ -138,6 +140,13 @@ const Schema& export_schema() {
 }
 
 }  // namespace
+
+void stop_as_if_killed(const char* protocol, std::int64_t steps_done) {
+  std::fprintf(stderr, "%s: stopped after %lld steps (--stop-after-steps); continue with --restart\n", protocol,
+               static_cast<long long>(steps_done));
+  std::fflush(stderr);
+  std::_Exit(3);
+}
 
 const std::vector<Protocol>& protocols() {
   static const std::vector<Protocol> table{

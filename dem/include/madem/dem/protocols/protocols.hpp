@@ -1,5 +1,6 @@
 #pragma once
 // Protocols of the DEM runner: packing preparation and nanoindentation.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -10,7 +11,13 @@ namespace madem::dem {
 struct ProtocolOptions {
   bool progress_on_terminal = true;  // progress: a line with rate and ETA (terminal), plain periodic lines (log); false: none
   bool restart = false;              // continue from the checkpoint in the output directory
+  /// > 0: after this many steps of this invocation, stop as a kill would (no outputs written,
+  /// the last checkpoint kept, exit status 3) — deterministic restart tests and schedulers.
+  std::int64_t stop_after_steps = 0;
 };
+
+/// Ends the process as a kill would (no destructors, no outputs), saying where (stderr).
+[[noreturn]] void stop_as_if_killed(const char* protocol, std::int64_t steps_done);
 
 /// `prepare`: random insertion, compaction onto the substrate, release, relaxation; writes the
 /// packing (HDF5) and prints its statistics. Returns 0 on success.
