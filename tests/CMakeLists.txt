@@ -55,6 +55,7 @@ madem_add_gtest(NAME test_engine SOURCES dem/test_engine.cpp LIBS madem_dem LABE
 madem_add_gtest(NAME test_lammps_crosscheck SOURCES lammps/test_lammps_crosscheck.cpp LIBS madem_dem
                 LABELS "lammps;dem;physics" WRAPPER ${CMAKE_CURRENT_SOURCE_DIR}/lammps/ensure_lammps.sh)
 madem_add_gtest(NAME test_protocols SOURCES dem/test_protocols.cpp LIBS madem_dem LABELS "dem;protocol")
+madem_add_gtest(NAME test_packing_validation SOURCES io/test_packing_validation.cpp LIBS madem_dem LABELS "unit;io;dem;reliability")
 
 # madem-dem bad input: each fixture gives its message and a non-zero exit
 set(dembad ${PROJECT_SOURCE_DIR}/tests/fixtures/dem)

@@ -93,7 +93,11 @@ std::vector<ContactHistory> read_histories(const h5::Group& g, std::size_t n) {
   std::vector<ContactHistory> h(n);
   auto ints = [&](const std::string& name, bool ContactHistory::*field) {
     const auto v = read_ints(g, name, n);
-    for (std::size_t k = 0; k < n; ++k) h[k].*field = v[k] != 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (v[k] != 0 && v[k] != 1)
+        g.fail(g.path() + "/" + name, "record " + std::to_string(k) + ": a flag must be 0 or 1, not " + std::to_string(v[k]));
+      h[k].*field = v[k] != 0;
+    }
   };
   auto real = [&](const std::string& name, const std::string& unit, double ContactHistory::*field) {
     const auto v = read_reals(g, name, unit, n);

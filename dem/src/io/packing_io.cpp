@@ -1,6 +1,9 @@
 #include "madem/dem/io/packing_io.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <unordered_map>
 
 #include "madem/dem/neighbor/spatial_order.hpp"
 #include "madem/error.hpp"
@@ -65,6 +68,90 @@ void write_packing(const PackingFile& p, const std::string& path) {
   file.commit();
 }
 
+namespace {
+// Every field of a packing checked on read, every problem listed (the first 20, then a count):
+// finite numbers, positive radii, unique positive ids, centres inside the periodic box and
+// above the substrate, no two centres closer than half their radii's sum, finite contact
+// histories whose ids name particles of the packing.
+void validate_packing(const PackingFile& p, const std::string& path) {
+  std::vector<std::string> problems;
+  auto bad = [&](const std::string& m) { problems.push_back(m); };
+  const Particles& q = p.particles;
+  if (!std::isfinite(p.substrate_height_nm)) bad("box: substrate_height_nm is not finite");
+  if (!(std::isfinite(p.box.length_x_nm) && std::isfinite(p.box.length_y_nm))) bad("box: lengths are not finite");
+  std::unordered_map<ParticleId, std::size_t> index;
+  double r_max = 0.0;
+  for (std::size_t k = 0; k < q.size(); ++k) {
+    const std::string who = "particle " + std::to_string(q.id[k]);
+    if (q.id[k] <= 0) bad(who + ": id must be positive");
+    if (!index.emplace(q.id[k], k).second) bad(who + ": duplicate id");
+    if (!(std::isfinite(q.radius_nm[k]) && q.radius_nm[k] > 0.0)) bad(who + ": radius must be finite and > 0");
+    const Vec3& x = q.position_nm[k];
+    if (!x.allFinite()) {
+      bad(who + ": position is not finite");
+    } else {
+      if (x.x() < 0.0 || x.x() > p.box.length_x_nm || x.y() < 0.0 || x.y() > p.box.length_y_nm)
+        bad(who + ": centre outside the periodic box [0, Lx] × [0, Ly]");
+      if (x.z() < p.substrate_height_nm) bad(who + ": centre below the substrate");
+    }
+    if (!q.velocity[k].allFinite()) bad(who + ": velocity is not finite");
+    if (!q.angular_velocity[k].allFinite()) bad(who + ": angular velocity is not finite");
+    if (q.image[k].z() != 0) bad(who + ": image flag in z must be 0 (z is not periodic)");
+    if (std::isfinite(q.radius_nm[k])) r_max = std::max(r_max, q.radius_nm[k]);
+  }
+  // centres closer than half the sum of the radii (a uniform grid of cells 2 r_max wide)
+  if (problems.empty() && r_max > 0.0 && q.size() > 1) {
+    const double cell = 2.0 * r_max;
+    const int nx = std::max(1, static_cast<int>(p.box.length_x_nm / cell)), ny = std::max(1, static_cast<int>(p.box.length_y_nm / cell));
+    std::unordered_map<long long, std::vector<std::size_t>> grid;
+    auto key = [&](int cx, int cy, long long cz) { return (cz * ny + cy) * nx + cx; };
+    auto cell_of = [&](const Vec3& x) {
+      return std::array<long long, 3>{std::min<long long>(nx - 1, static_cast<long long>(x.x() / (p.box.length_x_nm / nx))),
+                                      std::min<long long>(ny - 1, static_cast<long long>(x.y() / (p.box.length_y_nm / ny))),
+                                      static_cast<long long>(std::floor((x.z() - p.substrate_height_nm) / cell))};
+    };
+    for (std::size_t k = 0; k < q.size(); ++k) {
+      const auto c = cell_of(q.position_nm[k]);
+      grid[key(static_cast<int>(c[0]), static_cast<int>(c[1]), c[2])].push_back(k);
+    }
+    for (std::size_t k = 0; k < q.size() && problems.size() < 20; ++k) {
+      const auto c = cell_of(q.position_nm[k]);
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int cx = static_cast<int>((c[0] + dx + nx) % nx), cy = static_cast<int>((c[1] + dy + ny) % ny);
+            const auto it = grid.find(key(cx, cy, c[2] + dz));
+            if (it == grid.end()) continue;
+            for (std::size_t j : it->second)
+              if (j > k && p.box.separation(q.position_nm[k], q.position_nm[j]).norm() < 0.5 * (q.radius_nm[k] + q.radius_nm[j]))
+                bad("particles " + std::to_string(q.id[k]) + " and " + std::to_string(q.id[j]) +
+                    ": centres closer than half the sum of their radii");
+          }
+    }
+  }
+  auto finite_history = [](const ContactHistory& h) {
+    return h.sliding_force.allFinite() && h.rolling_displacement.allFinite() && std::isfinite(h.twist_angle) &&
+           std::isfinite(h.stored_sliding) && std::isfinite(h.stored_rolling) && std::isfinite(h.stored_twisting) &&
+           std::isfinite(h.previous_approach_nm) && std::isfinite(h.previous_normal_force_nN) &&
+           std::isfinite(h.previous_normal_energy_aJ);
+  };
+  for (const auto& r : p.pair_histories) {
+    const std::string who = "contact " + std::to_string(r.id_i) + "–" + std::to_string(r.id_j);
+    if (!index.count(r.id_i) || !index.count(r.id_j)) bad(who + ": names a particle that is not in the packing");
+    if (r.id_i == r.id_j) bad(who + ": a particle in contact with itself");
+    if (!finite_history(r.history)) bad(who + ": history has a non-finite value");
+  }
+  for (std::size_t k = 0; k < p.substrate_histories.size(); ++k)
+    if (!finite_history(p.substrate_histories[k]))
+      bad("substrate contact of particle " + std::to_string(q.id[k]) + ": history has a non-finite value");
+  if (problems.empty()) return;
+  std::string m = path + ": invalid packing:";
+  for (std::size_t k = 0; k < problems.size() && k < 20; ++k) m += "\n  " + problems[k];
+  if (problems.size() > 20) m += "\n  … and " + std::to_string(problems.size() - 20) + " more";
+  throw Error(m);
+}
+}  // namespace
+
 PackingFile read_packing(const std::string& path, double density) {
   h5::File file = h5::File::open_read_only(path);
   const h5::Group& root = file.root();
@@ -95,10 +182,12 @@ PackingFile read_packing(const std::string& path, double density) {
   if (radius.size() != n || x.size() != n || v.size() != n || w.size() != n || img.size() != 3 * n)
     pg.fail(pg.path(), "particle datasets differ in length");
   for (std::size_t k = 0; k < n; ++k) {
-    if (!(radius[k] > 0.0) || !x[k].allFinite()) pg.fail(pg.path(), "particle " + std::to_string(id[k]) + " has a bad radius or position");
     p.particles.add(id[k], x[k], radius[k], density);
     p.particles.velocity[k] = v[k];
     p.particles.angular_velocity[k] = w[k];
+    for (int c = 0; c < 3; ++c)
+      if (!(std::fabs(img[3 * k + static_cast<std::size_t>(c)]) < 1e9) || img[3 * k + static_cast<std::size_t>(c)] != std::trunc(img[3 * k + static_cast<std::size_t>(c)]))
+        pg.fail(pg.path() + "/image", "particle " + std::to_string(id[k]) + ": image flags must be whole numbers");
     p.particles.image[k] = Eigen::Vector3i(int(img[3 * k]), int(img[3 * k + 1]), int(img[3 * k + 2]));
   }
   p.pair_histories = read_records(root.open_group("contacts"));
@@ -109,6 +198,7 @@ PackingFile read_packing(const std::string& path, double density) {
   }
   const h5::Group st = root.open_group("statistics");
   for (const std::string& name : st.attribute_names()) p.statistics[name] = st.read_double_attribute(name);
+  validate_packing(p, path);
   return p;
 }
 

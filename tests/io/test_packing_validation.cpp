@@ -1,0 +1,90 @@
+// Packings are validated on read, field by field, every problem named with the particle (or
+// contact) and the field: corrupt copies of the small fixture packing, one defect each, and one
+// with several (all listed at once). The intact fixture reads.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <limits>
+
+#include "madem/dem/io/packing_io.hpp"
+#include "madem/error.hpp"
+
+using namespace madem;
+using namespace madem::dem;
+namespace fs = std::filesystem;
+
+namespace {
+constexpr double density = 2200e-9;
+const fs::path fixture = fs::path(MADEM_TEST_FIXTURES) / "dem" / "small_packing.h5";
+
+std::string error_of(const std::function<void(PackingFile&)>& corrupt) {
+  PackingFile p = read_packing(fixture.string(), density);
+  corrupt(p);
+  const fs::path out = fs::temp_directory_path() / ("madem_bad_packing_" + std::to_string(::getpid()) + ".h5");
+  write_packing(p, out.string());
+  try {
+    (void)read_packing(out.string(), density);
+  } catch (const Error& e) {
+    fs::remove(out);
+    return e.what();
+  }
+  fs::remove(out);
+  return "(accepted)";
+}
+}  // namespace
+
+TEST(PackingValidation, IntactFixtureReads) {
+  const PackingFile p = read_packing(fixture.string(), density);
+  EXPECT_GT(p.particles.size(), 100u);
+}
+
+TEST(PackingValidation, EachDefectIsNamed) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  struct Case {
+    const char* what;
+    std::function<void(PackingFile&)> corrupt;
+    std::string expected;
+  };
+  const std::vector<Case> cases{
+      {"duplicate id", [](PackingFile& p) { p.particles.id[5] = p.particles.id[4]; }, ": duplicate id"},
+      {"two centres at one point",
+       [](PackingFile& p) { p.particles.position_nm[7] = p.particles.position_nm[3]; },
+       ": centres closer than half the sum of their radii"},
+      {"outside the box", [](PackingFile& p) { p.particles.position_nm[2].x() = p.box.length_x_nm + 5.0; },
+       ": centre outside the periodic box"},
+      {"below the substrate", [](PackingFile& p) { p.particles.position_nm[2].z() = p.substrate_height_nm - 3.0; },
+       ": centre below the substrate"},
+      {"NaN velocity", [nan](PackingFile& p) { p.particles.velocity[9].y() = nan; }, ": velocity is not finite"},
+      {"NaN spin", [nan](PackingFile& p) { p.particles.angular_velocity[9].z() = nan; }, ": angular velocity is not finite"},
+      {"negative radius", [](PackingFile& p) { p.particles.radius_nm[1] = -1.0; }, ": radius must be finite and > 0"},
+      {"z image", [](PackingFile& p) { p.particles.image[3].z() = 2; }, ": image flag in z must be 0"},
+      {"NaN contact history", [nan](PackingFile& p) { p.pair_histories.at(0).history.previous_normal_force_nN = nan; },
+       ": history has a non-finite value"},
+      {"contact with an unknown particle", [](PackingFile& p) { p.pair_histories.at(0).id_j = 999999; },
+       "999999: names a particle that is not in the packing"},
+  };
+  for (const Case& c : cases) {
+    const std::string m = error_of(c.corrupt);
+    EXPECT_NE(m.find("invalid packing"), std::string::npos) << c.what << ": " << m;
+    EXPECT_NE(m.find(c.expected), std::string::npos) << c.what << ": " << m;
+  }
+  // the particle is named: particle 3's duplicate of particle 4's centre
+  const PackingFile p = read_packing(fixture.string(), density);
+  EXPECT_NE(error_of([](PackingFile& q) { q.particles.velocity[9].y() = std::nan(""); }).find(
+                "particle " + std::to_string(p.particles.id[9]) + ": velocity"),
+            std::string::npos);
+}
+
+TEST(PackingValidation, AllProblemsAtOnce) {
+  const std::string m = error_of([](PackingFile& p) {
+    p.particles.velocity[1].x() = std::nan("");
+    p.particles.position_nm[2].z() = p.substrate_height_nm - 3.0;
+    p.particles.radius_nm[3] = 0.0;
+  });
+  EXPECT_NE(m.find("velocity is not finite"), std::string::npos) << m;
+  EXPECT_NE(m.find("below the substrate"), std::string::npos) << m;
+  EXPECT_NE(m.find("radius must be finite"), std::string::npos) << m;
+}
