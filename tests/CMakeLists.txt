@@ -84,7 +84,12 @@ foreach(case "indent:bad_indent_particle:bad_indent_particle.yaml:14:16: particl
               "indent:bad_indent_snapshot_key:bad_indent_snapshot_key.yaml:14:15: error: unknown key 'at_depth_nm' in section 'indent.snapshots'"
               "indent:bad_indent_random:bad_indent_random.yaml:14:23: error: value 0 for 'indent.locations.random' is out of range.*\n.*bad_indent_random.yaml:14:26: error: unknown key 'sed'.*\n.*bad_indent_random.yaml:15:14: error: invalid value 'first' for 'indent.targeting'"
               "indent:bad_indent_random_crowded:bad_indent_random_crowded.yaml:14:14: indent.locations: only [0-9]+ of 20 random spots could be placed 40.0+ nm apart"
-              "export:bad_export_nothing:bad_export_nothing.yaml: export: give lammps_data and/or xyz")
+              "export:bad_export_nothing:bad_export_nothing.yaml: export: give lammps_data and/or xyz"
+              "indent:bad_second_document:bad_second_document.yaml:17:1: error: a second YAML document"
+              "indent:bad_complex_key:bad_complex_key.yaml:14:5: error: a key in section 'indent' must be a plain name"
+              "indent:bad_empty_output_dir:bad_empty_output_dir.yaml:15:15: indent.output_dir must not be empty"
+              "indent:bad_spot_outside_box:bad_spot_outside_box.yaml:14:9: .x_nm, y_nm. = .999999, -1. lies outside the packing's box"
+              "indent:bad_tiny_time_step:bad_tiny_time_step.yaml:11:29: integration.time_step_ps: indent.max_time_ns .the guard on a cycle. would take .* steps .bound 1e12.")
   string(REPLACE ":" ";" parts "${case}")
   list(GET parts 0 command)
   list(GET parts 1 name)
@@ -93,8 +98,13 @@ foreach(case "indent:bad_indent_particle:bad_indent_particle.yaml:14:16: particl
   add_test(NAME cli.madem_dem.${name}
            COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:madem-dem> -DARGS=${command}^${dembad}/${name}.yaml^--check
                    -DEXPECT_RC=1 "-DEXPECT_REGEX=${msg}" -P ${PROJECT_SOURCE_DIR}/tests/run_expect.cmake)
-  set_tests_properties(cli.madem_dem.${name} PROPERTIES LABELS "unit;cli;dem")
+  set_tests_properties(cli.madem_dem.${name} PROPERTIES LABELS "unit;cli;dem;reliability")
 endforeach()
+add_test(NAME cli.madem_dem.config_not_a_regular_file
+         COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:madem-dem> -DARGS=indent^/dev/zero^--check
+                 -DEXPECT_RC=1 "-DEXPECT_REGEX=/dev/zero: error: a configuration must be a regular file"
+                 -P ${PROJECT_SOURCE_DIR}/tests/run_expect.cmake)
+set_tests_properties(cli.madem_dem.config_not_a_regular_file PROPERTIES LABELS "unit;cli;dem;reliability" TIMEOUT 20)
 add_test(NAME cli.madem_dem.restart_without_checkpoint
          COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:madem-dem>
                  -DARGS=indent^${dembad}/small_indent.yaml^--quiet^--restart^-o^${CMAKE_CURRENT_BINARY_DIR}/no_checkpoint_here

@@ -420,3 +420,23 @@ TEST(Protocols, SlipLeverArmsKeyAndOutputOverrideInProvenance) {
   EXPECT_NE(rc.resolved_yaml.find(moved), std::string::npos);
   EXPECT_EQ(read_indent_settings(rc).output_dir, moved);
 }
+
+// A file name with a line break stays on its header line in every CSV (escaped): the lines
+// before the column header all start with '#'.
+TEST(Protocols, FileNameWithANewlineStaysInTheHeader) {
+  const fs::path odd = small_packing().parent_path() / "pack\nwith a line break.h5";
+  fs::copy_file(small_packing(), odd, fs::copy_options::overwrite_existing);
+  std::string section = "indent:\n  packing: \"" + small_packing().parent_path().string() +
+                        "/pack\\nwith a line break.h5\"\n  velocity_m_per_s: 4.0\n  max_load_nN: 50\n  output_dir: out\n";
+  const fs::path run = make_run("newline_name", section);
+  ASSERT_EQ(run_indent(load_run_config(run.string(), "indent"), ProtocolOptions{false}), 0);
+  std::ifstream in(run.parent_path() / "out" / "load_curve.csv");
+  std::string line;
+  int header_lines = 0;
+  while (std::getline(in, line) && line.rfind("cycle,", 0) != 0) {
+    EXPECT_EQ(line.rfind('#', 0), 0u) << "a bare line before the column header: " << line;
+    ++header_lines;
+  }
+  EXPECT_EQ(line.rfind("cycle,phase,", 0), 0u);
+  EXPECT_GE(header_lines, 4);
+}

@@ -2,6 +2,7 @@
 #include "madem/dem/config/protocol_settings.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "madem/error.hpp"
 
@@ -22,6 +23,36 @@ std::vector<double> sorted_list(const YAML::Node& n) {
 std::string path_of(const RunConfig& rc, const YAML::Node& c, const char* key) {
   const std::string p = config::string(c, key);
   return p.empty() ? p : resolve_config_path(rc.file, p);
+}
+
+// A path that must be given (an empty one would name the configuration's own folder).
+std::string required_path(const RunConfig& rc, const YAML::Node& c, const char* section, const char* key) {
+  const std::string p = path_of(rc, c, key);
+  if (p.empty()) throw Error(where(rc, c[key]) + ": " + section + "." + key + " must not be empty");
+  return p;
+}
+
+// Runs are bounded: a time limit that needs more than this many steps is refused (a tiny time
+// step would otherwise run with no visible progress for ever).
+constexpr double max_steps = 1e12;
+void check_step_bound(const RunConfig& rc, double time_ns, const std::string& what) {
+  const double steps = time_ns / rc.engine.time_step_ns;
+  if (!(steps <= max_steps))
+  {
+    char n[32];
+    std::snprintf(n, sizeof n, "%.3g", steps);
+    throw Error(where(rc, rc.root["integration"]["time_step_ps"]) + ": integration.time_step_ps: " + what + " would take " +
+                n + " steps (bound 1e12): raise the time step or lower the time limit");
+  }
+}
+
+// Where a spot is defined: its particle_id, x_nm or y_nm if set (not the default), else the
+// section (defaults filled in by the schema carry no position of their own).
+std::string spot_where(const RunConfig& rc, const YAML::Node& n) {
+  if (config::integer(n, "particle_id") != 0) return where(rc, n["particle_id"]);
+  for (const char* key : {"x_nm", "y_nm"})
+    if (config::real(n, key) != -1.0) return where(rc, n[key]);
+  return where(rc, n);
 }
 
 }  // namespace
@@ -52,7 +83,8 @@ PrepareSettings read_prepare_settings(const RunConfig& rc) {
   s.relaxation_friction = config::string(c["relaxation"], "friction") == "production" ? RelaxationFriction::production
                                                                                        : RelaxationFriction::none;
   s.checkpoint_every_steps = config::integer(c, "checkpoint_every_steps");
-  s.output = path_of(rc, c, "output");
+  s.output = required_path(rc, c, "prepare", "output");
+  check_step_bound(rc, s.compaction_time_ns + s.relaxation_max_time_ns, "compaction_time_ns + relaxation_max_time_ns");
   if (s.diameter_distribution == "uniform" && !(s.diameter_half_width_nm < s.diameter_mean_nm))
     throw Error(where(rc, c["diameter_half_width_nm"]) + ": prepare.diameter_half_width_nm must be smaller than diameter_mean_nm");
   if (s.diameter_distribution == "normal" && !(3.0 * s.diameter_std_nm < s.diameter_mean_nm))
@@ -66,8 +98,8 @@ PrepareSettings read_prepare_settings(const RunConfig& rc) {
 IndentSettings read_indent_settings(const RunConfig& rc) {
   const YAML::Node& c = rc.root["indent"];
   IndentSettings s;
-  s.packing = path_of(rc, c, "packing");
-  s.output_dir = path_of(rc, c, "output_dir");
+  s.packing = required_path(rc, c, "indent", "packing");
+  s.output_dir = required_path(rc, c, "indent", "output_dir");
   s.radius_nm = config::real(c, "radius_nm");
   s.velocity_m_per_s = config::real(c, "velocity_m_per_s");
   s.start_gap_nm = config::real(c, "start_gap_nm");
@@ -80,6 +112,7 @@ IndentSettings read_indent_settings(const RunConfig& rc) {
   s.viscous_damping_per_ns = config::real(c, "viscous_damping_per_ns");
   s.output_every_steps = config::integer(c, "output_every_steps");
   s.checkpoint_every_steps = config::integer(c, "checkpoint_every_steps");
+  check_step_bound(rc, s.max_time_ns, "indent.max_time_ns (the guard on a cycle)");
   s.targeting = config::string(c, "targeting") == "nearest_centre" ? Targeting::nearest_centre : Targeting::first_touch;
   s.measure_depths_nm = sorted_list(c["measure_depths_nm"]);
   s.measure_depths_nm.erase(std::unique(s.measure_depths_nm.begin(), s.measure_depths_nm.end()), s.measure_depths_nm.end());
@@ -97,7 +130,7 @@ IndentSettings read_indent_settings(const RunConfig& rc) {
   // not be combined with the single-spot keys
   auto spot = [&](const YAML::Node& n) {
     return LocationSpec{static_cast<ParticleId>(config::integer(n, "particle_id")), config::real(n, "x_nm"),
-                        config::real(n, "y_nm"), where(rc, n["particle_id"])};
+                        config::real(n, "y_nm"), spot_where(rc, n)};
   };
   const YAML::Node& list = c["locations"];
   const bool given = list.IsMap() || list.size() > 0;
@@ -120,7 +153,7 @@ ExportSettings read_export_settings(const RunConfig& rc) {
   const YAML::Node& c = rc.root["export"];
   ExportSettings s;
   s.packing_as_given = config::string(c, "packing");
-  s.packing = path_of(rc, c, "packing");
+  s.packing = required_path(rc, c, "export", "packing");
   s.lammps_data = path_of(rc, c, "lammps_data");
   s.xyz = path_of(rc, c, "xyz");
   s.top_margin_nm = config::real(c, "top_margin_nm");

@@ -50,7 +50,10 @@ const Schema& contact_schema() {
 
 const Schema& integration_schema() {
   static const Schema s{"integration",
-                        {optional_real("time_step_ps", 1.0, 0.0, 1e3, "velocity Verlet step", true),
+                        {optional_real("time_step_ps", 1.0, 0.0, 1e3,
+                                       "velocity Verlet step (a run whose time limit — indent.max_time_ns, prepare "
+                                       "compaction + relaxation — needs more than 1e12 steps is refused)",
+                                       true),
                          optional_real("skin_nm", 0.5, 0.0, 100.0, "Verlet skin", true),
                          optional_integer("threads", 0, 0, 1024, "OpenMP threads (0: OMP_NUM_THREADS)")}};
   return s;

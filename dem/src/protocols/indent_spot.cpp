@@ -118,10 +118,28 @@ std::string SnapshotRow::file_stem() const {
 }
 
 // ------------------------------------------------------------------ provenance
+namespace {
+// A file name on one header line: line breaks and other control characters escaped (a name
+// with a newline would otherwise start a bare data line in every CSV).
+std::string one_line(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    if (static_cast<unsigned char>(c) >= 0x20 && c != 0x7f) {
+      out += c;
+    } else {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\x%02x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+      out += b;
+    }
+  }
+  return out;
+}
+}  // namespace
+
 std::string Provenance::csv_header() const {
-  return "# madem-dem " + table::madem_version() + " (git " + table::madem_git_commit() + "), config " + config_file +
-         "\n# table " + table_file + " sha256 " + table_sha256 + "\n# packing " + packing_file + " sha256 " + packing_sha256 +
-         "\n# resolved configuration: attribute input_config of indent.h5\n";
+  return "# madem-dem " + table::madem_version() + " (git " + table::madem_git_commit() + "), config " + one_line(config_file) +
+         "\n# table " + one_line(table_file) + " sha256 " + table_sha256 + "\n# packing " + one_line(packing_file) +
+         " sha256 " + packing_sha256 + "\n# resolved configuration: attribute input_config of indent.h5\n";
 }
 
 void Provenance::write(const h5::Group& root) const {

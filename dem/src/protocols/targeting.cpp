@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "madem/dem/random.hpp"
@@ -66,6 +67,12 @@ ResolvedSpot resolve_spot(const Particles& p, const Box& box, const LocationSpec
     s.requested_x_nm = p.position_nm[given].x();
     s.requested_y_nm = p.position_nm[given].y();
   } else {
+    if (spec.x_nm > box.length_x_nm || spec.y_nm > box.length_y_nm) {
+      char m[160];
+      std::snprintf(m, sizeof m, ": (x_nm, y_nm) = (%g, %g) lies outside the packing's box [0, %g] × [0, %g] nm", spec.x_nm,
+                    spec.y_nm, box.length_x_nm, box.length_y_nm);
+      throw Error(spec.where + m);
+    }
     s.requested_x_nm = spec.x_nm >= 0 ? spec.x_nm : 0.5 * box.length_x_nm;
     s.requested_y_nm = spec.y_nm >= 0 ? spec.y_nm : 0.5 * box.length_y_nm;
   }

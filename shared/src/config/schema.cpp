@@ -1,6 +1,7 @@
 #include "madem/config/schema.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -176,6 +177,10 @@ class Validator {
     }
     std::set<std::string> seen;
     for (auto it = node.begin(); it != node.end(); ++it) {
+      if (!it->first.IsScalar()) {
+        error(it->first, ErrorCode::wrong_type, "a key in " + where(path) + " must be a plain name");
+        continue;
+      }
       const std::string k = it->first.as<std::string>();
       if (!seen.insert(k).second) {
         error(it->first, ErrorCode::duplicate_key, "duplicate key '" + k + "' in " + where(path));
@@ -313,6 +318,10 @@ class Validator {
         }
         std::set<std::string> names;
         for (auto it = n.begin(); it != n.end(); ++it) {
+          if (!it->first.IsScalar()) {
+            error(it->first, ErrorCode::wrong_type, "a name in '" + path + "' must be a plain name");
+            continue;
+          }
           const std::string name = it->first.as<std::string>();
           if (!names.insert(name).second) {
             error(it->first, ErrorCode::duplicate_key, "duplicate name '" + name + "' in '" + path + "'");
@@ -339,7 +348,13 @@ Document Document::load_string(const std::string& text, const std::string& name,
   Document d;
   d.file_ = name;
   try {
-    d.root_ = YAML::Load(text);
+    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    if (docs.size() > 1) {  // a second document would be silently ignored
+      const YAML::Mark m = docs[1].Mark();
+      throw ConfigError({{ErrorCode::syntax, name, m.line >= 0 ? m.line + 1 : 0, m.column >= 0 ? m.column + 1 : 0,
+                          "a second YAML document ('---'): a configuration is one document"}});
+    }
+    d.root_ = docs.empty() ? YAML::Node() : docs[0];
   } catch (const YAML::ParserException& e) {
     throw ConfigError({{ErrorCode::syntax, name, e.mark.line + 1, e.mark.column + 1, "YAML syntax: " + e.msg}});
   }
@@ -352,6 +367,16 @@ Document Document::load_string(const std::string& text, const std::string& name,
 }
 
 Document Document::load_file(const std::string& path, const Schema& root) {
+  // a regular file of bounded size (a device such as /dev/zero would be read forever)
+  constexpr std::uintmax_t max_bytes = 16u << 20;
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status))
+    throw ConfigError({{ErrorCode::io, path, 0, 0, "cannot read configuration file (not found)"}});
+  if (!std::filesystem::is_regular_file(status))
+    throw ConfigError({{ErrorCode::io, path, 0, 0, "a configuration must be a regular file"}});
+  if (std::filesystem::file_size(path, ec) > max_bytes || ec)
+    throw ConfigError({{ErrorCode::io, path, 0, 0, "configuration file larger than 16 MiB"}});
   std::ifstream in(path);
   if (!in) throw ConfigError({{ErrorCode::io, path, 0, 0, "cannot read configuration file"}});
   std::stringstream ss;
