@@ -34,6 +34,11 @@ add_test(NAME cli.madem_table.bad_table
                  -DEXPECT_RC=1 "-DEXPECT_REGEX=syntax.yaml: not an HDF5 file"
                  -P ${PROJECT_SOURCE_DIR}/tests/run_expect.cmake)
 set_tests_properties(cli.madem_table.bad_table PROPERTIES LABELS "unit;cli")
+# corrupt tables (NaN, flags, energy vs force, E* vs moduli, absurd extents) are refused
+add_test(NAME io.corrupt_tables COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/io/check_corrupt_tables.py
+                                        $<TARGET_FILE:madem-table> ${PROJECT_SOURCE_DIR}/tables/silica_md_w7.h5
+                                        ${CMAKE_CURRENT_BINARY_DIR}/corrupt_tables)
+set_tests_properties(io.corrupt_tables PROPERTIES LABELS "unit;io;table;reliability" PASS_REGULAR_EXPRESSION "9 passed, 0 failed")
 
 if(MADEM_HAVE_FE_CONTACT)
   madem_add_gtest(NAME test_fe_table_exchange SOURCES io/test_fe_table_exchange.cpp LIBS madem_shared LABELS "unit;io;fe")

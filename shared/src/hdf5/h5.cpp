@@ -212,6 +212,12 @@ Handle open_array(const Group& g, const std::string& name, H5T_class_t cls, std:
   H5Sget_simple_extent_dims(space.id(), dims, nullptr);
   if (cols != 0 && dims[1] != cols) g.fail(where, "dataset has " + std::to_string(dims[1]) + " columns, expected " + std::to_string(cols));
   rows = dims[0];
+  // a corrupt extent must not become a huge allocation: bounded by what the file can hold
+  constexpr hsize_t max_elements = hsize_t(1) << 30;  // 8 GiB of doubles
+  const hsize_t storage = H5Dget_storage_size(ds.id());
+  const hsize_t elements = rows * (cols == 0 ? 1 : cols);
+  if (rows > max_elements || elements > max_elements || (elements > 0 && storage == 0 && elements > (hsize_t(1) << 20)))
+    g.fail(where, "dataset extent " + std::to_string(rows) + " is not plausible (file corrupt?)");
   if (H5Aexists(ds.id(), "unit") <= 0) g.fail(where, "missing 'unit' attribute");
   Handle attr(H5Aopen(ds.id(), "unit", H5P_DEFAULT), H5Aclose);
   Handle atype(H5Aget_type(attr.id()), H5Tclose);

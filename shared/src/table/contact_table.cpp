@@ -1,8 +1,10 @@
 #include "madem/table/contact_table.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
+#include "madem/contact_theory/elastic_pair.hpp"
 #include "madem/error.hpp"
 #include "madem/table/scales.hpp"
 
@@ -53,6 +55,25 @@ void validate_branch(const BranchCurve& b, const JumpPoint& jump, const std::str
   }
   if (n_duplicates > 1) fail(where, "more than one jump on one branch");
   if (jump.present && n_duplicates == 0) fail(where, "jump recorded but no duplicated approach node");
+  for (double a : b.contact_radius_nm)
+    if (a < 0.0) fail(where, "contact_radius must be >= 0");
+  // Π = ∫F dδ from the cutoff (FORMAT.md): each segment between jumps against the trapezoid of
+  // the force, to 2e-3 of the branch's energy range (the shipped tables: <= 2e-4)
+  double e_lo = b.energy_aJ.front(), e_hi = e_lo;
+  for (double e : b.energy_aJ) e_lo = std::min(e_lo, e), e_hi = std::max(e_hi, e);
+  const double e_tol = 2e-3 * std::max(e_hi - e_lo, 1e-12) + 1e-9;
+  double drift = 0.0;
+  for (std::size_t i = 1; i < n; ++i) {
+    if (b.approach_nm[i] == b.approach_nm[i - 1]) {  // a jump: the energy may step; a new segment
+      drift = 0.0;
+      continue;
+    }
+    const double work = 0.5 * (b.force_nN[i] + b.force_nN[i - 1]) * (b.approach_nm[i] - b.approach_nm[i - 1]);
+    drift += (b.energy_aJ[i] - b.energy_aJ[i - 1]) - work;
+    if (std::fabs(drift) > e_tol)
+      fail(where, "energy disagrees with the integral of the force (by " + std::to_string(drift) + " aJ at sample " +
+                      std::to_string(i) + ")");
+  }
   if (std::fabs(b.force_nN.front()) > cutoff_force_tolerance * force_scale)
     fail(where, "force at the separated end (the cutoff) is not ~0: |F| = " +
                     std::to_string(std::fabs(b.force_nN.front())) + " nN");
@@ -68,14 +89,28 @@ void validate(const ContactTable& table, const std::string& origin) {
   for (const auto& p : table.pairs) {
     const std::string pw = origin + ": pair '" + p.name + "'";
     if (p.name.empty() || p.name.find('/') != std::string::npos) fail(pw, "invalid pair name");
-    if (!(p.effective_modulus_GPa > 0.0)) fail(pw, "effective modulus must be > 0");
-    if (!(p.work_of_adhesion >= 0.0)) fail(pw, "work of adhesion must be >= 0");
+    if (!(p.effective_modulus_GPa > 0.0) || !std::isfinite(p.effective_modulus_GPa)) fail(pw, "effective modulus must be finite and > 0");
+    if (!(p.work_of_adhesion >= 0.0) || !std::isfinite(p.work_of_adhesion)) fail(pw, "work of adhesion must be finite and >= 0");
+    if (!std::isfinite(p.equilibrium_gap_nm) || !std::isfinite(p.lj_r0_nm) || !std::isfinite(p.lj_energy_density))
+      fail(pw, "LJ parameters must be finite");
+    if (p.body1.youngs_modulus_GPa > 0.0 && p.body2.youngs_modulus_GPa > 0.0) {
+      const double e_star = contact_theory::effective_modulus_GPa(p.body1, p.body2);
+      if (!(std::fabs(e_star - p.effective_modulus_GPa) <= 1e-3 * e_star))
+        fail(pw, "effective modulus " + std::to_string(p.effective_modulus_GPa) + " GPa disagrees with the bodies' moduli (" +
+                     std::to_string(e_star) + " GPa)");
+    }
     if (p.radii.size() < 2) fail(pw, "needs at least 2 radii");
     for (std::size_t i = 0; i < p.radii.size(); ++i) {
       const auto& r = p.radii[i];
       std::ostringstream w;
       w << pw << ", radius " << r.radius_nm << " nm";
-      if (!(r.radius_nm > 0.0)) fail(w.str(), "radius must be > 0");
+      if (!(r.radius_nm > 0.0) || !std::isfinite(r.radius_nm)) fail(w.str(), "radius must be finite and > 0");
+      if (!std::isfinite(r.tabor_parameter) || !std::isfinite(r.maugis_parameter))
+        fail(w.str(), "Tabor and Maugis parameters must be finite");
+      for (const JumpPoint* j : {&r.jump_in, &r.pull_off})
+        if (!std::isfinite(j->approach_nm) || !std::isfinite(j->force_before_nN) || !std::isfinite(j->force_after_nN) ||
+            !std::isfinite(j->energy_before_aJ) || !std::isfinite(j->energy_after_aJ))
+          fail(w.str(), std::string(j == &r.jump_in ? "jump-in" : "pull-off") + " point has a non-finite value");
       if (i > 0 && !(r.radius_nm > p.radii[i - 1].radius_nm)) fail(w.str(), "radii must increase strictly");
       const double fs = scales_for(p, r.radius_nm).force_nN;
       validate_branch(r.loading, r.jump_in, w.str() + ", loading", fs);

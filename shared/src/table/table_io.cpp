@@ -94,7 +94,11 @@ void read_jumps(const h5::Group& g, const char* prefix, PairTable& p, JumpPoint 
   const auto fa = get(s + "_force_after", u::force_unit);
   const auto eb = get(s + "_energy_before", u::energy_unit);
   const auto ea = get(s + "_energy_after", u::energy_unit);
-  for (std::size_t i = 0; i < n; ++i) p.radii[i].*member = JumpPoint{present[i] != 0.0, d[i], fb[i], fa[i], eb[i], ea[i]};
+  for (std::size_t i = 0; i < n; ++i) {
+    if (present[i] != 0.0 && present[i] != 1.0)
+      g.fail(g.child_path(s + "_present"), "radius " + std::to_string(i) + ": a flag must be 0 or 1, not " + std::to_string(present[i]));
+    p.radii[i].*member = JumpPoint{present[i] != 0.0, d[i], fb[i], fa[i], eb[i], ea[i]};
+  }
 }
 
 }  // namespace
