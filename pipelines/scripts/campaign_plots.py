@@ -401,7 +401,9 @@ def report(cfg, out):
     med = spread(depths)[2]
     p(f"| Fig. 1b: maximum depth at {load:g} nN (paper {paper['depth_at_800nN_nm']} nm at 800 nN, 0.1 m/s) | "
       f"over the {n_spots} Fig. 2a spots {spread_text(depths, 'nm')}; the Fig. 1b spot (particle "
-      f"{fig1b_spot['particle']}) {fig1b_spot['max_depth'][0]:.2f} nm | median in {band[0]:g}–{band[1]:g} nm | "
+      f"{fig1b_spot['particle']}) {fig1b_spot['max_depth'][0]:.2f} nm at {cfg['indent']['velocity_m_per_s']:g} m/s"
+      + "".join(f", {d:.2f} nm at {v:g} m/s" for v, d in vel if v != cfg['indent']['velocity_m_per_s'])
+      + f" | median in {band[0]:g}–{band[1]:g} nm | "
       f"{verdict(band[0] <= med <= band[1])} |")
     lo, hi = paper["location_depths_nm"]
     p(f"| Fig. 2a: depth range over spots (paper {lo}–{hi} nm; experiment {paper['experiment_depths_nm'][0]}–"
