@@ -177,6 +177,10 @@ add_test(NAME pipeline.smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/run_sm
                                      ${CMAKE_CURRENT_BINARY_DIR}/smoke_campaign)
 set_tests_properties(pipeline.smoke PROPERTIES LABELS "pipeline;protocol" PROCESSORS 2
                      PASS_REGULAR_EXPRESSION "smoke campaign: report and 8 figures")
+add_test(NAME pipeline.hostile_campaign COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/check_hostile_campaign.sh ${CMAKE_BINARY_DIR}
+                                                ${CMAKE_CURRENT_BINARY_DIR}/hostile_campaign)
+set_tests_properties(pipeline.hostile_campaign PROPERTIES LABELS "pipeline;reliability"
+                     PASS_REGULAR_EXPRESSION "hostile campaign values are data")
 add_test(NAME pipeline.slurm_dry_run
          COMMAND snakemake -s ${PROJECT_SOURCE_DIR}/pipelines/Snakefile
                  --configfile ${PROJECT_SOURCE_DIR}/pipelines/campaigns/paper.yaml

@@ -178,3 +178,98 @@ def figure_inputs(cfg, fig):
                                         if k != "contacts" for v in vs}) + law_runs + ["fig2a"]},
     }[fig]
     return {"runs": table.get("runs", []), "packings": table.get("packings", [])}
+
+
+# ------------------------------------------------------------------ validation
+def _problems(cfg):
+    """Every problem of a campaign, as 'key: message' lines (all at once, before any work)."""
+    out = []
+
+    def need(path, kind, check=None, msg=""):
+        node = cfg
+        for k in path.split("."):
+            if not isinstance(node, dict) or k not in node:
+                out.append(f"{path}: missing")
+                return None
+            node = node[k]
+        if kind is not None and not isinstance(node, kind) or isinstance(node, bool) and kind is not bool:
+            out.append(f"{path}: must be {getattr(kind, '__name__', kind)}, not {type(node).__name__} {node!r}")
+            return None
+        if check is not None and not check(node):
+            out.append(f"{path}: {msg} (got {node!r})")
+            return None
+        return node
+
+    def path_ok(p):
+        return isinstance(p, str) and p != "" and ".." not in Path(p).parts and all(ord(c) >= 0x20 for c in p)
+
+    number = (int, float)
+    need("name", str, lambda s: s.replace("_", "").replace("-", "").replace(".", "").isalnum(),
+         "letters, digits, '_', '-', '.' only")
+    need("out_dir", str, path_ok, "a path without '..' or control characters")
+    need("bin_dir", str, path_ok, "a path without '..' or control characters")
+    if "threads_per_run" in cfg:
+        need("threads_per_run", int, lambda n: 1 <= n <= 256, "1 to 256")
+    tables = need("tables", dict, lambda d: len(d) > 0, "at least one w → table")
+    for w, t in (tables or {}).items():
+        try:
+            float(w)
+        except (TypeError, ValueError):
+            out.append(f"tables.{w}: the key must be a work of adhesion in units of w0")
+        if not path_ok(t):
+            out.append(f"tables.{w}: a path without '..' or control characters (got {t!r})")
+    need("table_specs", str, lambda s: path_ok(s) and "{w}" in s, "a path with {w} and without '..'")
+    for section in ("materials", "contacts", "integration", "packing", "indent", "reference", "fig1b", "fig2a", "fig2b",
+                    "fig5", "packing_fraction_scan", "sensitivity", "paper"):
+        need(section, dict)
+    need("packing.count", int, lambda n: n > 0, "> 0")
+    need("indent.max_load_nN", number, lambda x: x > 0, "> 0")
+    need("indent.velocity_m_per_s", number, lambda x: x > 0, "> 0")
+    need("contacts.rolling_friction", number, lambda x: x >= 0, ">= 0")
+    need("reference.mu", number, lambda x: x >= 0, ">= 0")
+    w_ref = need("reference.w", number)
+    if w_ref is not None and tables and tag(w_ref) not in {tag(k) for k in tables if _is_number(k)}:
+        out.append(f"reference.w: {w_ref} has no table (tables: {', '.join(map(str, tables))})")
+    f2a = cfg.get("fig2a", {})
+    if isinstance(f2a, dict):
+        if "random" in f2a:
+            need("fig2a.random", int, lambda n: 1 <= n <= 10000, "1 to 10000")
+        elif "locations_nm" not in f2a:
+            out.append("fig2a: give random: N (with seed, min_distance_nm) or locations_nm: [[x, y], ...]")
+    need("fig2b.cycles", int, lambda n: n >= 2, ">= 2 (repeated indents)")
+    for scan in ("mu_scan", "w_scan"):
+        need(f"fig5.{scan}", dict)
+    known = {_tag_or(k) for k in (tables or {})}
+    for w in list(cfg.get("fig5", {}).get("w_scan", {}).get("values", [])) + list(
+            cfg.get("fig5", {}).get("mu_scan", {}).get("w", [])) + list(cfg.get("packing_fraction_scan", {}).get("w", [])):
+        if _tag_or(w) not in known:
+            out.append(f"fig5/packing_fraction_scan: w = {w} has no table")
+    contacts = cfg.get("sensitivity", {}).get("contacts", {})
+    if not isinstance(contacts, dict):
+        out.append("sensitivity.contacts: a mapping name → contact keys")
+    else:
+        for name, change in contacts.items():
+            if not (isinstance(name, str) and name.replace("_", "").replace(".", "").isalnum()):
+                out.append(f"sensitivity.contacts.{name}: a name of letters, digits, '_', '.'")
+            if not isinstance(change, dict):
+                out.append(f"sensitivity.contacts.{name}: a mapping of contact keys")
+    return out
+
+
+def _is_number(x):
+    try:
+        float(x)
+        return True
+    except (TypeError, ValueError):
+        return False
+
+
+def _tag_or(x):
+    return tag(x) if _is_number(x) else str(x)
+
+
+def validate(cfg, source="the campaign"):
+    """Raises ValueError listing every problem of the campaign (before the DAG is built)."""
+    problems = _problems(cfg)
+    if problems:
+        raise ValueError(f"{source}: invalid campaign:\n" + "\n".join(f"  {p}" for p in problems))
