@@ -1,5 +1,7 @@
 #include "madem/dem/io/checkpoint_io.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "array_io.hpp"
@@ -115,6 +117,46 @@ void write_engine_state(const h5::Group& g, const EngineState& s) {
   write_vec_attr(g, "body_acceleration", s.body_acceleration);
 }
 
+namespace {
+// A checkpoint restores a run only if every field is plausible: a step count or time below zero,
+// a non-finite number, a pair naming a particle that is not there, or a flag outside 0/1 would
+// continue "successfully" with different results.
+void validate_engine_state(const h5::Group& g, const EngineState& s) {
+  const Particles& p = s.particles;
+  auto bad = [&](const std::string& m) { g.fail(g.path(), m); };
+  if (s.step < 0) bad("step " + std::to_string(s.step) + " is negative");
+  if (!(std::isfinite(s.time_ns) && s.time_ns >= 0.0)) bad("time_ns must be finite and >= 0");
+  if (s.neighbor_builds < 0) bad("neighbour build count is negative");
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const std::string who = "particle " + std::to_string(p.id[k]) + ": ";
+    if (!(std::isfinite(p.radius_nm[k]) && p.radius_nm[k] > 0.0 && std::isfinite(p.mass_fg[k]) && p.mass_fg[k] > 0.0 &&
+          std::isfinite(p.inertia[k]) && p.inertia[k] > 0.0))
+      bad(who + "radius, mass and inertia must be finite and > 0");
+    if (!(p.position_nm[k].allFinite() && p.velocity[k].allFinite() && p.angular_velocity[k].allFinite() &&
+          p.force_nN[k].allFinite() && p.torque_aJ[k].allFinite() && s.neighbor_positions_at_build[k].allFinite()))
+      bad(who + "a position, velocity, spin, force or torque is not finite");
+  }
+  for (const auto& q : s.pairs)
+    if (q.i >= p.size() || q.j >= p.size() || q.i == q.j) bad("a pair names particle index " + std::to_string(std::max(q.i, q.j)) + " of " + std::to_string(p.size()));
+  for (const auto& f : s.pair_forces)
+    if (!std::isfinite(f.normal_force_nN) || !std::isfinite(f.sliding_force_nN)) bad("a pair force is not finite");
+  auto finite = [](const ContactHistory& h) {
+    return h.sliding_force.allFinite() && h.rolling_displacement.allFinite() && std::isfinite(h.twist_angle) &&
+           std::isfinite(h.stored_sliding) && std::isfinite(h.stored_rolling) && std::isfinite(h.stored_twisting) &&
+           std::isfinite(h.previous_approach_nm) && std::isfinite(h.previous_normal_force_nN) &&
+           std::isfinite(h.previous_normal_energy_aJ);
+  };
+  for (const auto* hs : {&s.pair_history, &s.substrate.history, &s.top_wall.history, &s.indenter.history})
+    for (const auto& h : *hs)
+      if (!finite(h)) bad("a contact history has a non-finite value");
+  if (s.indenter.present && !(std::isfinite(s.indenter.radius_nm) && s.indenter.radius_nm > 0.0 &&
+                              s.indenter.center_nm.allFinite() && s.indenter.velocity.allFinite()))
+    bad("the indenter's radius, centre or velocity is not valid");
+  for (const auto& f : energy_terms)
+    if (!std::isfinite(s.energy.*f.field)) bad(std::string("energy term ") + f.name + " is not finite");
+}
+}  // namespace
+
 EngineState read_engine_state(const h5::Group& g) {
   EngineState s;
   Particles& p = s.particles;
@@ -179,6 +221,7 @@ EngineState read_engine_state(const h5::Group& g) {
   s.viscous_damping_per_ns = g.read_double_attribute("viscous_damping_per_ns");
   s.cundall_damping = g.read_double_attribute("cundall_damping");
   s.body_acceleration = read_vec_attr(g, "body_acceleration");
+  validate_engine_state(g, s);
   return s;
 }
 
