@@ -140,15 +140,9 @@ void validate_engine_state(const h5::Group& g, const EngineState& s) {
     if (q.i >= p.size() || q.j >= p.size() || q.i == q.j) bad("a pair names particle index " + std::to_string(std::max(q.i, q.j)) + " of " + std::to_string(p.size()));
   for (const auto& f : s.pair_forces)
     if (!std::isfinite(f.normal_force_nN) || !std::isfinite(f.sliding_force_nN)) bad("a pair force is not finite");
-  auto finite = [](const ContactHistory& h) {
-    return h.sliding_force.allFinite() && h.rolling_displacement.allFinite() && std::isfinite(h.twist_angle) &&
-           std::isfinite(h.stored_sliding) && std::isfinite(h.stored_rolling) && std::isfinite(h.stored_twisting) &&
-           std::isfinite(h.previous_approach_nm) && std::isfinite(h.previous_normal_force_nN) &&
-           std::isfinite(h.previous_normal_energy_aJ);
-  };
   for (const auto* hs : {&s.pair_history, &s.substrate.history, &s.top_wall.history, &s.indenter.history})
     for (const auto& h : *hs)
-      if (!finite(h)) bad("a contact history has a non-finite value");
+      if (!h.all_finite()) bad("a contact history has a non-finite value");
   if (s.indenter.present && !(std::isfinite(s.indenter.radius_nm) && s.indenter.radius_nm > 0.0 &&
                               s.indenter.center_nm.allFinite() && s.indenter.velocity.allFinite()))
     bad("the indenter's radius, centre or velocity is not valid");

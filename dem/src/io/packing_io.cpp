@@ -129,20 +129,14 @@ void validate_packing(const PackingFile& p, const std::string& path) {
           }
     }
   }
-  auto finite_history = [](const ContactHistory& h) {
-    return h.sliding_force.allFinite() && h.rolling_displacement.allFinite() && std::isfinite(h.twist_angle) &&
-           std::isfinite(h.stored_sliding) && std::isfinite(h.stored_rolling) && std::isfinite(h.stored_twisting) &&
-           std::isfinite(h.previous_approach_nm) && std::isfinite(h.previous_normal_force_nN) &&
-           std::isfinite(h.previous_normal_energy_aJ);
-  };
   for (const auto& r : p.pair_histories) {
     const std::string who = "contact " + std::to_string(r.id_i) + "–" + std::to_string(r.id_j);
     if (!index.count(r.id_i) || !index.count(r.id_j)) bad(who + ": names a particle that is not in the packing");
     if (r.id_i == r.id_j) bad(who + ": a particle in contact with itself");
-    if (!finite_history(r.history)) bad(who + ": history has a non-finite value");
+    if (!r.history.all_finite()) bad(who + ": history has a non-finite value");
   }
   for (std::size_t k = 0; k < p.substrate_histories.size(); ++k)
-    if (!finite_history(p.substrate_histories[k]))
+    if (!p.substrate_histories[k].all_finite())
       bad("substrate contact of particle " + std::to_string(q.id[k]) + ": history has a non-finite value");
   if (problems.empty()) return;
   std::string m = path + ": invalid packing:";

@@ -3,6 +3,7 @@
 // granular_model.cpp conventions): n points from body j to body i, δ = Ri + Rj − d,
 // slip velocity at the contact point v_t,rel = v_t − (Ri ωi + Rj ωj) × n, twist rate
 // Ω = (ωi − ωj)·n, rolling velocity v_roll = R* (ωi − ωj) × n (Wang et al. 2015 eq. 31).
+#include <cmath>
 #include <limits>
 
 #include "madem/contact_theory/elastic_pair.hpp"  // effective_radius_nm
@@ -88,6 +89,13 @@ struct ContactHistory {
   // last evaluation of the elastic normal force (work across bond events)
   bool has_previous = false;
   double previous_approach_nm = 0.0, previous_normal_force_nN = 0.0, previous_normal_energy_aJ = 0.0;
+  /// Every number finite (readers of packings and checkpoints check this).
+  bool all_finite() const {
+    return sliding_force.allFinite() && rolling_displacement.allFinite() && std::isfinite(twist_angle) &&
+           std::isfinite(stored_sliding) && std::isfinite(stored_rolling) && std::isfinite(stored_twisting) &&
+           std::isfinite(previous_approach_nm) && std::isfinite(previous_normal_force_nN) &&
+           std::isfinite(previous_normal_energy_aJ);
+  }
   /// Anything a law must still see (a bond or loaded springs), even beyond the range.
   bool has_state() const {
     return bonded || stored_sliding != 0.0 || stored_rolling != 0.0 || stored_twisting != 0.0;
