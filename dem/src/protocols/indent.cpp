@@ -35,21 +35,6 @@ std::vector<ResolvedSpot> resolve_spots(const Settings& s, const Particles& p, c
   return out;
 }
 
-// Start position: `start_gap` above the highest particle under the indenter's footprint (the
-// axis passes through the target particle's centre; a neighbour may stand higher off-axis).
-Vec3 start_position(const Particles& p, const Box& box, std::size_t target, double radius, double gap) {
-  Vec3 start = p.position_nm[target];
-  double z_clear = -std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    Vec3 lateral = box.separation(p.position_nm[k], start);
-    lateral.z() = 0.0;
-    const double reach = p.radius_nm[k] + radius, rho = lateral.norm();
-    if (rho < reach) z_clear = std::max(z_clear, p.position_nm[k].z() + std::sqrt(reach * reach - rho * rho));
-  }
-  start.z() = z_clear + gap;
-  return start;
-}
-
 // Results of finished locations, kept in the checkpoint for the campaign summary.
 struct LocationResult {
   std::int64_t location;
@@ -277,7 +262,8 @@ int run_indent(const RunConfig& rc, const ProtocolOptions& opt) {
     if (!pf.substrate_histories.empty()) *e.substrate_histories() = pf.substrate_histories;
     const ResolvedSpot& spot_at = spots[loc];
     const std::size_t target = spot_at.target;
-    const Vec3 start = start_position(pf.particles, pf.box, target, settings.radius_nm, settings.start_gap_nm);
+    // start_gap above the tip's first contact on the spot's axis (through the target's centre)
+    const Vec3 start(spot_at.axis_x_nm, spot_at.axis_y_nm, spot_at.z_touch_nm + settings.start_gap_nm);
     e.set_indenter(start, settings.radius_nm, Vec3(0, 0, -settings.velocity_m_per_s), indenter_model);
     SpotState st;
     if (opt.restart && loc == resume.location) {

@@ -40,8 +40,6 @@ std::size_t surface_particle_near(const Particles& p, const Box& box, double x, 
   return best;
 }
 
-double wrapped(double v, double L) { return v - L * std::floor(v / L); }
-
 }  // namespace
 
 FirstTouch first_touch(const Particles& p, const Box& box, double x, double y, double Ri) {
@@ -109,8 +107,8 @@ std::vector<ResolvedSpot> draw_random_spots(const Particles& p, const Box& box, 
   std::int64_t draws = 0;
   for (; draws < max_draws && static_cast<std::int64_t>(kept.size()) < r.count; ++draws) {
     LocationSpec spec;
-    spec.x_nm = wrapped(u() * box.length_x_nm, box.length_x_nm);
-    spec.y_nm = wrapped(u() * box.length_y_nm, box.length_y_nm);
+    spec.x_nm = u() * box.length_x_nm;  // u in [0, 1)
+    spec.y_nm = u() * box.length_y_nm;
     spec.where = r.where;
     const ResolvedSpot s = resolve_spot(p, box, spec, rule, Ri, "");
     bool ok = true;
