@@ -53,7 +53,7 @@ YAML
 #   (Sauer–Li: its van der Waals tail reaches 6–7.4 nm, ≈ 1.7× the pairs of JKR).
 silica="{name: silica, youngs_modulus_GPa: 72.0, poisson_ratio: 0.17}"
 config jkr jkr "$silica" ""
-"$bdir/shared/madem-table" write "$repo/bench/jkr_table.yaml" -o "$work/jkr_table.h5" > /dev/null
+"$bdir/shared/madem-table" write "$repo/bench/jkr_table.yaml" --overwrite -o "$work/jkr_table.h5" > /dev/null
 config jkr_table tabulated "$silica" "" "$work/jkr_table.h5"
 config tabulated tabulated "{name: silicon, youngs_modulus_GPa: 130.0, poisson_ratio: 0.28}" ""
 

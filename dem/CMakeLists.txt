@@ -20,6 +20,7 @@ add_library(madem_dem STATIC
   src/protocols/indent_spot.cpp
   src/protocols/targeting.cpp
   src/protocols/export.cpp
+  src/protocols/run_checks.cpp
   src/analysis/atomic_strain.cpp)
 add_library(madem::dem ALIAS madem_dem)
 target_include_directories(madem_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -75,7 +75,7 @@ set_tests_properties(fe.test_table_exchange PROPERTIES FIXTURES_SETUP fe_written
 set(fe_fixtures ${MADEM_SOURCE_DIR}/tests/fixtures/fe)
 add_test(NAME fe.cli.small_table
          COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:fe_contact>
-                 -DARGS=run^${fe_fixtures}/small.yaml^-o^${CMAKE_CURRENT_BINARY_DIR}/cli_small.h5^--quiet
+                 -DARGS=run^${fe_fixtures}/small.yaml^-o^${CMAKE_CURRENT_BINARY_DIR}/cli_small.h5^--quiet^--overwrite
                  -DEXPECT_RC=0 "-DEXPECT_REGEX=^$"
                  -P ${MADEM_SOURCE_DIR}/tests/run_expect.cmake)
 set_tests_properties(fe.cli.small_table PROPERTIES LABELS "fe;cli" TIMEOUT 600 FIXTURES_SETUP fe_cli_table)
@@ -97,10 +97,31 @@ set_tests_properties(fe.cli.run_help_lists_keys PROPERTIES LABELS "unit;fe;cli")
 add_test(NAME fe.cli.unwritable_output
          COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:fe_contact>
                  -DARGS=run^${fe_fixtures}/small.yaml^-o^${CMAKE_CURRENT_BINARY_DIR}/no_such_dir/out.h5
-                 -DEXPECT_RC=1 "-DEXPECT_REGEX=output directory .*no_such_dir does not exist"
+                 -DEXPECT_RC=1 "-DEXPECT_REGEX=out.h5: output directory .*no_such_dir. does not exist"
                  -DEXPECT_ABSENT=${CMAKE_CURRENT_BINARY_DIR}/no_such_dir/out.h5
                  -P ${MADEM_SOURCE_DIR}/tests/run_expect.cmake)
 set_tests_properties(fe.cli.unwritable_output PROPERTIES LABELS "unit;fe;cli")
+# Validation before any radius: duplicate pair names, an FE ν taken from an incompressible
+# material (reported at that material), ν at its documented bound 0.499 accepted
+foreach(case "bad_duplicate_pair:1:bad_duplicate_pair.yaml:12:11: error: pair name 'particle-substrate' is used twice .first at line 8."
+             "bad_material_poisson:1:bad_material_poisson.yaml:6:[0-9]+: error: FE Poisson ratio .taken from material 'rubber'"
+             "good_poisson_bound:0:good_poisson_bound.yaml: valid")
+  string(REPLACE ":" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 rc)
+  list(SUBLIST parts 2 -1 msg)
+  string(REPLACE ";" ":" msg "${msg}")
+  add_test(NAME fe.cli.check_${name}
+           COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:fe_contact>
+                   -DARGS=check^${fe_fixtures}/${name}.yaml^-o^${CMAKE_CURRENT_BINARY_DIR}/check_${name}.h5
+                   -DEXPECT_RC=${rc} "-DEXPECT_REGEX=${msg}" -P ${MADEM_SOURCE_DIR}/tests/run_expect.cmake)
+  set_tests_properties(fe.cli.check_${name} PROPERTIES LABELS "unit;fe;cli;reliability")
+endforeach()
+add_test(NAME fe.cli.write_faults
+         COMMAND ${MADEM_SOURCE_DIR}/tests/reliability/check_fe_faults.sh $<TARGET_FILE:fe_contact> ${fe_fixtures}/small.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/write_faults)
+set_tests_properties(fe.cli.write_faults PROPERTIES LABELS "fe;cli;reliability" TIMEOUT 900
+                     PASS_REGULAR_EXPRESSION "fe_contact: failed writes are clean errors")
 
 # Full-resolution physics checks (ctest -L slow; not in CI)
 fe_test(test_fe_vs_lj_oracle slow fe physics)
@@ -125,7 +146,7 @@ if(MADEM_MPIEXEC)
   add_test(NAME fe.cli.two_ranks
            COMMAND ${CMAKE_COMMAND} -E env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
                    ${MADEM_MPIEXEC} -np 2 --oversubscribe $<TARGET_FILE:fe_contact>
-                   run ${fe_fixtures}/small.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/cli_small_np2.h5 --quiet)
+                   run ${fe_fixtures}/small.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/cli_small_np2.h5 --quiet --overwrite)
   set_tests_properties(fe.cli.two_ranks PROPERTIES LABELS "fe;cli" TIMEOUT 600 PROCESSORS 2 FIXTURES_SETUP fe_cli_table)
   # Each radius with its cells split over both ranks: the serial table to round-off (compared by
   # test_fe_table_exchange too).
@@ -133,14 +154,14 @@ if(MADEM_MPIEXEC)
            COMMAND ${CMAKE_COMMAND} -E env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
                    ${MADEM_MPIEXEC} -np 2 --oversubscribe $<TARGET_FILE:fe_contact>
                    run ${fe_fixtures}/small.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/cli_small_np2_split.h5
-                   --processes-per-radius 2 --quiet)
+                   --processes-per-radius 2 --quiet --overwrite)
   set_tests_properties(fe.cli.two_ranks_per_radius PROPERTIES LABELS "fe;cli" TIMEOUT 600 PROCESSORS 2 FIXTURES_SETUP fe_cli_table)
   # ... and run again, the same bits (test_fe_table_exchange compares the two)
   add_test(NAME fe.cli.two_ranks_per_radius_again
            COMMAND ${CMAKE_COMMAND} -E env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
                    ${MADEM_MPIEXEC} -np 2 --oversubscribe $<TARGET_FILE:fe_contact>
                    run ${fe_fixtures}/small.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/cli_small_np2_split_again.h5
-                   --processes-per-radius 2 --quiet)
+                   --processes-per-radius 2 --quiet --overwrite)
   set_tests_properties(fe.cli.two_ranks_per_radius_again PROPERTIES LABELS "fe;cli" TIMEOUT 600 PROCESSORS 2
                        FIXTURES_SETUP fe_cli_table DEPENDS fe.cli.two_ranks_per_radius)
   # Bad input under mpirun: the message once (every rank finds it; the first reports it), exit 1,

@@ -10,7 +10,8 @@ BUILD_DIR=${BUILD_DIR:-build}
 cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DMADEM_WERROR=ON
 cmake --build "$BUILD_DIR" -j "$(nproc)"
 OUT=out/indent_default
-"$BUILD_DIR"/dem/madem-dem indent pipelines/configs/silica_fe_w7_indent_quick.yaml -o "$OUT"
+# --overwrite: the quick start owns this folder; a second quick start replaces its results
+"$BUILD_DIR"/dem/madem-dem indent pipelines/configs/silica_fe_w7_indent_quick.yaml -o "$OUT" --overwrite
 /usr/bin/python3 pipelines/scripts/plot_indent.py "$OUT"
 cat "$OUT/summary.txt"
 cat <<MSG

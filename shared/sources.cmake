@@ -5,6 +5,7 @@ set(MADEM_SHARED_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/src/contact_theory/lj_elastic_sphere.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/hdf5/h5.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/io/atomic_file.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/src/io/output_claim.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/table/contact_table.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/table/branch_builder.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/table/table_io.cpp

@@ -24,7 +24,7 @@ add_test(NAME cli.madem_table.no_partial_output
                  -P ${PROJECT_SOURCE_DIR}/tests/run_expect.cmake)
 add_test(NAME cli.madem_table.write_and_summary
          COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:madem-table>
-                 -DARGS=write^${PROJECT_SOURCE_DIR}/tests/fixtures/good_config/silica_md_w7.yaml^-o^${CMAKE_CURRENT_BINARY_DIR}/cli_table.h5
+                 -DARGS=write^${PROJECT_SOURCE_DIR}/tests/fixtures/good_config/silica_md_w7.yaml^--overwrite^-o^${CMAKE_CURRENT_BINARY_DIR}/cli_table.h5
                  -DTHEN=summary^${CMAKE_CURRENT_BINARY_DIR}/cli_table.h5
                  -DEXPECT_RC=0 "-DEXPECT_REGEX=pair particle-substrate: silica .* silicon"
                  -P ${PROJECT_SOURCE_DIR}/tests/run_expect.cmake)
@@ -34,6 +34,11 @@ add_test(NAME cli.madem_table.bad_table
                  -DEXPECT_RC=1 "-DEXPECT_REGEX=syntax.yaml: not an HDF5 file"
                  -P ${PROJECT_SOURCE_DIR}/tests/run_expect.cmake)
 set_tests_properties(cli.madem_table.bad_table PROPERTIES LABELS "unit;cli")
+add_test(NAME cli.madem_table.duplicate_pair_name
+         COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:madem-table> -DARGS=check^${bad}/duplicate_pair_name.yaml
+                 -DEXPECT_RC=1 "-DEXPECT_REGEX=duplicate_pair_name.yaml:25:11: error: pair name 'particle-particle' is used twice .first at line 15."
+                 -P ${PROJECT_SOURCE_DIR}/tests/run_expect.cmake)
+set_tests_properties(cli.madem_table.duplicate_pair_name PROPERTIES LABELS "unit;cli;reliability")
 # corrupt tables (NaN, flags, energy vs force, E* vs moduli, absurd extents) are refused
 add_test(NAME io.corrupt_tables COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/io/check_corrupt_tables.py
                                         $<TARGET_FILE:madem-table> ${PROJECT_SOURCE_DIR}/tables/silica_md_w7.h5
@@ -120,14 +125,59 @@ set_tests_properties(cli.madem_dem.restart_without_checkpoint PROPERTIES LABELS 
 add_test(NAME cli.madem_dem.unwritable_output
          COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:madem-dem>
                  -DARGS=indent^${dembad}/small_indent.yaml^--quiet^-o^${dembad}/small_packing.h5/out
-                 -DEXPECT_RC=1 "-DEXPECT_REGEX=small_packing.h5/out: cannot create output directory"
+                 -DEXPECT_RC=1 "-DEXPECT_REGEX=small_indent.yaml:18:15: indent.output_dir: .*small_packing.h5/out: output directory .*small_packing.h5 is not a directory"
                  -P ${PROJECT_SOURCE_DIR}/tests/run_expect.cmake)
 set_tests_properties(cli.madem_dem.unwritable_output PROPERTIES LABELS "unit;cli;dem")
+# One validation pass: every problem of config, table, packing, radii and output at once, by
+# --check and by the run alike (nothing created)
+foreach(case "bad_all_at_once:bad_all_at_once.yaml:12:34: error: unknown key 'stiffness'[^\n]*\n[^\n]*bad_all_at_once.yaml:4:8: error: [^\n]*no_such_table.h5: file not found[^\n]*\n[^\n]*bad_all_at_once.yaml:14:12: indent.packing: [^\n]*no_such_packing.h5: file not found[^\n]*\n[^\n]*bad_all_at_once.yaml:15:15: indent.output_dir: [^\n]*small_packing.h5: output directory exists and is not a directory"
+             "bad_files_at_once:bad_files_at_once.yaml:4:8: error: [^\n]*no_such_table.h5: file not found[^\n]*\n[^\n]*bad_files_at_once.yaml:15:15: indent.output_dir: [^\n]*output directory exists and is not a directory[^\n]*\n[^\n]*bad_files_at_once.yaml:14:12: indent.packing: [^\n]*no_such_packing.h5: file not found"
+             "bad_indenter_radius:bad_indenter_radius.yaml:17:14: contacts.particle_indenter: this run needs effective radii 7.5[0-9]*–12.3[0-9]* nm .particle radii [0-9.]+–[0-9.]+ nm, indenter radius 10000 nm., but table pair 'particle-indenter' covers 3–8.5 nm")
+  string(FIND "${case}" ":" colon)
+  string(SUBSTRING "${case}" 0 ${colon} name)
+  math(EXPR colon "${colon} + 1")
+  string(SUBSTRING "${case}" ${colon} -1 msg)
+  foreach(mode check run)
+    set(extra "^--check")
+    if(mode STREQUAL "run")
+      set(extra "^--quiet")
+    endif()
+    add_test(NAME cli.madem_dem.${name}_${mode}
+             COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:madem-dem> -DARGS=indent^${dembad}/${name}.yaml${extra}
+                     -DEXPECT_RC=1 "-DEXPECT_REGEX=${msg}" -P ${PROJECT_SOURCE_DIR}/tests/run_expect.cmake)
+    set_tests_properties(cli.madem_dem.${name}_${mode} PROPERTIES LABELS "unit;cli;dem;reliability")
+  endforeach()
+endforeach()
+foreach(target "dev_null:/dev/null:output directory exists and is not a directory"
+               "a_file:${dembad}/small_packing.h5:output directory exists and is not a directory")
+  string(REPLACE ":" ";" parts "${target}")
+  list(GET parts 0 name)
+  list(GET parts 1 path)
+  list(GET parts 2 msg)
+  add_test(NAME cli.madem_dem.output_dir_${name}
+           COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:madem-dem> -DARGS=indent^${dembad}/small_indent.yaml^--check^-o^${path}
+                   -DEXPECT_RC=1 "-DEXPECT_REGEX=small_indent.yaml:18:15: indent.output_dir: ${path}: ${msg}"
+                   -P ${PROJECT_SOURCE_DIR}/tests/run_expect.cmake)
+  set_tests_properties(cli.madem_dem.output_dir_${name} PROPERTIES LABELS "unit;cli;dem;reliability")
+endforeach()
+# Output claims (lock with the holder's pid, refusal of a finished run's results, --overwrite
+# with the manifest) and failed writes of every program and output kind (fault point, tmpfs)
+add_test(NAME reliability.output_claims
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reliability/check_output_claims.sh $<TARGET_FILE:madem-dem>
+                 ${dembad}/small_indent.yaml ${dembad}/small_export.yaml ${CMAKE_CURRENT_BINARY_DIR}/output_claims)
+set_tests_properties(reliability.output_claims PROPERTIES LABELS "dem;cli;reliability"
+                     PASS_REGULAR_EXPRESSION "output claims hold")
+add_test(NAME reliability.write_faults
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reliability/check_write_faults.sh $<TARGET_FILE:madem-dem>
+                 $<TARGET_FILE:madem-table> ${dembad} ${PROJECT_SOURCE_DIR}/tests/fixtures/good_config/silica_md_w7.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/write_faults)
+set_tests_properties(reliability.write_faults PROPERTIES LABELS "dem;cli;io;reliability"
+                     PASS_REGULAR_EXPRESSION "failed writes are clean errors .17 cases.")
 
 # End to end on the shipped small packing: madem-dem indent, then the plotting script.
 add_test(NAME cli.madem_dem.indent_small
          COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:madem-dem>
-                 -DARGS=indent^${dembad}/small_indent.yaml^--quiet^-o^${CMAKE_CURRENT_BINARY_DIR}/small_indent_out
+                 -DARGS=indent^${dembad}/small_indent.yaml^--quiet^--overwrite^-o^${CMAKE_CURRENT_BINARY_DIR}/small_indent_out
                  -DEXPECT_RC=0 "-DEXPECT_REGEX=indent: 2 cycle\\(s\\); cycle 1 max depth [0-9.]+ nm at 15[0-9.]+ nN"
                  -P ${PROJECT_SOURCE_DIR}/tests/run_expect.cmake)
 set_tests_properties(cli.madem_dem.indent_small PROPERTIES LABELS "dem;cli;protocol" FIXTURES_SETUP small_indent)

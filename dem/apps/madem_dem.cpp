@@ -7,7 +7,6 @@
 #include <omp.h>
 
 #include <cstdio>
-#include <filesystem>
 
 #include "madem/dem/config/run_config.hpp"
 #include "madem/dem/protocols/protocols.hpp"
@@ -17,7 +16,7 @@ int main(int argc, char** argv) {
   CLI::App app{"madem-dem: adhesive frictional DEM (tabulated FE or analytic contact laws)"};
   app.require_subcommand(1);
   std::string config_path, output_override;
-  bool check = false, quiet = false, restart = false;
+  bool check = false, quiet = false, restart = false, overwrite = false;
   std::int64_t stop_after_steps = 0;
   const auto& table = dem::protocols();
   std::vector<CLI::App*> apps;
@@ -26,6 +25,8 @@ int main(int argc, char** argv) {
     a->add_option("config", config_path, "YAML run configuration")->required();
     a->add_flag("--check", check, "validate the configuration (and the files it names) without running");
     a->add_flag("--quiet", quiet, "no progress lines");
+    a->add_flag("--overwrite", overwrite,
+                "replace an earlier run's results at the output (without it, existing results are refused)");
     if (*p.checkpoint) {
       a->add_flag("--restart", restart,
                   std::string("continue from the last checkpoint (") + p.checkpoint + ") of the same configuration");
@@ -45,16 +46,14 @@ int main(int argc, char** argv) {
     if (!*apps[k]) continue;
     const dem::Protocol& p = table[k];
     try {
-      dem::RunConfig rc = dem::load_run_config(config_path, p.name);
-      if (!output_override.empty())
-        dem::override_protocol_key(rc, p.name, p.output_key, std::filesystem::absolute(output_override).string());
+      const dem::ProtocolOptions opt{!quiet, restart, overwrite, stop_after_steps};
+      const dem::RunConfig rc = dem::validate_run(p, config_path, output_override, opt);  // all problems at once
       if (check) {
-        p.check(rc);
         std::printf("%s: valid %s configuration\n", config_path.c_str(), p.name);
         return 0;
       }
       if (rc.threads > 0) omp_set_num_threads(rc.threads);
-      return p.run(rc, dem::ProtocolOptions{!quiet, restart, stop_after_steps});
+      return p.run(rc, opt);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "madem-dem %s: %s\n", p.name, e.what());
       return 1;

@@ -11,11 +11,13 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <unistd.h>
 
 #include "madem/config/schema.hpp"
 #include "madem/io/atomic_file.hpp"
+#include "madem/io/output_claim.hpp"
 #include "madem/table/table_io.hpp"
 #include "madem_fe/calibration.h"
 #include "madem_fe/parallel_radii.h"
@@ -37,6 +39,13 @@ void write_path_csv(const std::string& path, const fe::PathRecord& rec) {
   io::write_atomically(path, f.str());
 }
 
+// The file of one radius' path in the --paths directory.
+std::string path_csv_name(const std::string& pair, double radius_nm) {
+  char name[256];
+  std::snprintf(name, sizeof name, "%s_R%.4f.csv", pair.c_str(), radius_nm);
+  return name;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -44,7 +53,7 @@ int main(int argc, char** argv) {
   CLI::App app{"fe_contact: finite-element (Sauer-Li) adhesive contact tables in the MADEM HDF5 format"};
   app.require_subcommand(1);
   std::string spec_path, out_path, paths_dir;
-  bool quiet = false;
+  bool quiet = false, overwrite = false;
   unsigned per_radius = 0;
   auto* run = app.add_subcommand("run", "compute the table of a YAML specification");
   run->add_option("spec", spec_path, "YAML specification")->required();
@@ -54,8 +63,16 @@ int main(int argc, char** argv) {
                   "MPI ranks sharing the cells of one radius (default 0: radii over ranks, one radius on several "
                   "ranks when there are fewer radii than ranks; parallel_radii.h)");
   run->add_flag("-q,--quiet", quiet, "no progress output");
-  auto* check = app.add_subcommand("check", "validate a YAML specification without computing");
+  auto* check = app.add_subcommand("check", "validate a YAML specification (and the outputs a run would write) without computing");
   check->add_option("spec", spec_path, "YAML specification")->required();
+  for (CLI::App* a : {run, check}) {
+    if (a == check) {
+      a->add_option("-o,--output", out_path, "output HDF5 file the run would write (default: the spec's 'output' key)");
+      a->add_option("--paths", paths_dir, "path CSV directory the run would write");
+    }
+    a->add_flag("--overwrite", overwrite,
+                "replace an existing output file / the earlier results in the --paths directory (without it, they are refused)");
+  }
   const std::string keys = "Specification keys:\n" + config::describe(fe::fe_calibration_schema(), 2);
   app.footer(keys);
   run->footer(keys);
@@ -69,6 +86,29 @@ int main(int argc, char** argv) {
   try {
     config::Document doc = config::Document::load_file(spec_path, fe::fe_calibration_schema());
     fe::FeCalibrationSpec spec = fe::fe_calibration_spec_from(doc);
+    if (!out_path.empty()) spec.output = out_path;
+    // Outputs: the first rank checks them (every problem at once, before hours of work) and, for a
+    // run, claims them for the whole run (locks; madem/io/output_claim.hpp); every rank learns
+    // the outcome before any work (the others must not look: they would see the first's lock).
+    const io::Reuse reuse = overwrite ? io::Reuse::overwrite : io::Reuse::fresh;
+    std::unique_ptr<io::OutputClaim> table_claim, paths_claim;
+    std::string output_error;
+    if (rank == 0) try {
+        std::vector<std::string> problems;
+        if (spec.output.empty()) problems.push_back(spec_path + ": no output file (key 'output' or -o)");
+        else problems = io::output_problems(spec.output, false, reuse);
+        if (!paths_dir.empty())
+          for (std::string& why : io::output_problems(paths_dir, true, reuse)) problems.push_back("--paths " + why);
+        for (const std::string& why : problems) output_error += (output_error.empty() ? "" : "\n") + why;
+        if (output_error.empty() && !*check) {
+          table_claim = std::make_unique<io::OutputClaim>(spec.output, false, reuse);
+          if (!paths_dir.empty()) paths_claim = std::make_unique<io::OutputClaim>(paths_dir, true, reuse);
+        }
+      } catch (const Error& e) {
+        output_error = e.what();
+      }
+    if (dealii::Utilities::MPI::min(output_error.empty() ? 1 : 0, MPI_COMM_WORLD) == 0)
+      throw Error(rank == 0 ? output_error : "the outputs cannot be written (reported by the first rank)");
     if (*check) {
       if (rank != 0) return 0;
       std::size_t n = 0;
@@ -76,14 +116,6 @@ int main(int argc, char** argv) {
       std::printf("%s: valid (%zu pairs, %zu radii)\n", spec_path.c_str(), spec.pairs.size(), n);
       return 0;
     }
-    if (!out_path.empty()) spec.output = out_path;
-    if (spec.output.empty()) throw Error(spec_path + ": no output file (key 'output' or -o)");
-    {  // fail before hours of work if the output cannot be written
-      const auto dir = std::filesystem::absolute(spec.output).parent_path();
-      if (!std::filesystem::is_directory(dir) || access(dir.c_str(), W_OK) != 0)
-        throw Error("output directory " + dir.string() + " does not exist or is not writable");
-    }
-    if (!paths_dir.empty()) std::filesystem::create_directories(paths_dir);
     const bool tty = isatty(fileno(stderr)) && dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) == 1;
     const std::string rank_tag = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1
                                      ? "[rank " + std::to_string(rank) + "] " : "";
@@ -96,17 +128,22 @@ int main(int argc, char** argv) {
     auto done = [&](const std::string& pair, const fe::RadiusResult& r) {
       if (!quiet) std::fprintf(stderr, "%s%s%s R*=%.4g nm: %s\n", tty ? "\n" : "", rank_tag.c_str(), pair.c_str(), r.curves.radius_nm,
                                r.curves.convergence_info.c_str());
-      if (!paths_dir.empty()) {
-        char name[256];
-        std::snprintf(name, sizeof name, "%s_R%.4f.csv", pair.c_str(), r.curves.radius_nm);
-        write_path_csv((std::filesystem::path(paths_dir) / name).string(), r.path);
-      }
+      if (!paths_dir.empty())
+        write_path_csv((std::filesystem::path(paths_dir) / path_csv_name(pair, r.curves.radius_nm)).string(), r.path);
     };
     same_on_every_rank = false;
     const table::ContactTable t = fe::make_fe_table_distributed(spec, doc.resolved_yaml(), MPI_COMM_WORLD, progress, done, per_radius);
     if (rank == 0) {
       table::write_table(t, spec.output);
       if (!quiet) std::fprintf(stderr, "wrote %s\n", spec.output.c_str());
+      if (paths_claim) {  // the manifest: the path files of every rank (all written once the table is gathered)
+        for (const auto& pair : spec.pairs)
+          for (double R : pair.radii_nm)
+            if (const std::string f = (std::filesystem::path(paths_dir) / path_csv_name(pair.name, R)).string();
+                std::filesystem::exists(f))
+              io::record_written(f);
+        paths_claim->finish();
+      }
     }
     return 0;
   } catch (const config::ConfigError& e) {

@@ -32,7 +32,7 @@ const config::Schema& fe_calibration_schema() {
                             optional_real("max_force_nN", 2000.0, 0.0, 1e7, "trace compression up to this load ...", true),
                             optional_real("max_approach_over_radius", 0.3, 0.0, 0.8, "... or this approach/R*", true),
                             optional_real("fe_poisson_ratio", -2.0, -2.0, 0.499,
-                                          "ν of the FE sphere (default: body1's); E_FE = E*(1−ν²)"),
+                                          "ν of the FE sphere in (−1, 0.499] (default: body1's); E_FE = E*(1−ν²)"),
                             optional_choice("fe_material", "neo_hookean", elastic_law_names(),
                                             "elastic law of the FE sphere: finite-strain neo_hookean (production) or "
                                             "small-strain linear_elastic (the control for finite-strain effects)")})};
@@ -94,6 +94,7 @@ FeCalibrationSpec fe_calibration_spec_from(config::Document& doc) {
   s.samples_per_branch = static_cast<std::size_t>(config::integer(r["sampling"], "samples_per_branch"));
 
   const table::MaterialMap materials = table::read_materials(doc, r["materials"]);
+  table::check_unique_pair_names(doc, r["pairs"]);
   for (const YAML::Node& p : r["pairs"]) {
     FePairSpec ps;
     table::PairBodies b = table::read_pair_bodies(doc, p, materials);
@@ -106,8 +107,21 @@ FeCalibrationSpec fe_calibration_spec_from(config::Document& doc) {
     const double nu = config::real(p, "fe_poisson_ratio");
     ps.fe_poisson_ratio = nu < -1.0 ? (std::isinf(ps.body1.youngs_modulus_GPa) ? ps.body2.poisson_ratio : ps.body1.poisson_ratio) : nu;
     ps.fe_material = config::string(p, "fe_material");
-    if (!(ps.fe_poisson_ratio > -1.0 && ps.fe_poisson_ratio < 0.499))
-      doc.add_error(p["fe_poisson_ratio"], config::ErrorCode::out_of_range, "FE Poisson ratio must lie in (-1, 0.499)");
+    if (!(ps.fe_poisson_ratio > -1.0 && ps.fe_poisson_ratio <= 0.499)) {
+      // at the key if given, else at the Poisson ratio of the material it was taken from
+      const bool given = nu >= -1.0;
+      const std::string body = config::string(p, std::isinf(ps.body1.youngs_modulus_GPa) ? "body2" : "body1");
+      const YAML::Node mats = r["materials"];
+      const auto at = [&]() -> YAML::Node {
+        if (given) return p["fe_poisson_ratio"];
+        if (mats[body].IsDefined() && mats[body]["poisson_ratio"].IsDefined()) return mats[body]["poisson_ratio"];
+        return p;
+      };
+      doc.add_error(at(), config::ErrorCode::out_of_range,
+                    given ? "FE Poisson ratio must lie in (-1, 0.499]"
+                          : "FE Poisson ratio (taken from material '" + body + "', as fe_poisson_ratio is not given) must lie "
+                            "in (-1, 0.499]: set pairs[].fe_poisson_ratio");
+    }
     s.pairs.push_back(std::move(ps));
   }
   doc.throw_if_any();

@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "madem/config/schema.hpp"
+#include "madem/io/output_claim.hpp"
 #include "madem/contact_theory/jkr.hpp"
 #include "madem/contact_theory/maugis_dugdale.hpp"
 #include "madem/table/analytic_table.hpp"
@@ -68,6 +69,8 @@ int main(int argc, char** argv) {
   auto* write = app.add_subcommand("write", "build an analytic table from a YAML specification");
   write->add_option("spec", spec_path, "YAML table specification")->required();
   write->add_option("-o,--output", out_path, "output HDF5 file (default: the spec's 'output' key)");
+  bool overwrite = false;
+  write->add_flag("--overwrite", overwrite, "replace an existing output file (without it, an existing file is refused)");
   auto* check = app.add_subcommand("check", "validate a YAML table specification without writing anything");
   check->add_option("spec", spec_path, "YAML table specification")->required();
   auto* summary = app.add_subcommand("summary", "print the contents of a contact table");
@@ -86,9 +89,11 @@ int main(int argc, char** argv) {
     }
     if (out_path.empty()) out_path = config::string(doc.root(), "output");
     if (out_path.empty()) throw Error(spec_path + ": no output file: give -o or the 'output' key");
-    const auto parent = std::filesystem::path(out_path).parent_path();
-    if (!parent.empty() && !std::filesystem::is_directory(parent))
-      throw Error(out_path + ": output directory '" + parent.string() + "' does not exist");
+    const io::Reuse reuse = overwrite ? io::Reuse::overwrite : io::Reuse::fresh;
+    std::string problems;
+    for (const std::string& why : io::output_problems(out_path, false, reuse)) problems += (problems.empty() ? "" : "\n") + why;
+    if (!problems.empty()) throw Error(problems);
+    const io::OutputClaim claim(out_path, false, reuse);  // <output>.lock while building
     std::printf("building %s table from %s ...\n", table::analytic_law_name(spec.law), spec_path.c_str());
     const table::ContactTable t = table::make_analytic_table(spec, doc.resolved_yaml());
     table::write_table(t, out_path);

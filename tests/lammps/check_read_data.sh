@@ -3,7 +3,7 @@
 # Usage: check_read_data.sh MADEM_DEM CONFIG WORKDIR
 set -euo pipefail
 dem=$1; config=$2; work=$3
-mkdir -p "$work" && cd "$work"
+rm -rf "$work" && mkdir -p "$work" && cd "$work"
 "$dem" export "$config" -o packing.data > /dev/null
 n_file=$(awk '/ atoms$/ {print $1}' packing.data)
 read -r rmin rmax < <(awk '/^Atoms/ {on=1; next} /^Velocities/ {on=0} on && NF >= 7 {d=$3/2; if (min=="" || d<min) min=d; if (d>max) max=d} END {printf "%.10g %.10g\n", min, max}' packing.data)

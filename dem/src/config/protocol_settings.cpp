@@ -9,10 +9,7 @@
 namespace madem::dem {
 namespace {
 
-std::string where(const RunConfig& rc, const YAML::Node& n) {
-  const int line = n.Mark().line;
-  return line >= 0 ? rc.file + ":" + std::to_string(line + 1) + ":" + std::to_string(n.Mark().column + 1) : rc.file;
-}
+std::string where(const RunConfig& rc, const YAML::Node& n) { return config_position(rc, n); }
 
 std::vector<double> sorted_list(const YAML::Node& n) {
   std::vector<double> v = n.as<std::vector<double>>();

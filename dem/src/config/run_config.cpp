@@ -125,6 +125,11 @@ std::string resolve_config_path(const std::string& config_file, const std::strin
   return (p.is_relative() ? fs::path(config_file).parent_path() / p : p).lexically_normal().string();
 }
 
+std::string config_position(const RunConfig& rc, const YAML::Node& n) {
+  const int line = n.IsDefined() ? n.Mark().line : -1;
+  return line >= 0 ? rc.file + ":" + std::to_string(line + 1) + ":" + std::to_string(n.Mark().column + 1) : rc.file;
+}
+
 const config::Schema& run_schema(const std::string& protocol_key) {
   static std::map<std::string, Schema> cache;
   auto it = cache.find(protocol_key);
@@ -152,13 +157,25 @@ void override_protocol_key(RunConfig& rc, const std::string& protocol_key, const
   rc.resolved_yaml = std::string(e.c_str()) + "\n";
 }
 
-RunConfig load_run_config(const std::string& path, const std::string& protocol_key) {
-  Document doc = Document::load_file(path, run_schema(protocol_key));
+RunConfig build_run_config(Document& doc, const std::string& protocol_key) {
   const YAML::Node& r = doc.root();
   RunConfig rc;
-  rc.file = path;
+  rc.file = doc.file();
   rc.root = r;
   rc.resolved_yaml = doc.resolved_yaml();
+  const YAML::Node& t = r["table"];
+  if (!doc.schema_valid()) {
+    // the tree may hold wrong types: check only the files it names (table here, the protocol's
+    // in check_named_files), so that their problems are reported with the schema's
+    if (t.IsDefined() && t.IsScalar() && !t.Scalar().empty()) {
+      try {
+        (void)table::read_table(resolve_config_path(doc.file(), t.Scalar()));
+      } catch (const TableError& e) {
+        doc.add_error(t, ErrorCode::invalid_reference, e.what());
+      }
+    }
+    return rc;
+  }
   const YAML::Node& p = r["particles"];
   rc.particle_material = {"particle", config::real(p, "youngs_modulus_GPa"), config::real(p, "poisson_ratio")};
   rc.particle_density = config::real(p, "density_kg_per_m3") * units::kg_per_m3;
@@ -170,11 +187,11 @@ RunConfig load_run_config(const std::string& path, const std::string& protocol_k
   rc.indenter_material = material(r["indenter"]);
   const std::string table = config::string(r, "table");
   if (!table.empty()) {
-    rc.table_file = resolve_config_path(path, table);
+    rc.table_file = resolve_config_path(doc.file(), table);
     try {
       rc.table = std::make_shared<const table::TableInterpolator>(table::read_table(rc.table_file), rc.table_file);
     } catch (const TableError& e) {
-      doc.add_error(r["table"], ErrorCode::invalid_reference, e.what());
+      doc.add_error(t, ErrorCode::invalid_reference, e.what());
     }
   }
   const YAML::Node& c = r["contacts"];
@@ -185,6 +202,13 @@ RunConfig load_run_config(const std::string& path, const std::string& protocol_k
   rc.engine.time_step_ns = config::real(in, "time_step_ps") * units::ps;
   rc.engine.skin_nm = config::real(in, "skin_nm");
   rc.threads = static_cast<int>(config::integer(in, "threads"));
+  (void)protocol_key;
+  return rc;
+}
+
+RunConfig load_run_config(const std::string& path, const std::string& protocol_key) {
+  Document doc = Document::load_file(path, run_schema(protocol_key));
+  RunConfig rc = build_run_config(doc, protocol_key);
   doc.throw_if_any();
   return rc;
 }

@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
+#include <vector>
 
 #include "madem/dem/config/protocol_settings.hpp"
 #include "madem/dem/io/packing_io.hpp"
@@ -10,6 +12,7 @@
 #include "madem/error.hpp"
 #include "madem/units.hpp"
 #include "../io/output_file.hpp"
+#include "run_checks.hpp"
 
 namespace madem::dem {
 namespace {
@@ -17,13 +20,19 @@ namespace fs = std::filesystem;
 
 }  // namespace
 
-void check_export_inputs(const RunConfig& rc) {
-  const ExportSettings s = read_export_settings(rc);
-  (void)read_packing(s.packing, rc.particle_density);
+void check_export_inputs(const RunConfig& rc, const ProtocolOptions& opt, config::Document& doc) {
+  ExportSettings s;
+  if (!checks::attempt(doc, [&] { s = read_export_settings(rc); })) return;
+  checks::attempt(doc, [&] { (void)checks::read_packing_at(rc, "export", "packing", s.packing); });
+  if (!s.lammps_data.empty()) checks::output_usable(rc, doc, "export", "lammps_data", s.lammps_data, false, opt.reuse());
+  if (!s.xyz.empty()) checks::output_usable(rc, doc, "export", "xyz", s.xyz, false, opt.reuse());
 }
 
-int run_export(const RunConfig& rc, const ProtocolOptions&) {
+int run_export(const RunConfig& rc, const ProtocolOptions& opt) {
   const ExportSettings c = read_export_settings(rc);
+  std::vector<std::unique_ptr<io::OutputClaim>> claims;  // locks for the run
+  for (const std::string* f : {&c.lammps_data, &c.xyz})
+    if (!f->empty()) claims.push_back(std::make_unique<io::OutputClaim>(*f, false, opt.reuse()));
   const PackingFile pf = read_packing(c.packing, rc.particle_density);
   const Particles& p = pf.particles;
   double z_lo = pf.substrate_height_nm, z_hi = pf.substrate_height_nm;

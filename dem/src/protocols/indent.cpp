@@ -20,6 +20,7 @@
 #include "madem/error.hpp"
 #include "../io/output_file.hpp"
 #include "progress.hpp"
+#include "run_checks.hpp"
 
 namespace madem::dem {
 namespace {
@@ -123,10 +124,19 @@ void report_time(std::size_t location, double total_s, const EngineTimings& t, d
 
 }  // namespace
 
-void check_indent_inputs(const RunConfig& rc) {
-  const Settings s = read_indent_settings(rc);
-  const PackingFile pf = read_packing(s.packing, rc.particle_density);
-  (void)resolve_spots(s, pf.particles, pf.box);
+void check_indent_inputs(const RunConfig& rc, const ProtocolOptions& opt, config::Document& doc) {
+  Settings s;
+  if (!checks::attempt(doc, [&] { s = read_indent_settings(rc); })) return;
+  checks::output_usable(rc, doc, "indent", "output_dir", s.output_dir, /*directory=*/true, opt.reuse());
+  if (const fs::path cp = fs::path(s.output_dir) / "checkpoint.h5"; opt.restart && !fs::exists(cp))
+    doc.add_problem(config::ErrorCode::io, cp.string() + ": no checkpoint to restart from");
+  checks::attempt(doc, [&] {
+    const PackingFile pf = checks::read_packing_at(rc, "indent", "packing", s.packing);
+    const auto [r_min, r_max] = std::minmax_element(pf.particles.radius_nm.begin(), pf.particles.radius_nm.end());
+    if (r_min != pf.particles.radius_nm.end())
+      checks::table_covers(rc, doc, *r_min, *r_max, s.radius_nm, config_position(rc, rc.root["indent"]["radius_nm"]));
+    (void)resolve_spots(s, pf.particles, pf.box);
+  });
 }
 
 namespace {
@@ -232,9 +242,8 @@ int run_indent(const RunConfig& rc, const ProtocolOptions& opt) {
     std::fprintf(stderr, "indent: restarting location %zu at step %lld (t = %.6g ns)\n", resume.location + 1,
                  static_cast<long long>(resume.engine.step), resume.engine.time_ns);
   }
+  io::OutputClaim claim(out_dir.string(), /*directory=*/true, opt.reuse());  // lock; an earlier run's results only with --overwrite
   std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (ec || !fs::is_directory(out_dir)) throw Error(out_dir.string() + ": cannot create output directory");
   std::vector<LocationResult> done = resume.done;
   EngineSettings es = rc.engine;
   es.viscous_damping_per_ns = settings.viscous_damping_per_ns;
@@ -308,6 +317,7 @@ int run_indent(const RunConfig& rc, const ProtocolOptions& opt) {
 
   if (n_loc > 1) write_location_tables(out_dir, prov, settings, done);
   fs::remove(checkpoint_path, ec);  // the run is complete: its outputs replace the checkpoint
+  claim.finish();                   // the manifest of what this run wrote
 
   if (n_loc == 1) {
     const auto& c1 = done[0].cycles[0];

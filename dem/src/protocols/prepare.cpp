@@ -24,6 +24,7 @@
 #include "madem/dem/protocols/protocols.hpp"
 #include "madem/error.hpp"
 #include "progress.hpp"
+#include "run_checks.hpp"
 
 namespace madem::dem {
 namespace {
@@ -153,13 +154,26 @@ std::vector<double> draw_particle_diameters(const RunConfig& rc) {
   return draw_diameters(s, u);
 }
 
-void check_prepare_inputs(const RunConfig& rc) {
+std::string prepare_checkpoint_path(const std::string& output) {
+  return std::filesystem::path(output).replace_extension(".checkpoint.h5").string();
+}
+
+void check_prepare_inputs(const RunConfig& rc, const ProtocolOptions& opt, config::Document& doc) {
   namespace fs = std::filesystem;
-  const PrepareSettings s = read_prepare_settings(rc);
-  const fs::path out(s.output);
-  if (!out.parent_path().empty() && !fs::is_directory(out.parent_path()))
-    throw Error(rc.file + ": prepare.output: directory '" + out.parent_path().string() + "' does not exist");
-  if (s.diameter_distribution == "file") (void)read_diameter_file(s.diameter_file);
+  PrepareSettings s;
+  if (!checks::attempt(doc, [&] { s = read_prepare_settings(rc); })) return;
+  checks::output_usable(rc, doc, "prepare", "output", s.output, /*directory=*/false, opt.reuse());
+  const std::string checkpoint = prepare_checkpoint_path(s.output);
+  std::error_code ec;
+  if (opt.reuse() == io::Reuse::fresh && fs::exists(fs::symlink_status(checkpoint, ec)))
+    doc.add_problem(config::ErrorCode::io, config_position(rc, rc.root["prepare"]["output"]) + ": prepare.output: " + checkpoint +
+                                               " holds an interrupted run: pass --restart to continue it or --overwrite to start over");
+  if (opt.restart && !fs::exists(checkpoint)) doc.add_problem(config::ErrorCode::io, checkpoint + ": no checkpoint to restart from");
+  checks::attempt(doc, [&] {
+    const std::vector<double> d = draw_particle_diameters(rc);
+    const auto [lo, hi] = std::minmax_element(d.begin(), d.end());
+    if (lo != d.end()) checks::table_covers(rc, doc, 0.5 * *lo, 0.5 * *hi, 0.0, "");
+  });
 }
 
 double sphere_slab_volume(double c, double R, double z1, double z2) {
@@ -288,11 +302,10 @@ void run_in_chunks(Engine& e, std::int64_t total, std::int64_t every, StepBudget
 
 int run_prepare(const RunConfig& rc, const ProtocolOptions& opt) {
   namespace fs = std::filesystem;
-  check_prepare_inputs(rc);
   const PrepareSettings c = read_prepare_settings(rc);
   const fs::path out = c.output;
   const double substrate = 0.0;
-  const std::string checkpoint_path = fs::path(out).replace_extension(".checkpoint.h5").string();
+  const std::string checkpoint_path = prepare_checkpoint_path(out.string());
   const auto every = c.checkpoint_every_steps;
   StepBudget budget{opt.stop_after_steps > 0 ? opt.stop_after_steps : -1, 0};
   PrepareCheckpoint resume;
@@ -301,6 +314,7 @@ int run_prepare(const RunConfig& rc, const ProtocolOptions& opt) {
     std::fprintf(stderr, "prepare: restarting the %s stage at step %lld\n", resume.stage == 0 ? "compaction" : "relaxation",
                  static_cast<long long>(resume.engine.step));
   }
+  const io::OutputClaim claim(out.string(), /*directory=*/false, opt.reuse());  // lock <output>.lock for the run
   EngineSettings es = rc.engine;
   es.viscous_damping_per_ns = c.viscous_damping_per_ns;
   es.cundall_damping = c.cundall_damping;

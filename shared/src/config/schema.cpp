@@ -25,6 +25,7 @@ const char* error_code_name(ErrorCode c) {
 }
 
 std::string Diagnostic::format() const {
+  if (file.empty()) return message;
   std::ostringstream o;
   o << file;
   if (line > 0) o << ":" << line << ":" << column;
@@ -344,7 +345,7 @@ class Validator {
 
 }  // namespace
 
-Document Document::load_string(const std::string& text, const std::string& name, const Schema& root) {
+Document Document::load_string(const std::string& text, const std::string& name, const Schema& root, bool collect) {
   Document d;
   d.file_ = name;
   try {
@@ -362,11 +363,15 @@ Document Document::load_string(const std::string& text, const std::string& name,
     throw ConfigError({{ErrorCode::wrong_type, name, 1, 1, "the file must be a YAML mapping of sections"}});
   Validator v(name);
   v.section(d.root_, root, "");
-  if (!v.diagnostics.empty()) throw ConfigError(std::move(v.diagnostics));
+  if (!v.diagnostics.empty()) {
+    if (!collect) throw ConfigError(std::move(v.diagnostics));
+    d.pending_ = std::move(v.diagnostics);
+    d.schema_valid_ = false;
+  }
   return d;
 }
 
-Document Document::load_file(const std::string& path, const Schema& root) {
+Document Document::load_file(const std::string& path, const Schema& root, bool collect) {
   // a regular file of bounded size (a device such as /dev/zero would be read forever)
   constexpr std::uintmax_t max_bytes = 16u << 20;
   std::error_code ec;
@@ -381,7 +386,7 @@ Document Document::load_file(const std::string& path, const Schema& root) {
   if (!in) throw ConfigError({{ErrorCode::io, path, 0, 0, "cannot read configuration file"}});
   std::stringstream ss;
   ss << in.rdbuf();
-  return load_string(ss.str(), path, root);
+  return load_string(ss.str(), path, root, collect);
 }
 
 std::string Document::resolved_yaml() const {
@@ -394,6 +399,7 @@ void Document::add_error(const YAML::Node& node, ErrorCode code, const std::stri
   const YAML::Mark m = node.Mark();
   pending_.push_back({code, file_, m.line >= 0 ? m.line + 1 : 0, m.column >= 0 ? m.column + 1 : 0, message});
 }
+void Document::add_problem(ErrorCode code, const std::string& text) { pending_.push_back({code, "", 0, 0, text}); }
 void Document::throw_if_any() const {
   if (!pending_.empty()) throw ConfigError(pending_);
 }

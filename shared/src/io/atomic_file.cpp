@@ -5,11 +5,14 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <mutex>
 #include <type_traits>
 #include <vector>
 
 #include "madem/error.hpp"
+#include "madem/io/output_claim.hpp"
 
 namespace madem::io {
 
@@ -41,7 +44,28 @@ void move_into_place(const std::string& from, const std::string& to) {
   }
 }
 
+namespace {
+// Test-only fault point of the one write path: MADEM_FAULT_WRITE=[SUBSTRING:]N makes the N-th
+// atomic write (of a file whose name, without its directory, contains SUBSTRING) fail as a full disk would, after half its
+// bytes — the fault suite (tests/reliability) injects failures into every program this way.
+bool inject_write_fault(const std::string& final_path) {
+  static const char* spec = std::getenv("MADEM_FAULT_WRITE");
+  if (!spec || !*spec) return false;
+  static std::mutex m;
+  static long seen = 0;
+  const std::string s(spec);
+  const auto colon = s.rfind(':');
+  const std::string pattern = colon == std::string::npos ? "" : s.substr(0, colon);
+  const long n = std::atol(s.c_str() + (colon == std::string::npos ? 0 : colon + 1));
+  const std::string name = final_path.substr(final_path.find_last_of('/') + 1);  // npos + 1 = 0
+  if (name.find(pattern) == std::string::npos) return false;
+  std::lock_guard<std::mutex> g(m);
+  return ++seen == n;
+}
+}  // namespace
+
 void write_atomically(const std::string& final_path, const std::string& text) {
+  const bool fault = inject_write_fault(final_path);
   const Temporary t = create_temporary_beside(final_path);
   auto fail = [&](const char* what, int e) {
     ::close(t.fd);
@@ -49,7 +73,7 @@ void write_atomically(const std::string& final_path, const std::string& text) {
     throw Error(final_path + ": " + what + ": " + errno_text(e));
   };
   const char* p = text.data();
-  std::size_t left = text.size();
+  std::size_t left = fault ? text.size() / 2 : text.size();
   while (left > 0) {
     const ssize_t n = ::write(t.fd, p, left);
     if (n < 0) {
@@ -59,6 +83,7 @@ void write_atomically(const std::string& final_path, const std::string& text) {
     p += n;
     left -= static_cast<std::size_t>(n);
   }
+  if (fault) fail("write failed", ENOSPC);
   if (::fsync(t.fd) != 0 && errno != EINVAL) fail("write failed", errno);
   if (::close(t.fd) != 0) {
     const int e = errno;
@@ -66,6 +91,7 @@ void write_atomically(const std::string& final_path, const std::string& text) {
     throw Error(final_path + ": write failed: " + errno_text(e));
   }
   move_into_place(t.path, final_path);
+  record_written(final_path);
 }
 
 }  // namespace madem::io

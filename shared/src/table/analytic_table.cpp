@@ -79,6 +79,7 @@ AnalyticTableSpec analytic_table_spec_from(config::Document& doc) {
     doc.add_error(a["work_of_adhesion_mJ_per_m2"], config::ErrorCode::out_of_range,
                   std::string("law '") + analytic_law_name(s.law) + "' needs a work of adhesion > 0");
   const MaterialMap materials = read_materials(doc, r["materials"]);
+  check_unique_pair_names(doc, r["pairs"]);
   for (const YAML::Node& p : r["pairs"]) {
     AnalyticPairSpec ps;
     PairBodies b = read_pair_bodies(doc, p, materials);

@@ -1,5 +1,7 @@
 #include "madem/table/pair_spec.hpp"
 
+#include <map>
+
 #include <cmath>
 #include <limits>
 
@@ -66,6 +68,17 @@ PairBodies read_pair_bodies(config::Document& doc, const YAML::Node& p, const Ma
   for (long i = 0; i < n; ++i)
     b.radii_nm.push_back(lo * std::pow(hi / lo, static_cast<double>(i) / static_cast<double>(n - 1)));
   return b;
+}
+
+void check_unique_pair_names(config::Document& doc, const YAML::Node& pairs) {
+  std::map<std::string, int> first_line;
+  for (const YAML::Node& p : pairs) {
+    const std::string name = config::string(p, "name");
+    const auto [it, fresh] = first_line.emplace(name, p["name"].Mark().line + 1);
+    if (!fresh)
+      doc.add_error(p["name"], config::ErrorCode::duplicate_key,
+                    "pair name '" + name + "' is used twice (first at line " + std::to_string(it->second) + ")");
+  }
 }
 
 }  // namespace madem::table

@@ -24,7 +24,7 @@ struct Diagnostic {
   std::string file;
   int line = 0, column = 0;  // 1-based; 0 if unknown
   std::string message;
-  std::string format() const;  // "file:line:col: error: message"
+  std::string format() const;  // "file:line:col: error: message"; with no file, the message as it is
 };
 
 /// All problems of one file. what() lists them, one per line.
@@ -88,8 +88,12 @@ class Document {
  public:
   /// Parses `path`, validates against `root` (which must contain an integer `version` key
   /// limited to the supported versions) and fills defaults. Throws ConfigError.
-  static Document load_file(const std::string& path, const Schema& root);
-  static Document load_string(const std::string& text, const std::string& name, const Schema& root);
+  /// With `collect`, schema problems are kept (schema_valid() false, throw_if_any() reports them)
+  /// so that a program can check the files the configuration names in the same pass; a file
+  /// that cannot be read or parsed still throws at once.
+  static Document load_file(const std::string& path, const Schema& root, bool collect = false);
+  static Document load_string(const std::string& text, const std::string& name, const Schema& root, bool collect = false);
+  bool schema_valid() const { return schema_valid_; }
 
   const YAML::Node& root() const { return root_; }
   const std::string& file() const { return file_; }
@@ -99,12 +103,16 @@ class Document {
   /// Error at the position of `node` (for checks that need more than the schema, such as
   /// cross-references); collect them and call throw_if_any().
   void add_error(const YAML::Node& node, ErrorCode code, const std::string& message);
+  /// A problem already phrased with its own position ("file:line:col: …" or "file: …").
+  void add_problem(ErrorCode code, const std::string& text);
+  bool has_errors() const { return !pending_.empty(); }
   void throw_if_any() const;
 
  private:
   YAML::Node root_;
   std::string file_;
   std::vector<Diagnostic> pending_;
+  bool schema_valid_ = true;
 };
 
 // Typed access to validated nodes.

@@ -36,4 +36,8 @@ struct PairBodies {
 /// rigid), radius_nm range (max > min).
 PairBodies read_pair_bodies(config::Document& doc, const YAML::Node& pair, const MaterialMap& materials);
 
+/// Every pair of the list `pairs` has its own name (a table holds one pair per name): an error
+/// at each repeated name, naming the line of its first use.
+void check_unique_pair_names(config::Document& doc, const YAML::Node& pairs);
+
 }  // namespace madem::table

@@ -29,6 +29,10 @@ struct RunConfig {
 /// A path from a configuration file: relative paths are relative to that file's directory.
 std::string resolve_config_path(const std::string& config_file, const std::string& path);
 
+/// "file:line:column" of a node of the configuration (just "file" for a default, which has no
+/// position of its own): the prefix of every message about a key.
+std::string config_position(const RunConfig& rc, const YAML::Node& n);
+
 /// Schema of one protocol section (registry in protocols/protocol_schemas.cpp).
 const config::Schema& protocol_schema(const std::string& protocol_key);
 
@@ -39,8 +43,14 @@ const config::Schema& run_schema(const std::string& protocol_key);
 /// resolved configuration, so the provenance of every output records what was run.
 void override_protocol_key(RunConfig& rc, const std::string& protocol_key, const std::string& key, const std::string& value);
 
+/// Builds a run from a loaded document (schema, table file, cross-references, contact models),
+/// adding every problem to `doc` rather than throwing. A document whose schema check failed
+/// gives an incomplete RunConfig (only its file, root and named files checked).
+RunConfig build_run_config(config::Document& doc, const std::string& protocol_key);
+
 /// Loads, validates (schema, cross-references, table file) and builds the contact models.
-/// Throws config::ConfigError / TableError with file and line.
+/// Throws config::ConfigError / TableError with file and line. (The programs use
+/// validate_run() in protocols.hpp, which adds the protocol's own checks to the same pass.)
 RunConfig load_run_config(const std::string& path, const std::string& protocol_key);
 
 }  // namespace madem::dem

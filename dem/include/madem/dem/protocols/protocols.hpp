@@ -5,15 +5,18 @@
 #include <vector>
 
 #include "madem/dem/config/run_config.hpp"
+#include "madem/io/output_claim.hpp"
 
 namespace madem::dem {
 
 struct ProtocolOptions {
   bool progress_on_terminal = true;  // progress: a line with rate and ETA (terminal), plain periodic lines (log); false: none
   bool restart = false;              // continue from the checkpoint in the output directory
+  bool overwrite = false;            // replace an earlier run's results (madem/io/output_claim.hpp)
   /// > 0: after this many steps of this invocation, stop as a kill would (no outputs written,
   /// the last checkpoint kept, exit status 3) — deterministic restart tests and schedulers.
   std::int64_t stop_after_steps = 0;
+  io::Reuse reuse() const { return restart ? io::Reuse::restart : overwrite ? io::Reuse::overwrite : io::Reuse::fresh; }
 };
 
 /// Ends the process as a kill would (no destructors, no outputs), saying where (stderr).
@@ -29,12 +32,12 @@ int run_indent(const RunConfig& rc, const ProtocolOptions& opt);
 /// `export`: a packing to a LAMMPS data file (atom_style sphere) and/or extended XYZ.
 int run_export(const RunConfig& rc, const ProtocolOptions& opt);
 
-/// What `--check` adds to the schema validation: reads the section's settings and the files it
-/// names (packing readable, spots resolvable, output directory usable) without running.
-/// Throws with file names.
-void check_prepare_inputs(const RunConfig& rc);
-void check_indent_inputs(const RunConfig& rc);
-void check_export_inputs(const RunConfig& rc);
+/// What a protocol adds to the validation pass: reads the section's settings and the files it
+/// names (packing readable, spots resolvable, table radii covering the run, output target
+/// usable) without running; every problem is added to `doc`.
+void check_prepare_inputs(const RunConfig& rc, const ProtocolOptions& opt, config::Document& doc);
+void check_indent_inputs(const RunConfig& rc, const ProtocolOptions& opt, config::Document& doc);
+void check_export_inputs(const RunConfig& rc, const ProtocolOptions& opt, config::Document& doc);
 
 /// The protocols of madem-dem, one row each: the section key (= subcommand), its help, its
 /// schema, the key that `-o` overrides, the input check and the run.
@@ -44,10 +47,17 @@ struct Protocol {
   const config::Schema& (*schema)();
   const char* output_key;
   const char* checkpoint;  // where --restart reads from (empty: no restart)
-  void (*check)(const RunConfig&);
+  void (*check)(const RunConfig&, const ProtocolOptions&, config::Document&);
   int (*run)(const RunConfig&, const ProtocolOptions&);
 };
 const std::vector<Protocol>& protocols();
+
+/// The one validation pass, the same for a run and for --check: schema, table, contact models,
+/// then the protocol's check (settings, packing, spots, table coverage, output target), with the
+/// `-o` override applied first. Every problem is collected; throws config::ConfigError listing
+/// them all (file:line:column each) before anything is created. (run_checks.cpp)
+RunConfig validate_run(const Protocol& p, const std::string& config_path, const std::string& output_override,
+                       const ProtocolOptions& opt);
 
 /// Statistics of a packing on a substrate.
 struct PackingStatistics {

@@ -1,0 +1,30 @@
+#pragma once
+// Pieces of the one validation pass (validate_run in protocols.hpp) that the protocols' checks
+// share: collecting a problem instead of stopping at it, a packing read with its configuration
+// position, the table's radius range against the radii a run will meet, the output target.
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "madem/dem/io/packing_io.hpp"
+#include "madem/dem/protocols/protocols.hpp"
+
+namespace madem::dem::checks {
+
+/// Runs `f`; an Error it throws becomes a problem of `doc`. Returns whether `f` completed.
+bool attempt(config::Document& doc, const std::function<void()>& f);
+
+/// The packing `path` named by `section.key`, its errors prefixed with that key's position.
+PackingFile read_packing_at(const RunConfig& rc, const char* section, const char* key, const std::string& path);
+
+/// Every tabulated contact law of `rc` covers the effective radii of particles with radii in
+/// [r_min, r_max] (pairs: R/2 … R; substrate: R; indenter: R·Ri/(R+Ri)); else a problem naming
+/// the pair, the range needed and the range tabulated.
+void table_covers(const RunConfig& rc, config::Document& doc, double r_min_nm, double r_max_nm, double indenter_radius_nm,
+                  const std::string& indenter_where);
+
+/// The output target `section.key` (= path) can be claimed (madem/io/output_claim.hpp).
+void output_usable(const RunConfig& rc, config::Document& doc, const char* section, const char* key, const std::string& path,
+                   bool directory, io::Reuse reuse);
+
+}  // namespace madem::dem::checks
