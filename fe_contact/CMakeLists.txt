@@ -117,6 +117,12 @@ foreach(case "bad_duplicate_pair:1:bad_duplicate_pair.yaml:12:11: error: pair na
                    -DEXPECT_RC=${rc} "-DEXPECT_REGEX=${msg}" -P ${MADEM_SOURCE_DIR}/tests/run_expect.cmake)
   set_tests_properties(fe.cli.check_${name} PROPERTIES LABELS "unit;fe;cli;reliability")
 endforeach()
+add_test(NAME fe.cli.all_at_once
+         COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:fe_contact>
+                 -DARGS=run^${fe_fixtures}/bad_unknown_key.yaml^-o^${fe_fixtures}/small.yaml^--paths^${fe_fixtures}/small.yaml
+                 -DEXPECT_RC=1 "-DEXPECT_REGEX=bad_unknown_key.yaml:[0-9]+:[0-9]+: error: [^\n]*unknown_key[^\n]*\n.*small.yaml: exists .an earlier run's result.[^\n]*\n--paths .*small.yaml: output directory exists and is not a directory"
+                 -P ${MADEM_SOURCE_DIR}/tests/run_expect.cmake)
+set_tests_properties(fe.cli.all_at_once PROPERTIES LABELS "unit;fe;cli;reliability")
 add_test(NAME fe.cli.write_faults
          COMMAND ${MADEM_SOURCE_DIR}/tests/reliability/check_fe_faults.sh $<TARGET_FILE:fe_contact> ${fe_fixtures}/small.yaml
                  ${CMAKE_CURRENT_BINARY_DIR}/write_faults)

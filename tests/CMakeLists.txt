@@ -39,6 +39,12 @@ add_test(NAME cli.madem_table.duplicate_pair_name
                  -DEXPECT_RC=1 "-DEXPECT_REGEX=duplicate_pair_name.yaml:25:11: error: pair name 'particle-particle' is used twice .first at line 15."
                  -P ${PROJECT_SOURCE_DIR}/tests/run_expect.cmake)
 set_tests_properties(cli.madem_table.duplicate_pair_name PROPERTIES LABELS "unit;cli;reliability")
+# the specification's problems and the output's together (the output here: an existing file)
+add_test(NAME cli.madem_table.all_at_once
+         COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:madem-table> -DARGS=write^${bad}/unknown_key.yaml^-o^${bad}/syntax.yaml
+                 -DEXPECT_RC=1 "-DEXPECT_REGEX=unknown_key.yaml:[0-9]+:[0-9]+: error: unknown key[^\n]*\n.*syntax.yaml: exists .an earlier run's result.; pass --overwrite"
+                 -P ${PROJECT_SOURCE_DIR}/tests/run_expect.cmake)
+set_tests_properties(cli.madem_table.all_at_once PROPERTIES LABELS "unit;cli;reliability")
 # corrupt tables (NaN, flags, energy vs force, E* vs moduli, absurd extents) are refused
 add_test(NAME io.corrupt_tables COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/io/check_corrupt_tables.py
                                         $<TARGET_FILE:madem-table> ${PROJECT_SOURCE_DIR}/tables/silica_md_w7.h5
@@ -99,6 +105,8 @@ foreach(case "indent:bad_indent_particle:bad_indent_particle.yaml:14:16: particl
               "indent:bad_complex_key:bad_complex_key.yaml:14:5: error: a key in section 'indent' must be a plain name"
               "indent:bad_empty_output_dir:bad_empty_output_dir.yaml:15:15: indent.output_dir must not be empty"
               "indent:bad_spot_outside_box:bad_spot_outside_box.yaml:14:9: .x_nm, y_nm. = .999999, -1. lies outside the packing's box"
+              "indent:bad_packing_device:bad_packing_device.yaml:13:12: indent.packing: /dev/zero: not a regular file"
+              "prepare:bad_diameter_device:bad_diameter_device.yaml:15:18: prepare.diameter_file: /dev/zero: the diameter file must be a regular file"
               "indent:bad_tiny_time_step:bad_tiny_time_step.yaml:11:29: integration.time_step_ps: indent.max_time_ns .the guard on a cycle. would take .* steps .bound 1e12.")
   string(REPLACE ":" ";" parts "${case}")
   list(GET parts 0 command)

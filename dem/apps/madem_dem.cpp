@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   std::int64_t stop_after_steps = 0;
   const auto& table = dem::protocols();
   std::vector<CLI::App*> apps;
+  std::vector<CLI::Option*> outputs;
   for (const dem::Protocol& p : table) {
     CLI::App* a = app.add_subcommand(p.name, p.help);
     a->add_option("config", config_path, "YAML run configuration")->required();
@@ -35,9 +36,9 @@ int main(int argc, char** argv) {
                     "is kept; exit status 3): for restart tests and job schedulers")
           ->check(CLI::PositiveNumber);
     }
-    a->add_option("-o,--output", output_override,
+    outputs.push_back(a->add_option("-o,--output", output_override,
                   std::string("override ") + p.name + "." + p.output_key +
-                      " (relative to the working directory; recorded in the resolved configuration)");
+                      " (relative to the working directory; recorded in the resolved configuration)"));
     a->footer("Configuration keys:\n" + config::describe(dem::run_schema(p.name), 2));
     apps.push_back(a);
   }
@@ -45,6 +46,10 @@ int main(int argc, char** argv) {
   for (std::size_t k = 0; k < apps.size(); ++k) {
     if (!*apps[k]) continue;
     const dem::Protocol& p = table[k];
+    if (outputs[k]->count() > 0 && output_override.empty()) {
+      std::fprintf(stderr, "madem-dem %s: -o/--output must not be empty\n", p.name);
+      return 1;
+    }
     try {
       const dem::ProtocolOptions opt{!quiet, restart, overwrite, stop_after_steps};
       const dem::RunConfig rc = dem::validate_run(p, config_path, output_override, opt);  // all problems at once

@@ -84,31 +84,43 @@ int main(int argc, char** argv) {
   const unsigned rank = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
   bool same_on_every_rank = true;
   try {
-    config::Document doc = config::Document::load_file(spec_path, fe::fe_calibration_schema());
-    fe::FeCalibrationSpec spec = fe::fe_calibration_spec_from(doc);
+    // The specification and the outputs in one pass: every problem reported together, before
+    // hours of work (a file that cannot be read or parsed stops at once).
+    config::Document doc = config::Document::load_file(spec_path, fe::fe_calibration_schema(), /*collect=*/true);
+    fe::FeCalibrationSpec spec;
+    std::string problems;  // one per line
+    auto add = [&](const std::string& why) { problems += (problems.empty() ? "" : "\n") + why; };
+    try {
+      doc.throw_if_any();  // the schema's problems, then the cross-references' (materials, pair names, ν)
+      spec = fe::fe_calibration_spec_from(doc);
+    } catch (const config::ConfigError& e) {
+      add(e.what());
+      const YAML::Node out = doc.root()["output"];
+      if (out.IsDefined() && out.IsScalar()) spec.output = out.Scalar();
+    }
     if (!out_path.empty()) spec.output = out_path;
-    // Outputs: the first rank checks them (every problem at once, before hours of work) and, for a
-    // run, claims them for the whole run (locks; madem/io/output_claim.hpp); every rank learns
-    // the outcome before any work (the others must not look: they would see the first's lock).
+    // Outputs: the first rank checks them and, for a run, claims them for the whole run (locks;
+    // madem/io/output_claim.hpp); every rank learns the outcome before any work (the others must
+    // not look themselves: they would see the first rank's lock).
     const io::Reuse reuse = overwrite ? io::Reuse::overwrite : io::Reuse::fresh;
     std::unique_ptr<io::OutputClaim> table_claim, paths_claim;
-    std::string output_error;
     if (rank == 0) try {
-        std::vector<std::string> problems;
-        if (spec.output.empty()) problems.push_back(spec_path + ": no output file (key 'output' or -o)");
-        else problems = io::output_problems(spec.output, false, reuse);
+        if (spec.output.empty()) add(spec_path + ": no output file (key 'output' or -o)");
+        else
+          for (const std::string& why : io::output_problems(spec.output, false, reuse)) add(why);
         if (!paths_dir.empty())
-          for (std::string& why : io::output_problems(paths_dir, true, reuse)) problems.push_back("--paths " + why);
-        for (const std::string& why : problems) output_error += (output_error.empty() ? "" : "\n") + why;
-        if (output_error.empty() && !*check) {
+          for (const std::string& why : io::output_problems(paths_dir, true, reuse)) add("--paths " + why);
+        if (problems.empty() && !*check) {
           table_claim = std::make_unique<io::OutputClaim>(spec.output, false, reuse);
           if (!paths_dir.empty()) paths_claim = std::make_unique<io::OutputClaim>(paths_dir, true, reuse);
         }
       } catch (const Error& e) {
-        output_error = e.what();
+        add(e.what());
       }
-    if (dealii::Utilities::MPI::min(output_error.empty() ? 1 : 0, MPI_COMM_WORLD) == 0)
-      throw Error(rank == 0 ? output_error : "the outputs cannot be written (reported by the first rank)");
+    if (dealii::Utilities::MPI::min(problems.empty() ? 1 : 0, MPI_COMM_WORLD) == 0) {
+      if (rank == 0) std::fprintf(stderr, "%s\n", problems.c_str());
+      return 1;
+    }
     if (*check) {
       if (rank != 0) return 0;
       std::size_t n = 0;

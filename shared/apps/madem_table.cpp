@@ -80,19 +80,31 @@ int main(int argc, char** argv) {
 
   try {
     if (*summary) return summarise(table_path);
-    config::Document doc = config::Document::load_file(spec_path, table::analytic_table_schema());
-    const table::AnalyticTableSpec spec = table::analytic_table_spec_from(doc);
+    // the specification and the output in one pass: every problem reported together
+    config::Document doc = config::Document::load_file(spec_path, table::analytic_table_schema(), /*collect=*/true);
+    table::AnalyticTableSpec spec;
+    std::string problems;
+    auto add = [&](const std::string& why) { problems += (problems.empty() ? "" : "\n") + why; };
+    try {
+      doc.throw_if_any();
+      spec = table::analytic_table_spec_from(doc);
+    } catch (const config::ConfigError& e) {
+      add(e.what());
+    }
+    const YAML::Node out_key = doc.root()["output"];
+    if (out_path.empty() && out_key.IsDefined() && out_key.IsScalar()) out_path = out_key.Scalar();
+    const io::Reuse reuse = overwrite ? io::Reuse::overwrite : io::Reuse::fresh;
+    if (*write) {
+      if (out_path.empty()) add(spec_path + ": no output file: give -o or the 'output' key");
+      else
+        for (const std::string& why : io::output_problems(out_path, false, reuse)) add(why);
+    }
+    if (!problems.empty()) throw Error(problems);
     if (*check) {
       std::printf("%s: valid (%zu pairs, law %s)\n", spec_path.c_str(), spec.pairs.size(),
                   table::analytic_law_name(spec.law));
       return 0;
     }
-    if (out_path.empty()) out_path = config::string(doc.root(), "output");
-    if (out_path.empty()) throw Error(spec_path + ": no output file: give -o or the 'output' key");
-    const io::Reuse reuse = overwrite ? io::Reuse::overwrite : io::Reuse::fresh;
-    std::string problems;
-    for (const std::string& why : io::output_problems(out_path, false, reuse)) problems += (problems.empty() ? "" : "\n") + why;
-    if (!problems.empty()) throw Error(problems);
     const io::OutputClaim claim(out_path, false, reuse);  // <output>.lock while building
     std::printf("building %s table from %s ...\n", table::analytic_law_name(spec.law), spec_path.c_str());
     const table::ContactTable t = table::make_analytic_table(spec, doc.resolved_yaml());

@@ -73,6 +73,9 @@ MADEM_FAULT_WRITE=packing.h5:1 expect_fault prepare_packing "$d" "$dem" prepare 
 [ -e "$d/packing.h5" ] && fail "prepare_packing: partial packing"
 MADEM_FAULT_WRITE=checkpoint.h5:2 expect_fault prepare_checkpoint "$d" "$dem" prepare "$cfg" --quiet --overwrite -o "$d/packing.h5"
 h5dump -A "$d/packing.checkpoint.h5" > /dev/null 2>&1 || fail "prepare_checkpoint: the previous checkpoint is unreadable"
+"$dem" prepare "$cfg" --quiet --restart -o "$d/packing.h5" > "$work/prepare_restart.log" 2>&1 ||
+  { cat "$work/prepare_restart.log"; fail "prepare --restart after a failed checkpoint write"; }
+h5dump -A "$d/packing.h5" > /dev/null 2>&1 || fail "prepare --restart: no readable packing"
 
 # a real full file system (root and tmpfs only; otherwise the fault point above stands in)
 if [ "$(id -u)" = 0 ] && mkdir -p "$work/tmpfs" && mount -t tmpfs -o size=256k tmpfs "$work/tmpfs" 2>/dev/null; then
@@ -83,5 +86,11 @@ if [ "$(id -u)" = 0 ] && mkdir -p "$work/tmpfs" && mount -t tmpfs -o size=256k t
   expect_fault tmpfs_table "$work/tmpfs" "$table" write "$spec" -o "$work/tmpfs/t.h5"
   expect_fault tmpfs_indent "$work/tmpfs" "$dem" indent "$fixtures/small_indent.yaml" --quiet -o "$work/tmpfs/indent"
   echo "real ENOSPC on a full tmpfs: 3 programs"
+  # a read-only file system: refused by the validation pass (run and --check), nothing written
+  mkdir -p "$work/ro" && mount -t tmpfs -o ro,size=64k tmpfs "$work/ro" && trap 'umount "$work/tmpfs" "$work/ro" 2>/dev/null' EXIT
+  for extra in --check --quiet; do
+    "$dem" indent "$fixtures/small_indent.yaml" $extra -o "$work/ro/indent" > "$work/ro.log" 2>&1 && fail "indent into a read-only file system ($extra) passed"
+    grep -q "indent.output_dir: .*ro/indent: output directory is on a read-only file system" "$work/ro.log" || { cat "$work/ro.log"; fail "read-only: no clear message"; }
+  done
 fi
 echo "failed writes are clean errors ($n cases)"

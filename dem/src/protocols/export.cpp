@@ -26,6 +26,9 @@ void check_export_inputs(const RunConfig& rc, const ProtocolOptions& opt, config
   checks::attempt(doc, [&] { (void)checks::read_packing_at(rc, "export", "packing", s.packing); });
   if (!s.lammps_data.empty()) checks::output_usable(rc, doc, "export", "lammps_data", s.lammps_data, false, opt.reuse());
   if (!s.xyz.empty()) checks::output_usable(rc, doc, "export", "xyz", s.xyz, false, opt.reuse());
+  if (!s.xyz.empty() && fs::absolute(s.xyz).lexically_normal() == fs::absolute(s.lammps_data).lexically_normal())
+    doc.add_problem(config::ErrorCode::invalid_reference,
+                    config_position(rc, rc.root["export"]["xyz"]) + ": export.xyz names the same file as export.lammps_data");
 }
 
 int run_export(const RunConfig& rc, const ProtocolOptions& opt) {

@@ -38,6 +38,13 @@ double standard_normal(Uniform& u) {
 
 // Diameters read from a text file: one value (nm) per line, '#' starts a comment.
 std::vector<double> read_diameter_file(const std::string& path) {
+  // a regular file of bounded size (a device or pipe would be read for ever)
+  constexpr std::uintmax_t max_bytes = 64u << 20;
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(st)) throw Error(path + ": cannot read the diameter file (not found)");
+  if (!std::filesystem::is_regular_file(st)) throw Error(path + ": the diameter file must be a regular file");
+  if (std::filesystem::file_size(path, ec) > max_bytes || ec) throw Error(path + ": diameter file larger than 64 MiB");
   std::ifstream in(path);
   if (!in) throw Error(path + ": cannot read the diameter file");
   std::vector<double> d;
@@ -169,6 +176,15 @@ void check_prepare_inputs(const RunConfig& rc, const ProtocolOptions& opt, confi
     doc.add_problem(config::ErrorCode::io, config_position(rc, rc.root["prepare"]["output"]) + ": prepare.output: " + checkpoint +
                                                " holds an interrupted run: pass --restart to continue it or --overwrite to start over");
   if (opt.restart && !fs::exists(checkpoint)) doc.add_problem(config::ErrorCode::io, checkpoint + ": no checkpoint to restart from");
+  if (s.diameter_distribution == "file" &&
+      !checks::attempt(doc, [&] {
+        try {
+          (void)read_diameter_file(s.diameter_file);
+        } catch (const Error& e) {
+          throw Error(config_position(rc, rc.root["prepare"]["diameter_file"]) + ": prepare.diameter_file: " + e.what());
+        }
+      }))
+    return;
   checks::attempt(doc, [&] {
     const std::vector<double> d = draw_particle_diameters(rc);
     const auto [lo, hi] = std::minmax_element(d.begin(), d.end());

@@ -76,7 +76,9 @@ RunConfig validate_run(const Protocol& p, const std::string& config_path, const 
                        const ProtocolOptions& opt) {
   config::Document doc = config::Document::load_file(config_path, run_schema(p.name), /*collect=*/true);
   RunConfig rc = build_run_config(doc, p.name);
-  if (!output_override.empty()) override_protocol_key(rc, p.name, p.output_key, std::filesystem::absolute(output_override).string());
+  const YAML::Node section = std::as_const(rc.root)[p.name];
+  if (!output_override.empty() && section.IsDefined() && section.IsMap())  // (else the schema has said why)
+    override_protocol_key(rc, p.name, p.output_key, std::filesystem::absolute(output_override).string());
   if (opt.restart && opt.overwrite) doc.add_problem(config::ErrorCode::invalid_reference, "--restart and --overwrite exclude each other");
   if (doc.schema_valid()) {
     checks::attempt(doc, [&] { p.check(rc, opt, doc); });

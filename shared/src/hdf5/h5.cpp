@@ -285,7 +285,12 @@ File File::create(const std::string& path) {
 File File::open_read_only(const std::string& path) {
   quiet_hdf5();
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw TableError(path + ": file not found");
+  const auto st = std::filesystem::status(path, ec);  // follows links
+  if (ec && ec == std::errc::too_many_symbolic_link_levels) throw TableError(path + ": a loop of symbolic links");
+  if (ec || !std::filesystem::exists(st)) throw TableError(path + ": file not found");
+  if (std::filesystem::is_directory(st)) throw TableError(path + ": is a directory, not an HDF5 file");
+  // a device or a pipe would be read for ever (or block): only regular files
+  if (!std::filesystem::is_regular_file(st)) throw TableError(path + ": not a regular file (a device, pipe or socket)");
   const htri_t is_h5 = H5Fis_hdf5(path.c_str());
   if (is_h5 <= 0) throw TableError(path + ": not an HDF5 file (or truncated/corrupt)");
   hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
