@@ -244,6 +244,16 @@ add_test(NAME pipeline.hostile_campaign COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipe
                                                 ${CMAKE_CURRENT_BINARY_DIR}/hostile_campaign)
 set_tests_properties(pipeline.hostile_campaign PROPERTIES LABELS "pipeline;reliability"
                      PASS_REGULAR_EXPRESSION "hostile campaign values are data")
+# The smoke campaign through the Slurm profile on a one-node Slurm cluster started by the test
+# (installs slurm-wlm and munge where missing): jobs, resources, bits against the local run, a
+# failed job named, the rerun doing only what is missing.
+add_test(NAME pipeline.slurm_campaign
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/ensure_package.sh munge
+                 ${CMAKE_CURRENT_SOURCE_DIR}/support/ensure_package.sh slurm-wlm
+                 ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/check_slurm_campaign.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/slurm_campaign)
+set_tests_properties(pipeline.slurm_campaign PROPERTIES LABELS "pipeline;slurm" PROCESSORS 2 TIMEOUT 1500
+                     PASS_REGULAR_EXPRESSION "slurm campaign: [0-9]+ jobs through Slurm")
 add_test(NAME pipeline.slurm_dry_run
          COMMAND snakemake -s ${PROJECT_SOURCE_DIR}/pipelines/Snakefile
                  --configfile ${PROJECT_SOURCE_DIR}/pipelines/campaigns/paper.yaml

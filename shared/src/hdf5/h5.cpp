@@ -45,7 +45,10 @@ void Group::fail(const std::string& object, const std::string& what) const {
 }
 
 Group Group::create_group(const std::string& name) const {
-  hid_t g = H5Gcreate2(id(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  // no object modification times in the headers: the same contents give the same bytes
+  Handle gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
+  if (H5Pset_obj_track_times(gcpl.id(), false) < 0) fail(child_path(name), "cannot set group properties");
+  hid_t g = H5Gcreate2(id(), name.c_str(), H5P_DEFAULT, gcpl.id(), H5P_DEFAULT);
   if (g < 0) fail(child_path(name), "cannot create group");
   return Group(Handle(g, H5Gclose), file_, child_path(name));
 }
@@ -178,6 +181,7 @@ void write_array(const Group& g, const std::string& name, const void* data, std:
   Handle space(H5Screate_simple(rank, dims, nullptr), H5Sclose);
   if (!space.valid()) g.fail(where, "cannot create dataspace");
   Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  if (H5Pset_obj_track_times(dcpl.id(), false) < 0) g.fail(where, "cannot set dataset properties");
   if (n_values >= 64 && dims[0] > 0) {  // compact files: chunked + shuffle + deflate
     if (H5Pset_chunk(dcpl.id(), rank, dims) < 0 || H5Pset_shuffle(dcpl.id()) < 0 || H5Pset_deflate(dcpl.id(), 6) < 0)
       g.fail(where, "cannot set compression");
@@ -277,7 +281,10 @@ File File::create(const std::string& path) {
   Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
   if (!fapl.valid() || H5Pset_fapl_core(fapl.id(), 1 << 20, 0) < 0)
     throw TableError(path + ": cannot set up the in-memory HDF5 file");
-  hid_t f = H5Fcreate(memory_name.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.id());
+  Handle fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);  // the root group without modification times
+  if (!fcpl.valid() || H5Pset_obj_track_times(fcpl.id(), false) < 0)
+    throw TableError(path + ": cannot set up the in-memory HDF5 file");
+  hid_t f = H5Fcreate(memory_name.c_str(), H5F_ACC_TRUNC, fcpl.id(), fapl.id());
   if (f < 0) throw TableError(path + ": cannot create the HDF5 file");
   return File(Group(Handle(f, H5Fclose), path, "/"), path, memory_name);
 }

@@ -1,6 +1,7 @@
 #include "madem/table/table_io.hpp"
 
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -104,7 +105,14 @@ void read_jumps(const h5::Group& g, const char* prefix, PairTable& p, JumpPoint 
 }  // namespace
 
 std::string current_utc_iso8601() {
-  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  // SOURCE_DATE_EPOCH (reproducible-builds.org), when set to whole seconds, stands for "now":
+  // the same inputs then give the same bits, creation time included
+  std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH"); epoch && *epoch) {
+    char* end = nullptr;
+    const long long v = std::strtoll(epoch, &end, 10);
+    if (*end == '\0' && v >= 0) t = static_cast<std::time_t>(v);
+  }
   std::tm tm{};
   gmtime_r(&t, &tm);
   char buf[32];

@@ -12,6 +12,7 @@ void write_table(const ContactTable& table, const std::string& path);
 ContactTable read_table(const std::string& path);
 
 /// Provenance helpers shared by every writer.
+/// Now as ISO 8601 UTC, or SOURCE_DATE_EPOCH (seconds) when set: reproducible creation times.
 std::string current_utc_iso8601();
 std::string madem_version();
 std::string madem_git_commit();
