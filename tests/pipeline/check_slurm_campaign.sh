@@ -100,13 +100,15 @@ smk --profile "$repo/pipelines/profiles/slurm" --latency-wait 5 > "$work/slurm.l
 comp="$cluster/log/jobcomp.txt"
 [ -s "$comp" ] || fail "no job completion records"
 n_jobs=$(wc -l < "$comp")
-n_rules=$(grep -c "^rule " "$work/slurm.log" || true)
 grep -v "JobState=COMPLETED" "$comp" && fail "a job did not complete"
 grep -v "ExitCode=0:0" "$comp" && fail "a job exited non-zero"
 [ "$n_jobs" -ge 10 ] || fail "only $n_jobs Slurm jobs"
 for rule in validate_table prepare indent figure report; do
   grep -q "Name=madem-$rule " "$comp" || fail "no Slurm job for rule $rule"
 done
+# sacct (here from the job completion log: no accounting database on a one-node test cluster)
+sacct -c -n -P -o JobName,State > "$work/sacct.txt" 2>&1 || { cat "$work/sacct.txt"; fail "sacct"; }
+[ "$(grep -c "^madem-[a-z_]*|COMPLETED$" "$work/sacct.txt")" = "$n_jobs" ] || { cat "$work/sacct.txt"; fail "sacct does not list every job as COMPLETED"; }
 threads=$(awk '/^threads_per_run:/ {print $2}' "$repo/pipelines/campaigns/smoke.yaml")
 grep "Name=madem-indent " "$comp" | grep -v "Tres=cpu=$threads,mem=4000M" && fail "indent jobs without cpu=$threads, mem=4000M"
 grep "Name=madem-indent " "$comp" | grep -v "TimeLimit=600 " && fail "indent jobs without the profile's 600 min"
