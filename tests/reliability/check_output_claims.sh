@@ -32,11 +32,14 @@ cmp -s "$out/load_curve.csv" "$work/load_curve.first" || fail "a refused run cha
 echo "my notes" > "$out/notes.txt"
 touch "$out/snapshots/snapshot_9999.vtk"  # not in the manifest: kept (not ours to remove)
 echo "snapshots/snapshot_0999.vtk" >> "$out/.madem-outputs"; touch "$out/snapshots/snapshot_0999.vtk"  # listed: removed
+mkdir -p "$work/victim" && echo "keep me" > "$work/victim/x.vtk"  # a listed path through a planted link: not followed
+ln -s "$work/victim" "$out/planted" && echo "planted/x.vtk" >> "$out/.madem-outputs"
 "$dem" indent "$indent" --quiet --overwrite -o "$out" > "$work/overwrite.log" 2>&1 || { cat "$work/overwrite.log"; fail "--overwrite"; }
+[ "$(cat "$work/victim/x.vtk")" = "keep me" ] || fail "--overwrite followed a planted link out of the output directory"
 [ "$(cat "$out/notes.txt")" = "my notes" ] || fail "--overwrite touched a file no madem run wrote"
 [ -e "$out/snapshots/snapshot_9999.vtk" ] || fail "--overwrite removed an unlisted file"
 [ -e "$out/snapshots/snapshot_0999.vtk" ] && fail "--overwrite kept a file the earlier run listed"
-grep -q "keeps 2 entr.*notes.txt" "$work/overwrite.log" || { cat "$work/overwrite.log"; fail "--overwrite did not name what it kept"; }
+grep -q "keeps 3 entr.*notes.txt" "$work/overwrite.log" || { cat "$work/overwrite.log"; fail "--overwrite did not name what it kept"; }
 cmp -s "$out/load_curve.csv" "$work/load_curve.first" || fail "--overwrite run differs from the first (same input)"
 
 # --restart and --overwrite together

@@ -199,6 +199,10 @@ OutputClaim::OutputClaim(const std::string& path, bool directory, Reuse reuse)
       const fs::path r(rel);
       if (rel.empty() || r.is_absolute() || rel.find("..") != std::string::npos) continue;
       const fs::path f = fs::path(path) / r;
+      bool through_link = false;  // a directory on the way replaced by a link: not ours to follow
+      for (fs::path d = f.parent_path(); d != fs::path(path) && !d.empty() && d != d.parent_path(); d = d.parent_path())
+        through_link = through_link || fs::is_symlink(fs::symlink_status(d, ec));
+      if (through_link) continue;
       if (fs::is_regular_file(fs::symlink_status(f, ec)) || fs::is_symlink(fs::symlink_status(f, ec))) fs::remove(f, ec);
       for (fs::path d = f.parent_path(); d != fs::path(path) && fs::is_empty(d, ec); d = d.parent_path()) fs::remove(d, ec);
     }
