@@ -113,7 +113,10 @@ std::vector<std::string> written_files() {
   return written_list();
 }
 
-std::vector<std::string> output_problems(const std::string& path, bool directory, Reuse reuse) {
+namespace {
+// The problems of output_problems(); `ask_lock`: include "another run holds the lock" (the claim
+// itself learns that by taking the lock).
+std::vector<std::string> problems_of(const std::string& path, bool directory, Reuse reuse, bool ask_lock) {
   std::vector<std::string> p;
   std::error_code ec;
   const fs::path out(path);
@@ -126,7 +129,7 @@ std::vector<std::string> output_problems(const std::string& path, bool directory
       return p;
     }
     if (!exists) return p;  // (a restart's missing checkpoint is the protocol's to report)
-    if (lock_is_held(lock_path_of(path, true))) p.push_back(held_message(path, lock_path_of(path, true)));
+    if (ask_lock && lock_is_held(lock_path_of(path, true))) p.push_back(held_message(path, lock_path_of(path, true)));
     std::size_t total = 0;
     const auto names = entries_of(out, 4, &total);
     if (reuse == Reuse::fresh && total > 0)
@@ -147,15 +150,19 @@ std::vector<std::string> output_problems(const std::string& path, bool directory
   if (exists && !fs::is_regular_file(st)) p.push_back(path + ": exists and is not a regular file");
   else if (exists && reuse == Reuse::fresh)
     p.push_back(path + ": exists (an earlier run's result); pass --overwrite to replace it, or choose another output");
-  if (lock_is_held(lock_path_of(path, false))) p.push_back(held_message(path, lock_path_of(path, false)));
+  if (ask_lock && lock_is_held(lock_path_of(path, false))) p.push_back(held_message(path, lock_path_of(path, false)));
   return p;
+}
+}  // namespace
+
+std::vector<std::string> output_problems(const std::string& path, bool directory, Reuse reuse) {
+  return problems_of(path, directory, reuse, /*ask_lock=*/true);
 }
 
 OutputClaim::OutputClaim(const std::string& path, bool directory, Reuse reuse)
     : path_(path), lock_path_(lock_path_of(path, directory)), directory_(directory), restart_(reuse == Reuse::restart) {
   // everything but a held lock is known before anything is created
-  for (const std::string& why : output_problems(path, directory, reuse))
-    if (why.find("another run is writing here") == std::string::npos) throw Error(why);
+  if (const auto p = problems_of(path, directory, reuse, /*ask_lock=*/false); !p.empty()) throw Error(p.front());
   std::error_code ec;
   if (directory) {
     fs::create_directories(path, ec);
@@ -184,13 +191,12 @@ OutputClaim::OutputClaim(const std::string& path, bool directory, Reuse reuse)
   if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, pid.data(), pid.size(), 0) < 0) { /* the lock holds without the pid */ }
 
   // under the lock, the reuse rule again (another run may have finished meanwhile)
-  for (const std::string& why : output_problems(path, directory, reuse))
-    if (why.find("another run is writing here") == std::string::npos) {
-      ::unlink(lock_path_.c_str());
-      ::close(fd_);
-      fd_ = -1;
-      throw Error(why);
-    }
+  if (const auto p = problems_of(path, directory, reuse, /*ask_lock=*/false); !p.empty()) {
+    ::unlink(lock_path_.c_str());
+    ::close(fd_);
+    fd_ = -1;
+    throw Error(p.front());
+  }
   if (directory && reuse == Reuse::overwrite) {
     // remove what the previous run listed (files inside the directory only), keep the rest
     std::ifstream in(fs::path(path) / manifest_name);
