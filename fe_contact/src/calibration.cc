@@ -259,7 +259,11 @@ table::ContactTable make_fe_table(const FeCalibrationSpec& spec, const std::stri
        << " z0 over " << spec.mesh.fine_zone_factor << " sqrt(R delta_max), grading " << spec.mesh.grading
        << ", Gauss " << spec.mesh.degree + 1 << "x" << spec.mesh.degree + 1 << "; " << elastic_law_label(ps.fe_material) << " nu = " << ps.fe_poisson_ratio
        << ", E_FE = E*(1-nu^2); path control l = s + kappa u_pole, kappa0 = " << spec.path.kappa
-       << "; linear solver " << spec.linear_solver << " (BLAS " << loaded_blas_library() << ")";
+       << "; linear solver " << spec.linear_solver << " (BLAS " << loaded_blas_library() << ")"
+       << "; traced to F = " << ps.max_force_nN << " nN or delta = " << ps.max_approach_over_radius
+       << " R*; large strain: the R*/E* mapping of a pair onto one sphere is exact at small strain only, beyond "
+          "delta ~ 0.2 R* this sphere is strained more than a pair's two spheres (fe_contact/VALIDATION.md, "
+          "'Large deformation')";
     p.mesh_info = mi.str();
     for (double R : ps.radii_nm) {
       if (provider) {

@@ -28,6 +28,7 @@ TEST(TableExchange, ReadsTableWrittenByFeContactProgram) {
   EXPECT_EQ(t.pairs[0].normal_model, "fe_sauer_li");
   EXPECT_NE(t.pairs[0].radii[0].convergence_info.find("path points"), std::string::npos);
   EXPECT_NE(t.pairs[0].mesh_info.find("(BLAS /"), std::string::npos) << t.pairs[0].mesh_info;  // the loaded library's path
+  EXPECT_NE(t.pairs[0].mesh_info.find("large strain: the R*/E* mapping"), std::string::npos) << t.pairs[0].mesh_info;
   const TableInterpolator ip(t, MADEM_FE_CLI_TABLE);
   const double f = ip.pair("particle-substrate").evaluate(3.1, 0.0, Branch::retraction).force_nN;
   const double pi_w_R = 3.141592653589793 * 0.10962 * 3.1;
