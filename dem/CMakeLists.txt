@@ -20,6 +20,7 @@ add_library(madem_dem STATIC
   src/protocols/indent_spot.cpp
   src/protocols/targeting.cpp
   src/protocols/export.cpp
+  src/protocols/contact.cpp
   src/protocols/run_checks.cpp
   src/analysis/atomic_strain.cpp)
 add_library(madem::dem ALIAS madem_dem)

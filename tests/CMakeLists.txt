@@ -101,6 +101,8 @@ foreach(case "indent:bad_indent_particle:bad_indent_particle.yaml:14:16: particl
               "indent:bad_indent_random:bad_indent_random.yaml:14:23: error: value 0 for 'indent.locations.random' is out of range.*\n.*bad_indent_random.yaml:14:26: error: unknown key 'sed'.*\n.*bad_indent_random.yaml:15:14: error: invalid value 'first' for 'indent.targeting'"
               "indent:bad_indent_random_crowded:bad_indent_random_crowded.yaml:14:14: indent.locations: only [0-9]+ of 20 random spots could be placed 40.0+ nm apart"
               "export:bad_export_nothing:bad_export_nothing.yaml: export: give lammps_data and/or xyz"
+              "contact:bad_contact_partner:bad_contact_partner.yaml:13:9: contact.partner_radius_nm .the indenter radius. is required for pair particle_indenter"
+              "contact:bad_contact_radius:bad_contact_radius.yaml:14:14: contact.radius_nm: this contact has R. = 100 nm, but table pair 'particle-substrate' covers 7–13 nm\n.*bad_contact_radius.yaml:16:15: contact.output_dir: .*output directory exists and is not a directory"
               "indent:bad_second_document:bad_second_document.yaml:17:1: error: a second YAML document"
               "indent:bad_complex_key:bad_complex_key.yaml:14:5: error: a key in section 'indent' must be a plain name"
               "indent:bad_empty_output_dir:bad_empty_output_dir.yaml:15:15: indent.output_dir must not be empty"
@@ -229,6 +231,15 @@ foreach(stage_stop "0:600" "1:15600")
                        PASS_REGULAR_EXPRESSION "restart reproduces the uninterrupted preparation")
 endforeach()
 madem_add_gtest(NAME test_atomic_strain SOURCES dem/test_atomic_strain.cpp LIBS madem_dem LABELS "unit;dem;physics")
+# The `contact` protocol: every shipped table as the engine applies it (against the table read
+# independently with h5py), and the analytic JKR/DMT laws against their closed forms.
+file(GLOB madem_shipped_tables ${PROJECT_SOURCE_DIR}/tables/silica_*.h5)
+add_test(NAME dem.contact_tables COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/dem/check_contact_protocol.py tables
+                                         $<TARGET_FILE:madem-dem> ${madem_shipped_tables} ${CMAKE_CURRENT_BINARY_DIR}/contact_tables)
+set_tests_properties(dem.contact_tables PROPERTIES LABELS "dem;physics;protocol;table" PASS_REGULAR_EXPRESSION "all checks passed")
+add_test(NAME dem.contact_analytic COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/dem/check_contact_protocol.py analytic
+                                           $<TARGET_FILE:madem-dem> ${CMAKE_CURRENT_BINARY_DIR}/contact_analytic)
+set_tests_properties(dem.contact_analytic PROPERTIES LABELS "dem;physics;protocol" PASS_REGULAR_EXPRESSION "all checks passed")
 add_test(NAME lammps.read_data_export
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps/ensure_lammps.sh ${CMAKE_CURRENT_SOURCE_DIR}/lammps/check_read_data.sh
                  $<TARGET_FILE:madem-dem> ${dembad}/small_export.yaml ${CMAKE_CURRENT_BINARY_DIR}/lammps_export)

@@ -194,6 +194,23 @@ void Engine::set_indenter(const Vec3& c, double radius_nm, const Vec3& v, std::s
 void Engine::set_indenter_velocity(const Vec3& v) {
   if (indenter_) indenter_->velocity = v;
 }
+void Engine::set_driven_velocity(std::size_t index, const Vec3& v) {
+  if (index >= p_.size()) throw Error("set_driven_velocity: no particle " + std::to_string(index));
+  auto it = std::find_if(driven_.begin(), driven_.end(), [&](const DrivenParticle& d) { return d.index == index; });
+  if (it == driven_.end()) it = driven_.insert(driven_.end(), DrivenParticle{index, v});
+  it->velocity = v;
+  p_.velocity[index] = v;
+  p_.angular_velocity[index] = Vec3::Zero();
+  if (forces_valid_) update_kinetic();
+}
+
+void Engine::hold_driven() {
+  for (const DrivenParticle& d : driven_) {
+    p_.velocity[d.index] = d.velocity;
+    p_.angular_velocity[d.index] = Vec3::Zero();
+  }
+}
+
 void Engine::set_global_damping(double viscous, double cundall) {
   if (viscous < 0.0 || cundall < 0.0 || cundall >= 1.0) throw Error("engine: damping out of range");
   settings_.viscous_damping_per_ns = viscous;
@@ -662,6 +679,7 @@ void Engine::step() {
     p_.velocity[k] += 0.5 * dt / p_.mass_fg[k] * p_.force_nN[k];
     p_.angular_velocity[k] += 0.5 * dt / p_.inertia[k] * p_.torque_aJ[k];
   }
+  hold_driven();
   if (settings_.body_acceleration != Vec3::Zero())  // work of the body force over the drift
     energy_.body_force_work += block_sum<double>(n, [&](std::size_t k) {
       return p_.mass_fg[k] * settings_.body_acceleration.dot(dt * p_.velocity[k]);
@@ -673,6 +691,8 @@ void Engine::step() {
   }
   Vec3 f_ind_old = Vec3::Zero();
   double f_top_old = 0.0;
+  double driver_power_old = 0.0;  // Σ F·v of the driven particles at the start of the step
+  for (const DrivenParticle& d : driven_) driver_power_old += p_.force_nN[d.index].dot(d.velocity);
   if (indenter_) {
     f_ind_old = indenter_->force_on_indenter_nN;
     indenter_->center_nm += dt * indenter_->velocity;
@@ -691,11 +711,17 @@ void Engine::step() {
   if (indenter_)  // work done by the indenter on the particles, trapezoidal in time
     energy_.indenter_work -= 0.5 * (f_ind_old + indenter_->force_on_indenter_nN).dot(dt * indenter_->velocity);
   if (top_wall_) energy_.wall_work -= 0.5 * (f_top_old + top_wall_->force_on_wall_z_nN) * dt * top_wall_->velocity_z;
+  if (!driven_.empty()) {  // the drivers' work against the forces on their particles, trapezoidal in time
+    double driver_power = 0.0;
+    for (const DrivenParticle& d : driven_) driver_power += p_.force_nN[d.index].dot(d.velocity);
+    energy_.wall_work -= 0.5 * (driver_power_old + driver_power) * dt;
+  }
 #pragma omp parallel for schedule(static) if (static_cast<std::ptrdiff_t>(n) > light_parallel_min)
   for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(n); ++k) {
     p_.velocity[k] += 0.5 * dt / p_.mass_fg[k] * p_.force_nN[k];
     p_.angular_velocity[k] += 0.5 * dt / p_.inertia[k] * p_.torque_aJ[k];
   }
+  hold_driven();
   update_kinetic();
   lap(t, timings_.integrate_s);
 }

@@ -146,6 +146,49 @@ IndentSettings read_indent_settings(const RunConfig& rc) {
   return s;
 }
 
+const char* contact_pair_name(ContactPair p) {
+  switch (p) {
+    case ContactPair::particle_particle: return "particle_particle";
+    case ContactPair::particle_substrate: return "particle_substrate";
+    case ContactPair::particle_indenter: return "particle_indenter";
+  }
+  return "?";
+}
+
+ContactSettings read_contact_settings(const RunConfig& rc) {
+  const YAML::Node& c = rc.root["contact"];
+  ContactSettings s;
+  const std::string pair = config::string(c, "pair");
+  s.pair = pair == "particle_substrate"  ? ContactPair::particle_substrate
+           : pair == "particle_indenter" ? ContactPair::particle_indenter
+                                         : ContactPair::particle_particle;
+  s.radius_nm = config::real(c, "radius_nm");
+  s.partner_radius_nm = config::real(c, "partner_radius_nm");
+  s.velocity_m_per_s = config::real(c, "velocity_m_per_s");
+  s.start_gap_nm = config::real(c, "start_gap_nm");
+  s.max_approach_nm = config::real(c, "max_approach_nm");
+  s.max_force_nN = config::real(c, "max_force_nN");
+  s.slide_distance_nm = config::real(c, "slide_distance_nm");
+  s.slide_velocity_m_per_s = config::real(c, "slide_velocity_m_per_s");
+  s.end_gap_nm = config::real(c, "end_gap_nm");
+  s.output_every_steps = config::integer(c, "output_every_steps");
+  s.output_dir = required_path(rc, c, "contact", "output_dir");
+  if (s.pair == ContactPair::particle_particle && s.partner_radius_nm == 0.0) s.partner_radius_nm = s.radius_nm;
+  if (s.pair == ContactPair::particle_indenter && !(s.partner_radius_nm > 0.0))
+    throw Error(where(rc, c["pair"]) + ": contact.partner_radius_nm (the indenter radius) is required for pair particle_indenter");
+  if (s.pair == ContactPair::particle_substrate && s.partner_radius_nm != 0.0)
+    throw Error(where(rc, c["partner_radius_nm"]) + ": contact.partner_radius_nm: the substrate is flat (leave it out)");
+  if (!(s.max_approach_nm > 0.0) && !(s.max_force_nN > 0.0))
+    throw Error(where(rc, c) + ": contact: give max_approach_nm and/or max_force_nN (where the drive turns)");
+  // the longest path the drive may take, at its velocity, in steps (the run is bounded)
+  const double gap = std::max(s.start_gap_nm, s.end_gap_nm) + 2.0;  // (≤ 0 until resolved: 2 nm allowance)
+  const double reach = s.max_approach_nm > 0.0 ? s.max_approach_nm : s.radius_nm;
+  const double time_ns = 2.0 * (std::max(gap, 0.0) + reach + 10.0) / s.velocity_m_per_s +
+                         (s.slide_distance_nm > 0.0 ? s.slide_distance_nm / s.slide_velocity_m_per_s : 0.0);
+  check_step_bound(rc, time_ns, "contact: the drive");
+  return s;
+}
+
 ExportSettings read_export_settings(const RunConfig& rc) {
   const YAML::Node& c = rc.root["export"];
   ExportSettings s;

@@ -130,6 +130,32 @@ const Schema& indent_schema() {
   return s;
 }
 
+const Schema& contact_schema() {
+  static const Schema s{
+      "contact",
+      {required_choice("pair", {"particle_particle", "particle_substrate", "particle_indenter"},
+                       "which of the run's contact laws: two particles, a particle on the flat substrate, or a particle "
+                       "and the spherical indenter (contacts.<pair>, with the run's table and materials)"),
+       required_real("radius_nm", 0.0, 1e4, "radius of the driven particle", true),
+       optional_real("partner_radius_nm", 0.0, 0.0, 1e4,
+                     "particle_particle: radius of the held particle (0: radius_nm); particle_indenter: the indenter "
+                     "radius (required); particle_substrate: not used"),
+       optional_real("velocity_m_per_s", 0.1, 0.0, 1e4, "normal drive speed, approach and retraction", true),
+       optional_real("start_gap_nm", -1.0, -1.0, 1e3,
+                     "surface gap at the start, −δ (-1: 0.2 nm beyond the law's interaction range at this R*)"),
+       optional_real("max_approach_nm", 0.0, 0.0, 1e4, "the drive turns at this approach δ (0: not used) ..."),
+       optional_real("max_force_nN", 0.0, 0.0, 1e7, "... or at this normal force, whichever comes first (0: not used)"),
+       optional_real("slide_distance_nm", 0.0, 0.0, 1e4,
+                     "at the turning point, drive the particle this far along +x (tangential drive; 0: none), then retract"),
+       optional_real("slide_velocity_m_per_s", 0.1, 0.0, 1e4, "speed of the tangential drive", true),
+       optional_real("end_gap_nm", -1.0, -1.0, 1e3, "the retraction ends at this surface gap (-1: the start gap)"),
+       optional_integer("output_every_steps", 10, 1, 100000000,
+                        "sampling of curve.csv (the steps at which a bond forms or breaks, and the step before each, "
+                        "are always written)"),
+       required_string("output_dir", "directory for curve.csv and summary.txt (created)")}};
+  return s;
+}
+
 const Schema& export_schema() {
   static const Schema s{"export",
                         {required_string("packing", "packing file to export"),
@@ -155,7 +181,9 @@ const std::vector<Protocol>& protocols() {
       {"indent", "indent a packing with a spherical indenter", indent_schema, "output_dir", "output_dir/checkpoint.h5",
        check_indent_inputs, run_indent},
       {"export", "export a packing to a LAMMPS data file and/or extended XYZ", export_schema, "lammps_data", "",
-       check_export_inputs, run_export}};
+       check_export_inputs, run_export},
+      {"contact", "drive one contact of the run's laws through approach, jump-in, compression, retraction and pull-off",
+       contact_schema, "output_dir", "", check_contact_inputs, run_contact}};
   return table;
 }
 

@@ -16,7 +16,7 @@ struct EnergyBudget {
   double contact_damping_dissipated = 0.0;
   double global_damping_dissipated = 0.0; // viscous + Cundall relaxation damping
   // accumulated input work
-  double indenter_work = 0.0, wall_work = 0.0, body_force_work = 0.0;
+  double indenter_work = 0.0, wall_work = 0.0, body_force_work = 0.0;  // wall_work: moving walls and driven particles
   // value of the budget at the start (energy already stored in the initial state)
   double initial_content = 0.0;
 

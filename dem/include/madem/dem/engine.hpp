@@ -104,6 +104,12 @@ class Engine {
   /// Changes global damping from the next force evaluation on.
   void set_global_damping(double viscous_per_ns, double cundall);
   void remove_indenter();
+  /// Drives particle `index` at `velocity` from now on, with zero spin: a kinematic body (as
+  /// LAMMPS `fix move linear`), not accelerated by its forces; particles().force_nN[index] is
+  /// the reaction its driver supplies. The driver's work, −∫ F·v dt (trapezoidal), is booked as
+  /// wall work. Call again to change the velocity. Driven particles are not part of state():
+  /// a protocol that uses them does not checkpoint (the `contact` protocol).
+  void set_driven_velocity(std::size_t index, const Vec3& velocity);
 
   /// Advances n steps of velocity Verlet.
   void run(std::int64_t n_steps);
@@ -178,6 +184,12 @@ class Engine {
   std::vector<PairForce> pair_forces_;
   std::optional<PlaneWall> substrate_, top_wall_;
   std::optional<SphericalIndenter> indenter_;
+  struct DrivenParticle {
+    std::size_t index;
+    Vec3 velocity;
+  };
+  std::vector<DrivenParticle> driven_;  // kinematic particles (set_driven_velocity), in call order
+  void hold_driven();                   // their velocities back to the prescribed ones after a kick
   // per particle: what the walls (substrate, top wall, indenter, added in that order) apply
   // this step — one slot, not one per wall (the per-particle sum read 3 × 48 B per step; only
   // a particle touching two walls at once sees different rounding from that)

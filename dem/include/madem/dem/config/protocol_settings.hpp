@@ -80,6 +80,26 @@ struct IndentSettings {
 /// Throws Error naming file:line for combinations the schema cannot express.
 IndentSettings read_indent_settings(const RunConfig& rc);
 
+// ------------------------------------------------------------------ contact
+/// `contact`: one contact of the run's laws, driven along its normal (protocols/contact.cpp).
+enum class ContactPair { particle_particle, particle_substrate, particle_indenter };
+const char* contact_pair_name(ContactPair p);
+
+struct ContactSettings {
+  ContactPair pair = ContactPair::particle_particle;
+  double radius_nm = 10.0;          // the driven particle
+  double partner_radius_nm = 0.0;   // particle_particle: the held particle (0: = radius_nm); particle_indenter: the tip
+  double velocity_m_per_s = 0.1;    // normal drive, approach and retraction
+  double start_gap_nm = -1.0;       // surface gap at the start (< 0: 0.2 nm beyond the law's interaction range)
+  double max_approach_nm = 0.0, max_force_nN = 0.0;  // turning point: whichever comes first (0: not used)
+  double slide_distance_nm = 0.0, slide_velocity_m_per_s = 0.1;  // tangential drive (+x) at the turning point
+  double end_gap_nm = -1.0;         // retraction ends at this gap (< 0: the start gap)
+  std::int64_t output_every_steps = 10;
+  std::string output_dir;           // resolved
+};
+/// Throws Error naming file:line for combinations the schema cannot express.
+ContactSettings read_contact_settings(const RunConfig& rc);
+
 // ------------------------------------------------------------------ export
 struct ExportSettings {
   std::string packing, packing_as_given, lammps_data, xyz;  // resolved (packing_as_given: for the file's title)

@@ -1,5 +1,5 @@
 #pragma once
-// Protocols of the DEM runner: packing preparation and nanoindentation.
+// Protocols of the DEM runner: packing preparation, nanoindentation, export, one driven contact.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -32,12 +32,19 @@ int run_indent(const RunConfig& rc, const ProtocolOptions& opt);
 /// `export`: a packing to a LAMMPS data file (atom_style sphere) and/or extended XYZ.
 int run_export(const RunConfig& rc, const ProtocolOptions& opt);
 
+/// `contact`: two bodies of one contact law (particle–particle, particle–substrate,
+/// particle–indenter) driven along the normal through approach, jump-in, compression to a set
+/// δ or force, an optional tangential slide, retraction and pull-off: the force the engine
+/// applies, as curve.csv, with jump points and the energy budget in summary.txt.
+int run_contact(const RunConfig& rc, const ProtocolOptions& opt);
+
 /// What a protocol adds to the validation pass: reads the section's settings and the files it
 /// names (packing readable, spots resolvable, table radii covering the run, output target
 /// usable) without running; every problem is added to `doc`.
 void check_prepare_inputs(const RunConfig& rc, const ProtocolOptions& opt, config::Document& doc);
 void check_indent_inputs(const RunConfig& rc, const ProtocolOptions& opt, config::Document& doc);
 void check_export_inputs(const RunConfig& rc, const ProtocolOptions& opt, config::Document& doc);
+void check_contact_inputs(const RunConfig& rc, const ProtocolOptions& opt, config::Document& doc);
 
 /// The protocols of madem-dem, one row each: the section key (= subcommand), its help, its
 /// schema, the key that `-o` overrides, the input check and the run.
