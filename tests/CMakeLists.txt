@@ -240,6 +240,11 @@ set_tests_properties(dem.contact_tables PROPERTIES LABELS "dem;physics;protocol;
 add_test(NAME dem.contact_analytic COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/dem/check_contact_protocol.py analytic
                                            $<TARGET_FILE:madem-dem> ${CMAKE_CURRENT_BINARY_DIR}/contact_analytic)
 set_tests_properties(dem.contact_analytic PROPERTIES LABELS "dem;physics;protocol" PASS_REGULAR_EXPRESSION "all checks passed")
+add_test(NAME lammps.contact_jkr
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps/ensure_lammps.sh /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/lammps/check_contact_jkr.py
+                 $<TARGET_FILE:madem-dem> ${CMAKE_CURRENT_BINARY_DIR}/lammps_contact_jkr)
+set_tests_properties(lammps.contact_jkr PROPERTIES LABELS "lammps;dem;physics;protocol"
+                     PASS_REGULAR_EXPRESSION "contact protocol agrees with LAMMPS pair granular")
 add_test(NAME lammps.read_data_export
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps/ensure_lammps.sh ${CMAKE_CURRENT_SOURCE_DIR}/lammps/check_read_data.sh
                  $<TARGET_FILE:madem-dem> ${dembad}/small_export.yaml ${CMAKE_CURRENT_BINARY_DIR}/lammps_export)
