@@ -11,7 +11,8 @@ independent references.
       most tensile retraction force and, for FE tables, between the DMT (−2πwR*) and JKR
       (−1.5πwR*) limits; the energy budget closed.
   check_contact_protocol.py analytic MADEM_DEM WORKDIR
-      the analytic `jkr` and `dmt` laws against their closed forms (Johnson eq. 5.3 and DMT).
+      the analytic `jkr` and `dmt` laws against their closed forms (Johnson eq. 5.3 and DMT), and
+      a tangential slide at the turning point against the adhesive Coulomb limit μs|F_n + 2F_po|.
 
 Tolerances are stated where they are asserted. Exit 1 with every failure listed.
 """
@@ -359,6 +360,52 @@ def check_analytic(dem, workdir):
               f"pull-off force {fmin:.5f} pi w R*")
 
 
+def check_slide(dem, workdir):
+    """Tangential drive at the turning point, particle on the substrate, JKR with Mindlin
+    sliding: once slipping, |F_t| = μs |F_n + 2 F_po| (Thornton 1991: the limit of an adhesive
+    contact, F_po = 1.5πwR* for JKR) and the sliding work equals the driver's work along x."""
+    E1, nu1, Es, nus = 72.0, 0.17, 130.0, 0.28
+    E = 1.0 / ((1 - nu1**2) / E1 + (1 - nus**2) / Es)
+    w, Rs, mu = 7 * 0.10962, 10.0, 0.3
+    base = dict(table="", E1=E1, nu1=nu1, Es=Es, nus=nus, Ei=1140.0, nui=0.07, pp="", ps="", pi="", law="jkr",
+                extra=f"work_of_adhesion_mJ_per_m2: {w * 1e3}, ")
+    name = "slide"
+    out = os.path.join(workdir, name)
+    cfg = os.path.join(workdir, name + ".yaml")
+    with open(cfg, "w") as f:
+        f.write(CONFIG.format(out=out, pair="particle_substrate", R=Rs, R2=0, v=1.0, dt_ps=1.0, dmax=0.5, **base)
+                + "  slide_distance_nm: 1.0\n  slide_velocity_m_per_s: 0.2\n")
+    r = subprocess.run([dem, "contact", cfg, "--overwrite", "--quiet"], capture_output=True, text=True)
+    if r.returncode != 0:
+        fail(f"slide: madem-dem contact exit {r.returncode}: {r.stderr.strip()}")
+        return
+    with open(os.path.join(out, "curve.csv")) as f:
+        rows = list(csv.DictReader(l for l in f if not l.startswith("#")))
+    summary = {k.strip(): v.strip() for k, v in (l.split("=", 1) for l in open(os.path.join(out, "summary.txt"))
+                                                  if "=" in l and not l.startswith("#"))}
+    slide = [x for x in rows if x["phase"] == "slide"]
+    F_po = 1.5 * math.pi * w * Rs
+    late = [x for x in slide if float(x["slide_nm"]) > 0.5]
+    if not late:
+        fail("slide: no samples in the second half of the slide")
+        return
+    worst = max(abs(abs(float(x["tangential_force_x_nN"])) / (mu * abs(float(x["normal_force_nN"]) + 2 * F_po)) - 1)
+                for x in late)
+    print(f"slide: {len(slide)} samples; in the second half |F_t| / (mu |F_n + 2 F_po|) - 1 within {worst:.2e}")
+    if worst > 1e-9:
+        fail(f"slide: sliding force off the adhesive Coulomb limit by {worst:.2e}")
+    # work along x by the driver = sliding dissipation + stored sliding energy left (released
+    # when the contact breaks): the budget closes
+    imb = abs(float(summary["energy_imbalance_aJ"]))
+    slid = float(summary["sliding_dissipated_aJ"])
+    print(f"slide: sliding dissipation {slid:.4g} aJ, budget imbalance {imb:.2e} aJ")
+    expect = mu * (float(late[-1]["normal_force_nN"]) + 2 * F_po) * 1.0  # ~ limit × distance (upper bound)
+    if not (0.5 * expect < slid <= 1.0001 * expect):
+        fail(f"slide: sliding dissipation {slid:.4g} aJ, expected below and near mu |F_n + 2F_po| x 1 nm = {expect:.4g} aJ")
+    if imb > 1e-6 * slid:
+        fail(f"slide: energy budget off by {imb:.2e} aJ")
+
+
 def main():
     if len(sys.argv) < 4:
         sys.exit(__doc__)
@@ -369,6 +416,7 @@ def main():
         check_tables(dem, sys.argv[3:-1], workdir)
     elif mode == "analytic":
         check_analytic(dem, workdir)
+        check_slide(dem, workdir)
     else:
         sys.exit(__doc__)
     if FAILURES:
