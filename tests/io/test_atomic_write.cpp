@@ -4,6 +4,7 @@
 // the file and the reason, leaves no temporary, and leaves the previous file intact.
 #include <gtest/gtest.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <csignal>
@@ -136,4 +137,19 @@ TEST(AtomicWrite, MissingDirectoryIsReportedWithTheReason) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("No such file or directory"), std::string::npos) << e.what();
   }
+}
+
+// A result gets the permissions of any new file (0666 less the umask), not mkstemp's 0600: a
+// table or curve on shared storage is readable by the group as the user's other files are.
+TEST(AtomicWrite, ResultsGetTheUmaskPermissionsNotOwnerOnly) {
+  const mode_t u = ::umask(0);
+  ::umask(u);
+  const fs::path d = fresh_dir("mode");
+  io::write_atomically((d / "curve.csv").string(), "a,b\n1,2\n");
+  const auto perms = fs::status(d / "curve.csv").permissions();
+  EXPECT_EQ(static_cast<unsigned>(perms) & 0777u, 0666u & ~static_cast<unsigned>(u));
+  if ((u & 044) == 0) {  // the usual umask 022
+    EXPECT_NE(static_cast<unsigned>(perms & fs::perms::group_read), 0u);
+  }
+  fs::remove_all(d);
 }

@@ -1,6 +1,7 @@
 #include "madem/io/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -24,6 +25,19 @@ std::string errno_text(int e) {
   else return std::string(r);
 }
 
+namespace {
+// The process's umask, read once (umask() can only be read by setting it: done before any
+// thread writes, on the first output).
+mode_t process_umask() {
+  static const mode_t m = [] {
+    const mode_t u = ::umask(022);
+    ::umask(u);
+    return u;
+  }();
+  return m;
+}
+}  // namespace
+
 Temporary create_temporary_beside(const std::string& final_path) {
   std::string name = final_path + ".tmp.XXXXXX";
   std::vector<char> templ(name.begin(), name.end());
@@ -32,6 +46,14 @@ Temporary create_temporary_beside(const std::string& final_path) {
   if (fd < 0) {
     const int e = errno;
     throw Error(final_path + ": cannot create the output file: " + errno_text(e));
+  }
+  // mkstemp creates 0600; a result gets the permissions any new file gets here (0666 less the
+  // umask), so that results on shared storage are readable as the user's other files are
+  if (::fchmod(fd, 0666 & ~process_umask()) != 0) {
+    const int e = errno;
+    ::close(fd);
+    ::unlink(templ.data());
+    throw Error(final_path + ": cannot set the output file's permissions: " + errno_text(e));
   }
   return {std::string(templ.data()), fd};
 }
