@@ -263,16 +263,15 @@ int run_contact(const RunConfig& rc, const ProtocolOptions& opt) {
   line("rows", static_cast<double>(rows));
   line("max_approach_nm", max_approach);
   line("max_normal_force_nN", max_force);
-  line("bond_formed", jump_in.seen ? 1 : 0);
-  line("bond_formed_approach_before_nm", jump_in.approach_before_nm);
-  line("bond_formed_approach_nm", jump_in.approach_after_nm);
-  line("bond_formed_force_before_nN", jump_in.force_before_nN);
-  line("bond_formed_force_after_nN", jump_in.force_after_nN);
-  line("bond_broken", pull_off.seen ? 1 : 0);
-  line("bond_broken_approach_before_nm", pull_off.approach_before_nm);
-  line("bond_broken_approach_nm", pull_off.approach_after_nm);
-  line("bond_broken_force_before_nN", pull_off.force_before_nN);
-  line("bond_broken_force_after_nN", pull_off.force_after_nN);
+  auto put_jump = [&](const std::string& key, const Jump& j) {
+    line(key.c_str(), j.seen ? 1 : 0);
+    line((key + "_approach_before_nm").c_str(), j.approach_before_nm);
+    line((key + "_approach_nm").c_str(), j.approach_after_nm);
+    line((key + "_force_before_nN").c_str(), j.force_before_nN);
+    line((key + "_force_after_nN").c_str(), j.force_after_nN);
+  };
+  put_jump("bond_formed", jump_in);
+  put_jump("bond_broken", pull_off);
   line("min_force_retraction_nN", min_force_retraction);
   line("bonded_at_end", last.bonded ? 1 : 0);
   line("driver_work_aJ", en.wall_work);
