@@ -1,0 +1,98 @@
+#!/usr/bin/python3
+"""Are a table's radii close enough? For every pair of an FE table, a direct fe_contact run at
+the geometric midpoint of every radius interval (the radii are log-spaced, so the midpoints of
+count radii are count − 1 log-spaced radii: one run of the table's own specification with the
+ranges moved), compared with what the DEM interpolates there (linear in R*^(1/3) in Maugis'
+normalised variables, tables/FORMAT.md; the interpolant of tests/dem/check_contact_protocol.py):
+the largest force difference along both branches, in πwR*, outside the jump zone, and the jump
+points. Writes a Markdown table (stdout, and --out FILE).
+
+usage: fe_contact/studies/radius_nodes.py BUILD/fe_contact TABLE.h5 SPEC.yaml [--np 2] [--out FILE]
+"""
+import argparse
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+import h5py
+import numpy as np
+import yaml
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tests", "dem"))
+from check_contact_protocol import Branch, branch_of, scales  # noqa: E402
+
+
+def interpolated(g, k0, k1, R):
+    """What the DEM sees at R between radii k0, k1: F(δ, bonded) by the blend in Maugis' variables."""
+    E, w = float(g.attrs["effective_modulus_GPa"]), float(g.attrs["work_of_adhesion_J_per_m2"])
+    radii = g["radius"][()]
+    t = (R ** (1 / 3) - radii[k0] ** (1 / 3)) / (radii[k1] ** (1 / 3) - radii[k0] ** (1 / 3))
+    sc = [scales(E, w, float(radii[k])) for k in (k0, k1)]
+    refs = [branch_of(Branch(g[f"radius_{k:03d}/loading"]), Branch(g[f"radius_{k:03d}/retraction"])) for k in (k0, k1)]
+    F, A = scales(E, w, R)
+
+    def f(q, bonded):
+        return F * sum(wt * br(q / A * ds, bonded)[0] / fs for wt, (fs, ds), br in zip((1 - t, t), sc, refs))
+
+    blend = lambda name: sum(wt * float(g[name][k]) / s[1] for wt, k, s in zip((1 - t, t), (k0, k1), sc)) * A
+    return f, blend("jump_in_approach"), blend("pull_off_approach"), F
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("fe_contact")
+    ap.add_argument("table")
+    ap.add_argument("spec")
+    ap.add_argument("--np", type=int, default=2)
+    ap.add_argument("--out")
+    a = ap.parse_args()
+    spec = yaml.safe_load(open(a.spec))
+    with h5py.File(a.table, "r") as t:
+        for p in spec["pairs"]:
+            r = t["pairs"][p["name"]]["radius"][()]
+            p["radius_nm"] = {"min": float(math.sqrt(r[0] * r[1])), "max": float(math.sqrt(r[-2] * r[-1])), "count": len(r) - 1}
+    spec.pop("output", None)
+    lines = ["| pair | interval R\\* [nm] | midpoint [nm] | max ΔF/πwR\\* (loading, retraction) | jump-in δ direct / interpolated [nm] | "
+             "pull-off δ direct / interpolated [nm] |", "|---|---|---|---|---|---|"]
+    worst = 0.0
+    with tempfile.TemporaryDirectory() as tmp:
+        sp, out = os.path.join(tmp, "mid.yaml"), os.path.join(tmp, "mid.h5")
+        yaml.safe_dump(spec, open(sp, "w"))
+        cmd = [a.fe_contact, "run", sp, "-o", out, "--quiet"]
+        if a.np > 1:
+            cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(a.np)] + cmd
+        subprocess.run(cmd, check=True)
+        with h5py.File(a.table, "r") as t, h5py.File(out, "r") as m:
+            for p in spec["pairs"]:
+                g, gm = t["pairs"][p["name"]], m["pairs"][p["name"]]
+                radii = g["radius"][()]
+                for k in range(len(radii) - 1):
+                    R = float(gm["radius"][k])
+                    f, jin, poff, Fs = interpolated(g, k, k + 1, R)
+                    d_in, d_off = float(gm["jump_in_approach"][k]), float(gm["pull_off_approach"][k])
+                    zone = (min(jin, poff, d_in, d_off) - 0.01, max(jin, poff, d_in, d_off) + 0.01)
+                    errs = []
+                    for br in ("loading", "retraction"):
+                        x = gm[f"radius_{k:03d}/{br}/approach"][()]
+                        y = gm[f"radius_{k:03d}/{br}/force"][()]
+                        e = 0.0
+                        for q, fy in zip(x, y):
+                            if zone[0] <= q <= zone[1] or q < x[0] + 0.05:
+                                continue
+                            # in contact the DEM follows the retraction branch, separated the loading one
+                            e = max(e, abs(f(q, q > zone[1]) - fy) / Fs)
+                        errs.append(e)
+                    worst = max(worst, *errs)
+                    lines.append(f"| {p['name']} | {radii[k]:.4g}–{radii[k + 1]:.4g} | {R:.4g} | {errs[0]:.4f}, {errs[1]:.4f} | "
+                                 f"{d_in:.4f} / {jin:.4f} | {d_off:.4f} / {poff:.4f} |")
+    lines.append(f"\nLargest force difference: {worst:.4f} πwR\\* (criterion 0.01).")
+    text = "\n".join(lines)
+    print(text)
+    if a.out:
+        open(a.out, "w").write(text + "\n")
+
+
+if __name__ == "__main__":
+    sys.exit(main())
