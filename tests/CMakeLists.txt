@@ -45,6 +45,10 @@ add_test(NAME cli.madem_table.all_at_once
                  -DEXPECT_RC=1 "-DEXPECT_REGEX=unknown_key.yaml:[0-9]+:[0-9]+: error: unknown key[^\n]*\n.*syntax.yaml: exists .an earlier run's result.; pass --overwrite"
                  -P ${PROJECT_SOURCE_DIR}/tests/run_expect.cmake)
 set_tests_properties(cli.madem_table.all_at_once PROPERTIES LABELS "unit;cli;reliability")
+# the shipped tables and packings: clean commit, current against their specs, the format's unit
+# string, FE metadata; a packing names the table bytes it was made with
+add_test(NAME io.shipped_tables COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/io/check_shipped_tables.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(io.shipped_tables PROPERTIES LABELS "unit;io;table" PASS_REGULAR_EXPRESSION "shipped tables are clean")
 # corrupt tables (NaN, flags, energy vs force, E* vs moduli, absurd extents) are refused
 add_test(NAME io.corrupt_tables COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/io/check_corrupt_tables.py
                                         $<TARGET_FILE:madem-table> ${PROJECT_SOURCE_DIR}/tables/silica_md_w7.h5
