@@ -7,7 +7,7 @@ normalised variables, tables/FORMAT.md; the interpolant of tests/dem/check_conta
 the largest force difference along both branches, in πwR*, outside the jump zone, and the jump
 points. Writes a Markdown table (stdout, and --out FILE).
 
-usage: fe_contact/studies/radius_nodes.py BUILD/fe_contact TABLE.h5 SPEC.yaml [--np 2] [--out FILE]
+usage: fe_contact/studies/radius_nodes.py BUILD/fe_contact TABLE.h5 SPEC.yaml [--np 2] [--out FILE] [--midpoints FILE]
 """
 import argparse
 import math
@@ -37,7 +37,10 @@ def interpolated(g, k0, k1, R):
         return F * sum(wt * br(q / A * ds, bonded)[0] / fs for wt, (fs, ds), br in zip((1 - t, t), sc, refs))
 
     blend = lambda name: sum(wt * float(g[name][k]) / s[1] for wt, k, s in zip((1 - t, t), (k0, k1), sc)) * A
-    return f, blend("jump_in_approach"), blend("pull_off_approach"), F
+    # the blend holds up to the smaller normalised end of the two radii (no extrapolation)
+    top = min(min(g[f"radius_{k:03d}/{b}/approach"][-1] for b in ("loading", "retraction")) / s[1]
+              for k, s in zip((k0, k1), sc)) * A
+    return f, blend("jump_in_approach"), blend("pull_off_approach"), F, top
 
 
 def main():
@@ -47,6 +50,7 @@ def main():
     ap.add_argument("spec")
     ap.add_argument("--np", type=int, default=2)
     ap.add_argument("--out")
+    ap.add_argument("--midpoints", help="keep the midpoint table here (and reuse it if it exists)")
     a = ap.parse_args()
     spec = yaml.safe_load(open(a.spec))
     with h5py.File(a.table, "r") as t:
@@ -54,40 +58,48 @@ def main():
             r = t["pairs"][p["name"]]["radius"][()]
             p["radius_nm"] = {"min": float(math.sqrt(r[0] * r[1])), "max": float(math.sqrt(r[-2] * r[-1])), "count": len(r) - 1}
     spec.pop("output", None)
-    lines = ["| pair | interval R\\* [nm] | midpoint [nm] | max ΔF/πwR\\* (loading, retraction) | jump-in δ direct / interpolated [nm] | "
-             "pull-off δ direct / interpolated [nm] |", "|---|---|---|---|---|---|"]
-    worst = 0.0
+    lines = ["| pair | interval R\\* [nm] | midpoint [nm] | max ΔF/πwR\\* (loading, retraction) | max ΔF/max(πwR\\*, abs F) | "
+             "jump-in δ direct / interpolated [nm] | "
+             "pull-off δ direct / interpolated [nm] |", "|---|---|---|---|---|---|---|"]
+    worst = worst_rel = 0.0
     with tempfile.TemporaryDirectory() as tmp:
-        sp, out = os.path.join(tmp, "mid.yaml"), os.path.join(tmp, "mid.h5")
-        yaml.safe_dump(spec, open(sp, "w"))
-        cmd = [a.fe_contact, "run", sp, "-o", out, "--quiet"]
-        if a.np > 1:
-            cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(a.np)] + cmd
-        subprocess.run(cmd, check=True)
+        sp, out = os.path.join(tmp, "mid.yaml"), a.midpoints or os.path.join(tmp, "mid.h5")
+        if not (a.midpoints and os.path.exists(a.midpoints)):  # (else: the midpoint table of an earlier run)
+            yaml.safe_dump(spec, open(sp, "w"))
+            cmd = [a.fe_contact, "run", sp, "-o", out, "--quiet"]
+            if a.np > 1:
+                cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(a.np)] + cmd
+            subprocess.run(cmd, check=True)
         with h5py.File(a.table, "r") as t, h5py.File(out, "r") as m:
             for p in spec["pairs"]:
                 g, gm = t["pairs"][p["name"]], m["pairs"][p["name"]]
                 radii = g["radius"][()]
                 for k in range(len(radii) - 1):
                     R = float(gm["radius"][k])
-                    f, jin, poff, Fs = interpolated(g, k, k + 1, R)
+                    f, jin, poff, Fs, top = interpolated(g, k, k + 1, R)
                     d_in, d_off = float(gm["jump_in_approach"][k]), float(gm["pull_off_approach"][k])
                     zone = (min(jin, poff, d_in, d_off) - 0.01, max(jin, poff, d_in, d_off) + 0.01)
-                    errs = []
+                    errs, rels = [], []
                     for br in ("loading", "retraction"):
                         x = gm[f"radius_{k:03d}/{br}/approach"][()]
                         y = gm[f"radius_{k:03d}/{br}/force"][()]
-                        e = 0.0
+                        e = r_ = 0.0
                         for q, fy in zip(x, y):
-                            if zone[0] <= q <= zone[1] or q < x[0] + 0.05:
+                            if zone[0] <= q <= zone[1] or q < x[0] + 0.05 or q > top:
                                 continue
                             # in contact the DEM follows the retraction branch, separated the loading one
-                            e = max(e, abs(f(q, q > zone[1]) - fy) / Fs)
+                            d = abs(f(q, q > zone[1]) - fy)
+                            e = max(e, d / Fs)
+                            r_ = max(r_, d / max(Fs, abs(fy)))
                         errs.append(e)
+                        rels.append(r_)
                     worst = max(worst, *errs)
+                    worst_rel = max(worst_rel, *rels)
                     lines.append(f"| {p['name']} | {radii[k]:.4g}–{radii[k + 1]:.4g} | {R:.4g} | {errs[0]:.4f}, {errs[1]:.4f} | "
+                                 f"{rels[0]:.4f}, {rels[1]:.4f} | "
                                  f"{d_in:.4f} / {jin:.4f} | {d_off:.4f} / {poff:.4f} |")
-    lines.append(f"\nLargest force difference: {worst:.4f} πwR\\* (criterion 0.01).")
+    lines.append(f"\nLargest force difference: {worst:.4f} πwR\\*, {worst_rel:.4f} of max(πwR\\*, abs F) (criterion 0.01); "
+                 "the jump zone (both runs' and the blend's jump points ± 0.01 nm) left out.")
     text = "\n".join(lines)
     print(text)
     if a.out:
