@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <csignal>
@@ -151,5 +152,39 @@ TEST(AtomicWrite, ResultsGetTheUmaskPermissionsNotOwnerOnly) {
   if ((u & 044) == 0) {  // the usual umask 022
     EXPECT_NE(static_cast<unsigned>(perms & fs::perms::group_read), 0u);
   }
+  fs::remove_all(d);
+}
+
+// SIGKILL cannot be caught: a writer killed in the middle of a file must leave nothing behind
+// (the file is written unnamed, O_TMPFILE, and named only when complete). The pass criterion
+// does not depend on when the signal lands: afterwards the directory holds nothing or the
+// complete file.
+TEST(AtomicWrite, WriterKilledMidFileLeavesNoTemporary) {
+  const fs::path d = fresh_dir("killed");
+  const std::size_t size = std::size_t{256} << 20;
+  int ready[2];
+  ASSERT_EQ(::pipe(ready), 0);
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const std::string text(size, 'x');
+    const char go = 1;
+    if (::write(ready[1], &go, 1) != 1) ::_exit(2);
+    io::write_atomically((d / "big.bin").string(), text);  // ~0.1-1 s for 256 MB
+    ::_exit(0);
+  }
+  char go = 0;
+  ASSERT_EQ(::read(ready[0], &go, 1), 1);  // the child is about to write
+  ::usleep(20000);
+  ::kill(child, SIGKILL);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  const auto left = entries(d);
+  if (!left.empty()) {  // (else killed before the file was named)
+    ASSERT_EQ(left, std::vector<std::string>{"big.bin"});
+    EXPECT_EQ(fs::file_size(d / "big.bin"), size);
+  }
+  ::close(ready[0]);
+  ::close(ready[1]);
   fs::remove_all(d);
 }

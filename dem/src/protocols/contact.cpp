@@ -182,7 +182,7 @@ int run_contact(const RunConfig& rc, const ProtocolOptions& opt) {
   const auto max_steps = static_cast<std::int64_t>(path_nm / (v * dt) + (s.slide_distance_nm > 0.0 ? s.slide_distance_nm / (s.slide_velocity_m_per_s * dt) : 0.0)) + 1000;
   const char* phase = "approach";
   double slide_x0 = 0.0, slide = 0.0;
-  e.step();  // the first force evaluation (the bodies start outside the law's range)
+  e.step();  // forces exist from the first step on (the engine evaluates them in step())
   Sample last = sample(phase, 0.0), prev = last;
   put_row(csv, last);
   Jump jump_in, pull_off;

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <mutex>
+#include <random>
 #include <type_traits>
 #include <vector>
 
@@ -86,27 +87,88 @@ bool inject_write_fault(const std::string& final_path) {
 }
 }  // namespace
 
-void write_atomically(const std::string& final_path, const std::string& text) {
-  const bool fault = inject_write_fault(final_path);
-  const Temporary t = create_temporary_beside(final_path);
-  auto fail = [&](const char* what, int e) {
-    ::close(t.fd);
-    ::unlink(t.path.c_str());
-    throw Error(final_path + ": " + what + ": " + errno_text(e));
-  };
+namespace {
+// An unnamed file in the directory of `final_path` (O_TMPFILE): a run killed while writing —
+// SIGKILL cannot be caught — leaves nothing behind. fd < 0 where the file system has no
+// O_TMPFILE (then the named temporary of create_temporary_beside is used).
+int unnamed_file_beside(const std::string& final_path) {
+#ifdef O_TMPFILE
+  static const bool proc_fd = ::access("/proc/self/fd", X_OK) == 0;  // how the file is named later
+  if (!proc_fd) return -1;
+  const auto slash = final_path.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : final_path.substr(0, slash));
+  return ::open(dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);  // mode less the umask
+#else
+  (void)final_path;
+  return -1;
+#endif
+}
+
+// Gives the unnamed file `fd` the name `final_path`: linked there directly when the name is free
+// (no temporary name ever exists), else linked at a fresh unpredictable name beside it (linkat
+// never follows or replaces what is there) and renamed over the old file. Returns errno or 0.
+int name_unnamed_file(int fd, const std::string& final_path) {
+  const std::string proc = "/proc/self/fd/" + std::to_string(fd);
+  if (::linkat(AT_FDCWD, proc.c_str(), AT_FDCWD, final_path.c_str(), AT_SYMLINK_FOLLOW) == 0) return 0;
+  if (errno != EEXIST) return errno;
+  static const char digits[] = "abcdefghijklmnopqrstuvwxyz0123456789";
+  std::random_device rd;
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    std::string name = final_path + ".tmp.";
+    for (int k = 0; k < 8; ++k) name += digits[rd() % (sizeof digits - 1)];
+    if (::linkat(AT_FDCWD, proc.c_str(), AT_FDCWD, name.c_str(), AT_SYMLINK_FOLLOW) != 0) {
+      if (errno == EEXIST) continue;
+      return errno;
+    }
+    if (std::rename(name.c_str(), final_path.c_str()) != 0) {
+      const int e = errno;
+      ::unlink(name.c_str());
+      return e;
+    }
+    return 0;
+  }
+  return EEXIST;
+}
+
+// Writes all of `text` (half of it when `fault`, then ENOSPC) and syncs. Returns errno or 0.
+int write_all(int fd, const std::string& text, bool fault) {
   const char* p = text.data();
   std::size_t left = fault ? text.size() / 2 : text.size();
   while (left > 0) {
-    const ssize_t n = ::write(t.fd, p, left);
+    const ssize_t n = ::write(fd, p, left);
     if (n < 0) {
       if (errno == EINTR) continue;
-      fail("write failed", errno);
+      return errno;
     }
     p += n;
     left -= static_cast<std::size_t>(n);
   }
-  if (fault) fail("write failed", ENOSPC);
-  if (::fsync(t.fd) != 0 && errno != EINVAL) fail("write failed", errno);
+  if (fault) return ENOSPC;
+  if (::fsync(fd) != 0 && errno != EINVAL) return errno;
+  return 0;
+}
+}  // namespace
+
+void write_atomically(const std::string& final_path, const std::string& text) {
+  const bool fault = inject_write_fault(final_path);
+  if (const int fd = unnamed_file_beside(final_path); fd >= 0) {
+    if (const int e = write_all(fd, text, fault)) {
+      ::close(fd);  // the unnamed file goes with its descriptor
+      throw Error(final_path + ": write failed: " + errno_text(e));
+    }
+    const int e = name_unnamed_file(fd, final_path);
+    ::close(fd);
+    if (e != 0) throw Error(final_path + ": cannot move the finished file into place: " + errno_text(e));
+    record_written(final_path);
+    return;
+  }
+  // no O_TMPFILE here: a named temporary, renamed into place (a SIGKILL may leave it)
+  const Temporary t = create_temporary_beside(final_path);
+  if (const int e = write_all(t.fd, text, fault)) {
+    ::close(t.fd);
+    ::unlink(t.path.c_str());
+    throw Error(final_path + ": write failed: " + errno_text(e));
+  }
   if (::close(t.fd) != 0) {
     const int e = errno;
     ::unlink(t.path.c_str());

@@ -1,9 +1,13 @@
 #pragma once
-// The one write path of every output: a file is written under a temporary name beside its final
-// name and renamed into place when complete, so a failed or killed run never leaves a partial
-// result under a final name. The temporary is created exclusively (O_CREAT | O_EXCL, by
-// mkstemp) with an unpredictable name, `<final>.tmp.XXXXXX`: a file or link planted at a
-// predictable temporary name is never followed or overwritten.
+// The one write path of every output: a file is written complete before it gets its final name,
+// so a failed or killed run never leaves a partial result under a final name. Where the file
+// system allows it the file is written unnamed (O_TMPFILE, in the target directory) and linked
+// at the final name when complete — a run killed by SIGKILL in the middle of a write leaves
+// nothing; when it replaces an earlier file it is linked at a fresh unpredictable name
+// `<final>.tmp.XXXXXXXX` and renamed over it (a kill in the two system calls between is the only
+// way to leave that name). Elsewhere a temporary is created exclusively (O_CREAT | O_EXCL, by
+// mkstemp) as `<final>.tmp.XXXXXX` and renamed into place. A file or link planted at a
+// predictable temporary name is never followed or overwritten. Files get 0666 less the umask.
 #include <string>
 
 namespace madem::io {
