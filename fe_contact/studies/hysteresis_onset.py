@@ -21,6 +21,9 @@ import time
 
 import h5py
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from study_output import emit  # noqa: E402
+
 Z0 = 0.165
 E_STAR = 37.07136237  # silica on silica, GPa
 W7 = 7 * 0.10962       # J/m²
@@ -111,10 +114,7 @@ def main():
         lines.append(f"| {r['name']} | {r['R']:.4g} | {r['Rz0']:.0f} | {r['mu']:.3f} | {'yes' if r['jump'] else 'no'} | "
                      f"{r['d_in']:.4f} | {r['d_off']:.4f} | {r['width']:.4f} | {r['f_po']:.4f} | {r['dofs']} | "
                      f"{r['wall']:.0f} |")
-    text = "\n".join(lines)
-    print(text)
-    if a.out:
-        open(a.out, "w").write(text + "\n")
+    emit(lines, a.out)
 
 
 if __name__ == "__main__":

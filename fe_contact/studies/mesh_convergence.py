@@ -8,6 +8,9 @@ usage: fe_contact/studies/mesh_convergence.py BUILD/fe_contact [--sizes 0.66 0.5
 import argparse, os, subprocess, sys, tempfile, time
 import h5py, numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from study_output import emit  # noqa: E402
+
 SPEC = """version: 1
 description: "mesh study h = {h} z0"
 adhesion: {{work_of_adhesion_mJ_per_m2: 109.62, work_of_adhesion_scale: 7, equilibrium_gap_nm: 0.165}}
@@ -50,10 +53,7 @@ def main():
     rel = lambda r, k: f"{r[k]:.4g} ({100 * (r[k] / ref[k] - 1):+.2f} %)"
     for r in rows:
         lines.append(f"| {r['h']} | {r['dofs']} | {r['wall']:.0f} | {rel(r, 'pull')} | {rel(r, 'f0')} | {rel(r, 'f05')} | {rel(r, 'f1')} |")
-    text = "\n".join(lines)
-    print(text)
-    if a.out:
-        open(a.out, "w").write(text + "\n")
+    emit(lines, a.out)
 
 if __name__ == "__main__":
     sys.exit(main())

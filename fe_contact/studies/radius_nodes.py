@@ -21,7 +21,9 @@ import numpy as np
 import yaml
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tests", "dem"))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from check_contact_protocol import Branch, branch_of, scales  # noqa: E402
+from study_output import emit  # noqa: E402
 
 
 def interpolated(g, k0, k1, R):
@@ -100,10 +102,7 @@ def main():
                                  f"{d_in:.4f} / {jin:.4f} | {d_off:.4f} / {poff:.4f} |")
     lines.append(f"\nLargest force difference: {worst:.4f} πwR\\*, {worst_rel:.4f} of max(πwR\\*, abs F) (criterion 0.01); "
                  "the jump zone (both runs' and the blend's jump points ± 0.01 nm) left out.")
-    text = "\n".join(lines)
-    print(text)
-    if a.out:
-        open(a.out, "w").write(text + "\n")
+    emit(lines, a.out)
 
 
 if __name__ == "__main__":

@@ -20,6 +20,9 @@ import tempfile
 import h5py
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from study_output import emit  # noqa: E402
+
 NU = 0.17
 E_STAR = 37.07136237
 R = 5.0
@@ -87,10 +90,7 @@ def main():
             lines.append(f"| {scale} | small strain / that − 1 | {100 * (le[0] / js[0] - 1):+.2f} % | "
                          f"{100 * (le[1] / js[1] - 1):+.2f} % | {100 * (le[2] / js[2] - 1):+.2f} % |")
             print("\n".join(lines[-5:]), file=sys.stderr)
-    text = "\n".join(lines)
-    print(text)
-    if a.out:
-        open(a.out, "w").write(text + "\n")
+    emit(lines, a.out)
 
 
 if __name__ == "__main__":
