@@ -17,7 +17,6 @@ import sys
 import tempfile
 
 import h5py
-import numpy as np
 import yaml
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tests", "dem"))

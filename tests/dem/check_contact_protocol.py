@@ -365,7 +365,6 @@ def check_slide(dem, workdir):
     sliding: once slipping, |F_t| = μs |F_n + 2 F_po| (Thornton 1991: the limit of an adhesive
     contact, F_po = 1.5πwR* for JKR) and the sliding work equals the driver's work along x."""
     E1, nu1, Es, nus = 72.0, 0.17, 130.0, 0.28
-    E = 1.0 / ((1 - nu1**2) / E1 + (1 - nus**2) / Es)
     w, Rs, mu = 7 * 0.10962, 10.0, 0.3
     base = dict(table="", E1=E1, nu1=nu1, Es=Es, nus=nus, Ei=1140.0, nui=0.07, pp="", ps="", pi="", law="jkr",
                 extra=f"work_of_adhesion_mJ_per_m2: {w * 1e3}, ")

@@ -108,7 +108,6 @@ def main():
     dem, work = sys.argv[1], sys.argv[2]
     os.makedirs(work, exist_ok=True)
     a, b = ours(dem, work), lammps(work)
-    E_star = E / (2 * (1 - NU * NU))
     Rs = R / 2
     F_scale = math.pi * W * Rs
     fails = []
