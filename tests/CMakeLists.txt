@@ -105,6 +105,7 @@ foreach(case "indent:bad_indent_particle:bad_indent_particle.yaml:14:16: particl
               "indent:bad_indent_random:bad_indent_random.yaml:14:23: error: value 0 for 'indent.locations.random' is out of range.*\n.*bad_indent_random.yaml:14:26: error: unknown key 'sed'.*\n.*bad_indent_random.yaml:15:14: error: invalid value 'first' for 'indent.targeting'"
               "indent:bad_indent_random_crowded:bad_indent_random_crowded.yaml:14:14: indent.locations: only [0-9]+ of 20 random spots could be placed 40.0+ nm apart"
               "export:bad_export_nothing:bad_export_nothing.yaml: export: give lammps_data and/or xyz"
+              "contact:bad_marshall_hertz:bad_marshall_hertz.yaml:8:47: error: rolling law 'marshall' scales with the normal law's pull-off force and zero-load contact radius, which normal law 'hertz' does not provide"
               "contact:bad_contact_partner:bad_contact_partner.yaml:13:9: contact.partner_radius_nm .the indenter radius. is required for pair particle_indenter"
               "contact:bad_contact_radius:bad_contact_radius.yaml:14:14: contact.radius_nm: this contact has R. = 100 nm, but table pair 'particle-substrate' covers 7–13 nm\n.*bad_contact_radius.yaml:16:15: contact.output_dir: .*output directory exists and is not a directory"
               "indent:bad_second_document:bad_second_document.yaml:17:1: error: a second YAML document"

@@ -104,6 +104,11 @@ ContactModelSpec contact_spec(Document& doc, const YAML::Node& n, const std::str
   }
   s.sliding = config::string(n, "sliding");
   s.rolling = config::string(n, "rolling");
+  if (s.rolling == "marshall" && !provides_adhesive_contact(s.normal))
+    doc.add_error(n["rolling"], ErrorCode::invalid_reference,
+                  "rolling law 'marshall' scales with the normal law's pull-off force and zero-load contact radius, "
+                  "which normal law '" + s.normal.name + "' does not provide (k_R would be 0): use an adhesive normal "
+                  "law (jkr, dmt, or an adhesive table with contact radii) or rolling: sds");
   s.twisting = config::string(n, "twisting");
   s.friction.sliding_friction = config::real(n, "sliding_friction");
   s.friction.rolling_friction = config::real(n, "rolling_friction");

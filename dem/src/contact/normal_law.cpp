@@ -199,6 +199,16 @@ std::unique_ptr<NormalLaw> make_normal_law(const NormalLawSpec& spec) {
   return it->second(spec);
 }
 
+bool provides_adhesive_contact(const NormalLawSpec& s) {
+  if (s.name == "jkr" || s.name == "dmt") return s.work_of_adhesion > 0.0;
+  if (s.name == "tabulated") {
+    if (!s.table) return true;  // (a missing table or pair is reported on its own)
+    const auto& pair = s.table->pair(s.table_pair);
+    return pair.has_contact_radius() && pair.work_of_adhesion() > 0.0;
+  }
+  return false;
+}
+
 std::vector<std::string> normal_law_names() {
   std::vector<std::string> n;
   for (const auto& [name, f] : registry()) n.push_back(name);

@@ -79,5 +79,9 @@ struct NormalLawSpec {
 /// Registry: name → factory. Adding a law = one class + one line in normal_law.cpp.
 std::unique_ptr<NormalLaw> make_normal_law(const NormalLawSpec& spec);
 std::vector<std::string> normal_law_names();
+/// Compatibility of a law with adhesive rolling (Marshall): whether it reports, in contact, a
+/// pull-off force and a zero-load contact radius (jkr, dmt with w > 0; a tabulated adhesive table
+/// with contact radii). Hertz does not: with it k_R would silently be 0. Checked at config time.
+bool provides_adhesive_contact(const NormalLawSpec& s);
 
 }  // namespace madem::dem
