@@ -14,7 +14,6 @@ usage: fe_contact/studies/hysteresis_onset.py BUILD/fe_contact [--np 2] [--out F
 import argparse
 import math
 import os
-import subprocess
 import sys
 import tempfile
 import time
@@ -22,7 +21,7 @@ import time
 import h5py
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from study_output import emit  # noqa: E402
+from study_output import emit, run_fe_contact  # noqa: E402
 
 Z0 = 0.165
 E_STAR = 37.07136237  # silica on silica, GPa
@@ -71,11 +70,8 @@ def run(fe, tmp, name, c, n_procs):
     table = spec[:-5] + ".h5"
     open(spec, "w").write(SPEC.format(name=name, w_mJ=c["w"] * 1e3, z0=Z0, R=c["R"], R2=c["R"] * 1.0001,
                                       law=c["law"], h=c["h"], arc=c["arc"], pole=c["pole"], kappa=c["kappa"]))
-    cmd = [fe, "run", spec, "-o", table, "--quiet"]
-    if n_procs > 1:
-        cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(n_procs)] + cmd
     t0 = time.time()
-    subprocess.run(cmd, check=True)
+    run_fe_contact(fe, spec, table, n_procs)
     wall = time.time() - t0
     with h5py.File(table, "r") as f:
         g = f["pairs/particle-particle"]

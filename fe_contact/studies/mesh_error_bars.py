@@ -11,7 +11,6 @@ usage: fe_contact/studies/mesh_error_bars.py BUILD/fe_contact TABLE.h5 SPEC.yaml
 import argparse
 import math
 import os
-import subprocess
 import sys
 import tempfile
 
@@ -20,7 +19,7 @@ import numpy as np
 import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from study_output import emit  # noqa: E402
+from study_output import emit, run_fe_contact  # noqa: E402
 
 P = 2.0
 
@@ -47,10 +46,7 @@ def main():
         if not (a.coarse and os.path.exists(a.coarse)):
             sp = os.path.join(tmp, "coarse.yaml")
             yaml.safe_dump(spec, open(sp, "w"))
-            cmd = [a.fe_contact, "run", sp, "-o", coarse, "--quiet"]
-            if a.np > 1:
-                cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(a.np)] + cmd
-            subprocess.run(cmd, check=True)
+            run_fe_contact(a.fe_contact, sp, coarse, a.np)
         with h5py.File(a.table, "r") as t, h5py.File(coarse, "r") as c:
             for name, g in t["pairs"].items():
                 gc = c["pairs"][name]

@@ -12,7 +12,6 @@ usage: fe_contact/studies/radius_nodes.py BUILD/fe_contact TABLE.h5 SPEC.yaml [-
 import argparse
 import math
 import os
-import subprocess
 import sys
 import tempfile
 
@@ -22,7 +21,7 @@ import yaml
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tests", "dem"))
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from check_contact_protocol import Branch, branch_of, scales  # noqa: E402
-from study_output import emit  # noqa: E402
+from study_output import emit, run_fe_contact  # noqa: E402
 
 
 def interpolated(g, k0, k1, R):
@@ -67,10 +66,7 @@ def main():
         sp, out = os.path.join(tmp, "mid.yaml"), a.midpoints or os.path.join(tmp, "mid.h5")
         if not (a.midpoints and os.path.exists(a.midpoints)):  # (else: the midpoint table of an earlier run)
             yaml.safe_dump(spec, open(sp, "w"))
-            cmd = [a.fe_contact, "run", sp, "-o", out, "--quiet"]
-            if a.np > 1:
-                cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(a.np)] + cmd
-            subprocess.run(cmd, check=True)
+            run_fe_contact(a.fe_contact, sp, out, a.np)
         with h5py.File(a.table, "r") as t, h5py.File(out, "r") as m:
             for p in spec["pairs"]:
                 g, gm = t["pairs"][p["name"]], m["pairs"][p["name"]]

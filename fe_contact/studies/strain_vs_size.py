@@ -13,7 +13,6 @@ usage: fe_contact/studies/strain_vs_size.py BUILD/fe_contact [--np 2] [--out FIL
 import argparse
 import math
 import os
-import subprocess
 import sys
 import tempfile
 
@@ -21,7 +20,7 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from study_output import emit  # noqa: E402
+from study_output import emit, run_fe_contact  # noqa: E402
 
 NU = 0.17
 E_STAR = 37.07136237
@@ -73,10 +72,7 @@ def main():
                 spec = os.path.join(tmp, f"w{scale}_{law}.yaml")
                 table = spec[:-5] + ".h5"
                 open(spec, "w").write(SPEC.format(scale=scale, R=R, R2=R * 1.0001, law=law))
-                cmd = [a.fe_contact, "run", spec, "-o", table, "--quiet"]
-                if a.np > 1:
-                    cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(a.np)] + cmd
-                subprocess.run(cmd, check=True)
+                run_fe_contact(a.fe_contact, spec, table, a.np)
                 with h5py.File(table, "r") as f:
                     g = f["pairs/particle-particle/radius_000/retraction"]
                     d, F = g["approach"][()], g["force"][()]
