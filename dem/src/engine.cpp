@@ -85,7 +85,7 @@ class FirstError {
 // Largest interaction range over the pairs that can occur: R* runs from R_min/2 to R_max/2
 // (R* = RiRj/(Ri+Rj) is monotone in each radius), sampled at both ends and in between.
 double max_pair_range(const Particles& p, const ContactModel& m) {
-  if (p.size() == 0) return 0.0;
+  if (p.size() < 2) return 0.0;  // no pairs (the pair law is then never asked, not even for its range)
   const auto [lo, hi] = std::minmax_element(p.radius_nm.begin(), p.radius_nm.end());
   double r = 0.0;
   for (int k = 0; k <= 8; ++k) {

@@ -127,12 +127,8 @@ int run_contact(const RunConfig& rc, const ProtocolOptions& opt) {
   EngineSettings es = rc.engine;
   es.viscous_damping_per_ns = 0.0;
   es.cundall_damping = 0.0;
-  // the engine needs a pair model; with one particle there are no pairs, and a table-free Hertz
-  // law keeps the engine's time-step check (which asks the pair law at R/2) off the table's range
-  ContactModelSpec idle = rc.particle_particle;
-  idle.normal.name = "hertz";
-  idle.normal.table = nullptr;
-  Engine e(std::move(p), box, pp ? model : std::make_shared<const ContactModel>(idle), es);
+  Engine e(std::move(p), box, model, es);  // (one particle: no pairs; the pair model enters only the
+                                           // time-step check, which skips radii outside a table)
   if (flat) e.set_substrate(partner.z(), model);
   if (s.pair == ContactPair::particle_indenter) e.set_indenter(partner, R2, Vec3::Zero(), model);
   const double v = s.velocity_m_per_s;
