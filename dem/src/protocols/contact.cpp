@@ -24,6 +24,7 @@
 #include "madem/error.hpp"
 #include "madem/table/table_io.hpp"
 #include "../io/output_file.hpp"
+#include "indent_spot.hpp"  // one_line
 #include "run_checks.hpp"
 
 namespace madem::dem {
@@ -53,12 +54,6 @@ std::string fmt_nm(double x) {
   char b[48];
   std::snprintf(b, sizeof b, "%.10g nm", x);
   return b;
-}
-
-std::string one_line(std::string t) {
-  for (char& c : t)
-    if (c == '\n' || c == '\r') c = ' ';
-  return t;
 }
 
 // One sample of the drive.
@@ -95,15 +90,12 @@ void check_contact_inputs(const RunConfig& rc, const ProtocolOptions& opt, confi
   if (!checks::attempt(doc, [&] { s = read_contact_settings(rc); })) return;
   // the table must cover this contact's R* (the same message as a run's coverage check)
   const ContactModelSpec& spec = model_spec(rc, s.pair);
-  if (spec.normal.name == "tabulated" && spec.normal.table) {
-    const double R = effective_radius(s);
+  if (const double R = effective_radius(s); !checks::law_covers(spec, R, R)) {
     const auto& pair = spec.normal.table->pair(spec.normal.table_pair);
-    if (R < pair.min_radius_nm() * (1.0 - 1e-9) || R > pair.max_radius_nm() * (1.0 + 1e-9)) {
-      char m[400];
-      std::snprintf(m, sizeof m, ": contact.radius_nm: this contact has R* = %.4g nm, but table pair '%s' covers %.4g–%.4g nm",
-                    R, spec.normal.table_pair.c_str(), pair.min_radius_nm(), pair.max_radius_nm());
-      doc.add_problem(config::ErrorCode::out_of_range, config_position(rc, rc.root["contact"]["radius_nm"]) + m);
-    }
+    char m[400];
+    std::snprintf(m, sizeof m, ": contact.radius_nm: this contact has R* = %.4g nm, but table pair '%s' covers %.4g–%.4g nm",
+                  R, spec.normal.table_pair.c_str(), pair.min_radius_nm(), pair.max_radius_nm());
+    doc.add_problem(config::ErrorCode::out_of_range, config_position(rc, rc.root["contact"]["radius_nm"]) + m);
   }
   checks::output_usable(rc, doc, "contact", "output_dir", s.output_dir, true, opt.reuse());
 }
@@ -165,7 +157,7 @@ int run_contact(const RunConfig& rc, const ProtocolOptions& opt) {
 
   std::ostringstream csv;
   csv << "# madem-dem contact " << table::madem_version() << " (git " << table::madem_git_commit() << "), config "
-      << one_line(rc.file) << "\n# table " << one_line(rc.table_file.empty() ? "(none)" : rc.table_file) << " sha256 "
+      << indent_detail::one_line(rc.file) << "\n# table " << indent_detail::one_line(rc.table_file.empty() ? "(none)" : rc.table_file) << " sha256 "
       << (rc.table_file.empty() ? "-" : sha256_of_file(rc.table_file)) << "\n# pair " << contact_pair_name(s.pair)
       << ", R1 = " << fmt_nm(R1) << ", R2 = " << (flat ? std::string("flat") : fmt_nm(R2)) << ", R* = " << R_star
       << " nm, v = " << v << " m/s, dt = " << es.time_step_ns * 1e3 << " ps\n"

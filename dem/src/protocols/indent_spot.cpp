@@ -118,9 +118,6 @@ std::string SnapshotRow::file_stem() const {
 }
 
 // ------------------------------------------------------------------ provenance
-namespace {
-// A file name on one header line: line breaks and other control characters escaped (a name
-// with a newline would otherwise start a bare data line in every CSV).
 std::string one_line(const std::string& s) {
   std::string out;
   for (const char c : s) {
@@ -134,7 +131,6 @@ std::string one_line(const std::string& s) {
   }
   return out;
 }
-}  // namespace
 
 std::string Provenance::csv_header() const {
   return "# madem-dem " + table::madem_version() + " (git " + table::madem_git_commit() + "), config " + one_line(config_file) +

@@ -83,6 +83,10 @@ struct SpotState {
 void write_spot_state(const h5::Group& g, const SpotState& s);
 SpotState read_spot_state(const h5::Group& g);
 
+/// A file name on one header line: line breaks and other control characters escaped as \xNN
+/// (a name with a newline would otherwise start a bare data line in a CSV).
+std::string one_line(const std::string& s);
+
 /// Provenance written into every output.
 struct Provenance {
   std::string config_file, resolved_config, table_file, table_sha256, packing_file, packing_sha256;

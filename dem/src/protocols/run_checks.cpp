@@ -31,6 +31,12 @@ PackingFile read_packing_at(const RunConfig& rc, const char* section, const char
   }
 }
 
+bool law_covers(const ContactModelSpec& spec, double lo_nm, double hi_nm) {
+  if (spec.normal.name != "tabulated" || !spec.normal.table) return true;
+  const auto& pair = spec.normal.table->pair(spec.normal.table_pair);
+  return lo_nm >= pair.min_radius_nm() * (1.0 - 1e-9) && hi_nm <= pair.max_radius_nm() * (1.0 + 1e-9);
+}
+
 void table_covers(const RunConfig& rc, config::Document& doc, double r_min, double r_max, double r_indenter,
                   const std::string& indenter_where) {
   struct Need {
@@ -45,11 +51,8 @@ void table_covers(const RunConfig& rc, config::Document& doc, double r_min, doub
       {&rc.particle_indenter, "particle_indenter", contact_theory::effective_radius_nm(r_min, r_indenter),
        contact_theory::effective_radius_nm(r_max, r_indenter), true}};
   for (const Need& n : needs) {
-    if (n.spec->normal.name != "tabulated" || !n.spec->normal.table || (n.indenter && !(r_indenter > 0.0))) continue;
+    if ((n.indenter && !(r_indenter > 0.0)) || law_covers(*n.spec, n.lo, n.hi)) continue;
     const auto& pair = n.spec->normal.table->pair(n.spec->normal.table_pair);
-    // a relative slack of 1e-9: radii read back from a file round-trip through decimal text
-    const double lo = pair.min_radius_nm() * (1.0 - 1e-9), hi = pair.max_radius_nm() * (1.0 + 1e-9);
-    if (n.lo >= lo && n.hi <= hi) continue;
     char m[512], ind[64];
     std::snprintf(ind, sizeof ind, ", indenter radius %g nm", r_indenter);
     std::snprintf(m, sizeof m,

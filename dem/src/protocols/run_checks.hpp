@@ -17,6 +17,10 @@ bool attempt(config::Document& doc, const std::function<void()>& f);
 /// The packing `path` named by `section.key`, its errors prefixed with that key's position.
 PackingFile read_packing_at(const RunConfig& rc, const char* section, const char* key, const std::string& path);
 
+/// Whether `spec`'s law covers effective radii [lo, hi]: true for an analytic law, else the
+/// table pair's radius range with a relative slack of 1e-9 (radii read back from decimal text).
+bool law_covers(const ContactModelSpec& spec, double lo_nm, double hi_nm);
+
 /// Every tabulated contact law of `rc` covers the effective radii of particles with radii in
 /// [r_min, r_max] (pairs: R/2 … R; substrate: R; indenter: R·Ri/(R+Ri)); else a problem naming
 /// the pair, the range needed and the range tabulated.
