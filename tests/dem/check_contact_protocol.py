@@ -122,11 +122,13 @@ contact:
 """
 
 
-def run_contact(dem, workdir, name, **kw):
+def run_contact(dem, workdir, name, more="", **kw):
+    """One `madem-dem contact` run of CONFIG (plus `more` lines of its contact section):
+    (summary as a dict, curve rows), or (None, None) after a recorded failure."""
     out = os.path.join(workdir, name)
     cfg = os.path.join(workdir, name + ".yaml")
     with open(cfg, "w") as f:
-        f.write(CONFIG.format(out=out, **kw))
+        f.write(CONFIG.format(out=out, **kw) + more)
     r = subprocess.run([dem, "contact", cfg, "--overwrite", "--quiet"], capture_output=True, text=True)
     if r.returncode != 0:
         fail(f"{name}: madem-dem contact exit {r.returncode}: {r.stderr.strip()}")
@@ -368,20 +370,10 @@ def check_slide(dem, workdir):
     w, Rs, mu = 7 * 0.10962, 10.0, 0.3
     base = dict(table="", E1=E1, nu1=nu1, Es=Es, nus=nus, Ei=1140.0, nui=0.07, pp="", ps="", pi="", law="jkr",
                 extra=f"work_of_adhesion_mJ_per_m2: {w * 1e3}, ")
-    name = "slide"
-    out = os.path.join(workdir, name)
-    cfg = os.path.join(workdir, name + ".yaml")
-    with open(cfg, "w") as f:
-        f.write(CONFIG.format(out=out, pair="particle_substrate", R=Rs, R2=0, v=1.0, dt_ps=1.0, dmax=0.5, **base)
-                + "  slide_distance_nm: 1.0\n  slide_velocity_m_per_s: 0.2\n")
-    r = subprocess.run([dem, "contact", cfg, "--overwrite", "--quiet"], capture_output=True, text=True)
-    if r.returncode != 0:
-        fail(f"slide: madem-dem contact exit {r.returncode}: {r.stderr.strip()}")
+    summary, rows = run_contact(dem, workdir, "slide", "  slide_distance_nm: 1.0\n  slide_velocity_m_per_s: 0.2\n",
+                                pair="particle_substrate", R=Rs, R2=0, v=1.0, dt_ps=1.0, dmax=0.5, **base)
+    if summary is None:
         return
-    with open(os.path.join(out, "curve.csv")) as f:
-        rows = list(csv.DictReader(l for l in f if not l.startswith("#")))
-    summary = {k.strip(): v.strip() for k, v in (l.split("=", 1) for l in open(os.path.join(out, "summary.txt"))
-                                                  if "=" in l and not l.startswith("#"))}
     slide = [x for x in rows if x["phase"] == "slide"]
     F_po = 1.5 * math.pi * w * Rs
     late = [x for x in slide if float(x["slide_nm"]) > 0.5]
