@@ -7,6 +7,7 @@ set(MADEM_SHARED_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/src/io/atomic_file.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/io/output_claim.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/table/contact_table.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/src/table/error_estimates.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/table/branch_builder.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/table/table_io.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/table/interpolator.cpp

@@ -3,6 +3,7 @@ madem_add_gtest(NAME test_interpolator SOURCES unit/test_interpolator.cpp LIBS m
 madem_add_gtest(NAME test_lj_elastic_sphere SOURCES unit/test_lj_elastic_sphere.cpp LIBS madem_shared LABELS "unit;physics")
 madem_add_gtest(NAME test_branch_builder SOURCES unit/test_branch_builder.cpp LIBS madem_shared LABELS "unit;table;physics")
 madem_add_gtest(NAME test_table_io SOURCES io/test_table_io.cpp LIBS madem_shared LABELS "unit;io")
+madem_add_gtest(NAME test_error_estimates SOURCES unit/test_error_estimates.cpp LIBS madem_shared LABELS "unit;table;physics")
 madem_add_gtest(NAME test_atomic_write SOURCES io/test_atomic_write.cpp LIBS madem_shared LABELS "unit;io;reliability")
 madem_add_gtest(NAME test_config SOURCES unit/test_config.cpp LIBS madem_shared LABELS "unit;config")
 

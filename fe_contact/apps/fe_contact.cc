@@ -39,10 +39,11 @@ void write_path_csv(const std::string& path, const fe::PathRecord& rec) {
   io::write_atomically(path, f.str());
 }
 
-// The file of one radius' path in the --paths directory.
-std::string path_csv_name(const std::string& pair, double radius_nm) {
+// The file of one radius' path in the --paths directory (the error bars' coarse runs marked).
+std::string path_csv_name(const std::string& pair, double radius_nm, double cell_factor) {
   char name[256];
-  std::snprintf(name, sizeof name, "%s_R%.4f.csv", pair.c_str(), radius_nm);
+  if (cell_factor == 1.0) std::snprintf(name, sizeof name, "%s_R%.4f.csv", pair.c_str(), radius_nm);
+  else std::snprintf(name, sizeof name, "%s_R%.4f_coarse%g.csv", pair.c_str(), radius_nm, cell_factor);
   return name;
 }
 
@@ -137,11 +138,12 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "%s%s%s R*=%.4g nm step %4u: delta %+.4f nm, F %+.4g nN, a %.3f nm%s", tty ? "\r" : "",
                      rank_tag.c_str(), pair.c_str(), R, step, st.approach_nm, st.body_force_nN, st.contact_radius_nm, tty ? "   " : "\n");
     };
-    auto done = [&](const std::string& pair, const fe::RadiusResult& r) {
-      if (!quiet) std::fprintf(stderr, "%s%s%s R*=%.4g nm: %s\n", tty ? "\n" : "", rank_tag.c_str(), pair.c_str(), r.curves.radius_nm,
-                               r.curves.convergence_info.c_str());
+    auto done = [&](const fe::RadiusJob& job, const fe::RadiusResult& r) {
+      const std::string& pair = spec.pairs.at(job.pair).name;
+      if (!quiet) std::fprintf(stderr, "%s%s%s R*=%.4g nm (%s): %s\n", tty ? "\n" : "", rank_tag.c_str(), pair.c_str(), r.curves.radius_nm,
+                               job.role.c_str(), r.curves.convergence_info.c_str());
       if (!paths_dir.empty())
-        write_path_csv((std::filesystem::path(paths_dir) / path_csv_name(pair, r.curves.radius_nm)).string(), r.path);
+        write_path_csv((std::filesystem::path(paths_dir) / path_csv_name(pair, r.curves.radius_nm, job.cell_factor)).string(), r.path);
     };
     same_on_every_rank = false;
     const table::ContactTable t = fe::make_fe_table_distributed(spec, doc.resolved_yaml(), MPI_COMM_WORLD, progress, done, per_radius);
@@ -149,11 +151,19 @@ int main(int argc, char** argv) {
       table::write_table(t, spec.output);
       if (!quiet) std::fprintf(stderr, "wrote %s\n", spec.output.c_str());
       if (paths_claim) {  // the manifest: the path files of every rank (all written once the table is gathered)
-        for (const auto& pair : spec.pairs)
-          for (double R : pair.radii_nm)
-            if (const std::string f = (std::filesystem::path(paths_dir) / path_csv_name(pair.name, R)).string();
+        // every radius run: the table's radii (and their coarse runs), the node check's midpoints
+        for (const auto& pair : t.pairs) {
+          std::vector<std::pair<double, double>> runs;
+          for (const auto& r : pair.radii) {
+            runs.emplace_back(r.radius_nm, 1.0);
+            if (spec.error_bars.enabled) runs.emplace_back(r.radius_nm, spec.error_bars.cell_factor);
+          }
+          for (const auto& c : pair.node_checks) runs.emplace_back(c.radius_mid_nm, 1.0);
+          for (const auto& [R, k] : runs)
+            if (const std::string f = (std::filesystem::path(paths_dir) / path_csv_name(pair.name, R, k)).string();
                 std::filesystem::exists(f))
               io::record_written(f);
+        }
         paths_claim->finish();
       }
     }

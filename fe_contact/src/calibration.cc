@@ -1,5 +1,7 @@
 #include "madem_fe/calibration.h"
 
+#include <deal.II/base/exceptions.h>
+
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -9,6 +11,7 @@
 #include "madem/contact_theory/hertz.hpp"
 #include "madem/error.hpp"
 #include "madem/table/branch_builder.hpp"
+#include "madem/table/error_estimates.hpp"
 #include "madem/table/pair_spec.hpp"
 #include "madem/table/scales.hpp"
 #include "madem/table/table_io.hpp"
@@ -55,6 +58,13 @@ const config::Schema& fe_calibration_schema() {
                                             "start where the force is this fraction of πwR* (table cutoff ≤ 1e-3)", true)}};
   static const Schema sampling{"sampling",
                                {optional_integer("samples_per_branch", 400, 16, 100000, "samples stored per branch")}};
+  static const Schema error_bars{"error_bars",
+                                {optional_real("cell_factor", 2.0, 1.2, 8.0, "coarse run: surface cells this many times larger"),
+                                 optional_real("order", 2.0, 0.5, 8.0, "convergence order p in Richardson's |X_h - X_kh| / (k^p - 1)")}};
+  static const Schema node_check{"node_check",
+                                 {optional_real("force_tolerance", 0.01, 1e-6, 1.0, "largest interpolation error of the force / max(πwR*, |F|)"),
+                                  optional_real("jump_tolerance_over_z0", 0.1, 1e-6, 10.0, "largest interpolation error of the jump-in and pull-off approach / z0"),
+                                  optional_integer("max_refinements", 2, 0, 6, "times a failing interval may be split at its midpoint")}};
   static const Schema root{"fe_contact specification",
                            {required_integer("version", 1, 1, "input format version"),
                             optional_string("description", "", "free text stored in the table"),
@@ -64,6 +74,8 @@ const config::Schema& fe_calibration_schema() {
                             optional_section("mesh", mesh, "graded hemisphere mesh"),
                             optional_section("solver", solver, "path following and Newton controls"),
                             optional_section("sampling", sampling, "table resolution"),
+                            optional_section("error_bars", error_bars, "mesh error bars per radius (a coarse run of each; format 1.1)"),
+                            optional_section("node_check", node_check, "check (and refine) the radius spacing against direct midpoint runs"),
                             optional_string("output", "", "output HDF5 file (the command line may override)")}};
   return root;
 }
@@ -92,6 +104,17 @@ FeCalibrationSpec fe_calibration_spec_from(config::Document& doc) {
   s.path.max_steps = static_cast<unsigned>(config::integer(so, "max_steps"));
   s.cutoff_force_fraction = config::real(so, "cutoff_force_fraction");
   s.samples_per_branch = static_cast<std::size_t>(config::integer(r["sampling"], "samples_per_branch"));
+  if (const YAML::Node& e = r["error_bars"]; e.IsDefined()) {
+    s.error_bars.enabled = true;
+    s.error_bars.cell_factor = config::real(e, "cell_factor");
+    s.error_bars.order = config::real(e, "order");
+  }
+  if (const YAML::Node& n = r["node_check"]; n.IsDefined()) {
+    s.node_check.enabled = true;
+    s.node_check.force_tolerance = config::real(n, "force_tolerance");
+    s.node_check.jump_tolerance_over_z0 = config::real(n, "jump_tolerance_over_z0");
+    s.node_check.max_refinements = static_cast<unsigned>(config::integer(n, "max_refinements"));
+  }
 
   const table::MaterialMap materials = table::read_materials(doc, r["materials"]);
   table::check_unique_pair_names(doc, r["pairs"]);
@@ -153,7 +176,7 @@ double max_approach_nm(const FePairSpec& pair, double E_star, double w, double R
 }
 }  // namespace
 
-ContactProblemParameters problem_parameters(const FeCalibrationSpec& spec, const FePairSpec& pair, double R) {
+ContactProblemParameters problem_parameters(const FeCalibrationSpec& spec, const FePairSpec& pair, double R, double cell_factor) {
   const double E_star = ct::effective_modulus_GPa(pair.body1, pair.body2);
   ContactProblemParameters p;
   p.youngs_modulus_GPa = E_star * (1.0 - pair.fe_poisson_ratio * pair.fe_poisson_ratio);
@@ -165,7 +188,7 @@ ContactProblemParameters problem_parameters(const FeCalibrationSpec& spec, const
   p.linear_solver = spec.linear_solver;
   p.mesh.radius_nm = R;
   p.mesh.initial_gap_nm = separated_start_gap_nm(R, spec.work_of_adhesion, spec.equilibrium_gap_nm, spec.cutoff_force_fraction);
-  p.mesh.surface_element_nm = spec.mesh.surface_element_over_z0 * spec.equilibrium_gap_nm;
+  p.mesh.surface_element_nm = cell_factor * spec.mesh.surface_element_over_z0 * spec.equilibrium_gap_nm;
   const double d_max = max_approach_nm(pair, E_star, spec.work_of_adhesion, R);
   p.mesh.fine_zone_radius_nm = std::min(0.95 * 0.5 * pi * R, spec.mesh.fine_zone_factor * std::sqrt(R * std::max(d_max, spec.equilibrium_gap_nm)));
   p.mesh.grading = spec.mesh.grading;
@@ -173,9 +196,9 @@ ContactProblemParameters problem_parameters(const FeCalibrationSpec& spec, const
 }
 
 RadiusResult compute_radius(const FeCalibrationSpec& spec, const FePairSpec& pair, double R, const RadiusProgress& progress,
-                            MPI_Comm comm) {
+                            MPI_Comm comm, double cell_factor) {
   const auto t0 = std::chrono::steady_clock::now();
-  const ContactProblemParameters prm = problem_parameters(spec, pair, R);
+  const ContactProblemParameters prm = problem_parameters(spec, pair, R, cell_factor);
   SpherePlaneContact problem(prm, comm);
   const double E_star = ct::effective_modulus_GPa(pair.body1, pair.body2);
   const table::Scales sc = table::scales_for(E_star, spec.work_of_adhesion, R);
@@ -232,9 +255,64 @@ RadiusResult compute_radius(const FeCalibrationSpec& spec, const FePairSpec& pai
   return out;
 }
 
+namespace {
+
+table::PairTable pair_header(const FeCalibrationSpec& spec, const FePairSpec& ps) {
+  table::PairTable p;
+  p.name = ps.name;
+  p.body1 = ps.body1;
+  p.body2 = ps.body2;
+  p.effective_modulus_GPa = ct::effective_modulus_GPa(ps.body1, ps.body2);
+  p.work_of_adhesion = spec.work_of_adhesion;
+  p.equilibrium_gap_nm = spec.equilibrium_gap_nm;
+  p.lj_r0_nm = std::pow(15.0, 1.0 / 6.0) * spec.equilibrium_gap_nm;
+  p.lj_energy_density = spec.work_of_adhesion / (std::cbrt(15.0) / 8.0 * pi * std::pow(p.lj_r0_nm, 4));
+  p.normal_model = "fe_sauer_li";
+  std::ostringstream mi;
+  mi << "axisymmetric Q" << spec.mesh.degree << " hemisphere, surface cells " << spec.mesh.surface_element_over_z0
+     << " z0 over " << spec.mesh.fine_zone_factor << " sqrt(R delta_max), grading " << spec.mesh.grading
+     << ", Gauss " << spec.mesh.degree + 1 << "x" << spec.mesh.degree + 1 << "; " << elastic_law_label(ps.fe_material) << " nu = " << ps.fe_poisson_ratio
+     << ", E_FE = E*(1-nu^2); path control l = s + kappa u_pole, kappa0 = " << spec.path.kappa
+     << "; linear solver " << spec.linear_solver << " (BLAS " << loaded_blas_library() << ")"
+     << "; traced to F = " << ps.max_force_nN << " nN or delta = " << ps.max_approach_over_radius
+     << " R*; large strain: the R*/E* mapping of a pair onto one sphere is exact at small strain only, beyond "
+        "delta ~ 0.2 R* this sphere is strained more than a pair's two spheres (fe_contact/VALIDATION.md, "
+        "'Large deformation')";
+  if (spec.node_check.enabled)
+    mi << "; radii: " << ps.radii_nm.size() << " log-spaced, then the midpoint of every interval failing the node check "
+       << "added (up to " << spec.node_check.max_refinements << " times)";
+  p.mesh_info = mi.str();
+  if (spec.error_bars.enabled) {
+    std::ostringstream m;
+    m << "Richardson: every radius again with surface cells " << spec.error_bars.cell_factor << " x "
+      << spec.mesh.surface_element_over_z0 << " z0, error = |X_h - X_kh| / (k^p - 1), k = " << spec.error_bars.cell_factor
+      << ", p = " << spec.error_bars.order << "; forces at equal delta on the same side of a jump, the jump zone (jump points +- "
+      << table::jump_zone_nm << " nm) left out of mesh_error_force_relative";
+    p.mesh_error_method = m.str();
+  }
+  return p;
+}
+
+}  // namespace
+
+RadiusRunner serial_runner(const FeCalibrationSpec& spec, const RadiusProgress& progress, const RadiusDone& done) {
+  return [&spec, progress, done](const std::vector<RadiusJob>& jobs) {
+    std::vector<table::RadiusCurves> out;
+    for (const RadiusJob& j : jobs) {
+      RadiusResult r = compute_radius(spec, spec.pairs.at(j.pair), j.radius_nm, progress, MPI_COMM_SELF, j.cell_factor);
+      if (done) done(j, r);
+      out.push_back(std::move(r.curves));
+    }
+    return out;
+  };
+}
+
 table::ContactTable make_fe_table(const FeCalibrationSpec& spec, const std::string& resolved_config,
-                                  const RadiusProgress& progress, const RadiusDone& done,
-                                  const RadiusProvider& provider) {
+                                  const RadiusProgress& progress, const RadiusDone& done) {
+  return make_fe_table(spec, resolved_config, serial_runner(spec, progress, done));
+}
+
+table::ContactTable make_fe_table(const FeCalibrationSpec& spec, const std::string& resolved_config, const RadiusRunner& run) {
   table::ContactTable t;
   t.provenance.creator = "fe_contact";
   t.provenance.creator_version = table::madem_version();
@@ -243,38 +321,93 @@ table::ContactTable make_fe_table(const FeCalibrationSpec& spec, const std::stri
   t.provenance.source = "fe";
   t.provenance.input_config = resolved_config;
   t.provenance.description = spec.description;
-  for (const auto& ps : spec.pairs) {
-    table::PairTable p;
-    p.name = ps.name;
-    p.body1 = ps.body1;
-    p.body2 = ps.body2;
-    p.effective_modulus_GPa = ct::effective_modulus_GPa(ps.body1, ps.body2);
-    p.work_of_adhesion = spec.work_of_adhesion;
-    p.equilibrium_gap_nm = spec.equilibrium_gap_nm;
-    p.lj_r0_nm = std::pow(15.0, 1.0 / 6.0) * spec.equilibrium_gap_nm;
-    p.lj_energy_density = spec.work_of_adhesion / (std::cbrt(15.0) / 8.0 * pi * std::pow(p.lj_r0_nm, 4));
-    p.normal_model = "fe_sauer_li";
-    std::ostringstream mi;
-    mi << "axisymmetric Q" << spec.mesh.degree << " hemisphere, surface cells " << spec.mesh.surface_element_over_z0
-       << " z0 over " << spec.mesh.fine_zone_factor << " sqrt(R delta_max), grading " << spec.mesh.grading
-       << ", Gauss " << spec.mesh.degree + 1 << "x" << spec.mesh.degree + 1 << "; " << elastic_law_label(ps.fe_material) << " nu = " << ps.fe_poisson_ratio
-       << ", E_FE = E*(1-nu^2); path control l = s + kappa u_pole, kappa0 = " << spec.path.kappa
-       << "; linear solver " << spec.linear_solver << " (BLAS " << loaded_blas_library() << ")"
-       << "; traced to F = " << ps.max_force_nN << " nN or delta = " << ps.max_approach_over_radius
-       << " R*; large strain: the R*/E* mapping of a pair onto one sphere is exact at small strain only, beyond "
-          "delta ~ 0.2 R* this sphere is strained more than a pair's two spheres (fe_contact/VALIDATION.md, "
-          "'Large deformation')";
-    p.mesh_info = mi.str();
-    for (double R : ps.radii_nm) {
-      if (provider) {
-        p.radii.push_back(provider(ps, R));
-        continue;
+  const std::size_t n_pairs = spec.pairs.size();
+  const double k = spec.error_bars.cell_factor;
+  // per pair: the radii so far (R* → curves on the production mesh, and on the coarse one)
+  std::vector<std::map<double, table::RadiusCurves>> fine(n_pairs), coarse(n_pairs);
+  std::vector<std::map<double, table::NodeCheck>> checks(n_pairs);  // by the interval's low end
+  std::vector<table::PairTable> headers;
+  for (const auto& ps : spec.pairs) headers.push_back(pair_header(spec, ps));
+
+  // a batch: the jobs, and where each result goes
+  std::vector<RadiusJob> jobs;
+  auto add_node = [&](std::size_t p, double R, bool computed) {
+    if (!computed) jobs.push_back({p, R, 1.0, "node"});
+    if (spec.error_bars.enabled) jobs.push_back({p, R, k, "coarse"});
+  };
+  auto run_batch = [&]() {
+    const std::vector<table::RadiusCurves> got = jobs.empty() ? std::vector<table::RadiusCurves>{} : run(jobs);
+    AssertThrow(got.size() == jobs.size(), dealii::ExcMessage("fe_contact: the radius runner returned a wrong count"));
+    std::vector<std::pair<RadiusJob, table::RadiusCurves>> out;
+    for (std::size_t i = 0; i < jobs.size(); ++i) out.emplace_back(jobs[i], got[i]);
+    jobs.clear();
+    return out;
+  };
+
+  for (std::size_t p = 0; p < n_pairs; ++p)
+    for (double R : spec.pairs[p].radii_nm) add_node(p, R, false);
+  for (auto& [job, curves] : run_batch()) (job.role == "coarse" ? coarse : fine)[job.pair][job.radius_nm] = std::move(curves);
+
+  if (spec.node_check.enabled) {
+    const double jump_tol = spec.node_check.jump_tolerance_over_z0 * spec.equilibrium_gap_nm;
+    // intervals to check, with the force error of the interval they were split from (0: none)
+    struct Interval {
+      double low, high, parent_error;
+    };
+    std::vector<std::vector<Interval>> pending(n_pairs);
+    for (std::size_t p = 0; p < n_pairs; ++p)
+      for (auto it = fine[p].begin(); std::next(it) != fine[p].end(); ++it) pending[p].push_back({it->first, std::next(it)->first, 0.0});
+    for (unsigned level = 0;; ++level) {
+      for (std::size_t p = 0; p < n_pairs; ++p)
+        for (const Interval& i : pending[p]) jobs.push_back({p, table::midpoint_radius(i.low, i.high), 1.0, "midpoint"});
+      if (jobs.empty()) break;
+      std::vector<std::vector<Interval>> next(n_pairs);
+      for (auto& [job, curves] : run_batch()) {
+        if (job.role == "coarse") {  // of a midpoint added in the previous round
+          coarse[job.pair][job.radius_nm] = std::move(curves);
+          continue;
+        }
+        const std::size_t p = job.pair;
+        auto hi = fine[p].upper_bound(job.radius_nm), lo = std::prev(hi);
+        table::NodeCheck c = table::check_interval(headers[p], lo->second, hi->second, curves,
+                                                   spec.node_check.force_tolerance, jump_tol);
+        // Linear interpolation in R*^{1/3} errs ∝ h²: a half interval should have a quarter of
+        // the error. One that does not fall at least by half has hit what the spacing cannot
+        // reduce (the curves' sampling in δ, the mesh changing between radii): not split again.
+        double parent = 0.0;
+        for (const Interval& i : pending[p])
+          if (i.low == lo->first && i.high == hi->first) parent = i.parent_error;
+        const bool converging = parent == 0.0 || c.force_error <= 0.5 * parent;
+        if (c.passed || level >= spec.node_check.max_refinements || !converging) {
+          checks[p][lo->first] = c;
+          continue;
+        }
+        const double a = lo->first, b = hi->first, m = job.radius_nm;
+        fine[p][m] = std::move(curves);  // the midpoint run becomes a radius of the table
+        add_node(p, m, true);
+        next[p].push_back({a, m, c.force_error});
+        next[p].push_back({m, b, c.force_error});
       }
-      RadiusResult r = compute_radius(spec, ps, R, progress);
-      if (done) done(ps.name, r);
-      p.radii.push_back(std::move(r.curves));
+      pending = std::move(next);
+      bool more = !jobs.empty();
+      for (const auto& v : pending) more = more || !v.empty();
+      if (!more) break;
     }
-    t.pairs.push_back(std::move(p));
+  }
+
+  for (std::size_t p = 0; p < n_pairs; ++p) {
+    table::PairTable pt = headers[p];
+    for (auto& [R, curves] : fine[p]) {
+      if (spec.error_bars.enabled)
+        curves.mesh_error = table::mesh_error_estimate(pt, curves, coarse[p].at(R), k, spec.error_bars.order);
+      pt.radii.push_back(std::move(curves));
+    }
+    if (spec.node_check.enabled) {
+      pt.node_force_tolerance = spec.node_check.force_tolerance;
+      pt.node_jump_tolerance_nm = spec.node_check.jump_tolerance_over_z0 * spec.equilibrium_gap_nm;
+      for (std::size_t i = 0; i + 1 < pt.radii.size(); ++i) pt.node_checks.push_back(checks[p].at(pt.radii[i].radius_nm));
+    }
+    t.pairs.push_back(std::move(pt));
   }
   table::validate(t, spec.output.empty() ? "fe_contact output" : spec.output);
   return t;

@@ -1,5 +1,6 @@
 #include "madem_fe/parallel_radii.h"
 
+#include <algorithm>
 #include <cstring>
 #include <stdexcept>
 
@@ -60,6 +61,22 @@ table::RadiusCurves unpack(const std::vector<double>& b, std::string info) {
 
 }  // namespace
 
+std::vector<int> assign_jobs(const std::vector<RadiusJob>& jobs, int n_groups) {
+  // cost ∝ cells ∝ R* / (cell size)  (the fine zone grows with √(R δ_max), the rest is graded)
+  std::vector<std::size_t> order(jobs.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  auto cost = [&](std::size_t k) { return jobs[k].radius_nm / jobs[k].cell_factor; };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost(a) > cost(b); });
+  std::vector<double> load(static_cast<std::size_t>(n_groups), 0.0);
+  std::vector<int> owner(jobs.size(), 0);
+  for (std::size_t k : order) {
+    const auto g = static_cast<std::size_t>(std::min_element(load.begin(), load.end()) - load.begin());
+    owner[k] = static_cast<int>(g);
+    load[g] += cost(k);
+  }
+  return owner;
+}
+
 unsigned processes_per_radius(const unsigned n_ranks, const std::size_t n_jobs, const unsigned requested) {
   if (requested > 0) {
     if (n_ranks % requested != 0)
@@ -80,65 +97,68 @@ table::ContactTable make_fe_table_distributed(const FeCalibrationSpec& spec, con
   int rank = 0, size = 1;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &size);
-  std::size_t n_jobs = 0;
-  for (const auto& ps : spec.pairs) n_jobs += ps.radii_nm.size();
+  std::size_t n_jobs = 0;  // of the first batch: the spec's radii (and their coarse runs)
+  for (const auto& ps : spec.pairs) n_jobs += ps.radii_nm.size() * (spec.error_bars.enabled ? 2 : 1);
   const int per_radius = static_cast<int>(processes_per_radius(static_cast<unsigned>(size), n_jobs, requested_processes_per_radius));
   if (size == 1) return make_fe_table(spec, resolved_config, progress, done);
 
-  // this rank's group (the ranks sharing one radius at a time) and the group's jobs; a failure
-  // is reported to every rank (and the table is not written)
+  // this rank's group (the ranks sharing one radius at a time); job k of a batch runs on group
+  // k mod G; a failure is reported to every rank (and the table is not written)
   const int n_groups = size / per_radius, group = rank / per_radius;
   const bool leader = rank % per_radius == 0;
   MPI_Comm group_comm;
   MPI_Comm_split(comm, group, rank, &group_comm);
-  std::vector<std::pair<int, table::RadiusCurves>> mine;
-  std::string error;
-  int job = 0;
-  for (const auto& ps : spec.pairs)
-    for (double R : ps.radii_nm) {
-      if (job % n_groups == group && error.empty()) try {
-          RadiusResult r = compute_radius(spec, ps, R, leader ? progress : RadiusProgress{}, group_comm);
-          if (done && leader) done(ps.name, r);
-          if (leader) mine.emplace_back(job, std::move(r.curves));
-        } catch (const std::exception& e) {
-          error = e.what();
-        }
-      ++job;
+  // every rank gets every batch's results (each decides the next batch, the same way)
+  const RadiusRunner run = [&](const std::vector<RadiusJob>& jobs) {
+    std::vector<std::pair<int, table::RadiusCurves>> mine;
+    std::string error;
+    const int n = static_cast<int>(jobs.size());
+    const std::vector<int> owner = assign_jobs(jobs, n_groups);
+    for (int k = 0; k < n; ++k) {
+      if (owner[static_cast<std::size_t>(k)] != group || !error.empty()) continue;
+      const RadiusJob& j = jobs[static_cast<std::size_t>(k)];
+      try {
+        RadiusResult r = compute_radius(spec, spec.pairs.at(j.pair), j.radius_nm, leader ? progress : RadiusProgress{},
+                                        group_comm, j.cell_factor);
+        if (done && leader) done(j, r);
+        if (leader) mine.emplace_back(k, std::move(r.curves));
+      } catch (const std::exception& e) {
+        error = e.what();
+      }
     }
-  MPI_Comm_free(&group_comm);
-  int failed = error.empty() ? 0 : 1, any_failed = 0;
-  MPI_Allreduce(&failed, &any_failed, 1, MPI_INT, MPI_MAX, comm);
-  if (any_failed) throw Error(error.empty() ? "fe_contact: a radius failed on another rank (see its message)" : error);
+    int failed = error.empty() ? 0 : 1, any_failed = 0;
+    MPI_Allreduce(&failed, &any_failed, 1, MPI_INT, MPI_MAX, comm);
+    if (any_failed) throw Error(error.empty() ? "fe_contact: a radius failed on another rank (see its message)" : error);
 
-  // gather: every job's curves to rank 0, in job order
-  std::vector<table::RadiusCurves> all(static_cast<std::size_t>(job));
-  if (rank != 0) {
-    for (const auto& [k, c] : mine) {
-      const std::vector<double> b = pack(c);
-      const long n = static_cast<long>(b.size()), m = static_cast<long>(c.convergence_info.size());
-      MPI_Send(&n, 1, MPI_LONG, 0, 3 * k, comm);
-      MPI_Send(b.data(), static_cast<int>(n), MPI_DOUBLE, 0, 3 * k + 1, comm);
-      MPI_Send(&m, 1, MPI_LONG, 0, 3 * k + 2, comm);
-      MPI_Send(c.convergence_info.data(), static_cast<int>(m), MPI_CHAR, 0, 3 * k + 2, comm);
+    // every job's curves, from the leader of the group that computed it, to every rank
+    std::vector<table::RadiusCurves> all(static_cast<std::size_t>(n));
+    for (auto& [k, c] : mine) all[static_cast<std::size_t>(k)] = std::move(c);
+    for (int k = 0; k < n; ++k) {
+      const int src = owner[static_cast<std::size_t>(k)] * per_radius;
+      std::vector<double> b;
+      std::string info;
+      if (rank == src) {
+        b = pack(all[static_cast<std::size_t>(k)]);
+        info = all[static_cast<std::size_t>(k)].convergence_info;
+      }
+      long len[2] = {static_cast<long>(b.size()), static_cast<long>(info.size())};
+      MPI_Bcast(len, 2, MPI_LONG, src, comm);
+      b.resize(static_cast<std::size_t>(len[0]));
+      info.resize(static_cast<std::size_t>(len[1]));
+      MPI_Bcast(b.data(), static_cast<int>(len[0]), MPI_DOUBLE, src, comm);
+      MPI_Bcast(info.data(), static_cast<int>(len[1]), MPI_CHAR, src, comm);
+      if (rank != src) all[static_cast<std::size_t>(k)] = unpack(b, std::move(info));
     }
-    return {};
+    return all;
+  };
+  try {
+    table::ContactTable t = make_fe_table(spec, resolved_config, run);
+    MPI_Comm_free(&group_comm);
+    return rank == 0 ? t : table::ContactTable{};
+  } catch (...) {
+    MPI_Comm_free(&group_comm);
+    throw;
   }
-  for (auto& [k, c] : mine) all[static_cast<std::size_t>(k)] = std::move(c);
-  for (int k = 0; k < job; ++k) {
-    const int src = (k % n_groups) * per_radius;
-    if (src == 0) continue;
-    long n = 0, m = 0;
-    MPI_Recv(&n, 1, MPI_LONG, src, 3 * k, comm, MPI_STATUS_IGNORE);
-    std::vector<double> b(static_cast<std::size_t>(n));
-    MPI_Recv(b.data(), static_cast<int>(n), MPI_DOUBLE, src, 3 * k + 1, comm, MPI_STATUS_IGNORE);
-    MPI_Recv(&m, 1, MPI_LONG, src, 3 * k + 2, comm, MPI_STATUS_IGNORE);
-    std::string info(static_cast<std::size_t>(m), '\0');
-    MPI_Recv(info.data(), static_cast<int>(m), MPI_CHAR, src, 3 * k + 2, comm, MPI_STATUS_IGNORE);
-    all[static_cast<std::size_t>(k)] = unpack(b, std::move(info));
-  }
-  // assemble exactly as the serial path does, from the gathered radii
-  std::size_t next = 0;
-  return make_fe_table(spec, resolved_config, {}, {}, [&](const FePairSpec&, double) { return all[next++]; });
 }
 
 }  // namespace madem::fe

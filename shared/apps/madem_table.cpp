@@ -46,6 +46,25 @@ int summarise(const std::string& path) {
                   r.pull_off.approach_nm, r.pull_off.force_before_nN,
                   scale > 0 ? f_min_retraction / scale : 0.0, r.loading.approach_nm.back(), r.loading.force_nN.back());
     }
+    if (!p.mesh_error_method.empty()) {  // format 1.1 error estimates (error_estimates.hpp)
+      std::printf("  mesh error bars (%s):\n  %8s %14s %12s %12s %13s\n", p.mesh_error_method.c_str(), "R*[nm]",
+                  "F/max(piwR,F)", "d_in[nm]", "d_off[nm]", "F_off/piwR");
+      for (const auto& r : p.radii)
+        std::printf("  %8.4g %14.2e %12.1e %12.1e %13.1e\n", r.radius_nm, r.mesh_error.max_relative_force,
+                    r.mesh_error.jump_in_approach_nm, r.mesh_error.pull_off_approach_nm,
+                    r.mesh_error.pull_off_force_nN / (units::pi * p.work_of_adhesion * r.radius_nm));
+    }
+    if (!p.node_checks.empty()) {
+      std::size_t failed = 0;
+      for (const auto& c : p.node_checks) failed += c.passed ? 0 : 1;
+      std::printf("  node check (direct run at each interval's midpoint vs the interpolated table; tolerance %g of "
+                  "max(piwR*,|F|), %g nm): %zu of %zu intervals pass\n  %17s %9s %14s %9s %12s %12s %7s\n",
+                  p.node_force_tolerance, p.node_jump_tolerance_nm, p.node_checks.size() - failed, p.node_checks.size(),
+                  "interval[nm]", "mid[nm]", "F/max(piwR,F)", "at d[nm]", "d_in[nm]", "d_off[nm]", "");
+      for (const auto& c : p.node_checks)
+        std::printf("  %8.4g-%-8.4g %9.4g %14.2e %9.4g %12.1e %12.1e %7s\n", c.radius_low_nm, c.radius_high_nm, c.radius_mid_nm,
+                    c.force_error, c.force_error_approach_nm, c.jump_in_error_nm, c.pull_off_error_nm, c.passed ? "pass" : "FAIL");
+    }
     // One off-grid evaluation, to show the interpolator at work.
     const auto& pi_ = interp.pair(p.name);
     const double rm = std::sqrt(p.radii.front().radius_nm * p.radii[1].radius_nm);

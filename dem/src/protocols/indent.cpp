@@ -232,8 +232,11 @@ int run_indent(const RunConfig& rc, const ProtocolOptions& opt) {
   // particles in spatial order (a permutation: pairs' particles close in memory; see spatial_order.hpp)
   const PackingFile pf = in_spatial_order(read_packing(packing_path.string(), rc.particle_density));
   const std::vector<ResolvedSpot> spots = resolve_spots(settings, pf.particles, pf.box);  // all before anything is written
-  const Provenance prov{rc.file, rc.resolved_yaml, rc.table_file, rc.table_file.empty() ? "" : sha256_of_file(rc.table_file),
-                        packing_path.string(), sha256_of_file(packing_path.string())};
+  Provenance prov{rc.file, rc.resolved_yaml, rc.table_file, rc.table_file.empty() ? "" : sha256_of_file(rc.table_file),
+                  packing_path.string(), sha256_of_file(packing_path.string()), ""};
+  if (const auto [r_min, r_max] = std::minmax_element(pf.particles.radius_nm.begin(), pf.particles.radius_nm.end());
+      r_min != pf.particles.radius_nm.end())
+    prov.table_uncertainty = checks::table_uncertainty(rc, *r_min, *r_max, settings.radius_nm);
   const fs::path checkpoint_path = out_dir / "checkpoint.h5";
   Checkpoint resume;
   if (opt.restart) {  // before anything is created

@@ -146,6 +146,7 @@ void Provenance::write(const h5::Group& root) const {
   root.write_attribute("table_sha256", table_sha256);
   root.write_attribute("packing_file", packing_file);
   root.write_attribute("packing_sha256", packing_sha256);
+  root.write_attribute("table_uncertainty", table_uncertainty);
 }
 
 // ------------------------------------------------------------------ state I/O
@@ -452,7 +453,7 @@ void IndentSpot::write_outputs(const Provenance& prov, const SpotDescription& wh
     snaps.stream() << '\n';
   }
   auto& sm = summary.stream();
-  sm << head << "particle: " << particle_id_ << "\ntargeting: " << targeting_name(where.targeting) << " (requested ("
+  sm << head << prov.table_uncertainty << "particle: " << particle_id_ << "\ntargeting: " << targeting_name(where.targeting) << " (requested ("
      << where.requested_x_nm << ", " << where.requested_y_nm << ") nm, axis (" << where.axis_x_nm << ", " << where.axis_y_nm
      << ") nm, " << where.moves << " re-centring(s))\nfirst touched: " << where.first_touched_id
      << (where.first_touched_id == particle_id_ ? " (the target)" : " (not the target: the tip meets a flank first)")

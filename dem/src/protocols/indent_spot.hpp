@@ -90,6 +90,7 @@ std::string one_line(const std::string& s);
 /// Provenance written into every output.
 struct Provenance {
   std::string config_file, resolved_config, table_file, table_sha256, packing_file, packing_sha256;
+  std::string table_uncertainty;   // what the table states about its errors here (run_checks.hpp), lines
   std::string csv_header() const;  // "# ..." lines
   void write(const h5::Group& root) const;
 };

@@ -37,20 +37,55 @@ bool law_covers(const ContactModelSpec& spec, double lo_nm, double hi_nm) {
   return lo_nm >= pair.min_radius_nm() * (1.0 - 1e-9) && hi_nm <= pair.max_radius_nm() * (1.0 + 1e-9);
 }
 
+namespace {
+// The effective radii a run meets per contact section (pairs: R/2 … R; substrate: R; indenter:
+// R·Ri/(R+Ri)) for particle radii in [r_min, r_max].
+struct Need {
+  const ContactModelSpec* spec;
+  const char* section;
+  double lo, hi;
+  bool indenter;
+};
+std::vector<Need> needs_of(const RunConfig& rc, double r_min, double r_max, double r_indenter) {
+  return {{&rc.particle_particle, "particle_particle", 0.5 * r_min, 0.5 * r_max, false},
+          {&rc.particle_substrate, "particle_substrate", r_min, r_max, false},
+          {&rc.particle_indenter, "particle_indenter", contact_theory::effective_radius_nm(r_min, r_indenter),
+           contact_theory::effective_radius_nm(r_max, r_indenter), true}};
+}
+}  // namespace
+
+std::string stated_uncertainty(const ContactModelSpec& spec, double lo_nm, double hi_nm) {
+  if (spec.normal.name != "tabulated" || !spec.normal.table) return "";
+  const table::StatedUncertainty u = spec.normal.table->pair(spec.normal.table_pair).stated_uncertainty(lo_nm, hi_nm);
+  if (!u.has_mesh_error && !u.has_node_check) return "not stated (the table has no error estimates)";
+  char mesh[160] = "mesh error not stated", node[320] = "; interpolation between radii not stated";
+  if (u.has_mesh_error)
+    std::snprintf(mesh, sizeof mesh, "mesh <= %.2g of max(piwR*,|F|), jump points <= %.1e nm", u.mesh_force, u.mesh_jump_nm);
+  if (u.has_node_check)
+    std::snprintf(node, sizeof node,
+                  "; between radii <= %.2g of max(piwR*,|F|), jump points <= %.2g nm (%zu of %zu intervals within %g, %g nm%s)",
+                  u.interpolation_force, u.interpolation_jump_nm, u.intervals - u.intervals_failed, u.intervals,
+                  u.force_tolerance, u.jump_tolerance_nm, u.intervals_failed ? ": FLAG" : "");
+  return std::string(mesh) + node;
+}
+
+std::string table_uncertainty(const RunConfig& rc, double r_min, double r_max, double r_indenter) {
+  std::string out;
+  for (const Need& n : needs_of(rc, r_min, r_max, r_indenter)) {
+    if (n.indenter && !(r_indenter > 0.0)) continue;
+    const std::string text = stated_uncertainty(*n.spec, n.lo, n.hi);
+    if (text.empty()) continue;
+    char head[256];
+    std::snprintf(head, sizeof head, "table uncertainty, contacts.%s (pair '%s', R* %.4g-%.4g nm): ", n.section,
+                  n.spec->normal.table_pair.c_str(), n.lo, n.hi);
+    out += head + text + "\n";
+  }
+  return out;
+}
+
 void table_covers(const RunConfig& rc, config::Document& doc, double r_min, double r_max, double r_indenter,
                   const std::string& indenter_where) {
-  struct Need {
-    const ContactModelSpec* spec;
-    const char* section;
-    double lo, hi;
-    bool indenter;
-  };
-  const std::vector<Need> needs{
-      {&rc.particle_particle, "particle_particle", 0.5 * r_min, 0.5 * r_max, false},
-      {&rc.particle_substrate, "particle_substrate", r_min, r_max, false},
-      {&rc.particle_indenter, "particle_indenter", contact_theory::effective_radius_nm(r_min, r_indenter),
-       contact_theory::effective_radius_nm(r_max, r_indenter), true}};
-  for (const Need& n : needs) {
+  for (const Need& n : needs_of(rc, r_min, r_max, r_indenter)) {
     if ((n.indenter && !(r_indenter > 0.0)) || law_covers(*n.spec, n.lo, n.hi)) continue;
     const auto& pair = n.spec->normal.table->pair(n.spec->normal.table_pair);
     char m[512], ind[64];

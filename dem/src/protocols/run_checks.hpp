@@ -27,6 +27,13 @@ bool law_covers(const ContactModelSpec& spec, double lo_nm, double hi_nm);
 void table_covers(const RunConfig& rc, config::Document& doc, double r_min_nm, double r_max_nm, double indenter_radius_nm,
                   const std::string& indenter_where);
 
+/// What the run's tables state about their own errors over the radii it meets (same ranges as
+/// table_covers): one line per tabulated contact law ("table uncertainty, contacts.…: …"),
+/// "not stated" for a table without estimates (format 1.0). Empty without tables.
+std::string table_uncertainty(const RunConfig& rc, double r_min_nm, double r_max_nm, double indenter_radius_nm);
+/// The same for one law and effective radii [lo, hi], without the head ("" for an analytic law).
+std::string stated_uncertainty(const ContactModelSpec& spec, double lo_nm, double hi_nm);
+
 /// The output target `section.key` (= path) can be claimed (madem/io/output_claim.hpp).
 void output_usable(const RunConfig& rc, config::Document& doc, const char* section, const char* key, const std::string& path,
                    bool directory, io::Reuse reuse);

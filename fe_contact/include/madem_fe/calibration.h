@@ -32,6 +32,24 @@ struct FeMeshSpec {
   unsigned degree = 2;
 };
 
+/// Mesh error bars (tables/FORMAT.md "Error estimates"): every radius of the table computed
+/// again with surface cells `cell_factor` times larger; Richardson with order `order`.
+struct FeErrorBarSpec {
+  bool enabled = false;
+  double cell_factor = 2.0;
+  double order = 2.0;
+};
+
+/// Radius nodes by interpolation error: a direct run at the midpoint (in R*^{1/3}) of every
+/// interval against the interpolated table; a failing interval gets its midpoint as a new
+/// radius (the run is reused) and both halves are checked again, up to `max_refinements` times.
+struct FeNodeCheckSpec {
+  bool enabled = false;
+  double force_tolerance = 0.01;         // of max(πwR*, |F|)
+  double jump_tolerance_over_z0 = 0.1;   // jump-in and pull-off approach
+  unsigned max_refinements = 2;
+};
+
 struct FeCalibrationSpec {
   double work_of_adhesion = 0.0;   // J/m²
   double equilibrium_gap_nm = 0.165;
@@ -41,6 +59,8 @@ struct FeCalibrationSpec {
   double residual_tolerance_over_force_scale = 1e-9;
   std::string linear_solver = "petsc_mumps";
   std::size_t samples_per_branch = 400;
+  FeErrorBarSpec error_bars;
+  FeNodeCheckSpec node_check;
   std::vector<FePairSpec> pairs;
   std::string description;
   std::string output;
@@ -61,8 +81,19 @@ struct RadiusResult {
   unsigned n_processes = 1;              // MPI processes that shared the radius' cells
 };
 
+/// One radius to compute: pair (index into spec.pairs), R*, and the mesh (cell_factor 1 = the
+/// production mesh, > 1: the coarse mesh of the error bars); `role` says why ("node",
+/// "midpoint", "coarse"), for progress output and file names.
+struct RadiusJob {
+  std::size_t pair = 0;
+  double radius_nm = 0.0;
+  double cell_factor = 1.0;
+  std::string role = "node";
+};
+
 /// Problem set-up for one radius of one pair (mesh and material follow from the spec).
-ContactProblemParameters problem_parameters(const FeCalibrationSpec& spec, const FePairSpec& pair, double radius_nm);
+ContactProblemParameters problem_parameters(const FeCalibrationSpec& spec, const FePairSpec& pair, double radius_nm,
+                                            double cell_factor = 1.0);
 /// Rigid-sphere gap D where the exact Hamaker sphere–plane force, F = −2AR³/(3D²(D+2R)²) with
 /// A = 16π w z0² (fe_contact_notes §1), has fallen to `fraction` × πwR.
 double separated_start_gap_nm(double radius_nm, double work_of_adhesion, double z0_nm, double fraction);
@@ -72,14 +103,21 @@ using RadiusProgress = std::function<void(const std::string& pair, double radius
 /// Collective over `comm`: the radius' cells are split over its processes
 /// (sphere_plane_contact.h); every process returns the same result.
 RadiusResult compute_radius(const FeCalibrationSpec& spec, const FePairSpec& pair, double radius_nm,
-                            const RadiusProgress& progress = {}, MPI_Comm comm = MPI_COMM_SELF);
+                            const RadiusProgress& progress = {}, MPI_Comm comm = MPI_COMM_SELF, double cell_factor = 1.0);
 
-/// Builds the whole table (pairs × radii). `resolved_config` is stored as provenance.
-using RadiusDone = std::function<void(const std::string& pair, const RadiusResult&)>;
-/// Where finished radii come from when they were computed elsewhere (parallel_radii.h).
-using RadiusProvider = std::function<table::RadiusCurves(const FePairSpec&, double radius_nm)>;
+using RadiusDone = std::function<void(const RadiusJob&, const RadiusResult&)>;
+/// Computes a batch of radii, in order (serially here; over MPI groups in parallel_radii.h).
+using RadiusRunner = std::function<std::vector<table::RadiusCurves>(const std::vector<RadiusJob>&)>;
+RadiusRunner serial_runner(const FeCalibrationSpec& spec, const RadiusProgress& progress = {}, const RadiusDone& done = {});
+
+/// Builds the whole table, `resolved_config` stored as provenance:
+///   1. the spec's radii of every pair (and their coarse runs when error bars are asked for);
+///   2. with node_check: the midpoint of every interval, checked against the interpolated table;
+///      failing intervals split at their midpoint, their halves checked, up to max_refinements;
+///   3. error bars and node checks stored with the curves (format 1.1).
+/// Each step is one batch for `run`, so a parallel runner keeps all its ranks busy.
+table::ContactTable make_fe_table(const FeCalibrationSpec& spec, const std::string& resolved_config, const RadiusRunner& run);
 table::ContactTable make_fe_table(const FeCalibrationSpec& spec, const std::string& resolved_config,
-                                  const RadiusProgress& progress = {}, const RadiusDone& done = {},
-                                  const RadiusProvider& provider = {});
+                                  const RadiusProgress& progress = {}, const RadiusDone& done = {});
 
 }  // namespace madem::fe

@@ -1,8 +1,10 @@
 #pragma once
 // Distributes a calibration over MPI ranks (`mpirun -np N fe_contact run …`). The N ranks form
-// G = N / P groups of P ranks; job k of the (pair, radius) list runs on group k mod G, whose P
-// ranks share that radius' cells (sphere_plane_contact.h). Rank 0 gathers the finished radii in
-// job order from the groups' first ranks and assembles the table. With P = 1 (radii over
+// G = N / P groups of P ranks; the jobs of each batch of radii (calibration.h: the spec's radii,
+// then the node check's midpoints) are dealt to the groups largest first, each to the least
+// loaded group (assign_jobs: the same on every rank), whose P ranks share that radius'
+// cells (sphere_plane_contact.h). Every rank receives every finished radius from its group's
+// first rank (each decides the next batch alike); rank 0 returns the table. With P = 1 (radii over
 // ranks) the file does not depend on N and is the same bit for bit every run; with P > 1 the
 // numbers differ from a serial run by round-off only (~1e-12: sums in another order) and are
 // the same bit for bit every run (each rank factorises the whole tangent, linear_solver.h).
@@ -14,6 +16,9 @@
 #include "madem_fe/calibration.h"
 
 namespace madem::fe {
+
+/// The group of each job: longest-processing-time-first by the cost estimate R* / cell_factor.
+std::vector<int> assign_jobs(const std::vector<RadiusJob>& jobs, int n_groups);
 
 /// The P of the header comment; throws madem::Error if P does not divide the number of ranks.
 unsigned processes_per_radius(unsigned n_ranks, std::size_t n_jobs, unsigned requested);

@@ -120,6 +120,41 @@ void validate(const ContactTable& table, const std::string& origin) {
         fail(w.str(), "loading and retraction must span the same approach range");
       if (r.pull_off.approach_nm > r.jump_in.approach_nm)
         fail(w.str(), "pull-off approach must not exceed the jump-in approach");
+      if (const MeshError& m = r.mesh_error; m.present) {
+        if (m.loading_force_nN.size() != r.loading.size() || m.retraction_force_nN.size() != r.retraction.size())
+          fail(w.str(), "mesh error estimate must have one value per sample of each branch");
+        for (const auto* v : {&m.loading_force_nN, &m.retraction_force_nN})
+          for (double e : *v)
+            if (!(e >= 0.0) || !std::isfinite(e)) fail(w.str(), "mesh error estimates must be finite and >= 0");
+        for (double e : {m.jump_in_approach_nm, m.pull_off_approach_nm, m.pull_off_force_nN, m.max_relative_force})
+          if (!(e >= 0.0) || !std::isfinite(e)) fail(w.str(), "mesh error estimates must be finite and >= 0");
+      }
+    }
+    const auto with_mesh_error = std::count_if(p.radii.begin(), p.radii.end(), [](const RadiusCurves& r) { return r.mesh_error.present; });
+    if (with_mesh_error != 0 && static_cast<std::size_t>(with_mesh_error) != p.radii.size())
+      fail(pw, "a mesh error estimate for some radii but not all (" + std::to_string(with_mesh_error) + " of " +
+                   std::to_string(p.radii.size()) + ")");
+    if (with_mesh_error != 0 && p.mesh_error_method.empty()) fail(pw, "mesh error estimates without mesh_error_method");
+    if (!p.node_checks.empty()) {
+      if (p.node_checks.size() + 1 != p.radii.size())
+        fail(pw, "node check needs one record per radius interval (" + std::to_string(p.radii.size() - 1) + "), has " +
+                     std::to_string(p.node_checks.size()));
+      if (!(p.node_force_tolerance > 0.0) || !(p.node_jump_tolerance_nm > 0.0) || !std::isfinite(p.node_force_tolerance) ||
+          !std::isfinite(p.node_jump_tolerance_nm))
+        fail(pw, "node check tolerances must be finite and > 0");
+      for (std::size_t i = 0; i < p.node_checks.size(); ++i) {
+        const NodeCheck& c = p.node_checks[i];
+        const std::string w = pw + ", node check " + std::to_string(i);
+        if (c.radius_low_nm != p.radii[i].radius_nm || c.radius_high_nm != p.radii[i + 1].radius_nm)
+          fail(w, "interval does not match the radius axis");
+        if (!(c.radius_mid_nm > c.radius_low_nm && c.radius_mid_nm < c.radius_high_nm)) fail(w, "midpoint outside its interval");
+        for (double e : {c.force_error, c.jump_in_error_nm, c.pull_off_error_nm})
+          if (!(e >= 0.0) || !std::isfinite(e)) fail(w, "errors must be finite and >= 0");
+        if (!std::isfinite(c.force_error_approach_nm)) fail(w, "force_error_approach must be finite");
+        const bool within = c.force_error <= p.node_force_tolerance && c.jump_in_error_nm <= p.node_jump_tolerance_nm &&
+                            c.pull_off_error_nm <= p.node_jump_tolerance_nm;
+        if (within != c.passed) fail(w, "verdict 'passed' disagrees with its errors and the tolerances");
+      }
     }
   }
 }

@@ -142,6 +142,20 @@ PairInterpolator::PairInterpolator(const PairTable& p, std::string origin)
     has_contact_radius_ = has_contact_radius_ && r.loading.has_contact_radius() && r.retraction.has_contact_radius();
   }
   radius_locator_ = IntervalLocator(cbrt_radius_);
+  // the table's error estimates without the curves (per-sample errors dropped): what a run reports
+  estimates_.name = p.name;
+  estimates_.mesh_error_method = p.mesh_error_method;
+  estimates_.node_checks = p.node_checks;
+  estimates_.node_force_tolerance = p.node_force_tolerance;
+  estimates_.node_jump_tolerance_nm = p.node_jump_tolerance_nm;
+  for (const auto& r : p.radii) {
+    RadiusCurves e;
+    e.radius_nm = r.radius_nm;
+    e.mesh_error = r.mesh_error;
+    e.mesh_error.loading_force_nN.clear();
+    e.mesh_error.retraction_force_nN.clear();
+    estimates_.radii.push_back(std::move(e));
+  }
   curves_.resize(p.radii.size());
   for (std::size_t i = 0; i < p.radii.size(); ++i) {
     const auto& r = p.radii[i];
@@ -327,6 +341,10 @@ const PairInterpolator& TableInterpolator::pair(const std::string& name) const {
   const auto it = pairs_.find(name);
   if (it == pairs_.end()) throw TableError(origin_ + ": no pair '" + name + "' in the table");
   return it->second;
+}
+
+StatedUncertainty PairInterpolator::stated_uncertainty(double low_nm, double high_nm) const {
+  return table::stated_uncertainty(estimates_, low_nm, high_nm);
 }
 
 }  // namespace madem::table

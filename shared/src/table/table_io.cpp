@@ -1,5 +1,6 @@
 #include "madem/table/table_io.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <cmath>
@@ -43,12 +44,18 @@ contact_theory::ElasticMaterial read_material(const h5::Group& g, const char* pr
           g.read_double_attribute(p + "_poisson_ratio")};
 }
 
-void write_branch(const h5::Group& parent, Branch b, const BranchCurve& c) {
+void write_branch(const h5::Group& parent, Branch b, const BranchCurve& c, const std::vector<double>* force_error) {
   const h5::Group g = parent.create_group(branch_name(b));
   g.write_dataset("approach", c.approach_nm, u::length_unit);
   g.write_dataset("force", c.force_nN, u::force_unit);
   g.write_dataset("energy", c.energy_aJ, u::energy_unit);
   if (c.has_contact_radius()) g.write_dataset("contact_radius", c.contact_radius_nm, u::length_unit);
+  if (force_error) g.write_dataset("force_error", *force_error, u::force_unit);
+}
+// The optional mesh error of a branch (format 1.1): empty if absent; its length is checked by validate().
+std::vector<double> read_branch_force_error(const h5::Group& parent, Branch b) {
+  const h5::Group g = parent.open_group(branch_name(b));
+  return g.has_child("force_error") ? g.read_dataset("force_error", u::force_unit) : std::vector<double>{};
 }
 BranchCurve read_branch(const h5::Group& parent, Branch b) {
   const h5::Group g = parent.open_group(branch_name(b));
@@ -99,6 +106,93 @@ void read_jumps(const h5::Group& g, const char* prefix, PairTable& p, JumpPoint 
     if (present[i] != 0.0 && present[i] != 1.0)
       g.fail(g.child_path(s + "_present"), "radius " + std::to_string(i) + ": a flag must be 0 or 1, not " + std::to_string(present[i]));
     p.radii[i].*member = JumpPoint{present[i] != 0.0, d[i], fb[i], fa[i], eb[i], ea[i]};
+  }
+}
+
+// Optional per-radius mesh error scalars (format 1.1), over the radius axis: all or none.
+struct MeshErrorColumn {
+  const char* name;
+  const char* unit;
+  double MeshError::*field;
+};
+const MeshErrorColumn mesh_error_columns[] = {
+    {"mesh_error_jump_in_approach", u::length_unit, &MeshError::jump_in_approach_nm},
+    {"mesh_error_pull_off_approach", u::length_unit, &MeshError::pull_off_approach_nm},
+    {"mesh_error_pull_off_force", u::force_unit, &MeshError::pull_off_force_nN},
+    {"mesh_error_force_relative", u::dimensionless_unit, &MeshError::max_relative_force}};
+
+// The node check (format 1.1): group node_check, one row per radius interval.
+struct NodeCheckColumn {
+  const char* name;
+  const char* unit;
+  double NodeCheck::*field;
+};
+const NodeCheckColumn node_check_columns[] = {{"radius_low", u::length_unit, &NodeCheck::radius_low_nm},
+                                              {"radius_high", u::length_unit, &NodeCheck::radius_high_nm},
+                                              {"radius_midpoint", u::length_unit, &NodeCheck::radius_mid_nm},
+                                              {"force_error", u::dimensionless_unit, &NodeCheck::force_error},
+                                              {"force_error_approach", u::length_unit, &NodeCheck::force_error_approach_nm},
+                                              {"jump_in_error", u::length_unit, &NodeCheck::jump_in_error_nm},
+                                              {"pull_off_error", u::length_unit, &NodeCheck::pull_off_error_nm}};
+
+void write_error_estimates(const h5::Group& g, const PairTable& p) {
+  const bool mesh = std::all_of(p.radii.begin(), p.radii.end(), [](const RadiusCurves& r) { return r.mesh_error.present; });
+  if (mesh) {
+    g.write_attribute("mesh_error_method", p.mesh_error_method);
+    for (const auto& c : mesh_error_columns)
+      g.write_dataset(c.name, column(p, [&](const RadiusCurves& r) { return r.mesh_error.*c.field; }), c.unit);
+  }
+  if (p.node_checks.empty()) return;
+  const h5::Group nc = g.create_group("node_check");
+  nc.write_attribute("force_tolerance", p.node_force_tolerance);
+  nc.write_attribute("jump_tolerance_nm", p.node_jump_tolerance_nm);
+  for (const auto& c : node_check_columns) {
+    std::vector<double> v;
+    for (const NodeCheck& k : p.node_checks) v.push_back(k.*c.field);
+    nc.write_dataset(c.name, v, c.unit);
+  }
+  std::vector<double> passed;
+  for (const NodeCheck& k : p.node_checks) passed.push_back(k.passed ? 1.0 : 0.0);
+  nc.write_dataset("passed", passed, u::dimensionless_unit);
+}
+
+void read_error_estimates(const h5::Group& g, PairTable& p) {
+  const std::size_t n = p.radii.size();
+  if (g.has_child(mesh_error_columns[0].name)) {
+    p.mesh_error_method = g.read_string_attribute("mesh_error_method");
+    for (const auto& c : mesh_error_columns) {
+      const auto v = g.read_dataset(c.name, c.unit);
+      if (v.size() != n) g.fail(g.child_path(c.name), "length differs from the radius axis");
+      for (std::size_t i = 0; i < n; ++i) p.radii[i].mesh_error.*c.field = v[i];
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const h5::Group rg = g.open_group(radius_group_name(i));
+      MeshError& m = p.radii[i].mesh_error;
+      m.present = true;
+      m.loading_force_nN = read_branch_force_error(rg, Branch::loading);
+      m.retraction_force_nN = read_branch_force_error(rg, Branch::retraction);
+    }
+  }
+  if (!g.has_child("node_check")) return;
+  const h5::Group nc = g.open_group("node_check");
+  p.node_force_tolerance = nc.read_double_attribute("force_tolerance");
+  p.node_jump_tolerance_nm = nc.read_double_attribute("jump_tolerance_nm");
+  const std::size_t m = n > 0 ? n - 1 : 0;
+  p.node_checks.assign(m, NodeCheck{});
+  auto get = [&](const char* name, const char* unit) {
+    auto v = nc.read_dataset(name, unit);
+    if (v.size() != m) nc.fail(nc.child_path(name), "length differs from the number of radius intervals (" + std::to_string(m) + ")");
+    return v;
+  };
+  for (const auto& c : node_check_columns) {
+    const auto v = get(c.name, c.unit);
+    for (std::size_t i = 0; i < m; ++i) p.node_checks[i].*c.field = v[i];
+  }
+  const auto passed = get("passed", u::dimensionless_unit);
+  for (std::size_t i = 0; i < m; ++i) {
+    if (passed[i] != 0.0 && passed[i] != 1.0)
+      nc.fail(nc.child_path("passed"), "interval " + std::to_string(i) + ": a flag must be 0 or 1");
+    p.node_checks[i].passed = passed[i] != 0.0;
   }
 }
 
@@ -159,9 +253,13 @@ void write_table(const ContactTable& t, const std::string& path) {
       const h5::Group rg = g.create_group(radius_group_name(i));
       rg.write_attribute("radius_nm", r.radius_nm);
       rg.write_attribute("convergence_info", r.convergence_info);
-      write_branch(rg, Branch::loading, r.loading);
-      write_branch(rg, Branch::retraction, r.retraction);
+      const bool m = r.mesh_error.present && std::all_of(p.radii.begin(), p.radii.end(), [](const RadiusCurves& x) {
+        return x.mesh_error.present;
+      });
+      write_branch(rg, Branch::loading, r.loading, m ? &r.mesh_error.loading_force_nN : nullptr);
+      write_branch(rg, Branch::retraction, r.retraction, m ? &r.mesh_error.retraction_force_nN : nullptr);
     }
+    write_error_estimates(g, p);
   }
   file.commit();
 }
@@ -226,6 +324,7 @@ ContactTable read_table(const std::string& path) {
     }
     read_jumps(g, "jump_in", p, &RadiusCurves::jump_in);
     read_jumps(g, "pull_off", p, &RadiusCurves::pull_off);
+    read_error_estimates(g, p);
     t.pairs.push_back(std::move(p));
   }
   validate(t, path);

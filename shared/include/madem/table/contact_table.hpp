@@ -19,7 +19,7 @@
 namespace madem::table {
 
 inline constexpr int format_major = 1;
-inline constexpr int format_minor = 0;
+inline constexpr int format_minor = 1;  // 1.1: optional error estimates (MeshError, NodeCheck)
 
 enum class Branch { loading = 0, retraction = 1 };
 inline const char* branch_name(Branch b) { return b == Branch::loading ? "loading" : "retraction"; }
@@ -43,6 +43,27 @@ struct JumpPoint {
   double energy_before_aJ = 0.0, energy_after_aJ = 0.0;
 };
 
+/// Mesh-convergence estimate of one radius (format 1.1, optional): the radius computed again on
+/// a mesh with surface cells k times larger, and Richardson's estimate of the stored curves'
+/// error, |X_h − X_kh| / (k^p − 1) (p the method's order), per sample and for the jump points.
+struct MeshError {
+  bool present = false;
+  std::vector<double> loading_force_nN, retraction_force_nN;  // one per sample of each branch
+  double jump_in_approach_nm = 0.0, pull_off_approach_nm = 0.0;
+  double pull_off_force_nN = 0.0;     // of the most tensile retraction force
+  double max_relative_force = 0.0;    // max of the force error / max(πwR*, |F|), both branches, away from the jumps
+};
+
+/// Check of one radius interval (format 1.1, optional): a direct run at the interval's midpoint
+/// in R*^{1/3} against what the interpolator gives there from the two end radii.
+struct NodeCheck {
+  double radius_low_nm = 0.0, radius_high_nm = 0.0, radius_mid_nm = 0.0;
+  double force_error = 0.0;  // max |F_interp − F_direct| / max(πwR*, |F_direct|), both branches, away from the jumps
+  double force_error_approach_nm = 0.0;  // the δ where it occurs
+  double jump_in_error_nm = 0.0, pull_off_error_nm = 0.0;  // |interpolated − direct| jump-in / pull-off approach
+  bool passed = false;       // all three within the pair's tolerances
+};
+
 struct RadiusCurves {
   double radius_nm = 0.0;  // effective radius R*
   double tabor_parameter = 0.0;
@@ -50,6 +71,7 @@ struct RadiusCurves {
   BranchCurve loading, retraction;
   JumpPoint jump_in, pull_off;
   std::string convergence_info;  // solver/mesh statistics for this radius (free text, may be empty)
+  MeshError mesh_error;          // optional (present = false: not estimated)
   const BranchCurve& branch(Branch b) const { return b == Branch::loading ? loading : retraction; }
 };
 
@@ -64,6 +86,10 @@ struct PairTable {
   std::string normal_model;              // "jkr", "dmt", "maugis_dugdale", "hertz", "fe_sauer_li"
   std::string mesh_info;                 // discretisation of the source (FE mesh or analytic sampling)
   std::vector<RadiusCurves> radii;       // strictly increasing radius_nm
+  std::string mesh_error_method;         // how MeshError was estimated (empty if no radius has one)
+  /// One per interval radii[i]–radii[i+1], or empty (not checked); with the tolerances used.
+  std::vector<NodeCheck> node_checks;
+  double node_force_tolerance = 0.0, node_jump_tolerance_nm = 0.0;
 
   contact_theory::AdhesivePair adhesive_pair(double radius_nm) const {
     return {radius_nm, effective_modulus_GPa, work_of_adhesion};

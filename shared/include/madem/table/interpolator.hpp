@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "madem/table/contact_table.hpp"
+#include "madem/table/error_estimates.hpp"
 #include "madem/table/scales.hpp"
 
 namespace madem::table {
@@ -180,6 +181,8 @@ class PairInterpolator {
   bool has_contact_radius() const { return has_contact_radius_; }
   double effective_modulus_GPa() const { return modulus_; }
   double work_of_adhesion() const { return work_; }
+  /// The table's stated mesh and interpolation errors for R* in [low, high] (error_estimates.hpp).
+  StatedUncertainty stated_uncertainty(double low_nm, double high_nm) const;
 
  private:
   struct BranchPieces {
@@ -209,6 +212,7 @@ class PairInterpolator {
   ScaleFactors scale_factors_;
   IntervalLocator radius_locator_;
   std::vector<Radius> curves_;
+  PairTable estimates_;  // the error estimates only (no curves)
 };
 
 /// All pairs of one table file.
