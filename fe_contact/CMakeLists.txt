@@ -180,6 +180,14 @@ if(MADEM_MPIEXEC)
                    -P ${MADEM_SOURCE_DIR}/tests/run_expect.cmake)
   set_tests_properties(fe.cli.two_ranks_rejects_unknown_key PROPERTIES LABELS "unit;fe;cli" PROCESSORS 2
                        ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  # Error bars and node checks (format 1.1) recomputed from outside with separate coarse and
+  # midpoint runs (h5py, numpy, the Python interpolant of check_contact_protocol.py); the
+  # failing interval split once; one rank = two ranks bit for bit.
+  add_test(NAME fe.cli.error_estimates
+           COMMAND ${CMAKE_COMMAND} -E env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+                   /usr/bin/python3 ${MADEM_SOURCE_DIR}/tests/io/check_fe_error_estimates.py $<TARGET_FILE:fe_contact>
+                   ${fe_fixtures}/small.yaml ${MADEM_MPIEXEC} ${CMAKE_CURRENT_BINARY_DIR}/error_estimates)
+  set_tests_properties(fe.cli.error_estimates PROPERTIES LABELS "fe;cli;physics" TIMEOUT 900 PROCESSORS 2)
   # One radius with its cells split over two ranks gives the serial path (test_linear_solvers).
   add_test(NAME fe.test_linear_solvers.two_ranks
            COMMAND ${CMAKE_COMMAND} -E env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1

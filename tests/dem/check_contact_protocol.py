@@ -19,6 +19,7 @@ Tolerances are stated where they are asserted. Exit 1 with every failure listed.
 import csv
 import math
 import os
+import re
 import subprocess
 import sys
 
@@ -296,6 +297,16 @@ def check_tables(dem, tables, workdir):
                             fail(f"{tag}: most tensile retraction force {fmin:.5f} pi w R*, table {tmin:.5f}")
                     if fe and not (-2.0 * 1.01 <= fmin <= -1.5 * 0.99):
                         fail(f"{tag}: pull-off force {fmin:.4f} pi w R* outside the DMT-JKR limits [-2, -1.5]")
+                    # the run states the table's own error estimates for its R* (format 1.1), or that
+                    # the table has none: the largest mesh error of the bracketing radii
+                    said = summary.get("table_uncertainty", "")
+                    if "mesh_error_force_relative" in g:
+                        want = max(float(g["mesh_error_force_relative"][k]) for k in ks)
+                        m = re.search(r"mesh <= ([0-9.eE+-]+) of", said)
+                        if not m or abs(float(m.group(1)) - want) > 0.05 * want + 1e-12:
+                            fail(f"{tag}: summary states '{said}', the table's mesh error here is {want:.3g}")
+                    elif not said.startswith("not stated"):
+                        fail(f"{tag}: table without error estimates, summary states '{said}'")
                     # energy budget: driver work = stored + hysteresis (jumps booked from the table)
                     imb = abs(float(summary["energy_imbalance_aJ"])) / E_scale
                     if imb > 2e-3:  # the drive's trapezoid over a force jump: ~ ΔF·step/2

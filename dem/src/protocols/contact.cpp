@@ -268,7 +268,7 @@ int run_contact(const RunConfig& rc, const ProtocolOptions& opt) {
   line("normal_stored_end_aJ", en.normal_stored);
   line("energy_imbalance_aJ", en.imbalance());
   if (const std::string u = checks::stated_uncertainty(model_spec(rc, s.pair), R_star, R_star); !u.empty())
-    sum << "table_uncertainty: " << u << "\n";
+    sum << "table_uncertainty = " << u << "\n";
   sum << "# resolved configuration:\n";
   std::istringstream cfg(rc.resolved_yaml);
   for (std::string l; std::getline(cfg, l);) sum << "#   " << l << "\n";
