@@ -11,6 +11,8 @@ PACKAGES=(
   libgtest-dev libgmock-dev
   libdeal.ii-dev                     # FE stage (brings PETSc, MPI, libhdf5-openmpi)
   openmpi-bin                        # mpirun for fe_contact on several ranks
+  libopenblas0-serial                # optimised BLAS under MUMPS (fe_contact: -15 % time per radius against
+                                     # the reference BLAS; serial: no threads competing with the MPI ranks)
   python3 python3-numpy python3-h5py python3-matplotlib python3-yaml
   snakemake                          # campaigns (pipelines/)
 )

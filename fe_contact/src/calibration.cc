@@ -2,6 +2,7 @@
 
 #include <deal.II/base/exceptions.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -344,55 +345,53 @@ table::ContactTable make_fe_table(const FeCalibrationSpec& spec, const std::stri
     return out;
   };
 
-  for (std::size_t p = 0; p < n_pairs; ++p)
-    for (double R : spec.pairs[p].radii_nm) add_node(p, R, false);
-  for (auto& [job, curves] : run_batch()) (job.role == "coarse" ? coarse : fine)[job.pair][job.radius_nm] = std::move(curves);
-
-  if (spec.node_check.enabled) {
-    const double jump_tol = spec.node_check.jump_tolerance_over_z0 * spec.equilibrium_gap_nm;
-    // intervals to check, with the force error of the interval they were split from (0: none)
-    struct Interval {
-      double low, high, parent_error;
-    };
-    std::vector<std::vector<Interval>> pending(n_pairs);
+  // intervals to check, with the force error of the interval they were split from (0: none)
+  struct Interval {
+    double low, high, parent_error;
+  };
+  std::vector<std::vector<Interval>> pending(n_pairs);
+  for (std::size_t p = 0; p < n_pairs; ++p) {
+    std::vector<double> radii = spec.pairs[p].radii_nm;
+    std::sort(radii.begin(), radii.end());
+    for (double R : radii) add_node(p, R, false);
+    if (spec.node_check.enabled)
+      for (std::size_t i = 0; i + 1 < radii.size(); ++i) pending[p].push_back({radii[i], radii[i + 1], 0.0});
+  }
+  // each round one batch: the radii to add (and their coarse runs), the midpoints to check (a
+  // midpoint's run does not depend on the radii; its check does, so they are stored first)
+  const double jump_tol = spec.node_check.jump_tolerance_over_z0 * spec.equilibrium_gap_nm;
+  for (unsigned level = 0;; ++level) {
     for (std::size_t p = 0; p < n_pairs; ++p)
-      for (auto it = fine[p].begin(); std::next(it) != fine[p].end(); ++it) pending[p].push_back({it->first, std::next(it)->first, 0.0});
-    for (unsigned level = 0;; ++level) {
-      for (std::size_t p = 0; p < n_pairs; ++p)
-        for (const Interval& i : pending[p]) jobs.push_back({p, table::midpoint_radius(i.low, i.high), 1.0, "midpoint"});
-      if (jobs.empty()) break;
-      std::vector<std::vector<Interval>> next(n_pairs);
-      for (auto& [job, curves] : run_batch()) {
-        if (job.role == "coarse") {  // of a midpoint added in the previous round
-          coarse[job.pair][job.radius_nm] = std::move(curves);
-          continue;
-        }
-        const std::size_t p = job.pair;
-        auto hi = fine[p].upper_bound(job.radius_nm), lo = std::prev(hi);
-        table::NodeCheck c = table::check_interval(headers[p], lo->second, hi->second, curves,
-                                                   spec.node_check.force_tolerance, jump_tol);
-        // Linear interpolation in R*^{1/3} errs ∝ h²: a half interval should have a quarter of
-        // the error. One that does not fall at least by half has hit what the spacing cannot
-        // reduce (the curves' sampling in δ, the mesh changing between radii): not split again.
-        double parent = 0.0;
-        for (const Interval& i : pending[p])
-          if (i.low == lo->first && i.high == hi->first) parent = i.parent_error;
-        const bool converging = parent == 0.0 || c.force_error <= 0.5 * parent;
-        if (c.passed || level >= spec.node_check.max_refinements || !converging) {
-          checks[p][lo->first] = c;
-          continue;
-        }
-        const double a = lo->first, b = hi->first, m = job.radius_nm;
-        fine[p][m] = std::move(curves);  // the midpoint run becomes a radius of the table
-        add_node(p, m, true);
-        next[p].push_back({a, m, c.force_error});
-        next[p].push_back({m, b, c.force_error});
+      for (const Interval& i : pending[p]) jobs.push_back({p, table::midpoint_radius(i.low, i.high), 1.0, "midpoint"});
+    if (jobs.empty()) break;
+    auto results = run_batch();
+    for (auto& [job, curves] : results)
+      if (job.role != "midpoint") (job.role == "coarse" ? coarse : fine)[job.pair][job.radius_nm] = std::move(curves);
+    std::vector<std::vector<Interval>> next(n_pairs);
+    for (auto& [job, curves] : results) {
+      if (job.role != "midpoint") continue;
+      const std::size_t p = job.pair;
+      auto hi = fine[p].upper_bound(job.radius_nm), lo = std::prev(hi);
+      const table::NodeCheck c =
+          table::check_interval(headers[p], lo->second, hi->second, curves, spec.node_check.force_tolerance, jump_tol);
+      // Linear interpolation in R*^{1/3} errs ∝ h²: a half interval should have a quarter of
+      // the error. One that does not fall at least by half has hit what the spacing cannot
+      // reduce (the curves' sampling in δ, the mesh changing between radii): not split again.
+      double parent = 0.0;
+      for (const Interval& i : pending[p])
+        if (i.low == lo->first && i.high == hi->first) parent = i.parent_error;
+      const bool converging = parent == 0.0 || c.force_error <= 0.5 * parent;
+      if (c.passed || level >= spec.node_check.max_refinements || !converging) {
+        checks[p][lo->first] = c;
+        continue;
       }
-      pending = std::move(next);
-      bool more = !jobs.empty();
-      for (const auto& v : pending) more = more || !v.empty();
-      if (!more) break;
+      const double l = lo->first, h = hi->first, m = job.radius_nm;
+      fine[p][m] = std::move(curves);  // the midpoint run becomes a radius of the table
+      add_node(p, m, true);
+      next[p].push_back({l, m, c.force_error});
+      next[p].push_back({m, h, c.force_error});
     }
+    pending = std::move(next);
   }
 
   for (std::size_t p = 0; p < n_pairs; ++p) {
