@@ -197,6 +197,11 @@ add_test(NAME cli.madem_dem.indent_small
                  -DEXPECT_RC=0 "-DEXPECT_REGEX=indent: 2 cycle\\(s\\); cycle 1 max depth [0-9.]+ nm at 15[0-9.]+ nN"
                  -P ${PROJECT_SOURCE_DIR}/tests/run_expect.cmake)
 set_tests_properties(cli.madem_dem.indent_small PROPERTIES LABELS "dem;cli;protocol" FIXTURES_SETUP small_indent)
+# The run states what its table says about its own errors over the radii it meets (a table
+# without estimates: "not stated"; with them: tests/dem/check_contact_protocol.py).
+add_test(NAME cli.madem_dem.indent_small_uncertainty COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_CURRENT_BINARY_DIR}/small_indent_out/summary.txt)
+set_tests_properties(cli.madem_dem.indent_small_uncertainty PROPERTIES LABELS "dem;cli;protocol" FIXTURES_REQUIRED small_indent
+                     PASS_REGULAR_EXPRESSION "table uncertainty, contacts.particle_indenter \\(pair 'particle-indenter', R\\* 3.898-4.862 nm\\): not stated")
 add_test(NAME plot.indent_small COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/pipelines/scripts/plot_indent.py
                                         ${CMAKE_CURRENT_BINARY_DIR}/small_indent_out)
 set_tests_properties(plot.indent_small PROPERTIES LABELS "plot;protocol" FIXTURES_REQUIRED small_indent

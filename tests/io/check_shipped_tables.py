@@ -11,7 +11,9 @@ For every contact table in REPO_DIR/tables (format madem-contact-table):
   - unit_system is the writer's ("nm, ns, fg; ..."; tables/FORMAT.md, units.hpp);
   - the specification tables/<name>.yaml exists and every key and value in it appears in the
     resolved input_config stored in the table (a table is stale when its spec changed);
-  - FE tables: every pair's mesh_info names the BLAS library and the large-strain caveat.
+  - FE tables: every pair's mesh_info names the BLAS library and the large-strain caveat;
+  - a table whose spec asks for error_bars / node_check is format 1.1 and every pair carries the
+    mesh error estimates / the node check of every radius interval (verdicts are listed, not judged).
 For every packing in REPO_DIR/tables: its table_sha256 is the SHA-256 of the table it names.
 Exit 1 with every problem listed.
 """
@@ -115,6 +117,27 @@ def main():
                     for needle in ("(BLAS ", "large strain"):
                         if needle not in mi:
                             problems.append(f"{name}: pair {pname}: mesh_info does not name '{needle.strip('( ')}'")
+            asks = yaml.safe_load(open(spec_path)) if os.path.isfile(spec_path) else {}
+            if asks.get("error_bars") is not None or asks.get("node_check") is not None:
+                if text(h.attrs.get("format_version", "")) != "1.1":
+                    problems.append(f"{name}: its spec asks for error estimates, format_version is "
+                                    f"{text(h.attrs.get('format_version', ''))}, not 1.1")
+            for pname, g in h["pairs"].items():
+                n = len(g["radius"])
+                if asks.get("error_bars") is not None:
+                    if "mesh_error_force_relative" not in g or len(g["mesh_error_force_relative"]) != n:
+                        problems.append(f"{name}: pair {pname}: no mesh error estimate for every radius")
+                    elif any(f"radius_{k:03d}/{b}/force_error" not in g for k in range(n) for b in ("loading", "retraction")):
+                        problems.append(f"{name}: pair {pname}: per-sample force_error missing")
+                if asks.get("node_check") is not None:
+                    nc = g.get("node_check")
+                    if nc is None or len(nc["passed"]) != n - 1:
+                        problems.append(f"{name}: pair {pname}: no node check of every radius interval")
+                    else:
+                        bad = [f"{nc['radius_low'][i]:.4g}-{nc['radius_high'][i]:.4g} nm" for i in range(n - 1)
+                               if nc["passed"][i] != 1.0]
+                        print(f"{name}: pair {pname}: {n} radii, node check {n - 1 - len(bad)} of {n - 1} intervals pass"
+                              + (f" (not: {', '.join(bad)})" if bad else ""))
     for p in problems:
         print("FAIL: " + p)
     print(f"{n_tables} tables, {n_packings} packings checked")
