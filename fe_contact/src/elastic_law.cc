@@ -4,7 +4,7 @@
 
 #include "madem/error.hpp"
 #include "madem_fe/lame_constants.h"
-#include "madem_fe/named_registry.h"
+#include "madem/named_registry.hpp"
 #include "madem_fe/neo_hookean.h"
 
 namespace madem::fe {
@@ -70,22 +70,23 @@ std::unique_ptr<ElasticLaw> adapt(double E, double nu) {
 
 using Factory = std::unique_ptr<ElasticLaw> (*)(double, double);
 const NamedRegistry<Factory>& registry() {
-  static const NamedRegistry<Factory> r{{"neo_hookean", adapt<NeoHookean<3>>},
-                                        {"linear_elastic", adapt<LinearElasticSmallStrain>}};
+  static const NamedRegistry<Factory> r{"elastic law",
+                                        {{"neo_hookean", adapt<NeoHookean<3>>}, {"linear_elastic", adapt<LinearElasticSmallStrain>}}};
   return r;
 }
 }  // namespace
 
 const std::vector<std::string>& elastic_law_names() {
-  static const std::vector<std::string> names = registry_names(registry());
+  static const std::vector<std::string> names = registry().names();
   return names;
 }
 
 std::unique_ptr<ElasticLaw> make_elastic_law(const std::string& name, double E, double nu) {
-  if (const Factory* make = registry_find(registry(), name)) return (*make)(E, nu);
-  std::string known;
-  for (const auto& n : elastic_law_names()) known += (known.empty() ? "" : ", ") + n;
-  throw Error("fe_contact: unknown elastic law '" + name + "' (known: " + known + ")");
+  try {
+    return registry().at(name)(E, nu);
+  } catch (const Error& e) {
+    throw Error(std::string("fe_contact: ") + e.what());
+  }
 }
 
 }  // namespace madem::fe

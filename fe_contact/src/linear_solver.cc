@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "madem/error.hpp"
-#include "madem_fe/named_registry.h"
+#include "madem/named_registry.hpp"
 
 namespace madem::fe {
 
@@ -177,21 +177,21 @@ class PetscMumpsSolver final : public LinearSolver {
 
 using Factory = std::unique_ptr<LinearSolver> (*)(MPI_Comm);
 const NamedRegistry<Factory>& registry() {
-  static const NamedRegistry<Factory> r{
+  static const NamedRegistry<Factory> r{"linear solver", {
       {"umfpack",
        [](MPI_Comm comm) {
          if (comm_size(comm) > 1)
            throw Error("fe_contact: linear solver umfpack is serial; one radius on several MPI processes needs petsc_mumps");
          return std::unique_ptr<LinearSolver>(std::make_unique<UmfpackSolver>());
        }},
-      {"petsc_mumps", [](MPI_Comm comm) { return std::unique_ptr<LinearSolver>(std::make_unique<PetscMumpsSolver>(comm)); }}};
+      {"petsc_mumps", [](MPI_Comm comm) { return std::unique_ptr<LinearSolver>(std::make_unique<PetscMumpsSolver>(comm)); }}}};
   return r;
 }
 
 }  // namespace
 
 const std::vector<std::string>& linear_solver_names() {
-  static const std::vector<std::string> names = registry_names(registry());
+  static const std::vector<std::string> names = registry().names();
   return names;
 }
 
@@ -220,8 +220,8 @@ std::string loaded_blas_library() {
 }
 
 std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name, MPI_Comm comm) {
-  if (const Factory* make = registry_find(registry(), name)) return (*make)(comm);
-  throw Error("fe_contact: unknown linear solver '" + name + "'");
+  if (const Factory* make = registry().find(name)) return (*make)(comm);
+  throw Error("fe_contact: unknown linear solver '" + name + "' (known: " + registry().known() + ")");
 }
 
 }  // namespace madem::fe

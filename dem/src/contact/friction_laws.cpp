@@ -2,9 +2,9 @@
 
 #include <cmath>
 #include <functional>
-#include <map>
 
 #include "madem/error.hpp"
+#include "madem/named_registry.hpp"
 
 namespace madem::dem {
 namespace {
@@ -179,43 +179,22 @@ class NoFriction final : public Base {
 };
 
 template <class Base>
-using Registry = std::map<std::string, std::function<std::unique_ptr<Base>()>>;
-
-template <class Base>
-std::unique_ptr<Base> make_from(const Registry<Base>& r, const std::string& name, const char* what) {
-  const auto it = r.find(name);
-  if (it == r.end()) {
-    std::string known;
-    for (const auto& [n, f] : r) known += (known.empty() ? "" : ", ") + n;
-    throw Error(std::string("unknown ") + what + " law '" + name + "' (known: " + known + ")");
-  }
-  return it->second();
-}
-template <class Base>
-std::vector<std::string> names_of(const Registry<Base>& r) {
-  std::vector<std::string> n;
-  for (const auto& [name, f] : r) n.push_back(name);
-  return n;
-}
-
-const Registry<SlidingLaw> sliding_registry{
-    {"mindlin", [] { return std::make_unique<MindlinSliding>(); }},
-    {"none", [] { return std::make_unique<NoFriction<SlidingLaw>>(); }}};
-const Registry<RollingLaw> rolling_registry{
-    {"sds", [] { return std::make_unique<SDSRolling>(); }},
-    {"marshall", [] { return std::make_unique<MarshallRolling>(); }},
-    {"none", [] { return std::make_unique<NoFriction<RollingLaw>>(); }}};
-const Registry<TwistingLaw> twisting_registry{
-    {"marshall", [] { return std::make_unique<MarshallTwisting>(); }},
-    {"none", [] { return std::make_unique<NoFriction<TwistingLaw>>(); }}};
+using Registry = NamedRegistry<std::unique_ptr<Base> (*)()>;
+const Registry<SlidingLaw> sliding_registry{"sliding law", {{"mindlin", [] { return std::unique_ptr<SlidingLaw>(std::make_unique<MindlinSliding>()); }},
+                                                            {"none", [] { return std::unique_ptr<SlidingLaw>(std::make_unique<NoFriction<SlidingLaw>>()); }}}};
+const Registry<RollingLaw> rolling_registry{"rolling law", {{"marshall", [] { return std::unique_ptr<RollingLaw>(std::make_unique<MarshallRolling>()); }},
+                                                            {"none", [] { return std::unique_ptr<RollingLaw>(std::make_unique<NoFriction<RollingLaw>>()); }},
+                                                            {"sds", [] { return std::unique_ptr<RollingLaw>(std::make_unique<SDSRolling>()); }}}};
+const Registry<TwistingLaw> twisting_registry{"twisting law", {{"marshall", [] { return std::unique_ptr<TwistingLaw>(std::make_unique<MarshallTwisting>()); }},
+                                                               {"none", [] { return std::unique_ptr<TwistingLaw>(std::make_unique<NoFriction<TwistingLaw>>()); }}}};
 
 }  // namespace
 
-std::unique_ptr<SlidingLaw> make_sliding_law(const std::string& n) { return make_from(sliding_registry, n, "sliding"); }
-std::unique_ptr<RollingLaw> make_rolling_law(const std::string& n) { return make_from(rolling_registry, n, "rolling"); }
-std::unique_ptr<TwistingLaw> make_twisting_law(const std::string& n) { return make_from(twisting_registry, n, "twisting"); }
-std::vector<std::string> sliding_law_names() { return names_of(sliding_registry); }
-std::vector<std::string> rolling_law_names() { return names_of(rolling_registry); }
-std::vector<std::string> twisting_law_names() { return names_of(twisting_registry); }
+std::unique_ptr<SlidingLaw> make_sliding_law(const std::string& n) { return sliding_registry.at(n)(); }
+std::unique_ptr<RollingLaw> make_rolling_law(const std::string& n) { return rolling_registry.at(n)(); }
+std::unique_ptr<TwistingLaw> make_twisting_law(const std::string& n) { return twisting_registry.at(n)(); }
+std::vector<std::string> sliding_law_names() { return sliding_registry.names(); }
+std::vector<std::string> rolling_law_names() { return rolling_registry.names(); }
+std::vector<std::string> twisting_law_names() { return twisting_registry.names(); }
 
 }  // namespace madem::dem

@@ -3,12 +3,12 @@
 
 #include <cmath>
 #include <functional>
-#include <map>
 
 #include "madem/contact_theory/dmt.hpp"
 #include "madem/contact_theory/hertz.hpp"
 #include "madem/contact_theory/jkr.hpp"
 #include "madem/error.hpp"
+#include "madem/named_registry.hpp"
 
 namespace madem::dem {
 namespace ct = madem::contact_theory;
@@ -174,30 +174,21 @@ class JKRNormal final : public NormalLaw {
 };
 
 using Factory = std::function<std::unique_ptr<NormalLaw>(const NormalLawSpec&)>;
-const std::map<std::string, Factory>& registry() {
-  static const std::map<std::string, Factory> r{
+const NamedRegistry<Factory>& registry() {
+  static const NamedRegistry<Factory> r{"normal law", {
+      {"dmt", [](const NormalLawSpec& s) -> std::unique_ptr<NormalLaw> { return std::make_unique<DMTNormal>(s.effective_modulus_GPa, s.work_of_adhesion); }},
+      {"hertz", [](const NormalLawSpec& s) -> std::unique_ptr<NormalLaw> { return std::make_unique<HertzNormal>(s.effective_modulus_GPa); }},
+      {"jkr", [](const NormalLawSpec& s) -> std::unique_ptr<NormalLaw> { return std::make_unique<JKRNormal>(s.effective_modulus_GPa, s.work_of_adhesion); }},
       {"tabulated", [](const NormalLawSpec& s) -> std::unique_ptr<NormalLaw> {
          if (!s.table) throw Error("normal law 'tabulated' needs a contact table");
          return std::make_unique<TabulatedNormal>(s.table, s.table_pair);
-       }},
-      {"hertz", [](const NormalLawSpec& s) -> std::unique_ptr<NormalLaw> { return std::make_unique<HertzNormal>(s.effective_modulus_GPa); }},
-      {"dmt", [](const NormalLawSpec& s) -> std::unique_ptr<NormalLaw> { return std::make_unique<DMTNormal>(s.effective_modulus_GPa, s.work_of_adhesion); }},
-      {"jkr", [](const NormalLawSpec& s) -> std::unique_ptr<NormalLaw> { return std::make_unique<JKRNormal>(s.effective_modulus_GPa, s.work_of_adhesion); }},
-  };
+       }}}};
   return r;
 }
 
 }  // namespace
 
-std::unique_ptr<NormalLaw> make_normal_law(const NormalLawSpec& spec) {
-  const auto it = registry().find(spec.name);
-  if (it == registry().end()) {
-    std::string known;
-    for (const auto& [n, f] : registry()) known += (known.empty() ? "" : ", ") + n;
-    throw Error("unknown normal law '" + spec.name + "' (known: " + known + ")");
-  }
-  return it->second(spec);
-}
+std::unique_ptr<NormalLaw> make_normal_law(const NormalLawSpec& spec) { return registry().at(spec.name)(spec); }
 
 bool provides_adhesive_contact(const NormalLawSpec& s) {
   if (s.name == "jkr" || s.name == "dmt") return s.work_of_adhesion > 0.0;
@@ -209,10 +200,6 @@ bool provides_adhesive_contact(const NormalLawSpec& s) {
   return false;
 }
 
-std::vector<std::string> normal_law_names() {
-  std::vector<std::string> n;
-  for (const auto& [name, f] : registry()) n.push_back(name);
-  return n;
-}
+std::vector<std::string> normal_law_names() { return registry().names(); }
 
 }  // namespace madem::dem

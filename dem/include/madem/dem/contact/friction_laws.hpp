@@ -36,29 +36,21 @@ struct TangentialInput {
   double dt_ns;
 };
 
-class SlidingLaw {
+/// The one interface of the tangential laws (sliding, rolling, twisting): a law updates its
+/// history and adds its force/torques, dissipation and damping to `r`. The mode tag keeps the
+/// three kinds distinct types (a rolling law cannot be registered as a sliding one). A sliding
+/// law also sets r.slipping (at the limit this step) and r.sliding_load_ratio (|elastic force| /
+/// limit), from which the contact model records stick/slip with its hysteresis band.
+template <class Mode>
+class TangentialLaw {
  public:
-  virtual ~SlidingLaw() = default;
-  /// Updates the history and adds this law's force/torques, dissipation and damping to `r`;
-  /// sets r.slipping (at the limit this step) and r.sliding_load_ratio (|elastic force| / limit),
-  /// from which the contact model records stick/slip with its hysteresis band.
+  virtual ~TangentialLaw() = default;
   virtual void apply(const TangentialInput& in, const FrictionParams& p, ContactHistory& h, ContactResult& r) const = 0;
   virtual const char* name() const = 0;
 };
-class RollingLaw {
- public:
-  virtual ~RollingLaw() = default;
-  /// Updates the history and adds this law's force/torques, dissipation and damping to `r`.
-  virtual void apply(const TangentialInput& in, const FrictionParams& p, ContactHistory& h, ContactResult& r) const = 0;
-  virtual const char* name() const = 0;
-};
-class TwistingLaw {
- public:
-  virtual ~TwistingLaw() = default;
-  /// Updates the history and adds this law's force/torques, dissipation and damping to `r`.
-  virtual void apply(const TangentialInput& in, const FrictionParams& p, ContactHistory& h, ContactResult& r) const = 0;
-  virtual const char* name() const = 0;
-};
+using SlidingLaw = TangentialLaw<struct SlidingMode>;
+using RollingLaw = TangentialLaw<struct RollingMode>;
+using TwistingLaw = TangentialLaw<struct TwistingMode>;
 
 std::unique_ptr<SlidingLaw> make_sliding_law(const std::string& name);    // "mindlin", "none"
 std::unique_ptr<RollingLaw> make_rolling_law(const std::string& name);    // "sds", "marshall", "none"
