@@ -5,7 +5,11 @@
 // loaded group (assign_jobs: the same on every rank), whose P ranks share that radius'
 // cells (sphere_plane_contact.h). Every rank receives every finished radius from its group's
 // first rank (each decides the next batch alike); rank 0 returns the table. With P = 1 (radii over
-// ranks) the file does not depend on N and is the same bit for bit every run; with P > 1 the
+// ranks) each radius is computed by one process, and the small tables of the tests come out the
+// same bit for bit for any N — but not always: in the w7 table (2026-12-18) one radius computed
+// in a 2-rank run differed from the same radius computed alone by 1e-12 of its force (separate
+// single runs agree bit for bit), so a radius can depend on what its process computed before
+// (cause not found; VALIDATION.md "Radius nodes"); with P > 1 the
 // numbers differ from a serial run by round-off only (~1e-12: sums in another order) and are
 // the same bit for bit every run (each rank factorises the whole tangent, linear_solver.h).
 // One rank = serial run.
