@@ -3,6 +3,7 @@
 // JKR table (exact between radii in Maugis' variables) and against a known misfit, and the
 // round trip of both through the file, with validate() refusing inconsistent records.
 #include <gtest/gtest.h>
+#include <hdf5.h>
 
 #include <cmath>
 #include <filesystem>
@@ -174,4 +175,41 @@ TEST(ErrorEstimates, RoundTripAndValidation) {
   bad = t;
   bad.pairs[0].radii[0].mesh_error.loading_force_nN.pop_back();
   refused(bad, "one value per sample");
+}
+
+// A damaged 1.1 file: a missing node-check column and a per-radius column of the wrong length are
+// named with the file and the dataset; a radius without its per-sample errors is refused.
+TEST(ErrorEstimates, DamagedEstimatesAreNamed) {
+  ContactTable t = test::silica_table(AnalyticLaw::jkr, 7.0, 3, 40);
+  PairTable& p = t.pairs[0];
+  for (RadiusCurves& r : p.radii) r.mesh_error = mesh_error_estimate(p, r, scaled(r, 1.0 + 4e-3), 2.0, 2.0);
+  p.mesh_error_method = "test";
+  p.node_force_tolerance = 0.01;
+  p.node_jump_tolerance_nm = 0.0165;
+  for (std::size_t i = 0; i + 1 < p.radii.size(); ++i)
+    p.node_checks.push_back(check_interval(p, p.radii[i], p.radii[i + 1],
+                                           p.radii[i], 0.01, 0.0165));  // errors of the low end itself (~0)
+  for (NodeCheck& c : p.node_checks) c.radius_mid_nm = midpoint_radius(c.radius_low_nm, c.radius_high_nm);  // (inside)
+  const std::string dir = (std::filesystem::temp_directory_path() / ("madem_errd_" + std::to_string(::getpid()))).string();
+  std::filesystem::create_directories(dir);
+  auto damaged = [&](const char* name, const char* link) {
+    const std::string path = dir + "/" + name;
+    write_table(t, path);
+    hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    EXPECT_GE(H5Ldelete(f, link, H5P_DEFAULT), 0);
+    H5Fclose(f);
+    try {
+      read_table(path);
+    } catch (const TableError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  std::string e = damaged("no_column.h5", "/pairs/particle-particle/node_check/pull_off_error");
+  EXPECT_NE(e.find("no_column.h5: /pairs/particle-particle/node_check/pull_off_error: missing dataset"), std::string::npos) << e;
+  e = damaged("no_samples.h5", "/pairs/particle-particle/radius_001/retraction/force_error");
+  EXPECT_NE(e.find("one value per sample"), std::string::npos) << e;
+  e = damaged("no_method.h5", "/pairs/particle-particle/mesh_error_pull_off_force");
+  EXPECT_NE(e.find("mesh_error_pull_off_force: missing dataset"), std::string::npos) << e;
+  std::filesystem::remove_all(dir);
 }
