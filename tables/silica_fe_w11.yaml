@@ -28,4 +28,10 @@ pairs:
     body2: diamond
     radius_nm: {min: 3.3, max: 8.0, count: 7}
     max_approach_over_radius: 0.7
+# Error estimates stored in the table (format 1.1, tables/FORMAT.md "Error estimates"): every
+# radius again with surface cells twice as large (Richardson, p = 2), and a direct run at the
+# midpoint of every radius interval against the interpolated table, the midpoint added as a
+# radius where an interval misses 1 % of max(πwR*, |F|) or 0.1 z0 in its jump points.
+error_bars: {cell_factor: 2, order: 2}
+node_check: {force_tolerance: 0.01, jump_tolerance_over_z0: 0.1, max_refinements: 2}
 output: tables/silica_fe_w11.h5
