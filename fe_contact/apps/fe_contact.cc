@@ -141,7 +141,7 @@ int main(int argc, char** argv) {
     auto done = [&](const fe::RadiusJob& job, const fe::RadiusResult& r) {
       const std::string& pair = spec.pairs.at(job.pair).name;
       if (!quiet) std::fprintf(stderr, "%s%s%s R*=%.4g nm (%s): %s\n", tty ? "\n" : "", rank_tag.c_str(), pair.c_str(), r.curves.radius_nm,
-                               job.role.c_str(), r.curves.convergence_info.c_str());
+                               fe::role_name(job.role), r.curves.convergence_info.c_str());
       if (!paths_dir.empty())
         write_path_csv((std::filesystem::path(paths_dir) / path_csv_name(pair, r.curves.radius_nm, job.cell_factor)).string(), r.path);
     };

@@ -333,14 +333,14 @@ table::ContactTable make_fe_table(const FeCalibrationSpec& spec, const std::stri
   // a batch: the jobs, and where each result goes
   std::vector<RadiusJob> jobs;
   auto add_node = [&](std::size_t p, double R, bool computed) {
-    if (!computed) jobs.push_back({p, R, 1.0, "node"});
-    if (spec.error_bars.enabled) jobs.push_back({p, R, k, "coarse"});
+    if (!computed) jobs.push_back({p, R, 1.0, RadiusRole::node});
+    if (spec.error_bars.enabled) jobs.push_back({p, R, k, RadiusRole::coarse});
   };
   auto run_batch = [&]() {
-    const std::vector<table::RadiusCurves> got = jobs.empty() ? std::vector<table::RadiusCurves>{} : run(jobs);
+    std::vector<table::RadiusCurves> got = run(jobs);
     AssertThrow(got.size() == jobs.size(), dealii::ExcMessage("fe_contact: the radius runner returned a wrong count"));
     std::vector<std::pair<RadiusJob, table::RadiusCurves>> out;
-    for (std::size_t i = 0; i < jobs.size(); ++i) out.emplace_back(jobs[i], got[i]);
+    for (std::size_t i = 0; i < jobs.size(); ++i) out.emplace_back(jobs[i], std::move(got[i]));
     jobs.clear();
     return out;
   };
@@ -362,14 +362,14 @@ table::ContactTable make_fe_table(const FeCalibrationSpec& spec, const std::stri
   const double jump_tol = spec.node_check.jump_tolerance_over_z0 * spec.equilibrium_gap_nm;
   for (unsigned level = 0;; ++level) {
     for (std::size_t p = 0; p < n_pairs; ++p)
-      for (const Interval& i : pending[p]) jobs.push_back({p, table::midpoint_radius(i.low, i.high), 1.0, "midpoint"});
+      for (const Interval& i : pending[p]) jobs.push_back({p, table::midpoint_radius(i.low, i.high), 1.0, RadiusRole::midpoint});
     if (jobs.empty()) break;
     auto results = run_batch();
     for (auto& [job, curves] : results)
-      if (job.role != "midpoint") (job.role == "coarse" ? coarse : fine)[job.pair][job.radius_nm] = std::move(curves);
+      if (job.role != RadiusRole::midpoint) (job.role == RadiusRole::coarse ? coarse : fine)[job.pair][job.radius_nm] = std::move(curves);
     std::vector<std::vector<Interval>> next(n_pairs);
     for (auto& [job, curves] : results) {
-      if (job.role != "midpoint") continue;
+      if (job.role != RadiusRole::midpoint) continue;
       const std::size_t p = job.pair;
       auto hi = fine[p].upper_bound(job.radius_nm), lo = std::prev(hi);
       const table::NodeCheck c =
@@ -403,7 +403,7 @@ table::ContactTable make_fe_table(const FeCalibrationSpec& spec, const std::stri
     }
     if (spec.node_check.enabled) {
       pt.node_force_tolerance = spec.node_check.force_tolerance;
-      pt.node_jump_tolerance_nm = spec.node_check.jump_tolerance_over_z0 * spec.equilibrium_gap_nm;
+      pt.node_jump_tolerance_nm = jump_tol;
       for (std::size_t i = 0; i + 1 < pt.radii.size(); ++i) pt.node_checks.push_back(checks[p].at(pt.radii[i].radius_nm));
     }
     t.pairs.push_back(std::move(pt));

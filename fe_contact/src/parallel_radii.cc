@@ -102,8 +102,8 @@ table::ContactTable make_fe_table_distributed(const FeCalibrationSpec& spec, con
   const int per_radius = static_cast<int>(processes_per_radius(static_cast<unsigned>(size), n_jobs, requested_processes_per_radius));
   if (size == 1) return make_fe_table(spec, resolved_config, progress, done);
 
-  // this rank's group (the ranks sharing one radius at a time); job k of a batch runs on group
-  // k mod G; a failure is reported to every rank (and the table is not written)
+  // this rank's group (the ranks sharing one radius at a time); a batch's jobs go to the groups
+  // by assign_jobs; a failure is reported to every rank (and the table is not written)
   const int n_groups = size / per_radius, group = rank / per_radius;
   const bool leader = rank % per_radius == 0;
   MPI_Comm group_comm;

@@ -8,7 +8,6 @@ points. Writes a Markdown table (stdout, and --out FILE).
 
 usage: fe_contact/studies/mesh_error_bars.py BUILD/fe_contact TABLE.h5 SPEC.yaml [--np 2] [--out FILE] [--coarse FILE]
 """
-import argparse
 import math
 import os
 import sys
@@ -19,22 +18,14 @@ import numpy as np
 import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from study_output import emit, run_fe_contact  # noqa: E402
+from study_output import emit, second_table, table_comparison_args  # noqa: E402
 
 P = 2.0
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("fe_contact")
-    ap.add_argument("table")
-    ap.add_argument("spec")
-    ap.add_argument("--np", type=int, default=2)
-    ap.add_argument("--out")
-    ap.add_argument("--coarse", help="keep the 2h table here (and reuse it if it exists)")
-    a = ap.parse_args()
+    a = table_comparison_args("coarse", "keep the 2h table here")
     spec = yaml.safe_load(open(a.spec))
-    spec.pop("output", None)
     h = float(spec.get("mesh", {}).get("surface_element_over_z0", 0.33))
     spec.setdefault("mesh", {})["surface_element_over_z0"] = 2 * h
     factor = 1.0 / (2.0**P - 1.0)
@@ -42,11 +33,7 @@ def main():
              "pull-off δ error [nm] | pull-off force error / πwR\\* |", "|---|---|---|---|---|---|---|"]
     worst = [0.0, 0.0, 0.0]
     with tempfile.TemporaryDirectory() as tmp:
-        coarse = a.coarse or os.path.join(tmp, "coarse.h5")
-        if not (a.coarse and os.path.exists(a.coarse)):
-            sp = os.path.join(tmp, "coarse.yaml")
-            yaml.safe_dump(spec, open(sp, "w"))
-            run_fe_contact(a.fe_contact, sp, coarse, a.np)
+        coarse = second_table(a, spec, tmp, "coarse")
         with h5py.File(a.table, "r") as t, h5py.File(coarse, "r") as c:
             for name, g in t["pairs"].items():
                 gc = c["pairs"][name]

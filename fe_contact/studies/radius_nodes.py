@@ -9,7 +9,6 @@ points. Writes a Markdown table (stdout, and --out FILE).
 
 usage: fe_contact/studies/radius_nodes.py BUILD/fe_contact TABLE.h5 SPEC.yaml [--np 2] [--out FILE] [--midpoints FILE]
 """
-import argparse
 import math
 import os
 import sys
@@ -21,7 +20,7 @@ import yaml
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tests", "dem"))
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from check_contact_protocol import Branch, branch_of, scales  # noqa: E402
-from study_output import emit, run_fe_contact  # noqa: E402
+from study_output import emit, second_table, table_comparison_args  # noqa: E402
 
 
 def interpolated(g, k0, k1, R):
@@ -44,29 +43,18 @@ def interpolated(g, k0, k1, R):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("fe_contact")
-    ap.add_argument("table")
-    ap.add_argument("spec")
-    ap.add_argument("--np", type=int, default=2)
-    ap.add_argument("--out")
-    ap.add_argument("--midpoints", help="keep the midpoint table here (and reuse it if it exists)")
-    a = ap.parse_args()
+    a = table_comparison_args("midpoints", "keep the midpoint table here")
     spec = yaml.safe_load(open(a.spec))
     with h5py.File(a.table, "r") as t:
         for p in spec["pairs"]:
             r = t["pairs"][p["name"]]["radius"][()]
             p["radius_nm"] = {"min": float(math.sqrt(r[0] * r[1])), "max": float(math.sqrt(r[-2] * r[-1])), "count": len(r) - 1}
-    spec.pop("output", None)
     lines = ["| pair | interval R\\* [nm] | midpoint [nm] | max ΔF/πwR\\* (loading, retraction) | max ΔF/max(πwR\\*, abs F) | "
              "jump-in δ direct / interpolated [nm] | "
              "pull-off δ direct / interpolated [nm] |", "|---|---|---|---|---|---|---|"]
     worst = worst_rel = 0.0
     with tempfile.TemporaryDirectory() as tmp:
-        sp, out = os.path.join(tmp, "mid.yaml"), a.midpoints or os.path.join(tmp, "mid.h5")
-        if not (a.midpoints and os.path.exists(a.midpoints)):  # (else: the midpoint table of an earlier run)
-            yaml.safe_dump(spec, open(sp, "w"))
-            run_fe_contact(a.fe_contact, sp, out, a.np)
+        out = second_table(a, spec, tmp, "mid")
         with h5py.File(a.table, "r") as t, h5py.File(out, "r") as m:
             for p in spec["pairs"]:
                 g, gm = t["pairs"][p["name"]], m["pairs"][p["name"]]

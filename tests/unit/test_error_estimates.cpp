@@ -35,6 +35,30 @@ RadiusCurves scaled(const RadiusCurves& r, double factor) {
   return c;
 }
 
+// A JKR table whose first pair carries synthetic estimates: mesh errors from a run 0.4 % off,
+// node checks of force error 0.002 (passes) and 0.02 (fails) at δ = 1.5 nm.
+ContactTable table_with_estimates(std::size_t samples) {
+  ContactTable t = test::silica_table(AnalyticLaw::jkr, 7.0, 3, samples);
+  PairTable& p = t.pairs[0];
+  for (RadiusCurves& r : p.radii) r.mesh_error = mesh_error_estimate(p, r, scaled(r, 1.0 + 4e-3), 2.0, 2.0);
+  p.mesh_error_method = "test: synthetic";
+  p.node_force_tolerance = 0.01;
+  p.node_jump_tolerance_nm = 0.0165;
+  for (std::size_t i = 0; i + 1 < p.radii.size(); ++i) {
+    NodeCheck c;
+    c.radius_low_nm = p.radii[i].radius_nm;
+    c.radius_high_nm = p.radii[i + 1].radius_nm;
+    c.radius_mid_nm = midpoint_radius(c.radius_low_nm, c.radius_high_nm);
+    c.force_error = i == 0 ? 0.002 : 0.02;
+    c.force_error_approach_nm = 1.5;
+    c.jump_in_error_nm = 1e-4;
+    c.pull_off_error_nm = 2e-4;
+    c.passed = c.force_error <= 0.01;
+    p.node_checks.push_back(c);
+  }
+  return t;
+}
+
 }  // namespace
 
 TEST(ErrorEstimates, MidpointIsTheMiddleInCubeRootRadius) {
@@ -98,24 +122,8 @@ TEST(ErrorEstimates, NodeCheckPassesForJkrAndMeasuresAKnownMisfit) {
 }
 
 TEST(ErrorEstimates, RoundTripAndValidation) {
-  ContactTable t = test::silica_table(AnalyticLaw::jkr, 7.0, 3, 60);
-  PairTable& p = t.pairs[0];
-  for (RadiusCurves& r : p.radii) r.mesh_error = mesh_error_estimate(p, r, scaled(r, 1.0 + 4e-3), 2.0, 2.0);
-  p.mesh_error_method = "test: synthetic";
-  p.node_force_tolerance = 0.01;
-  p.node_jump_tolerance_nm = 0.0165;
-  for (std::size_t i = 0; i + 1 < p.radii.size(); ++i) {
-    NodeCheck c;
-    c.radius_low_nm = p.radii[i].radius_nm;
-    c.radius_high_nm = p.radii[i + 1].radius_nm;
-    c.radius_mid_nm = midpoint_radius(c.radius_low_nm, c.radius_high_nm);
-    c.force_error = i == 0 ? 0.002 : 0.02;
-    c.force_error_approach_nm = 1.5;
-    c.jump_in_error_nm = 1e-4;
-    c.pull_off_error_nm = 2e-4;
-    c.passed = c.force_error <= 0.01;
-    p.node_checks.push_back(c);
-  }
+  ContactTable t = table_with_estimates(60);
+  const PairTable& p = t.pairs[0];
   const std::string path = (std::filesystem::temp_directory_path() / ("madem_err_" + std::to_string(::getpid()) + ".h5")).string();
   write_table(t, path);
   const ContactTable r = read_table(path);
@@ -180,16 +188,7 @@ TEST(ErrorEstimates, RoundTripAndValidation) {
 // A damaged 1.1 file: a missing node-check column and a per-radius column of the wrong length are
 // named with the file and the dataset; a radius without its per-sample errors is refused.
 TEST(ErrorEstimates, DamagedEstimatesAreNamed) {
-  ContactTable t = test::silica_table(AnalyticLaw::jkr, 7.0, 3, 40);
-  PairTable& p = t.pairs[0];
-  for (RadiusCurves& r : p.radii) r.mesh_error = mesh_error_estimate(p, r, scaled(r, 1.0 + 4e-3), 2.0, 2.0);
-  p.mesh_error_method = "test";
-  p.node_force_tolerance = 0.01;
-  p.node_jump_tolerance_nm = 0.0165;
-  for (std::size_t i = 0; i + 1 < p.radii.size(); ++i)
-    p.node_checks.push_back(check_interval(p, p.radii[i], p.radii[i + 1],
-                                           p.radii[i], 0.01, 0.0165));  // errors of the low end itself (~0)
-  for (NodeCheck& c : p.node_checks) c.radius_mid_nm = midpoint_radius(c.radius_low_nm, c.radius_high_nm);  // (inside)
+  const ContactTable t = table_with_estimates(40);
   const std::string dir = (std::filesystem::temp_directory_path() / ("madem_errd_" + std::to_string(::getpid()))).string();
   std::filesystem::create_directories(dir);
   auto damaged = [&](const char* name, const char* link) {

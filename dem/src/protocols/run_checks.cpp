@@ -39,7 +39,7 @@ bool law_covers(const ContactModelSpec& spec, double lo_nm, double hi_nm) {
 
 namespace {
 // The effective radii a run meets per contact section (pairs: R/2 … R; substrate: R; indenter:
-// R·Ri/(R+Ri)) for particle radii in [r_min, r_max].
+// R·Ri/(R+Ri), only with an indenter radius > 0) for particle radii in [r_min, r_max].
 struct Need {
   const ContactModelSpec* spec;
   const char* section;
@@ -47,10 +47,12 @@ struct Need {
   bool indenter;
 };
 std::vector<Need> needs_of(const RunConfig& rc, double r_min, double r_max, double r_indenter) {
-  return {{&rc.particle_particle, "particle_particle", 0.5 * r_min, 0.5 * r_max, false},
-          {&rc.particle_substrate, "particle_substrate", r_min, r_max, false},
-          {&rc.particle_indenter, "particle_indenter", contact_theory::effective_radius_nm(r_min, r_indenter),
-           contact_theory::effective_radius_nm(r_max, r_indenter), true}};
+  std::vector<Need> needs{{&rc.particle_particle, "particle_particle", 0.5 * r_min, 0.5 * r_max, false},
+                          {&rc.particle_substrate, "particle_substrate", r_min, r_max, false}};
+  if (r_indenter > 0.0)
+    needs.push_back({&rc.particle_indenter, "particle_indenter", contact_theory::effective_radius_nm(r_min, r_indenter),
+                     contact_theory::effective_radius_nm(r_max, r_indenter), true});
+  return needs;
 }
 }  // namespace
 
@@ -72,7 +74,6 @@ std::string stated_uncertainty(const ContactModelSpec& spec, double lo_nm, doubl
 std::string table_uncertainty(const RunConfig& rc, double r_min, double r_max, double r_indenter) {
   std::string out;
   for (const Need& n : needs_of(rc, r_min, r_max, r_indenter)) {
-    if (n.indenter && !(r_indenter > 0.0)) continue;
     const std::string text = stated_uncertainty(*n.spec, n.lo, n.hi);
     if (text.empty()) continue;
     char head[256];
@@ -86,7 +87,7 @@ std::string table_uncertainty(const RunConfig& rc, double r_min, double r_max, d
 void table_covers(const RunConfig& rc, config::Document& doc, double r_min, double r_max, double r_indenter,
                   const std::string& indenter_where) {
   for (const Need& n : needs_of(rc, r_min, r_max, r_indenter)) {
-    if ((n.indenter && !(r_indenter > 0.0)) || law_covers(*n.spec, n.lo, n.hi)) continue;
+    if (law_covers(*n.spec, n.lo, n.hi)) continue;
     const auto& pair = n.spec->normal.table->pair(n.spec->normal.table_pair);
     char m[512], ind[64];
     std::snprintf(ind, sizeof ind, ", indenter radius %g nm", r_indenter);

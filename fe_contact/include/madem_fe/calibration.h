@@ -81,14 +81,20 @@ struct RadiusResult {
   unsigned n_processes = 1;              // MPI processes that shared the radius' cells
 };
 
+/// Why a radius is computed: a radius of the table, the midpoint of an interval to check, or
+/// a table radius again on the coarse mesh of the error bars.
+enum class RadiusRole { node, midpoint, coarse };
+inline const char* role_name(RadiusRole r) {
+  return r == RadiusRole::node ? "node" : r == RadiusRole::midpoint ? "midpoint" : "coarse";
+}
+
 /// One radius to compute: pair (index into spec.pairs), R*, and the mesh (cell_factor 1 = the
-/// production mesh, > 1: the coarse mesh of the error bars); `role` says why ("node",
-/// "midpoint", "coarse"), for progress output and file names.
+/// production mesh, > 1: the coarse mesh of the error bars).
 struct RadiusJob {
   std::size_t pair = 0;
   double radius_nm = 0.0;
   double cell_factor = 1.0;
-  std::string role = "node";
+  RadiusRole role = RadiusRole::node;
 };
 
 /// Problem set-up for one radius of one pair (mesh and material follow from the spec).

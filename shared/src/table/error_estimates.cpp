@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 
 #include "madem/table/interpolator.hpp"
 #include "madem/table/scales.hpp"
@@ -9,16 +10,24 @@
 namespace madem::table {
 namespace {
 
-// F of branch `b` at δ on the given side of its jump (before = δ's side is before the jump):
-// linear between samples, the end value beyond either end of the side's piece, except past
-// the top of the branch (the compression target, where two runs stop a few samples apart),
-// which is continued linearly.
-double force_on_side(const BranchCurve& b, double x, bool before_jump) {
+// The samples [first, last] of one side of a branch's jump (the whole branch without a jump).
+struct Piece {
+  std::size_t first, last;
+};
+Piece side_of_jump(const BranchCurve& b, bool before_jump) {
+  Piece p{0, b.size() - 1};
+  for (std::size_t i = 1; i < b.size(); ++i)
+    if (b.approach_nm[i] == b.approach_nm[i - 1]) (before_jump ? p.last : p.first) = before_jump ? i - 1 : i;
+  return p;
+}
+
+// F of branch `b` at δ on piece `p`: linear between samples, the end value beyond either end of
+// the piece, except past the top of the branch (the compression target, where two runs stop a
+// few samples apart), which is continued linearly.
+double force_on(const BranchCurve& b, Piece p, double x) {
   const auto& X = b.approach_nm;
   const auto& F = b.force_nN;
-  std::size_t lo = 0, hi = X.size() - 1;  // the piece [lo, hi]
-  for (std::size_t i = 1; i < X.size(); ++i)
-    if (X[i] == X[i - 1]) (before_jump ? hi : lo) = before_jump ? i - 1 : i;
+  const std::size_t lo = p.first, hi = p.last;
   if (x <= X[lo]) return F[lo];
   if (x >= X[hi]) {
     if (hi + 1 < X.size() || hi == lo) return F[hi];
@@ -29,6 +38,15 @@ double force_on_side(const BranchCurve& b, double x, bool before_jump) {
                                                  X.begin());
   const double t = (x - X[k - 1]) / (X[k] - X[k - 1]);
   return F[k - 1] + t * (F[k] - F[k - 1]);
+}
+
+// The jump zone left out of force errors: every jump point given ± jump_zone_nm.
+struct Zone {
+  double lo, hi;
+  bool holds(double x) const { return x >= lo && x <= hi; }
+};
+Zone jump_zone(std::initializer_list<double> points) {
+  return {std::min(points) - jump_zone_nm, std::max(points) + jump_zone_nm};
 }
 
 double jump_of(const RadiusCurves& r, Branch b) {
@@ -49,25 +67,24 @@ MeshError mesh_error_estimate(const PairTable& pair, const RadiusCurves& fine, c
                               double cell_factor, double order) {
   const double factor = 1.0 / (std::pow(cell_factor, order) - 1.0);
   const double fs = scales_for(pair, fine.radius_nm).force_nN;
-  const double zone_lo = std::min({fine.jump_in.approach_nm, fine.pull_off.approach_nm, coarse.jump_in.approach_nm,
-                                   coarse.pull_off.approach_nm}) - jump_zone_nm;
-  const double zone_hi = std::max({fine.jump_in.approach_nm, fine.pull_off.approach_nm, coarse.jump_in.approach_nm,
-                                   coarse.pull_off.approach_nm}) + jump_zone_nm;
+  const Zone zone = jump_zone({fine.jump_in.approach_nm, fine.pull_off.approach_nm, coarse.jump_in.approach_nm,
+                               coarse.pull_off.approach_nm});
   MeshError m;
   m.present = true;
   for (Branch b : {Branch::loading, Branch::retraction}) {
     const BranchCurve& f = fine.branch(b);
     std::vector<double>& e = b == Branch::loading ? m.loading_force_nN : m.retraction_force_nN;
+    const BranchCurve& c = coarse.branch(b);
+    // the coarse curve's pieces: the same side of its jump as the fine sample's (no jump: one piece)
+    const Piece coarse_before = side_of_jump(c, true), coarse_after = side_of_jump(c, !has_jump(coarse, b));
     bool seen_jump = false;
     for (std::size_t i = 0; i < f.size(); ++i) {
       if (i > 0 && f.approach_nm[i] == f.approach_nm[i - 1]) seen_jump = true;
-      // the side of the fine run's jump this sample lies on (no jump: one piece, "before" = all)
-      const bool before = has_jump(fine, b) ? !seen_jump : true;
-      const bool coarse_before = has_jump(coarse, b) ? before : true;
-      const double d = std::abs(f.force_nN[i] - force_on_side(coarse.branch(b), f.approach_nm[i], coarse_before)) * factor;
-      e.push_back(d);
+      const bool before = !has_jump(fine, b) || !seen_jump;  // the side of the fine run's jump
       const double x = f.approach_nm[i];
-      if (x < zone_lo || x > zone_hi) m.max_relative_force = std::max(m.max_relative_force, d / std::max(fs, std::abs(f.force_nN[i])));
+      const double d = std::abs(f.force_nN[i] - force_on(c, before ? coarse_before : coarse_after, x)) * factor;
+      e.push_back(d);
+      if (!zone.holds(x)) m.max_relative_force = std::max(m.max_relative_force, d / std::max(fs, std::abs(f.force_nN[i])));
     }
   }
   m.jump_in_approach_nm = std::abs(jump_of(fine, Branch::loading) - jump_of(coarse, Branch::loading)) * factor;
@@ -93,10 +110,8 @@ NodeCheck check_interval(const PairTable& pair, const RadiusCurves& low, const R
   c.radius_mid_nm = R;
   c.jump_in_error_nm = std::abs(ctx.jump_in_approach_nm - direct.jump_in.approach_nm);
   c.pull_off_error_nm = std::abs(ctx.pull_off_approach_nm - direct.pull_off.approach_nm);
-  const double zone_lo = std::min({ctx.jump_in_approach_nm, ctx.pull_off_approach_nm, direct.jump_in.approach_nm,
-                                   direct.pull_off.approach_nm}) - jump_zone_nm;
-  const double zone_hi = std::max({ctx.jump_in_approach_nm, ctx.pull_off_approach_nm, direct.jump_in.approach_nm,
-                                   direct.pull_off.approach_nm}) + jump_zone_nm;
+  const Zone zone = jump_zone({ctx.jump_in_approach_nm, ctx.pull_off_approach_nm, direct.jump_in.approach_nm,
+                               direct.pull_off.approach_nm});
   const double fs = scales_for(pair, R).force_nN;
   // the later cutoff of the three radii (each radius's in the blend's normalised δ)
   const double ds = scales_for(pair, R).approach_nm;
@@ -110,7 +125,7 @@ NodeCheck check_interval(const PairTable& pair, const RadiusCurves& low, const R
       // compared where every curve is defined: from the latest cutoff (beyond a cutoff the
       // force is zero by definition, FORMAT.md) to the interpolant's end (the smaller normalised
       // end of its two radii: no extrapolation)
-      if ((x >= zone_lo && x <= zone_hi) || x > ctx.max_approach_nm || x < cutoff) continue;
+      if (zone.holds(x) || x > ctx.max_approach_nm || x < cutoff) continue;
       const double f = interp.evaluate(ctx, x, b).force_nN;
       const double e = std::abs(f - d.force_nN[i]) / std::max(fs, std::abs(d.force_nN[i]));
       if (e > c.force_error) c.force_error = e, c.force_error_approach_nm = x;
