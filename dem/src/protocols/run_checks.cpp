@@ -31,10 +31,18 @@ PackingFile read_packing_at(const RunConfig& rc, const char* section, const char
   }
 }
 
+namespace {
+// The table pair of a tabulated normal law; nullptr for an analytic law (or a table that failed
+// to load, reported on its own).
+const table::PairInterpolator* table_pair_of(const ContactModelSpec& spec) {
+  if (spec.normal.name != "tabulated" || !spec.normal.table) return nullptr;
+  return &spec.normal.table->pair(spec.normal.table_pair);
+}
+}  // namespace
+
 bool law_covers(const ContactModelSpec& spec, double lo_nm, double hi_nm) {
-  if (spec.normal.name != "tabulated" || !spec.normal.table) return true;
-  const auto& pair = spec.normal.table->pair(spec.normal.table_pair);
-  return lo_nm >= pair.min_radius_nm() * (1.0 - 1e-9) && hi_nm <= pair.max_radius_nm() * (1.0 + 1e-9);
+  const table::PairInterpolator* pair = table_pair_of(spec);
+  return !pair || (lo_nm >= pair->min_radius_nm() * (1.0 - 1e-9) && hi_nm <= pair->max_radius_nm() * (1.0 + 1e-9));
 }
 
 namespace {
@@ -57,8 +65,9 @@ std::vector<Need> needs_of(const RunConfig& rc, double r_min, double r_max, doub
 }  // namespace
 
 std::string stated_uncertainty(const ContactModelSpec& spec, double lo_nm, double hi_nm) {
-  if (spec.normal.name != "tabulated" || !spec.normal.table) return "";
-  const table::StatedUncertainty u = spec.normal.table->pair(spec.normal.table_pair).stated_uncertainty(lo_nm, hi_nm);
+  const table::PairInterpolator* pair = table_pair_of(spec);
+  if (!pair) return "";
+  const table::StatedUncertainty u = pair->stated_uncertainty(lo_nm, hi_nm);
   if (!u.has_mesh_error && !u.has_node_check) return "not stated (the table has no error estimates)";
   char mesh[160] = "mesh error not stated", node[320] = "; interpolation between radii not stated";
   if (u.has_mesh_error)

@@ -1,6 +1,5 @@
 #include "madem/table/table_io.hpp"
 
-#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <cmath>
@@ -135,9 +134,9 @@ const NodeCheckColumn node_check_columns[] = {{"radius_low", u::length_unit, &No
                                               {"jump_in_error", u::length_unit, &NodeCheck::jump_in_error_nm},
                                               {"pull_off_error", u::length_unit, &NodeCheck::pull_off_error_nm}};
 
+// (write_table validates first: a pair's radii have a mesh error estimate all or none)
 void write_error_estimates(const h5::Group& g, const PairTable& p) {
-  const bool mesh = std::all_of(p.radii.begin(), p.radii.end(), [](const RadiusCurves& r) { return r.mesh_error.present; });
-  if (mesh) {
+  if (p.radii.front().mesh_error.present) {
     g.write_attribute("mesh_error_method", p.mesh_error_method);
     for (const auto& c : mesh_error_columns)
       g.write_dataset(c.name, column(p, [&](const RadiusCurves& r) { return r.mesh_error.*c.field; }), c.unit);
@@ -253,9 +252,7 @@ void write_table(const ContactTable& t, const std::string& path) {
       const h5::Group rg = g.create_group(radius_group_name(i));
       rg.write_attribute("radius_nm", r.radius_nm);
       rg.write_attribute("convergence_info", r.convergence_info);
-      const bool m = r.mesh_error.present && std::all_of(p.radii.begin(), p.radii.end(), [](const RadiusCurves& x) {
-        return x.mesh_error.present;
-      });
+      const bool m = r.mesh_error.present;  // (all radii or none: validated)
       write_branch(rg, Branch::loading, r.loading, m ? &r.mesh_error.loading_force_nN : nullptr);
       write_branch(rg, Branch::retraction, r.retraction, m ? &r.mesh_error.retraction_force_nN : nullptr);
     }
