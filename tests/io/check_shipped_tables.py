@@ -102,10 +102,10 @@ def main():
             if unit != UNIT_SYSTEM:
                 problems.append(f"{name}: unit_system '{unit}', the format's is '{UNIT_SYSTEM}'")
             spec_path = os.path.join(tables, name[:-3] + ".yaml")
+            spec = yaml.safe_load(open(spec_path)) if os.path.isfile(spec_path) else None
             if not os.path.isfile(spec_path):
                 problems.append(f"{name}: no specification {os.path.basename(spec_path)} beside it")
             else:
-                spec = yaml.safe_load(open(spec_path))
                 stored = yaml.safe_load(text(h.attrs.get("input_config", "")))
                 before = len(problems)
                 contained(spec, stored, name[:-3] + ".yaml", problems)
@@ -117,7 +117,7 @@ def main():
                     for needle in ("(BLAS ", "large strain"):
                         if needle not in mi:
                             problems.append(f"{name}: pair {pname}: mesh_info does not name '{needle.strip('( ')}'")
-            asks = yaml.safe_load(open(spec_path)) if os.path.isfile(spec_path) else {}
+            asks = spec or {}
             if asks.get("error_bars") is not None or asks.get("node_check") is not None:
                 if text(h.attrs.get("format_version", "")) != "1.1":
                     problems.append(f"{name}: its spec asks for error estimates, format_version is "
