@@ -57,8 +57,19 @@ config jkr jkr "$silica" ""
 config jkr_table tabulated "$silica" "" "$work/jkr_table.h5"
 config tabulated tabulated "{name: silicon, youngs_modulus_GPa: 130.0, poisson_ratio: 0.28}" ""
 
+# LAMMPS gets the same physics as ours, not the same material line: its 20220106 fix wall/gran
+# takes the wall's modulus as E/(2(1−ν)) (43.4 GPa for silica, against E* = E/(2(1−ν²)) = 37.1
+# GPa of a silica–silica contact, ours) and, for a NULL kt, a shear stiffness that is not 8G*.
+# With E_in = 2E*, ν = 0 and an explicit kt = 8G* (G* = G/(2(2−ν)), G = E/(2(1+ν))) pair and
+# wall both see E* and 8G*, as in our run. (Its JKR wall contact also only exists beyond δ ≈ 0.2
+# nm of overlap, a known defect of that version: the wall's pull-off is not ours; the wall is a
+# small share of the pairs.)
 lammps_input() {
-  local coeffs="jkr 72.0 0.0 0.17 $(awk -v w=$w 'BEGIN { printf "%.6g", 0.5 * w * 1e-3 }') damping viscoelastic tangential mindlin/force NULL 0.0 0.3 rolling sds 20.0 0.0 0.05 twisting marshall"
+  local E=72.0 nu=0.17
+  local E_in kt
+  E_in=$(awk -v E=$E -v nu=$nu 'BEGIN { printf "%.10g", 2 * E / (2 * (1 - nu * nu)) }')
+  kt=$(awk -v E=$E -v nu=$nu 'BEGIN { G = E / (2 * (1 + nu)); printf "%.10g", 8 * G / (2 * (2 - nu)) }')
+  local coeffs="jkr $E_in 0.0 0.0 $(awk -v w=$w 'BEGIN { printf "%.6g", 0.5 * w * 1e-3 }') damping viscoelastic tangential mindlin/force $kt 0.0 0.3 rolling sds 20.0 0.0 0.05 twisting marshall"
   cat > in.bench <<LMP
 units nano
 atom_style sphere

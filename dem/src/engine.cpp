@@ -115,24 +115,6 @@ T block_sum(std::size_t n, F&& f) {
   return total;
 }
 
-// The energy fields of contact results, summable.
-struct ContactEnergy {
-  double stored_normal = 0, stored_sliding = 0, stored_rolling = 0, stored_twisting = 0;
-  double sliding = 0, rolling = 0, twisting = 0, hysteresis = 0, damping = 0;
-  ContactEnergy& operator+=(const ContactEnergy& o) {
-    stored_normal += o.stored_normal; stored_sliding += o.stored_sliding; stored_rolling += o.stored_rolling;
-    stored_twisting += o.stored_twisting; sliding += o.sliding; rolling += o.rolling; twisting += o.twisting;
-    hysteresis += o.hysteresis; damping += o.damping;
-    return *this;
-  }
-  ContactEnergy& operator+=(const ContactResult& r) {
-    stored_normal += r.stored_normal; stored_sliding += r.stored_sliding; stored_rolling += r.stored_rolling;
-    stored_twisting += r.stored_twisting; sliding += r.dissipated_sliding; rolling += r.dissipated_rolling;
-    twisting += r.dissipated_twisting; hysteresis += r.dissipated_hysteresis; damping += r.dissipated_damping;
-    return *this;
-  }
-};
-
 void add_energy(EnergyBudget& e, const ContactEnergy& c) {
   e.normal_stored += c.stored_normal;
   e.sliding_stored += c.stored_sliding;
@@ -422,26 +404,39 @@ void Engine::append_events(const ContactResult& r, ParticleId a, ParticleId b, s
     rec(r.slip_switch == SlipSwitch::to_slip ? BondEventRecord::Kind::stick_to_slip : BondEventRecord::Kind::slip_to_stick);
 }
 
+// One force evaluation, in four phases (each timed in EngineTimings). Every phase writes its
+// own slots (pairs, particles, blocks) and sums in a fixed order: the same bits at any thread count.
 void Engine::compute_forces() {
+  auto phase = Clock::now();
+  evaluate_pairs();
+  lap(phase, timings_.pair_kernel_s);
+  evaluate_walls();
+  lap(phase, timings_.wall_kernel_s);
+  sum_particle_loads();
+  lap(phase, timings_.force_sum_s);
+  book_step();
+  lap(phase, timings_.bookkeeping_s);
+}
+
+// 1. Every listed pair once, into its own slot (force and torques, force-chain record).
+//    Blocks of pair_block pairs also sum their energies (in pair order, then the blocks in
+//    order: the same bits at any thread count) and collect their events (in pair order).
+//    Blocks are split statically (see light_parallel_min; dynamic hand-out moved each
+//    block's pair state between cores every step): which thread runs a block never
+//    changes what it writes. Blocks are small (128 pairs) so that for_each_block evens
+//    the threads out to within a block.
+void Engine::evaluate_pairs() {
   const double dt = settings_.time_step_ns;
   const auto& pairs = neighbors_.pairs();
   const std::ptrdiff_t n_pairs = static_cast<std::ptrdiff_t>(pairs.size());
-  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p_.size());
-
-  auto phase = Clock::now();
-  // 1. every listed pair once, into its own slot (force and torques, force-chain record).
-  //    Blocks of pair_block pairs also sum their energies (in pair order, then the blocks in
-  //    order: the same bits at any thread count) and collect their events (in pair order).
-  //    Blocks are split statically (see light_parallel_min; dynamic hand-out moved each
-  //    block's pair state between cores every step): which thread runs a block never
-  //    changes what it writes. Blocks are small (128 pairs) so that for_each_block evens
-  //    the threads out to within a block.
-  FirstError pair_error, wall_error;
+  FirstError pair_error;
   const double range = neighbors_.range_nm();
   const std::ptrdiff_t pair_block = 128, n_blocks = (n_pairs + pair_block - 1) / pair_block;
   auto block_end = [&](std::ptrdiff_t b) { return std::min(n_pairs, (b + 1) * pair_block); };
-  std::vector<ContactEnergy> block_energy(static_cast<std::size_t>(n_blocks));
-  std::vector<std::vector<BondEventRecord>> block_events(static_cast<std::size_t>(n_blocks));
+  scratch_.pair_energy.assign(static_cast<std::size_t>(n_blocks), ContactEnergy{});
+  scratch_.pair_events.resize(static_cast<std::size_t>(n_blocks));  // emptied by book_step, capacity kept
+  ContactEnergy* block_energy = scratch_.pair_energy.data();
+  std::vector<BondEventRecord>* block_events = scratch_.pair_events.data();
   // The loop reads the particle arrays through plain pointers: its writes (histories, loads)
   // could otherwise alias the vectors' own pointers, which the compiler then reloads per use.
   const PairIndex* pair = pairs.data();
@@ -458,8 +453,8 @@ void Engine::compute_forces() {
   // ahead. 6 ahead: 1–8 % less time per step than none (12 ahead: about the same), same bits.
   constexpr std::ptrdiff_t prefetch_distance = 6;
   // (The pointers by value: captured by reference they were reloaded from the caller's frame for every pair.)
-  auto run_block = [&, pair, pos, vel, spin, radius, mass, history, law_cache, loads, chain, dt, range, n_pairs,
-                    full_radius_slip](std::ptrdiff_t b) {
+  auto run_block = [&, pair, pos, vel, spin, radius, mass, history, law_cache, loads, chain, block_energy,
+                    block_events, dt, range, n_pairs, full_radius_slip](std::ptrdiff_t b) {
     ContactEnergy sum{};
     for (std::ptrdiff_t q = b * pair_block, end = block_end(b); q < end; ++q) {
       if (q + prefetch_distance < n_pairs) {  // the per-pair state of a pair a few ahead
@@ -484,63 +479,61 @@ void Engine::compute_forces() {
         loads[q] = PairLoad{r.force_on_i_nN, r.torque_on_i_aJ, r.torque_on_j_aJ};
         chain[q] = PairForce{r.normal_force_nN, r.sliding_force_nN, r.in_contact};
         sum += r;
-        if (r.has_event())
-          append_events(r, p_.id[i], p_.id[j], block_events[static_cast<std::size_t>(b)]);
+        if (r.has_event()) append_events(r, p_.id[i], p_.id[j], block_events[b]);
       } catch (...) {
         pair_error.capture(q);
         loads[q] = PairLoad{};
       }
     }
-    block_energy[static_cast<std::size_t>(b)] = sum;
+    block_energy[b] = sum;
   };
   for_each_block(n_blocks, n_pairs > heavy_parallel_min, run_block);
   pair_error.rethrow();
-  lap(phase, timings_.pair_kernel_s);
+}
 
-  // 2. walls, into one slot per particle (the present walls' sum), in blocks of particles that sum their
-  //    energies, reactions and events in particle order (deterministic, as for the pairs)
-  auto plane_contact = [&](PlaneWall& w, std::ptrdiff_t k) -> std::optional<ContactResult> {
-    ContactHistory& h = w.history[k];
-    const double R = p_.radius_nm[k];
-    const double dz = w.facing_up ? p_.position_nm[k].z() - w.height_nm : w.height_nm - p_.position_nm[k].z();
-    if (!(dz - R < w.range_nm[k] || h.has_state())) return std::nullopt;
-    const Vec3 d(0.0, 0.0, w.facing_up ? dz : -dz);
-    ContactGeometry g = contact_normal_geometry(d, R, inf);
-    const Vec3 wall_velocity(0.0, 0.0, w.velocity_z), no_spin = Vec3::Zero();
-    const ContactBodies bodies{p_.velocity[k], wall_velocity, p_.angular_velocity[k], no_spin, R, inf, p_.mass_fg[k], inf};
-    return w.model->evaluate(g, bodies, w.law_cache[k], h, dt);
-  };
-  auto indenter_contact = [&](std::ptrdiff_t k) -> std::optional<ContactResult> {
-    ContactHistory& h = indenter_->history[k];
-    const double R = p_.radius_nm[k];
-    const Vec3 d = box_.separation(p_.position_nm[k], indenter_->center_nm);
-    const double gap = d.norm() - R - indenter_->radius_nm;
-    if (!(gap < indenter_->range_nm[k] || h.has_state())) return std::nullopt;
-    ContactGeometry g = contact_normal_geometry(d, R, indenter_->radius_nm);
-    const Vec3 no_spin = Vec3::Zero();
-    const ContactBodies bodies{p_.velocity[k], indenter_->velocity, p_.angular_velocity[k], no_spin,
-                               R,              indenter_->radius_nm, p_.mass_fg[k],        inf};
-    return indenter_->model->evaluate(g, bodies, indenter_->law_cache[k], h, dt);
-  };
-  struct WallForces {
-    Vec3 indenter = Vec3::Zero();
-    double substrate = 0.0, top = 0.0;
-    WallForces& operator+=(const WallForces& o) {
-      indenter += o.indenter; substrate += o.substrate; top += o.top;
-      return *this;
-    }
-  };
+// A plane wall's contact with particle k, if within the wall's range or carrying state.
+std::optional<ContactResult> Engine::plane_contact(PlaneWall& w, std::ptrdiff_t k) {
+  ContactHistory& h = w.history[k];
+  const double R = p_.radius_nm[k];
+  const double dz = w.facing_up ? p_.position_nm[k].z() - w.height_nm : w.height_nm - p_.position_nm[k].z();
+  if (!(dz - R < w.range_nm[k] || h.has_state())) return std::nullopt;
+  const Vec3 d(0.0, 0.0, w.facing_up ? dz : -dz);
+  ContactGeometry g = contact_normal_geometry(d, R, inf);
+  const Vec3 wall_velocity(0.0, 0.0, w.velocity_z), no_spin = Vec3::Zero();
+  const ContactBodies bodies{p_.velocity[k], wall_velocity, p_.angular_velocity[k], no_spin, R, inf, p_.mass_fg[k], inf};
+  return w.model->evaluate(g, bodies, w.law_cache[k], h, settings_.time_step_ns);
+}
+
+// The indenter's contact with particle k, if within its range or carrying state.
+std::optional<ContactResult> Engine::indenter_contact(std::ptrdiff_t k) {
+  ContactHistory& h = indenter_->history[k];
+  const double R = p_.radius_nm[k];
+  const Vec3 d = box_.separation(p_.position_nm[k], indenter_->center_nm);
+  const double gap = d.norm() - R - indenter_->radius_nm;
+  if (!(gap < indenter_->range_nm[k] || h.has_state())) return std::nullopt;
+  ContactGeometry g = contact_normal_geometry(d, R, indenter_->radius_nm);
+  const Vec3 no_spin = Vec3::Zero();
+  const ContactBodies bodies{p_.velocity[k], indenter_->velocity, p_.angular_velocity[k], no_spin,
+                             R,              indenter_->radius_nm, p_.mass_fg[k],        inf};
+  return indenter_->model->evaluate(g, bodies, indenter_->law_cache[k], h, settings_.time_step_ns);
+}
+
+// 2. Walls, into one slot per particle (the present walls' sum), in blocks of particles that
+//    sum their energies, reactions and events in particle order (deterministic, as for the pairs).
+void Engine::evaluate_walls() {
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p_.size());
+  FirstError wall_error;
   const std::ptrdiff_t block = static_cast<std::ptrdiff_t>(sum_block);
   const std::ptrdiff_t n_particle_blocks = (n + block - 1) / block;
-  std::vector<ContactEnergy> wall_block_energy(static_cast<std::size_t>(n_particle_blocks));
-  std::vector<WallForces> wall_block_force(static_cast<std::size_t>(n_particle_blocks));
-  std::vector<std::vector<BondEventRecord>> wall_block_events(static_cast<std::size_t>(n_particle_blocks));
+  scratch_.wall_energy.assign(static_cast<std::size_t>(n_particle_blocks), ContactEnergy{});
+  scratch_.wall_force.assign(static_cast<std::size_t>(n_particle_blocks), WallReactions{});
+  scratch_.wall_events.resize(static_cast<std::size_t>(n_particle_blocks));  // emptied by book_step
   const bool any_wall = substrate_ || top_wall_ || indenter_;
 #pragma omp parallel for schedule(static) if (n > heavy_parallel_min && any_wall)
   for (std::ptrdiff_t b = 0; b < n_particle_blocks; ++b) {
     ContactEnergy energy{};
-    WallForces reaction{};
-    auto& events = wall_block_events[static_cast<std::size_t>(b)];
+    WallReactions reaction{};
+    auto& events = scratch_.wall_events[static_cast<std::size_t>(b)];
     for (std::ptrdiff_t k = b * block, end = std::min(n, (b + 1) * block); k < end; ++k) try {
       WallLoad& load = wall_loads_[k];  // the walls' sum, in the order substrate, top wall, indenter
       auto account = [&](int w, const ContactResult& r) {
@@ -561,16 +554,19 @@ void Engine::compute_forces() {
     } catch (...) {
       wall_error.capture(k);
     }
-    wall_block_energy[static_cast<std::size_t>(b)] = energy;
-    wall_block_force[static_cast<std::size_t>(b)] = reaction;
+    scratch_.wall_energy[static_cast<std::size_t>(b)] = energy;
+    scratch_.wall_force[static_cast<std::size_t>(b)] = reaction;
   }
   wall_error.rethrow();
-  lap(phase, timings_.wall_kernel_s);
+}
 
-  // 3. each particle sums its pairs in ascending pair order (deterministic), plus walls,
-  //    body force and global damping; and is checked for finite results. In chunks handed
-  //    out as the pair blocks are (for_each_block): on the 2-vCPU VM one core took 2–3× as
-  //    long as the other over its static half (bench/RESULTS.md 2026-12-18b).
+// 3. Each particle sums its pairs in ascending pair order (deterministic), plus walls, body
+//    force and global damping; and is checked for finite results. In chunks handed out as the
+//    pair blocks are (for_each_block): on the 2-vCPU VM one core took 2–3× as long as the
+//    other over its static half (bench/RESULTS.md 2026-12-18b).
+void Engine::sum_particle_loads() {
+  const double dt = settings_.time_step_ns;
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p_.size());
   const double gamma = settings_.viscous_damping_per_ns, alpha = settings_.cundall_damping;
   particle_damping_.resize(p_.size());
   std::atomic<bool> non_finite{false};  // set only on failure: no traffic between the threads
@@ -613,9 +609,7 @@ void Engine::compute_forces() {
       if (!f.allFinite() || !t.allFinite()) non_finite.store(true, std::memory_order_relaxed);
     }
   });
-  lap(phase, timings_.force_sum_s);
-  // 4. checks, energies and events, serially in a fixed order (the first non-finite
-  //    particle in index order, whichever thread saw one)
+  // the first non-finite particle in index order, whichever thread saw one
   if (non_finite.load(std::memory_order_relaxed))
     for (std::ptrdiff_t k = 0; k < n; ++k)
       if (!p_.force_nN[k].allFinite() || !p_.torque_aJ[k].allFinite()) {
@@ -624,22 +618,28 @@ void Engine::compute_forces() {
           << " ns): the time step is probably too large or particles overlap far beyond the contact table";
         throw Error(m.str());
       }
+}
+
+// 4. Energies, events and wall reactions, serially in a fixed order: the stored energies are
+//    those of this evaluation; events pairs in pair order, then walls in particle order.
+void Engine::book_step() {
   energy_.normal_stored = energy_.sliding_stored = energy_.rolling_stored = energy_.twisting_stored = 0.0;
   ContactEnergy pair_energy{}, wall_energy{};
-  for (const ContactEnergy& e : block_energy) pair_energy += e;
+  for (const ContactEnergy& e : scratch_.pair_energy) pair_energy += e;
   add_energy(energy_, pair_energy);
-  for (const ContactEnergy& e : wall_block_energy) wall_energy += e;
+  for (const ContactEnergy& e : scratch_.wall_energy) wall_energy += e;
   add_energy(energy_, wall_energy);
-  // events: pairs in pair order, then walls in particle order
-  for (auto& list : block_events) events_.insert(events_.end(), list.begin(), list.end());
-  for (auto& list : wall_block_events) events_.insert(events_.end(), list.begin(), list.end());
-  WallForces wf{};
-  for (const WallForces& r : wall_block_force) wf += r;
+  for (auto* lists : {&scratch_.pair_events, &scratch_.wall_events})
+    for (auto& list : *lists) {
+      events_.insert(events_.end(), list.begin(), list.end());
+      list.clear();
+    }
+  WallReactions wf{};
+  for (const WallReactions& r : scratch_.wall_force) wf += r;
   if (substrate_) substrate_->force_on_wall_z_nN = wf.substrate;
   if (top_wall_) top_wall_->force_on_wall_z_nN = wf.top;
   if (indenter_) indenter_->force_on_indenter_nN = wf.indenter;
   energy_.global_damping_dissipated += block_sum<double>(p_.size(), [&](std::size_t k) { return particle_damping_[k]; });
-  lap(phase, timings_.bookkeeping_s);
 }
 
 void Engine::update_kinetic() {

@@ -101,6 +101,21 @@ def main():
         mid0 = ((lo0 ** (1 / 3) + hi0 ** (1 / 3)) / 2) ** 3
         if len(radii) != 3 or abs(radii[1] - mid0) > 1e-12:
             fail(f"radii {list(radii)}: expected the spec's two and the midpoint {mid0} of the failed interval")
+        # The midpoint that became a radius, run again on its own at exactly the stored radius:
+        # the same bits (a radius's result depends on its radius's bits alone, not on what its
+        # process computed before it nor on its entering as a midpoint; a radius 1 ulp off moves
+        # the curves by ~1e-12 relative, which is how an earlier comparison misled)
+        with h5py.File(single_radius_table(fe, base, float(radii[1]), work, "midpoint_radius"), "r") as m:
+            gm = m["pairs"][pname]
+            if float(gm["radius"][0]) != float(radii[1]):
+                fail(f"single run at {radii[1]!r} nm tabulated {gm['radius'][0]!r} nm")
+            for br in ("loading", "retraction"):
+                for d in ("approach", "force", "energy"):
+                    a, b = g[f"radius_001/{br}/{d}"][()], gm[f"radius_000/{br}/{d}"][()]
+                    if not np.array_equal(a, b):
+                        fail(f"radius {radii[1]!r} nm {br}/{d}: the table's and a single run differ "
+                             f"(max {float(np.max(np.abs(a - b))) if a.shape == b.shape else 'shapes differ'})")
+        print(f"radius {radii[1]!r} nm (a midpoint made a radius) = a single run at it, bit for bit")
         nc = g["node_check"]
         if list(nc["passed"][()]) != [1.0, 1.0]:
             fail(f"node check verdicts {list(nc['passed'][()])}, expected both halves to pass")

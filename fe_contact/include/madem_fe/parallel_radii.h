@@ -6,10 +6,11 @@
 // cells (sphere_plane_contact.h). Every rank receives every finished radius from its group's
 // first rank (each decides the next batch alike); rank 0 returns the table. With P = 1 (radii over
 // ranks) each radius is computed by one process, and the small tables of the tests come out the
-// same bit for bit for any N — but not always: in the w7 table (2026-12-18) one radius computed
-// in a 2-rank run differed from the same radius computed alone by 1e-12 of its force (separate
-// single runs agree bit for bit), so a radius can depend on what its process computed before
-// (cause not found; VALIDATION.md "Radius nodes"); with P > 1 the
+// same bit for bit for any N (and a midpoint made a radius = a single run at its radius, tested)
+// — but not always on the production mesh: in the w7 table (2026-12-18) one radius computed in
+// a 2-rank run differs from a single run at the same radius bits by 1e-12 of its force and one
+// Newton iteration of 1790 (separate single runs agree bit for bit), so a radius can depend on
+// what its process computed before (cause not found; VALIDATION.md "Radius nodes"); with P > 1 the
 // numbers differ from a serial run by round-off only (~1e-12: sums in another order) and are
 // the same bit for bit every run (each rank factorises the whole tangent, linear_solver.h).
 // One rank = serial run.

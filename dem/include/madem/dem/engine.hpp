@@ -45,6 +45,24 @@ struct PairForce {  // last evaluation of a listed pair (force chains)
   bool in_contact = false;
 };
 
+/// The energy fields of contact results, summable (the engine sums them per block of pairs or particles).
+struct ContactEnergy {
+  double stored_normal = 0, stored_sliding = 0, stored_rolling = 0, stored_twisting = 0;
+  double sliding = 0, rolling = 0, twisting = 0, hysteresis = 0, damping = 0;
+  ContactEnergy& operator+=(const ContactEnergy& o) {
+    stored_normal += o.stored_normal; stored_sliding += o.stored_sliding; stored_rolling += o.stored_rolling;
+    stored_twisting += o.stored_twisting; sliding += o.sliding; rolling += o.rolling; twisting += o.twisting;
+    hysteresis += o.hysteresis; damping += o.damping;
+    return *this;
+  }
+  ContactEnergy& operator+=(const ContactResult& r) {
+    stored_normal += r.stored_normal; stored_sliding += r.stored_sliding; stored_rolling += r.stored_rolling;
+    stored_twisting += r.stored_twisting; sliding += r.dissipated_sliding; rolling += r.dissipated_rolling;
+    twisting += r.dissipated_twisting; hysteresis += r.dissipated_hysteresis; damping += r.dissipated_damping;
+    return *this;
+  }
+};
+
 /// Wall-clock time spent in each part of step() since construction (benchmarks, profiles).
 struct EngineTimings {
   double neighbor_s = 0.0;     // rebuild criterion + list builds
@@ -155,7 +173,14 @@ class Engine {
   double contact_time_scale_ns() const;
 
  private:
+  // one force evaluation (compute_forces) and its four phases, in order
   void compute_forces();
+  void evaluate_pairs();      // every listed pair into its own slot, energies and events per block
+  void evaluate_walls();      // substrate, lid, indenter per particle, reactions per block
+  void sum_particle_loads();  // per particle: its pairs in ascending order, walls, body force, damping
+  void book_step();           // energies, events and wall reactions, serially in a fixed order
+  std::optional<ContactResult> plane_contact(PlaneWall& w, std::ptrdiff_t k);
+  std::optional<ContactResult> indenter_contact(std::ptrdiff_t k);
   void rebuild_neighbors();
   void update_kinetic();
   void append_events(const ContactResult& r, ParticleId a, ParticleId b, std::vector<BondEventRecord>& out) const;
@@ -195,6 +220,20 @@ class Engine {
   // a particle touching two walls at once sees different rounding from that)
   std::vector<WallLoad> wall_loads_;
   std::vector<double> particle_damping_;      // per particle global-damping work this step
+  struct WallReactions {  // the walls' reactions summed over a block of particles
+    Vec3 indenter = Vec3::Zero();
+    double substrate = 0.0, top = 0.0;
+    WallReactions& operator+=(const WallReactions& o) {
+      indenter += o.indenter; substrate += o.substrate; top += o.top;
+      return *this;
+    }
+  };
+  struct ForceScratch {  // per-block results of one force evaluation (capacity kept between steps)
+    std::vector<ContactEnergy> pair_energy, wall_energy;
+    std::vector<std::vector<BondEventRecord>> pair_events, wall_events;  // emptied by book_step
+    std::vector<WallReactions> wall_force;
+  };
+  ForceScratch scratch_;
   EnergyBudget energy_;
   std::vector<BondEventRecord> events_;
   double time_ns_ = 0.0;
