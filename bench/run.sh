@@ -107,7 +107,7 @@ median() { sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 
 case "$what" in
   dem)
-    "$bdir/dem/madem-dem" export jkr.yaml > /dev/null
+    "$bdir/dem/madem-dem" export jkr.yaml --overwrite > /dev/null  # run.sh owns its work folder
     lammps_input
     : > runs.txt
     for r in $(seq 1 "$rounds"); do   # alternating, so that machine noise hits every code alike
@@ -148,7 +148,7 @@ case "$what" in
     ;;
   instructions)  # Ir of a 40-step run minus a 10-step run: setup cancels, 30 steps remain
     command -v valgrind > /dev/null || { echo "valgrind: not installed (apt-get install valgrind)" >&2; exit 1; }
-    "$bdir/dem/madem-dem" export jkr.yaml > /dev/null
+    "$bdir/dem/madem-dem" export jkr.yaml --overwrite > /dev/null  # run.sh owns its work folder
     ir() { OMP_NUM_THREADS=1 valgrind --tool=cachegrind --cache-sim=no --cachegrind-out-file=/dev/null "$@" 2>&1 |
              sed -n 's/.*I *refs: *//p' | tr -d ,; }
     n=$(awk '/atoms/ {print $1; exit}' packing.data)
@@ -166,7 +166,7 @@ case "$what" in
     ;;
   profile)  # inclusive instruction counts of the engine's parts, from callgrind's function totals
     command -v valgrind > /dev/null || { echo "valgrind: not installed (apt-get install valgrind)" >&2; exit 1; }
-    "$bdir/dem/madem-dem" export jkr.yaml > /dev/null
+    "$bdir/dem/madem-dem" export jkr.yaml --overwrite > /dev/null  # run.sh owns its work folder
     n=$(awk '/atoms/ {print $1; exit}' packing.data)
     echo "| part (instructions per particle-step, inclusive) | madem jkr | madem JKR table | madem FE table |"
     echo "|---|---|---|---|"
