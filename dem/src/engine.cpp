@@ -434,7 +434,8 @@ void Engine::evaluate_pairs() {
   const std::ptrdiff_t pair_block = 128, n_blocks = (n_pairs + pair_block - 1) / pair_block;
   auto block_end = [&](std::ptrdiff_t b) { return std::min(n_pairs, (b + 1) * pair_block); };
   scratch_.pair_energy.assign(static_cast<std::size_t>(n_blocks), ContactEnergy{});
-  scratch_.pair_events.resize(static_cast<std::size_t>(n_blocks));  // emptied by book_step, capacity kept
+  scratch_.pair_events.resize(static_cast<std::size_t>(n_blocks));  // capacity kept between steps
+  for (auto& list : scratch_.pair_events) list.clear();  // (a step that threw left its events here)
   ContactEnergy* block_energy = scratch_.pair_energy.data();
   std::vector<BondEventRecord>* block_events = scratch_.pair_events.data();
   // The loop reads the particle arrays through plain pointers: its writes (histories, loads)
@@ -527,7 +528,8 @@ void Engine::evaluate_walls() {
   const std::ptrdiff_t n_particle_blocks = (n + block - 1) / block;
   scratch_.wall_energy.assign(static_cast<std::size_t>(n_particle_blocks), ContactEnergy{});
   scratch_.wall_force.assign(static_cast<std::size_t>(n_particle_blocks), WallReactions{});
-  scratch_.wall_events.resize(static_cast<std::size_t>(n_particle_blocks));  // emptied by book_step
+  scratch_.wall_events.resize(static_cast<std::size_t>(n_particle_blocks));
+  for (auto& list : scratch_.wall_events) list.clear();
   const bool any_wall = substrate_ || top_wall_ || indenter_;
 #pragma omp parallel for schedule(static) if (n > heavy_parallel_min && any_wall)
   for (std::ptrdiff_t b = 0; b < n_particle_blocks; ++b) {
@@ -629,11 +631,8 @@ void Engine::book_step() {
   add_energy(energy_, pair_energy);
   for (const ContactEnergy& e : scratch_.wall_energy) wall_energy += e;
   add_energy(energy_, wall_energy);
-  for (auto* lists : {&scratch_.pair_events, &scratch_.wall_events})
-    for (auto& list : *lists) {
-      events_.insert(events_.end(), list.begin(), list.end());
-      list.clear();
-    }
+  for (const auto* lists : {&scratch_.pair_events, &scratch_.wall_events})
+    for (const auto& list : *lists) events_.insert(events_.end(), list.begin(), list.end());
   WallReactions wf{};
   for (const WallReactions& r : scratch_.wall_force) wf += r;
   if (substrate_) substrate_->force_on_wall_z_nN = wf.substrate;

@@ -230,7 +230,7 @@ class Engine {
   };
   struct ForceScratch {  // per-block results of one force evaluation (capacity kept between steps)
     std::vector<ContactEnergy> pair_energy, wall_energy;
-    std::vector<std::vector<BondEventRecord>> pair_events, wall_events;  // emptied by book_step
+    std::vector<std::vector<BondEventRecord>> pair_events, wall_events;  // emptied by each evaluation
     std::vector<WallReactions> wall_force;
   };
   ForceScratch scratch_;
