@@ -50,6 +50,9 @@ set_tests_properties(cli.madem_table.all_at_once PROPERTIES LABELS "unit;cli;rel
 # string, FE metadata; a packing names the table bytes it was made with
 add_test(NAME io.shipped_tables COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/io/check_shipped_tables.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(io.shipped_tables PROPERTIES LABELS "unit;io;table" PASS_REGULAR_EXPRESSION "shipped tables are clean")
+# the shipped campaign results: every run made by a clean commit on the table bytes tables/ ships
+add_test(NAME io.shipped_results COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/io/check_shipped_results.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(io.shipped_results PROPERTIES LABELS "unit;io" PASS_REGULAR_EXPRESSION "shipped results are current")
 # corrupt tables (NaN, flags, energy vs force, E* vs moduli, absurd extents) are refused
 add_test(NAME io.corrupt_tables COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/io/check_corrupt_tables.py
                                         $<TARGET_FILE:madem-table> ${PROJECT_SOURCE_DIR}/tables/silica_md_w7.h5

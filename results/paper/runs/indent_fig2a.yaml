@@ -1,7 +1,7 @@
 # campaign paper: indentation run fig2a
-# written by pipelines/workflow/campaign.py; inputs: "/work/main/tables/silica_fe_w7.h5"
+# written by pipelines/workflow/campaign.py; inputs: "/work/wt-paper/tables/silica_fe_w7.h5"
 version: 1
-table: /work/main/tables/silica_fe_w7.h5
+table: /work/wt-paper/tables/silica_fe_w7.h5
 particles:
   density_kg_per_m3: 2200
   youngs_modulus_GPa: 72.0
@@ -52,5 +52,5 @@ indent:
     random: 8
     seed: 1
     min_distance_nm: 40
-  packing: /work/main/results/paper/packings/w7.h5
-  output_dir: /work/main/results/paper/indents/fig2a
+  packing: /work/wt-paper/results/paper/packings/w7.h5
+  output_dir: /work/wt-paper/results/paper/indents/fig2a

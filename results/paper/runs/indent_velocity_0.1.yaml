@@ -1,7 +1,7 @@
 # campaign paper: indentation run velocity_0.1
-# written by pipelines/workflow/campaign.py; inputs: "/work/main/tables/silica_fe_w7.h5"
+# written by pipelines/workflow/campaign.py; inputs: "/work/wt-paper/tables/silica_fe_w7.h5"
 version: 1
-table: /work/main/tables/silica_fe_w7.h5
+table: /work/wt-paper/tables/silica_fe_w7.h5
 particles:
   density_kg_per_m3: 2200
   youngs_modulus_GPa: 72.0
@@ -49,5 +49,5 @@ indent:
   - 9.27
   targeting: first_touch
   particle_id: 618
-  packing: /work/main/results/paper/packings/w7.h5
-  output_dir: /work/main/results/paper/indents/velocity_0.1
+  packing: /work/wt-paper/results/paper/packings/w7.h5
+  output_dir: /work/wt-paper/results/paper/indents/velocity_0.1
