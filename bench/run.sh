@@ -28,6 +28,7 @@ work="$bdir/bench_work"
 mkdir -p "$work"
 cd "$work"
 w=$(awk 'BEGIN { printf "%.6g", 7 * 109.62 }')            # mJ/m², 7 w0
+E=72.0 nu=0.17                                             # silica: the particles (and the JKR substrate)
 packing="$repo/tables/default_packing_silica_w7_mu0.3.h5"
 
 config() {  # name normal substrate-material table-pair-substrate [table]
@@ -35,7 +36,7 @@ config() {  # name normal substrate-material table-pair-substrate [table]
   cat > "$1.yaml" <<YAML
 version: 1
 table: ${5:-$repo/tables/silica_fe_w7.h5}
-particles: {density_kg_per_m3: 2200, youngs_modulus_GPa: 72.0, poisson_ratio: 0.17}
+particles: {density_kg_per_m3: 2200, youngs_modulus_GPa: $E, poisson_ratio: $nu}
 substrate: $3
 indenter: {name: diamond, youngs_modulus_GPa: 1140.0, poisson_ratio: 0.07}
 contacts:
@@ -51,7 +52,7 @@ YAML
 #   from bench/jkr_table.yaml (the pairs LAMMPS evaluates, no more);
 # tabulated: the FE table with its own pairs (silicon substrate), the production configuration
 #   (Sauer–Li: its van der Waals tail reaches 6–7.4 nm, ≈ 1.7× the pairs of JKR).
-silica="{name: silica, youngs_modulus_GPa: 72.0, poisson_ratio: 0.17}"
+silica="{name: silica, youngs_modulus_GPa: $E, poisson_ratio: $nu}"
 config jkr jkr "$silica" ""
 "$bdir/shared/madem-table" write "$repo/bench/jkr_table.yaml" --overwrite -o "$work/jkr_table.h5" > /dev/null
 config jkr_table tabulated "$silica" "" "$work/jkr_table.h5"
@@ -65,7 +66,6 @@ config tabulated tabulated "{name: silicon, youngs_modulus_GPa: 130.0, poisson_r
 # nm of overlap, a known defect of that version: the wall's pull-off is not ours; the wall is a
 # small share of the pairs.)
 lammps_input() {
-  local E=72.0 nu=0.17
   local E_in kt
   E_in=$(awk -v E=$E -v nu=$nu 'BEGIN { printf "%.10g", 2 * E / (2 * (1 - nu * nu)) }')
   kt=$(awk -v E=$E -v nu=$nu 'BEGIN { G = E / (2 * (1 + nu)); printf "%.10g", 8 * G / (2 * (2 - nu)) }')

@@ -103,8 +103,8 @@ def main():
             fail(f"radii {list(radii)}: expected the spec's two and the midpoint {mid0} of the failed interval")
         # The midpoint that became a radius, run again on its own at exactly the stored radius:
         # the same bits (a radius's result depends on its radius's bits alone, not on what its
-        # process computed before it nor on its entering as a midpoint; a radius 1 ulp off moves
-        # the curves by ~1e-12 relative, which is how an earlier comparison misled)
+        # process computed before it nor on its entering as a midpoint; the stored bits, since a
+        # radius 1 ulp off moves the curves by ~1e-12 relative)
         with h5py.File(single_radius_table(fe, base, float(radii[1]), work, "midpoint_radius"), "r") as m:
             gm = m["pairs"][pname]
             if float(gm["radius"][0]) != float(radii[1]):

@@ -15,6 +15,7 @@ Exit 1 with every problem listed. (The packings are not kept in git: their bytes
 """
 import glob
 import hashlib
+import itertools
 import os
 import re
 import subprocess
@@ -22,6 +23,10 @@ import sys
 
 HEADER_COMMIT = re.compile(r"^# madem-dem \S+ \(git ([^)]*)\)")
 HEADER_TABLE = re.compile(r"^# table (\S+) sha256 ([0-9a-f]{64})$")
+
+
+def first_match(regex, lines):
+    return next(filter(None, map(regex.match, lines)), None)
 
 
 def main():
@@ -50,16 +55,17 @@ def main():
         commits = set()
         for s in summaries:
             run = os.path.relpath(s, repo)
-            head = [line.rstrip("\n") for line in open(s, encoding="utf-8")][:4]
+            with open(s, encoding="utf-8") as f:
+                head = [line.rstrip("\n") for line in itertools.islice(f, 4)]
             n_runs += 1
-            m = next((HEADER_COMMIT.match(h) for h in head if HEADER_COMMIT.match(h)), None)
+            m = first_match(HEADER_COMMIT, head)
             if not m:
                 problems.append(f"{run}: no madem-dem provenance line")
             elif not re.fullmatch(r"[0-9a-f]{40}", m.group(1)):
                 problems.append(f"{run}: made by madem-dem '{m.group(1)}', not a clean commit")
             else:
                 commits.add(m.group(1))
-            t = next((HEADER_TABLE.match(h) for h in head if HEADER_TABLE.match(h)), None)
+            t = first_match(HEADER_TABLE, head)
             if not t:
                 problems.append(f"{run}: no table provenance line")
                 continue
