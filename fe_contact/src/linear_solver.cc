@@ -59,7 +59,12 @@ class PetscMumpsSolver final : public LinearSolver {
   }
   void factorize(const dealii::SparseMatrix<double>& m, const RowPartition& rows) override {
     if (!matrix_) create(m, rows);
-    else check(MatZeroEntries(matrix_), "MatZeroEntries");
+    else if (!value_slot_.empty()) {
+      copy_values(m);
+      check(KSPSetOperators(ksp_, matrix_, matrix_), "KSPSetOperators");
+      check(KSPSetUp(ksp_), "KSPSetUp (MUMPS factorisation)");
+      return;
+    } else check(MatZeroEntries(matrix_), "MatZeroEntries");
     std::vector<PetscInt> cols;
     std::vector<PetscScalar> values;
     for (const auto row : rows.contributed) {
@@ -85,6 +90,7 @@ class PetscMumpsSolver final : public LinearSolver {
       check(MatSetOption(matrix_, MAT_SYMMETRIC, PETSC_TRUE), "MatSetOption");
       check(MatSetOption(matrix_, MAT_SYMMETRY_ETERNAL, PETSC_TRUE), "MatSetOption");
       symmetry_checked_ = true;
+      if (serial_) map_value_slots(m);
     }
     check(KSPSetOperators(ksp_, matrix_, matrix_), "KSPSetOperators");
     check(KSPSetUp(ksp_), "KSPSetUp (MUMPS factorisation)");
@@ -119,6 +125,42 @@ class PetscMumpsSolver final : public LinearSolver {
   }
 
  private:
+  // One process, from the second factorisation on: the AIJ matrix has exactly the entries of
+  // deal.II's pattern (the first factorisation inserted all of them), so its values are written
+  // straight into PETSc's value array through a slot map made once (deal.II keeps the diagonal
+  // first in a row, PETSc sorts by column) instead of MatSetValues' per-row column search.
+  // 0.0 + v is what ADD_VALUES onto a zeroed entry stores (a −0 becomes +0): the same bits.
+  void map_value_slots(const dealii::SparseMatrix<double>& m) {
+    const PetscInt* ia = nullptr;
+    const PetscInt* ja = nullptr;
+    PetscInt n = 0;
+    PetscBool done = PETSC_FALSE;
+    check(MatGetRowIJ(matrix_, 0, PETSC_FALSE, PETSC_FALSE, &n, &ia, &ja, &done), "MatGetRowIJ");
+    if (!done || n != n_) throw Error("petsc_mumps: cannot read the AIJ structure");
+    std::vector<PetscInt> slots;
+    slots.reserve(m.n_nonzero_elements());
+    for (PetscInt row = 0; row < n_; ++row)
+      for (auto e = m.begin(row); e != m.end(row); ++e) {
+        const auto col = static_cast<PetscInt>(e->column());
+        const PetscInt* at = std::lower_bound(ja + ia[row], ja + ia[row + 1], col);
+        if (at == ja + ia[row + 1] || *at != col) throw Error("petsc_mumps: AIJ structure differs from the pattern");
+        slots.push_back(static_cast<PetscInt>(at - ja));
+      }
+    const PetscInt stored = ia[n_];
+    check(MatRestoreRowIJ(matrix_, 0, PETSC_FALSE, PETSC_FALSE, &n, &ia, &ja, &done), "MatRestoreRowIJ");
+    // every AIJ entry must come from the pattern (else a stale value would survive)
+    if (static_cast<PetscInt>(slots.size()) != stored) throw Error("petsc_mumps: AIJ structure differs from the pattern");
+    value_slot_ = std::move(slots);
+  }
+  void copy_values(const dealii::SparseMatrix<double>& m) {
+    if (m.n_nonzero_elements() != value_slot_.size()) throw Error("petsc_mumps: the tangent's pattern changed");
+    PetscScalar* values = nullptr;
+    check(MatSeqAIJGetArray(matrix_, &values), "MatSeqAIJGetArray");
+    const PetscInt* slot = value_slot_.data();
+    for (auto e = m.begin(); e != m.end(); ++e) values[*slot++] = 0.0 + e->value();  // storage order, as mapped
+    check(MatSeqAIJRestoreArray(matrix_, &values), "MatSeqAIJRestoreArray");  // marks the matrix changed
+  }
+
   void create(const dealii::SparseMatrix<double>& m, const RowPartition& rows) {
     n_ = static_cast<PetscInt>(m.m());
     first_ = static_cast<PetscInt>(rows.first_owned);
@@ -173,6 +215,7 @@ class PetscMumpsSolver final : public LinearSolver {
   PetscInt n_ = 0, first_ = 0, n_local_ = 0;
   bool serial_ = true, symmetry_checked_ = false;
   std::vector<int> counts_, offsets_;  // of every process's owned rows (several processes)
+  std::vector<PetscInt> value_slot_;    // one process: AIJ value index of each pattern entry
 };
 
 using Factory = std::unique_ptr<LinearSolver> (*)(MPI_Comm);

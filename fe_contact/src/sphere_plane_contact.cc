@@ -202,7 +202,8 @@ bool SpherePlaneContact::assemble(const Vector<double>& u, const bool with_matri
   FullMatrix<double> cell_matrix(n, n);
   Vector<double> cell_residual(n), cell_unit(n), cell_coupling(n);
   std::vector<types::global_dof_index> dofs(n);
-  std::vector<Tensor<2, 3>> AdF(n);
+  // A : δF_j, only the entries δF_i picks: (c,0), (c,1) for c ∈ {r, z} and (2,2), per dof j
+  std::vector<double> AdF(5 * n);
   if (with_matrix) {
     tangent_ = 0.0;
     equator_coupling_ = 0.0;
@@ -235,22 +236,34 @@ bool SpherePlaneContact::assemble(const Vector<double>& u, const bool with_matri
       if (!with_matrix) continue;
       const Tensor<4, 3> A = material_->tangent(F);
       const double d2phi = adhesion_.energy_density_second_derivative(gap);  // LJ stiffness (n = e_z)
+      constexpr unsigned used[5][2] = {{0, 0}, {0, 1}, {1, 0}, {1, 1}, {2, 2}};
       for (unsigned j = 0; j < n; ++j) {
         const unsigned cj = component_[j];
-        for (unsigned a = 0; a < 3; ++a)
-          for (unsigned b = 0; b < 3; ++b) {
-            double v = A[a][b][cj][0] * G[j][0] + A[a][b][cj][1] * G[j][1];
-            if (cj == 0) v += A[a][b][2][2] * N[j] / R;
-            AdF[j][a][b] = v;
-          }
+        for (unsigned e = 0; e < 5; ++e) {
+          const unsigned a = used[e][0], b = used[e][1];
+          double v = A[a][b][cj][0] * G[j][0] + A[a][b][cj][1] * G[j][1];
+          if (cj == 0) v += A[a][b][2][2] * N[j] / R;
+          AdF[5 * j + e] = v;
+        }
       }
       for (unsigned i = 0; i < n; ++i) {
         const unsigned ci = component_[i];
-        for (unsigned j = 0; j <= i; ++j) {
-          double k = AdF[j][ci][0] * G[i][0] + AdF[j][ci][1] * G[i][1];
-          if (ci == 0) k += AdF[j][2][2] * N[i] / R;
-          else if (component_[j] == 1) k += d2phi * N[i] * N[j];
-          cell_matrix(i, j) += k * w;
+        const double Gi0 = G[i][0], Gi1 = G[i][1], Ni = N[i];
+        double* row = &cell_matrix(i, 0);
+        if (ci == 0) {
+          for (unsigned j = 0; j <= i; ++j) {
+            const double* adf = &AdF[5 * j];
+            double k = adf[0] * Gi0 + adf[1] * Gi1;
+            k += adf[4] * Ni / R;
+            row[j] += k * w;
+          }
+        } else {
+          for (unsigned j = 0; j <= i; ++j) {
+            const double* adf = &AdF[5 * j];
+            double k = adf[2] * Gi0 + adf[3] * Gi1;
+            if (component_[j] == 1) k += d2phi * Ni * N[j];
+            row[j] += k * w;
+          }
         }
       }
     }
