@@ -32,6 +32,12 @@ pairs:
 # radius again with surface cells twice as large (Richardson, p = 2), and a direct run at the
 # midpoint of every radius interval against the interpolated table, the midpoint added as a
 # radius where an interval misses 1 % of max(πwR*, |F|) or 0.1 z0 in its jump points.
+# Path steps 1.5x the default: at 0.1 w0 the step metric's force scale pi w R* is small, so the
+# default 0.04 traced 592-683 points per radius of which the table keeps 400 per branch (chosen
+# evenly in the same metric); at 0.06 a path has ~510 points, still denser than the table keeps,
+# the stored curves move by <= 3.6e-4 of max(pi w R*, |F|) (R* = 5.0, 5.1 nm against 0.04) and a
+# radius costs 19 % less (fe_contact/VALIDATION.md, "Time per table").
+solver: {step_arclength: 0.06}
 error_bars: {cell_factor: 2, order: 2}
 node_check: {force_tolerance: 0.01, jump_tolerance_over_z0: 0.1, max_refinements: 2}
 output: tables/silica_fe_w0.1.h5
