@@ -14,12 +14,13 @@ every results/<campaign>/indents/<run>/summary.txt (and <run>/location_NN/summar
 Exit 1 with every problem listed. (The packings are not kept in git: their bytes are not checked.)
 """
 import glob
-import hashlib
 import itertools
 import os
 import re
 import subprocess
 import sys
+
+from shipped_provenance import commit_problem, history, sha256
 
 HEADER_COMMIT = re.compile(r"^# madem-dem \S+ \(git ([^)]*)\)")
 HEADER_TABLE = re.compile(r"^# table (\S+) sha256 ([0-9a-f]{64})$")
@@ -33,11 +34,8 @@ def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
     repo = sys.argv[1]
-    shallow = subprocess.run(["git", "-C", repo, "rev-parse", "--is-shallow-repository"], capture_output=True,
-                             text=True).stdout.strip()
-    tables = {}
-    for path in glob.glob(os.path.join(repo, "tables", "*.h5")):
-        tables[os.path.basename(path)] = hashlib.sha256(open(path, "rb").read()).hexdigest()
+    shallow = history(repo)
+    tables = {os.path.basename(path): sha256(path) for path in glob.glob(os.path.join(repo, "tables", "*.h5"))}
     problems, n_runs, n_campaigns, stale = [], 0, 0, {}
     for campaign in sorted(glob.glob(os.path.join(repo, "results", "*", ""))):
         name = os.path.basename(os.path.dirname(campaign))
@@ -61,8 +59,6 @@ def main():
             m = first_match(HEADER_COMMIT, head)
             if not m:
                 problems.append(f"{run}: no madem-dem provenance line")
-            elif not re.fullmatch(r"[0-9a-f]{40}", m.group(1)):
-                problems.append(f"{run}: made by madem-dem '{m.group(1)}', not a clean commit")
             else:
                 commits.add(m.group(1))
             t = first_match(HEADER_TABLE, head)
@@ -74,11 +70,9 @@ def main():
                 problems.append(f"{run}: made with table {table}, which tables/ does not ship")
             elif tables[table] != t.group(2):
                 stale.setdefault((name, table), []).append(run)
-        if shallow == "false":
-            for c in sorted(commits):
-                if subprocess.run(["git", "-C", repo, "cat-file", "-e", c + "^{commit}"],
-                                  capture_output=True).returncode != 0:
-                    problems.append(f"results/{name}: madem-dem commit {c} is not a commit of this repository")
+        for c in sorted(commits):
+            if why := commit_problem(repo, c, shallow):
+                problems.append(f"results/{name}: madem-dem commit {why}")
     for (name, table), runs in sorted(stale.items()):
         problems.append(f"results/{name}: {len(runs)} run(s) made with an older tables/{table} "
                         f"(e.g. {runs[0]}): rerun the campaign")

@@ -17,14 +17,13 @@ For every contact table in REPO_DIR/tables (format madem-contact-table):
 For every packing in REPO_DIR/tables: its table_sha256 is the SHA-256 of the table it names.
 Exit 1 with every problem listed.
 """
-import hashlib
 import os
-import re
-import subprocess
 import sys
 
 import h5py
 import yaml
+
+from shipped_provenance import commit_problem, history, sha256
 
 UNIT_SYSTEM = "nm, ns, fg; force nN, energy aJ, stress GPa, surface energy J m-2"
 
@@ -62,9 +61,7 @@ def main():
         sys.exit(__doc__)
     repo = sys.argv[1]
     tables = os.path.join(repo, "tables")
-    shallow = subprocess.run(["git", "-C", repo, "rev-parse", "--is-shallow-repository"], capture_output=True,
-                             text=True).stdout.strip()
-    have_git = shallow in ("true", "false")
+    shallow = history(repo)
     problems = []
     n_tables = n_packings = 0
     for name in sorted(os.listdir(tables)):
@@ -74,13 +71,8 @@ def main():
         with h5py.File(path, "r") as h:
             fmt = text(h.attrs.get("format", ""))
             commit = text(h.attrs.get("git_commit", ""))
-            if not re.fullmatch(r"[0-9a-f]{40}", commit):
-                problems.append(f"{name}: git_commit '{commit}' is not a clean commit (made from an uncommitted tree?)")
-            elif have_git and shallow == "false":
-                ok = subprocess.run(["git", "-C", repo, "cat-file", "-e", commit + "^{commit}"],
-                                    capture_output=True).returncode == 0
-                if not ok:
-                    problems.append(f"{name}: git_commit {commit} is not a commit of this repository")
+            if why := commit_problem(repo, commit, shallow):
+                problems.append(f"{name}: git_commit {why}")
             if fmt == "madem-packing":
                 n_packings += 1
                 table_file = text(h.attrs.get("table_file", ""))
@@ -89,7 +81,7 @@ def main():
                 if not os.path.isfile(tpath):
                     problems.append(f"{name}: names table {table_file}, which is not there")
                 else:
-                    got = hashlib.sha256(open(tpath, "rb").read()).hexdigest()
+                    got = sha256(tpath)
                     if got != want:
                         problems.append(f"{name}: made with {table_file} sha256 {want[:12]}…, the file is now "
                                         f"{got[:12]}… (re-prepare the packing)")
