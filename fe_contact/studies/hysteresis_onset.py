@@ -7,9 +7,10 @@
 and, at the same Tabor parameter μ, larger spheres (R*/z0 = 31 → 100 → 300; w scaled as
 √(μ³E*²z0³/R*)) — the finite-sphere question. Reports, per case, whether the displacement-
 controlled path folds (jump-in and pull-off), the two jump points, the loop width, the
-pull-off force, dofs and time. Writes a Markdown table (stdout, and --out FILE).
+pull-off force, dofs and time. Writes a Markdown table (stdout, and --out FILE) and, with
+--figure FILE, the force near the onset of every case (both branches) as a PNG.
 
-usage: fe_contact/studies/hysteresis_onset.py BUILD/fe_contact [--np 2] [--out FILE] [--only NAME ...]
+usage: fe_contact/studies/hysteresis_onset.py BUILD/fe_contact [--np 2] [--out FILE] [--figure PNG] [--only NAME ...]
 """
 import argparse
 import math
@@ -84,8 +85,61 @@ def run(fe, tmp, name, c, n_procs):
         poff = bool(g["pull_off_present"][k])
         d_in, d_off = float(g["jump_in_approach"][k]), float(g["pull_off_approach"][k])
         f_po = float(r["retraction/force"][()].min()) / (math.pi * c["w"] * c["R"])
-    return dict(name=name, R=c["R"], mu=tabor(c["R"], c["w"]), Rz0=c["R"] / Z0, jump=jin and poff, d_in=d_in,
+        curves = {b: (r[b + "/approach"][()], r[b + "/force"][()] / (math.pi * c["w"] * c["R"]))
+                  for b in ("loading", "retraction")}
+    return dict(curves=curves, name=name, R=c["R"], mu=tabor(c["R"], c["w"]), Rz0=c["R"] / Z0, jump=jin and poff, d_in=d_in,
                 d_off=d_off, width=(d_in - d_off) if (jin and poff) else 0.0, f_po=f_po, dofs=dofs, wall=wall)
+
+
+def figure(rows, path):
+    """F/πwR* against δ near the onset: (a, b) the controls at R* = 5.07 and 6.5 nm (w = 7 w0),
+    (c) the same Tabor μ at growing R*/z0; loading solid, retraction dashed."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    panels = [("R5.074", "R* = 5.07 nm, w = 7 w0 (mu = 0.785): the controls"),
+              ("R6.5", "R* = 6.5 nm, w = 7 w0 (mu = 0.853): the controls"),
+              ("same", "the same mu = 0.785 at R*/z0 = 31, 100, 300")]
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.6), constrained_layout=True)
+    for ax, (key, title) in zip(axes, panels):
+        chosen = [r for r in rows if (r["name"].startswith(key + " ") if key != "same"
+                                      else (r["name"] == "R5.074 production" or r["name"].endswith("same mu")))]
+        for i, r in enumerate(chosen):
+            colour = f"C{i}"
+            label = r["name"] if key != "same" else f"R*/z0 = {r['Rz0']:.0f}"
+            for b, style in (("loading", "-"), ("retraction", "--")):
+                d, f = r["curves"][b]
+                ax.plot(d, f, style, color=colour, lw=1.2, label=label if b == "loading" else None)
+        lo, hi = -0.30, -0.05
+        inside = [f[(d >= lo) & (d <= hi)] for r in chosen for d, f in r["curves"].values()]
+        inside = [v for v in inside if len(v)]
+        ax.set_xlim(lo, hi)
+        if inside:
+            y0, y1 = min(v.min() for v in inside), max(v.max() for v in inside)
+            ax.set_ylim(y0 - 0.05 * (y1 - y0), y1 + 0.05 * (y1 - y0))
+        ax.set_xlabel("approach δ [nm]")
+        ax.set_ylabel("F / πwR*")
+        ax.set_title(title, fontsize=10)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8, loc="upper right")
+        # the loops are thousandths of a nm wide: an inset around the jumps of the chosen cases
+        looped = [r for r in chosen if r["jump"]]
+        if looped:
+            centre = sum(0.5 * (r["d_in"] + r["d_off"]) for r in looped) / len(looped)
+            half = max(0.004, 0.6 * (max(r["d_in"] for r in looped) - min(r["d_off"] for r in looped)))
+            box = ax.inset_axes([0.08, 0.08, 0.38, 0.38])
+            for i, r in enumerate(chosen):
+                for b, style in (("loading", "-"), ("retraction", "--")):
+                    d, f = r["curves"][b]
+                    m = (d >= centre - half) & (d <= centre + half)
+                    box.plot(d[m], f[m], style, color=f"C{i}", lw=1.0)
+            box.set_xlim(centre - half, centre + half)
+            box.tick_params(labelsize=7)
+            box.set_title("the jumps, zoomed", fontsize=7)
+            box.grid(alpha=0.3)
+    fig.suptitle("Hysteresis onset in the FE (fe_contact/studies/hysteresis_onset.py): loading solid, retraction dashed",
+                 fontsize=10)
+    fig.savefig(path, dpi=110)
 
 
 def main():
@@ -94,6 +148,7 @@ def main():
     ap.add_argument("--np", type=int, default=2, help="MPI ranks (the two radii of each case in parallel)")
     ap.add_argument("--out")
     ap.add_argument("--only", nargs="*", help="case names to run (default: all)")
+    ap.add_argument("--figure", help="PNG of the force near the onset, every case")
     a = ap.parse_args()
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
@@ -111,6 +166,8 @@ def main():
                      f"{r['d_in']:.4f} | {r['d_off']:.4f} | {r['width']:.4f} | {r['f_po']:.4f} | {r['dofs']} | "
                      f"{r['wall']:.0f} |")
     emit(lines, a.out)
+    if a.figure:
+        figure(rows, a.figure)
 
 
 if __name__ == "__main__":

@@ -6,9 +6,10 @@ control law (`fe_material: linear_elastic`) on the same mesh. Per w: pull-off fo
 force at δ/R* = 0.1 and 0.2 for both laws — their ratio is the large-deformation share — and,
 beside them, JKR at the same δ with the finite sphere's approach offset, F = F_JKR(δ + kF/(E*R)),
 k = (1+ν)(3−2ν)(1−ν²)/(4π) (VALIDATION.md, "Large deformation"): what a small-strain finite
-sphere would give if JKR held. Writes a Markdown table (stdout, and --out FILE).
+sphere would give if JKR held. Writes a Markdown table (stdout, and --out FILE) and, with
+--figure FILE, the retraction curves of both laws beside plain JKR and JKR with the offset (PNG).
 
-usage: fe_contact/studies/strain_vs_size.py BUILD/fe_contact [--np 2] [--out FILE]
+usage: fe_contact/studies/strain_vs_size.py BUILD/fe_contact [--np 2] [--out FILE] [--figure PNG]
 """
 import argparse
 import math
@@ -57,12 +58,55 @@ def jkr_sphere(d, w):
     return F
 
 
+def deviation(d, f, d_ref, f_ref, w):
+    """(F − F_ref) / max(πwR*, |F_ref|) at the δ of F (F_ref interpolated linearly)."""
+    ref = np.interp(d, d_ref, f_ref)
+    return (f - ref) / np.maximum(math.pi * w * R, np.abs(ref))
+
+
+def figure(curves, path):
+    """Per w: F(δ) of the retraction branch, Neo-Hookean and small strain, with plain JKR and JKR
+    with the finite-sphere offset; below, each one's difference from the small-strain curve."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(2, len(curves), figsize=(5 * len(curves), 7), sharex=True, constrained_layout=True)
+    for col, (scale, got) in enumerate(sorted(curves.items())):
+        w = scale * 0.10962
+        top, bottom = axes[0][col], axes[1][col]
+        d_le, f_le = got["linear_elastic"]
+        grid = np.linspace(0.0, 0.3 * R, 61)
+        references = {"JKR": [jkr_force(x, w) for x in grid], "JKR, finite-sphere offset": [jkr_sphere(x, w) for x in grid]}
+        for law, style in (("neo_hookean", "-"), ("linear_elastic", "--")):
+            d, f = got[law]
+            top.plot(d / R, f, style, lw=1.4, label=f"FE {law.replace('_', ' ')}")
+            m = d <= 0.3 * R
+            bottom.plot(d[m] / R, 100 * deviation(d[m], f[m], d_le, f_le, w), style, lw=1.4,
+                        label=f"FE {law.replace('_', ' ')}")
+        for (name, f), style in zip(references.items(), (":", "-.")):
+            top.plot(grid / R, f, style, color="k", lw=1.0, label=name)
+            bottom.plot(grid / R, 100 * deviation(grid, np.array(f), d_le, f_le, w), style, color="k", lw=1.0, label=name)
+        top.set_xlim(-0.01, 0.3)
+        top.set_ylim(min(f_le.min(), -1.8 * math.pi * w * R) * 1.1, max(f_le[d_le <= 0.3 * R].max(), 10) * 1.1)
+        top.set_title(f"R* = {R} nm, w = {scale} w0 (retraction)", fontsize=10)
+        top.set_ylabel("F [nN]")
+        bottom.set_ylabel("(F − F_small strain) / max(πwR*, |F_small strain|) [%]", fontsize=8)
+        bottom.set_xlabel("δ / R*")
+        for ax in (top, bottom):
+            ax.grid(alpha=0.3)
+            ax.legend(fontsize=8)
+    fig.suptitle("Large deformation against the finite sphere (fe_contact/studies/strain_vs_size.py)", fontsize=10)
+    fig.savefig(path, dpi=110)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("fe_contact")
     ap.add_argument("--np", type=int, default=2)
     ap.add_argument("--out")
+    ap.add_argument("--figure", help="PNG of the curves")
     a = ap.parse_args()
+    curves = {}
     lines = ["| w/w0 | law | F_po/πwR\\* | F(δ=0.1R\\*) [nN] | F(δ=0.2R\\*) [nN] |", "|---|---|---|---|---|"]
     with tempfile.TemporaryDirectory() as tmp:
         for scale in (7, 9, 11):
@@ -76,6 +120,7 @@ def main():
                 with h5py.File(table, "r") as f:
                     g = f["pairs/particle-particle/radius_000/retraction"]
                     d, F = g["approach"][()], g["force"][()]
+                curves.setdefault(scale, {})[law] = (d, F)
                 got[law] = (F.min() / (math.pi * w * R), np.interp(0.1 * R, d, F), np.interp(0.2 * R, d, F))
                 lines.append(f"| {scale} | {law} | {got[law][0]:.4f} | {got[law][1]:.2f} | {got[law][2]:.2f} |")
             nh, le = got["neo_hookean"], got["linear_elastic"]
@@ -87,6 +132,8 @@ def main():
                          f"{100 * (le[1] / js[1] - 1):+.2f} % | {100 * (le[2] / js[2] - 1):+.2f} % |")
             print("\n".join(lines[-5:]), file=sys.stderr)
     emit(lines, a.out)
+    if a.figure:
+        figure(curves, a.figure)
 
 
 if __name__ == "__main__":
