@@ -59,39 +59,8 @@ class PetscMumpsSolver final : public LinearSolver {
   }
   void factorize(const dealii::SparseMatrix<double>& m, const RowPartition& rows) override {
     if (!matrix_) create(m, rows);
-    else if (!value_slot_.empty()) {
-      copy_values(m);
-      check(KSPSetOperators(ksp_, matrix_, matrix_), "KSPSetOperators");
-      check(KSPSetUp(ksp_), "KSPSetUp (MUMPS factorisation)");
-      return;
-    } else check(MatZeroEntries(matrix_), "MatZeroEntries");
-    std::vector<PetscInt> cols;
-    std::vector<PetscScalar> values;
-    for (const auto row : rows.contributed) {
-      cols.clear();
-      values.clear();
-      for (auto e = m.begin(row); e != m.end(row); ++e) {
-        cols.push_back(static_cast<PetscInt>(e->column()));
-        values.push_back(e->value());
-      }
-      const auto i = static_cast<PetscInt>(row);
-      check(MatSetValues(matrix_, 1, &i, static_cast<PetscInt>(cols.size()), cols.data(), values.data(), ADD_VALUES),
-            "MatSetValues");
-    }
-    check(MatAssemblyBegin(matrix_, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
-    check(MatAssemblyEnd(matrix_, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
-    if (!symmetry_checked_) {
-      // the assembly is symmetric up to the round-off of the hanging-node condensation
-      PetscBool symmetric = PETSC_FALSE;
-      PetscReal largest = 0.0;
-      check(MatNorm(matrix_, NORM_MAX, &largest), "MatNorm");
-      check(MatIsSymmetric(matrix_, 1e-12 * largest, &symmetric), "MatIsSymmetric");
-      if (!symmetric) throw Error("petsc_mumps: the tangent is not symmetric (LDL^T factorisation needs it)");
-      check(MatSetOption(matrix_, MAT_SYMMETRIC, PETSC_TRUE), "MatSetOption");
-      check(MatSetOption(matrix_, MAT_SYMMETRY_ETERNAL, PETSC_TRUE), "MatSetOption");
-      symmetry_checked_ = true;
-      if (serial_) map_value_slots(m);
-    }
+    if (!value_slot_.empty()) copy_values(m);
+    else add_rows(m, rows);
     check(KSPSetOperators(ksp_, matrix_, matrix_), "KSPSetOperators");
     check(KSPSetUp(ksp_), "KSPSetUp (MUMPS factorisation)");
   }
@@ -125,6 +94,38 @@ class PetscMumpsSolver final : public LinearSolver {
   }
 
  private:
+  // Each process adds its contributed rows; the first time also checks the symmetry and, on one
+  // process, makes the slot map for the later copies.
+  void add_rows(const dealii::SparseMatrix<double>& m, const RowPartition& rows) {
+    if (symmetry_checked_) check(MatZeroEntries(matrix_), "MatZeroEntries");  // assembled before
+    std::vector<PetscInt> cols;
+    std::vector<PetscScalar> values;
+    for (const auto row : rows.contributed) {
+      cols.clear();
+      values.clear();
+      for (auto e = m.begin(row); e != m.end(row); ++e) {
+        cols.push_back(static_cast<PetscInt>(e->column()));
+        values.push_back(e->value());
+      }
+      const auto i = static_cast<PetscInt>(row);
+      check(MatSetValues(matrix_, 1, &i, static_cast<PetscInt>(cols.size()), cols.data(), values.data(), ADD_VALUES),
+            "MatSetValues");
+    }
+    check(MatAssemblyBegin(matrix_, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
+    check(MatAssemblyEnd(matrix_, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+    if (symmetry_checked_) return;
+    // the assembly is symmetric up to the round-off of the hanging-node condensation
+    PetscBool symmetric = PETSC_FALSE;
+    PetscReal largest = 0.0;
+    check(MatNorm(matrix_, NORM_MAX, &largest), "MatNorm");
+    check(MatIsSymmetric(matrix_, 1e-12 * largest, &symmetric), "MatIsSymmetric");
+    if (!symmetric) throw Error("petsc_mumps: the tangent is not symmetric (LDL^T factorisation needs it)");
+    check(MatSetOption(matrix_, MAT_SYMMETRIC, PETSC_TRUE), "MatSetOption");
+    check(MatSetOption(matrix_, MAT_SYMMETRY_ETERNAL, PETSC_TRUE), "MatSetOption");
+    symmetry_checked_ = true;
+    if (serial_) map_value_slots(m);
+  }
+
   // One process, from the second factorisation on: the AIJ matrix has exactly the entries of
   // deal.II's pattern (the first factorisation inserted all of them), so its values are written
   // straight into PETSc's value array through a slot map made once (deal.II keeps the diagonal

@@ -91,6 +91,16 @@ def run(fe, tmp, name, c, n_procs):
                 d_off=d_off, width=(d_in - d_off) if (jin and poff) else 0.0, f_po=f_po, dofs=dofs, wall=wall)
 
 
+def draw(axis, r, colour, window=None, lw=1.2, label=None):
+    """Both branches of case r on axis (loading solid, retraction dashed), within window (δ range)."""
+    for b, style in (("loading", "-"), ("retraction", "--")):
+        d, f = r["curves"][b]
+        if window:
+            m = (d >= window[0]) & (d <= window[1])
+            d, f = d[m], f[m]
+        axis.plot(d, f, style, color=colour, lw=lw, label=label if b == "loading" else None)
+
+
 def figure(rows, path):
     """F/πwR* against δ near the onset: (a, b) the controls at R* = 5.07 and 6.5 nm (w = 7 w0),
     (c) the same Tabor μ at growing R*/z0; loading solid, retraction dashed."""
@@ -105,11 +115,7 @@ def figure(rows, path):
         chosen = [r for r in rows if (r["name"].startswith(key + " ") if key != "same"
                                       else (r["name"] == "R5.074 production" or r["name"].endswith("same mu")))]
         for i, r in enumerate(chosen):
-            colour = f"C{i}"
-            label = r["name"] if key != "same" else f"R*/z0 = {r['Rz0']:.0f}"
-            for b, style in (("loading", "-"), ("retraction", "--")):
-                d, f = r["curves"][b]
-                ax.plot(d, f, style, color=colour, lw=1.2, label=label if b == "loading" else None)
+            draw(ax, r, f"C{i}", label=r["name"] if key != "same" else f"R*/z0 = {r['Rz0']:.0f}")
         lo, hi = -0.30, -0.05
         inside = [f[(d >= lo) & (d <= hi)] for r in chosen for d, f in r["curves"].values()]
         inside = [v for v in inside if len(v)]
@@ -129,10 +135,7 @@ def figure(rows, path):
             half = max(0.004, 0.6 * (max(r["d_in"] for r in looped) - min(r["d_off"] for r in looped)))
             box = ax.inset_axes([0.08, 0.08, 0.38, 0.38])
             for i, r in enumerate(chosen):
-                for b, style in (("loading", "-"), ("retraction", "--")):
-                    d, f = r["curves"][b]
-                    m = (d >= centre - half) & (d <= centre + half)
-                    box.plot(d[m], f[m], style, color=f"C{i}", lw=1.0)
+                draw(box, r, f"C{i}", (centre - half, centre + half), lw=1.0)
             box.set_xlim(centre - half, centre + half)
             box.tick_params(labelsize=7)
             box.set_title("the jumps, zoomed", fontsize=7)
