@@ -2,3 +2,8 @@
 add_executable(madem-bench madem_bench.cpp)
 target_link_libraries(madem-bench PRIVATE madem_dem CLI11::CLI11)
 madem_warnings(madem-bench)
+# The cost of one contact's step as a lane loop over structure-of-arrays contacts, per
+# instruction set (issue 22): no FMA contraction, so every variant must give the scalar bits.
+add_executable(madem-lane-ceiling lane_ceiling.cpp)
+target_compile_options(madem-lane-ceiling PRIVATE -fopenmp-simd -fno-math-errno -fno-trapping-math -ffp-contract=off)
+madem_warnings(madem-lane-ceiling)

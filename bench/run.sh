@@ -146,6 +146,9 @@ case "$what" in
   lookup)
     "$bdir/bench/madem-bench" lookup tabulated.yaml
     ;;
+  lanes)  # one contact's step as a lane loop over structure-of-arrays contacts, per instruction set
+    taskset -c 0 "$bdir/bench/madem-lane-ceiling"
+    ;;
   instructions)  # Ir of a 40-step run minus a 10-step run: setup cancels, 30 steps remain
     command -v valgrind > /dev/null || { echo "valgrind: not installed (apt-get install valgrind)" >&2; exit 1; }
     "$bdir/dem/madem-dem" export jkr.yaml --overwrite > /dev/null  # run.sh owns its work folder
@@ -252,5 +255,5 @@ print(f"sum over radii: {total(one):.0f} s (1 rank), {total(two):.0f} s (radii o
       f"{total(split):.0f} s (2 ranks per radius)")
 PY
     ;;
-  *) echo "usage: bench/run.sh dem|scaling|lookup|instructions|profile|fe" >&2; exit 2 ;;
+  *) echo "usage: bench/run.sh dem|scaling|lookup|lanes|instructions|profile|fe" >&2; exit 2 ;;
 esac
