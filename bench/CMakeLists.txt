@@ -5,5 +5,6 @@ madem_warnings(madem-bench)
 # The cost of one contact's step as a lane loop over structure-of-arrays contacts, per
 # instruction set (issue 22): no FMA contraction, so every variant must give the scalar bits.
 add_executable(madem-lane-ceiling lane_ceiling.cpp)
+target_link_libraries(madem-lane-ceiling PRIVATE madem_dem)  # (for the laws' cores)
 target_compile_options(madem-lane-ceiling PRIVATE -fopenmp-simd -fno-math-errno -fno-trapping-math -ffp-contract=off)
 madem_warnings(madem-lane-ceiling)

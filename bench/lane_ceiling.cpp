@@ -12,7 +12,10 @@
 #include <random>
 #include <vector>
 
+#include "madem/dem/contact/spring_kernels.hpp"
+
 namespace {
+using namespace madem::dem::kernels;
 using Column = std::vector<double>;
 struct Bodies {
   Column px, py, pz, vx, vy, vz, wx, wy, wz, radius;

@@ -2,10 +2,9 @@
 // instruction set, with LANE_FUNCTION, LANE_TARGET and LANE_LOOP defined). One contact's step,
 // written over plain doubles in structure-of-arrays form: minimum geometry, the normal law as
 // one blended cubic (the table's BlendedPiece), kinematics, Mindlin sliding, SDS rolling and
-// Marshall twisting (the formulas of dem/src/contact/friction_laws.cpp, branches as selects),
-// loads and energies. Not the engine's kernel: the measure of what such a kernel can cost.
+// Marshall twisting (the laws' own cores, dem/…/contact/spring_kernels.hpp), loads and energies. Not the engine's kernel: the measure of what such a kernel can cost.
 LANE_TARGET void LANE_FUNCTION(Contacts& c, const Bodies& b, int steps) {
-  const int n = c.size;
+  const int count = c.size;
   const double dt = c.dt, G = c.shear_modulus, mu = c.sliding_friction, kroll = c.rolling_stiffness,
                mur = c.rolling_friction;
   const int *I = c.i.data(), *J = c.j.data();
@@ -23,7 +22,7 @@ LANE_TARGET void LANE_FUNCTION(Contacts& c, const Bodies& b, int steps) {
          *dro = c.out_rolling.data(), *dtw = c.out_twisting.data();
   for (int s = 0; s < steps; ++s) {
     LANE_LOOP
-    for (int q = 0; q < n; ++q) {
+    for (int q = 0; q < count; ++q) {
       const int i = I[q], j = J[q];
       const double dx = px[i] - px[j], dy = py[i] - py[j], dz = pz[i] - pz[j];
       const double dist = std::sqrt(dx * dx + dy * dy + dz * dz), inv = 1.0 / dist;
@@ -37,60 +36,27 @@ LANE_TARGET void LANE_FUNCTION(Contacts& c, const Bodies& b, int steps) {
       const double a = (a_raw > 0.0 ? a_raw : 0.0) * sA[q];
       const double fn0 = std::fabs(F + 2.0 * fpo[q]);
       // kinematics: slip at the contact point (lever arms R − δ/2), rolling velocity, twist rate
-      const double rvx = vx[i] - vx[j], rvy = vy[i] - vy[j], rvz = vz[i] - vz[j];
-      const double vn = rvx * nx + rvy * ny + rvz * nz;
+      const Lane3 n{nx, ny, nz};
+      const Lane3 v_rel{vx[i] - vx[j], vy[i] - vy[j], vz[i] - vz[j]};
+      const double vn = dot(v_rel, n);
       const double li = rad[i] - 0.5 * delta, lj = rad[j] - 0.5 * delta;
-      const double ax = li * wx[i] + lj * wx[j], ay = li * wy[i] + lj * wy[j], az = li * wz[i] + lj * wz[j];
-      const double sx = rvx - vn * nx - (ay * nz - az * ny), sy = rvy - vn * ny - (az * nx - ax * nz),
-                   sz = rvz - vn * nz - (ax * ny - ay * nx);
-      const double ox = wx[i] - wx[j], oy = wy[i] - wy[j], oz = wz[i] - wz[j];
-      const double rx = Rs[q] * (oy * nz - oz * ny), ry = Rs[q] * (oz * nx - ox * nz), rz = Rs[q] * (ox * ny - oy * nx);
-      const double twist = ox * nx + oy * ny + oz * nz;
-      // Mindlin: history rotated onto the tangent plane, incremented, capped at μs F_n0
+      const Lane3 arm{li * wx[i] + lj * wx[j], li * wy[i] + lj * wy[j], li * wz[i] + lj * wz[j]};
+      const Lane3 slip = minus(minus(v_rel, scaled(n, vn)), cross(arm, n));
+      const Lane3 rel_rot{wx[i] - wx[j], wy[i] - wy[j], wz[i] - wz[j]};
+      const Lane3 roll = scaled(cross(rel_rot, n), Rs[q]);
+      // the laws' cores (dem/…/contact/spring_kernels.hpp): Mindlin, SDS rolling, Marshall twisting
       const double k = 8.0 * G * a;
-      double hx = hfx[q], hy = hfy[q], hz = hfz[q];
-      double len2 = hx * hx + hy * hy + hz * hz, dn = hx * nx + hy * ny + hz * nz;
-      double tx = hx - dn * nx, ty = hy - dn * ny, tz = hz - dn * nz, lt2 = tx * tx + ty * ty + tz * tz;
-      double sc = lt2 > 0.0 ? std::sqrt(len2 / (lt2 > 0.0 ? lt2 : 1.0)) : 0.0;
-      const double fox = tx * sc, foy = ty * sc, foz = tz * sc;
-      const double dsx = sx * dt, dsy = sy * dt, dsz = sz * dt;
-      double gx = fox - k * dsx, gy = foy - k * dsy, gz = foz - k * dsz;
-      const double fc = mu * fn0;
-      double m2 = gx * gx + gy * gy + gz * gz;
-      const bool cap = m2 > fc * fc;
-      const double c_cap = cap ? fc / std::sqrt(m2 > 0.0 ? m2 : 1.0) : 1.0;
-      gx *= c_cap; gy *= c_cap; gz *= c_cap;
-      m2 = cap ? gx * gx + gy * gy + gz * gz : m2;
-      const double st = k > 0.0 ? 0.5 * m2 / (k > 0.0 ? k : 1.0) : 0.0;
-      dsl[q] = -0.5 * ((fox + gx) * dsx + (foy + gy) * dsy + (foz + gz) * dsz) - (st - s1[q]);
-      s1[q] = st; hfx[q] = gx; hfy[q] = gy; hfz[q] = gz;
-      // SDS rolling spring, capped at μr F_n0
-      hx = hrx[q]; hy = hry[q]; hz = hrz[q];
-      len2 = hx * hx + hy * hy + hz * hz; dn = hx * nx + hy * ny + hz * nz;
-      tx = hx - dn * nx; ty = hy - dn * ny; tz = hz - dn * nz; lt2 = tx * tx + ty * ty + tz * tz;
-      sc = lt2 > 0.0 ? std::sqrt(len2 / (lt2 > 0.0 ? lt2 : 1.0)) : 0.0;
-      const double xox = tx * sc, xoy = ty * sc, xoz = tz * sc, drx = rx * dt, dry = ry * dt, drz = rz * dt;
-      double xx = xox + drx, xy = xoy + dry, xz = xoz + drz;
-      double frx = -kroll * xx, fry = -kroll * xy, frz = -kroll * xz;
-      const double frc = mur * fn0, f2 = frx * frx + fry * fry + frz * frz;
-      const bool rcap = f2 > frc * frc;
-      const double c_roll = rcap ? frc / std::sqrt(f2 > 0.0 ? f2 : 1.0) : 1.0;
-      frx *= c_roll; fry *= c_roll; frz *= c_roll;
-      xx = rcap ? -frx / kroll : xx; xy = rcap ? -fry / kroll : xy; xz = rcap ? -frz / kroll : xz;
-      const double rst = 0.5 * kroll * (xx * xx + xy * xy + xz * xz);
-      dro[q] = 0.5 * ((kroll * xox + kroll * xx) * drx + (kroll * xoy + kroll * xy) * dry + (kroll * xoz + kroll * xz) * drz) -
-               (rst - s2[q]);
-      s2[q] = rst; hrx[q] = xx; hry[q] = xy; hrz[q] = xz;
-      // Marshall twisting, capped at (2/3) a μs F_n0
-      const double ktw = 0.5 * 8.0 * G * a * a * a, dth = twist * dt, th0 = htw[q];
-      double th = th0 + dth, m = -ktw * th;
-      const double mc = 2.0 / 3.0 * a * mu * fn0;
-      const bool tcap = std::fabs(m) > mc;
-      m = tcap ? (m > 0.0 ? mc : -mc) : m;
-      th = tcap ? -m / (ktw > 0.0 ? ktw : 1.0) : th;
-      const double tst = 0.5 * ktw * th * th;
-      dtw[q] = 0.5 * ktw * (th0 + th) * dth - (tst - s3[q]);
-      s3[q] = tst; htw[q] = th;
+      const SlidingStep sl = sliding_spring_step({hfx[q], hfy[q], hfz[q]}, s1[q], n, scaled(slip, dt), k, mu * fn0);
+      dsl[q] = sl.dissipated; s1[q] = sl.stored; hfx[q] = sl.force.x; hfy[q] = sl.force.y; hfz[q] = sl.force.z;
+      const RollingStep ro = rolling_spring_step({hrx[q], hry[q], hrz[q]}, s2[q], n, scaled(roll, dt), kroll, kroll, mur * fn0);
+      dro[q] = ro.dissipated; s2[q] = ro.stored;
+      hrx[q] = ro.displacement.x; hry[q] = ro.displacement.y; hrz[q] = ro.displacement.z;
+      const double ktw = 0.5 * 8.0 * G * a * a * a;
+      const TwistingStep tw =
+          twisting_spring_step(htw[q], s3[q], dot(rel_rot, n) * dt, ktw, 2.0 / 3.0 * a * mu * fn0);
+      dtw[q] = tw.dissipated; s3[q] = tw.stored; htw[q] = tw.angle;
+      const double gx = sl.force.x, gy = sl.force.y, gz = sl.force.z, m = tw.moment;
+      const double frx = ro.force.x, fry = ro.force.y, frz = ro.force.z;
       // what the pair applies to its particles
       Fx[q] = F * nx + gx; Fy[q] = F * ny + gy; Fz[q] = F * nz + gz;
       const double cx = ny * gz - nz * gy, cy = nz * gx - nx * gz, cz = nx * gy - ny * gx;

@@ -3,11 +3,15 @@
 #include <cmath>
 #include <functional>
 
+#include "madem/dem/contact/spring_kernels.hpp"
 #include "madem/error.hpp"
 #include "madem/named_registry.hpp"
 
 namespace madem::dem {
 namespace {
+
+kernels::Lane3 lane(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+Vec3 vec(const kernels::Lane3& v) { return {v.x, v.y, v.z}; }
 
 // ------------------------------------------------------------- sliding: Mindlin, incremental force
 // k_t = 8 G* a (Mindlin 1949; LAMMPS "mindlin/force"): the elastic force F is the history,
@@ -20,28 +24,18 @@ class MindlinSliding final : public SlidingLaw {
   void apply(const TangentialInput& in, const FrictionParams& p, ContactHistory& h, ContactResult& r) const override {
     const ContactGeometry& g = in.geometry;
     const double k = 8.0 * p.shear_modulus_GPa * in.contact_radius_nm;
-    const Vec3 f_old = rotate_onto_plane(h.sliding_force, g.normal);
-    const Vec3 ds = g.slip_velocity * in.dt_ns;
-    Vec3 f = f_old - k * ds;
-    const double f_crit = p.sliding_friction * in.fn0_nN;
-    double mag2 = f.squaredNorm();
-    if (mag2 > f_crit * f_crit) {
-      f *= f_crit / std::sqrt(mag2);  // mag2 > 0 here
-      mag2 = f.squaredNorm();
-      r.slipping = true;
-    }
-    const double f_elastic = std::sqrt(mag2);
-    r.sliding_load_ratio = f_crit > 0.0 ? f_elastic / f_crit : (r.slipping ? 1.0 : 0.0);
-    // work done on the spring–slider by the relative motion, with the force applied at the
-    // start (f_old) and end (f, capped) of the step — as the integrator applies them
-    const double work_in = -0.5 * (f_old + f).dot(ds);
-    const double stored = k > 0.0 ? 0.5 * mag2 / k : 0.0;
-    r.dissipated_sliding = work_in - (stored - h.stored_sliding);
+    const kernels::SlidingStep s = kernels::sliding_spring_step(lane(h.sliding_force), h.stored_sliding, lane(g.normal),
+                                                                lane(g.slip_velocity * in.dt_ns), k,
+                                                                p.sliding_friction * in.fn0_nN);
+    const Vec3 f = vec(s.force);
+    r.slipping = r.slipping || s.slipping;
+    r.sliding_load_ratio = s.load_ratio;
+    r.dissipated_sliding = s.dissipated;
     h.sliding_force = f;
-    h.stored_sliding = stored;
+    h.stored_sliding = s.stored;
     const double eta_t = p.tangential_damping_ratio * in.normal_damping;
     Vec3 force = f;  // elastic + viscous
-    r.sliding_force_nN = f_elastic;
+    r.sliding_force_nN = s.elastic;
     if (eta_t != 0.0) {
       force -= eta_t * g.slip_velocity;
       r.dissipated_damping += eta_t * g.slip_velocity.squaredNorm() * in.dt_ns;
@@ -72,20 +66,13 @@ void rolling_spring(const TangentialInput& in, double k, double k_prev, double f
     h.stored_rolling = 0.0;
     return;
   }
-  const Vec3 xi_old = rotate_onto_plane(h.rolling_displacement, g.normal);
-  const Vec3 ds = g.rolling_velocity * in.dt_ns;
-  Vec3 xi = xi_old + ds;
-  Vec3 f = -k * xi;
-  const double f2 = f.squaredNorm();
-  if (f2 > f_crit * f_crit) {
-    f *= f_crit / std::sqrt(f2);
-    xi = -f / k;
-  }
-  const double work_in = 0.5 * (k_prev * xi_old + k * xi).dot(ds);  // −½(F_old + F_new)·ds, as for sliding
-  const double stored = 0.5 * k * xi.squaredNorm();
-  r.dissipated_rolling = work_in - (stored - h.stored_rolling);
-  h.rolling_displacement = xi;
-  h.stored_rolling = stored;
+  const kernels::RollingStep s = kernels::rolling_spring_step(lane(h.rolling_displacement), h.stored_rolling,
+                                                              lane(g.normal), lane(g.rolling_velocity * in.dt_ns), k,
+                                                              k_prev, f_crit);
+  Vec3 f = vec(s.force);
+  r.dissipated_rolling = s.dissipated;
+  h.rolling_displacement = vec(s.displacement);
+  h.stored_rolling = s.stored;
   if (damping != 0.0) {
     f -= damping * g.rolling_velocity;
     r.dissipated_damping += damping * g.rolling_velocity.squaredNorm() * in.dt_ns;
@@ -144,21 +131,13 @@ class MarshallTwisting final : public TwistingLaw {
       h.stored_twisting = 0.0;
       return;
     }
-    const double dth = g.twist_rate * in.dt_ns;
-    const double th_old = h.twist_angle;
-    double th = th_old + dth;
-    double m = -k * th;
     const double mu_t = p.twisting_friction >= 0.0 ? p.twisting_friction : 2.0 / 3.0 * a * p.sliding_friction;
-    const double m_crit = mu_t * in.fn0_nN;
-    if (std::fabs(m) > m_crit) {
-      m = m > 0.0 ? m_crit : -m_crit;
-      th = -m / k;
-    }
-    const double work_in = 0.5 * k * (th_old + th) * dth;  // −½(M_old + M_new)·dθ
-    const double stored = 0.5 * k * th * th;
-    r.dissipated_twisting = work_in - (stored - h.stored_twisting);
-    h.twist_angle = th;
-    h.stored_twisting = stored;
+    const kernels::TwistingStep s =
+        kernels::twisting_spring_step(h.twist_angle, h.stored_twisting, g.twist_rate * in.dt_ns, k, mu_t * in.fn0_nN);
+    double m = s.moment;
+    r.dissipated_twisting = s.dissipated;
+    h.twist_angle = s.angle;
+    h.stored_twisting = s.stored;
     const double eta_tw = 0.5 * p.tangential_damping_ratio * in.normal_damping * a * a;
     if (eta_tw != 0.0) {
       m -= eta_tw * g.twist_rate;

@@ -5,7 +5,6 @@
 // eq. 43). Each reports its stored elastic energy and the work it dissipated this step:
 // dissipated = work put into the spring by the relative motion − change of stored energy,
 // which is the slip work when the limit is reached (and zero while sticking at constant k).
-#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -58,16 +57,5 @@ std::unique_ptr<TwistingLaw> make_twisting_law(const std::string& name);  // "ma
 std::vector<std::string> sliding_law_names();
 std::vector<std::string> rolling_law_names();
 std::vector<std::string> twisting_law_names();
-
-/// Rotates a history vector onto the plane normal to n and restores its length
-/// (Luding 2008, Granular Matter 10:235, eq. 17).
-/// (One square root of the squared-length ratio; an unloaded spring, v = 0, stays zero.)
-inline Vec3 rotate_onto_plane(const Vec3& v, const Vec3& n) {
-  const double len2 = v.squaredNorm();
-  if (len2 == 0.0) return Vec3::Zero();
-  const Vec3 t = v - v.dot(n) * n;
-  const double lt2 = t.squaredNorm();
-  return lt2 > 0.0 ? Vec3(t * std::sqrt(len2 / lt2)) : Vec3::Zero();
-}
 
 }  // namespace madem::dem
