@@ -79,6 +79,23 @@ add_test(NAME fe.cli.small_table
                  -DEXPECT_RC=0 "-DEXPECT_REGEX=^$"
                  -P ${MADEM_SOURCE_DIR}/tests/run_expect.cmake)
 set_tests_properties(fe.cli.small_table PROPERTIES LABELS "fe;cli" TIMEOUT 600 FIXTURES_SETUP fe_cli_table)
+# The same table with every freed heap block overwritten (glibc MALLOC_PERTURB_): a read of freed
+# memory then changes the result (test_fe_table_exchange compares the bits with cli_small.h5).
+# A dangling reference into the path's states did that: 14 % on a jump-in approach of this case.
+add_test(NAME fe.cli.small_table_freed_memory_overwritten
+         COMMAND ${CMAKE_COMMAND} -E env MALLOC_PERTURB_=165 $<TARGET_FILE:fe_contact>
+                 run ${fe_fixtures}/small.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/cli_small_perturbed.h5 --quiet --overwrite)
+set_tests_properties(fe.cli.small_table_freed_memory_overwritten PROPERTIES LABELS "fe;cli;reliability" TIMEOUT 600
+                     FIXTURES_SETUP fe_cli_table)
+# ... and under valgrind memcheck: no invalid read or write, no use of an uninitialised value (slow)
+find_program(MADEM_VALGRIND valgrind)
+if(MADEM_VALGRIND)
+  add_test(NAME fe.cli.small_table_memcheck
+           COMMAND ${MADEM_VALGRIND} --tool=memcheck --error-exitcode=1 --errors-for-leak-kinds=none
+                   $<TARGET_FILE:fe_contact> run ${fe_fixtures}/small.yaml
+                   -o ${CMAKE_CURRENT_BINARY_DIR}/cli_small_memcheck.h5 --quiet --overwrite)
+  set_tests_properties(fe.cli.small_table_memcheck PROPERTIES LABELS "fe;cli;reliability;slow" TIMEOUT 1800)
+endif()
 foreach(kind unknown_key out_of_range invalid_reference missing_key invalid_choice)
   add_test(NAME fe.cli.rejects_${kind}
            COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:fe_contact>

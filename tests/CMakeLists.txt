@@ -65,7 +65,8 @@ if(MADEM_HAVE_FE_CONTACT)
                                                             MADEM_FE_CLI_TABLE="${MADEM_FE_BINARY_DIR}/cli_small.h5"
                                                             MADEM_FE_CLI_NP2_TABLE="${MADEM_FE_BINARY_DIR}/cli_small_np2.h5"
                                                             MADEM_FE_CLI_SPLIT_TABLE="${MADEM_FE_BINARY_DIR}/cli_small_np2_split.h5"
-                                                            MADEM_FE_CLI_SPLIT_AGAIN_TABLE="${MADEM_FE_BINARY_DIR}/cli_small_np2_split_again.h5")
+                                                            MADEM_FE_CLI_SPLIT_AGAIN_TABLE="${MADEM_FE_BINARY_DIR}/cli_small_np2_split_again.h5"
+                                                            MADEM_FE_CLI_PERTURBED_TABLE="${MADEM_FE_BINARY_DIR}/cli_small_perturbed.h5")
   set_tests_properties(test_fe_table_exchange PROPERTIES FIXTURES_REQUIRED "fe_written_table;fe_cli_table")
 endif()
 

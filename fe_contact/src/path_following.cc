@@ -57,7 +57,10 @@ PathRecord trace_equilibrium_path(SpherePlaneContact& problem, const PathControl
       continue;
     }
     const ContactState st = problem.state();
-    const ContactState& last = rec.states.back();
+    // a copy: the push_back below may move the states (a reference read after it was a
+    // use-after-free — valgrind — whose garbage, now and then, changed the secant predictor:
+    // run-to-run differences of tables, and under mpirun ranks that disagreed and hung)
+    const ContactState last = rec.states.back();
     const double darc = std::hypot(std::asinh(st.approach_nm / target.approach_scale_nm) -
                                        std::asinh(last.approach_nm / target.approach_scale_nm),
                                    std::asinh(st.body_force_nN / target.force_scale_nN) -

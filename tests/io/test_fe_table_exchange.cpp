@@ -67,6 +67,13 @@ void expect_same_curves(const ContactTable& a, const ContactTable& b, const doub
 }
 }  // namespace
 
+// The same run with every freed heap block overwritten (MALLOC_PERTURB_): the same bits, so no
+// result depends on freed memory (path_following.cc once read a state after the vector holding
+// it had moved: this comparison then differed by 14 % in a jump-in approach).
+TEST(TableExchange, TableDoesNotDependOnFreedMemory) {
+  expect_same_curves(read_table(MADEM_FE_CLI_TABLE), read_table(MADEM_FE_CLI_PERTURBED_TABLE), 0.0);
+}
+
 // The same specification on two MPI ranks (radii distributed) gives the same numbers.
 TEST(TableExchange, TwoRankTableEqualsSerialTable) {
   expect_same_curves(read_table(MADEM_FE_CLI_TABLE), read_table(MADEM_FE_CLI_NP2_TABLE), 0.0);
