@@ -3,6 +3,8 @@
 #   bench/run.sh dem      our DEM (analytic JKR, a JKR table, the FE table) vs LAMMPS pair granular on the default
 #                         4000-particle packing, 1 and 2 threads / MPI ranks, alternating runs (3 rounds)
 #   bench/run.sh scaling  cost per particle-step at 4k, 16k, 32k, 64k, 256k particles (tiled packing), 1 and 2 threads
+#   bench/run.sh threads  the FE row per phase on 1 thread (core 0, core 1) and 2 threads, beside two independent
+#                         1-thread runs at once (what the two cores give to work that shares nothing)
 #   bench/run.sh lookup   ns per contact-table interpolation
 #   bench/run.sh instructions  instructions per particle-step (valgrind), ours vs LAMMPS, 1 thread: a
 #                         machine-independent figure where wall times are noisy (no memory stalls in it)
@@ -146,6 +148,44 @@ case "$what" in
   lookup)
     "$bdir/bench/madem-bench" lookup tabulated.yaml
     ;;
+  threads)  # what two threads gain per phase, against what the two cores give to independent work
+    # Alternating rounds of the FE row: 1 thread on core 0, 1 thread on core 1, two independent
+    # 1-thread runs at once (one per core: the cores' own 2x, nothing shared), and 2 threads.
+    one() { OMP_PLACES="{$1}" OMP_PROC_BIND=close "$bdir/bench/madem-bench" dem tabulated.yaml --steps "$steps" --threads 1; }
+    : > threads.txt
+    for r in $(seq 1 "$rounds"); do
+      echo "core0 $(one 0)" >> threads.txt
+      echo "core1 $(one 1)" >> threads.txt
+      one 0 > pair_a.txt & one 1 > pair_b.txt; wait
+      echo "together0 $(cat pair_a.txt)" >> threads.txt
+      echo "together1 $(cat pair_b.txt)" >> threads.txt
+      echo "threads2 $(ours tabulated 2)" >> threads.txt
+    done
+    /usr/bin/python3 - threads.txt "$steps" <<'PY'
+import re, statistics, sys
+phases = ("neighbour", "pairs", "walls", "sums", "bookkeeping", "integrate")
+runs = {}
+for line in open(sys.argv[1]):
+    tag, rest = line.split(" ", 1)
+    total = float(re.search(r"([0-9.]+) s, ", rest).group(1))
+    share = dict((k, float(v)) for k, v in re.findall(r"(" + "|".join(phases) + r") ([0-9.]+)%", rest))
+    ms = {k: share[k] * total / 100.0 * 1000.0 / int(sys.argv[2]) for k in phases}
+    ms["step"] = total * 1000.0 / int(sys.argv[2])
+    runs.setdefault(tag, []).append(ms)
+med = {tag: {k: statistics.median(r[k] for r in rs) for k in rs[0]} for tag, rs in runs.items()}
+print("| phase (ms per step, median) | 1 thread, core 0 | 1 thread, core 1 | 2 threads | 2 threads / 1 |")
+print("|---|---|---|---|---|")
+for k in phases + ("step",):
+    a, c, b = med["core0"][k], med["core1"][k], med["threads2"][k]
+    print(f"| {k} | {a:.3f} | {c:.3f} | {b:.3f} | {a / b:.2f} |")
+alone = statistics.median(r["step"] for r in runs["core0"] + runs["core1"])
+both = statistics.median(r["step"] for r in runs["together0"] + runs["together1"])
+print(f"\nTwo independent 1-thread runs at once: {both:.3f} ms per step each against {alone:.3f} alone, so the "
+      f"two cores give {2 * alone / both:.2f}x to work that shares nothing; two threads give "
+      f"{med['core0']['step'] / med['threads2']['step']:.2f}x. 2-thread step times of the rounds: "
+      + ", ".join(f"{r['step']:.3f}" for r in runs["threads2"]) + " ms.")
+PY
+    ;;
   lanes)  # one contact's step as a lane loop over structure-of-arrays contacts, per instruction set
     taskset -c 0 "$bdir/bench/madem-lane-ceiling"
     ;;
@@ -255,5 +295,5 @@ print(f"sum over radii: {total(one):.0f} s (1 rank), {total(two):.0f} s (radii o
       f"{total(split):.0f} s (2 ranks per radius)")
 PY
     ;;
-  *) echo "usage: bench/run.sh dem|scaling|lookup|lanes|instructions|profile|fe" >&2; exit 2 ;;
+  *) echo "usage: bench/run.sh dem|scaling|threads|lookup|lanes|instructions|profile|fe" >&2; exit 2 ;;
 esac
