@@ -4,9 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <memory>
+#include <string>
+#include <utility>
 
 #include "madem/contact_theory/jkr.hpp"
+#include "madem/table/table_io.hpp"
 #include "support/dem_fixtures.hpp"
 
 using namespace madem;
@@ -437,4 +442,67 @@ TEST(Geometry, SlipVelocityLeverArms) {
   EXPECT_NEAR(p.lever_i_nm, R1, 1e-14);
   const ContactGeometry q = make_contact_geometry(up, zero, zero, wx, zero, R1, inf, 1.0, inf, true);
   EXPECT_NEAR(q.slip_velocity.y(), R1 * w, 1e-14);
+}
+
+// The engine's two-step evaluation — the normal law, then the lean booking of a van der Waals
+// tail pair or the complete result (ContactModel::tail / complete) — against evaluate(), bit for
+// bit, over a drive through the tail, jump-in, compression with sliding and rolling, retraction,
+// pull-off and back into the tail: every result field and the history after every step.
+TEST(ContactModel, TailPathGivesEvaluatesBits) {
+  auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  auto same3 = [&](const Vec3& a, const Vec3& b) { return same(a.x(), b.x()) && same(a.y(), b.y()) && same(a.z(), b.z()); };
+  // the shipped FE table (Sauer–Li: an attractive tail before jump-in) and a JKR table (none)
+  const auto fe = std::make_shared<const table::TableInterpolator>(
+      table::read_table(std::string(MADEM_SOURCE_DIR) + "/tables/silica_fe_w7.h5"), "silica_fe_w7.h5");
+  for (const auto& [name, interpolator] : {std::pair{"FE table", fe}, std::pair{"JKR table", test::silica_interpolator(table::AnalyticLaw::jkr)}}) {
+    ContactModelSpec spec = test::silica_spec("tabulated", 0.3, 0.05);
+    spec.normal.table = interpolator;
+    const ContactModel m(spec);
+    const double R = 10.0, m_p = test::silica_density * 4.0 / 3.0 * pi * R * R * R;
+    ContactHistory h_ref, h_two;
+    LawCache k_ref, k_two;
+    int tail_steps = 0, tail_forces = 0, steps = 0;
+    auto drive = [&](double delta, const Vec3& v_i) {
+      const Vec3 d(2 * R - delta, 0, 0);
+      const ContactBodies b{v_i, Vec3::Zero(), Vec3(0, 0, 0.01), Vec3::Zero(), R, R, m_p, m_p, false};
+      ContactGeometry g_ref = contact_normal_geometry(d, R, R), g_two = g_ref;
+      const ContactResult ref = m.evaluate(g_ref, b, k_ref, h_ref, 1e-3);
+      const NormalResponse n = m.normal_response(g_two, k_two, h_two);
+      ContactResult two;
+      if (ContactModel::tail(n, g_two, h_two)) {
+        ++tail_steps;
+        tail_forces += n.force_nN != 0.0;
+        two.normal_force_nN = n.force_nN;
+        two.force_on_i_nN = n.force_nN * g_two.normal;
+        two.stored_normal = n.stored_energy_aJ;
+      } else {
+        two = m.complete(n, g_two, b, h_two, 1e-3);
+      }
+      ++steps;
+      ASSERT_TRUE(same3(ref.force_on_i_nN, two.force_on_i_nN) && same3(ref.torque_on_i_aJ, two.torque_on_i_aJ) &&
+                  same3(ref.torque_on_j_aJ, two.torque_on_j_aJ) && same(ref.normal_force_nN, two.normal_force_nN) &&
+                  same(ref.sliding_force_nN, two.sliding_force_nN) && same(ref.stored_normal, two.stored_normal) &&
+                  same(ref.stored_sliding, two.stored_sliding) && same(ref.stored_rolling, two.stored_rolling) &&
+                  same(ref.stored_twisting, two.stored_twisting) && same(ref.dissipated_sliding, two.dissipated_sliding) &&
+                  same(ref.dissipated_rolling, two.dissipated_rolling) && same(ref.dissipated_twisting, two.dissipated_twisting) &&
+                  same(ref.dissipated_hysteresis, two.dissipated_hysteresis) && same(ref.dissipated_damping, two.dissipated_damping) &&
+                  ref.event == two.event && ref.in_contact == two.in_contact && ref.has_event() == two.has_event())
+          << name << ": result differs at δ = " << delta;
+      ASSERT_TRUE(h_ref.bonded == h_two.bonded && h_ref.slipping == h_two.slipping && h_ref.compressive == h_two.compressive &&
+                  same3(h_ref.sliding_force, h_two.sliding_force) && same3(h_ref.rolling_displacement, h_two.rolling_displacement) &&
+                  same(h_ref.twist_angle, h_two.twist_angle) && same(h_ref.stored_sliding, h_two.stored_sliding) &&
+                  same(h_ref.stored_rolling, h_two.stored_rolling) && same(h_ref.stored_twisting, h_two.stored_twisting) &&
+                  h_ref.has_previous == h_two.has_previous && same(h_ref.previous_approach_nm, h_two.previous_approach_nm) &&
+                  same(h_ref.previous_normal_force_nN, h_two.previous_normal_force_nN) &&
+                  same(h_ref.previous_normal_energy_aJ, h_two.previous_normal_energy_aJ))
+          << name << ": history differs at δ = " << delta;
+    };
+    for (double delta = -1.5; delta < 0.6; delta += 2e-3) drive(delta, Vec3(0, 0.02, 0));  // in, sliding
+    for (double delta = 0.6; delta > -1.5; delta -= 2e-3) drive(delta, Vec3(0, -0.02, 0.01));  // out, sliding back
+    EXPECT_GT(tail_steps, steps / 5) << name;  // both paths exercised
+    EXPECT_LT(tail_steps, 4 * steps / 5) << name;
+    if (interpolator == fe) {
+      EXPECT_GT(tail_forces, tail_steps / 3) << name;  // the tail attracts
+    }
+  }
 }

@@ -20,9 +20,12 @@ ContactModel::ContactModel(const ContactModelSpec& spec)
 
 ContactResult ContactModel::evaluate(ContactGeometry& g, const ContactBodies* bodies, LawCache& k, ContactHistory& h,
                                      double dt) const {
-  if (k.radius_nm == 0.0) k = normal_->cache(g.radius_nm);  // first evaluation of this contact
+  return evaluate(normal_response(g, k, h), g, bodies, h, dt);
+}
+
+ContactResult ContactModel::evaluate(const NormalResponse& n, ContactGeometry& g, const ContactBodies* bodies,
+                                     ContactHistory& h, double dt) const {
   ContactResult r;
-  const NormalResponse n = normal_->evaluate(k, g.approach_nm, h.bonded);
   r.event = n.event;
   r.in_contact = n.in_contact;
   r.stored_normal = n.stored_energy_aJ;

@@ -43,6 +43,35 @@ class ContactModel {
     LawCache k = law_cache(g.radius_nm);
     return evaluate(g, k, h, dt_ns);
   }
+  /// The same evaluation in two steps, for the engine's pair loop: the normal law's response
+  /// (filling an empty law cache), then either the lean booking of a pair of the van der Waals
+  /// tail (tail(): separated, no bond event this step, no friction energy to release — its
+  /// history as evaluate() leaves it; the result would hold only the normal force along n and
+  /// the stored energy) or the complete result (complete()). The same numbers as evaluate().
+  NormalResponse normal_response(const ContactGeometry& g, LawCache& k, ContactHistory& h) const {
+    if (k.radius_nm == 0.0) k = normal_->cache(g.radius_nm);  // first evaluation of this contact
+    return normal_->evaluate(k, g.approach_nm, h.bonded);
+  }
+  static bool tail(const NormalResponse& n, const ContactGeometry& g, ContactHistory& h) {
+    if (n.in_contact || n.event != BondEvent::none || h.stored_sliding != 0.0 || h.stored_rolling != 0.0 ||
+        h.stored_twisting != 0.0)
+      return false;
+    // what evaluate() does here: book_normal_work (no hysteresis), release_friction (nothing to dissipate), the flags
+    h.has_previous = true;
+    h.previous_approach_nm = g.approach_nm;
+    h.previous_normal_force_nN = n.force_nN;
+    h.previous_normal_energy_aJ = n.stored_energy_aJ;
+    h.sliding_force = Vec3::Zero();
+    h.rolling_displacement = Vec3::Zero();
+    h.twist_angle = 0.0;
+    h.compressive = n.force_nN > 0.0;
+    h.slipping = false;
+    return true;
+  }
+  ContactResult complete(const NormalResponse& n, ContactGeometry& g, const ContactBodies& bodies, ContactHistory& h,
+                         double dt_ns) const {
+    return evaluate(n, g, &bodies, h, dt_ns);
+  }
   LawCache law_cache(double radius_nm) const { return normal_->cache(radius_nm); }
   const NormalLaw& normal_law() const { return *normal_; }
   const ContactModelSpec& spec() const { return spec_; }
@@ -51,6 +80,8 @@ class ContactModel {
 
  private:
   ContactResult evaluate(ContactGeometry& g, const ContactBodies* bodies, LawCache& k, ContactHistory& h,
+                         double dt_ns) const;
+  ContactResult evaluate(const NormalResponse& n, ContactGeometry& g, const ContactBodies* bodies, ContactHistory& h,
                          double dt_ns) const;
   static void book_normal_work(const NormalResponse& n, double approach_nm, ContactHistory& h, ContactResult& r);
   static void release_friction(ContactHistory& h, ContactResult& r);
