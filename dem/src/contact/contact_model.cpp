@@ -29,8 +29,13 @@ ContactResult ContactModel::evaluate(const NormalResponse& n, ContactGeometry& g
   r.event = n.event;
   r.in_contact = n.in_contact;
   r.stored_normal = n.stored_energy_aJ;
+  if (tail(n, g, h)) {  // separated, no event, nothing to release: the normal force only
+    r.normal_force_nN = n.force_nN;
+    r.force_on_i_nN = n.force_nN * g.normal;
+    return r;
+  }
   book_normal_work(n, g.approach_nm, h, r);
-  if (!n.in_contact) {  // separated (within the range): the normal force only
+  if (!n.in_contact) {  // separated after a break or with springs to release: the normal force only
     r.normal_force_nN = n.force_nN;
     r.force_on_i_nN = n.force_nN * g.normal;
     release_friction(h, r);
@@ -89,10 +94,7 @@ void ContactModel::book_normal_work(const NormalResponse& n, double approach_nm,
   } else {
     r.dissipated_hysteresis = 0.0;  // a smooth step, or the first evaluation
   }
-  h.has_previous = true;
-  h.previous_approach_nm = approach_nm;
-  h.previous_normal_force_nN = n.force_nN;
-  h.previous_normal_energy_aJ = n.stored_energy_aJ;
+  record_normal_state(n, approach_nm, h);
 }
 
 // Out of contact the friction springs are released: their stored energy counts as dissipated.

@@ -45,9 +45,10 @@ class ContactModel {
   }
   /// The same evaluation in two steps, for the engine's pair loop: the normal law's response
   /// (filling an empty law cache), then either the lean booking of a pair of the van der Waals
-  /// tail (tail(): separated, no bond event this step, no friction energy to release — its
-  /// history as evaluate() leaves it; the result would hold only the normal force along n and
-  /// the stored energy) or the complete result (complete()). The same numbers as evaluate().
+  /// tail (tail(): separated, no bond event this step, no friction energy to release — it
+  /// updates the history and returns true; the result would hold only the normal force along n
+  /// and the stored energy; evaluate() books such a pair through it too) or the complete result
+  /// (complete()). The same numbers as evaluate().
   NormalResponse normal_response(const ContactGeometry& g, LawCache& k, ContactHistory& h) const {
     if (k.radius_nm == 0.0) k = normal_->cache(g.radius_nm);  // first evaluation of this contact
     return normal_->evaluate(k, g.approach_nm, h.bonded);
@@ -56,11 +57,8 @@ class ContactModel {
     if (n.in_contact || n.event != BondEvent::none || h.stored_sliding != 0.0 || h.stored_rolling != 0.0 ||
         h.stored_twisting != 0.0)
       return false;
-    // what evaluate() does here: book_normal_work (no hysteresis), release_friction (nothing to dissipate), the flags
-    h.has_previous = true;
-    h.previous_approach_nm = g.approach_nm;
-    h.previous_normal_force_nN = n.force_nN;
-    h.previous_normal_energy_aJ = n.stored_energy_aJ;
+    // the work record (no event: no hysteresis), the springs released (nothing to dissipate), the flags
+    record_normal_state(n, g.approach_nm, h);
     h.sliding_force = Vec3::Zero();
     h.rolling_displacement = Vec3::Zero();
     h.twist_angle = 0.0;
@@ -84,6 +82,13 @@ class ContactModel {
   ContactResult evaluate(const NormalResponse& n, ContactGeometry& g, const ContactBodies* bodies, ContactHistory& h,
                          double dt_ns) const;
   static void book_normal_work(const NormalResponse& n, double approach_nm, ContactHistory& h, ContactResult& r);
+  /// The last evaluation of the elastic normal force, for the work across a later bond event.
+  static void record_normal_state(const NormalResponse& n, double approach_nm, ContactHistory& h) {
+    h.has_previous = true;
+    h.previous_approach_nm = approach_nm;
+    h.previous_normal_force_nN = n.force_nN;
+    h.previous_normal_energy_aJ = n.stored_energy_aJ;
+  }
   static void release_friction(ContactHistory& h, ContactResult& r);
   ContactModelSpec spec_;
   std::unique_ptr<NormalLaw> normal_;
