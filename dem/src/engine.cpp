@@ -475,7 +475,6 @@ void Engine::evaluate_pairs() {
           continue;
         }
         ContactGeometry g = contact_normal_geometry(d, radius[i], radius[j], law_cache[q].radius_nm);
-        const ContactBodies bodies{vel[i], vel[j], spin[i], spin[j], radius[i], radius[j], mass[i], mass[j], full_radius_slip};
         const NormalResponse n = model.normal_response(g, law_cache[q], h);
         if (ContactModel::tail(n, g, h)) {  // the van der Waals tail: the normal force and Π only
           loads[q] = PairLoad{n.force_nN * g.normal, Vec3::Zero(), Vec3::Zero()};
@@ -483,7 +482,8 @@ void Engine::evaluate_pairs() {
           sum.stored_normal += n.stored_energy_aJ;
           continue;
         }
-        const ContactResult r = model.complete(n, g, bodies, h, dt);
+        const ContactBodies bodies{vel[i], vel[j], spin[i], spin[j], radius[i], radius[j], mass[i], mass[j], full_radius_slip};
+        const ContactResult r = model.complete(n, g, &bodies, h, dt);
         loads[q] = PairLoad{r.force_on_i_nN, r.torque_on_i_aJ, r.torque_on_j_aJ};
         chain[q] = PairForce{r.normal_force_nN, r.sliding_force_nN, r.in_contact};
         sum += r;

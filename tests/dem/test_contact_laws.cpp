@@ -447,7 +447,9 @@ TEST(Geometry, SlipVelocityLeverArms) {
 // The engine's two-step evaluation — the normal law, then the lean booking of a van der Waals
 // tail pair or the complete result (ContactModel::tail / complete) — against evaluate(), bit for
 // bit, over a drive through the tail, jump-in, compression with sliding and rolling, retraction,
-// pull-off and back into the tail: every result field and the history after every step.
+// pull-off and back into the tail: every result field and the history after every step. As
+// evaluate() books tail pairs through tail() itself, a tail step's history is also checked
+// against what it must be: the normal state recorded, springs empty, the flags of a separated pair.
 TEST(ContactModel, TailPathGivesEvaluatesBits) {
   auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
   auto same3 = [&](const Vec3& a, const Vec3& b) { return same(a.x(), b.x()) && same(a.y(), b.y()) && same(a.z(), b.z()); };
@@ -469,14 +471,20 @@ TEST(ContactModel, TailPathGivesEvaluatesBits) {
       const ContactResult ref = m.evaluate(g_ref, b, k_ref, h_ref, 1e-3);
       const NormalResponse n = m.normal_response(g_two, k_two, h_two);
       ContactResult two;
+      const ContactHistory before = h_two;
       if (ContactModel::tail(n, g_two, h_two)) {
         ++tail_steps;
         tail_forces += n.force_nN != 0.0;
-        two.normal_force_nN = n.force_nN;
-        two.force_on_i_nN = n.force_nN * g_two.normal;
-        two.stored_normal = n.stored_energy_aJ;
+        two = ContactModel::tail_result(n, g_two);
+        ASSERT_TRUE(h_two.bonded == before.bonded && h_two.has_previous &&
+                    same(h_two.previous_approach_nm, g_two.approach_nm) && same(h_two.previous_normal_force_nN, n.force_nN) &&
+                    same(h_two.previous_normal_energy_aJ, n.stored_energy_aJ) && h_two.sliding_force == Vec3::Zero() &&
+                    h_two.rolling_displacement == Vec3::Zero() && h_two.twist_angle == 0.0 && h_two.stored_sliding == 0.0 &&
+                    h_two.stored_rolling == 0.0 && h_two.stored_twisting == 0.0 &&
+                    h_two.compressive == (n.force_nN > 0.0) && !h_two.slipping)
+            << name << ": tail history wrong at δ = " << delta;
       } else {
-        two = m.complete(n, g_two, b, h_two, 1e-3);
+        two = m.complete(n, g_two, &b, h_two, 1e-3);
       }
       ++steps;
       ASSERT_TRUE(same3(ref.force_on_i_nN, two.force_on_i_nN) && same3(ref.torque_on_i_aJ, two.torque_on_i_aJ) &&

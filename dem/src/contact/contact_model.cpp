@@ -20,20 +20,17 @@ ContactModel::ContactModel(const ContactModelSpec& spec)
 
 ContactResult ContactModel::evaluate(ContactGeometry& g, const ContactBodies* bodies, LawCache& k, ContactHistory& h,
                                      double dt) const {
-  return evaluate(normal_response(g, k, h), g, bodies, h, dt);
+  const NormalResponse n = normal_response(g, k, h);
+  if (tail(n, g, h)) return tail_result(n, g);  // separated, no event, nothing to release
+  return complete(n, g, bodies, h, dt);
 }
 
-ContactResult ContactModel::evaluate(const NormalResponse& n, ContactGeometry& g, const ContactBodies* bodies,
+ContactResult ContactModel::complete(const NormalResponse& n, ContactGeometry& g, const ContactBodies* bodies,
                                      ContactHistory& h, double dt) const {
   ContactResult r;
   r.event = n.event;
   r.in_contact = n.in_contact;
   r.stored_normal = n.stored_energy_aJ;
-  if (tail(n, g, h)) {  // separated, no event, nothing to release: the normal force only
-    r.normal_force_nN = n.force_nN;
-    r.force_on_i_nN = n.force_nN * g.normal;
-    return r;
-  }
   book_normal_work(n, g.approach_nm, h, r);
   if (!n.in_contact) {  // separated after a break or with springs to release: the normal force only
     r.normal_force_nN = n.force_nN;

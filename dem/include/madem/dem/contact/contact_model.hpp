@@ -46,9 +46,9 @@ class ContactModel {
   /// The same evaluation in two steps, for the engine's pair loop: the normal law's response
   /// (filling an empty law cache), then either the lean booking of a pair of the van der Waals
   /// tail (tail(): separated, no bond event this step, no friction energy to release — it
-  /// updates the history and returns true; the result would hold only the normal force along n
-  /// and the stored energy; evaluate() books such a pair through it too) or the complete result
-  /// (complete()). The same numbers as evaluate().
+  /// updates the history and returns true; its result, tail_result(), is the normal force along
+  /// n and the stored energy only) or, when tail() returned false, the complete result
+  /// (complete()). evaluate() is exactly these steps.
   NormalResponse normal_response(const ContactGeometry& g, LawCache& k, ContactHistory& h) const {
     if (k.radius_nm == 0.0) k = normal_->cache(g.radius_nm);  // first evaluation of this contact
     return normal_->evaluate(k, g.approach_nm, h.bonded);
@@ -66,10 +66,16 @@ class ContactModel {
     h.slipping = false;
     return true;
   }
-  ContactResult complete(const NormalResponse& n, ContactGeometry& g, const ContactBodies& bodies, ContactHistory& h,
-                         double dt_ns) const {
-    return evaluate(n, g, &bodies, h, dt_ns);
+  static ContactResult tail_result(const NormalResponse& n, const ContactGeometry& g) {
+    ContactResult r;
+    r.stored_normal = n.stored_energy_aJ;
+    r.normal_force_nN = n.force_nN;
+    r.force_on_i_nN = n.force_nN * g.normal;
+    return r;
   }
+  /// `bodies`: the kinematics' source if `g` holds the normal part only, null if `g` is complete.
+  ContactResult complete(const NormalResponse& n, ContactGeometry& g, const ContactBodies* bodies, ContactHistory& h,
+                         double dt_ns) const;
   LawCache law_cache(double radius_nm) const { return normal_->cache(radius_nm); }
   const NormalLaw& normal_law() const { return *normal_; }
   const ContactModelSpec& spec() const { return spec_; }
@@ -78,8 +84,6 @@ class ContactModel {
 
  private:
   ContactResult evaluate(ContactGeometry& g, const ContactBodies* bodies, LawCache& k, ContactHistory& h,
-                         double dt_ns) const;
-  ContactResult evaluate(const NormalResponse& n, ContactGeometry& g, const ContactBodies* bodies, ContactHistory& h,
                          double dt_ns) const;
   static void book_normal_work(const NormalResponse& n, double approach_nm, ContactHistory& h, ContactResult& r);
   /// The last evaluation of the elastic normal force, for the work across a later bond event.
