@@ -12,6 +12,14 @@ namespace {
 
 kernels::Lane3 lane(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 Vec3 vec(const kernels::Lane3& v) { return {v.x, v.y, v.z}; }
+kernels::ContactLoad lane_load(const ContactResult& r) {
+  return {lane(r.force_on_i_nN), lane(r.torque_on_i_aJ), lane(r.torque_on_j_aJ)};
+}
+void store_load(const kernels::ContactLoad& load, ContactResult& r) {
+  r.force_on_i_nN = vec(load.force_on_i);
+  r.torque_on_i_aJ = vec(load.torque_on_i);
+  r.torque_on_j_aJ = vec(load.torque_on_j);
+}
 
 // ------------------------------------------------------------- sliding: Mindlin, incremental force
 // k_t = 8 G* a (Mindlin 1949; LAMMPS "mindlin/force"): the elastic force F is the history,
@@ -23,29 +31,19 @@ class MindlinSliding final : public SlidingLaw {
  public:
   void apply(const TangentialInput& in, const FrictionParams& p, ContactHistory& h, ContactResult& r) const override {
     const ContactGeometry& g = in.geometry;
-    const double k = 8.0 * p.shear_modulus_GPa * in.contact_radius_nm;
-    const kernels::SlidingStep s = kernels::sliding_spring_step(lane(h.sliding_force), h.stored_sliding, lane(g.normal),
-                                                                lane(g.slip_velocity * in.dt_ns), k,
-                                                                p.sliding_friction * in.fn0_nN);
-    const Vec3 f = vec(s.force);
-    r.slipping = r.slipping || s.slipping;
-    r.sliding_load_ratio = s.load_ratio;
-    r.dissipated_sliding = s.dissipated;
-    h.sliding_force = f;
-    h.stored_sliding = s.stored;
-    const double eta_t = p.tangential_damping_ratio * in.normal_damping;
-    Vec3 force = f;  // elastic + viscous
-    r.sliding_force_nN = s.elastic;
-    if (eta_t != 0.0) {
-      force -= eta_t * g.slip_velocity;
-      r.dissipated_damping += eta_t * g.slip_velocity.squaredNorm() * in.dt_ns;
-      r.sliding_force_nN = force.norm();
-    }
-    r.force_on_i_nN += force;
-    // torque about each centre: the contact point lies at −ℓ_i n from i and +ℓ_j n from j
-    const Vec3 n_cross_f = g.normal.cross(force);
-    r.torque_on_i_aJ -= g.lever_i_nm * n_cross_f;
-    r.torque_on_j_aJ -= g.lever_j_nm * n_cross_f;
+    kernels::ContactLoad load = lane_load(r);
+    const kernels::MindlinStep m = kernels::mindlin_step(
+        lane(h.sliding_force), h.stored_sliding, lane(g.normal), lane(g.slip_velocity), in.dt_ns, g.lever_i_nm,
+        g.lever_j_nm, p.shear_modulus_GPa, in.contact_radius_nm, p.sliding_friction, in.fn0_nN,
+        p.tangential_damping_ratio * in.normal_damping, load);
+    r.slipping = r.slipping || m.spring.slipping;
+    r.sliding_load_ratio = m.spring.load_ratio;
+    r.dissipated_sliding = m.spring.dissipated;
+    r.dissipated_damping += m.damping;
+    r.sliding_force_nN = m.sliding_force;
+    h.sliding_force = vec(m.spring.force);
+    h.stored_sliding = m.spring.stored;
+    store_load(load, r);
   }
   const char* name() const override { return "mindlin"; }
 };
@@ -60,26 +58,15 @@ class MindlinSliding final : public SlidingLaw {
 void rolling_spring(const TangentialInput& in, double k, double k_prev, double f_crit, double damping, ContactHistory& h,
                     ContactResult& r) {
   const ContactGeometry& g = in.geometry;
-  if (!(k > 0.0)) {
-    r.dissipated_rolling = h.stored_rolling;
-    h.rolling_displacement = Vec3::Zero();
-    h.stored_rolling = 0.0;
-    return;
-  }
-  const kernels::RollingStep s = kernels::rolling_spring_step(lane(h.rolling_displacement), h.stored_rolling,
-                                                              lane(g.normal), lane(g.rolling_velocity * in.dt_ns), k,
-                                                              k_prev, f_crit);
-  Vec3 f = vec(s.force);
+  kernels::ContactLoad load = lane_load(r);
+  const kernels::RollingLawStep s =
+      kernels::rolling_law_step(lane(h.rolling_displacement), h.stored_rolling, lane(g.normal), lane(g.rolling_velocity),
+                                in.dt_ns, g.radius_nm, k, k_prev, f_crit, damping, load);
   r.dissipated_rolling = s.dissipated;
+  r.dissipated_damping += s.damping;
   h.rolling_displacement = vec(s.displacement);
   h.stored_rolling = s.stored;
-  if (damping != 0.0) {
-    f -= damping * g.rolling_velocity;
-    r.dissipated_damping += damping * g.rolling_velocity.squaredNorm() * in.dt_ns;
-  }
-  const Vec3 torque = g.radius_nm * g.normal.cross(f);  // spring + dashpot
-  r.torque_on_i_aJ += torque;
-  r.torque_on_j_aJ -= torque;
+  store_load(load, r);
 }
 
 // LAMMPS "rolling sds" (Luding 2008): constant k_roll, limit μr F_n0 — critical rolling
@@ -104,7 +91,7 @@ class MarshallRolling final : public RollingLaw {
  public:
   void apply(const TangentialInput& in, const FrictionParams& p, ContactHistory& h, ContactResult& r) const override {
     const double a0 = in.zero_load_contact_radius_nm;
-    const double k_R = a0 > 0.0 ? 4.0 * in.pull_off_force_nN * std::pow(in.contact_radius_nm / a0, 1.5) : 0.0;
+    const double k_R = kernels::marshall_rolling_stiffness(in.pull_off_force_nN, in.contact_radius_nm, a0);
     const double R = in.geometry.radius_nm;
     // the stiffness of the last step, from what it stored: ½ k_prev |ξ_old|²
     const double xi2 = h.rolling_displacement.squaredNorm();
@@ -123,29 +110,16 @@ class MarshallTwisting final : public TwistingLaw {
  public:
   void apply(const TangentialInput& in, const FrictionParams& p, ContactHistory& h, ContactResult& r) const override {
     const ContactGeometry& g = in.geometry;
-    const double a = in.contact_radius_nm;
-    const double k = 0.5 * 8.0 * p.shear_modulus_GPa * a * a * a;
-    if (!(k > 0.0)) {
-      r.dissipated_twisting = h.stored_twisting;  // contact area vanished: stored energy released
-      h.twist_angle = 0.0;
-      h.stored_twisting = 0.0;
-      return;
-    }
-    const double mu_t = p.twisting_friction >= 0.0 ? p.twisting_friction : 2.0 / 3.0 * a * p.sliding_friction;
-    const kernels::TwistingStep s =
-        kernels::twisting_spring_step(h.twist_angle, h.stored_twisting, g.twist_rate * in.dt_ns, k, mu_t * in.fn0_nN);
-    double m = s.moment;
+    kernels::ContactLoad load = lane_load(r);
+    const kernels::TwistingLawStep s = kernels::twisting_law_step(
+        h.twist_angle, h.stored_twisting, lane(g.normal), g.twist_rate, in.dt_ns, p.shear_modulus_GPa,
+        in.contact_radius_nm, p.sliding_friction, p.twisting_friction, in.fn0_nN, p.tangential_damping_ratio,
+        in.normal_damping, load);
     r.dissipated_twisting = s.dissipated;
+    r.dissipated_damping += s.damping;
     h.twist_angle = s.angle;
     h.stored_twisting = s.stored;
-    const double eta_tw = 0.5 * p.tangential_damping_ratio * in.normal_damping * a * a;
-    if (eta_tw != 0.0) {
-      m -= eta_tw * g.twist_rate;
-      r.dissipated_damping += eta_tw * g.twist_rate * g.twist_rate * in.dt_ns;
-    }
-    const Vec3 torque = m * g.normal;  // spring + dashpot
-    r.torque_on_i_aJ += torque;
-    r.torque_on_j_aJ -= torque;
+    store_load(load, r);
   }
   const char* name() const override { return "marshall"; }
 };

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "madem/contact_theory/elastic_pair.hpp"  // effective_radius_nm
+#include "madem/dem/contact/spring_kernels.hpp"
 #include "madem/dem/types.hpp"
 
 namespace madem::dem {
@@ -51,20 +52,19 @@ inline ContactGeometry contact_normal_geometry(const Vec3& d_ij, double radius_i
 /// Adds what damping and the tangential laws need (m*, v_n, slip and rolling velocities, twist
 /// rate, lever arms) to a normal geometry: computed only for contacts.
 inline void add_contact_kinematics(ContactGeometry& g, const ContactBodies& b) {
+  auto lane = [](const Vec3& v) { return kernels::Lane3{v.x(), v.y(), v.z()}; };
+  auto vec = [](const kernels::Lane3& v) { return Vec3(v.x, v.y, v.z); };
   const bool plane = b.radius_j == std::numeric_limits<double>::infinity();
-  g.effective_mass_fg = std::isinf(b.mass_j) ? b.mass_i : b.mass_i * b.mass_j / (b.mass_i + b.mass_j);
-  const Vec3 v_rel = b.v_i - b.v_j;
-  g.normal_velocity = v_rel.dot(g.normal);
-  const Vec3 v_t = v_rel - g.normal_velocity * g.normal;
-  // lever arms (LAMMPS): R − δ/2 for pairs, R for walls
-  g.lever_i_nm = plane || std::isinf(b.mass_j) ? b.radius_i : b.radius_i - 0.5 * g.approach_nm;
-  g.lever_j_nm = plane ? 0.0 : b.radius_j - 0.5 * g.approach_nm;
-  const double arm_i = b.lammps_slip ? b.radius_i : g.lever_i_nm;
-  const double arm_j = plane ? 0.0 : (b.lammps_slip ? b.radius_j : g.lever_j_nm);
-  g.slip_velocity = v_t - (arm_i * b.w_i + arm_j * b.w_j).cross(g.normal);
-  const Vec3 rel_rot = b.w_i - b.w_j;
-  g.rolling_velocity = g.radius_nm * rel_rot.cross(g.normal);
-  g.twist_rate = rel_rot.dot(g.normal);
+  const kernels::Kinematics k = kernels::contact_kinematics(
+      lane(g.normal), g.approach_nm, g.radius_nm, lane(b.v_i), lane(b.v_j), lane(b.w_i), lane(b.w_j), b.radius_i,
+      b.radius_j, b.mass_i, b.mass_j, plane, std::isinf(b.mass_j), b.lammps_slip);
+  g.effective_mass_fg = k.effective_mass;
+  g.normal_velocity = k.normal_velocity;
+  g.lever_i_nm = k.lever_i;  // lever arms (LAMMPS): R − δ/2 for pairs, R for walls
+  g.lever_j_nm = k.lever_j;
+  g.slip_velocity = vec(k.slip_velocity);
+  g.rolling_velocity = vec(k.rolling_velocity);
+  g.twist_rate = k.twist_rate;
 }
 
 /// The complete geometry of a contact (normal part and kinematics); see ContactBodies.

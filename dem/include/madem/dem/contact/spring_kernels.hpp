@@ -120,3 +120,127 @@ inline TwistingStep twisting_spring_step(double angle_before, double stored_befo
 }
 
 }  // namespace madem::dem::kernels
+
+// ------------------------------------------------------------- the laws' whole step per contact
+// What each tangential law does with its spring step: dashpots in parallel, the force and
+// torques on the two bodies, released springs where the law's stiffness vanished. One source
+// for the per-contact laws (friction_laws.cpp) and the pair loop's lane kernel (pair_lanes.cpp);
+// every operation in the order the laws did it before (same bits). `load`: the contact's force
+// on i and torques on i and j, accumulated law after law.
+namespace madem::dem::kernels {
+
+struct ContactLoad {
+  Lane3 force_on_i, torque_on_i, torque_on_j;
+};
+
+/// Mindlin sliding (k = 8 G* a, limit μs F_n0) with a tangential dashpot η_t = ratio × η_n.
+struct MindlinStep {
+  SlidingStep spring;
+  double sliding_force;  // |elastic + viscous tangential force|
+  double damping;        // η_t |v_slip|² dt (0 without a dashpot)
+};
+inline MindlinStep mindlin_step(const Lane3& history, double stored_before, const Lane3& n, const Lane3& slip,
+                                double dt, double lever_i, double lever_j, double shear_modulus, double a,
+                                double mu_s, double fn0, double eta_t, ContactLoad& load) {
+  const double k = 8.0 * shear_modulus * a;
+  MindlinStep r;
+  r.spring = sliding_spring_step(history, stored_before, n, scaled(slip, dt), k, mu_s * fn0);
+  const bool damped = eta_t != 0.0;
+  const Lane3 f = r.spring.force;
+  const Lane3 force = damped ? minus(f, scaled(slip, eta_t)) : f;  // elastic + viscous
+  r.damping = damped ? eta_t * dot(slip, slip) * dt : 0.0;
+  r.sliding_force = damped ? std::sqrt(dot(force, force)) : r.spring.elastic;
+  load.force_on_i = plus(load.force_on_i, force);
+  // torque about each centre: the contact point lies at −ℓ_i n from i and +ℓ_j n from j
+  const Lane3 n_cross_f = cross(n, force);
+  load.torque_on_i = minus(load.torque_on_i, scaled(n_cross_f, lever_i));
+  load.torque_on_j = minus(load.torque_on_j, scaled(n_cross_f, lever_j));
+  return r;
+}
+
+/// A rolling spring of stiffness k (≤ 0: the spring is released — its stored energy is
+/// dissipated) with a dashpot γ; the torque R* n × F on i, its opposite on j.
+struct RollingLawStep {
+  Lane3 displacement;
+  double stored, dissipated, damping;
+};
+inline RollingLawStep rolling_law_step(const Lane3& history, double stored_before, const Lane3& n,
+                                       const Lane3& rolling_velocity, double dt, double radius, double k,
+                                       double k_prev, double f_crit, double gamma, ContactLoad& load) {
+  const bool acts = k > 0.0;
+  const RollingStep s = rolling_spring_step(history, stored_before, n, scaled(rolling_velocity, dt), k, k_prev, f_crit);
+  const bool damped = gamma != 0.0;
+  const Lane3 f = damped ? minus(s.force, scaled(rolling_velocity, gamma)) : s.force;  // spring + dashpot
+  const Lane3 torque = scaled(cross(n, f), radius);
+  load.torque_on_i = acts ? plus(load.torque_on_i, torque) : load.torque_on_i;
+  load.torque_on_j = acts ? minus(load.torque_on_j, torque) : load.torque_on_j;
+  RollingLawStep r;
+  r.displacement = acts ? s.displacement : Lane3{0.0, 0.0, 0.0};
+  r.stored = acts ? s.stored : 0.0;
+  r.dissipated = acts ? s.dissipated : stored_before;
+  r.damping = acts && damped ? gamma * dot(rolling_velocity, rolling_velocity) * dt : 0.0;
+  return r;
+}
+
+/// Marshall twisting (k = ½ 8G* a³, limit μt F_n0, μt = (2/3) a μs unless given ≥ 0) with a
+/// dashpot η_tw = ½ ratio η_n a²; the moment M n on i, its opposite on j.
+struct TwistingLawStep {
+  double angle, stored, dissipated, damping;
+};
+inline TwistingLawStep twisting_law_step(double angle_before, double stored_before, const Lane3& n, double twist_rate,
+                                         double dt, double shear_modulus, double a, double mu_s, double mu_t_given,
+                                         double fn0, double damping_ratio, double eta_n, ContactLoad& load) {
+  const double k = 0.5 * 8.0 * shear_modulus * a * a * a;
+  const bool acts = k > 0.0;
+  const double mu_t = mu_t_given >= 0.0 ? mu_t_given : 2.0 / 3.0 * a * mu_s;
+  const TwistingStep s = twisting_spring_step(angle_before, stored_before, twist_rate * dt, k, mu_t * fn0);
+  const double eta_tw = 0.5 * damping_ratio * eta_n * a * a;
+  const bool damped = eta_tw != 0.0;
+  const double m = damped ? s.moment - eta_tw * twist_rate : s.moment;  // spring + dashpot
+  const Lane3 torque = scaled(n, m);
+  load.torque_on_i = acts ? plus(load.torque_on_i, torque) : load.torque_on_i;
+  load.torque_on_j = acts ? minus(load.torque_on_j, torque) : load.torque_on_j;
+  TwistingLawStep r;
+  r.angle = acts ? s.angle : 0.0;
+  r.stored = acts ? s.stored : 0.0;
+  r.dissipated = acts ? s.dissipated : stored_before;
+  r.damping = acts && damped ? eta_tw * twist_rate * twist_rate * dt : 0.0;
+  return r;
+}
+
+}  // namespace madem::dem::kernels
+
+namespace madem::dem::kernels {
+
+/// The kinematics of a contact (LAMMPS GRANULAR conventions; geometry.hpp): body j is a plane
+/// (`plane`) or rigid (`rigid_j`: infinite mass, lever R_i) or a particle. `lammps_slip`: the
+/// slip velocity with the full radii rather than the lever arms ℓ = R − δ/2.
+struct Kinematics {
+  double effective_mass, normal_velocity, lever_i, lever_j, twist_rate;
+  Lane3 slip_velocity, rolling_velocity;
+};
+inline Kinematics contact_kinematics(const Lane3& n, double approach, double radius, const Lane3& v_i, const Lane3& v_j,
+                                     const Lane3& w_i, const Lane3& w_j, double radius_i, double radius_j,
+                                     double mass_i, double mass_j, bool plane, bool rigid_j, bool lammps_slip) {
+  Kinematics k;
+  k.effective_mass = rigid_j ? mass_i : mass_i * mass_j / (mass_i + mass_j);
+  const Lane3 v_rel = minus(v_i, v_j);
+  k.normal_velocity = dot(v_rel, n);
+  const Lane3 v_t = minus(v_rel, scaled(n, k.normal_velocity));
+  k.lever_i = plane || rigid_j ? radius_i : radius_i - 0.5 * approach;
+  k.lever_j = plane ? 0.0 : radius_j - 0.5 * approach;
+  const double arm_i = lammps_slip ? radius_i : k.lever_i;
+  const double arm_j = plane ? 0.0 : (lammps_slip ? radius_j : k.lever_j);
+  k.slip_velocity = minus(v_t, cross(plus(scaled(w_i, arm_i), scaled(w_j, arm_j)), n));
+  const Lane3 rel_rot = minus(w_i, w_j);
+  k.rolling_velocity = scaled(cross(rel_rot, n), radius);
+  k.twist_rate = dot(rel_rot, n);
+  return k;
+}
+
+/// Marshall's adhesive rolling stiffness k_R = 4 F_C (a/a0)^{3/2} (0 without a zero-load radius).
+inline double marshall_rolling_stiffness(double pull_off_force, double a, double a0) {
+  return a0 > 0.0 ? 4.0 * pull_off_force * std::pow(a / a0, 1.5) : 0.0;
+}
+
+}  // namespace madem::dem::kernels
