@@ -6,6 +6,7 @@ add_library(madem_dem STATIC
   src/contact/normal_law.cpp
   src/contact/friction_laws.cpp
   src/contact/contact_model.cpp
+  src/contact/pair_lanes.cpp
   src/engine.cpp
   src/config/run_config.cpp
   src/config/protocol_settings.cpp
@@ -27,6 +28,10 @@ add_library(madem::dem ALIAS madem_dem)
 target_include_directories(madem_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(madem_dem PUBLIC madem_shared Eigen3::Eigen OpenMP::OpenMP_CXX)
 madem_warnings(madem_dem)
+# The lane kernel: vectorised square roots (no errno), selects (no traps), and no fused
+# multiply-adds, so that its AVX-512, AVX2 and baseline clones give the per-contact bits.
+set_source_files_properties(src/contact/pair_lanes.cpp PROPERTIES
+  COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
 
 add_executable(madem-dem apps/madem_dem.cpp)
 target_link_libraries(madem-dem PRIVATE madem_dem CLI11::CLI11)

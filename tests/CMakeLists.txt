@@ -74,6 +74,7 @@ endif()
 madem_add_gtest(NAME test_neighbor_list SOURCES dem/test_neighbor_list.cpp LIBS madem_dem LABELS "unit;dem" THREADS 1 2)
 madem_add_gtest(NAME test_contact_laws SOURCES dem/test_contact_laws.cpp LIBS madem_dem LABELS "unit;dem;physics")
 # the laws' cores as lane loops (omp simd; AVX2 where the CPU has it) against the laws, bit for bit
+madem_add_gtest(NAME test_pair_lanes SOURCES dem/test_pair_lanes.cpp LIBS madem_dem LABELS "unit;dem;physics")
 madem_add_gtest(NAME test_spring_kernels SOURCES dem/test_spring_kernels.cpp LIBS madem_dem LABELS "unit;dem;physics")
 target_compile_options(test_spring_kernels PRIVATE -fopenmp-simd -fno-math-errno -fno-trapping-math -ffp-contract=off)
 madem_add_gtest(NAME test_targeting SOURCES dem/test_targeting.cpp LIBS madem_dem LABELS "unit;dem;protocol")

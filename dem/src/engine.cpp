@@ -217,10 +217,8 @@ void Engine::remove_indenter() {
 std::vector<PairHistoryRecord> Engine::pair_history_records() const {
   std::vector<PairHistoryRecord> out;
   const auto& pairs = neighbors_.pairs();
-  for (std::size_t q = 0; q < pairs.size(); ++q) {
-    const ContactHistory& h = pair_history_[q];
-    if (h.has_state()) out.push_back({p_.id[pairs[q].i], p_.id[pairs[q].j], h});
-  }
+  for (std::size_t q = 0; q < pairs.size(); ++q)
+    if (pair_state_.has_state(q)) out.push_back({p_.id[pairs[q].i], p_.id[pairs[q].j], pair_state_.get(q)});
   return out;
 }
 
@@ -242,7 +240,7 @@ void Engine::restore_pair_histories(const std::vector<PairHistoryRecord>& record
     // stored from the other side: the force on i flips; rolling displacement R*(ωi−ωj)×n and
     // twist (ωi−ωj)·n do not (both factors change sign)
     if (a->second > b->second) h.sliding_force = -h.sliding_force;
-    pair_history_[static_cast<std::size_t>(it - pairs.begin())] = h;
+    pair_state_.set(static_cast<std::size_t>(it - pairs.begin()), h);
   }
   forces_valid_ = false;
 }
@@ -251,7 +249,7 @@ EngineState Engine::state() const {
   EngineState s;
   s.particles = p_;
   s.pairs = neighbors_.pairs();
-  s.pair_history = pair_history_;
+  s.pair_history = pair_state_.histories();
   s.pair_forces = pair_forces_;
   s.neighbor_positions_at_build = neighbors_.position_at_build();
   s.neighbor_builds = static_cast<std::int64_t>(neighbors_.n_builds());
@@ -308,10 +306,10 @@ void Engine::restore_state(EngineState s) {
     mismatch(e.what());
   }
   p_ = std::move(s.particles);
-  pair_history_ = std::move(s.pair_history);
-  pair_law_cache_.assign(pair_history_.size(), LawCache{});  // derived: recomputed on first use
+  pair_state_.assign(s.pair_history);
+  pair_law_cache_.assign(pair_state_.size(), LawCache{});  // derived: recomputed on first use
   pair_forces_ = std::move(s.pair_forces);
-  pair_loads_.assign(pair_history_.size(), PairLoad{});
+  pair_loads_.assign(pair_state_.size(), PairLoad{});
   energy_ = s.energy;
   events_ = std::move(s.events);
   time_ns_ = s.time_ns;
@@ -333,10 +331,10 @@ void Engine::rebuild_neighbors() {
   // keep their capacity from build to build: a rebuild then writes into memory the process
   // already has (fresh allocations page-faulted ≈ 2 % of a step on this VM, bench/RESULTS.md).
   rebuild_spare_.pairs = neighbors_.pairs();
-  rebuild_spare_.history.swap(pair_history_);
+  rebuild_spare_.history.swap(pair_state_);
   rebuild_spare_.law_cache.swap(pair_law_cache_);
   const std::vector<PairIndex>& old_pairs = rebuild_spare_.pairs;
-  const std::vector<ContactHistory>& old_history = rebuild_spare_.history;
+  const PairState& old_history = rebuild_spare_.history;
   const std::vector<LawCache>& old_cache = rebuild_spare_.law_cache;
   neighbors_.build(p_, box_);
   const auto& pairs = neighbors_.pairs();
@@ -344,7 +342,7 @@ void Engine::rebuild_neighbors() {
   // start empty. Each slot is assigned once (the buffers hold the state of two builds ago,
   // overwritten in place), over contiguous ranges of the new list in parallel.
   const std::size_t n_new = pairs.size();
-  pair_history_.resize(n_new);
+  pair_state_.resize(n_new);
   pair_law_cache_.resize(n_new);
 #pragma omp parallel if (n_new > static_cast<std::size_t>(light_parallel_min))
   {
@@ -357,10 +355,10 @@ void Engine::rebuild_neighbors() {
       const PairIndex& key = pairs[b];
       while (a < old_pairs.size() && old_pairs[a] < key) ++a;
       if (a < old_pairs.size() && old_pairs[a] == key) {
-        pair_history_[b] = old_history[a];
+        pair_state_.copy(b, old_history, a);
         pair_law_cache_[b] = old_cache[a];
       } else {
-        pair_history_[b] = ContactHistory{};
+        pair_state_.clear(b);
         pair_law_cache_[b] = LawCache{};
       }
     }
@@ -394,14 +392,16 @@ double Engine::contact_time_scale_ns() const {
 }
 
 void Engine::append_events(const ContactResult& r, ParticleId a, ParticleId b, std::vector<BondEventRecord>& out) const {
-  auto rec = [&](BondEventRecord::Kind k) {
-    out.push_back({step_, time_ns_, k, a, b, r.normal_force_nN, r.sliding_force_nN});
-  };
-  if (r.event == BondEvent::formed) rec(BondEventRecord::Kind::formed);
-  if (r.event == BondEvent::broken) rec(BondEventRecord::Kind::broken);
-  if (r.sign_switch) rec(BondEventRecord::Kind::sign_switch);
-  if (r.slip_switch != SlipSwitch::none)
-    rec(r.slip_switch == SlipSwitch::to_slip ? BondEventRecord::Kind::stick_to_slip : BondEventRecord::Kind::slip_to_stick);
+  append_events(r.event, r.sign_switch, r.slip_switch, r.normal_force_nN, r.sliding_force_nN, a, b, out);
+}
+void Engine::append_events(BondEvent event, bool sign_switch, SlipSwitch slip_switch, double normal_force_nN,
+                           double sliding_force_nN, ParticleId a, ParticleId b, std::vector<BondEventRecord>& out) const {
+  auto rec = [&](BondEventRecord::Kind k) { out.push_back({step_, time_ns_, k, a, b, normal_force_nN, sliding_force_nN}); };
+  if (event == BondEvent::formed) rec(BondEventRecord::Kind::formed);
+  if (event == BondEvent::broken) rec(BondEventRecord::Kind::broken);
+  if (sign_switch) rec(BondEventRecord::Kind::sign_switch);
+  if (slip_switch != SlipSwitch::none)
+    rec(slip_switch == SlipSwitch::to_slip ? BondEventRecord::Kind::stick_to_slip : BondEventRecord::Kind::slip_to_stick);
 }
 
 // One force evaluation, in four phases (each timed in EngineTimings). Every phase writes its
@@ -431,7 +431,8 @@ void Engine::evaluate_pairs() {
   const std::ptrdiff_t n_pairs = static_cast<std::ptrdiff_t>(pairs.size());
   FirstError pair_error;
   const double range = neighbors_.range_nm();
-  const std::ptrdiff_t pair_block = 128, n_blocks = (n_pairs + pair_block - 1) / pair_block;
+  constexpr std::ptrdiff_t pair_block = PairBlock::capacity;
+  const std::ptrdiff_t n_blocks = (n_pairs + pair_block - 1) / pair_block;
   auto block_end = [&](std::ptrdiff_t b) { return std::min(n_pairs, (b + 1) * pair_block); };
   scratch_.pair_energy.assign(static_cast<std::size_t>(n_blocks), ContactEnergy{});
   scratch_.pair_events.resize(static_cast<std::size_t>(n_blocks));  // capacity kept between steps
@@ -443,57 +444,169 @@ void Engine::evaluate_pairs() {
   const PairIndex* pair = pairs.data();
   const Vec3 *pos = p_.position_nm.data(), *vel = p_.velocity.data(), *spin = p_.angular_velocity.data();
   const double *radius = p_.radius_nm.data(), *mass = p_.mass_fg.data();
-  ContactHistory* history = pair_history_.data();
+  static_assert(sizeof(Vec3) == 3 * sizeof(double), "the lanes read Vec3 arrays as xyz triples");
+  const LaneBodies lane_bodies{vel->data(), spin->data(), radius, mass};
+  PairState& state = pair_state_;
   LawCache* law_cache = pair_law_cache_.data();
   PairLoad* loads = pair_loads_.data();
   PairForce* chain = pair_forces_.data();
   const ContactModel& model = *pair_model_;
   const bool full_radius_slip = model.spec().full_radius_slip;
-  // The loop's cost is mostly the first touch of each pair's history and law cache (≈ 400 B,
-  // streamed once per step; bench/RESULTS.md 2026-12-17): ask for a pair's lines a few pairs
-  // ahead. 6 ahead: 1–8 % less time per step than none (12 ahead: about the same), same bits.
+  const LaneLaws* lanes = model.lane_laws() && settings_.lane_kernel ? &*model.lane_laws() : nullptr;
+  // The loop's cost is mostly the first touch of each pair's law cache (≈ 280 B, streamed once
+  // per step; bench/RESULTS.md 2026-12-17): ask for a pair's lines a few pairs ahead.
   constexpr std::ptrdiff_t prefetch_distance = 6;
+  // Each block in three passes. (a) Per pair: the range test, the normal geometry and law;
+  // a pair of the van der Waals tail is booked at once (the normal force and Π only); a contact
+  // of a law combination the lane kernel implements is queued in its slot of the block; any
+  // other pair is evaluated completely (ContactModel::complete, its history gathered from the
+  // columns and written back). (b) The lane kernel over the block's contacts (springs in place
+  // in the columns). (c) Per pair again, in pair order: the contacts' loads, force-chain
+  // records and flags, the block's energy sums and events (the same addends in the same order
+  // as one pair at a time: the same bits at any thread count).
+  enum class Slot : std::uint8_t { idle, booked, lane };
+  struct Event {
+    BondEvent event;
+    bool sign_switch;
+    SlipSwitch slip_switch;
+    double normal_force_nN, sliding_force_nN;
+  };
   // (The pointers by value: captured by reference they were reloaded from the caller's frame for every pair.)
-  auto run_block = [&, pair, pos, vel, spin, radius, mass, history, law_cache, loads, chain, block_energy,
-                    block_events, dt, range, n_pairs, full_radius_slip](std::ptrdiff_t b) {
-    ContactEnergy sum{};
-    for (std::ptrdiff_t q = b * pair_block, end = block_end(b); q < end; ++q) {
-      if (q + prefetch_distance < n_pairs) {  // the per-pair state of a pair a few ahead
-        const char* h_ahead = reinterpret_cast<const char*>(history + q + prefetch_distance);
+  auto run_block = [&, pair, pos, vel, spin, radius, mass, law_cache, loads, chain, block_energy, block_events, dt,
+                    range, n_pairs, full_radius_slip, lanes](std::ptrdiff_t blk) {
+    // the block's slots: per thread, kept from block to block (no 60 kB to clear per block;
+    // the lanes of slots that are not contacts compute on stale, finite numbers, never used)
+    thread_local struct Slots {
+      PairBlock b;
+      Slot kind[PairBlock::capacity];
+      ContactEnergy energy[PairBlock::capacity];  // per slot, summed in pass (c)
+      Event event[PairBlock::capacity];
+    } slots;
+    PairBlock& b = slots.b;
+    Slot* kind = slots.kind;
+    ContactEnergy* energy = slots.energy;
+    Event* event = slots.event;
+    b.first = static_cast<std::size_t>(blk * pair_block);
+    b.size = static_cast<int>(block_end(blk) - blk * pair_block);
+    bool any_lane = false;
+    for (int s = 0; s < b.size; ++s) {  // (a)
+      const std::ptrdiff_t q = blk * pair_block + s;
+      if (q + prefetch_distance < n_pairs) {  // the law cache of a pair a few ahead
         const char* k_ahead = reinterpret_cast<const char*>(law_cache + q + prefetch_distance);
-        for (std::size_t o = 0; o < sizeof(ContactHistory); o += 64) __builtin_prefetch(h_ahead + o);
         for (std::size_t o = 0; o < sizeof(LawCache); o += 64) __builtin_prefetch(k_ahead + o);
       }
+      const std::uint32_t i = pair[q].i, j = pair[q].j;
+      b.i[s] = static_cast<std::int32_t>(i);
+      b.j[s] = static_cast<std::int32_t>(j);
+      b.lane[s] = 0.0;
+      kind[s] = Slot::idle;
+      energy[s] = ContactEnergy{};
+      event[s].event = BondEvent::none;
+      event[s].sign_switch = false;
+      event[s].slip_switch = SlipSwitch::none;
       try {
-        const std::uint32_t i = pair[q].i, j = pair[q].j;
+        const std::size_t qu = static_cast<std::size_t>(q);
         const Vec3 d = box_.separation(pos[i], pos[j]);
-        ContactHistory& h = history[q];
         const double reach = radius[i] + radius[j] + range;
-        if (d.squaredNorm() >= reach * reach && !h.has_state()) {  // listed (skin) but out of range
+        if (d.squaredNorm() >= reach * reach && !state.has_state(qu)) {  // listed (skin) but out of range
           loads[q] = PairLoad{};
           chain[q] = PairForce{};
           continue;
         }
         ContactGeometry g = contact_normal_geometry(d, radius[i], radius[j], law_cache[q].radius_nm);
+        ContactHistory h;
+        state.get_normal(qu, h);  // (the springs only where needed)
         const NormalResponse n = model.normal_response(g, law_cache[q], h);
         if (ContactModel::tail(n, g, h)) {  // the van der Waals tail: the normal force and Π only
+          state.set_normal(qu, h);
+          state.sliding_x[qu] = state.sliding_y[qu] = state.sliding_z[qu] = 0.0;  // as tail() released them
+          state.rolling_x[qu] = state.rolling_y[qu] = state.rolling_z[qu] = state.twist[qu] = 0.0;
           loads[q] = PairLoad{n.force_nN * g.normal, Vec3::Zero(), Vec3::Zero()};
           chain[q] = PairForce{n.force_nN, 0.0, false};
-          sum.stored_normal += n.stored_energy_aJ;
+          energy[s].stored_normal = n.stored_energy_aJ;
+          kind[s] = Slot::booked;
           continue;
         }
+        if (lanes && n.in_contact) {  // into the lanes: the normal part here, as complete() does
+          energy[s].stored_normal = n.stored_energy_aJ;
+          energy[s].hysteresis = ContactModel::bond_event_work(n, g.approach_nm, h);
+          state.set_normal(qu, h);
+          b.lane[s] = 1.0;
+          b.nx[s] = g.normal.x();
+          b.ny[s] = g.normal.y();
+          b.nz[s] = g.normal.z();
+          b.approach[s] = g.approach_nm;
+          b.radius[s] = g.radius_nm;
+          b.force[s] = n.force_nN;
+          b.contact_radius[s] = n.contact_radius_nm;
+          b.pull_off_force[s] = n.pull_off_force_nN;
+          b.rolling_stiffness[s] =
+              lanes->marshall_rolling ? kernels::marshall_rolling_stiffness(n.pull_off_force_nN, n.contact_radius_nm,
+                                                                            n.zero_load_contact_radius_nm)
+                                      : lanes->rolling_stiffness;
+          b.no_event[s] = n.event == BondEvent::none ? 1.0 : 0.0;
+          b.was_compressive[s] = h.compressive ? 1.0 : 0.0;
+          b.was_slipping[s] = h.slipping ? 1.0 : 0.0;
+          event[s].event = n.event;
+          kind[s] = Slot::lane;
+          any_lane = true;
+          continue;
+        }
+        h.sliding_force = Vec3(state.sliding_x[qu], state.sliding_y[qu], state.sliding_z[qu]);
+        h.rolling_displacement = Vec3(state.rolling_x[qu], state.rolling_y[qu], state.rolling_z[qu]);
+        h.twist_angle = state.twist[qu];
         const ContactBodies bodies{vel[i], vel[j], spin[i], spin[j], radius[i], radius[j], mass[i], mass[j], full_radius_slip};
         const ContactResult r = model.complete(n, g, &bodies, h, dt);
+        state.set(qu, h);
         loads[q] = PairLoad{r.force_on_i_nN, r.torque_on_i_aJ, r.torque_on_j_aJ};
         chain[q] = PairForce{r.normal_force_nN, r.sliding_force_nN, r.in_contact};
-        sum += r;
-        if (r.has_event()) append_events(r, p_.id[i], p_.id[j], block_events[b]);
+        energy[s] += r;
+        event[s] = Event{r.event, r.sign_switch, r.slip_switch, r.normal_force_nN, r.sliding_force_nN};
+        kind[s] = Slot::booked;
       } catch (...) {
         pair_error.capture(q);
         loads[q] = PairLoad{};
       }
     }
-    block_energy[b] = sum;
+    if (any_lane) {
+      set_uniform_lanes(*lanes, b);
+      run_contact_lanes(*lanes, dt, lane_bodies, b, state);  // (b)
+    }
+    ContactEnergy sum{};
+    for (int s = 0; s < b.size; ++s) {  // (c)
+      if (kind[s] == Slot::idle) continue;
+      const std::ptrdiff_t q = blk * pair_block + s;
+      if (kind[s] == Slot::lane) {
+        const std::size_t qu = static_cast<std::size_t>(q);
+        loads[q] = PairLoad{Vec3(b.fx[s], b.fy[s], b.fz[s]), Vec3(b.tix[s], b.tiy[s], b.tiz[s]),
+                            Vec3(b.tjx[s], b.tjy[s], b.tjz[s])};
+        chain[q] = PairForce{b.normal_force[s], b.sliding_force[s], true};
+        ContactEnergy& e = energy[s];
+        e.stored_sliding = state.stored_sliding[qu];
+        e.stored_rolling = state.stored_rolling[qu];
+        e.stored_twisting = state.stored_twisting[qu];
+        e.sliding = b.dissipated_sliding[s];
+        e.rolling = b.dissipated_rolling[s];
+        e.twisting = b.dissipated_twisting[s];
+        e.damping = b.dissipated_damping[s];
+        const bool was_compressive = b.was_compressive[s] != 0.0, was_slipping = b.was_slipping[s] != 0.0;
+        const bool compressive = b.compressive[s] != 0.0, slipping = b.slipping[s] != 0.0;
+        std::uint8_t& f = state.flags[qu];
+        f = static_cast<std::uint8_t>((f & ~(PairState::compressive | PairState::slipping)) |
+                                      (compressive ? PairState::compressive : 0) | (slipping ? PairState::slipping : 0));
+        event[s].sign_switch = compressive != was_compressive && event[s].event == BondEvent::none;
+        event[s].slip_switch = slipping == was_slipping ? SlipSwitch::none
+                                                        : (slipping ? SlipSwitch::to_slip : SlipSwitch::to_stick);
+        event[s].normal_force_nN = b.normal_force[s];
+        event[s].sliding_force_nN = b.sliding_force[s];
+      }
+      sum += energy[s];
+      const Event& ev = event[s];
+      if (ev.event != BondEvent::none || ev.sign_switch || ev.slip_switch != SlipSwitch::none)
+        append_events(ev.event, ev.sign_switch, ev.slip_switch, ev.normal_force_nN, ev.sliding_force_nN,
+                      p_.id[pair[q].i], p_.id[pair[q].j], block_events[blk]);
+    }
+    block_energy[blk] = sum;
   };
   for_each_block(n_blocks, n_pairs > heavy_parallel_min, run_block);
   pair_error.rethrow();

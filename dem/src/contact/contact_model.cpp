@@ -2,13 +2,9 @@
 
 #include <cmath>
 
+#include "madem/dem/contact/spring_kernels.hpp"
+
 namespace madem::dem {
-namespace {
-// Width of the f_n sign-switch hysteresis, as a fraction of the contact's pull-off force.
-constexpr double sign_switch_band = 0.05;
-// Width of the stick/slip hysteresis, as a fraction of the sliding limit.
-constexpr double slip_band = 0.05;
-}  // namespace
 
 ContactModel::ContactModel(const ContactModelSpec& spec)
     : spec_(spec),
@@ -16,7 +12,15 @@ ContactModel::ContactModel(const ContactModelSpec& spec)
       sliding_(make_sliding_law(spec.sliding)),
       rolling_(make_rolling_law(spec.rolling)),
       twisting_(make_twisting_law(spec.twisting)),
-      cohesive_(normal_->cohesive()) {}
+      cohesive_(normal_->cohesive()) {
+  if (spec.sliding == "mindlin" && (spec.rolling == "sds" || spec.rolling == "marshall") && spec.twisting == "marshall") {
+    const FrictionParams& f = spec.friction;
+    lane_laws_ = LaneLaws{spec.rolling == "marshall", cohesive_, spec.full_radius_slip, spec.normal_damping_coefficient,
+                          f.shear_modulus_GPa, f.sliding_friction, f.twisting_friction, f.rolling_friction,
+                          f.rolling_stiffness_nN_per_nm, f.rolling_damping, f.critical_rolling_displacement_nm,
+                          f.tangential_damping_ratio};
+  }
+}
 
 ContactResult ContactModel::evaluate(ContactGeometry& g, const ContactBodies* bodies, LawCache& k, ContactHistory& h,
                                      double dt) const {
@@ -31,7 +35,7 @@ ContactResult ContactModel::complete(const NormalResponse& n, ContactGeometry& g
   r.event = n.event;
   r.in_contact = n.in_contact;
   r.stored_normal = n.stored_energy_aJ;
-  book_normal_work(n, g.approach_nm, h, r);
+  r.dissipated_hysteresis = bond_event_work(n, g.approach_nm, h);
   if (!n.in_contact) {  // separated after a break or with springs to release: the normal force only
     r.normal_force_nN = n.force_nN;
     r.force_on_i_nN = n.force_nN * g.normal;
@@ -43,16 +47,14 @@ ContactResult ContactModel::complete(const NormalResponse& n, ContactGeometry& g
   if (bodies) add_contact_kinematics(g, *bodies);
 
   // Viscoelastic normal damping, only in contact.
-  double eta_n = 0.0, f_damp = 0.0;
-  if (spec_.normal_damping_coefficient != 0.0) {
-    eta_n = spec_.normal_damping_coefficient * g.effective_mass_fg * n.contact_radius_nm;
-    f_damp = -eta_n * g.normal_velocity;
-    r.dissipated_damping += eta_n * g.normal_velocity * g.normal_velocity * dt;
-  }
-  r.normal_force_nN = n.force_nN + f_damp;
+  const kernels::NormalDamping damping = kernels::normal_damping(
+      spec_.normal_damping_coefficient, g.effective_mass_fg, n.contact_radius_nm, g.normal_velocity, dt);
+  const double eta_n = damping.eta;
+  r.dissipated_damping += damping.dissipated;
+  r.normal_force_nN = n.force_nN + damping.force;
   r.force_on_i_nN = r.normal_force_nN * g.normal;
 
-  const double fn0 = cohesive_ ? std::fabs(n.force_nN + 2.0 * n.pull_off_force_nN) : std::fabs(r.normal_force_nN);
+  const double fn0 = kernels::friction_scale(cohesive_, n.force_nN, n.pull_off_force_nN, r.normal_force_nN);
   const TangentialInput in{g, n.contact_radius_nm, fn0, n.pull_off_force_nN, n.zero_load_contact_radius_nm, eta_n, dt};
   sliding_->apply(in, spec_.friction, h, r);
   rolling_->apply(in, spec_.friction, h, r);
@@ -60,18 +62,10 @@ ContactResult ContactModel::complete(const NormalResponse& n, ContactGeometry& g
   r.stored_sliding = h.stored_sliding;
   r.stored_rolling = h.stored_rolling;
   r.stored_twisting = h.stored_twisting;
-  // f_n sign switch with hysteresis: the recorded sign flips only once the force has passed
-  // ±sign_switch_band × F_po. An adhesive contact at rest sits at zero load, where the bare
-  // sign flips every few steps: 8.8 M of the 9.8 M events of a 5-cycle indent of the default
-  // packing were that chatter, not load reversals.
-  const double band = sign_switch_band * n.pull_off_force_nN;
-  const bool compressive = r.normal_force_nN > band ? true : (r.normal_force_nN < -band ? false : h.compressive);
+  // the f_n sign and stick/slip records, each with its hysteresis band (spring_kernels.hpp)
+  const bool compressive = kernels::compressive_record(r.normal_force_nN, n.pull_off_force_nN, h.compressive);
+  const bool slipping = kernels::slipping_record(r.slipping, h.slipping, r.sliding_load_ratio);
   r.sign_switch = compressive != h.compressive && r.event == BondEvent::none;
-  // Stick/slip with hysteresis: a contact is recorded as slipping from the step its sliding
-  // spring reaches the limit until the spring has unloaded below (1 − slip_band) of it. At the
-  // limit, small vibrations alternate capped and uncapped steps: of the main job's
-  // (silica_fe_w7_indent_quick) 105.7 k stick/slip events, 39 k were such wobbles.
-  const bool slipping = r.slipping || (h.slipping && r.sliding_load_ratio > 1.0 - slip_band);
   r.slip_switch = slipping == h.slipping ? SlipSwitch::none : (slipping ? SlipSwitch::to_slip : SlipSwitch::to_stick);
   h.compressive = compressive;
   h.slipping = slipping;
@@ -84,14 +78,14 @@ ContactResult ContactModel::complete(const NormalResponse& n, ContactGeometry& g
 // differs from it by ~ΔF·Δδ/2. Smooth steps book nothing. A contact's first evaluation crosses
 // nothing: a pair that already overlaps then (a packing read without contact histories) is put
 // on its branch, and its Π belongs to the initial content of the budget, not to a jump.
-void ContactModel::book_normal_work(const NormalResponse& n, double approach_nm, ContactHistory& h, ContactResult& r) {
+double ContactModel::bond_event_work(const NormalResponse& n, double approach_nm, ContactHistory& h) {
+  double dissipated = 0.0;  // a smooth step, or the first evaluation
   if (n.event != BondEvent::none && h.has_previous) {
     const double work = 0.5 * (h.previous_normal_force_nN + n.force_nN) * (approach_nm - h.previous_approach_nm);
-    r.dissipated_hysteresis = work - (n.stored_energy_aJ - h.previous_normal_energy_aJ);
-  } else {
-    r.dissipated_hysteresis = 0.0;  // a smooth step, or the first evaluation
+    dissipated = work - (n.stored_energy_aJ - h.previous_normal_energy_aJ);
   }
   record_normal_state(n, approach_nm, h);
+  return dissipated;
 }
 
 // Out of contact the friction springs are released: their stored energy counts as dissipated.

@@ -31,7 +31,7 @@ class MindlinSliding final : public SlidingLaw {
  public:
   void apply(const TangentialInput& in, const FrictionParams& p, ContactHistory& h, ContactResult& r) const override {
     const ContactGeometry& g = in.geometry;
-    kernels::ContactLoad load = lane_load(r);
+    const kernels::ContactLoad load = lane_load(r);
     const kernels::MindlinStep m = kernels::mindlin_step(
         lane(h.sliding_force), h.stored_sliding, lane(g.normal), lane(g.slip_velocity), in.dt_ns, g.lever_i_nm,
         g.lever_j_nm, p.shear_modulus_GPa, in.contact_radius_nm, p.sliding_friction, in.fn0_nN,
@@ -43,7 +43,7 @@ class MindlinSliding final : public SlidingLaw {
     r.sliding_force_nN = m.sliding_force;
     h.sliding_force = vec(m.spring.force);
     h.stored_sliding = m.spring.stored;
-    store_load(load, r);
+    store_load(m.load, r);
   }
   const char* name() const override { return "mindlin"; }
 };
@@ -58,7 +58,7 @@ class MindlinSliding final : public SlidingLaw {
 void rolling_spring(const TangentialInput& in, double k, double k_prev, double f_crit, double damping, ContactHistory& h,
                     ContactResult& r) {
   const ContactGeometry& g = in.geometry;
-  kernels::ContactLoad load = lane_load(r);
+  const kernels::ContactLoad load = lane_load(r);
   const kernels::RollingLawStep s =
       kernels::rolling_law_step(lane(h.rolling_displacement), h.stored_rolling, lane(g.normal), lane(g.rolling_velocity),
                                 in.dt_ns, g.radius_nm, k, k_prev, f_crit, damping, load);
@@ -66,7 +66,7 @@ void rolling_spring(const TangentialInput& in, double k, double k_prev, double f
   r.dissipated_damping += s.damping;
   h.rolling_displacement = vec(s.displacement);
   h.stored_rolling = s.stored;
-  store_load(load, r);
+  store_load(s.load, r);
 }
 
 // LAMMPS "rolling sds" (Luding 2008): constant k_roll, limit μr F_n0 — critical rolling
@@ -110,7 +110,7 @@ class MarshallTwisting final : public TwistingLaw {
  public:
   void apply(const TangentialInput& in, const FrictionParams& p, ContactHistory& h, ContactResult& r) const override {
     const ContactGeometry& g = in.geometry;
-    kernels::ContactLoad load = lane_load(r);
+    const kernels::ContactLoad load = lane_load(r);
     const kernels::TwistingLawStep s = kernels::twisting_law_step(
         h.twist_angle, h.stored_twisting, lane(g.normal), g.twist_rate, in.dt_ns, p.shear_modulus_GPa,
         in.contact_radius_nm, p.sliding_friction, p.twisting_friction, in.fn0_nN, p.tangential_damping_ratio,
@@ -119,7 +119,7 @@ class MarshallTwisting final : public TwistingLaw {
     r.dissipated_damping += s.damping;
     h.twist_angle = s.angle;
     h.stored_twisting = s.stored;
-    store_load(load, r);
+    store_load(s.load, r);
   }
   const char* name() const override { return "marshall"; }
 };

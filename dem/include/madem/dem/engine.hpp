@@ -23,6 +23,10 @@ struct EngineSettings {
   double viscous_damping_per_ns = 0.0;   // global F = −γ m v (relaxation)
   double cundall_damping = 0.0;          // non-viscous F_k = −α |F_k| sgn v_k (Cundall 1987), α ∈ [0, 1)
   Vec3 body_acceleration = Vec3::Zero(); // nm/ns² (compaction body force)
+  /// Contacts of the pair model through the lane kernel (contact/pair_lanes.hpp) where it
+  /// implements the model's laws; false: every contact one by one (ContactModel::complete).
+  /// The same bits either way (tests/dem/test_pair_lanes.cpp); false is for cross-checks.
+  bool lane_kernel = true;
 };
 
 struct BondEventRecord {
@@ -144,7 +148,7 @@ class Engine {
   const NeighborList& neighbors() const { return neighbors_; }
   const std::vector<PairForce>& pair_forces() const { return pair_forces_; }
   /// Contact histories aligned with neighbors().pairs() (bond and slip states for output).
-  const std::vector<ContactHistory>& pair_histories() const { return pair_history_; }
+  std::vector<ContactHistory> pair_histories() const { return pair_state_.histories(); }
   const std::optional<SphericalIndenter>& indenter() const { return indenter_; }
   const std::optional<PlaneWall>& substrate() const { return substrate_; }
   const std::optional<PlaneWall>& top_wall() const { return top_wall_; }
@@ -184,6 +188,8 @@ class Engine {
   void rebuild_neighbors();
   void update_kinetic();
   void append_events(const ContactResult& r, ParticleId a, ParticleId b, std::vector<BondEventRecord>& out) const;
+  void append_events(BondEvent event, bool sign_switch, SlipSwitch slip_switch, double normal_force_nN,
+                     double sliding_force_nN, ParticleId a, ParticleId b, std::vector<BondEventRecord>& out) const;
   void require_not_started(const char* what) const;
 
   Particles p_;
@@ -191,11 +197,11 @@ class Engine {
   std::shared_ptr<const ContactModel> pair_model_;
   EngineSettings settings_;
   NeighborList neighbors_;
-  std::vector<ContactHistory> pair_history_;  // aligned with neighbors_.pairs()
+  PairState pair_state_;  // the pairs' histories, aligned with neighbors_.pairs()
   std::vector<LawCache> pair_law_cache_;  // aligned with pairs: R*-constants and lookup hints, filled on first use
   struct RebuildSpare {  // the previous list's state during a rebuild; capacity kept between rebuilds
     std::vector<PairIndex> pairs;
-    std::vector<ContactHistory> history;
+    PairState history;
     std::vector<LawCache> law_cache;
   };
   RebuildSpare rebuild_spare_;

@@ -3,11 +3,13 @@
 // particle–indenter), assembled from sub-models as in LAMMPS GRANULAR: a normal law, optional
 // viscoelastic normal damping, and sliding, rolling and twisting laws.
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "madem/dem/contact/friction_laws.hpp"
 #include "madem/dem/contact/geometry.hpp"
 #include "madem/dem/contact/normal_law.hpp"
+#include "madem/dem/contact/pair_lanes.hpp"
 
 namespace madem::dem {
 
@@ -76,6 +78,13 @@ class ContactModel {
   /// `bodies`: the kinematics' source if `g` holds the normal part only, null if `g` is complete.
   ContactResult complete(const NormalResponse& n, ContactGeometry& g, const ContactBodies* bodies, ContactHistory& h,
                          double dt_ns) const;
+  /// A bond event's dissipation (the normal force's work over the step minus the change of Π;
+  /// 0 for a smooth step or a first evaluation); records the normal state in `h`.
+  static double bond_event_work(const NormalResponse& n, double approach_nm, ContactHistory& h);
+  /// The lane kernel's settings (pair_lanes.hpp) if it implements this model's tangential laws
+  /// (sliding mindlin, rolling sds or marshall, twisting marshall); none otherwise (the engine
+  /// then evaluates contacts one by one through complete()).
+  const std::optional<LaneLaws>& lane_laws() const { return lane_laws_; }
   LawCache law_cache(double radius_nm) const { return normal_->cache(radius_nm); }
   const NormalLaw& normal_law() const { return *normal_; }
   const ContactModelSpec& spec() const { return spec_; }
@@ -85,7 +94,6 @@ class ContactModel {
  private:
   ContactResult evaluate(ContactGeometry& g, const ContactBodies* bodies, LawCache& k, ContactHistory& h,
                          double dt_ns) const;
-  static void book_normal_work(const NormalResponse& n, double approach_nm, ContactHistory& h, ContactResult& r);
   /// The last evaluation of the elastic normal force, for the work across a later bond event.
   static void record_normal_state(const NormalResponse& n, double approach_nm, ContactHistory& h) {
     h.has_previous = true;
@@ -100,6 +108,7 @@ class ContactModel {
   std::unique_ptr<RollingLaw> rolling_;
   std::unique_ptr<TwistingLaw> twisting_;
   bool cohesive_;  // normal_->cohesive(), asked once
+  std::optional<LaneLaws> lane_laws_;
 };
 
 }  // namespace madem::dem

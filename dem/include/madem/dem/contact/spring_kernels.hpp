@@ -15,19 +15,21 @@ namespace madem::dem::kernels {
 struct Lane3 {
   double x, y, z;
 };
-inline double dot(const Lane3& a, const Lane3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-inline Lane3 scaled(const Lane3& a, double s) { return {a.x * s, a.y * s, a.z * s}; }
-inline Lane3 plus(const Lane3& a, const Lane3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-inline Lane3 minus(const Lane3& a, const Lane3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline double dot(Lane3 a, Lane3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline Lane3 scaled(Lane3 a, double s) { return {a.x * s, a.y * s, a.z * s}; }
+inline Lane3 plus(Lane3 a, Lane3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+inline Lane3 minus(Lane3 a, Lane3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 /// a × b
-inline Lane3 cross(const Lane3& a, const Lane3& b) {
+inline Lane3 cross(Lane3 a, Lane3 b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
+/// c ? a : b, per component (a select of whole values is control flow to GCC's vectoriser).
+inline Lane3 select(bool c, Lane3 a, Lane3 b) { return {c ? a.x : b.x, c ? a.y : b.y, c ? a.z : b.z}; }
 
 /// A history vector rotated onto the plane normal to n, its length restored (Luding 2008,
 /// Granular Matter 10:235, eq. 17): t = v − (v·n) n, scaled by √(|v|²/|t|²); an unloaded spring
 /// (v = 0) or one along n stays zero.
-inline Lane3 rotate_onto_plane(const Lane3& v, const Lane3& n) {
+inline Lane3 rotate_onto_plane(Lane3 v, Lane3 n) {
   const double len2 = dot(v, v);
   const Lane3 t = minus(v, scaled(n, dot(v, n)));
   const double lt2 = dot(t, t);
@@ -48,14 +50,14 @@ struct SlidingStep {
   double load_ratio;    // |F| / f_crit (1 while slipping; 0 without a limit)
   bool slipping;        // capped this step
 };
-inline SlidingStep sliding_spring_step(const Lane3& history, double stored_before, const Lane3& n, const Lane3& ds,
+inline SlidingStep sliding_spring_step(Lane3 history, double stored_before, Lane3 n, Lane3 ds,
                                        double k, double f_crit) {
   const Lane3 f_old = rotate_onto_plane(history, n);
   Lane3 f = minus(f_old, scaled(ds, k));
   double mag2 = dot(f, f);
   const bool slipping = mag2 > f_crit * f_crit;
   const double cap = slipping ? f_crit / std::sqrt(slipping ? mag2 : 1.0) : 1.0;  // mag2 > 0 when capped
-  if (slipping) f = scaled(f, cap);
+  f = scaled(f, cap);  // (× 1 exactly when not capped)
   mag2 = slipping ? dot(f, f) : mag2;
   SlidingStep r;
   r.force = f;
@@ -77,7 +79,7 @@ struct RollingStep {
   Lane3 force;         // elastic rolling force −k ξ (capped)
   double stored, dissipated;
 };
-inline RollingStep rolling_spring_step(const Lane3& history, double stored_before, const Lane3& n, const Lane3& ds,
+inline RollingStep rolling_spring_step(Lane3 history, double stored_before, Lane3 n, Lane3 ds,
                                        double k, double k_prev, double f_crit) {
   const Lane3 xi_old = rotate_onto_plane(history, n);
   Lane3 xi = plus(xi_old, ds);
@@ -85,10 +87,8 @@ inline RollingStep rolling_spring_step(const Lane3& history, double stored_befor
   const double f2 = dot(f, f);
   const bool capped = f2 > f_crit * f_crit;
   const double cap = capped ? f_crit / std::sqrt(capped ? f2 : 1.0) : 1.0;
-  if (capped) {
-    f = scaled(f, cap);
-    xi = {-f.x / k, -f.y / k, -f.z / k};
-  }
+  f = scaled(f, cap);  // (× 1 exactly when not capped)
+  xi = select(capped, Lane3{-f.x / k, -f.y / k, -f.z / k}, xi);
   RollingStep r;
   r.displacement = xi;
   r.force = f;
@@ -126,7 +126,9 @@ inline TwistingStep twisting_spring_step(double angle_before, double stored_befo
 // torques on the two bodies, released springs where the law's stiffness vanished. One source
 // for the per-contact laws (friction_laws.cpp) and the pair loop's lane kernel (pair_lanes.cpp);
 // every operation in the order the laws did it before (same bits). `load`: the contact's force
-// on i and torques on i and j, accumulated law after law.
+// on i and torques on i and j, accumulated law after law (passed and returned by value, as
+// every argument here: a local whose address is taken inside an `omp simd` loop becomes an
+// array in memory, and the loop is not vectorised).
 namespace madem::dem::kernels {
 
 struct ContactLoad {
@@ -138,16 +140,17 @@ struct MindlinStep {
   SlidingStep spring;
   double sliding_force;  // |elastic + viscous tangential force|
   double damping;        // η_t |v_slip|² dt (0 without a dashpot)
+  ContactLoad load;      // the load it was given, with this law's part added
 };
-inline MindlinStep mindlin_step(const Lane3& history, double stored_before, const Lane3& n, const Lane3& slip,
+inline MindlinStep mindlin_step(Lane3 history, double stored_before, Lane3 n, Lane3 slip,
                                 double dt, double lever_i, double lever_j, double shear_modulus, double a,
-                                double mu_s, double fn0, double eta_t, ContactLoad& load) {
+                                double mu_s, double fn0, double eta_t, ContactLoad load) {
   const double k = 8.0 * shear_modulus * a;
   MindlinStep r;
   r.spring = sliding_spring_step(history, stored_before, n, scaled(slip, dt), k, mu_s * fn0);
   const bool damped = eta_t != 0.0;
   const Lane3 f = r.spring.force;
-  const Lane3 force = damped ? minus(f, scaled(slip, eta_t)) : f;  // elastic + viscous
+  const Lane3 force = select(damped, minus(f, scaled(slip, eta_t)), f);  // elastic + viscous
   r.damping = damped ? eta_t * dot(slip, slip) * dt : 0.0;
   r.sliding_force = damped ? std::sqrt(dot(force, force)) : r.spring.elastic;
   load.force_on_i = plus(load.force_on_i, force);
@@ -155,6 +158,7 @@ inline MindlinStep mindlin_step(const Lane3& history, double stored_before, cons
   const Lane3 n_cross_f = cross(n, force);
   load.torque_on_i = minus(load.torque_on_i, scaled(n_cross_f, lever_i));
   load.torque_on_j = minus(load.torque_on_j, scaled(n_cross_f, lever_j));
+  r.load = load;
   return r;
 }
 
@@ -163,22 +167,24 @@ inline MindlinStep mindlin_step(const Lane3& history, double stored_before, cons
 struct RollingLawStep {
   Lane3 displacement;
   double stored, dissipated, damping;
+  ContactLoad load;
 };
-inline RollingLawStep rolling_law_step(const Lane3& history, double stored_before, const Lane3& n,
-                                       const Lane3& rolling_velocity, double dt, double radius, double k,
-                                       double k_prev, double f_crit, double gamma, ContactLoad& load) {
+inline RollingLawStep rolling_law_step(Lane3 history, double stored_before, Lane3 n,
+                                       Lane3 rolling_velocity, double dt, double radius, double k,
+                                       double k_prev, double f_crit, double gamma, ContactLoad load) {
   const bool acts = k > 0.0;
   const RollingStep s = rolling_spring_step(history, stored_before, n, scaled(rolling_velocity, dt), k, k_prev, f_crit);
   const bool damped = gamma != 0.0;
-  const Lane3 f = damped ? minus(s.force, scaled(rolling_velocity, gamma)) : s.force;  // spring + dashpot
+  const Lane3 f = select(damped, minus(s.force, scaled(rolling_velocity, gamma)), s.force);  // spring + dashpot
   const Lane3 torque = scaled(cross(n, f), radius);
-  load.torque_on_i = acts ? plus(load.torque_on_i, torque) : load.torque_on_i;
-  load.torque_on_j = acts ? minus(load.torque_on_j, torque) : load.torque_on_j;
+  load.torque_on_i = select(acts, plus(load.torque_on_i, torque), load.torque_on_i);
+  load.torque_on_j = select(acts, minus(load.torque_on_j, torque), load.torque_on_j);
   RollingLawStep r;
-  r.displacement = acts ? s.displacement : Lane3{0.0, 0.0, 0.0};
+  r.displacement = select(acts, s.displacement, Lane3{0.0, 0.0, 0.0});
   r.stored = acts ? s.stored : 0.0;
   r.dissipated = acts ? s.dissipated : stored_before;
   r.damping = acts && damped ? gamma * dot(rolling_velocity, rolling_velocity) * dt : 0.0;
+  r.load = load;
   return r;
 }
 
@@ -186,10 +192,11 @@ inline RollingLawStep rolling_law_step(const Lane3& history, double stored_befor
 /// dashpot η_tw = ½ ratio η_n a²; the moment M n on i, its opposite on j.
 struct TwistingLawStep {
   double angle, stored, dissipated, damping;
+  ContactLoad load;
 };
-inline TwistingLawStep twisting_law_step(double angle_before, double stored_before, const Lane3& n, double twist_rate,
+inline TwistingLawStep twisting_law_step(double angle_before, double stored_before, Lane3 n, double twist_rate,
                                          double dt, double shear_modulus, double a, double mu_s, double mu_t_given,
-                                         double fn0, double damping_ratio, double eta_n, ContactLoad& load) {
+                                         double fn0, double damping_ratio, double eta_n, ContactLoad load) {
   const double k = 0.5 * 8.0 * shear_modulus * a * a * a;
   const bool acts = k > 0.0;
   const double mu_t = mu_t_given >= 0.0 ? mu_t_given : 2.0 / 3.0 * a * mu_s;
@@ -198,13 +205,14 @@ inline TwistingLawStep twisting_law_step(double angle_before, double stored_befo
   const bool damped = eta_tw != 0.0;
   const double m = damped ? s.moment - eta_tw * twist_rate : s.moment;  // spring + dashpot
   const Lane3 torque = scaled(n, m);
-  load.torque_on_i = acts ? plus(load.torque_on_i, torque) : load.torque_on_i;
-  load.torque_on_j = acts ? minus(load.torque_on_j, torque) : load.torque_on_j;
+  load.torque_on_i = select(acts, plus(load.torque_on_i, torque), load.torque_on_i);
+  load.torque_on_j = select(acts, minus(load.torque_on_j, torque), load.torque_on_j);
   TwistingLawStep r;
   r.angle = acts ? s.angle : 0.0;
   r.stored = acts ? s.stored : 0.0;
   r.dissipated = acts ? s.dissipated : stored_before;
   r.damping = acts && damped ? eta_tw * twist_rate * twist_rate * dt : 0.0;
+  r.load = load;
   return r;
 }
 
@@ -219,8 +227,8 @@ struct Kinematics {
   double effective_mass, normal_velocity, lever_i, lever_j, twist_rate;
   Lane3 slip_velocity, rolling_velocity;
 };
-inline Kinematics contact_kinematics(const Lane3& n, double approach, double radius, const Lane3& v_i, const Lane3& v_j,
-                                     const Lane3& w_i, const Lane3& w_j, double radius_i, double radius_j,
+inline Kinematics contact_kinematics(Lane3 n, double approach, double radius, Lane3 v_i, Lane3 v_j,
+                                     Lane3 w_i, Lane3 w_j, double radius_i, double radius_j,
                                      double mass_i, double mass_j, bool plane, bool rigid_j, bool lammps_slip) {
   Kinematics k;
   k.effective_mass = rigid_j ? mass_i : mass_i * mass_j / (mass_i + mass_j);
@@ -241,6 +249,54 @@ inline Kinematics contact_kinematics(const Lane3& n, double approach, double rad
 /// Marshall's adhesive rolling stiffness k_R = 4 F_C (a/a0)^{3/2} (0 without a zero-load radius).
 inline double marshall_rolling_stiffness(double pull_off_force, double a, double a0) {
   return a0 > 0.0 ? 4.0 * pull_off_force * std::pow(a / a0, 1.5) : 0.0;
+}
+
+}  // namespace madem::dem::kernels
+
+namespace madem::dem::kernels {
+
+/// The records a contact keeps of its state, with hysteresis bands (ContactModel::complete):
+/// the f_n sign flips only once the force has passed ±5 % of F_po (an adhesive contact at rest
+/// sits at zero load, where the bare sign flips every few steps: 8.8 M of the 9.8 M events of a
+/// 5-cycle indent of the default packing were that chatter); a contact is slipping from the
+/// step its sliding spring reaches the limit until the spring has unloaded below 95 % of it (at
+/// the limit small vibrations alternate capped and uncapped steps: 39 k of the main job's 105.7 k
+/// stick/slip events were such wobbles).
+constexpr double sign_switch_band = 0.05, slip_band = 0.05;
+/// (Flags as bool, or as 1/0 doubles in lanes: GCC 12 vectorises no select yielding a bool.)
+template <class Flag>
+inline Flag compressive_record(double normal_force, double pull_off_force, Flag was_compressive) {
+  const double band = sign_switch_band * pull_off_force;
+  return normal_force > band ? Flag(1) : (normal_force < -band ? Flag(0) : was_compressive);
+}
+template <class Flag>
+inline Flag slipping_record(bool capped, Flag was_slipping, double load_ratio) {
+  return capped || (was_slipping != Flag(0) && load_ratio > 1.0 - slip_band) ? Flag(1) : Flag(0);
+}
+
+}  // namespace madem::dem::kernels
+
+namespace madem::dem::kernels {
+
+/// Viscoelastic normal damping (LAMMPS "viscoelastic"), in contact: η_n = η0 m* a,
+/// F_d = −η_n v_n, dissipating η_n v_n² dt; all zero for η0 = 0.
+struct NormalDamping {
+  double eta, force, dissipated;
+};
+inline NormalDamping normal_damping(double coefficient, double effective_mass, double a, double normal_velocity,
+                                    double dt) {
+  const bool on = coefficient != 0.0;
+  NormalDamping d;
+  d.eta = on ? coefficient * effective_mass * a : 0.0;
+  d.force = on ? -d.eta * normal_velocity : 0.0;
+  d.dissipated = on ? d.eta * normal_velocity * normal_velocity * dt : 0.0;
+  return d;
+}
+
+/// The scale of the friction limits: F_n0 = |F_ne + 2F_po| for cohesive laws (Thornton 1991;
+/// Marshall 2009 eq. 43), |F_n| otherwise.
+inline double friction_scale(bool cohesive, double elastic_force, double pull_off_force, double normal_force) {
+  return cohesive ? std::fabs(elastic_force + 2.0 * pull_off_force) : std::fabs(normal_force);
 }
 
 }  // namespace madem::dem::kernels

@@ -1,0 +1,69 @@
+#pragma once
+// The pair loop's lane kernel (contact layer v2, issue 22): the tangential part of a contact's
+// step — kinematics, normal damping, Mindlin sliding, SDS or Marshall rolling, Marshall
+// twisting, the stick/slip and f_n-sign records — for a block of consecutive listed pairs at
+// once, as a branch-free loop over lanes (`omp simd`, compiled for AVX-512, AVX2 and the x86-64
+// baseline; the CPU picks at run time). The springs are read and written in place in the pair
+// state's columns (PairState); a lane that is not a contact of this kind (masked) leaves them
+// as they are. The formulas are those of the per-contact laws (spring_kernels.hpp), the same
+// operations in the same order: the same bits as ContactModel::complete.
+#include <cstddef>
+#include <cstdint>
+
+#include "madem/dem/contact/pair_state.hpp"
+
+namespace madem::dem {
+
+/// What the lane kernel needs of a contact model (ContactModel::lane_laws): set only for the
+/// law combinations it implements (sliding mindlin, rolling sds or marshall, twisting marshall).
+struct LaneLaws {
+  bool marshall_rolling = false;  // false: SDS
+  bool cohesive = true;           // F_n0 = |F_ne + 2F_po| (else |F_n|)
+  bool full_radius_slip = false;
+  double normal_damping = 0.0;    // η0 (1/(ns·nm))
+  double shear_modulus = 0.0, sliding_friction = 0.0, twisting_friction = -1.0;
+  double rolling_friction = 0.0, rolling_stiffness = 0.0, rolling_damping = 0.0;
+  double critical_rolling_displacement = 0.0, tangential_damping_ratio = 0.0;
+};
+
+/// One block of consecutive pairs [first, first + size) of the list. The pair loop fills the
+/// inputs (the normal law's response per slot; `lane` = 1 for the contacts this kernel
+/// evaluates, 0 for the others), the kernel the outputs of its lanes.
+struct PairBlock {
+  static constexpr int capacity = 128;
+  std::size_t first = 0;
+  int size = 0;
+  // inputs
+  std::int32_t i[capacity], j[capacity];
+  double lane[capacity];
+  double nx[capacity], ny[capacity], nz[capacity], approach[capacity], radius[capacity];
+  double force[capacity], contact_radius[capacity], pull_off_force[capacity];
+  double rolling_stiffness[capacity];  // k_R of Marshall (its power law is evaluated per contact, not in lanes); SDS: k_roll
+  double no_event[capacity];           // 1 if the normal law reported no bond event
+  double was_compressive[capacity], was_slipping[capacity];  // the records of the last step (1/0)
+  // the model's switches, the same in every lane: GCC 12 vectorises a select only on a per-lane
+  // condition, so what decides one comes as a lane value (set by set_uniform_lanes)
+  double full_radius_slip[capacity], cohesive[capacity], normal_damping[capacity];
+  double rolling_damping[capacity], twisting_friction[capacity];
+  bool uniform_set = false;
+  double uniform_key[5] = {};  // the switches the uniform lanes hold
+  // outputs of the lanes
+  double normal_force[capacity], sliding_force[capacity];
+  double fx[capacity], fy[capacity], fz[capacity];
+  double tix[capacity], tiy[capacity], tiz[capacity], tjx[capacity], tjy[capacity], tjz[capacity];
+  double dissipated_sliding[capacity], dissipated_rolling[capacity], dissipated_twisting[capacity];
+  double dissipated_damping[capacity];
+  double compressive[capacity], slipping[capacity];  // the new records (1/0)
+};
+
+/// The particles' motion as the kernel reads it (xyz interleaved, as Vec3 arrays).
+struct LaneBodies {
+  const double *velocity, *angular_velocity, *radius, *mass;
+};
+
+/// Fills the uniform lanes of `b` (its switches) for all capacity slots, unless they hold these.
+void set_uniform_lanes(const LaneLaws& laws, PairBlock& b);
+/// Runs the lanes of `b`: the springs of its lanes in `state`'s columns, its outputs.
+void run_contact_lanes(const LaneLaws& laws, double dt, const LaneBodies& bodies, PairBlock& b, PairState& state);
+
+}  // namespace madem::dem

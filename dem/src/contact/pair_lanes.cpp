@@ -1,0 +1,173 @@
+// The pair loop's lane kernel (pair_lanes.hpp): ContactModel::complete's in-contact part for a
+// block of pairs as one `omp simd` loop over the kernels of spring_kernels.hpp. Compiled with
+// -ffp-contract=off -fno-math-errno -fno-trapping-math (dem/CMakeLists.txt): no fused
+// multiply-adds (AVX-512 has them; the x86-64 baseline does not), so every target clone gives
+// the bits of the per-contact code.
+#include "madem/dem/contact/pair_lanes.hpp"
+
+#include <cmath>
+
+#include "madem/dem/contact/spring_kernels.hpp"
+
+namespace madem::dem {
+namespace {
+using namespace kernels;
+
+template <bool MarshallRolling>
+[[gnu::always_inline]] inline void contact_lanes(const LaneLaws& laws, double dt, const LaneBodies& bodies, PairBlock& b,
+                                                 PairState& state) {
+  const LaneLaws p = laws;  // by value: read once, not per lane
+  const std::size_t q0 = b.first;
+  double *sx = state.sliding_x.data() + q0, *sy = state.sliding_y.data() + q0, *sz = state.sliding_z.data() + q0;
+  double *rx = state.rolling_x.data() + q0, *ry = state.rolling_y.data() + q0, *rz = state.rolling_z.data() + q0;
+  double *tw = state.twist.data() + q0, *ss = state.stored_sliding.data() + q0;
+  double *sr = state.stored_rolling.data() + q0, *st = state.stored_twisting.data() + q0;
+  const double *v = bodies.velocity, *w = bodies.angular_velocity, *radius = bodies.radius, *mass = bodies.mass;
+  const double* __restrict in_approach = b.approach;
+  double* __restrict out_compressive = b.compressive;
+  const double* __restrict in_contact_radius = b.contact_radius;
+  const double* __restrict in_full_radius_slip = b.full_radius_slip;
+  const double* __restrict in_cohesive = b.cohesive;
+  const double* __restrict in_normal_damping = b.normal_damping;
+  const double* __restrict in_rolling_damping = b.rolling_damping;
+  const double* __restrict in_twisting_friction = b.twisting_friction;
+  double* __restrict out_dissipated_damping = b.dissipated_damping;
+  double* __restrict out_dissipated_rolling = b.dissipated_rolling;
+  double* __restrict out_dissipated_sliding = b.dissipated_sliding;
+  double* __restrict out_dissipated_twisting = b.dissipated_twisting;
+  const double* __restrict in_force = b.force;
+  double* __restrict out_fx = b.fx;
+  double* __restrict out_fy = b.fy;
+  double* __restrict out_fz = b.fz;
+  const std::int32_t* __restrict in_i = b.i;
+  const std::int32_t* __restrict in_j = b.j;
+  const double* __restrict in_lane = b.lane;
+  double* __restrict out_normal_force = b.normal_force;
+  const double* __restrict in_nx = b.nx;
+  const double* __restrict in_ny = b.ny;
+  const double* __restrict in_nz = b.nz;
+  const double* __restrict in_pull_off_force = b.pull_off_force;
+  const double* __restrict in_radius = b.radius;
+  const double* __restrict in_rolling_stiffness = b.rolling_stiffness;
+  double* __restrict out_sliding_force = b.sliding_force;
+  double* __restrict out_slipping = b.slipping;
+  double* __restrict out_tix = b.tix;
+  double* __restrict out_tiy = b.tiy;
+  double* __restrict out_tiz = b.tiz;
+  double* __restrict out_tjx = b.tjx;
+  double* __restrict out_tjy = b.tjy;
+  double* __restrict out_tjz = b.tjz;
+  const double* __restrict in_was_compressive = b.was_compressive;
+  const double* __restrict in_was_slipping = b.was_slipping;
+  const int size = b.size;
+#pragma GCC ivdep
+  for (int s = 0; s < size; ++s) {
+    const bool on = in_lane[s] != 0.0;
+    const std::int32_t i = in_i[s], j = in_j[s];
+    const Lane3 n{in_nx[s], in_ny[s], in_nz[s]};
+    const double R = in_radius[s], a = in_contact_radius[s], F = in_force[s], F_po = in_pull_off_force[s];
+    const Kinematics k = contact_kinematics(n, in_approach[s], R, {v[3 * i], v[3 * i + 1], v[3 * i + 2]},
+                                            {v[3 * j], v[3 * j + 1], v[3 * j + 2]},
+                                            {w[3 * i], w[3 * i + 1], w[3 * i + 2]},
+                                            {w[3 * j], w[3 * j + 1], w[3 * j + 2]}, radius[i], radius[j], mass[i],
+                                            mass[j], false, false, in_full_radius_slip[s] != 0.0);
+    const NormalDamping nd = normal_damping(in_normal_damping[s], k.effective_mass, a, k.normal_velocity, dt);
+    const double normal = F + nd.force;
+    const ContactLoad load0{scaled(n, normal), {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
+    const double fn0 = friction_scale(in_cohesive[s] != 0.0, F, F_po, normal);
+    double damping = 0.0 + nd.dissipated;
+    const MindlinStep m = mindlin_step({sx[s], sy[s], sz[s]}, ss[s], n, k.slip_velocity, dt, k.lever_i, k.lever_j,
+                                       p.shear_modulus, a, p.sliding_friction, fn0,
+                                       p.tangential_damping_ratio * nd.eta, load0);
+    damping += m.damping;
+    const Lane3 xi_old{rx[s], ry[s], rz[s]};
+    double k_roll, k_prev, f_crit;
+    if constexpr (MarshallRolling) {  // MarshallRolling::apply, with k_R of the normal response
+      const double k_R = in_rolling_stiffness[s];
+      const double xi2 = dot(xi_old, xi_old);
+      k_roll = k_R / R;
+      k_prev = xi2 > 0.0 ? 2.0 * sr[s] / xi2 : k_R / R;
+      f_crit = k_R * p.critical_rolling_displacement / R;
+    } else {  // SDSRolling::apply
+      k_roll = in_rolling_stiffness[s];
+      k_prev = in_rolling_stiffness[s];
+      f_crit = p.rolling_friction * fn0;
+    }
+    const RollingLawStep r = rolling_law_step(xi_old, sr[s], n, k.rolling_velocity, dt, R, k_roll, k_prev, f_crit,
+                                              in_rolling_damping[s], m.load);
+    damping += r.damping;
+    const TwistingLawStep t = twisting_law_step(tw[s], st[s], n, k.twist_rate, dt, p.shear_modulus, a,
+                                                p.sliding_friction, in_twisting_friction[s], fn0,
+                                                p.tangential_damping_ratio, nd.eta, r.load);
+    const ContactLoad load = t.load;
+    damping += t.damping;
+    const double compressive = compressive_record(normal, F_po, in_was_compressive[s]);
+    const double slipping = slipping_record(m.spring.slipping, in_was_slipping[s], m.spring.load_ratio);
+    // the springs in place (masked lanes keep theirs), the rest into the block
+    sx[s] = on ? m.spring.force.x : sx[s];
+    sy[s] = on ? m.spring.force.y : sy[s];
+    sz[s] = on ? m.spring.force.z : sz[s];
+    ss[s] = on ? m.spring.stored : ss[s];
+    rx[s] = on ? r.displacement.x : rx[s];
+    ry[s] = on ? r.displacement.y : ry[s];
+    rz[s] = on ? r.displacement.z : rz[s];
+    sr[s] = on ? r.stored : sr[s];
+    tw[s] = on ? t.angle : tw[s];
+    st[s] = on ? t.stored : st[s];
+    out_normal_force[s] = normal;
+    out_sliding_force[s] = m.sliding_force;
+    out_fx[s] = load.force_on_i.x;
+    out_fy[s] = load.force_on_i.y;
+    out_fz[s] = load.force_on_i.z;
+    out_tix[s] = load.torque_on_i.x;
+    out_tiy[s] = load.torque_on_i.y;
+    out_tiz[s] = load.torque_on_i.z;
+    out_tjx[s] = load.torque_on_j.x;
+    out_tjy[s] = load.torque_on_j.y;
+    out_tjz[s] = load.torque_on_j.z;
+    out_dissipated_sliding[s] = m.spring.dissipated;
+    out_dissipated_rolling[s] = r.dissipated;
+    out_dissipated_twisting[s] = t.dissipated;
+    out_dissipated_damping[s] = damping;
+    out_compressive[s] = compressive;
+    out_slipping[s] = slipping;
+  }
+}
+
+// One clone per instruction set; the dynamic loader picks the best the CPU has.
+[[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]] void sds_lanes(
+    const LaneLaws& p, double dt, const LaneBodies& bodies, PairBlock& b, PairState& state) {
+  contact_lanes<false>(p, dt, bodies, b, state);
+}
+[[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]] void marshall_lanes(
+    const LaneLaws& p, double dt, const LaneBodies& bodies, PairBlock& b, PairState& state) {
+  contact_lanes<true>(p, dt, bodies, b, state);
+}
+
+}  // namespace
+
+void set_uniform_lanes(const LaneLaws& laws, PairBlock& b) {
+  const double key[5] = {laws.full_radius_slip ? 1.0 : 0.0, laws.cohesive ? 1.0 : 0.0, laws.normal_damping,
+                         laws.rolling_damping, laws.twisting_friction};
+  bool same = b.uniform_set;
+  for (int k = 0; k < 5; ++k) same = same && key[k] == b.uniform_key[k];
+  if (same) return;
+  for (int k = 0; k < 5; ++k) b.uniform_key[k] = key[k];
+  b.uniform_set = true;
+  for (int s = 0; s < PairBlock::capacity; ++s) {
+    b.full_radius_slip[s] = laws.full_radius_slip ? 1.0 : 0.0;
+    b.cohesive[s] = laws.cohesive ? 1.0 : 0.0;
+    b.normal_damping[s] = laws.normal_damping;
+    b.rolling_damping[s] = laws.rolling_damping;
+    b.twisting_friction[s] = laws.twisting_friction;
+  }
+}
+
+void run_contact_lanes(const LaneLaws& laws, double dt, const LaneBodies& bodies, PairBlock& b, PairState& state) {
+  if (laws.marshall_rolling)
+    marshall_lanes(laws, dt, bodies, b, state);
+  else
+    sds_lanes(laws, dt, bodies, b, state);
+}
+
+}  // namespace madem::dem
