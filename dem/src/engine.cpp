@@ -464,7 +464,6 @@ void Engine::evaluate_pairs() {
   // in the columns). (c) Per pair again, in pair order: the contacts' loads, force-chain
   // records and flags, the block's energy sums and events (the same addends in the same order
   // as one pair at a time: the same bits at any thread count).
-  enum class Slot : std::uint8_t { idle, booked, lane };
   struct Event {
     BondEvent event;
     bool sign_switch;
@@ -478,28 +477,23 @@ void Engine::evaluate_pairs() {
     // the lanes of slots that are not contacts compute on stale, finite numbers, never used)
     thread_local struct Slots {
       PairBlock b;
-      Slot kind[PairBlock::capacity];
+      int slot_of[PairBlock::capacity];  // the slot of lane k
       ContactEnergy energy[PairBlock::capacity];  // per slot, summed in pass (c)
       Event event[PairBlock::capacity];
     } slots;
     PairBlock& b = slots.b;
-    Slot* kind = slots.kind;
+    int* slot_of = slots.slot_of;
     ContactEnergy* energy = slots.energy;
     Event* event = slots.event;
-    b.first = static_cast<std::size_t>(blk * pair_block);
-    b.size = static_cast<int>(block_end(blk) - blk * pair_block);
-    bool any_lane = false;
-    for (int s = 0; s < b.size; ++s) {  // (a)
+    const int size = static_cast<int>(block_end(blk) - blk * pair_block);
+    b.lanes = 0;
+    for (int s = 0; s < size; ++s) {  // (a)
       const std::ptrdiff_t q = blk * pair_block + s;
       if (q + prefetch_distance < n_pairs) {  // the law cache of a pair a few ahead
         const char* k_ahead = reinterpret_cast<const char*>(law_cache + q + prefetch_distance);
         for (std::size_t o = 0; o < sizeof(LawCache); o += 64) __builtin_prefetch(k_ahead + o);
       }
       const std::uint32_t i = pair[q].i, j = pair[q].j;
-      b.i[s] = static_cast<std::int32_t>(i);
-      b.j[s] = static_cast<std::int32_t>(j);
-      b.lane[s] = 0.0;
-      kind[s] = Slot::idle;
       energy[s] = ContactEnergy{};
       event[s].event = BondEvent::none;
       event[s].sign_switch = false;
@@ -524,32 +518,41 @@ void Engine::evaluate_pairs() {
           loads[q] = PairLoad{n.force_nN * g.normal, Vec3::Zero(), Vec3::Zero()};
           chain[q] = PairForce{n.force_nN, 0.0, false};
           energy[s].stored_normal = n.stored_energy_aJ;
-          kind[s] = Slot::booked;
           continue;
         }
         if (lanes && n.in_contact) {  // into the lanes: the normal part here, as complete() does
           energy[s].stored_normal = n.stored_energy_aJ;
           energy[s].hysteresis = ContactModel::bond_event_work(n, g.approach_nm, h);
           state.set_normal(qu, h);
-          b.lane[s] = 1.0;
-          b.nx[s] = g.normal.x();
-          b.ny[s] = g.normal.y();
-          b.nz[s] = g.normal.z();
-          b.approach[s] = g.approach_nm;
-          b.radius[s] = g.radius_nm;
-          b.force[s] = n.force_nN;
-          b.contact_radius[s] = n.contact_radius_nm;
-          b.pull_off_force[s] = n.pull_off_force_nN;
-          b.rolling_stiffness[s] =
+          const int k = b.lanes++;
+          slot_of[k] = s;
+          b.i[k] = static_cast<std::int32_t>(i);
+          b.j[k] = static_cast<std::int32_t>(j);
+          b.nx[k] = g.normal.x();
+          b.ny[k] = g.normal.y();
+          b.nz[k] = g.normal.z();
+          b.approach[k] = g.approach_nm;
+          b.radius[k] = g.radius_nm;
+          b.force[k] = n.force_nN;
+          b.contact_radius[k] = n.contact_radius_nm;
+          b.pull_off_force[k] = n.pull_off_force_nN;
+          b.rolling_stiffness[k] =
               lanes->marshall_rolling ? kernels::marshall_rolling_stiffness(n.pull_off_force_nN, n.contact_radius_nm,
                                                                             n.zero_load_contact_radius_nm)
                                       : lanes->rolling_stiffness;
-          b.no_event[s] = n.event == BondEvent::none ? 1.0 : 0.0;
-          b.was_compressive[s] = h.compressive ? 1.0 : 0.0;
-          b.was_slipping[s] = h.slipping ? 1.0 : 0.0;
+          b.was_compressive[k] = h.compressive ? 1.0 : 0.0;
+          b.was_slipping[k] = h.slipping ? 1.0 : 0.0;
+          b.sliding_x[k] = state.sliding_x[qu];
+          b.sliding_y[k] = state.sliding_y[qu];
+          b.sliding_z[k] = state.sliding_z[qu];
+          b.stored_sliding[k] = state.stored_sliding[qu];
+          b.rolling_x[k] = state.rolling_x[qu];
+          b.rolling_y[k] = state.rolling_y[qu];
+          b.rolling_z[k] = state.rolling_z[qu];
+          b.stored_rolling[k] = state.stored_rolling[qu];
+          b.twist[k] = state.twist[qu];
+          b.stored_twisting[k] = state.stored_twisting[qu];
           event[s].event = n.event;
-          kind[s] = Slot::lane;
-          any_lane = true;
           continue;
         }
         h.sliding_force = Vec3(state.sliding_x[qu], state.sliding_y[qu], state.sliding_z[qu]);
@@ -562,49 +565,61 @@ void Engine::evaluate_pairs() {
         chain[q] = PairForce{r.normal_force_nN, r.sliding_force_nN, r.in_contact};
         energy[s] += r;
         event[s] = Event{r.event, r.sign_switch, r.slip_switch, r.normal_force_nN, r.sliding_force_nN};
-        kind[s] = Slot::booked;
       } catch (...) {
         pair_error.capture(q);
         loads[q] = PairLoad{};
       }
     }
-    if (any_lane) {
+    if (b.lanes > 0) {
       set_uniform_lanes(*lanes, b);
-      run_contact_lanes(*lanes, dt, lane_bodies, b, state);  // (b)
+      run_contact_lanes(*lanes, dt, lane_bodies, b);  // (b)
     }
+    for (int k = 0; k < b.lanes; ++k) {  // (c) the contacts' results into their pairs' slots
+      const int s = slot_of[k];
+      const std::size_t q = static_cast<std::size_t>(blk * pair_block + s);
+      state.sliding_x[q] = b.sliding_x[k];
+      state.sliding_y[q] = b.sliding_y[k];
+      state.sliding_z[q] = b.sliding_z[k];
+      state.stored_sliding[q] = b.stored_sliding[k];
+      state.rolling_x[q] = b.rolling_x[k];
+      state.rolling_y[q] = b.rolling_y[k];
+      state.rolling_z[q] = b.rolling_z[k];
+      state.stored_rolling[q] = b.stored_rolling[k];
+      state.twist[q] = b.twist[k];
+      state.stored_twisting[q] = b.stored_twisting[k];
+      loads[q] = PairLoad{Vec3(b.fx[k], b.fy[k], b.fz[k]), Vec3(b.tix[k], b.tiy[k], b.tiz[k]),
+                          Vec3(b.tjx[k], b.tjy[k], b.tjz[k])};
+      chain[q] = PairForce{b.normal_force[k], b.sliding_force[k], true};
+      ContactEnergy& e = energy[s];
+      e.stored_sliding = b.stored_sliding[k];
+      e.stored_rolling = b.stored_rolling[k];
+      e.stored_twisting = b.stored_twisting[k];
+      e.sliding = b.dissipated_sliding[k];
+      e.rolling = b.dissipated_rolling[k];
+      e.twisting = b.dissipated_twisting[k];
+      e.damping = b.dissipated_damping[k];
+      const bool was_compressive = b.was_compressive[k] != 0.0, was_slipping = b.was_slipping[k] != 0.0;
+      const bool compressive = b.compressive[k] != 0.0, slipping = b.slipping[k] != 0.0;
+      std::uint8_t& f = state.flags[q];
+      f = static_cast<std::uint8_t>((f & ~(PairState::compressive | PairState::slipping)) |
+                                    (compressive ? PairState::compressive : 0) | (slipping ? PairState::slipping : 0));
+      Event& ev = event[s];
+      ev.sign_switch = compressive != was_compressive && ev.event == BondEvent::none;
+      ev.slip_switch = slipping == was_slipping ? SlipSwitch::none : (slipping ? SlipSwitch::to_slip : SlipSwitch::to_stick);
+      ev.normal_force_nN = b.normal_force[k];
+      ev.sliding_force_nN = b.sliding_force[k];
+    }
+    // the energies in pair order (a slot without a contribution holds zeros, which leave a
+    // sum as it is: sums from +0 never become −0), then the events in pair order
     ContactEnergy sum{};
-    for (int s = 0; s < b.size; ++s) {  // (c)
-      if (kind[s] == Slot::idle) continue;
-      const std::ptrdiff_t q = blk * pair_block + s;
-      if (kind[s] == Slot::lane) {
-        const std::size_t qu = static_cast<std::size_t>(q);
-        loads[q] = PairLoad{Vec3(b.fx[s], b.fy[s], b.fz[s]), Vec3(b.tix[s], b.tiy[s], b.tiz[s]),
-                            Vec3(b.tjx[s], b.tjy[s], b.tjz[s])};
-        chain[q] = PairForce{b.normal_force[s], b.sliding_force[s], true};
-        ContactEnergy& e = energy[s];
-        e.stored_sliding = state.stored_sliding[qu];
-        e.stored_rolling = state.stored_rolling[qu];
-        e.stored_twisting = state.stored_twisting[qu];
-        e.sliding = b.dissipated_sliding[s];
-        e.rolling = b.dissipated_rolling[s];
-        e.twisting = b.dissipated_twisting[s];
-        e.damping = b.dissipated_damping[s];
-        const bool was_compressive = b.was_compressive[s] != 0.0, was_slipping = b.was_slipping[s] != 0.0;
-        const bool compressive = b.compressive[s] != 0.0, slipping = b.slipping[s] != 0.0;
-        std::uint8_t& f = state.flags[qu];
-        f = static_cast<std::uint8_t>((f & ~(PairState::compressive | PairState::slipping)) |
-                                      (compressive ? PairState::compressive : 0) | (slipping ? PairState::slipping : 0));
-        event[s].sign_switch = compressive != was_compressive && event[s].event == BondEvent::none;
-        event[s].slip_switch = slipping == was_slipping ? SlipSwitch::none
-                                                        : (slipping ? SlipSwitch::to_slip : SlipSwitch::to_stick);
-        event[s].normal_force_nN = b.normal_force[s];
-        event[s].sliding_force_nN = b.sliding_force[s];
-      }
-      sum += energy[s];
+    for (int s = 0; s < size; ++s) sum += energy[s];
+    for (int s = 0; s < size; ++s) {
       const Event& ev = event[s];
-      if (ev.event != BondEvent::none || ev.sign_switch || ev.slip_switch != SlipSwitch::none)
+      if (ev.event != BondEvent::none || ev.sign_switch || ev.slip_switch != SlipSwitch::none) {
+        const std::ptrdiff_t q = blk * pair_block + s;
         append_events(ev.event, ev.sign_switch, ev.slip_switch, ev.normal_force_nN, ev.sliding_force_nN,
                       p_.id[pair[q].i], p_.id[pair[q].j], block_events[blk]);
+      }
     }
     block_energy[blk] = sum;
   };

@@ -14,14 +14,8 @@ namespace {
 using namespace kernels;
 
 template <bool MarshallRolling>
-[[gnu::always_inline]] inline void contact_lanes(const LaneLaws& laws, double dt, const LaneBodies& bodies, PairBlock& b,
-                                                 PairState& state) {
+[[gnu::always_inline]] inline void contact_lanes(const LaneLaws& laws, double dt, const LaneBodies& bodies, PairBlock& b) {
   const LaneLaws p = laws;  // by value: read once, not per lane
-  const std::size_t q0 = b.first;
-  double *sx = state.sliding_x.data() + q0, *sy = state.sliding_y.data() + q0, *sz = state.sliding_z.data() + q0;
-  double *rx = state.rolling_x.data() + q0, *ry = state.rolling_y.data() + q0, *rz = state.rolling_z.data() + q0;
-  double *tw = state.twist.data() + q0, *ss = state.stored_sliding.data() + q0;
-  double *sr = state.stored_rolling.data() + q0, *st = state.stored_twisting.data() + q0;
   const double *v = bodies.velocity, *w = bodies.angular_velocity, *radius = bodies.radius, *mass = bodies.mass;
   const double* __restrict in_approach = b.approach;
   double* __restrict out_compressive = b.compressive;
@@ -41,7 +35,6 @@ template <bool MarshallRolling>
   double* __restrict out_fz = b.fz;
   const std::int32_t* __restrict in_i = b.i;
   const std::int32_t* __restrict in_j = b.j;
-  const double* __restrict in_lane = b.lane;
   double* __restrict out_normal_force = b.normal_force;
   const double* __restrict in_nx = b.nx;
   const double* __restrict in_ny = b.ny;
@@ -59,10 +52,20 @@ template <bool MarshallRolling>
   double* __restrict out_tjz = b.tjz;
   const double* __restrict in_was_compressive = b.was_compressive;
   const double* __restrict in_was_slipping = b.was_slipping;
-  const int size = b.size;
+
+  double* __restrict sx = b.sliding_x;
+  double* __restrict sy = b.sliding_y;
+  double* __restrict sz = b.sliding_z;
+  double* __restrict ss = b.stored_sliding;
+  double* __restrict rx = b.rolling_x;
+  double* __restrict ry = b.rolling_y;
+  double* __restrict rz = b.rolling_z;
+  double* __restrict sr = b.stored_rolling;
+  double* __restrict tw = b.twist;
+  double* __restrict st = b.stored_twisting;
+  const int size = b.lanes;
 #pragma GCC ivdep
   for (int s = 0; s < size; ++s) {
-    const bool on = in_lane[s] != 0.0;
     const std::int32_t i = in_i[s], j = in_j[s];
     const Lane3 n{in_nx[s], in_ny[s], in_nz[s]};
     const double R = in_radius[s], a = in_contact_radius[s], F = in_force[s], F_po = in_pull_off_force[s];
@@ -103,17 +106,17 @@ template <bool MarshallRolling>
     damping += t.damping;
     const double compressive = compressive_record(normal, F_po, in_was_compressive[s]);
     const double slipping = slipping_record(m.spring.slipping, in_was_slipping[s], m.spring.load_ratio);
-    // the springs in place (masked lanes keep theirs), the rest into the block
-    sx[s] = on ? m.spring.force.x : sx[s];
-    sy[s] = on ? m.spring.force.y : sy[s];
-    sz[s] = on ? m.spring.force.z : sz[s];
-    ss[s] = on ? m.spring.stored : ss[s];
-    rx[s] = on ? r.displacement.x : rx[s];
-    ry[s] = on ? r.displacement.y : ry[s];
-    rz[s] = on ? r.displacement.z : rz[s];
-    sr[s] = on ? r.stored : sr[s];
-    tw[s] = on ? t.angle : tw[s];
-    st[s] = on ? t.stored : st[s];
+    // the springs and the outputs
+    sx[s] = m.spring.force.x;
+    sy[s] = m.spring.force.y;
+    sz[s] = m.spring.force.z;
+    ss[s] = m.spring.stored;
+    rx[s] = r.displacement.x;
+    ry[s] = r.displacement.y;
+    rz[s] = r.displacement.z;
+    sr[s] = r.stored;
+    tw[s] = t.angle;
+    st[s] = t.stored;
     out_normal_force[s] = normal;
     out_sliding_force[s] = m.sliding_force;
     out_fx[s] = load.force_on_i.x;
@@ -136,12 +139,12 @@ template <bool MarshallRolling>
 
 // One clone per instruction set; the dynamic loader picks the best the CPU has.
 [[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]] void sds_lanes(
-    const LaneLaws& p, double dt, const LaneBodies& bodies, PairBlock& b, PairState& state) {
-  contact_lanes<false>(p, dt, bodies, b, state);
+    const LaneLaws& p, double dt, const LaneBodies& bodies, PairBlock& b) {
+  contact_lanes<false>(p, dt, bodies, b);
 }
 [[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]] void marshall_lanes(
-    const LaneLaws& p, double dt, const LaneBodies& bodies, PairBlock& b, PairState& state) {
-  contact_lanes<true>(p, dt, bodies, b, state);
+    const LaneLaws& p, double dt, const LaneBodies& bodies, PairBlock& b) {
+  contact_lanes<true>(p, dt, bodies, b);
 }
 
 }  // namespace
@@ -163,11 +166,11 @@ void set_uniform_lanes(const LaneLaws& laws, PairBlock& b) {
   }
 }
 
-void run_contact_lanes(const LaneLaws& laws, double dt, const LaneBodies& bodies, PairBlock& b, PairState& state) {
+void run_contact_lanes(const LaneLaws& laws, double dt, const LaneBodies& bodies, PairBlock& b) {
   if (laws.marshall_rolling)
-    marshall_lanes(laws, dt, bodies, b, state);
+    marshall_lanes(laws, dt, bodies, b);
   else
-    sds_lanes(laws, dt, bodies, b, state);
+    sds_lanes(laws, dt, bodies, b);
 }
 
 }  // namespace madem::dem

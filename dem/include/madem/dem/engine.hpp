@@ -12,6 +12,7 @@
 #include "madem/dem/boundary/walls.hpp"
 #include "madem/dem/box.hpp"
 #include "madem/dem/contact/contact_model.hpp"
+#include "madem/dem/contact/pair_state.hpp"
 #include "madem/dem/energy.hpp"
 #include "madem/dem/neighbor/neighbor_list.hpp"
 

@@ -3,14 +3,12 @@
 // step — kinematics, normal damping, Mindlin sliding, SDS or Marshall rolling, Marshall
 // twisting, the stick/slip and f_n-sign records — for a block of consecutive listed pairs at
 // once, as a branch-free loop over lanes (`omp simd`, compiled for AVX-512, AVX2 and the x86-64
-// baseline; the CPU picks at run time). The springs are read and written in place in the pair
-// state's columns (PairState); a lane that is not a contact of this kind (masked) leaves them
-// as they are. The formulas are those of the per-contact laws (spring_kernels.hpp), the same
+// baseline; the CPU picks at run time), over the block's contacts packed into lanes. The
+// formulas are those of the per-contact laws (spring_kernels.hpp), the same
 // operations in the same order: the same bits as ContactModel::complete.
 #include <cstddef>
 #include <cstdint>
 
-#include "madem/dem/contact/pair_state.hpp"
 
 namespace madem::dem {
 
@@ -26,20 +24,18 @@ struct LaneLaws {
   double critical_rolling_displacement = 0.0, tangential_damping_ratio = 0.0;
 };
 
-/// One block of consecutive pairs [first, first + size) of the list. The pair loop fills the
-/// inputs (the normal law's response per slot; `lane` = 1 for the contacts this kernel
-/// evaluates, 0 for the others), the kernel the outputs of its lanes.
+/// The contacts of one block of consecutive pairs of the list, packed: lane k is a contact of
+/// the kernel's kind (the pair loop fills its inputs from the normal law's response and its
+/// springs from the pair state's columns, and writes the springs back); the kernel fills the
+/// outputs of lanes [0, lanes).
 struct PairBlock {
   static constexpr int capacity = 128;
-  std::size_t first = 0;
-  int size = 0;
+  int lanes = 0;
   // inputs
   std::int32_t i[capacity], j[capacity];
-  double lane[capacity];
   double nx[capacity], ny[capacity], nz[capacity], approach[capacity], radius[capacity];
   double force[capacity], contact_radius[capacity], pull_off_force[capacity];
   double rolling_stiffness[capacity];  // k_R of Marshall (its power law is evaluated per contact, not in lanes); SDS: k_roll
-  double no_event[capacity];           // 1 if the normal law reported no bond event
   double was_compressive[capacity], was_slipping[capacity];  // the records of the last step (1/0)
   // the model's switches, the same in every lane: GCC 12 vectorises a select only on a per-lane
   // condition, so what decides one comes as a lane value (set by set_uniform_lanes)
@@ -47,7 +43,11 @@ struct PairBlock {
   double rolling_damping[capacity], twisting_friction[capacity];
   bool uniform_set = false;
   double uniform_key[5] = {};  // the switches the uniform lanes hold
-  // outputs of the lanes
+  // the springs (ContactHistory's), read and written
+  double sliding_x[capacity], sliding_y[capacity], sliding_z[capacity], stored_sliding[capacity];
+  double rolling_x[capacity], rolling_y[capacity], rolling_z[capacity], stored_rolling[capacity];
+  double twist[capacity], stored_twisting[capacity];
+  // outputs
   double normal_force[capacity], sliding_force[capacity];
   double fx[capacity], fy[capacity], fz[capacity];
   double tix[capacity], tiy[capacity], tiz[capacity], tjx[capacity], tjy[capacity], tjz[capacity];
@@ -63,7 +63,7 @@ struct LaneBodies {
 
 /// Fills the uniform lanes of `b` (its switches) for all capacity slots, unless they hold these.
 void set_uniform_lanes(const LaneLaws& laws, PairBlock& b);
-/// Runs the lanes of `b`: the springs of its lanes in `state`'s columns, its outputs.
-void run_contact_lanes(const LaneLaws& laws, double dt, const LaneBodies& bodies, PairBlock& b, PairState& state);
+/// Runs the lanes of `b`.
+void run_contact_lanes(const LaneLaws& laws, double dt, const LaneBodies& bodies, PairBlock& b);
 
 }  // namespace madem::dem
