@@ -28,10 +28,13 @@ add_library(madem::dem ALIAS madem_dem)
 target_include_directories(madem_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(madem_dem PUBLIC madem_shared Eigen3::Eigen OpenMP::OpenMP_CXX)
 madem_warnings(madem_dem)
-# The lane kernel: vectorised square roots (no errno), selects (no traps), and no fused
-# multiply-adds, so that its AVX-512, AVX2 and baseline clones give the per-contact bits.
+# No fused multiply-adds anywhere in the engine: the lane kernel's AVX-512 / AVX2 clones have
+# them, and the per-contact path would have them under MADEM_NATIVE; both must give the bits of
+# the x86-64 baseline, which has none. The lane kernel also needs vectorised square roots (no
+# errno) and selects (no traps).
+target_compile_options(madem_dem PRIVATE -ffp-contract=off)
 set_source_files_properties(src/contact/pair_lanes.cpp PROPERTIES
-  COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
+  COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno;-fno-trapping-math")
 
 add_executable(madem-dem apps/madem_dem.cpp)
 target_link_libraries(madem-dem PRIVATE madem_dem CLI11::CLI11)

@@ -477,6 +477,7 @@ void Engine::evaluate_pairs() {
     // the lanes of slots that are not contacts compute on stale, finite numbers, never used)
     thread_local struct Slots {
       PairBlock b;
+      PairGeometry geometry;
       int slot_of[PairBlock::capacity];  // the slot of lane k
       ContactEnergy energy[PairBlock::capacity];  // per slot, summed in pass (c)
       Event event[PairBlock::capacity];
@@ -487,6 +488,13 @@ void Engine::evaluate_pairs() {
     Event* event = slots.event;
     const int size = static_cast<int>(block_end(blk) - blk * pair_block);
     b.lanes = 0;
+    std::fill(energy, energy + size, ContactEnergy{});  // (one fill: per slot it was a memset call each)
+    // One history record for the block's pairs, reused: each pass below sets what it reads
+    // (the normal part from the columns; the springs where a law needs them).
+    ContactHistory h;
+    const PairGeometry& geo = slots.geometry;
+    run_geometry_lanes(pair + blk * pair_block, size, pos->data(), radius, box_.length_x_nm, box_.length_y_nm, range,
+                       slots.geometry);
     for (int s = 0; s < size; ++s) {  // (a)
       const std::ptrdiff_t q = blk * pair_block + s;
       if (q + prefetch_distance < n_pairs) {  // the law cache of a pair a few ahead
@@ -494,21 +502,21 @@ void Engine::evaluate_pairs() {
         for (std::size_t o = 0; o < sizeof(LawCache); o += 64) __builtin_prefetch(k_ahead + o);
       }
       const std::uint32_t i = pair[q].i, j = pair[q].j;
-      energy[s] = ContactEnergy{};
       event[s].event = BondEvent::none;
       event[s].sign_switch = false;
       event[s].slip_switch = SlipSwitch::none;
       try {
         const std::size_t qu = static_cast<std::size_t>(q);
-        const Vec3 d = box_.separation(pos[i], pos[j]);
-        const double reach = radius[i] + radius[j] + range;
-        if (d.squaredNorm() >= reach * reach && !state.has_state(qu)) {  // listed (skin) but out of range
+        if (geo.distance2[s] >= geo.reach2[s] && !state.has_state(qu)) {  // listed (skin) but out of range
           loads[q] = PairLoad{};
           chain[q] = PairForce{};
           continue;
         }
-        ContactGeometry g = contact_normal_geometry(d, radius[i], radius[j], law_cache[q].radius_nm);
-        ContactHistory h;
+        ContactGeometry g;  // its normal part (contact_normal_geometry), from the geometry lanes
+        g.normal = Vec3(geo.nx[s], geo.ny[s], geo.nz[s]);
+        g.approach_nm = geo.approach[s];
+        g.radius_nm = law_cache[q].radius_nm != 0.0 ? law_cache[q].radius_nm
+                                                    : contact_theory::effective_radius_nm(radius[i], radius[j]);
         state.get_normal(qu, h);  // (the springs only where needed)
         const NormalResponse n = model.normal_response(g, law_cache[q], h);
         if (ContactModel::tail(n, g, h)) {  // the van der Waals tail: the normal force and Π only

@@ -147,7 +147,53 @@ template <bool MarshallRolling>
   contact_lanes<true>(p, dt, bodies, b);
 }
 
+// Box::minimum_image as selects (one shift for wrapped positions, the rounding beyond that).
+inline double minimum_image(double d, double L) {
+  const double half = 0.5 * L;
+  const double shifted = d > half ? d - L : (d < -half ? d + L : d);
+  const bool far = shifted > half || shifted < -half;
+  return far ? shifted - L * std::nearbyint(shifted / L) : shifted;
+}
+
+[[gnu::always_inline]] inline void geometry_lanes(const PairIndex* __restrict pairs, int size,
+                                                  const double* __restrict x, const double* __restrict radius,
+                                                  double length_x, double length_y, double range, PairGeometry& g) {
+  double* __restrict nx = g.nx;
+  double* __restrict ny = g.ny;
+  double* __restrict nz = g.nz;
+  double* __restrict approach = g.approach;
+  double* __restrict distance2 = g.distance2;
+  double* __restrict reach2 = g.reach2;
+#pragma GCC ivdep
+  for (int s = 0; s < size; ++s) {
+    const std::uint32_t i = pairs[s].i, j = pairs[s].j;
+    const double dx = minimum_image(x[3 * i] - x[3 * j], length_x);
+    const double dy = minimum_image(x[3 * i + 1] - x[3 * j + 1], length_y);
+    const double dz = x[3 * i + 2] - x[3 * j + 2];
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    const double dist = std::sqrt(d2), inv = 1.0 / dist;
+    nx[s] = dx * inv;
+    ny[s] = dy * inv;
+    nz[s] = dz * inv;
+    approach[s] = radius[i] + radius[j] - dist;
+    distance2[s] = d2;
+    const double reach = radius[i] + radius[j] + range;
+    reach2[s] = reach * reach;
+  }
+}
+
+[[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]] void geometry_clones(
+    const PairIndex* pairs, int size, const double* x, const double* radius, double length_x, double length_y,
+    double range, PairGeometry& g) {
+  geometry_lanes(pairs, size, x, radius, length_x, length_y, range, g);
+}
+
 }  // namespace
+
+void run_geometry_lanes(const PairIndex* pairs, int size, const double* position, const double* radius,
+                        double length_x, double length_y, double range, PairGeometry& g) {
+  geometry_clones(pairs, size, position, radius, length_x, length_y, range, g);
+}
 
 void set_uniform_lanes(const LaneLaws& laws, PairBlock& b) {
   const double key[5] = {laws.full_radius_slip ? 1.0 : 0.0, laws.cohesive ? 1.0 : 0.0, laws.normal_damping,

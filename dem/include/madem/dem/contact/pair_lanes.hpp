@@ -9,6 +9,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "madem/dem/neighbor/neighbor_list.hpp"
+
 
 namespace madem::dem {
 
@@ -60,6 +62,18 @@ struct PairBlock {
 struct LaneBodies {
   const double *velocity, *angular_velocity, *radius, *mass;
 };
+
+/// The normal geometry of a block of consecutive listed pairs, per slot, as lanes: the minimum-
+/// image separation (periodic x, y; Box::separation), its squared length, the unit normal from j
+/// to i and the approach δ = Ri + Rj − d (contact_normal_geometry), and the squared reach
+/// (Ri + Rj + range)² of the range test — the same operations, the same bits.
+struct PairGeometry {
+  double nx[PairBlock::capacity], ny[PairBlock::capacity], nz[PairBlock::capacity];
+  double approach[PairBlock::capacity], distance2[PairBlock::capacity], reach2[PairBlock::capacity];
+};
+/// `pairs`: the block's `size` pairs; `position`: xyz triples.
+void run_geometry_lanes(const PairIndex* pairs, int size, const double* position, const double* radius,
+                        double length_x, double length_y, double range, PairGeometry& g);
 
 /// Fills the uniform lanes of `b` (its switches) for all capacity slots, unless they hold these.
 void set_uniform_lanes(const LaneLaws& laws, PairBlock& b);
