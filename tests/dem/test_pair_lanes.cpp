@@ -10,7 +10,9 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <random>
 #include <string>
+#include <vector>
 
 #include "support/dem_fixtures.hpp"
 
@@ -118,4 +120,118 @@ TEST(PairLanes, SameBitsAsPerContactEvaluation) {
     expect_identical(reference, run(v, false, 2), v.name + ", per contact, 2 threads");
   }
   omp_set_num_threads(threads_before);
+}
+
+// Every instruction set the kernels are compiled for that this CPU runs gives the bits of the
+// x86-64 baseline variant (the engine test above runs the best one only): the contact lanes on
+// random contacts (about half at their sliding limit, springs off the tangent plane, Marshall
+// stiffnesses that vanish for some), the geometry lanes on random pairs including separations
+// of several periods (the rounding branch of the minimum image) — and the geometry lanes
+// against Box::separation and contact_normal_geometry.
+namespace {
+PairBlock random_block(std::mt19937_64& rng, int lanes, int particles) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  PairBlock b;
+  b.lanes = lanes;
+  for (int k = 0; k < lanes; ++k) {
+    b.i[k] = static_cast<std::int32_t>(rng() % static_cast<unsigned>(particles));
+    b.j[k] = static_cast<std::int32_t>((b.i[k] + 1 + rng() % 7) % particles);
+    Vec3 n(u(rng), u(rng), u(rng));
+    n.normalize();
+    b.nx[k] = n.x(); b.ny[k] = n.y(); b.nz[k] = n.z();
+    b.approach[k] = 0.5 * (u(rng) + 1.0);
+    b.radius[k] = 4.5 + u(rng);
+    b.force[k] = 10.0 * u(rng);
+    b.contact_radius[k] = k % 9 == 0 ? 0.0 : 1.5 * (u(rng) + 1.0);  // some with a = 0: springs released
+    b.pull_off_force[k] = 2.0 * (u(rng) + 1.0);
+    b.rolling_stiffness[k] = k % 5 == 0 ? 0.0 : 30.0 * (u(rng) + 1.2);
+    b.was_compressive[k] = k % 2; b.was_slipping[k] = k % 3 == 0;
+    b.sliding_x[k] = 0.5 * u(rng); b.sliding_y[k] = 0.5 * u(rng); b.sliding_z[k] = 0.5 * u(rng);
+    b.stored_sliding[k] = 0.01 * (u(rng) + 1.0);
+    b.rolling_x[k] = 0.02 * u(rng); b.rolling_y[k] = 0.02 * u(rng); b.rolling_z[k] = 0.02 * u(rng);
+    b.stored_rolling[k] = k % 4 == 0 ? 0.0 : 0.003 * (u(rng) + 1.0);
+    b.twist[k] = 0.01 * u(rng); b.stored_twisting[k] = 0.001 * (u(rng) + 1.0);
+  }
+  return b;
+}
+// the state and outputs of the lanes (everything the kernel writes)
+std::vector<double> lane_outputs(const PairBlock& b) {
+  std::vector<double> out;
+  for (const double* a : {b.sliding_x, b.sliding_y, b.sliding_z, b.stored_sliding, b.rolling_x, b.rolling_y, b.rolling_z,
+                          b.stored_rolling, b.twist, b.stored_twisting, b.normal_force, b.sliding_force, b.fx, b.fy, b.fz,
+                          b.tix, b.tiy, b.tiz, b.tjx, b.tjy, b.tjz, b.dissipated_sliding, b.dissipated_rolling,
+                          b.dissipated_twisting, b.dissipated_damping, b.compressive, b.slipping})
+    out.insert(out.end(), a, a + b.lanes);
+  return out;
+}
+}  // namespace
+
+TEST(PairLanes, EveryInstructionSetGivesTheBaselineBits) {
+  std::mt19937_64 rng(2312);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int particles = 64;
+  std::vector<double> v(3 * particles), w(3 * particles), radius(particles), mass(particles);
+  for (int k = 0; k < 3 * particles; ++k) { v[static_cast<std::size_t>(k)] = 20.0 * u(rng); w[static_cast<std::size_t>(k)] = 0.5 * u(rng); }
+  for (int k = 0; k < particles; ++k) { radius[static_cast<std::size_t>(k)] = 10.0 + 2.4 * u(rng); mass[static_cast<std::size_t>(k)] = 9.0 + 3.0 * u(rng); }
+  const LaneBodies bodies{v.data(), w.data(), radius.data(), mass.data()};
+  std::size_t compared = 0, capped = 0;
+  for (int variant = 0; variant < 4; ++variant) {
+    LaneLaws laws;
+    laws.marshall_rolling = variant % 2 == 1;
+    laws.cohesive = variant != 2;
+    laws.full_radius_slip = variant == 3;
+    laws.normal_damping = variant >= 2 ? 1.5 : 0.0;
+    laws.tangential_damping_ratio = variant >= 2 ? 0.5 : 0.0;
+    laws.twisting_friction = variant == 3 ? 0.02 : -1.0;
+    laws.shear_modulus = 31.0;
+    laws.sliding_friction = 0.3;
+    laws.rolling_friction = 0.05;
+    laws.rolling_stiffness = 20.0;
+    laws.rolling_damping = variant == 1 ? 0.2 : 0.0;
+    laws.critical_rolling_displacement = 0.01;
+    const PairBlock input = random_block(rng, PairBlock::capacity - 3, particles);  // a remainder for the vector loops
+    PairBlock reference = input;
+    set_uniform_lanes(laws, reference);
+    run_contact_lanes(laws, 1e-3, bodies, reference, LaneIsa::baseline);
+    const std::vector<double> expected = lane_outputs(reference);
+    for (int k = 0; k < reference.lanes; ++k) capped += reference.slipping[k] != 0.0;
+    for (LaneIsa isa : {LaneIsa::avx2, LaneIsa::avx512}) {
+      if (!lane_isa_available(isa)) continue;
+      PairBlock b = input;
+      set_uniform_lanes(laws, b);
+      run_contact_lanes(laws, 1e-3, bodies, b, isa);
+      const std::vector<double> got = lane_outputs(b);
+      ASSERT_EQ(std::memcmp(got.data(), expected.data(), got.size() * sizeof(double)), 0)
+          << lane_isa_name(isa) << ", law variant " << variant;
+      ++compared;
+    }
+  }
+  std::printf("contact lanes: %zu instruction-set comparisons against the baseline (best here: %s), %zu lanes slipping\n",
+              compared, lane_isa_name(best_lane_isa()), capped);
+  EXPECT_GT(capped, 50u);  // the limits were reached
+
+  // geometry: pairs of a 100 × 80 nm periodic box, some positions far outside it
+  const Box box{100.0, 80.0};
+  std::vector<Vec3> x(particles);
+  for (int k = 0; k < particles; ++k)
+    x[static_cast<std::size_t>(k)] = Vec3(k % 5 == 0 ? 350.0 * u(rng) : 50.0 * (u(rng) + 1.0), k % 7 == 0 ? 250.0 * u(rng) : 40.0 * (u(rng) + 1.0), 30.0 * u(rng));
+  std::vector<PairIndex> pairs;
+  for (std::uint32_t a = 0; a < static_cast<std::uint32_t>(particles) && pairs.size() < PairBlock::capacity; ++a)
+    pairs.push_back({a, (a * 13 + 5) % static_cast<std::uint32_t>(particles) == a ? (a + 1) % particles : (a * 13 + 5) % static_cast<std::uint32_t>(particles)});
+  const int n = static_cast<int>(pairs.size());
+  const double range = 1.3;
+  for (LaneIsa isa : {LaneIsa::baseline, LaneIsa::avx2, LaneIsa::avx512}) {
+    if (!lane_isa_available(isa)) continue;
+    PairGeometry g;
+    run_geometry_lanes(pairs.data(), n, x.data()->data(), radius.data(), box.length_x_nm, box.length_y_nm, range, g, isa);
+    for (int s = 0; s < n; ++s) {
+      const std::uint32_t i = pairs[static_cast<std::size_t>(s)].i, j = pairs[static_cast<std::size_t>(s)].j;
+      const Vec3 d = box.separation(x[i], x[j]);
+      const ContactGeometry ref = contact_normal_geometry(d, radius[i], radius[j]);
+      const double reach = radius[i] + radius[j] + range;
+      const double got[6] = {g.nx[s], g.ny[s], g.nz[s], g.approach[s], g.distance2[s], g.reach2[s]};
+      const double want[6] = {ref.normal.x(), ref.normal.y(), ref.normal.z(), ref.approach_nm, d.squaredNorm(), reach * reach};
+      ASSERT_EQ(std::memcmp(got, want, sizeof(got)), 0) << lane_isa_name(isa) << ", pair " << s;
+    }
+  }
 }

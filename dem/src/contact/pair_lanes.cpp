@@ -1,5 +1,5 @@
 // The pair loop's lane kernel (pair_lanes.hpp): ContactModel::complete's in-contact part for a
-// block of pairs as one `omp simd` loop over the kernels of spring_kernels.hpp. Compiled with
+// block of pairs as one vectorised loop over the kernels of spring_kernels.hpp. Compiled with
 // -ffp-contract=off -fno-math-errno -fno-trapping-math (dem/CMakeLists.txt): no fused
 // multiply-adds (AVX-512 has them; the x86-64 baseline does not), so every target clone gives
 // the bits of the per-contact code.
@@ -137,16 +137,6 @@ template <bool MarshallRolling>
   }
 }
 
-// One clone per instruction set; the dynamic loader picks the best the CPU has.
-[[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]] void sds_lanes(
-    const LaneLaws& p, double dt, const LaneBodies& bodies, PairBlock& b) {
-  contact_lanes<false>(p, dt, bodies, b);
-}
-[[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]] void marshall_lanes(
-    const LaneLaws& p, double dt, const LaneBodies& bodies, PairBlock& b) {
-  contact_lanes<true>(p, dt, bodies, b);
-}
-
 // Box::minimum_image as selects (one shift for wrapped positions, the rounding beyond that).
 inline double minimum_image(double d, double L) {
   const double half = 0.5 * L;
@@ -182,17 +172,54 @@ inline double minimum_image(double d, double L) {
   }
 }
 
-[[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]] void geometry_clones(
-    const PairIndex* pairs, int size, const double* x, const double* radius, double length_x, double length_y,
-    double range, PairGeometry& g) {
-  geometry_lanes(pairs, size, x, radius, length_x, length_y, range, g);
-}
+// Each kernel compiled once per instruction set; run_* picks the variant (lane_isa).
+#define MADEM_LANE_VARIANTS(SUFFIX, TARGET)                                                                  \
+  TARGET void sds_lanes_##SUFFIX(const LaneLaws& p, double dt, const LaneBodies& bodies, PairBlock& b) {     \
+    contact_lanes<false>(p, dt, bodies, b);                                                                  \
+  }                                                                                                          \
+  TARGET void marshall_lanes_##SUFFIX(const LaneLaws& p, double dt, const LaneBodies& bodies, PairBlock& b) { \
+    contact_lanes<true>(p, dt, bodies, b);                                                                   \
+  }                                                                                                          \
+  TARGET void geometry_lanes_##SUFFIX(const PairIndex* pairs, int size, const double* x, const double* radius, \
+                                      double length_x, double length_y, double range, PairGeometry& g) {     \
+    geometry_lanes(pairs, size, x, radius, length_x, length_y, range, g);                                    \
+  }
+MADEM_LANE_VARIANTS(baseline, )
+MADEM_LANE_VARIANTS(avx2, [[gnu::target("arch=x86-64-v3")]])
+MADEM_LANE_VARIANTS(avx512, [[gnu::target("arch=x86-64-v4")]])
+#undef MADEM_LANE_VARIANTS
 
 }  // namespace
 
+LaneIsa best_lane_isa() {
+  static const LaneIsa best = [] {
+    __builtin_cpu_init();
+    if (__builtin_cpu_supports("x86-64-v4")) return LaneIsa::avx512;
+    if (__builtin_cpu_supports("x86-64-v3")) return LaneIsa::avx2;
+    return LaneIsa::baseline;
+  }();
+  return best;
+}
+bool lane_isa_available(LaneIsa isa) {
+  return static_cast<int>(isa) <= static_cast<int>(best_lane_isa());
+}
+const char* lane_isa_name(LaneIsa isa) {
+  switch (isa) {
+    case LaneIsa::avx512: return "x86-64-v4 (AVX-512)";
+    case LaneIsa::avx2: return "x86-64-v3 (AVX2)";
+    case LaneIsa::baseline: break;
+  }
+  return "x86-64 baseline (SSE2)";
+}
+
 void run_geometry_lanes(const PairIndex* pairs, int size, const double* position, const double* radius,
-                        double length_x, double length_y, double range, PairGeometry& g) {
-  geometry_clones(pairs, size, position, radius, length_x, length_y, range, g);
+                        double length_x, double length_y, double range, PairGeometry& g, LaneIsa isa) {
+  switch (isa) {
+    case LaneIsa::avx512: return geometry_lanes_avx512(pairs, size, position, radius, length_x, length_y, range, g);
+    case LaneIsa::avx2: return geometry_lanes_avx2(pairs, size, position, radius, length_x, length_y, range, g);
+    case LaneIsa::baseline: break;
+  }
+  geometry_lanes_baseline(pairs, size, position, radius, length_x, length_y, range, g);
 }
 
 void set_uniform_lanes(const LaneLaws& laws, PairBlock& b) {
@@ -212,11 +239,14 @@ void set_uniform_lanes(const LaneLaws& laws, PairBlock& b) {
   }
 }
 
-void run_contact_lanes(const LaneLaws& laws, double dt, const LaneBodies& bodies, PairBlock& b) {
-  if (laws.marshall_rolling)
-    marshall_lanes(laws, dt, bodies, b);
-  else
-    sds_lanes(laws, dt, bodies, b);
+void run_contact_lanes(const LaneLaws& laws, double dt, const LaneBodies& bodies, PairBlock& b, LaneIsa isa) {
+  const bool m = laws.marshall_rolling;
+  switch (isa) {
+    case LaneIsa::avx512: return m ? marshall_lanes_avx512(laws, dt, bodies, b) : sds_lanes_avx512(laws, dt, bodies, b);
+    case LaneIsa::avx2: return m ? marshall_lanes_avx2(laws, dt, bodies, b) : sds_lanes_avx2(laws, dt, bodies, b);
+    case LaneIsa::baseline: break;
+  }
+  m ? marshall_lanes_baseline(laws, dt, bodies, b) : sds_lanes_baseline(laws, dt, bodies, b);
 }
 
 }  // namespace madem::dem

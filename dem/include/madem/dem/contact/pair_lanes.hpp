@@ -2,8 +2,8 @@
 // The pair loop's lane kernel (contact layer v2, issue 22): the tangential part of a contact's
 // step — kinematics, normal damping, Mindlin sliding, SDS or Marshall rolling, Marshall
 // twisting, the stick/slip and f_n-sign records — for a block of consecutive listed pairs at
-// once, as a branch-free loop over lanes (`omp simd`, compiled for AVX-512, AVX2 and the x86-64
-// baseline; the CPU picks at run time), over the block's contacts packed into lanes. The
+// once, as a branch-free loop over lanes (vectorised by GCC; compiled for AVX-512, AVX2 and the
+// x86-64 baseline, the best the CPU has runs), over the block's contacts packed into lanes. The
 // formulas are those of the per-contact laws (spring_kernels.hpp), the same
 // operations in the same order: the same bits as ContactModel::complete.
 #include <cstddef>
@@ -58,6 +58,14 @@ struct PairBlock {
   double compressive[capacity], slipping[capacity];  // the new records (1/0)
 };
 
+/// The instruction sets the kernels are compiled for (each kernel once per set, in one binary:
+/// the same bits from each, tests/dem/test_pair_lanes.cpp). Higher is faster; a CPU runs those
+/// up to best_lane_isa().
+enum class LaneIsa { baseline = 0, avx2 = 1, avx512 = 2 };
+LaneIsa best_lane_isa();  // x86-64-v4 (AVX-512), x86-64-v3 (AVX2) or the baseline, as the CPU reports
+bool lane_isa_available(LaneIsa isa);
+const char* lane_isa_name(LaneIsa isa);
+
 /// The particles' motion as the kernel reads it (xyz interleaved, as Vec3 arrays).
 struct LaneBodies {
   const double *velocity, *angular_velocity, *radius, *mass;
@@ -73,11 +81,13 @@ struct PairGeometry {
 };
 /// `pairs`: the block's `size` pairs; `position`: xyz triples.
 void run_geometry_lanes(const PairIndex* pairs, int size, const double* position, const double* radius,
-                        double length_x, double length_y, double range, PairGeometry& g);
+                        double length_x, double length_y, double range, PairGeometry& g,
+                        LaneIsa isa = best_lane_isa());
 
 /// Fills the uniform lanes of `b` (its switches) for all capacity slots, unless they hold these.
 void set_uniform_lanes(const LaneLaws& laws, PairBlock& b);
 /// Runs the lanes of `b`.
-void run_contact_lanes(const LaneLaws& laws, double dt, const LaneBodies& bodies, PairBlock& b);
+void run_contact_lanes(const LaneLaws& laws, double dt, const LaneBodies& bodies, PairBlock& b,
+                       LaneIsa isa = best_lane_isa());
 
 }  // namespace madem::dem
