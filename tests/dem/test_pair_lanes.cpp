@@ -67,7 +67,8 @@ void expect_identical(const Outcome& a, const Outcome& b, const std::string& wha
   ASSERT_EQ(a.particles.size(), b.particles.size()) << what;
   for (std::size_t k = 0; k < a.particles.size(); ++k) {
     ASSERT_TRUE(same_bits(a.particles.position_nm[k], b.particles.position_nm[k])) << what << ", particle " << k;
-    ASSERT_TRUE(same_bits(a.particles.angular_velocity[k], b.particles.angular_velocity[k])) << what << ", particle " << k;
+    ASSERT_TRUE(same_bits(a.particles.angular_velocity[k], b.particles.angular_velocity[k]))
+        << what << ", particle " << k;
   }
   ASSERT_EQ(a.histories.size(), b.histories.size()) << what;
   for (std::size_t q = 0; q < a.histories.size(); ++q) {
@@ -110,13 +111,15 @@ TEST(PairLanes, SameBitsAsPerContactEvaluation) {
       formed += ev.kind == BondEventRecord::Kind::formed;
       slip_switches += ev.kind == BondEventRecord::Kind::stick_to_slip;
     }
-    std::printf("%s: %zu contacts at the end, %zu formed, %zu stick-to-slip\n", v.name.c_str(), reference.contacts, formed, slip_switches);
+    std::printf("%s: %zu contacts at the end, %zu formed, %zu stick-to-slip\n", v.name.c_str(), reference.contacts,
+                formed, slip_switches);
     EXPECT_GT(reference.contacts, 10u) << v.name;
     if (v.normal != "hertz") {  // (Hertz reports no bond events)
       EXPECT_GT(formed, 50u) << v.name;
     }
     EXPECT_GT(slip_switches, 50u) << v.name;
-    for (int threads : {1, 2}) expect_identical(reference, run(v, true, threads), v.name + ", lanes, " + std::to_string(threads) + " threads");
+    for (int threads : {1, 2})
+      expect_identical(reference, run(v, true, threads), v.name + ", lanes, " + std::to_string(threads) + " threads");
     expect_identical(reference, run(v, false, 2), v.name + ", per contact, 2 threads");
   }
   omp_set_num_threads(threads_before);
@@ -138,29 +141,60 @@ PairBlock random_block(std::mt19937_64& rng, int lanes, int particles) {
     b.j[k] = static_cast<std::int32_t>((b.i[k] + 1 + rng() % 7) % particles);
     Vec3 n(u(rng), u(rng), u(rng));
     n.normalize();
-    b.nx[k] = n.x(); b.ny[k] = n.y(); b.nz[k] = n.z();
+    b.nx[k] = n.x();
+    b.ny[k] = n.y();
+    b.nz[k] = n.z();
     b.approach[k] = 0.5 * (u(rng) + 1.0);
     b.radius[k] = 4.5 + u(rng);
     b.force[k] = 10.0 * u(rng);
     b.contact_radius[k] = k % 9 == 0 ? 0.0 : 1.5 * (u(rng) + 1.0);  // some with a = 0: springs released
     b.pull_off_force[k] = 2.0 * (u(rng) + 1.0);
     b.rolling_stiffness[k] = k % 5 == 0 ? 0.0 : 30.0 * (u(rng) + 1.2);
-    b.was_compressive[k] = k % 2; b.was_slipping[k] = k % 3 == 0;
-    b.sliding_x[k] = 0.5 * u(rng); b.sliding_y[k] = 0.5 * u(rng); b.sliding_z[k] = 0.5 * u(rng);
+    b.was_compressive[k] = k % 2;
+    b.was_slipping[k] = k % 3 == 0;
+    b.sliding_x[k] = 0.5 * u(rng);
+    b.sliding_y[k] = 0.5 * u(rng);
+    b.sliding_z[k] = 0.5 * u(rng);
     b.stored_sliding[k] = 0.01 * (u(rng) + 1.0);
-    b.rolling_x[k] = 0.02 * u(rng); b.rolling_y[k] = 0.02 * u(rng); b.rolling_z[k] = 0.02 * u(rng);
+    b.rolling_x[k] = 0.02 * u(rng);
+    b.rolling_y[k] = 0.02 * u(rng);
+    b.rolling_z[k] = 0.02 * u(rng);
     b.stored_rolling[k] = k % 4 == 0 ? 0.0 : 0.003 * (u(rng) + 1.0);
-    b.twist[k] = 0.01 * u(rng); b.stored_twisting[k] = 0.001 * (u(rng) + 1.0);
+    b.twist[k] = 0.01 * u(rng);
+    b.stored_twisting[k] = 0.001 * (u(rng) + 1.0);
   }
   return b;
 }
 // the state and outputs of the lanes (everything the kernel writes)
 std::vector<double> lane_outputs(const PairBlock& b) {
   std::vector<double> out;
-  for (const double* a : {b.sliding_x, b.sliding_y, b.sliding_z, b.stored_sliding, b.rolling_x, b.rolling_y, b.rolling_z,
-                          b.stored_rolling, b.twist, b.stored_twisting, b.normal_force, b.sliding_force, b.fx, b.fy, b.fz,
-                          b.tix, b.tiy, b.tiz, b.tjx, b.tjy, b.tjz, b.dissipated_sliding, b.dissipated_rolling,
-                          b.dissipated_twisting, b.dissipated_damping, b.compressive, b.slipping})
+  for (const double* a : {b.sliding_x,
+                          b.sliding_y,
+                          b.sliding_z,
+                          b.stored_sliding,
+                          b.rolling_x,
+                          b.rolling_y,
+                          b.rolling_z,
+                          b.stored_rolling,
+                          b.twist,
+                          b.stored_twisting,
+                          b.normal_force,
+                          b.sliding_force,
+                          b.fx,
+                          b.fy,
+                          b.fz,
+                          b.tix,
+                          b.tiy,
+                          b.tiz,
+                          b.tjx,
+                          b.tjy,
+                          b.tjz,
+                          b.dissipated_sliding,
+                          b.dissipated_rolling,
+                          b.dissipated_twisting,
+                          b.dissipated_damping,
+                          b.compressive,
+                          b.slipping})
     out.insert(out.end(), a, a + b.lanes);
   return out;
 }
@@ -171,8 +205,14 @@ TEST(PairLanes, EveryInstructionSetGivesTheBaselineBits) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const int particles = 64;
   std::vector<double> v(3 * particles), w(3 * particles), radius(particles), mass(particles);
-  for (int k = 0; k < 3 * particles; ++k) { v[static_cast<std::size_t>(k)] = 20.0 * u(rng); w[static_cast<std::size_t>(k)] = 0.5 * u(rng); }
-  for (int k = 0; k < particles; ++k) { radius[static_cast<std::size_t>(k)] = 10.0 + 2.4 * u(rng); mass[static_cast<std::size_t>(k)] = 9.0 + 3.0 * u(rng); }
+  for (int k = 0; k < 3 * particles; ++k) {
+    v[static_cast<std::size_t>(k)] = 20.0 * u(rng);
+    w[static_cast<std::size_t>(k)] = 0.5 * u(rng);
+  }
+  for (int k = 0; k < particles; ++k) {
+    radius[static_cast<std::size_t>(k)] = 10.0 + 2.4 * u(rng);
+    mass[static_cast<std::size_t>(k)] = 9.0 + 3.0 * u(rng);
+  }
   const LaneBodies bodies{v.data(), w.data(), radius.data(), mass.data()};
   std::size_t compared = 0, capped = 0;
   for (int variant = 0; variant < 4; ++variant) {
@@ -206,31 +246,37 @@ TEST(PairLanes, EveryInstructionSetGivesTheBaselineBits) {
       ++compared;
     }
   }
-  std::printf("contact lanes: %zu instruction-set comparisons against the baseline (best here: %s), %zu lanes slipping\n",
-              compared, lane_isa_name(best_lane_isa()), capped);
+  std::printf(
+      "contact lanes: %zu instruction-set comparisons against the baseline (best here: %s), %zu lanes slipping\n",
+      compared, lane_isa_name(best_lane_isa()), capped);
   EXPECT_GT(capped, 50u);  // the limits were reached
 
   // geometry: pairs of a 100 × 80 nm periodic box, some positions far outside it
   const Box box{100.0, 80.0};
   std::vector<Vec3> x(particles);
   for (int k = 0; k < particles; ++k)
-    x[static_cast<std::size_t>(k)] = Vec3(k % 5 == 0 ? 350.0 * u(rng) : 50.0 * (u(rng) + 1.0), k % 7 == 0 ? 250.0 * u(rng) : 40.0 * (u(rng) + 1.0), 30.0 * u(rng));
+    x[static_cast<std::size_t>(k)] = Vec3(k % 5 == 0 ? 350.0 * u(rng) : 50.0 * (u(rng) + 1.0),
+                                          k % 7 == 0 ? 250.0 * u(rng) : 40.0 * (u(rng) + 1.0), 30.0 * u(rng));
   std::vector<PairIndex> pairs;
   for (std::uint32_t a = 0; a < static_cast<std::uint32_t>(particles) && pairs.size() < PairBlock::capacity; ++a)
-    pairs.push_back({a, (a * 13 + 5) % static_cast<std::uint32_t>(particles) == a ? (a + 1) % particles : (a * 13 + 5) % static_cast<std::uint32_t>(particles)});
+    pairs.push_back({a, (a * 13 + 5) % static_cast<std::uint32_t>(particles) == a
+                            ? (a + 1) % particles
+                            : (a * 13 + 5) % static_cast<std::uint32_t>(particles)});
   const int n = static_cast<int>(pairs.size());
   const double range = 1.3;
   for (LaneIsa isa : {LaneIsa::baseline, LaneIsa::avx2, LaneIsa::avx512}) {
     if (!lane_isa_available(isa)) continue;
     PairGeometry g;
-    run_geometry_lanes(pairs.data(), n, x.data()->data(), radius.data(), box.length_x_nm, box.length_y_nm, range, g, isa);
+    run_geometry_lanes(pairs.data(), n, x.data()->data(), radius.data(), box.length_x_nm, box.length_y_nm, range, g,
+                       isa);
     for (int s = 0; s < n; ++s) {
       const std::uint32_t i = pairs[static_cast<std::size_t>(s)].i, j = pairs[static_cast<std::size_t>(s)].j;
       const Vec3 d = box.separation(x[i], x[j]);
       const ContactGeometry ref = contact_normal_geometry(d, radius[i], radius[j]);
       const double reach = radius[i] + radius[j] + range;
       const double got[6] = {g.nx[s], g.ny[s], g.nz[s], g.approach[s], g.distance2[s], g.reach2[s]};
-      const double want[6] = {ref.normal.x(), ref.normal.y(), ref.normal.z(), ref.approach_nm, d.squaredNorm(), reach * reach};
+      const double want[6] = {ref.normal.x(),  ref.normal.y(),  ref.normal.z(),
+                              ref.approach_nm, d.squaredNorm(), reach * reach};
       ASSERT_EQ(std::memcmp(got, want, sizeof(got)), 0) << lane_isa_name(isa) << ", pair " << s;
     }
   }

@@ -14,126 +14,80 @@ namespace {
 using namespace kernels;
 
 template <bool MarshallRolling>
-[[gnu::always_inline]] inline void contact_lanes(const LaneLaws& laws, double dt, const LaneBodies& bodies, PairBlock& b) {
+[[gnu::always_inline]] inline void contact_lanes(const LaneLaws& laws, double dt, const LaneBodies& bodies,
+                                                 PairBlock& b) {
   const LaneLaws p = laws;  // by value: read once, not per lane
   const double *v = bodies.velocity, *w = bodies.angular_velocity, *radius = bodies.radius, *mass = bodies.mass;
-  const double* __restrict in_approach = b.approach;
-  double* __restrict out_compressive = b.compressive;
-  const double* __restrict in_contact_radius = b.contact_radius;
-  const double* __restrict in_full_radius_slip = b.full_radius_slip;
-  const double* __restrict in_cohesive = b.cohesive;
-  const double* __restrict in_normal_damping = b.normal_damping;
-  const double* __restrict in_rolling_damping = b.rolling_damping;
-  const double* __restrict in_twisting_friction = b.twisting_friction;
-  double* __restrict out_dissipated_damping = b.dissipated_damping;
-  double* __restrict out_dissipated_rolling = b.dissipated_rolling;
-  double* __restrict out_dissipated_sliding = b.dissipated_sliding;
-  double* __restrict out_dissipated_twisting = b.dissipated_twisting;
-  const double* __restrict in_force = b.force;
-  double* __restrict out_fx = b.fx;
-  double* __restrict out_fy = b.fy;
-  double* __restrict out_fz = b.fz;
-  const std::int32_t* __restrict in_i = b.i;
-  const std::int32_t* __restrict in_j = b.j;
-  double* __restrict out_normal_force = b.normal_force;
-  const double* __restrict in_nx = b.nx;
-  const double* __restrict in_ny = b.ny;
-  const double* __restrict in_nz = b.nz;
-  const double* __restrict in_pull_off_force = b.pull_off_force;
-  const double* __restrict in_radius = b.radius;
-  const double* __restrict in_rolling_stiffness = b.rolling_stiffness;
-  double* __restrict out_sliding_force = b.sliding_force;
-  double* __restrict out_slipping = b.slipping;
-  double* __restrict out_tix = b.tix;
-  double* __restrict out_tiy = b.tiy;
-  double* __restrict out_tiz = b.tiz;
-  double* __restrict out_tjx = b.tjx;
-  double* __restrict out_tjy = b.tjy;
-  double* __restrict out_tjz = b.tjz;
-  const double* __restrict in_was_compressive = b.was_compressive;
-  const double* __restrict in_was_slipping = b.was_slipping;
-
-  double* __restrict sx = b.sliding_x;
-  double* __restrict sy = b.sliding_y;
-  double* __restrict sz = b.sliding_z;
-  double* __restrict ss = b.stored_sliding;
-  double* __restrict rx = b.rolling_x;
-  double* __restrict ry = b.rolling_y;
-  double* __restrict rz = b.rolling_z;
-  double* __restrict sr = b.stored_rolling;
-  double* __restrict tw = b.twist;
-  double* __restrict st = b.stored_twisting;
   const int size = b.lanes;
 #pragma GCC ivdep
   for (int s = 0; s < size; ++s) {
-    const std::int32_t i = in_i[s], j = in_j[s];
-    const Lane3 n{in_nx[s], in_ny[s], in_nz[s]};
-    const double R = in_radius[s], a = in_contact_radius[s], F = in_force[s], F_po = in_pull_off_force[s];
-    const Kinematics k = contact_kinematics(n, in_approach[s], R, {v[3 * i], v[3 * i + 1], v[3 * i + 2]},
-                                            {v[3 * j], v[3 * j + 1], v[3 * j + 2]},
-                                            {w[3 * i], w[3 * i + 1], w[3 * i + 2]},
-                                            {w[3 * j], w[3 * j + 1], w[3 * j + 2]}, radius[i], radius[j], mass[i],
-                                            mass[j], false, false, in_full_radius_slip[s] != 0.0);
-    const NormalDamping nd = normal_damping(in_normal_damping[s], k.effective_mass, a, k.normal_velocity, dt);
+    const std::int32_t i = b.i[s], j = b.j[s];
+    const Lane3 n{b.nx[s], b.ny[s], b.nz[s]};
+    const double R = b.radius[s], a = b.contact_radius[s], F = b.force[s], F_po = b.pull_off_force[s];
+    const Kinematics k = contact_kinematics(
+        n, b.approach[s], R, {v[3 * i], v[3 * i + 1], v[3 * i + 2]}, {v[3 * j], v[3 * j + 1], v[3 * j + 2]},
+        {w[3 * i], w[3 * i + 1], w[3 * i + 2]}, {w[3 * j], w[3 * j + 1], w[3 * j + 2]}, radius[i], radius[j], mass[i],
+        mass[j], false, false, b.full_radius_slip[s] != 0.0);
+    const NormalDamping nd = normal_damping(b.normal_damping[s], k.effective_mass, a, k.normal_velocity, dt);
     const double normal = F + nd.force;
     const ContactLoad load0{scaled(n, normal), {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
-    const double fn0 = friction_scale(in_cohesive[s] != 0.0, F, F_po, normal);
+    const double fn0 = friction_scale(b.cohesive[s] != 0.0, F, F_po, normal);
     double damping = 0.0 + nd.dissipated;
-    const MindlinStep m = mindlin_step({sx[s], sy[s], sz[s]}, ss[s], n, k.slip_velocity, dt, k.lever_i, k.lever_j,
-                                       p.shear_modulus, a, p.sliding_friction, fn0,
-                                       p.tangential_damping_ratio * nd.eta, load0);
+    const MindlinStep m = mindlin_step({b.sliding_x[s], b.sliding_y[s], b.sliding_z[s]}, b.stored_sliding[s], n,
+                                       k.slip_velocity, dt, k.lever_i, k.lever_j, p.shear_modulus, a,
+                                       p.sliding_friction, fn0, p.tangential_damping_ratio * nd.eta, load0);
     damping += m.damping;
-    const Lane3 xi_old{rx[s], ry[s], rz[s]};
+    const Lane3 xi_old{b.rolling_x[s], b.rolling_y[s], b.rolling_z[s]};
     double k_roll, k_prev, f_crit;
     if constexpr (MarshallRolling) {  // MarshallRolling::apply, with k_R of the normal response
-      const double k_R = in_rolling_stiffness[s];
+      const double k_R = b.rolling_stiffness[s];
       const double xi2 = dot(xi_old, xi_old);
       k_roll = k_R / R;
-      k_prev = xi2 > 0.0 ? 2.0 * sr[s] / xi2 : k_R / R;
+      k_prev = xi2 > 0.0 ? 2.0 * b.stored_rolling[s] / xi2 : k_R / R;
       f_crit = k_R * p.critical_rolling_displacement / R;
     } else {  // SDSRolling::apply
-      k_roll = in_rolling_stiffness[s];
-      k_prev = in_rolling_stiffness[s];
+      k_roll = b.rolling_stiffness[s];
+      k_prev = b.rolling_stiffness[s];
       f_crit = p.rolling_friction * fn0;
     }
-    const RollingLawStep r = rolling_law_step(xi_old, sr[s], n, k.rolling_velocity, dt, R, k_roll, k_prev, f_crit,
-                                              in_rolling_damping[s], m.load);
+    const RollingLawStep r = rolling_law_step(xi_old, b.stored_rolling[s], n, k.rolling_velocity, dt, R, k_roll, k_prev,
+                                              f_crit, b.rolling_damping[s], m.load);
     damping += r.damping;
-    const TwistingLawStep t = twisting_law_step(tw[s], st[s], n, k.twist_rate, dt, p.shear_modulus, a,
-                                                p.sliding_friction, in_twisting_friction[s], fn0,
-                                                p.tangential_damping_ratio, nd.eta, r.load);
+    const TwistingLawStep t =
+        twisting_law_step(b.twist[s], b.stored_twisting[s], n, k.twist_rate, dt, p.shear_modulus, a, p.sliding_friction,
+                          b.twisting_friction[s], fn0, p.tangential_damping_ratio, nd.eta, r.load);
     const ContactLoad load = t.load;
     damping += t.damping;
-    const double compressive = compressive_record(normal, F_po, in_was_compressive[s]);
-    const double slipping = slipping_record(m.spring.slipping, in_was_slipping[s], m.spring.load_ratio);
+    const double compressive = compressive_record(normal, F_po, b.was_compressive[s]);
+    const double slipping = slipping_record(m.spring.slipping, b.was_slipping[s], m.spring.load_ratio);
     // the springs and the outputs
-    sx[s] = m.spring.force.x;
-    sy[s] = m.spring.force.y;
-    sz[s] = m.spring.force.z;
-    ss[s] = m.spring.stored;
-    rx[s] = r.displacement.x;
-    ry[s] = r.displacement.y;
-    rz[s] = r.displacement.z;
-    sr[s] = r.stored;
-    tw[s] = t.angle;
-    st[s] = t.stored;
-    out_normal_force[s] = normal;
-    out_sliding_force[s] = m.sliding_force;
-    out_fx[s] = load.force_on_i.x;
-    out_fy[s] = load.force_on_i.y;
-    out_fz[s] = load.force_on_i.z;
-    out_tix[s] = load.torque_on_i.x;
-    out_tiy[s] = load.torque_on_i.y;
-    out_tiz[s] = load.torque_on_i.z;
-    out_tjx[s] = load.torque_on_j.x;
-    out_tjy[s] = load.torque_on_j.y;
-    out_tjz[s] = load.torque_on_j.z;
-    out_dissipated_sliding[s] = m.spring.dissipated;
-    out_dissipated_rolling[s] = r.dissipated;
-    out_dissipated_twisting[s] = t.dissipated;
-    out_dissipated_damping[s] = damping;
-    out_compressive[s] = compressive;
-    out_slipping[s] = slipping;
+    b.sliding_x[s] = m.spring.force.x;
+    b.sliding_y[s] = m.spring.force.y;
+    b.sliding_z[s] = m.spring.force.z;
+    b.stored_sliding[s] = m.spring.stored;
+    b.rolling_x[s] = r.displacement.x;
+    b.rolling_y[s] = r.displacement.y;
+    b.rolling_z[s] = r.displacement.z;
+    b.stored_rolling[s] = r.stored;
+    b.twist[s] = t.angle;
+    b.stored_twisting[s] = t.stored;
+    b.normal_force[s] = normal;
+    b.sliding_force[s] = m.sliding_force;
+    b.fx[s] = load.force_on_i.x;
+    b.fy[s] = load.force_on_i.y;
+    b.fz[s] = load.force_on_i.z;
+    b.tix[s] = load.torque_on_i.x;
+    b.tiy[s] = load.torque_on_i.y;
+    b.tiz[s] = load.torque_on_i.z;
+    b.tjx[s] = load.torque_on_j.x;
+    b.tjy[s] = load.torque_on_j.y;
+    b.tjz[s] = load.torque_on_j.z;
+    b.dissipated_sliding[s] = m.spring.dissipated;
+    b.dissipated_rolling[s] = r.dissipated;
+    b.dissipated_twisting[s] = t.dissipated;
+    b.dissipated_damping[s] = damping;
+    b.compressive[s] = compressive;
+    b.slipping[s] = slipping;
   }
 }
 
@@ -148,12 +102,6 @@ inline double minimum_image(double d, double L) {
 [[gnu::always_inline]] inline void geometry_lanes(const PairIndex* __restrict pairs, int size,
                                                   const double* __restrict x, const double* __restrict radius,
                                                   double length_x, double length_y, double range, PairGeometry& g) {
-  double* __restrict nx = g.nx;
-  double* __restrict ny = g.ny;
-  double* __restrict nz = g.nz;
-  double* __restrict approach = g.approach;
-  double* __restrict distance2 = g.distance2;
-  double* __restrict reach2 = g.reach2;
 #pragma GCC ivdep
   for (int s = 0; s < size; ++s) {
     const std::uint32_t i = pairs[s].i, j = pairs[s].j;
@@ -162,27 +110,27 @@ inline double minimum_image(double d, double L) {
     const double dz = x[3 * i + 2] - x[3 * j + 2];
     const double d2 = dx * dx + dy * dy + dz * dz;
     const double dist = std::sqrt(d2), inv = 1.0 / dist;
-    nx[s] = dx * inv;
-    ny[s] = dy * inv;
-    nz[s] = dz * inv;
-    approach[s] = radius[i] + radius[j] - dist;
-    distance2[s] = d2;
+    g.nx[s] = dx * inv;
+    g.ny[s] = dy * inv;
+    g.nz[s] = dz * inv;
+    g.approach[s] = radius[i] + radius[j] - dist;
+    g.distance2[s] = d2;
     const double reach = radius[i] + radius[j] + range;
-    reach2[s] = reach * reach;
+    g.reach2[s] = reach * reach;
   }
 }
 
 // Each kernel compiled once per instruction set; run_* picks the variant (lane_isa).
-#define MADEM_LANE_VARIANTS(SUFFIX, TARGET)                                                                  \
-  TARGET void sds_lanes_##SUFFIX(const LaneLaws& p, double dt, const LaneBodies& bodies, PairBlock& b) {     \
-    contact_lanes<false>(p, dt, bodies, b);                                                                  \
-  }                                                                                                          \
-  TARGET void marshall_lanes_##SUFFIX(const LaneLaws& p, double dt, const LaneBodies& bodies, PairBlock& b) { \
-    contact_lanes<true>(p, dt, bodies, b);                                                                   \
-  }                                                                                                          \
+#define MADEM_LANE_VARIANTS(SUFFIX, TARGET)                                                                    \
+  TARGET void sds_lanes_##SUFFIX(const LaneLaws& p, double dt, const LaneBodies& bodies, PairBlock& b) {       \
+    contact_lanes<false>(p, dt, bodies, b);                                                                    \
+  }                                                                                                            \
+  TARGET void marshall_lanes_##SUFFIX(const LaneLaws& p, double dt, const LaneBodies& bodies, PairBlock& b) {  \
+    contact_lanes<true>(p, dt, bodies, b);                                                                     \
+  }                                                                                                            \
   TARGET void geometry_lanes_##SUFFIX(const PairIndex* pairs, int size, const double* x, const double* radius, \
-                                      double length_x, double length_y, double range, PairGeometry& g) {     \
-    geometry_lanes(pairs, size, x, radius, length_x, length_y, range, g);                                    \
+                                      double length_x, double length_y, double range, PairGeometry& g) {       \
+    geometry_lanes(pairs, size, x, radius, length_x, length_y, range, g);                                      \
   }
 MADEM_LANE_VARIANTS(baseline, )
 MADEM_LANE_VARIANTS(avx2, [[gnu::target("arch=x86-64-v3")]])
@@ -200,24 +148,28 @@ LaneIsa best_lane_isa() {
   }();
   return best;
 }
-bool lane_isa_available(LaneIsa isa) {
-  return static_cast<int>(isa) <= static_cast<int>(best_lane_isa());
-}
+bool lane_isa_available(LaneIsa isa) { return static_cast<int>(isa) <= static_cast<int>(best_lane_isa()); }
 const char* lane_isa_name(LaneIsa isa) {
   switch (isa) {
-    case LaneIsa::avx512: return "x86-64-v4 (AVX-512)";
-    case LaneIsa::avx2: return "x86-64-v3 (AVX2)";
-    case LaneIsa::baseline: break;
+    case LaneIsa::avx512:
+      return "x86-64-v4 (AVX-512)";
+    case LaneIsa::avx2:
+      return "x86-64-v3 (AVX2)";
+    case LaneIsa::baseline:
+      break;
   }
   return "x86-64 baseline (SSE2)";
 }
 
-void run_geometry_lanes(const PairIndex* pairs, int size, const double* position, const double* radius,
-                        double length_x, double length_y, double range, PairGeometry& g, LaneIsa isa) {
+void run_geometry_lanes(const PairIndex* pairs, int size, const double* position, const double* radius, double length_x,
+                        double length_y, double range, PairGeometry& g, LaneIsa isa) {
   switch (isa) {
-    case LaneIsa::avx512: return geometry_lanes_avx512(pairs, size, position, radius, length_x, length_y, range, g);
-    case LaneIsa::avx2: return geometry_lanes_avx2(pairs, size, position, radius, length_x, length_y, range, g);
-    case LaneIsa::baseline: break;
+    case LaneIsa::avx512:
+      return geometry_lanes_avx512(pairs, size, position, radius, length_x, length_y, range, g);
+    case LaneIsa::avx2:
+      return geometry_lanes_avx2(pairs, size, position, radius, length_x, length_y, range, g);
+    case LaneIsa::baseline:
+      break;
   }
   geometry_lanes_baseline(pairs, size, position, radius, length_x, length_y, range, g);
 }
@@ -242,9 +194,12 @@ void set_uniform_lanes(const LaneLaws& laws, PairBlock& b) {
 void run_contact_lanes(const LaneLaws& laws, double dt, const LaneBodies& bodies, PairBlock& b, LaneIsa isa) {
   const bool m = laws.marshall_rolling;
   switch (isa) {
-    case LaneIsa::avx512: return m ? marshall_lanes_avx512(laws, dt, bodies, b) : sds_lanes_avx512(laws, dt, bodies, b);
-    case LaneIsa::avx2: return m ? marshall_lanes_avx2(laws, dt, bodies, b) : sds_lanes_avx2(laws, dt, bodies, b);
-    case LaneIsa::baseline: break;
+    case LaneIsa::avx512:
+      return m ? marshall_lanes_avx512(laws, dt, bodies, b) : sds_lanes_avx512(laws, dt, bodies, b);
+    case LaneIsa::avx2:
+      return m ? marshall_lanes_avx2(laws, dt, bodies, b) : sds_lanes_avx2(laws, dt, bodies, b);
+    case LaneIsa::baseline:
+      break;
   }
   m ? marshall_lanes_baseline(laws, dt, bodies, b) : sds_lanes_baseline(laws, dt, bodies, b);
 }

@@ -11,7 +11,6 @@
 
 #include "madem/dem/neighbor/neighbor_list.hpp"
 
-
 namespace madem::dem {
 
 /// What the lane kernel needs of a contact model (ContactModel::lane_laws): set only for the
@@ -20,7 +19,7 @@ struct LaneLaws {
   bool marshall_rolling = false;  // false: SDS
   bool cohesive = true;           // F_n0 = |F_ne + 2F_po| (else |F_n|)
   bool full_radius_slip = false;
-  double normal_damping = 0.0;    // η0 (1/(ns·nm))
+  double normal_damping = 0.0;  // η0 (1/(ns·nm))
   double shear_modulus = 0.0, sliding_friction = 0.0, twisting_friction = -1.0;
   double rolling_friction = 0.0, rolling_stiffness = 0.0, rolling_damping = 0.0;
   double critical_rolling_displacement = 0.0, tangential_damping_ratio = 0.0;
@@ -37,7 +36,8 @@ struct PairBlock {
   std::int32_t i[capacity], j[capacity];
   double nx[capacity], ny[capacity], nz[capacity], approach[capacity], radius[capacity];
   double force[capacity], contact_radius[capacity], pull_off_force[capacity];
-  double rolling_stiffness[capacity];  // k_R of Marshall (its power law is evaluated per contact, not in lanes); SDS: k_roll
+  double rolling_stiffness[capacity];  // k_R of Marshall (its power law is evaluated per contact, not in lanes); SDS:
+                                       // k_roll
   double was_compressive[capacity], was_slipping[capacity];  // the records of the last step (1/0)
   // the model's switches, the same in every lane: GCC 12 vectorises a select only on a per-lane
   // condition, so what decides one comes as a lane value (set by set_uniform_lanes)
@@ -80,9 +80,8 @@ struct PairGeometry {
   double approach[PairBlock::capacity], distance2[PairBlock::capacity], reach2[PairBlock::capacity];
 };
 /// `pairs`: the block's `size` pairs; `position`: xyz triples.
-void run_geometry_lanes(const PairIndex* pairs, int size, const double* position, const double* radius,
-                        double length_x, double length_y, double range, PairGeometry& g,
-                        LaneIsa isa = best_lane_isa());
+void run_geometry_lanes(const PairIndex* pairs, int size, const double* position, const double* radius, double length_x,
+                        double length_y, double range, PairGeometry& g, LaneIsa isa = best_lane_isa());
 
 /// Fills the uniform lanes of `b` (its switches) for all capacity slots, unless they hold these.
 void set_uniform_lanes(const LaneLaws& laws, PairBlock& b);

@@ -25,8 +25,8 @@ struct PairState {
 
   /// Every double column (to resize, swap and copy all of them alike).
   std::array<std::vector<double>*, 13> columns() {
-    return {&sliding_x,      &sliding_y,      &sliding_z,       &rolling_x,         &rolling_y,
-            &rolling_z,      &twist,          &stored_sliding,  &stored_rolling,    &stored_twisting,
+    return {&sliding_x,         &sliding_y,      &sliding_z,      &rolling_x,      &rolling_y,
+            &rolling_z,         &twist,          &stored_sliding, &stored_rolling, &stored_twisting,
             &previous_approach, &previous_force, &previous_energy};
   }
   std::size_t size() const { return flags.size(); }
