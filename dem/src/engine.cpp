@@ -418,8 +418,8 @@ void Engine::compute_forces() {
   lap(phase, timings_.bookkeeping_s);
 }
 
-// 1. Every listed pair once, into its own slot (force and torques, force-chain record).
-//    Blocks of pair_block pairs also sum their energies (in pair order, then the blocks in
+// 1. Every listed pair once, into its own slot (force and torques, force-chain record), in
+//    blocks of 128 pairs (PairBlock::capacity; three passes, below). Blocks also sum their energies (in pair order, then the blocks in
 //    order: the same bits at any thread count) and collect their events (in pair order).
 //    Blocks are split statically (see light_parallel_min; dynamic hand-out moved each
 //    block's pair state between cores every step): which thread runs a block never
@@ -445,7 +445,9 @@ void Engine::evaluate_pairs() {
   const Vec3 *pos = p_.position_nm.data(), *vel = p_.velocity.data(), *spin = p_.angular_velocity.data();
   const double *radius = p_.radius_nm.data(), *mass = p_.mass_fg.data();
   static_assert(sizeof(Vec3) == 3 * sizeof(double), "the lanes read Vec3 arrays as xyz triples");
-  const LaneBodies lane_bodies{vel->data(), spin->data(), radius, mass};
+  const double* xyz = reinterpret_cast<const double*>(pos);  // (no dereference: the arrays may be empty)
+  const LaneBodies lane_bodies{reinterpret_cast<const double*>(vel), reinterpret_cast<const double*>(spin), radius,
+                               mass};
   PairState& state = pair_state_;
   LawCache* law_cache = pair_law_cache_.data();
   PairLoad* loads = pair_loads_.data();
@@ -456,14 +458,14 @@ void Engine::evaluate_pairs() {
   // The loop's cost is mostly the first touch of each pair's law cache (≈ 280 B, streamed once
   // per step; bench/RESULTS.md 2026-12-17): ask for a pair's lines a few pairs ahead.
   constexpr std::ptrdiff_t prefetch_distance = 6;
-  // Each block in three passes. (a) Per pair: the range test, the normal geometry and law;
-  // a pair of the van der Waals tail is booked at once (the normal force and Π only); a contact
-  // of a law combination the lane kernel implements is queued in its slot of the block; any
-  // other pair is evaluated completely (ContactModel::complete, its history gathered from the
-  // columns and written back). (b) The lane kernel over the block's contacts (springs in place
-  // in the columns). (c) Per pair again, in pair order: the contacts' loads, force-chain
-  // records and flags, the block's energy sums and events (the same addends in the same order
-  // as one pair at a time: the same bits at any thread count).
+  // Each block in three passes. (a) The block's normal geometry as lanes, then per pair the
+  // range test and the normal law; a pair of the van der Waals tail is booked at once (the
+  // normal force and Π only); a contact of a model the lane kernel serves is packed into the
+  // next lane (its inputs and springs); any other pair is evaluated completely
+  // (ContactModel::complete, its history gathered from the columns and written back). (b) The
+  // lane kernel over the packed contacts. (c) The lanes' results into their pairs' slots and
+  // columns, then the block's energies and events in pair order (the same addends in the same
+  // order as one pair at a time: the same bits at any thread count and either kernel).
   struct Event {
     BondEvent event;
     bool sign_switch;
@@ -471,10 +473,10 @@ void Engine::evaluate_pairs() {
     double normal_force_nN, sliding_force_nN;
   };
   // (The pointers by value: captured by reference they were reloaded from the caller's frame for every pair.)
-  auto run_block = [&, pair, pos, vel, spin, radius, mass, law_cache, loads, chain, block_energy, block_events, dt,
+  auto run_block = [&, pair, xyz, vel, spin, radius, mass, law_cache, loads, chain, block_energy, block_events, dt,
                     range, n_pairs, full_radius_slip, lanes](std::ptrdiff_t blk) {
-    // the block's slots: per thread, kept from block to block (no 60 kB to clear per block;
-    // the lanes of slots that are not contacts compute on stale, finite numbers, never used)
+    // the block's slots and lanes: per thread, kept from block to block (≈ 80 kB: not on the
+    // stack, and the uniform lanes are set once)
     thread_local struct Slots {
       PairBlock b;
       PairGeometry geometry;
@@ -488,12 +490,12 @@ void Engine::evaluate_pairs() {
     Event* event = slots.event;
     const int size = static_cast<int>(block_end(blk) - blk * pair_block);
     b.lanes = 0;
-    std::fill(energy, energy + size, ContactEnergy{});  // (one fill: per slot it was a memset call each)
+    std::fill(energy, energy + size, ContactEnergy{});
     // One history record for the block's pairs, reused: each pass below sets what it reads
     // (the normal part from the columns; the springs where a law needs them).
     ContactHistory h;
     const PairGeometry& geo = slots.geometry;
-    run_geometry_lanes(pair + blk * pair_block, size, pos->data(), radius, box_.length_x_nm, box_.length_y_nm, range,
+    run_geometry_lanes(pair + blk * pair_block, size, xyz, radius, box_.length_x_nm, box_.length_y_nm, range,
                        slots.geometry);
     for (int s = 0; s < size; ++s) {  // (a)
       const std::ptrdiff_t q = blk * pair_block + s;
@@ -550,16 +552,7 @@ void Engine::evaluate_pairs() {
                                       : lanes->rolling_stiffness;
           b.was_compressive[k] = h.compressive ? 1.0 : 0.0;
           b.was_slipping[k] = h.slipping ? 1.0 : 0.0;
-          b.sliding_x[k] = state.sliding_x[qu];
-          b.sliding_y[k] = state.sliding_y[qu];
-          b.sliding_z[k] = state.sliding_z[qu];
-          b.stored_sliding[k] = state.stored_sliding[qu];
-          b.rolling_x[k] = state.rolling_x[qu];
-          b.rolling_y[k] = state.rolling_y[qu];
-          b.rolling_z[k] = state.rolling_z[qu];
-          b.stored_rolling[k] = state.stored_rolling[qu];
-          b.twist[k] = state.twist[qu];
-          b.stored_twisting[k] = state.stored_twisting[qu];
+          load_springs(state, qu, b, k);
           event[s].event = n.event;
           continue;
         }
@@ -585,16 +578,7 @@ void Engine::evaluate_pairs() {
     for (int k = 0; k < b.lanes; ++k) {  // (c) the contacts' results into their pairs' slots
       const int s = slot_of[k];
       const std::size_t q = static_cast<std::size_t>(blk * pair_block + s);
-      state.sliding_x[q] = b.sliding_x[k];
-      state.sliding_y[q] = b.sliding_y[k];
-      state.sliding_z[q] = b.sliding_z[k];
-      state.stored_sliding[q] = b.stored_sliding[k];
-      state.rolling_x[q] = b.rolling_x[k];
-      state.rolling_y[q] = b.rolling_y[k];
-      state.rolling_z[q] = b.rolling_z[k];
-      state.stored_rolling[q] = b.stored_rolling[k];
-      state.twist[q] = b.twist[k];
-      state.stored_twisting[q] = b.stored_twisting[k];
+      store_springs(b, k, state, q);
       loads[q] = PairLoad{Vec3(b.fx[k], b.fy[k], b.fz[k]), Vec3(b.tix[k], b.tiy[k], b.tiz[k]),
                           Vec3(b.tjx[k], b.tjy[k], b.tjz[k])};
       chain[q] = PairForce{b.normal_force[k], b.sliding_force[k], true};

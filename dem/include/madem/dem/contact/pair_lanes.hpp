@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "madem/dem/contact/pair_state.hpp"
 #include "madem/dem/neighbor/neighbor_list.hpp"
 
 namespace madem::dem {
@@ -65,6 +66,32 @@ enum class LaneIsa { baseline = 0, avx2 = 1, avx512 = 2 };
 LaneIsa best_lane_isa();  // x86-64-v4 (AVX-512), x86-64-v3 (AVX2) or the baseline, as the CPU reports
 bool lane_isa_available(LaneIsa isa);
 const char* lane_isa_name(LaneIsa isa);
+
+/// A contact's springs from its pair's columns into lane k, and back.
+inline void load_springs(const PairState& state, std::size_t q, PairBlock& b, int k) {
+  b.sliding_x[k] = state.sliding_x[q];
+  b.sliding_y[k] = state.sliding_y[q];
+  b.sliding_z[k] = state.sliding_z[q];
+  b.stored_sliding[k] = state.stored_sliding[q];
+  b.rolling_x[k] = state.rolling_x[q];
+  b.rolling_y[k] = state.rolling_y[q];
+  b.rolling_z[k] = state.rolling_z[q];
+  b.stored_rolling[k] = state.stored_rolling[q];
+  b.twist[k] = state.twist[q];
+  b.stored_twisting[k] = state.stored_twisting[q];
+}
+inline void store_springs(const PairBlock& b, int k, PairState& state, std::size_t q) {
+  state.sliding_x[q] = b.sliding_x[k];
+  state.sliding_y[q] = b.sliding_y[k];
+  state.sliding_z[q] = b.sliding_z[k];
+  state.stored_sliding[q] = b.stored_sliding[k];
+  state.rolling_x[q] = b.rolling_x[k];
+  state.rolling_y[q] = b.rolling_y[k];
+  state.rolling_z[q] = b.rolling_z[k];
+  state.stored_rolling[q] = b.stored_rolling[k];
+  state.twist[q] = b.twist[k];
+  state.stored_twisting[q] = b.stored_twisting[k];
+}
 
 /// The particles' motion as the kernel reads it (xyz interleaved, as Vec3 arrays).
 struct LaneBodies {
