@@ -188,6 +188,24 @@ PY
     ;;
   lanes)  # one contact's step as a lane loop over structure-of-arrays contacts, per instruction set
     taskset -c 0 "$bdir/bench/madem-lane-ceiling"
+    # and whether the engine's own lane kernels (dem/src/contact/pair_lanes.cpp) are vectorised in
+    # every instruction-set variant: the compiler's report, with the build's own flags (the bits
+    # would not change if they were not — tests/dem/test_pair_lanes.cpp — the speed would)
+    flags="$bdir/dem/CMakeFiles/madem_dem.dir/flags.make"
+    src="$repo/dem/src/contact/pair_lanes.cpp"
+    # shellcheck disable=SC2046
+    report=$(${CXX:-c++} $(sed -n 's/^CXX_INCLUDES = //p' "$flags") $(sed -n 's/^CXX_FLAGS = //p' "$flags") \
+               -fopenmp-simd -fno-math-errno -fno-trapping-math -fopt-info-vec-optimized -c "$src" -o /dev/null 2>&1 |
+             sed -n 's/.*pair_lanes\.cpp:\([0-9]*\):[0-9]*: optimized: loop vectorized using \([0-9]*\) byte vectors/\1 \2/p' | sort -u)
+    echo "| engine lane loop (pair_lanes.cpp line) | vector widths (bytes) |"
+    echo "|---|---|"
+    missing=0
+    for line in $(grep -n 'for (int s = 0; s < size; ++s)' "$src" | cut -d: -f1); do
+      widths=$(echo "$report" | awk -v l="$line" '$1 == l {print $2}' | sort -n -u | tr '\n' ' ')
+      echo "| $line | ${widths:-none} |"
+      for w in 16 32 64; do case " $widths" in *" $w "*) ;; *) missing=1 ;; esac; done
+    done
+    [ "$missing" = 0 ] || { echo "a lane loop is not vectorised for every instruction set (16, 32, 64 bytes)" >&2; exit 1; }
     ;;
   instructions)  # Ir of a 40-step run minus a 10-step run: setup cancels, 30 steps remain
     command -v valgrind > /dev/null || { echo "valgrind: not installed (apt-get install valgrind)" >&2; exit 1; }
