@@ -13,12 +13,23 @@ ContactModel::ContactModel(const ContactModelSpec& spec)
       rolling_(make_rolling_law(spec.rolling)),
       twisting_(make_twisting_law(spec.twisting)),
       cohesive_(normal_->cohesive()) {
+  // the laws the pair loop's lane kernel implements (pair_lanes.cpp); other combinations go contact by contact
   if (spec.sliding == "mindlin" && (spec.rolling == "sds" || spec.rolling == "marshall") && spec.twisting == "marshall") {
     const FrictionParams& f = spec.friction;
-    lane_laws_ = LaneLaws{spec.rolling == "marshall", cohesive_, spec.full_radius_slip, spec.normal_damping_coefficient,
-                          f.shear_modulus_GPa, f.sliding_friction, f.twisting_friction, f.rolling_friction,
-                          f.rolling_stiffness_nN_per_nm, f.rolling_damping, f.critical_rolling_displacement_nm,
-                          f.tangential_damping_ratio};
+    LaneLaws l;
+    l.marshall_rolling = spec.rolling == "marshall";
+    l.cohesive = cohesive_;
+    l.full_radius_slip = spec.full_radius_slip;
+    l.normal_damping = spec.normal_damping_coefficient;
+    l.shear_modulus = f.shear_modulus_GPa;
+    l.sliding_friction = f.sliding_friction;
+    l.twisting_friction = f.twisting_friction;
+    l.rolling_friction = f.rolling_friction;
+    l.rolling_stiffness = f.rolling_stiffness_nN_per_nm;
+    l.rolling_damping = f.rolling_damping;
+    l.critical_rolling_displacement = f.critical_rolling_displacement_nm;
+    l.tangential_damping_ratio = f.tangential_damping_ratio;
+    lane_laws_ = l;
   }
 }
 
