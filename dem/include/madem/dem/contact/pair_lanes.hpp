@@ -1,11 +1,12 @@
 #pragma once
-// The pair loop's lane kernel (contact layer v2, issue 22): the tangential part of a contact's
+// The pair loop's lane kernels (contact layer v2, issue 22). The contact kernel: the tangential part of a contact's
 // step — kinematics, normal damping, Mindlin sliding, SDS or Marshall rolling, Marshall
 // twisting, the stick/slip and f_n-sign records — for a block of consecutive listed pairs at
 // once, as a branch-free loop over lanes (vectorised by GCC; compiled for AVX-512, AVX2 and the
 // x86-64 baseline, the best the CPU has runs), over the block's contacts packed into lanes. The
-// formulas are those of the per-contact laws (spring_kernels.hpp), the same
-// operations in the same order: the same bits as ContactModel::complete.
+// formulas are those of the per-contact laws (spring_kernels.hpp), the same operations in the
+// same order: the same bits as ContactModel::complete. The geometry kernel: the normal geometry
+// of a block's pairs (PairGeometry), the same bits as Box::separation and contact_normal_geometry.
 #include <cstddef>
 #include <cstdint>
 
@@ -37,8 +38,8 @@ struct PairBlock {
   std::int32_t i[capacity], j[capacity];
   double nx[capacity], ny[capacity], nz[capacity], approach[capacity], radius[capacity];
   double force[capacity], contact_radius[capacity], pull_off_force[capacity];
-  double rolling_stiffness[capacity];  // k_R of Marshall (its power law is evaluated per contact, not in lanes); SDS:
-                                       // k_roll
+  // the rolling stiffness: Marshall's k_R (its power law evaluated per contact, not in lanes), or SDS's k_roll
+  double rolling_stiffness[capacity];
   double was_compressive[capacity], was_slipping[capacity];  // the records of the last step (1/0)
   // the model's switches, the same in every lane: GCC 12 vectorises a select only on a per-lane
   // condition, so what decides one comes as a lane value (set by set_uniform_lanes)
