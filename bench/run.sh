@@ -193,9 +193,11 @@ PY
     # would not change if they were not — tests/dem/test_pair_lanes.cpp — the speed would)
     flags="$bdir/dem/CMakeFiles/madem_dem.dir/flags.make"
     src="$repo/dem/src/contact/pair_lanes.cpp"
-    # shellcheck disable=SC2046
-    report=$(${CXX:-c++} $(sed -n 's/^CXX_INCLUDES = //p' "$flags") $(sed -n 's/^CXX_FLAGS = //p' "$flags") \
-               -fopenmp-simd -fno-math-errno -fno-trapping-math -fopt-info-vec-optimized -c "$src" -o /dev/null 2>&1 |
+    # the file's own options (dem/CMakeLists.txt), as the build's compile line for it has them
+    own=$(sed -n 's/.*\$(CXX_FLAGS) \(.*\) -MD -MT .*pair_lanes\.cpp\.o .*/\1/p' "$bdir/dem/CMakeFiles/madem_dem.dir/build.make")
+    # shellcheck disable=SC2046,SC2086
+    report=$(${CXX:-c++} $(sed -n 's/^CXX_INCLUDES = //p' "$flags") $(sed -n 's/^CXX_FLAGS = //p' "$flags") $own \
+               -fopt-info-vec-optimized -c "$src" -o /dev/null 2>&1 |
              sed -n 's/.*pair_lanes\.cpp:\([0-9]*\):[0-9]*: optimized: loop vectorized using \([0-9]*\) byte vectors/\1 \2/p' | sort -u)
     echo "| engine lane loop (pair_lanes.cpp line) | vector widths (bytes) |"
     echo "|---|---|"

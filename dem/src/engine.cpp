@@ -522,9 +522,7 @@ void Engine::evaluate_pairs() {
         state.get_normal(qu, h);  // (the springs only where needed)
         const NormalResponse n = model.normal_response(g, law_cache[q], h);
         if (ContactModel::tail(n, g, h)) {  // the van der Waals tail: the normal force and Π only
-          state.set_normal(qu, h);
-          state.sliding_x[qu] = state.sliding_y[qu] = state.sliding_z[qu] = 0.0;  // as tail() released them
-          state.rolling_x[qu] = state.rolling_y[qu] = state.rolling_z[qu] = state.twist[qu] = 0.0;
+          state.set(qu, h);  // (the springs as tail() released them)
           loads[q] = PairLoad{n.force_nN * g.normal, Vec3::Zero(), Vec3::Zero()};
           chain[q] = PairForce{n.force_nN, 0.0, false};
           energy[s].stored_normal = n.stored_energy_aJ;
@@ -556,9 +554,7 @@ void Engine::evaluate_pairs() {
           event[s].event = n.event;
           continue;
         }
-        h.sliding_force = Vec3(state.sliding_x[qu], state.sliding_y[qu], state.sliding_z[qu]);
-        h.rolling_displacement = Vec3(state.rolling_x[qu], state.rolling_y[qu], state.rolling_z[qu]);
-        h.twist_angle = state.twist[qu];
+        state.get_springs(qu, h);
         const ContactBodies bodies{vel[i], vel[j], spin[i], spin[j], radius[i], radius[j], mass[i], mass[j], full_radius_slip};
         const ContactResult r = model.complete(n, g, &bodies, h, dt);
         state.set(qu, h);
@@ -592,12 +588,10 @@ void Engine::evaluate_pairs() {
       e.damping = b.dissipated_damping[k];
       const bool was_compressive = b.was_compressive[k] != 0.0, was_slipping = b.was_slipping[k] != 0.0;
       const bool compressive = b.compressive[k] != 0.0, slipping = b.slipping[k] != 0.0;
-      std::uint8_t& f = state.flags[q];
-      f = static_cast<std::uint8_t>((f & ~(PairState::compressive | PairState::slipping)) |
-                                    (compressive ? PairState::compressive : 0) | (slipping ? PairState::slipping : 0));
+      state.set_records(q, compressive, slipping);
       Event& ev = event[s];
       ev.sign_switch = compressive != was_compressive && ev.event == BondEvent::none;
-      ev.slip_switch = slipping == was_slipping ? SlipSwitch::none : (slipping ? SlipSwitch::to_slip : SlipSwitch::to_stick);
+      ev.slip_switch = slip_switch(was_slipping, slipping);
       ev.normal_force_nN = b.normal_force[k];
       ev.sliding_force_nN = b.sliding_force[k];
     }
@@ -607,7 +601,7 @@ void Engine::evaluate_pairs() {
     for (int s = 0; s < size; ++s) sum += energy[s];
     for (int s = 0; s < size; ++s) {
       const Event& ev = event[s];
-      if (ev.event != BondEvent::none || ev.sign_switch || ev.slip_switch != SlipSwitch::none) {
+      if (any_event(ev.event, ev.sign_switch, ev.slip_switch)) {
         const std::ptrdiff_t q = blk * pair_block + s;
         append_events(ev.event, ev.sign_switch, ev.slip_switch, ev.normal_force_nN, ev.sliding_force_nN,
                       p_.id[pair[q].i], p_.id[pair[q].j], block_events[blk]);

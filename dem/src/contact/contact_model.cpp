@@ -77,7 +77,7 @@ ContactResult ContactModel::complete(const NormalResponse& n, ContactGeometry& g
   const bool compressive = kernels::compressive_record(r.normal_force_nN, n.pull_off_force_nN, h.compressive);
   const bool slipping = kernels::slipping_record(r.slipping, h.slipping, r.sliding_load_ratio);
   r.sign_switch = compressive != h.compressive && r.event == BondEvent::none;
-  r.slip_switch = slipping == h.slipping ? SlipSwitch::none : (slipping ? SlipSwitch::to_slip : SlipSwitch::to_stick);
+  r.slip_switch = slip_switch(h.slipping, slipping);
   h.compressive = compressive;
   h.slipping = slipping;
   return r;

@@ -10,15 +10,13 @@
 namespace madem::dem {
 namespace {
 
-kernels::Lane3 lane(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
-Vec3 vec(const kernels::Lane3& v) { return {v.x, v.y, v.z}; }
 kernels::ContactLoad lane_load(const ContactResult& r) {
-  return {lane(r.force_on_i_nN), lane(r.torque_on_i_aJ), lane(r.torque_on_j_aJ)};
+  return {to_lane(r.force_on_i_nN), to_lane(r.torque_on_i_aJ), to_lane(r.torque_on_j_aJ)};
 }
 void store_load(const kernels::ContactLoad& load, ContactResult& r) {
-  r.force_on_i_nN = vec(load.force_on_i);
-  r.torque_on_i_aJ = vec(load.torque_on_i);
-  r.torque_on_j_aJ = vec(load.torque_on_j);
+  r.force_on_i_nN = to_vec3(load.force_on_i);
+  r.torque_on_i_aJ = to_vec3(load.torque_on_i);
+  r.torque_on_j_aJ = to_vec3(load.torque_on_j);
 }
 
 // ------------------------------------------------------------- sliding: Mindlin, incremental force
@@ -33,15 +31,15 @@ class MindlinSliding final : public SlidingLaw {
     const ContactGeometry& g = in.geometry;
     const kernels::ContactLoad load = lane_load(r);
     const kernels::MindlinStep m = kernels::mindlin_step(
-        lane(h.sliding_force), h.stored_sliding, lane(g.normal), lane(g.slip_velocity), in.dt_ns, g.lever_i_nm,
-        g.lever_j_nm, p.shear_modulus_GPa, in.contact_radius_nm, p.sliding_friction, in.fn0_nN,
+        to_lane(h.sliding_force), h.stored_sliding, to_lane(g.normal), to_lane(g.slip_velocity), in.dt_ns,
+        g.lever_i_nm, g.lever_j_nm, p.shear_modulus_GPa, in.contact_radius_nm, p.sliding_friction, in.fn0_nN,
         p.tangential_damping_ratio * in.normal_damping, load);
     r.slipping = r.slipping || m.spring.slipping;
     r.sliding_load_ratio = m.spring.load_ratio;
     r.dissipated_sliding = m.spring.dissipated;
     r.dissipated_damping += m.damping;
     r.sliding_force_nN = m.sliding_force;
-    h.sliding_force = vec(m.spring.force);
+    h.sliding_force = to_vec3(m.spring.force);
     h.stored_sliding = m.spring.stored;
     store_load(m.load, r);
   }
@@ -60,11 +58,11 @@ void rolling_spring(const TangentialInput& in, double k, double k_prev, double f
   const ContactGeometry& g = in.geometry;
   const kernels::ContactLoad load = lane_load(r);
   const kernels::RollingLawStep s =
-      kernels::rolling_law_step(lane(h.rolling_displacement), h.stored_rolling, lane(g.normal), lane(g.rolling_velocity),
-                                in.dt_ns, g.radius_nm, k, k_prev, f_crit, damping, load);
+      kernels::rolling_law_step(to_lane(h.rolling_displacement), h.stored_rolling, to_lane(g.normal),
+                                to_lane(g.rolling_velocity), in.dt_ns, g.radius_nm, k, k_prev, f_crit, damping, load);
   r.dissipated_rolling = s.dissipated;
   r.dissipated_damping += s.damping;
-  h.rolling_displacement = vec(s.displacement);
+  h.rolling_displacement = to_vec3(s.displacement);
   h.stored_rolling = s.stored;
   store_load(s.load, r);
 }
@@ -92,11 +90,10 @@ class MarshallRolling final : public RollingLaw {
   void apply(const TangentialInput& in, const FrictionParams& p, ContactHistory& h, ContactResult& r) const override {
     const double a0 = in.zero_load_contact_radius_nm;
     const double k_R = kernels::marshall_rolling_stiffness(in.pull_off_force_nN, in.contact_radius_nm, a0);
-    const double R = in.geometry.radius_nm;
-    // the stiffness of the last step, from what it stored: ½ k_prev |ξ_old|²
-    const double xi2 = h.rolling_displacement.squaredNorm();
-    const double k_prev = xi2 > 0.0 ? 2.0 * h.stored_rolling / xi2 : k_R / R;
-    rolling_spring(in, k_R / R, k_prev, k_R * p.critical_rolling_displacement_nm / R, p.rolling_damping, h, r);
+    const kernels::RollingSpring s = kernels::marshall_rolling_spring(
+        k_R, in.geometry.radius_nm, to_lane(h.rolling_displacement), h.stored_rolling,
+        p.critical_rolling_displacement_nm);
+    rolling_spring(in, s.k, s.k_prev, s.f_crit, p.rolling_damping, h, r);
   }
   const char* name() const override { return "marshall"; }
 };
@@ -112,7 +109,7 @@ class MarshallTwisting final : public TwistingLaw {
     const ContactGeometry& g = in.geometry;
     const kernels::ContactLoad load = lane_load(r);
     const kernels::TwistingLawStep s = kernels::twisting_law_step(
-        h.twist_angle, h.stored_twisting, lane(g.normal), g.twist_rate, in.dt_ns, p.shear_modulus_GPa,
+        h.twist_angle, h.stored_twisting, to_lane(g.normal), g.twist_rate, in.dt_ns, p.shear_modulus_GPa,
         in.contact_radius_nm, p.sliding_friction, p.twisting_friction, in.fn0_nN, p.tangential_damping_ratio,
         in.normal_damping, load);
     r.dissipated_twisting = s.dissipated;

@@ -5,6 +5,7 @@
 // the bits of the per-contact code.
 #include "madem/dem/contact/pair_lanes.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "madem/dem/contact/spring_kernels.hpp"
@@ -38,20 +39,14 @@ template <bool MarshallRolling>
                                        p.sliding_friction, fn0, p.tangential_damping_ratio * nd.eta, load0);
     damping += m.damping;
     const Lane3 xi_old{b.rolling_x[s], b.rolling_y[s], b.rolling_z[s]};
-    double k_roll, k_prev, f_crit;
-    if constexpr (MarshallRolling) {  // MarshallRolling::apply, with k_R of the normal response
-      const double k_R = b.rolling_stiffness[s];
-      const double xi2 = dot(xi_old, xi_old);
-      k_roll = k_R / R;
-      k_prev = xi2 > 0.0 ? 2.0 * b.stored_rolling[s] / xi2 : k_R / R;
-      f_crit = k_R * p.critical_rolling_displacement / R;
-    } else {  // SDSRolling::apply
-      k_roll = b.rolling_stiffness[s];
-      k_prev = b.rolling_stiffness[s];
-      f_crit = p.rolling_friction * fn0;
-    }
-    const RollingLawStep r = rolling_law_step(xi_old, b.stored_rolling[s], n, k.rolling_velocity, dt, R, k_roll, k_prev,
-                                              f_crit, b.rolling_damping[s], m.load);
+    RollingSpring spring;
+    if constexpr (MarshallRolling)  // MarshallRolling::apply, with k_R of the normal response
+      spring = marshall_rolling_spring(b.rolling_stiffness[s], R, xi_old, b.stored_rolling[s],
+                                       p.critical_rolling_displacement);
+    else  // SDSRolling::apply
+      spring = {b.rolling_stiffness[s], b.rolling_stiffness[s], p.rolling_friction * fn0};
+    const RollingLawStep r = rolling_law_step(xi_old, b.stored_rolling[s], n, k.rolling_velocity, dt, R, spring.k,
+                                              spring.k_prev, spring.f_crit, b.rolling_damping[s], m.load);
     damping += r.damping;
     const TwistingLawStep t =
         twisting_law_step(b.twist[s], b.stored_twisting[s], n, k.twist_rate, dt, p.shear_modulus, a, p.sliding_friction,
@@ -175,20 +170,14 @@ void run_geometry_lanes(const PairIndex* pairs, int size, const double* position
 }
 
 void set_uniform_lanes(const LaneLaws& laws, PairBlock& b) {
-  const double key[5] = {laws.full_radius_slip ? 1.0 : 0.0, laws.cohesive ? 1.0 : 0.0, laws.normal_damping,
-                         laws.rolling_damping, laws.twisting_friction};
-  bool same = b.uniform_set;
-  for (int k = 0; k < 5; ++k) same = same && key[k] == b.uniform_key[k];
+  double* const lane[] = {b.full_radius_slip, b.cohesive, b.normal_damping, b.rolling_damping, b.twisting_friction};
+  const double value[] = {laws.full_radius_slip ? 1.0 : 0.0, laws.cohesive ? 1.0 : 0.0, laws.normal_damping,
+                          laws.rolling_damping, laws.twisting_friction};
+  bool same = b.uniform_set;  // (the lanes hold these values already)
+  for (int k = 0; k < 5; ++k) same = same && lane[k][0] == value[k];
   if (same) return;
-  for (int k = 0; k < 5; ++k) b.uniform_key[k] = key[k];
+  for (int k = 0; k < 5; ++k) std::fill(lane[k], lane[k] + PairBlock::capacity, value[k]);
   b.uniform_set = true;
-  for (int s = 0; s < PairBlock::capacity; ++s) {
-    b.full_radius_slip[s] = laws.full_radius_slip ? 1.0 : 0.0;
-    b.cohesive[s] = laws.cohesive ? 1.0 : 0.0;
-    b.normal_damping[s] = laws.normal_damping;
-    b.rolling_damping[s] = laws.rolling_damping;
-    b.twisting_friction[s] = laws.twisting_friction;
-  }
 }
 
 void run_contact_lanes(const LaneLaws& laws, double dt, const LaneBodies& bodies, PairBlock& b, LaneIsa isa) {

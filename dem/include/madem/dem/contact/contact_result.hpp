@@ -9,6 +9,13 @@ namespace madem::dem {
 
 /// A change of the recorded stick/slip state (ContactHistory::slipping) in this step.
 enum class SlipSwitch { none = 0, to_slip = 1, to_stick = -1 };
+inline SlipSwitch slip_switch(bool was_slipping, bool slipping) {
+  return slipping == was_slipping ? SlipSwitch::none : (slipping ? SlipSwitch::to_slip : SlipSwitch::to_stick);
+}
+/// Anything for the bond-event log: a bond formed or broken, an f_n sign switch, a stick/slip switch.
+inline bool any_event(BondEvent event, bool sign_switch, SlipSwitch slip) {
+  return event != BondEvent::none || sign_switch || slip != SlipSwitch::none;
+}
 
 struct ContactResult {
   Vec3 force_on_i_nN = Vec3::Zero();
@@ -25,8 +32,7 @@ struct ContactResult {
   double stored_normal = 0.0, stored_sliding = 0.0, stored_rolling = 0.0, stored_twisting = 0.0;
   double dissipated_sliding = 0.0, dissipated_rolling = 0.0, dissipated_twisting = 0.0;
   double dissipated_hysteresis = 0.0, dissipated_damping = 0.0;
-  /// Anything for the bond-event log: a bond formed or broken, an f_n sign switch, a stick/slip switch.
-  bool has_event() const { return event != BondEvent::none || sign_switch || slip_switch != SlipSwitch::none; }
+  bool has_event() const { return any_event(event, sign_switch, slip_switch); }
 };
 
 }  // namespace madem::dem

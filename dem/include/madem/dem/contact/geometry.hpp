@@ -12,6 +12,10 @@
 
 namespace madem::dem {
 
+/// A Vec3 as the kernels' plain triple, and back.
+inline kernels::Lane3 to_lane(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+inline Vec3 to_vec3(const kernels::Lane3& v) { return {v.x, v.y, v.z}; }
+
 struct ContactGeometry {
   Vec3 normal = Vec3::UnitZ();   // unit, from j to i
   double approach_nm = 0.0;      // δ (> 0 overlap)
@@ -52,18 +56,16 @@ inline ContactGeometry contact_normal_geometry(const Vec3& d_ij, double radius_i
 /// Adds what damping and the tangential laws need (m*, v_n, slip and rolling velocities, twist
 /// rate, lever arms) to a normal geometry: computed only for contacts.
 inline void add_contact_kinematics(ContactGeometry& g, const ContactBodies& b) {
-  auto lane = [](const Vec3& v) { return kernels::Lane3{v.x(), v.y(), v.z()}; };
-  auto vec = [](const kernels::Lane3& v) { return Vec3(v.x, v.y, v.z); };
   const bool plane = b.radius_j == std::numeric_limits<double>::infinity();
   const kernels::Kinematics k = kernels::contact_kinematics(
-      lane(g.normal), g.approach_nm, g.radius_nm, lane(b.v_i), lane(b.v_j), lane(b.w_i), lane(b.w_j), b.radius_i,
-      b.radius_j, b.mass_i, b.mass_j, plane, std::isinf(b.mass_j), b.lammps_slip);
+      to_lane(g.normal), g.approach_nm, g.radius_nm, to_lane(b.v_i), to_lane(b.v_j), to_lane(b.w_i), to_lane(b.w_j),
+      b.radius_i, b.radius_j, b.mass_i, b.mass_j, plane, std::isinf(b.mass_j), b.lammps_slip);
   g.effective_mass_fg = k.effective_mass;
   g.normal_velocity = k.normal_velocity;
   g.lever_i_nm = k.lever_i;  // lever arms (LAMMPS): R − δ/2 for pairs, R for walls
   g.lever_j_nm = k.lever_j;
-  g.slip_velocity = vec(k.slip_velocity);
-  g.rolling_velocity = vec(k.rolling_velocity);
+  g.slip_velocity = to_vec3(k.slip_velocity);
+  g.rolling_velocity = to_vec3(k.rolling_velocity);
   g.twist_rate = k.twist_rate;
 }
 

@@ -45,8 +45,7 @@ struct PairBlock {
   // condition, so what decides one comes as a lane value (set by set_uniform_lanes)
   double full_radius_slip[capacity], cohesive[capacity], normal_damping[capacity];
   double rolling_damping[capacity], twisting_friction[capacity];
-  bool uniform_set = false;
-  double uniform_key[5] = {};  // the switches the uniform lanes hold
+  bool uniform_set = false;  // whether they are filled (set_uniform_lanes)
   // the springs (ContactHistory's), read and written
   double sliding_x[capacity], sliding_y[capacity], sliding_z[capacity], stored_sliding[capacity];
   double rolling_x[capacity], rolling_y[capacity], rolling_z[capacity], stored_rolling[capacity];

@@ -53,10 +53,19 @@ struct PairState {
   ContactHistory get(std::size_t q) const {
     ContactHistory h;
     get_normal(q, h);
+    get_springs(q, h);
+    return h;
+  }
+  /// The spring vectors (the rest of the history: get_normal).
+  void get_springs(std::size_t q, ContactHistory& h) const {
     h.sliding_force = Vec3(sliding_x[q], sliding_y[q], sliding_z[q]);
     h.rolling_displacement = Vec3(rolling_x[q], rolling_y[q], rolling_z[q]);
     h.twist_angle = twist[q];
-    return h;
+  }
+  /// The stick/slip and f_n-sign records alone.
+  void set_records(std::size_t q, bool is_compressive, bool is_slipping) {
+    flags[q] = static_cast<std::uint8_t>((flags[q] & ~(compressive | slipping)) | (is_compressive ? compressive : 0) |
+                                         (is_slipping ? slipping : 0));
   }
   /// The flags, stored energies and normal record (all but the spring vectors: what the
   /// normal law, the tail test and the bond-event work need).

@@ -250,6 +250,17 @@ inline Kinematics contact_kinematics(Lane3 n, double approach, double radius, La
 inline double marshall_rolling_stiffness(double pull_off_force, double a, double a0) {
   return a0 > 0.0 ? 4.0 * pull_off_force * std::pow(a / a0, 1.5) : 0.0;
 }
+/// Marshall rolling as a rolling spring on ξ (MarshallRolling): k = k_R/R*, limit k_R ξ_crit/R*,
+/// and the stiffness of the last step from what it stored, ½ k_prev |ξ_old|² (k_R/R* for an
+/// unloaded spring).
+struct RollingSpring {
+  double k, k_prev, f_crit;
+};
+inline RollingSpring marshall_rolling_spring(double k_R, double radius, Lane3 xi_old, double stored_before,
+                                             double critical_displacement) {
+  const double xi2 = dot(xi_old, xi_old);
+  return {k_R / radius, xi2 > 0.0 ? 2.0 * stored_before / xi2 : k_R / radius, k_R * critical_displacement / radius};
+}
 
 }  // namespace madem::dem::kernels
 
