@@ -140,6 +140,7 @@ Engine::Engine(Particles particles, Box box, std::shared_ptr<const ContactModel>
   if (settings_.cundall_damping < 0.0 || settings_.cundall_damping >= 1.0)
     throw Error("engine: Cundall damping must be in [0, 1)");
   neighbors_ = NeighborList(max_pair_range(p_, *pair_model_), settings_.skin_nm);
+  table_lanes_ = settings_.lane_kernel && pair_model_->normal_law().table();
   wall_loads_.resize(p_.size());
   rebuild_neighbors();
 }
@@ -307,7 +308,14 @@ void Engine::restore_state(EngineState s) {
   }
   p_ = std::move(s.particles);
   pair_state_.assign(s.pair_history);
-  pair_law_cache_.assign(pair_state_.size(), LawCache{});  // derived: recomputed on first use
+  // derived: recomputed on first use
+  if (table_lanes_) {
+    table_columns_.resize(0);
+    table_columns_.resize(pair_state_.size());
+    for (std::size_t q = 0; q < pair_state_.size(); ++q) table_columns_.clear(q);
+  } else {
+    pair_law_cache_.assign(pair_state_.size(), LawCache{});
+  }
   pair_forces_ = std::move(s.pair_forces);
   pair_loads_.assign(pair_state_.size(), PairLoad{});
   energy_ = s.energy;
@@ -333,9 +341,11 @@ void Engine::rebuild_neighbors() {
   rebuild_spare_.pairs = neighbors_.pairs();
   rebuild_spare_.history.swap(pair_state_);
   rebuild_spare_.law_cache.swap(pair_law_cache_);
+  rebuild_spare_.table.swap(table_columns_);
   const std::vector<PairIndex>& old_pairs = rebuild_spare_.pairs;
   const PairState& old_history = rebuild_spare_.history;
   const std::vector<LawCache>& old_cache = rebuild_spare_.law_cache;
+  TableColumns& old_table = rebuild_spare_.table;
   neighbors_.build(p_, box_);
   const auto& pairs = neighbors_.pairs();
   // carry histories (and the law caches) over by pair key (both lists sorted); new pairs
@@ -343,7 +353,8 @@ void Engine::rebuild_neighbors() {
   // overwritten in place), over contiguous ranges of the new list in parallel.
   const std::size_t n_new = pairs.size();
   pair_state_.resize(n_new);
-  pair_law_cache_.resize(n_new);
+  if (table_lanes_) table_columns_.resize(n_new);
+  else pair_law_cache_.resize(n_new);
 #pragma omp parallel if (n_new > static_cast<std::size_t>(light_parallel_min))
   {
     const auto [b_begin, b_end] = thread_share(n_new);
@@ -356,10 +367,12 @@ void Engine::rebuild_neighbors() {
       while (a < old_pairs.size() && old_pairs[a] < key) ++a;
       if (a < old_pairs.size() && old_pairs[a] == key) {
         pair_state_.copy(b, old_history, a);
-        pair_law_cache_[b] = old_cache[a];
+        if (table_lanes_) table_columns_.copy(b, old_table, a);
+        else pair_law_cache_[b] = old_cache[a];
       } else {
         pair_state_.clear(b);
-        pair_law_cache_[b] = LawCache{};
+        if (table_lanes_) table_columns_.clear(b);
+        else pair_law_cache_[b] = LawCache{};
       }
     }
   }
@@ -455,6 +468,9 @@ void Engine::evaluate_pairs() {
   const ContactModel& model = *pair_model_;
   const bool full_radius_slip = model.spec().full_radius_slip;
   const LaneLaws* lanes = model.lane_laws() && settings_.lane_kernel ? &*model.lane_laws() : nullptr;
+  const table::PairInterpolator* table = table_lanes_ ? model.normal_law().table() : nullptr;
+  TableColumns& columns = table_columns_;
+  const std::uint8_t* flags = state.flags.data();
   // The loop's cost is mostly the first touch of each pair's law cache (≈ 280 B, streamed once
   // per step; bench/RESULTS.md 2026-12-17): ask for a pair's lines a few pairs ahead.
   constexpr std::ptrdiff_t prefetch_distance = 6;
@@ -474,12 +490,13 @@ void Engine::evaluate_pairs() {
   };
   // (The pointers by value: captured by reference they were reloaded from the caller's frame for every pair.)
   auto run_block = [&, pair, xyz, vel, spin, radius, mass, law_cache, loads, chain, block_energy, block_events, dt,
-                    range, n_pairs, full_radius_slip, lanes](std::ptrdiff_t blk) {
+                    range, n_pairs, full_radius_slip, lanes, table, flags](std::ptrdiff_t blk) {
     // the block's slots and lanes: per thread, kept from block to block (≈ 80 kB: not on the
     // stack, and the uniform lanes are set once)
     thread_local struct Slots {
       PairBlock b;
       PairGeometry geometry;
+      NormalLanes normal;  // the tabulated law's response per slot
       int slot_of[PairBlock::capacity];  // the slot of lane k
       ContactEnergy energy[PairBlock::capacity];  // per slot, summed in pass (c)
       Event event[PairBlock::capacity];
@@ -497,9 +514,11 @@ void Engine::evaluate_pairs() {
     const PairGeometry& geo = slots.geometry;
     run_geometry_lanes(pair + blk * pair_block, size, xyz, radius, box_.length_x_nm, box_.length_y_nm, range,
                        slots.geometry);
+    const NormalLanes& nl = slots.normal;
+    if (table) run_table_lanes(columns, static_cast<std::size_t>(blk * pair_block), size, flags, geo.approach, slots.normal);
     for (int s = 0; s < size; ++s) {  // (a)
       const std::ptrdiff_t q = blk * pair_block + s;
-      if (q + prefetch_distance < n_pairs) {  // the law cache of a pair a few ahead
+      if (!table && q + prefetch_distance < n_pairs) {  // the law cache of a pair a few ahead
         const char* k_ahead = reinterpret_cast<const char*>(law_cache + q + prefetch_distance);
         for (std::size_t o = 0; o < sizeof(LawCache); o += 64) __builtin_prefetch(k_ahead + o);
       }
@@ -517,10 +536,27 @@ void Engine::evaluate_pairs() {
         ContactGeometry g;  // its normal part (contact_normal_geometry), from the geometry lanes
         g.normal = Vec3(geo.nx[s], geo.ny[s], geo.nz[s]);
         g.approach_nm = geo.approach[s];
-        g.radius_nm = law_cache[q].radius_nm != 0.0 ? law_cache[q].radius_nm
-                                                    : contact_theory::effective_radius_nm(radius[i], radius[j]);
+        const double known_radius = table ? columns.radius[qu] : law_cache[q].radius_nm;
+        g.radius_nm = known_radius != 0.0 ? known_radius : contact_theory::effective_radius_nm(radius[i], radius[j]);
         state.get_normal(qu, h);  // (the springs only where needed)
-        const NormalResponse n = model.normal_response(g, law_cache[q], h);
+        NormalResponse n;
+        if (!table) {
+          n = model.normal_response(g, law_cache[q], h);
+        } else if (nl.fixup[s] != 0.0) {  // what the lanes cannot answer: through the law, on its cache
+          LawCache k = columns.cache(qu, *table, g.radius_nm);
+          n = model.normal_law().evaluate(k, g.approach_nm, h.bonded);
+          columns.store(qu, k);
+        } else {  // the lanes' response
+          n.force_nN = nl.force[s];
+          n.stiffness_nN_per_nm = nl.stiffness[s];
+          n.stored_energy_aJ = nl.energy[s];
+          n.contact_radius_nm = nl.contact_radius[s];
+          n.pull_off_force_nN = nl.pull_off_force[s];
+          n.zero_load_contact_radius_nm = nl.zero_load_radius[s];
+          n.hysteresis_loss_aJ = nl.loss[s];
+          h.bonded = n.in_contact = nl.bonded[s] != 0.0;
+          n.event = static_cast<BondEvent>(static_cast<int>(nl.event[s]));
+        }
         if (ContactModel::tail(n, g, h)) {  // the van der Waals tail: the normal force and Π only
           state.set(qu, h);  // (the springs as tail() released them)
           loads[q] = PairLoad{n.force_nN * g.normal, Vec3::Zero(), Vec3::Zero()};

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "madem/table/table_io.hpp"
 #include "support/dem_fixtures.hpp"
 
 using namespace madem;
@@ -280,4 +281,122 @@ TEST(PairLanes, EveryInstructionSetGivesTheBaselineBits) {
       ASSERT_EQ(std::memcmp(got, want, sizeof(got)), 0) << lane_isa_name(isa) << ", pair " << s;
     }
   }
+}
+
+// The tabulated law's lanes (run_table_lanes) on every instruction set against the law itself
+// (TabulatedNormal::evaluate, the per-contact path): random pairs of a Maugis–Dugdale table (a van
+// der Waals tail before jump-in, jumps on both branches) whose columns hold the piece of a
+// previous step, now moved by up to ±0.3 nm — so that slots stay in their piece, leave it, cross
+// a jump, form and break bonds, lie beyond the cutoff, go beyond the table's compression, or
+// have no columns yet. A slot the lanes answer must carry the law's response bit for bit, and
+// the law must not have needed to rebuild its piece there; every other slot must be marked.
+TEST(PairLanes, TableLanesGiveTheLawsBits) {
+  const auto fe = std::make_shared<const table::TableInterpolator>(
+      table::read_table(std::string(MADEM_SOURCE_DIR) + "/tables/silica_fe_w7.h5"), "silica_fe_w7.h5");
+  std::mt19937_64 rng(2323);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const int n = NormalLanes::capacity - 5;  // a remainder for the vector loops
+  std::size_t answered = 0, marked = 0, events = 0, tail = 0, separated = 0, beyond = 0;
+  for (int round = 0; round < 60; ++round) {
+  NormalLawSpec spec;  // the shipped FE table (Sauer–Li: a tail) and a Maugis–Dugdale table, by turns
+  spec.name = "tabulated";
+  spec.table = round % 2 == 0 ? fe : test::silica_interpolator(table::AnalyticLaw::maugis_dugdale);
+  spec.table_pair = "particle-particle";
+  const auto law = make_normal_law(spec);
+  const table::PairInterpolator& t = *law->table();
+  {
+    TableColumns c;
+    c.resize(static_cast<std::size_t>(n));
+    std::vector<std::uint8_t> flags(static_cast<std::size_t>(n));
+    std::vector<double> approach(static_cast<std::size_t>(n)), radius(static_cast<std::size_t>(n));
+    std::vector<LawCache> caches(static_cast<std::size_t>(n));
+    std::vector<bool> was_bonded(static_cast<std::size_t>(n));
+    for (int s = 0; s < n; ++s) {
+      const std::size_t q = static_cast<std::size_t>(s);
+      const double R = t.min_radius_nm() + (t.max_radius_nm() - t.min_radius_nm()) * u(rng);
+      radius[q] = R;
+      LawCache k = law->cache(R);
+      const double lo = t.cutoff_approach_nm(R) - 0.3, hi = t.max_approach_nm(R);
+      bool bonded = u(rng) < 0.5;
+      double before = s % 11 == 0 ? hi - 0.05 * u(rng) : lo + (hi - lo) * u(rng) * u(rng);
+      if (s % 7 == 1) {  // just before a jump: unbonded below jump-in, bonded above pull-off
+        bonded = s % 2 == 0;
+        before = bonded ? t.pull_off_approach_nm(R) + 0.01 * u(rng) : t.jump_in_approach_nm(R) - 0.01 * u(rng);
+      }
+      if (s % 13 == 0) {
+        c.clear(q);  // not yet filled
+      } else {
+        (void)law->evaluate(k, std::min(before, hi), bonded);  // the previous step's piece
+        c.store(q, k);
+      }
+      caches[q] = k;
+      was_bonded[q] = bonded;
+      flags[q] = bonded ? PairState::bonded : 0;
+      approach[q] = s % 7 == 1 ? before + (bonded ? -0.02 : 0.02) * u(rng)
+                               : before + 0.3 * (2.0 * u(rng) - 1.0) * (s % 3 == 0 ? 1.0 : 0.01);
+    }
+    NormalLanes reference;
+    run_table_lanes(c, 0, n, flags.data(), approach.data(), reference, LaneIsa::baseline);
+    for (LaneIsa isa : {LaneIsa::avx2, LaneIsa::avx512}) {
+      if (!lane_isa_available(isa)) continue;
+      NormalLanes got;
+      run_table_lanes(c, 0, n, flags.data(), approach.data(), got, isa);
+      for (const auto member : {&NormalLanes::force, &NormalLanes::stiffness, &NormalLanes::energy,
+                                &NormalLanes::contact_radius, &NormalLanes::pull_off_force,
+                                &NormalLanes::zero_load_radius, &NormalLanes::loss, &NormalLanes::event,
+                                &NormalLanes::bonded, &NormalLanes::fixup})
+        ASSERT_EQ(std::memcmp(got.*member, reference.*member, static_cast<std::size_t>(n) * sizeof(double)), 0)
+            << lane_isa_name(isa);
+    }
+    for (int s = 0; s < n; ++s) {
+      const std::size_t q = static_cast<std::size_t>(s);
+      LawCache k = caches[q];
+      const table::BlendedPiece piece = std::get<TabulatedCache>(k.law).hint.piece;
+      bool bonded = was_bonded[q];
+      NormalResponse want;
+      bool threw = false;
+      try {
+        want = law->evaluate(k, approach[q], bonded);
+      } catch (const OutOfTableRange&) {
+        threw = true;
+      }
+      const table::BlendedPiece& after = std::get<TabulatedCache>(k.law).hint.piece;
+      const bool rebuilt = !c.filled(q) || after.key != piece.key || std::memcmp(&after.lo, &piece.lo, 2 * sizeof(double)) != 0;
+      beyond += threw;
+      events += !threw && want.event != BondEvent::none;  // (through the law: the branch, so the piece, changes)
+      if (reference.fixup[s] != 0.0) {
+        ++marked;
+        continue;
+      }
+      ASSERT_FALSE(threw || rebuilt) << "slot " << s << ": answered by the lanes, but the law " << (threw ? "threw" : "rebuilt its piece");
+      const double want_values[] = {want.force_nN,
+                                    want.stiffness_nN_per_nm,
+                                    want.stored_energy_aJ,
+                                    want.contact_radius_nm,
+                                    want.pull_off_force_nN,
+                                    want.zero_load_contact_radius_nm,
+                                    want.hysteresis_loss_aJ,
+                                    static_cast<double>(static_cast<int>(want.event)),
+                                    bonded ? 1.0 : 0.0};
+      const double got_values[] = {reference.force[s],          reference.stiffness[s], reference.energy[s],
+                                   reference.contact_radius[s], reference.pull_off_force[s],
+                                   reference.zero_load_radius[s], reference.loss[s],    reference.event[s],
+                                   reference.bonded[s]};
+      ASSERT_EQ(std::memcmp(got_values, want_values, sizeof(got_values)), 0) << "slot " << s;
+      ASSERT_EQ(want.in_contact, bonded);
+      ++answered;
+      tail += !bonded && want.force_nN != 0.0;
+      separated += !bonded && want.force_nN == 0.0 && want.stored_energy_aJ == 0.0;
+    }
+  }
+  }
+  std::printf("table lanes: %zu slots answered (%zu in the tail, %zu separated), %zu marked (%zu beyond the "
+              "compression), %zu bond events\n",
+              answered, tail, separated, marked, beyond, events);
+  EXPECT_GT(answered, 2000u);
+  EXPECT_GT(events, 50u);
+  EXPECT_GT(tail, 200u);
+  EXPECT_GT(separated, 50u);
+  EXPECT_GT(marked, 200u);
+  EXPECT_GT(beyond, 20u);
 }

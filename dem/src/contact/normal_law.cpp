@@ -30,12 +30,12 @@ class TabulatedNormal final : public NormalLaw {
     NormalResponse r;
     TabulatedCache& cache = std::get<TabulatedCache>(k.law);
     const auto& c = cache.context;
-    if (bonded && delta < c.pull_off_approach_nm) {
-      bonded = false;
+    const kernels::TableBond bond = kernels::table_bond_step(bonded, delta, c.pull_off_approach_nm, c.jump_in_approach_nm);
+    bonded = bond.bonded;
+    if (bond.broken) {
       r.event = BondEvent::broken;
       r.hysteresis_loss_aJ = c.pull_off_loss_aJ;
-    } else if (!bonded && delta >= c.jump_in_approach_nm) {
-      bonded = true;
+    } else if (bond.formed) {
       r.event = BondEvent::formed;
       r.hysteresis_loss_aJ = c.jump_in_loss_aJ;
     }
@@ -55,6 +55,7 @@ class TabulatedNormal final : public NormalLaw {
   double interaction_range_nm(double R) const override { return -pair_->cutoff_approach_nm(R); }
   const char* name() const override { return "tabulated"; }
   bool cohesive() const override { return true; }
+  const table::PairInterpolator* table() const override { return pair_; }
 
  private:
   std::shared_ptr<const table::TableInterpolator> table_;

@@ -115,6 +115,59 @@ inline double minimum_image(double d, double L) {
   }
 }
 
+// TabulatedNormal::evaluate over columns: its hysteresis step (kernels::table_bond_step), the side
+// of the jump and the piece test of PairInterpolator::evaluate, and the piece's cubics
+// (PairInterpolator::piece_value) with the scales F_s/Δ_s and F_s·Δ_s recomputed as the context
+// computes them; every branch a select.
+[[gnu::always_inline]] inline void table_lanes(const TableColumns& c, std::size_t first, int size,
+                                               const std::uint8_t* __restrict flags, const double* __restrict approach,
+                                               NormalLanes& out) {
+  const double *__restrict radius = c.radius.data() + first, *__restrict as = c.approach_scale.data() + first;
+  const double *__restrict fs = c.force_scale.data() + first, *__restrict rs = c.radius_scale.data() + first;
+  const double *__restrict xjl = c.x_jump_loading.data() + first, *__restrict xjr = c.x_jump_retraction.data() + first;
+  const double *__restrict max = c.max_approach.data() + first, *__restrict cutoff = c.cutoff.data() + first;
+  const double *__restrict jump_in = c.jump_in.data() + first, *__restrict pull_off = c.pull_off.data() + first;
+  const double *__restrict pof = c.pull_off_force.data() + first, *__restrict zl = c.zero_load_radius.data() + first;
+  const double *__restrict loss_in = c.jump_in_loss.data() + first, *__restrict loss_off = c.pull_off_loss.data() + first;
+  const double *__restrict lo = c.lo.data() + first, *__restrict hi = c.hi.data() + first;
+  const double *__restrict base = c.base.data() + first, *__restrict key = c.key.data() + first;
+  const double *__restrict y0 = c.y0.data() + first, *__restrict y1 = c.y1.data() + first;
+  const double *__restrict y2 = c.y2.data() + first, *__restrict y3 = c.y3.data() + first;
+  const double *__restrict e0 = c.e0.data() + first, *__restrict e1 = c.e1.data() + first;
+  const double *__restrict e2 = c.e2.data() + first, *__restrict e3 = c.e3.data() + first;
+  const double *__restrict a0 = c.a0.data() + first, *__restrict a1 = c.a1.data() + first;
+  const double *__restrict a2 = c.a2.data() + first, *__restrict a3 = c.a3.data() + first;
+  flags += first;
+  // the bonded flags as lane values first (bytes and doubles in one loop: no vector type fits both)
+  for (int s = 0; s < size; ++s) out.bonded[s] = (flags[s] & PairState::bonded) != 0 ? 1.0 : 0.0;
+#pragma GCC ivdep
+  for (int s = 0; s < size; ++s) {
+    const double delta = approach[s];
+    const bool was = out.bonded[s] != 0.0;
+    const TableBond bond = table_bond_step(was, delta, pull_off[s], jump_in[s]);
+    const bool bonded = bond.bonded;
+    const bool separated = (delta < cutoff[s]) & !bonded;  // beyond the interaction range: nothing
+    const double x = delta / as[s];
+    const bool after_jump = !(x < (bonded ? xjr[s] : xjl[s]));
+    const double k = (bonded ? 2.0 : 0.0) + (after_jump ? 1.0 : 0.0);  // piece_key
+    const bool in_piece = (k == key[s]) & (lo[s] <= x) & (x < hi[s]);
+    const table::NormalResponse r = table::PairInterpolator::piece_value(
+        x - base[s], y0[s], y1[s], y2[s], y3[s], e0[s], e1[s], e2[s], e3[s], a0[s], a1[s], a2[s], a3[s], fs[s],
+        fs[s] / as[s], fs[s] * as[s], rs[s]);
+    out.force[s] = separated ? 0.0 : r.force_nN;
+    out.stiffness[s] = separated ? 0.0 : r.stiffness_nN_per_nm;
+    out.energy[s] = separated ? 0.0 : r.energy_aJ;
+    out.contact_radius[s] = bonded ? r.contact_radius_nm : 0.0;  // (a bonded pair is never separated)
+    out.pull_off_force[s] = bonded ? pof[s] : 0.0;
+    out.zero_load_radius[s] = bonded ? zl[s] : 0.0;
+    out.loss[s] = bond.broken ? loss_off[s] : (bond.formed ? loss_in[s] : 0.0);
+    out.event[s] = bond.broken ? -1.0 : (bond.formed ? 1.0 : 0.0);
+    out.bonded[s] = bonded ? 1.0 : 0.0;
+    const bool answered = (radius[s] != 0.0) & (separated | (in_piece & (delta <= max[s])));
+    out.fixup[s] = answered ? 0.0 : 1.0;
+  }
+}
+
 // Each kernel compiled once per instruction set; run_* picks the variant (lane_isa).
 #define MADEM_LANE_VARIANTS(SUFFIX, TARGET)                                                                    \
   TARGET void sds_lanes_##SUFFIX(const LaneLaws& p, double dt, const LaneBodies& bodies, PairBlock& b) {       \
@@ -122,6 +175,10 @@ inline double minimum_image(double d, double L) {
   }                                                                                                            \
   TARGET void marshall_lanes_##SUFFIX(const LaneLaws& p, double dt, const LaneBodies& bodies, PairBlock& b) {  \
     contact_lanes<true>(p, dt, bodies, b);                                                                     \
+  }                                                                                                            \
+  TARGET void table_lanes_##SUFFIX(const TableColumns& c, std::size_t first, int size, const std::uint8_t* flags,  \
+                                   const double* approach, NormalLanes& out) {                               \
+    table_lanes(c, first, size, flags, approach, out);                                                       \
   }                                                                                                            \
   TARGET void geometry_lanes_##SUFFIX(const PairIndex* pairs, int size, const double* x, const double* radius, \
                                       double length_x, double length_y, double range, PairGeometry& g) {       \
@@ -167,6 +224,19 @@ void run_geometry_lanes(const PairIndex* pairs, int size, const double* position
       break;
   }
   geometry_lanes_baseline(pairs, size, position, radius, length_x, length_y, range, g);
+}
+
+void run_table_lanes(const TableColumns& c, std::size_t first, int size, const std::uint8_t* flags,
+                     const double* approach, NormalLanes& out, LaneIsa isa) {
+  switch (isa) {
+    case LaneIsa::avx512:
+      return table_lanes_avx512(c, first, size, flags, approach, out);
+    case LaneIsa::avx2:
+      return table_lanes_avx2(c, first, size, flags, approach, out);
+    case LaneIsa::baseline:
+      break;
+  }
+  table_lanes_baseline(c, first, size, flags, approach, out);
 }
 
 void set_uniform_lanes(const LaneLaws& laws, PairBlock& b) {

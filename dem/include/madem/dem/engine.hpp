@@ -13,6 +13,7 @@
 #include "madem/dem/box.hpp"
 #include "madem/dem/contact/contact_model.hpp"
 #include "madem/dem/contact/pair_state.hpp"
+#include "madem/dem/contact/table_columns.hpp"
 #include "madem/dem/energy.hpp"
 #include "madem/dem/neighbor/neighbor_list.hpp"
 
@@ -199,10 +200,15 @@ class Engine {
   EngineSettings settings_;
   NeighborList neighbors_;
   PairState pair_state_;  // the pairs' histories, aligned with neighbors_.pairs()
-  std::vector<LawCache> pair_law_cache_;  // aligned with pairs: R*-constants and lookup hints, filled on first use
+  // aligned with pairs: R*-constants and lookup hints, filled on first use — as columns for the
+  // tabulated law run as lanes (table_lanes_), else a law cache per pair
+  bool table_lanes_ = false;
+  TableColumns table_columns_;
+  std::vector<LawCache> pair_law_cache_;
   struct RebuildSpare {  // the previous list's state during a rebuild; capacity kept between rebuilds
     std::vector<PairIndex> pairs;
     PairState history;
+    TableColumns table;
     std::vector<LawCache> law_cache;
   };
   RebuildSpare rebuild_spare_;

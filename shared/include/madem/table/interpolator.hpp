@@ -144,13 +144,23 @@ class PairInterpolator {
     const int key = piece_key(branch, after_jump);
     const BlendedPiece& p = hint.piece;
     if (!(p.key == key && p.lo <= x && x < p.hi)) build_piece(c, branch, after_jump, x, hint);
-    const double u = x - p.base;
+    return piece_value(x - p.base, p.y[0], p.y[1], p.y[2], p.y[3], p.e[0], p.e[1], p.e[2], p.e[3], p.a[0], p.a[1],
+                       p.a[2], p.a[3], c.s.force_nN, c.stiffness_scale, c.s.energy_aJ(), c.s.contact_radius_nm);
+  }
+  /// BlendedPiece::key of a branch and side of its jump.
+  static int piece_key(Branch b, bool after_jump) { return 2 * static_cast<int>(b) + (after_jump ? 1 : 0); }
+  /// A piece's cubics at u = x − base, scaled: evaluate()'s arithmetic, also run by the DEM's
+  /// lanes over pieces held as columns (plain doubles by value, selects only: it vectorises).
+  static NormalResponse piece_value(double u, double y0, double y1, double y2, double y3, double e0, double e1,
+                                    double e2, double e3, double a0, double a1, double a2, double a3,
+                                    double force_scale, double stiffness_scale, double energy_scale,
+                                    double radius_scale) {
     NormalResponse out;
-    out.force_nN = (p.y[0] + u * (p.y[1] + u * (p.y[2] + u * p.y[3]))) * c.s.force_nN;
-    out.stiffness_nN_per_nm = (p.y[1] + u * (2.0 * p.y[2] + u * (3.0 * p.y[3]))) * c.stiffness_scale;
-    out.energy_aJ = (p.e[0] + u * (p.e[1] + u * (p.e[2] + u * p.e[3]))) * c.s.energy_aJ();
-    out.contact_radius_nm =
-        std::max(0.0, p.a[0] + u * (p.a[1] + u * (p.a[2] + u * p.a[3]))) * c.s.contact_radius_nm;
+    out.force_nN = (y0 + u * (y1 + u * (y2 + u * y3))) * force_scale;
+    out.stiffness_nN_per_nm = (y1 + u * (2.0 * y2 + u * (3.0 * y3))) * stiffness_scale;
+    out.energy_aJ = (e0 + u * (e1 + u * (e2 + u * e3))) * energy_scale;
+    const double a = a0 + u * (a1 + u * (a2 + u * a3));
+    out.contact_radius_nm = (0.0 < a ? a : 0.0) * radius_scale;  // std::max(0.0, a)
     return out;
   }
 
@@ -199,7 +209,6 @@ class PairInterpolator {
     double a_zero_load = 0.0;                  // normalised contact radius at F = 0
   };
   double blend(const RadiusContext& b, double Radius::*field, double Scales::*scale) const;
-  static int piece_key(Branch b, bool after_jump) { return 2 * static_cast<int>(b) + (after_jump ? 1 : 0); }
   /// Builds hint.piece for x (interpolator.cpp).
   void build_piece(const RadiusContext& c, Branch b, bool after_jump, double x, LookupHint& hint) const;
   [[noreturn]] void out_of_range(const std::string& what) const;

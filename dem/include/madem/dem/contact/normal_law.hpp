@@ -26,6 +26,20 @@ struct NormalResponse {
   BondEvent event = BondEvent::none;
 };
 
+namespace kernels {
+/// The tabulated law's hysteresis (tables/FORMAT.md): an unbonded pair bonds when δ ≥ δ_jump-in,
+/// a bonded one breaks when δ < δ_pull-off. Plain values (the normal lanes run it too).
+struct TableBond {
+  bool bonded, broken, formed;
+};
+inline TableBond table_bond_step(bool bonded, double approach_nm, double pull_off_nm, double jump_in_nm) {
+  const bool broken = bonded & (approach_nm < pull_off_nm);  // (& |: no short-circuit branches in lanes)
+  const bool formed = !bonded & (approach_nm >= jump_in_nm);
+  const bool now = (bonded & !broken) | formed;
+  return {now, broken, formed};
+}
+}  // namespace kernels
+
 /// What the tabulated law keeps per contact: its table context at R* (radius bracket, scales,
 /// blended jump points, limits, losses) and the contact's lookup hint.
 struct TabulatedCache {
@@ -65,6 +79,9 @@ class NormalLaw {
   virtual const char* name() const = 0;
   /// True if F_n0 = |F_ne + 2F_po| (cohesive laws); false: F_n0 = |F_n|.
   virtual bool cohesive() const = 0;
+  /// The table a tabulated law evaluates (the engine then runs it as lanes over per-pair
+  /// columns, table_columns.hpp); null for the analytic laws.
+  virtual const table::PairInterpolator* table() const { return nullptr; }
 };
 
 /// What a law may need. Materials give E*; adhesive laws w; `table` the tabulated law.

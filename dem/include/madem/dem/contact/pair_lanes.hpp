@@ -11,6 +11,7 @@
 #include <cstdint>
 
 #include "madem/dem/contact/pair_state.hpp"
+#include "madem/dem/contact/table_columns.hpp"
 #include "madem/dem/neighbor/neighbor_list.hpp"
 
 namespace madem::dem {
@@ -110,6 +111,23 @@ struct PairGeometry {
 void run_geometry_lanes(const PairIndex* pairs, int size, const double* position, const double* radius, double length_x,
                         double length_y, double range, PairGeometry& g, LaneIsa isa = best_lane_isa());
 
+/// The tabulated normal law (TabulatedNormal::evaluate) for a block of consecutive listed pairs,
+/// per slot, as lanes over their columns (TableColumns): the hysteresis step and the current
+/// piece's cubics, the same operations, the same bits. `fixup` marks the slots the lanes cannot
+/// answer — δ outside the pair's piece, beyond the table's compression, or the columns not yet
+/// filled — which the pair loop evaluates through the law itself (from the pair's bonded flag as
+/// it was: the lanes write no state). The outputs of the other slots are the law's response.
+struct NormalLanes {
+  static constexpr int capacity = PairBlock::capacity;
+  double force[capacity], stiffness[capacity], energy[capacity], contact_radius[capacity];
+  double pull_off_force[capacity], zero_load_radius[capacity], loss[capacity];
+  double event[capacity];   // BondEvent as −1, 0, 1
+  double bonded[capacity];  // the new bonded flag (1/0)
+  double fixup[capacity];   // 1: evaluate through the law
+};
+/// `first`: the block's first pair; `flags`: PairState::flags; `approach`: δ per slot.
+void run_table_lanes(const TableColumns& c, std::size_t first, int size, const std::uint8_t* flags,
+                     const double* approach, NormalLanes& out, LaneIsa isa = best_lane_isa());
 /// Fills the uniform lanes of `b` (its switches) for all capacity slots, unless they hold these.
 void set_uniform_lanes(const LaneLaws& laws, PairBlock& b);
 /// Runs the lanes of `b`.

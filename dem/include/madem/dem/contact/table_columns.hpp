@@ -1,0 +1,122 @@
+#pragma once
+// The tabulated normal law's per-pair memory as structures of arrays (contact layer v2, issue
+// 22), aligned with the neighbour list beside PairState: what the law derives from R* alone
+// (table::PairInterpolator::RadiusContext, less the two scales the lanes recompute with the
+// same operations: F_s/Δ_s and F_s·Δ_s) and the pair's current blended piece and lookup hint
+// (table::LookupHint). The normal lanes (pair_lanes.hpp) read the columns of a block of pairs
+// and evaluate the piece; a pair whose δ left its piece (0.1 % of pairs and steps on the
+// benchmark) or whose R* constants are not yet filled goes through the law itself, on the
+// LawCache this struct hands out and takes back (cache/store): the same bits either way.
+// The columns are derived state: rebuilt from R* on first use (never in a checkpoint).
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "madem/dem/contact/normal_law.hpp"
+
+namespace madem::dem {
+
+struct TableColumns {
+  // per-R* constants (RadiusContext); radius 0: not yet filled
+  std::vector<double> radius, approach_scale, force_scale, radius_scale;
+  std::vector<double> x_jump_loading, x_jump_retraction, max_approach, cutoff, jump_in, pull_off;
+  std::vector<double> pull_off_force, zero_load_radius, jump_in_loss, pull_off_loss;
+  // the current piece (BlendedPiece: key = 2 × branch + side of the jump, −1 before the first)
+  std::vector<double> lo, hi, base, key;
+  std::vector<double> y0, y1, y2, y3, e0, e1, e2, e3, a0, a1, a2, a3;
+  // the intervals of the last lookup, one per bracketing radius
+  std::vector<std::uint32_t> interval0, interval1;
+
+  std::array<std::vector<double>*, 30> columns() {
+    return {&radius,   &approach_scale, &force_scale,    &radius_scale,  &x_jump_loading, &x_jump_retraction,
+            &max_approach, &cutoff,     &jump_in,        &pull_off,      &pull_off_force, &zero_load_radius,
+            &jump_in_loss, &pull_off_loss, &lo,          &hi,            &base,           &key,
+            &y0,       &y1,             &y2,             &y3,            &e0,             &e1,
+            &e2,       &e3,             &a0,             &a1,            &a2,             &a3};
+  }
+  std::size_t size() const { return radius.size(); }
+  /// Resizes every column; new entries are unfilled.
+  void resize(std::size_t n) {
+    for (std::vector<double>* c : columns()) c->resize(n, 0.0);
+    interval0.resize(n, 0);
+    interval1.resize(n, 0);
+  }
+  void swap(TableColumns& o) {
+    const auto mine = columns(), theirs = o.columns();
+    for (std::size_t k = 0; k < mine.size(); ++k) mine[k]->swap(*theirs[k]);
+    interval0.swap(o.interval0);
+    interval1.swap(o.interval1);
+  }
+  /// Slot `to` takes `from`'s slot `at`.
+  void copy(std::size_t to, TableColumns& from, std::size_t at) {
+    const auto mine = columns(), theirs = from.columns();
+    for (std::size_t k = 0; k < mine.size(); ++k) (*mine[k])[to] = (*theirs[k])[at];
+    interval0[to] = from.interval0[at];
+    interval1[to] = from.interval1[at];
+  }
+  void clear(std::size_t q) {
+    for (std::vector<double>* c : columns()) (*c)[q] = 0.0;
+    key[q] = -1.0;
+    interval0[q] = interval1[q] = 0;
+  }
+  bool filled(std::size_t q) const { return radius[q] != 0.0; }
+  /// Pair q's law cache (context recomputed from R*: the same bits as the stored one), or an
+  /// empty one for R* = `radius_nm` if the columns are not yet filled.
+  LawCache cache(std::size_t q, const table::PairInterpolator& table, double radius_nm) const {
+    if (!filled(q)) return {radius_nm, TabulatedCache{table.context(radius_nm), {}}};
+    TabulatedCache c{table.context(radius[q]), {}};
+    c.hint.interval[0] = interval0[q];
+    c.hint.interval[1] = interval1[q];
+    table::BlendedPiece& p = c.hint.piece;
+    p.lo = lo[q];
+    p.hi = hi[q];
+    p.base = base[q];
+    p.key = static_cast<int>(key[q]);
+    const double* y[] = {&y0[q], &y1[q], &y2[q], &y3[q]};
+    const double* e[] = {&e0[q], &e1[q], &e2[q], &e3[q]};
+    const double* a[] = {&a0[q], &a1[q], &a2[q], &a3[q]};
+    for (int k = 0; k < 4; ++k) {
+      p.y[k] = *y[k];
+      p.e[k] = *e[k];
+      p.a[k] = *a[k];
+    }
+    return {radius[q], c};
+  }
+  /// Writes a law cache (after the law evaluated it) into pair q's columns.
+  void store(std::size_t q, const LawCache& k) {
+    const TabulatedCache& c = std::get<TabulatedCache>(k.law);
+    const table::PairInterpolator::RadiusContext& x = c.context;
+    radius[q] = k.radius_nm;
+    approach_scale[q] = x.s.approach_nm;
+    force_scale[q] = x.s.force_nN;
+    radius_scale[q] = x.s.contact_radius_nm;
+    x_jump_loading[q] = x.x_jump_loading;
+    x_jump_retraction[q] = x.x_jump_retraction;
+    max_approach[q] = x.max_approach_nm;
+    cutoff[q] = x.cutoff_approach_nm;
+    jump_in[q] = x.jump_in_approach_nm;
+    pull_off[q] = x.pull_off_approach_nm;
+    pull_off_force[q] = x.pull_off_force_nN;
+    zero_load_radius[q] = x.zero_load_contact_radius_nm;
+    jump_in_loss[q] = x.jump_in_loss_aJ;
+    pull_off_loss[q] = x.pull_off_loss_aJ;
+    interval0[q] = c.hint.interval[0];
+    interval1[q] = c.hint.interval[1];
+    const table::BlendedPiece& p = c.hint.piece;
+    lo[q] = p.lo;
+    hi[q] = p.hi;
+    base[q] = p.base;
+    key[q] = p.key;
+    double* y[] = {&y0[q], &y1[q], &y2[q], &y3[q]};
+    double* e[] = {&e0[q], &e1[q], &e2[q], &e3[q]};
+    double* a[] = {&a0[q], &a1[q], &a2[q], &a3[q]};
+    for (int j = 0; j < 4; ++j) {
+      *y[j] = p.y[j];
+      *e[j] = p.e[j];
+      *a[j] = p.a[j];
+    }
+  }
+};
+
+}  // namespace madem::dem
