@@ -62,9 +62,11 @@ void for_each_block(std::ptrdiff_t n_blocks, bool parallel, F&& f) {
   }
 }
 
+}  // namespace
+
 // Exceptions may not leave an OpenMP region: keep the one of the lowest index (so the
 // message does not depend on the thread count) and rethrow after the loop.
-class FirstError {
+class detail::FirstError {
  public:
   void capture(std::ptrdiff_t index) {
 #pragma omp critical(madem_first_error)
@@ -81,6 +83,8 @@ class FirstError {
   std::exception_ptr error_;
   std::ptrdiff_t index_ = 0;
 };
+
+namespace {
 
 // Largest interaction range over the pairs that can occur: R* runs from R_min/2 to R_max/2
 // (R* = RiRj/(Ri+Rj) is monotone in each radius), sampled at both ends and in between.
@@ -432,29 +436,86 @@ void Engine::compute_forces() {
 }
 
 // 1. Every listed pair once, into its own slot (force and torques, force-chain record), in
-//    blocks of 128 pairs (PairBlock::capacity; three passes, below). Blocks also sum their energies (in pair order, then the blocks in
-//    order: the same bits at any thread count) and collect their events (in pair order).
-//    Blocks are split statically (see light_parallel_min; dynamic hand-out moved each
-//    block's pair state between cores every step): which thread runs a block never
-//    changes what it writes. Blocks are small (128 pairs) so that for_each_block evens
-//    the threads out to within a block.
+//    blocks of 128 pairs (PairBlock::capacity). Blocks also sum their energies (in pair order,
+//    then the blocks in order: the same bits at any thread count) and collect their events (in
+//    pair order). Blocks are split statically (see light_parallel_min; dynamic hand-out moved
+//    each block's pair state between cores every step): which thread runs a block never
+//    changes what it writes. Blocks are small (128 pairs) so that for_each_block evens the
+//    threads out to within a block. A block runs as lanes (pair_block_lanes) or, with
+//    EngineSettings::lane_kernel = false, pair by pair (pair_block_one_by_one): the same bits.
 void Engine::evaluate_pairs() {
-  const double dt = settings_.time_step_ns;
-  const auto& pairs = neighbors_.pairs();
-  const std::ptrdiff_t n_pairs = static_cast<std::ptrdiff_t>(pairs.size());
-  FirstError pair_error;
-  const double range = neighbors_.range_nm();
+  const std::ptrdiff_t n_pairs = static_cast<std::ptrdiff_t>(neighbors_.pairs().size());
   constexpr std::ptrdiff_t pair_block = PairBlock::capacity;
   const std::ptrdiff_t n_blocks = (n_pairs + pair_block - 1) / pair_block;
-  auto block_end = [&](std::ptrdiff_t b) { return std::min(n_pairs, (b + 1) * pair_block); };
   scratch_.pair_energy.assign(static_cast<std::size_t>(n_blocks), ContactEnergy{});
   scratch_.pair_events.resize(static_cast<std::size_t>(n_blocks));  // capacity kept between steps
   for (auto& list : scratch_.pair_events) list.clear();  // (a step that threw left its events here)
-  ContactEnergy* block_energy = scratch_.pair_energy.data();
-  std::vector<BondEventRecord>* block_events = scratch_.pair_events.data();
+  detail::FirstError pair_error;
+  const bool lanes = settings_.lane_kernel;
+  for_each_block(n_blocks, n_pairs > heavy_parallel_min, [&](std::ptrdiff_t blk) {
+    const std::ptrdiff_t first = blk * pair_block;
+    const int size = static_cast<int>(std::min(n_pairs, first + pair_block) - first);
+    ContactEnergy& sum = scratch_.pair_energy[static_cast<std::size_t>(blk)];
+    std::vector<BondEventRecord>& events = scratch_.pair_events[static_cast<std::size_t>(blk)];
+    if (lanes) pair_block_lanes(first, size, pair_error, sum, events);
+    else pair_block_one_by_one(first, size, pair_error, sum, events);
+  });
+  pair_error.rethrow();
+}
+
+// The reference: each pair as a wall contact is evaluated, through ContactModel::evaluate.
+void Engine::pair_block_one_by_one(std::ptrdiff_t first, int size, detail::FirstError& error, ContactEnergy& sum,
+                                   std::vector<BondEventRecord>& events) {
+  const ContactModel& model = *pair_model_;
+  const double range = neighbors_.range_nm();
+  const bool full_radius_slip = model.spec().full_radius_slip;
+  for (std::ptrdiff_t q = first; q < first + size; ++q) try {
+    const std::size_t qu = static_cast<std::size_t>(q);
+    const std::uint32_t i = neighbors_.pairs()[qu].i, j = neighbors_.pairs()[qu].j;
+    const double Ri = p_.radius_nm[i], Rj = p_.radius_nm[j];
+    const Vec3 d = box_.separation(p_.position_nm[i], p_.position_nm[j]);
+    const double reach = Ri + Rj + range;
+    if (d.squaredNorm() >= reach * reach && !pair_state_.has_state(qu)) {  // listed (skin) but out of range
+      pair_loads_[qu] = PairLoad{};
+      pair_forces_[qu] = PairForce{};
+      continue;
+    }
+    ContactGeometry g = contact_normal_geometry(d, Ri, Rj);
+    const ContactBodies bodies{p_.velocity[i], p_.velocity[j], p_.angular_velocity[i], p_.angular_velocity[j], Ri, Rj,
+                               p_.mass_fg[i],  p_.mass_fg[j],  full_radius_slip};
+    ContactHistory h = pair_state_.get(qu);
+    LawCache k = table_lanes_ ? table_columns_.cache(qu, *model.normal_law().table(), g.radius_nm) : LawCache{};
+    const ContactResult r = model.evaluate(g, bodies, table_lanes_ ? k : pair_law_cache_[qu], h, settings_.time_step_ns);
+    if (table_lanes_) table_columns_.store(qu, k);
+    pair_state_.set(qu, h);
+    pair_loads_[qu] = PairLoad{r.force_on_i_nN, r.torque_on_i_aJ, r.torque_on_j_aJ};
+    pair_forces_[qu] = PairForce{r.normal_force_nN, r.sliding_force_nN, r.in_contact};
+    ContactEnergy e;
+    e += r;
+    sum += e;
+    if (r.has_event()) append_events(r, p_.id[i], p_.id[j], events);
+  } catch (...) {
+    error.capture(q);
+    pair_loads_[static_cast<std::size_t>(q)] = PairLoad{};
+  }
+}
+
+// As lanes, in passes over the block's slots:
+//  (a) the normal geometry (run_geometry_lanes); the old flags and who is live (run_live_lanes);
+//      the normal law — the tabulated law as lanes over its columns (run_table_lanes), the slots
+//      those leave and any other law pair by pair; the slots' kinds and the bookkeeping of the
+//      tail and the contacts before the contact lanes (run_booking_lanes); then per slot, without
+//      branches, the loads and force-chain records of tail and out-of-range slots, the flags,
+//      and the lists of contacts for the lanes and of pairs for complete();
+//  (b) the contacts packed into lanes and the contact lanes (run_contact_lanes); the others
+//      through ContactModel::complete;
+//  (c) the lanes' results into their pairs' slots and columns, then the energies and events in
+//      pair order (the same addends in the same order as pair by pair).
+void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError& error, ContactEnergy& sum,
+                              std::vector<BondEventRecord>& events) {
   // The loop reads the particle arrays through plain pointers: its writes (histories, loads)
   // could otherwise alias the vectors' own pointers, which the compiler then reloads per use.
-  const PairIndex* pair = pairs.data();
+  const PairIndex* pair = neighbors_.pairs().data() + first;
   const Vec3 *pos = p_.position_nm.data(), *vel = p_.velocity.data(), *spin = p_.angular_velocity.data();
   const double *radius = p_.radius_nm.data(), *mass = p_.mass_fg.data();
   static_assert(sizeof(Vec3) == 3 * sizeof(double), "the lanes read Vec3 arrays as xyz triples");
@@ -462,191 +523,207 @@ void Engine::evaluate_pairs() {
   const LaneBodies lane_bodies{reinterpret_cast<const double*>(vel), reinterpret_cast<const double*>(spin), radius,
                                mass};
   PairState& state = pair_state_;
-  LawCache* law_cache = pair_law_cache_.data();
-  PairLoad* loads = pair_loads_.data();
-  PairForce* chain = pair_forces_.data();
+  std::uint8_t* flags = state.flags.data() + first;
+  PairLoad* loads = pair_loads_.data() + first;
+  PairForce* chain = pair_forces_.data() + first;
   const ContactModel& model = *pair_model_;
-  const bool full_radius_slip = model.spec().full_radius_slip;
-  const LaneLaws* lanes = model.lane_laws() && settings_.lane_kernel ? &*model.lane_laws() : nullptr;
   const table::PairInterpolator* table = table_lanes_ ? model.normal_law().table() : nullptr;
-  TableColumns& columns = table_columns_;
-  const std::uint8_t* flags = state.flags.data();
-  // The loop's cost is mostly the first touch of each pair's law cache (≈ 280 B, streamed once
-  // per step; bench/RESULTS.md 2026-12-17): ask for a pair's lines a few pairs ahead.
-  constexpr std::ptrdiff_t prefetch_distance = 6;
-  // Each block in three passes. (a) The block's normal geometry as lanes, then per pair the
-  // range test and the normal law; a pair of the van der Waals tail is booked at once (the
-  // normal force and Π only); a contact of a model the lane kernel serves is packed into the
-  // next lane (its inputs and springs); any other pair is evaluated completely
-  // (ContactModel::complete, its history gathered from the columns and written back). (b) The
-  // lane kernel over the packed contacts. (c) The lanes' results into their pairs' slots and
-  // columns, then the block's energies and events in pair order (the same addends in the same
-  // order as one pair at a time: the same bits at any thread count and either kernel).
+  const LaneLaws* lanes = model.lane_laws() ? &*model.lane_laws() : nullptr;
+  const std::size_t q0 = static_cast<std::size_t>(first);
   struct Event {
     BondEvent event;
     bool sign_switch;
     SlipSwitch slip_switch;
     double normal_force_nN, sliding_force_nN;
   };
-  // (The pointers by value: captured by reference they were reloaded from the caller's frame for every pair.)
-  auto run_block = [&, pair, xyz, vel, spin, radius, mass, law_cache, loads, chain, block_energy, block_events, dt,
-                    range, n_pairs, full_radius_slip, lanes, table, flags](std::ptrdiff_t blk) {
-    // the block's slots and lanes: per thread, kept from block to block (≈ 80 kB: not on the
-    // stack, and the uniform lanes are set once)
-    thread_local struct Slots {
-      PairBlock b;
-      PairGeometry geometry;
-      NormalLanes normal;  // the tabulated law's response per slot
-      int slot_of[PairBlock::capacity];  // the slot of lane k
-      ContactEnergy energy[PairBlock::capacity];  // per slot, summed in pass (c)
-      Event event[PairBlock::capacity];
-    } slots;
-    PairBlock& b = slots.b;
-    int* slot_of = slots.slot_of;
-    ContactEnergy* energy = slots.energy;
-    Event* event = slots.event;
-    const int size = static_cast<int>(block_end(blk) - blk * pair_block);
-    b.lanes = 0;
-    std::fill(energy, energy + size, ContactEnergy{});
-    // One history record for the block's pairs, reused: each pass below sets what it reads
-    // (the normal part from the columns; the springs where a law needs them).
-    ContactHistory h;
-    const PairGeometry& geo = slots.geometry;
-    run_geometry_lanes(pair + blk * pair_block, size, xyz, radius, box_.length_x_nm, box_.length_y_nm, range,
-                       slots.geometry);
-    const NormalLanes& nl = slots.normal;
-    if (table) run_table_lanes(columns, static_cast<std::size_t>(blk * pair_block), size, flags, geo.approach, slots.normal);
-    for (int s = 0; s < size; ++s) {  // (a)
-      const std::ptrdiff_t q = blk * pair_block + s;
-      if (!table && q + prefetch_distance < n_pairs) {  // the law cache of a pair a few ahead
-        const char* k_ahead = reinterpret_cast<const char*>(law_cache + q + prefetch_distance);
-        for (std::size_t o = 0; o < sizeof(LawCache); o += 64) __builtin_prefetch(k_ahead + o);
-      }
-      const std::uint32_t i = pair[q].i, j = pair[q].j;
-      event[s].event = BondEvent::none;
-      event[s].sign_switch = false;
-      event[s].slip_switch = SlipSwitch::none;
-      try {
-        const std::size_t qu = static_cast<std::size_t>(q);
-        if (geo.distance2[s] >= geo.reach2[s] && !state.has_state(qu)) {  // listed (skin) but out of range
-          loads[q] = PairLoad{};
-          chain[q] = PairForce{};
-          continue;
-        }
-        ContactGeometry g;  // its normal part (contact_normal_geometry), from the geometry lanes
-        g.normal = Vec3(geo.nx[s], geo.ny[s], geo.nz[s]);
-        g.approach_nm = geo.approach[s];
-        const double known_radius = table ? columns.radius[qu] : law_cache[q].radius_nm;
-        g.radius_nm = known_radius != 0.0 ? known_radius : contact_theory::effective_radius_nm(radius[i], radius[j]);
-        state.get_normal(qu, h);  // (the springs only where needed)
-        NormalResponse n;
-        if (!table) {
-          n = model.normal_response(g, law_cache[q], h);
-        } else if (nl.fixup[s] != 0.0) {  // what the lanes cannot answer: through the law, on its cache
-          LawCache k = columns.cache(qu, *table, g.radius_nm);
-          n = model.normal_law().evaluate(k, g.approach_nm, h.bonded);
-          columns.store(qu, k);
-        } else {  // the lanes' response
-          n.force_nN = nl.force[s];
-          n.stiffness_nN_per_nm = nl.stiffness[s];
-          n.stored_energy_aJ = nl.energy[s];
-          n.contact_radius_nm = nl.contact_radius[s];
-          n.pull_off_force_nN = nl.pull_off_force[s];
-          n.zero_load_contact_radius_nm = nl.zero_load_radius[s];
-          n.hysteresis_loss_aJ = nl.loss[s];
-          h.bonded = n.in_contact = nl.bonded[s] != 0.0;
-          n.event = static_cast<BondEvent>(static_cast<int>(nl.event[s]));
-        }
-        if (ContactModel::tail(n, g, h)) {  // the van der Waals tail: the normal force and Π only
-          state.set(qu, h);  // (the springs as tail() released them)
-          loads[q] = PairLoad{n.force_nN * g.normal, Vec3::Zero(), Vec3::Zero()};
-          chain[q] = PairForce{n.force_nN, 0.0, false};
-          energy[s].stored_normal = n.stored_energy_aJ;
-          continue;
-        }
-        if (lanes && n.in_contact) {  // into the lanes: the normal part here, as complete() does
-          energy[s].stored_normal = n.stored_energy_aJ;
-          energy[s].hysteresis = ContactModel::bond_event_work(n, g.approach_nm, h);
-          state.set_normal(qu, h);
-          const int k = b.lanes++;
-          slot_of[k] = s;
-          b.i[k] = static_cast<std::int32_t>(i);
-          b.j[k] = static_cast<std::int32_t>(j);
-          b.nx[k] = g.normal.x();
-          b.ny[k] = g.normal.y();
-          b.nz[k] = g.normal.z();
-          b.approach[k] = g.approach_nm;
-          b.radius[k] = g.radius_nm;
-          b.force[k] = n.force_nN;
-          b.contact_radius[k] = n.contact_radius_nm;
-          b.pull_off_force[k] = n.pull_off_force_nN;
-          b.rolling_stiffness[k] =
-              lanes->marshall_rolling ? kernels::marshall_rolling_stiffness(n.pull_off_force_nN, n.contact_radius_nm,
-                                                                            n.zero_load_contact_radius_nm)
-                                      : lanes->rolling_stiffness;
-          b.was_compressive[k] = h.compressive ? 1.0 : 0.0;
-          b.was_slipping[k] = h.slipping ? 1.0 : 0.0;
-          load_springs(state, qu, b, k);
-          event[s].event = n.event;
-          continue;
-        }
-        state.get_springs(qu, h);
-        const ContactBodies bodies{vel[i], vel[j], spin[i], spin[j], radius[i], radius[j], mass[i], mass[j], full_radius_slip};
-        const ContactResult r = model.complete(n, g, &bodies, h, dt);
-        state.set(qu, h);
-        loads[q] = PairLoad{r.force_on_i_nN, r.torque_on_i_aJ, r.torque_on_j_aJ};
-        chain[q] = PairForce{r.normal_force_nN, r.sliding_force_nN, r.in_contact};
-        energy[s] += r;
-        event[s] = Event{r.event, r.sign_switch, r.slip_switch, r.normal_force_nN, r.sliding_force_nN};
-      } catch (...) {
-        pair_error.capture(q);
-        loads[q] = PairLoad{};
-      }
-    }
-    if (b.lanes > 0) {
-      set_uniform_lanes(*lanes, b);
-      run_contact_lanes(*lanes, dt, lane_bodies, b);  // (b)
-    }
-    for (int k = 0; k < b.lanes; ++k) {  // (c) the contacts' results into their pairs' slots
-      const int s = slot_of[k];
-      const std::size_t q = static_cast<std::size_t>(blk * pair_block + s);
-      store_springs(b, k, state, q);
-      loads[q] = PairLoad{Vec3(b.fx[k], b.fy[k], b.fz[k]), Vec3(b.tix[k], b.tiy[k], b.tiz[k]),
-                          Vec3(b.tjx[k], b.tjy[k], b.tjz[k])};
-      chain[q] = PairForce{b.normal_force[k], b.sliding_force[k], true};
-      ContactEnergy& e = energy[s];
-      e.stored_sliding = b.stored_sliding[k];
-      e.stored_rolling = b.stored_rolling[k];
-      e.stored_twisting = b.stored_twisting[k];
-      e.sliding = b.dissipated_sliding[k];
-      e.rolling = b.dissipated_rolling[k];
-      e.twisting = b.dissipated_twisting[k];
-      e.damping = b.dissipated_damping[k];
-      const bool was_compressive = b.was_compressive[k] != 0.0, was_slipping = b.was_slipping[k] != 0.0;
-      const bool compressive = b.compressive[k] != 0.0, slipping = b.slipping[k] != 0.0;
-      state.set_records(q, compressive, slipping);
-      Event& ev = event[s];
-      ev.sign_switch = compressive != was_compressive && ev.event == BondEvent::none;
-      ev.slip_switch = slip_switch(was_slipping, slipping);
-      ev.normal_force_nN = b.normal_force[k];
-      ev.sliding_force_nN = b.sliding_force[k];
-    }
-    // the energies in pair order (a slot without a contribution holds zeros, which leave a
-    // sum as it is: sums from +0 never become −0), then the events in pair order
-    ContactEnergy sum{};
-    for (int s = 0; s < size; ++s) sum += energy[s];
-    for (int s = 0; s < size; ++s) {
-      const Event& ev = event[s];
-      if (any_event(ev.event, ev.sign_switch, ev.slip_switch)) {
-        const std::ptrdiff_t q = blk * pair_block + s;
-        append_events(ev.event, ev.sign_switch, ev.slip_switch, ev.normal_force_nN, ev.sliding_force_nN,
-                      p_.id[pair[q].i], p_.id[pair[q].j], block_events[blk]);
-      }
-    }
-    block_energy[blk] = sum;
+  // the block's slots and lanes: per thread, kept from block to block (≈ 100 kB: not on the
+  // stack, and the uniform lanes are set once)
+  thread_local struct Slots {
+    PairBlock b;
+    PairGeometry geometry;
+    SlotLanes slot;
+    NormalLanes normal;
+    int lane_slot[PairBlock::capacity], complete_slot[PairBlock::capacity];
+    ContactEnergy energy[PairBlock::capacity];
+    Event event[PairBlock::capacity];
+  } slots;
+  PairBlock& b = slots.b;
+  const PairGeometry& geo = slots.geometry;
+  SlotLanes& sl = slots.slot;
+  NormalLanes& nl = slots.normal;
+  ContactEnergy* energy = slots.energy;
+  Event* event = slots.event;
+  auto geometry = [&](int s) {  // a slot's normal part (contact_normal_geometry), from the geometry lanes
+    ContactGeometry g;
+    g.normal = Vec3(geo.nx[s], geo.ny[s], geo.nz[s]);
+    g.approach_nm = geo.approach[s];
+    const double known = table ? table_columns_.radius[q0 + static_cast<std::size_t>(s)]
+                               : pair_law_cache_[q0 + static_cast<std::size_t>(s)].radius_nm;
+    g.radius_nm = known != 0.0 ? known : contact_theory::effective_radius_nm(radius[pair[s].i], radius[pair[s].j]);
+    return g;
   };
-  for_each_block(n_blocks, n_pairs > heavy_parallel_min, run_block);
-  pair_error.rethrow();
+  auto response = [&](int s) {  // a slot's normal response, from nl
+    NormalResponse n;
+    n.force_nN = nl.force[s];
+    n.stiffness_nN_per_nm = nl.stiffness[s];
+    n.stored_energy_aJ = nl.energy[s];
+    n.contact_radius_nm = nl.contact_radius[s];
+    n.pull_off_force_nN = nl.pull_off_force[s];
+    n.zero_load_contact_radius_nm = nl.zero_load_radius[s];
+    n.hysteresis_loss_aJ = nl.loss[s];
+    n.in_contact = nl.in_contact[s] != 0.0;
+    n.event = static_cast<BondEvent>(static_cast<int>(nl.event[s]));
+    return n;
+  };
+  auto into_lanes = [&](int s, const NormalResponse& n, bool bonded) {
+    nl.force[s] = n.force_nN;
+    nl.stiffness[s] = n.stiffness_nN_per_nm;
+    nl.energy[s] = n.stored_energy_aJ;
+    nl.contact_radius[s] = n.contact_radius_nm;
+    nl.pull_off_force[s] = n.pull_off_force_nN;
+    nl.zero_load_radius[s] = n.zero_load_contact_radius_nm;
+    nl.loss[s] = n.hysteresis_loss_aJ;
+    nl.in_contact[s] = n.in_contact ? 1.0 : 0.0;
+    nl.event[s] = static_cast<double>(static_cast<int>(n.event));
+    nl.bonded[s] = bonded ? 1.0 : 0.0;
+  };
+
+  // (a) geometry, live slots, the normal law
+  run_geometry_lanes(pair, size, xyz, radius, box_.length_x_nm, box_.length_y_nm, neighbors_.range_nm(),
+                     slots.geometry);
+  run_live_lanes(state, q0, size, geo, sl);
+  if (table) run_table_lanes(table_columns_, q0, size, sl.was_bonded, geo.approach, nl);
+  for (int s = 0; s < size; ++s) {
+    if (sl.live[s] == 0.0 || (table && nl.fixup[s] == 0.0)) continue;  // (answered by the lanes)
+    try {  // through the law: its cache (from the columns, for the tabulated law)
+      const std::size_t q = q0 + static_cast<std::size_t>(s);
+      const ContactGeometry g = geometry(s);
+      bool bonded = sl.was_bonded[s] != 0.0;
+      NormalResponse n;
+      if (table) {
+        LawCache k = table_columns_.cache(q, *table, g.radius_nm);
+        n = model.normal_law().evaluate(k, g.approach_nm, bonded);
+        table_columns_.store(q, k);
+      } else {
+        LawCache& k = pair_law_cache_[q];
+        if (k.radius_nm == 0.0) k = model.law_cache(g.radius_nm);  // (ContactModel::normal_response)
+        n = model.normal_law().evaluate(k, g.approach_nm, bonded);
+      }
+      into_lanes(s, n, bonded);
+    } catch (...) {
+      error.capture(first + s);
+      sl.live[s] = 0.0;  // (its loads cleared below; the step rethrows)
+    }
+  }
+  run_booking_lanes(lanes != nullptr, state, q0, size, geo, nl, sl);
+  // per slot without branches: loads and records of the tail and out-of-range slots (the
+  // others' are written below), energies, events, flags, and the lists
+  int n_lanes = 0, n_complete = 0;
+  for (int s = 0; s < size; ++s) {
+    const double kind = sl.kind[s];
+    const bool tail = kind == SlotLanes::tail, lane = kind == SlotLanes::lane, booked = tail || lane;
+    const double F = nl.force[s];
+    loads[s] = PairLoad{Vec3(tail ? F * geo.nx[s] : 0.0, tail ? F * geo.ny[s] : 0.0, tail ? F * geo.nz[s] : 0.0),
+                        Vec3::Zero(), Vec3::Zero()};
+    chain[s] = PairForce{tail ? F : 0.0, 0.0, false};
+    energy[s] = ContactEnergy{};
+    energy[s].stored_normal = booked ? nl.energy[s] : 0.0;
+    energy[s].hysteresis = sl.hysteresis[s];
+    event[s] = Event{lane ? static_cast<BondEvent>(static_cast<int>(nl.event[s])) : BondEvent::none, false,
+                     SlipSwitch::none, 0.0, 0.0};
+    // tail: has a record, f_n's sign, nothing else; lane: bonded as the law says, the old records
+    const std::uint8_t tail_flags = static_cast<std::uint8_t>(PairState::has_previous | (F > 0.0 ? PairState::compressive : 0));
+    const std::uint8_t lane_flags = static_cast<std::uint8_t>(
+        PairState::has_previous | (nl.bonded[s] != 0.0 ? PairState::bonded : 0) |
+        (flags[s] & (PairState::compressive | PairState::slipping)));
+    flags[s] = tail ? tail_flags : (lane ? lane_flags : flags[s]);
+    slots.lane_slot[n_lanes] = s;
+    n_lanes += lane ? 1 : 0;
+    slots.complete_slot[n_complete] = s;
+    n_complete += kind == SlotLanes::complete ? 1 : 0;
+  }
+  // (b) the contacts into lanes (their inputs and springs), and the lanes
+  b.lanes = n_lanes;
+  for (int k = 0; k < n_lanes; ++k) {
+    const int s = slots.lane_slot[k];
+    const std::size_t q = q0 + static_cast<std::size_t>(s);
+    b.i[k] = static_cast<std::int32_t>(pair[s].i);
+    b.j[k] = static_cast<std::int32_t>(pair[s].j);
+    b.nx[k] = geo.nx[s];
+    b.ny[k] = geo.ny[s];
+    b.nz[k] = geo.nz[s];
+    b.approach[k] = geo.approach[s];
+    b.radius[k] = table ? table_columns_.radius[q] : pair_law_cache_[q].radius_nm;
+    b.force[k] = nl.force[s];
+    b.contact_radius[k] = nl.contact_radius[s];
+    b.pull_off_force[k] = nl.pull_off_force[s];
+    b.rolling_stiffness[k] = lanes->marshall_rolling ? kernels::marshall_rolling_stiffness(
+                                                           nl.pull_off_force[s], nl.contact_radius[s], nl.zero_load_radius[s])
+                                                     : lanes->rolling_stiffness;
+    b.was_compressive[k] = sl.was_compressive[s];
+    b.was_slipping[k] = sl.was_slipping[s];
+    load_springs(state, q, b, k);
+  }
+  if (n_lanes > 0) {
+    set_uniform_lanes(*lanes, b);
+    run_contact_lanes(*lanes, settings_.time_step_ns, lane_bodies, b);
+  }
+  for (int c = 0; c < n_complete; ++c) {  // the others one by one: their history from the columns
+    const int s = slots.complete_slot[c];
+    const std::size_t q = q0 + static_cast<std::size_t>(s);
+    try {
+      const std::uint32_t i = pair[s].i, j = pair[s].j;
+      ContactGeometry g = geometry(s);
+      ContactHistory h = state.get(q);  // (as before the step: only tail and lane slots were written)
+      h.bonded = nl.bonded[s] != 0.0;
+      const ContactBodies bodies{vel[i],    vel[j],  spin[i], spin[j], radius[i], radius[j],
+                                 mass[i],   mass[j], model.spec().full_radius_slip};
+      const ContactResult r = model.complete(response(s), g, &bodies, h, settings_.time_step_ns);
+      state.set(q, h);
+      loads[s] = PairLoad{r.force_on_i_nN, r.torque_on_i_aJ, r.torque_on_j_aJ};
+      chain[s] = PairForce{r.normal_force_nN, r.sliding_force_nN, r.in_contact};
+      energy[s] = ContactEnergy{};
+      energy[s] += r;
+      event[s] = Event{r.event, r.sign_switch, r.slip_switch, r.normal_force_nN, r.sliding_force_nN};
+    } catch (...) {
+      error.capture(first + s);
+      loads[s] = PairLoad{};
+    }
+  }
+  // (c) the contacts' results into their pairs' slots
+  for (int k = 0; k < n_lanes; ++k) {
+    const int s = slots.lane_slot[k];
+    const std::size_t q = q0 + static_cast<std::size_t>(s);
+    store_springs(b, k, state, q);
+    loads[s] = PairLoad{Vec3(b.fx[k], b.fy[k], b.fz[k]), Vec3(b.tix[k], b.tiy[k], b.tiz[k]),
+                        Vec3(b.tjx[k], b.tjy[k], b.tjz[k])};
+    chain[s] = PairForce{b.normal_force[k], b.sliding_force[k], true};
+    ContactEnergy& e = energy[s];
+    e.stored_sliding = b.stored_sliding[k];
+    e.stored_rolling = b.stored_rolling[k];
+    e.stored_twisting = b.stored_twisting[k];
+    e.sliding = b.dissipated_sliding[k];
+    e.rolling = b.dissipated_rolling[k];
+    e.twisting = b.dissipated_twisting[k];
+    e.damping = b.dissipated_damping[k];
+    const bool was_compressive = b.was_compressive[k] != 0.0, was_slipping = b.was_slipping[k] != 0.0;
+    const bool compressive = b.compressive[k] != 0.0, slipping = b.slipping[k] != 0.0;
+    state.set_records(q, compressive, slipping);
+    Event& ev = event[s];
+    ev.sign_switch = compressive != was_compressive && ev.event == BondEvent::none;
+    ev.slip_switch = slip_switch(was_slipping, slipping);
+    ev.normal_force_nN = b.normal_force[k];
+    ev.sliding_force_nN = b.sliding_force[k];
+  }
+  // the energies in pair order (a slot without a contribution holds zeros, which leave a sum as
+  // it is: sums from +0 never become −0), then the events in pair order
+  for (int s = 0; s < size; ++s) sum += energy[s];
+  for (int s = 0; s < size; ++s) {
+    const Event& ev = event[s];
+    if (any_event(ev.event, ev.sign_switch, ev.slip_switch))
+      append_events(ev.event, ev.sign_switch, ev.slip_switch, ev.normal_force_nN, ev.sliding_force_nN,
+                    p_.id[pair[s].i], p_.id[pair[s].j], events);
+  }
 }
 
 // A plane wall's contact with particle k, if within the wall's range or carrying state.
@@ -680,7 +757,7 @@ std::optional<ContactResult> Engine::indenter_contact(std::ptrdiff_t k) {
 //    sum their energies, reactions and events in particle order (deterministic, as for the pairs).
 void Engine::evaluate_walls() {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p_.size());
-  FirstError wall_error;
+  detail::FirstError wall_error;
   const std::ptrdiff_t block = static_cast<std::ptrdiff_t>(sum_block);
   const std::ptrdiff_t n_particle_blocks = (n + block - 1) / block;
   scratch_.wall_energy.assign(static_cast<std::size_t>(n_particle_blocks), ContactEnergy{});

@@ -26,7 +26,14 @@ struct Variant {
   std::string name, normal, rolling;
   double normal_damping = 0.0, tangential_ratio = 0.0, twisting_friction = -1.0;
   bool full_radius_slip = false;
+  bool fe_table = false;  // the tabulated law on the shipped FE table (a tail), else a JKR table
 };
+
+std::shared_ptr<const table::TableInterpolator> fe_table() {
+  static const auto t = std::make_shared<const table::TableInterpolator>(
+      table::read_table(std::string(MADEM_SOURCE_DIR) + "/tables/silica_fe_w7.h5"), "silica_fe_w7.h5");
+  return t;
+}
 
 struct Outcome {
   Particles particles;
@@ -45,8 +52,9 @@ Outcome run(const Variant& v, bool lanes, int threads) {
   spec.friction.tangential_damping_ratio = v.tangential_ratio;
   spec.friction.twisting_friction = v.twisting_friction;
   spec.full_radius_slip = v.full_radius_slip;
+  if (v.fe_table) spec.normal.table = fe_table();
   const auto model = std::make_shared<const ContactModel>(spec);
-  EXPECT_TRUE(model->lane_laws().has_value()) << v.name << ": not a combination of the lane kernel";
+  EXPECT_EQ(model->lane_laws().has_value(), v.rolling != "none") << v.name << ": the lane kernel's combinations";
   Particles p = test::random_packing(400, 100.0, 100.0, 60.0, 11, 0.1);
   for (int k = 0; k < static_cast<int>(p.size()); ++k) {
     p.velocity[k] = Vec3(15.0 * std::sin(1.7 * k), 15.0 * std::cos(0.9 * k), 15.0 * std::sin(2.3 * k) - 5.0);
@@ -57,7 +65,9 @@ Outcome run(const Variant& v, bool lanes, int threads) {
   s.body_acceleration = Vec3(0, 0, -8.0);
   s.lane_kernel = lanes;
   Engine e(p, Box{100.0, 100.0}, model, s);
-  e.set_substrate(0.0, model);
+  ContactModelSpec wall = spec;  // (the FE table's own substrate pair: the particle-particle R* range is [3.5, 6.5] nm)
+  if (v.fe_table) wall.normal.table_pair = "particle-substrate";
+  e.set_substrate(0.0, v.fe_table ? std::make_shared<const ContactModel>(wall) : model);
   e.run(1000);
   return {e.particles(), e.pair_histories(), e.energy(), e.events(), e.contact_count()};
 }
@@ -102,6 +112,8 @@ TEST(PairLanes, SameBitsAsPerContactEvaluation) {
       {"tabulated, LAMMPS slip arms, given twisting friction", "tabulated", "marshall", 0.0, 0.0, 0.02, true},
       {"jkr, Marshall rolling, dashpots", "jkr", "marshall", 1.0, 0.3},
       {"hertz (not cohesive), SDS rolling", "hertz", "sds"},
+      {"FE table (a tail), SDS rolling", "tabulated", "sds", 0.0, 0.0, -1.0, false, true},
+      {"FE table, no rolling friction (contacts through complete())", "tabulated", "none", 0.0, 0.0, -1.0, false, true},
   };
   const int threads_before = omp_get_max_threads();
   for (const Variant& v : variants) {
@@ -307,7 +319,7 @@ TEST(PairLanes, TableLanesGiveTheLawsBits) {
   {
     TableColumns c;
     c.resize(static_cast<std::size_t>(n));
-    std::vector<std::uint8_t> flags(static_cast<std::size_t>(n));
+    std::vector<double> was(static_cast<std::size_t>(n));  // the bonded flags (1/0)
     std::vector<double> approach(static_cast<std::size_t>(n)), radius(static_cast<std::size_t>(n));
     std::vector<LawCache> caches(static_cast<std::size_t>(n));
     std::vector<bool> was_bonded(static_cast<std::size_t>(n));
@@ -331,20 +343,20 @@ TEST(PairLanes, TableLanesGiveTheLawsBits) {
       }
       caches[q] = k;
       was_bonded[q] = bonded;
-      flags[q] = bonded ? PairState::bonded : 0;
+      was[q] = bonded ? 1.0 : 0.0;
       approach[q] = s % 7 == 1 ? before + (bonded ? -0.02 : 0.02) * u(rng)
                                : before + 0.3 * (2.0 * u(rng) - 1.0) * (s % 3 == 0 ? 1.0 : 0.01);
     }
     NormalLanes reference;
-    run_table_lanes(c, 0, n, flags.data(), approach.data(), reference, LaneIsa::baseline);
+    run_table_lanes(c, 0, n, was.data(), approach.data(), reference, LaneIsa::baseline);
     for (LaneIsa isa : {LaneIsa::avx2, LaneIsa::avx512}) {
       if (!lane_isa_available(isa)) continue;
       NormalLanes got;
-      run_table_lanes(c, 0, n, flags.data(), approach.data(), got, isa);
+      run_table_lanes(c, 0, n, was.data(), approach.data(), got, isa);
       for (const auto member : {&NormalLanes::force, &NormalLanes::stiffness, &NormalLanes::energy,
                                 &NormalLanes::contact_radius, &NormalLanes::pull_off_force,
                                 &NormalLanes::zero_load_radius, &NormalLanes::loss, &NormalLanes::event,
-                                &NormalLanes::bonded, &NormalLanes::fixup})
+                                &NormalLanes::bonded, &NormalLanes::in_contact, &NormalLanes::fixup})
         ASSERT_EQ(std::memcmp(got.*member, reference.*member, static_cast<std::size_t>(n) * sizeof(double)), 0)
             << lane_isa_name(isa);
     }
@@ -399,4 +411,76 @@ TEST(PairLanes, TableLanesGiveTheLawsBits) {
   EXPECT_GT(separated, 50u);
   EXPECT_GT(marked, 200u);
   EXPECT_GT(beyond, 20u);
+}
+
+// The pair loop's slot lanes (run_live_lanes, run_booking_lanes) on every instruction set give
+// the baseline's bits: random histories (bonded or not, springs stored or released, with and
+// without a normal record), random reach and normal responses (in contact or not, events).
+TEST(PairLanes, SlotLanesGiveTheBaselineBitsOnEveryInstructionSet) {
+  std::mt19937_64 rng(2324);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const int n = PairBlock::capacity - 3;
+  const std::size_t first = 7;  // the block's first pair: not the columns' first
+  PairState state;
+  state.resize(first + static_cast<std::size_t>(n));
+  for (std::size_t q = 0; q < state.size(); ++q) {
+    ContactHistory h;
+    h.bonded = u(rng) < 0.4;
+    h.has_previous = u(rng) < 0.8;
+    h.compressive = u(rng) < 0.5;
+    h.slipping = u(rng) < 0.3;
+    const bool springs = u(rng) < 0.5;
+    h.sliding_force = Vec3(u(rng), u(rng), u(rng));
+    h.rolling_displacement = Vec3(u(rng), u(rng), u(rng));
+    h.twist_angle = u(rng);
+    h.stored_sliding = springs ? u(rng) : 0.0;
+    h.stored_rolling = springs && u(rng) < 0.5 ? u(rng) : 0.0;
+    h.stored_twisting = springs && u(rng) < 0.5 ? u(rng) : 0.0;
+    h.previous_approach_nm = u(rng) - 0.5;
+    h.previous_normal_force_nN = 10.0 * (u(rng) - 0.5);
+    h.previous_normal_energy_aJ = u(rng);
+    state.set(q, h);
+  }
+  PairGeometry g;
+  NormalLanes nl;
+  for (int s = 0; s < n; ++s) {
+    g.distance2[s] = 400.0 * u(rng);
+    g.reach2[s] = 400.0 * u(rng);
+    g.approach[s] = u(rng) - 0.5;
+    nl.force[s] = 10.0 * (u(rng) - 0.5);
+    nl.energy[s] = u(rng);
+    nl.in_contact[s] = nl.bonded[s] = u(rng) < 0.5 ? 1.0 : 0.0;
+    nl.event[s] = u(rng) < 0.2 ? (nl.bonded[s] != 0.0 ? 1.0 : -1.0) : 0.0;
+  }
+  auto run = [&](LaneIsa isa, bool contact_lanes) {
+    PairState st = state;
+    SlotLanes sl;
+    run_live_lanes(st, first, n, g, sl, isa);
+    run_booking_lanes(contact_lanes, st, first, n, g, nl, sl, isa);
+    std::vector<double> out;
+    for (const auto member : {&SlotLanes::live, &SlotLanes::was_bonded, &SlotLanes::had_previous,
+                              &SlotLanes::was_compressive, &SlotLanes::was_slipping, &SlotLanes::kind,
+                              &SlotLanes::hysteresis})
+      out.insert(out.end(), sl.*member, sl.*member + n);
+    for (const std::vector<double>* c : st.columns()) out.insert(out.end(), c->begin(), c->end());
+    return out;
+  };
+  std::size_t compared = 0;
+  for (bool contact_lanes : {true, false}) {
+    const std::vector<double> reference = run(LaneIsa::baseline, contact_lanes);
+    std::size_t kinds[4] = {0, 0, 0, 0};
+    for (int s = 0; s < n; ++s) ++kinds[static_cast<int>(reference[static_cast<std::size_t>(5 * n + s)])];
+    for (int k = 0; k < 4; ++k) {  // every kind of slot (none for the lanes without them)
+      if (k == SlotLanes::lane && !contact_lanes) EXPECT_EQ(kinds[k], 0u);
+      else EXPECT_GT(kinds[k], 5u) << "kind " << k;
+    }
+    for (LaneIsa isa : {LaneIsa::avx2, LaneIsa::avx512}) {
+      if (!lane_isa_available(isa)) continue;
+      const std::vector<double> got = run(isa, contact_lanes);
+      ASSERT_EQ(got.size(), reference.size());
+      ASSERT_EQ(std::memcmp(got.data(), reference.data(), got.size() * sizeof(double)), 0) << lane_isa_name(isa);
+      ++compared;
+    }
+  }
+  std::printf("slot lanes: %zu instruction-set comparisons against the baseline\n", compared);
 }

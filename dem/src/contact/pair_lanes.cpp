@@ -120,7 +120,7 @@ inline double minimum_image(double d, double L) {
 // (PairInterpolator::piece_value) with the scales F_s/Δ_s and F_s·Δ_s recomputed as the context
 // computes them; every branch a select.
 [[gnu::always_inline]] inline void table_lanes(const TableColumns& c, std::size_t first, int size,
-                                               const std::uint8_t* __restrict flags, const double* __restrict approach,
+                                               const double* __restrict was_bonded, const double* __restrict approach,
                                                NormalLanes& out) {
   const double *__restrict radius = c.radius.data() + first, *__restrict as = c.approach_scale.data() + first;
   const double *__restrict fs = c.force_scale.data() + first, *__restrict rs = c.radius_scale.data() + first;
@@ -137,13 +137,10 @@ inline double minimum_image(double d, double L) {
   const double *__restrict e2 = c.e2.data() + first, *__restrict e3 = c.e3.data() + first;
   const double *__restrict a0 = c.a0.data() + first, *__restrict a1 = c.a1.data() + first;
   const double *__restrict a2 = c.a2.data() + first, *__restrict a3 = c.a3.data() + first;
-  flags += first;
-  // the bonded flags as lane values first (bytes and doubles in one loop: no vector type fits both)
-  for (int s = 0; s < size; ++s) out.bonded[s] = (flags[s] & PairState::bonded) != 0 ? 1.0 : 0.0;
 #pragma GCC ivdep
   for (int s = 0; s < size; ++s) {
     const double delta = approach[s];
-    const bool was = out.bonded[s] != 0.0;
+    const bool was = was_bonded[s] != 0.0;
     const TableBond bond = table_bond_step(was, delta, pull_off[s], jump_in[s]);
     const bool bonded = bond.bonded;
     const bool separated = (delta < cutoff[s]) & !bonded;  // beyond the interaction range: nothing
@@ -162,9 +159,70 @@ inline double minimum_image(double d, double L) {
     out.zero_load_radius[s] = bonded ? zl[s] : 0.0;
     out.loss[s] = bond.broken ? loss_off[s] : (bond.formed ? loss_in[s] : 0.0);
     out.event[s] = bond.broken ? -1.0 : (bond.formed ? 1.0 : 0.0);
-    out.bonded[s] = bonded ? 1.0 : 0.0;
+    out.bonded[s] = out.in_contact[s] = bonded ? 1.0 : 0.0;
     const bool answered = (radius[s] != 0.0) & (separated | (in_piece & (delta <= max[s])));
     out.fixup[s] = answered ? 0.0 : 1.0;
+  }
+}
+
+// PairState::has_state and the reach test, with the flags as lane values (bytes and doubles in
+// one loop: no vector type fits both, so two loops).
+[[gnu::always_inline]] inline void live_lanes(const PairState& state, std::size_t first, int size,
+                                              const PairGeometry& g, SlotLanes& out) {
+  const std::uint8_t* __restrict flags = state.flags.data() + first;
+  for (int s = 0; s < size; ++s) {
+    const unsigned f = flags[s];
+    out.was_bonded[s] = (f & PairState::bonded) != 0 ? 1.0 : 0.0;
+    out.had_previous[s] = (f & PairState::has_previous) != 0 ? 1.0 : 0.0;
+    out.was_compressive[s] = (f & PairState::compressive) != 0 ? 1.0 : 0.0;
+    out.was_slipping[s] = (f & PairState::slipping) != 0 ? 1.0 : 0.0;
+  }
+  const double *__restrict ss = state.stored_sliding.data() + first, *__restrict sr = state.stored_rolling.data() + first;
+  const double* __restrict st = state.stored_twisting.data() + first;
+#pragma GCC ivdep
+  for (int s = 0; s < size; ++s) {
+    const bool has_state = (out.was_bonded[s] != 0.0) | (ss[s] != 0.0) | (sr[s] != 0.0) | (st[s] != 0.0);
+    out.live[s] = (g.distance2[s] < g.reach2[s]) | has_state ? 1.0 : 0.0;
+  }
+}
+
+// ContactModel::tail's test and bookkeeping, and for a lane contact the pair loop's
+// bond_event_work and record (ContactModel::record_normal_state), as selects over the columns:
+// a slot of another kind keeps every column as it was.
+[[gnu::always_inline]] inline void booking_lanes(bool contact_lanes, PairState& state, std::size_t first, int size,
+                                                 const PairGeometry& g, const NormalLanes& n, SlotLanes& out) {
+  double *__restrict ss = state.stored_sliding.data() + first, *__restrict sr = state.stored_rolling.data() + first;
+  double *__restrict st = state.stored_twisting.data() + first;
+  double *__restrict pa = state.previous_approach.data() + first, *__restrict pf = state.previous_force.data() + first;
+  double *__restrict pe = state.previous_energy.data() + first;
+  double *__restrict sx = state.sliding_x.data() + first, *__restrict sy = state.sliding_y.data() + first;
+  double *__restrict sz = state.sliding_z.data() + first, *__restrict rx = state.rolling_x.data() + first;
+  double *__restrict ry = state.rolling_y.data() + first, *__restrict rz = state.rolling_z.data() + first;
+  double* __restrict tw = state.twist.data() + first;
+  const double lanes_on = contact_lanes ? 1.0 : 0.0;  // (a lane value: see PairBlock's switches)
+#pragma GCC ivdep
+  for (int s = 0; s < size; ++s) {
+    const bool live = out.live[s] != 0.0, in_contact = n.in_contact[s] != 0.0, event = n.event[s] != 0.0;
+    const bool no_springs = (ss[s] == 0.0) & (sr[s] == 0.0) & (st[s] == 0.0);
+    const bool tail = live & !in_contact & !event & no_springs;
+    const bool lane = live & in_contact & (lanes_on != 0.0);
+    const bool booked = tail | lane;
+    out.kind[s] = tail ? 1.0 : (lane ? 2.0 : (live ? 3.0 : 0.0));
+    const double delta = g.approach[s], F = n.force[s], E = n.energy[s];
+    // bond_event_work: a tail slot has no event (0)
+    const double work = 0.5 * (pf[s] + F) * (delta - pa[s]);
+    const double dissipated = work - (E - pe[s]);
+    out.hysteresis[s] = lane & event & (out.had_previous[s] != 0.0) ? dissipated : 0.0;
+    pa[s] = booked ? delta : pa[s];
+    pf[s] = booked ? F : pf[s];
+    pe[s] = booked ? E : pe[s];
+    sx[s] = tail ? 0.0 : sx[s];
+    sy[s] = tail ? 0.0 : sy[s];
+    sz[s] = tail ? 0.0 : sz[s];
+    rx[s] = tail ? 0.0 : rx[s];
+    ry[s] = tail ? 0.0 : ry[s];
+    rz[s] = tail ? 0.0 : rz[s];
+    tw[s] = tail ? 0.0 : tw[s];
   }
 }
 
@@ -176,9 +234,17 @@ inline double minimum_image(double d, double L) {
   TARGET void marshall_lanes_##SUFFIX(const LaneLaws& p, double dt, const LaneBodies& bodies, PairBlock& b) {  \
     contact_lanes<true>(p, dt, bodies, b);                                                                     \
   }                                                                                                            \
-  TARGET void table_lanes_##SUFFIX(const TableColumns& c, std::size_t first, int size, const std::uint8_t* flags,  \
-                                   const double* approach, NormalLanes& out) {                               \
-    table_lanes(c, first, size, flags, approach, out);                                                       \
+  TARGET void table_lanes_##SUFFIX(const TableColumns& c, std::size_t first, int size, const double* was_bonded,   \
+                                   const double* approach, NormalLanes& out) {                                 \
+    table_lanes(c, first, size, was_bonded, approach, out);                                                    \
+  }                                                                                                            \
+  TARGET void live_lanes_##SUFFIX(const PairState& state, std::size_t first, int size, const PairGeometry& g,   \
+                                  SlotLanes& out) {                                                            \
+    live_lanes(state, first, size, g, out);                                                                    \
+  }                                                                                                            \
+  TARGET void booking_lanes_##SUFFIX(bool contact_lanes, PairState& state, std::size_t first, int size,        \
+                                     const PairGeometry& g, const NormalLanes& n, SlotLanes& out) {            \
+    booking_lanes(contact_lanes, state, first, size, g, n, out);                                               \
   }                                                                                                            \
   TARGET void geometry_lanes_##SUFFIX(const PairIndex* pairs, int size, const double* x, const double* radius, \
                                       double length_x, double length_y, double range, PairGeometry& g) {       \
@@ -226,17 +292,43 @@ void run_geometry_lanes(const PairIndex* pairs, int size, const double* position
   geometry_lanes_baseline(pairs, size, position, radius, length_x, length_y, range, g);
 }
 
-void run_table_lanes(const TableColumns& c, std::size_t first, int size, const std::uint8_t* flags,
+void run_table_lanes(const TableColumns& c, std::size_t first, int size, const double* was_bonded,
                      const double* approach, NormalLanes& out, LaneIsa isa) {
   switch (isa) {
     case LaneIsa::avx512:
-      return table_lanes_avx512(c, first, size, flags, approach, out);
+      return table_lanes_avx512(c, first, size, was_bonded, approach, out);
     case LaneIsa::avx2:
-      return table_lanes_avx2(c, first, size, flags, approach, out);
+      return table_lanes_avx2(c, first, size, was_bonded, approach, out);
     case LaneIsa::baseline:
       break;
   }
-  table_lanes_baseline(c, first, size, flags, approach, out);
+  table_lanes_baseline(c, first, size, was_bonded, approach, out);
+}
+
+void run_live_lanes(const PairState& state, std::size_t first, int size, const PairGeometry& g, SlotLanes& out,
+                    LaneIsa isa) {
+  switch (isa) {
+    case LaneIsa::avx512:
+      return live_lanes_avx512(state, first, size, g, out);
+    case LaneIsa::avx2:
+      return live_lanes_avx2(state, first, size, g, out);
+    case LaneIsa::baseline:
+      break;
+  }
+  live_lanes_baseline(state, first, size, g, out);
+}
+
+void run_booking_lanes(bool contact_lanes, PairState& state, std::size_t first, int size, const PairGeometry& g,
+                       const NormalLanes& n, SlotLanes& out, LaneIsa isa) {
+  switch (isa) {
+    case LaneIsa::avx512:
+      return booking_lanes_avx512(contact_lanes, state, first, size, g, n, out);
+    case LaneIsa::avx2:
+      return booking_lanes_avx2(contact_lanes, state, first, size, g, n, out);
+    case LaneIsa::baseline:
+      break;
+  }
+  booking_lanes_baseline(contact_lanes, state, first, size, g, n, out);
 }
 
 void set_uniform_lanes(const LaneLaws& laws, PairBlock& b) {

@@ -18,6 +18,9 @@
 #include "madem/dem/neighbor/neighbor_list.hpp"
 
 namespace madem::dem {
+namespace detail {
+class FirstError;  // the first exception of a parallel loop (engine.cpp)
+}
 
 struct EngineSettings {
   double time_step_ns = 1e-3;            // 1 ps
@@ -182,6 +185,10 @@ class Engine {
   // one force evaluation (compute_forces) and its four phases, in order
   void compute_forces();
   void evaluate_pairs();      // every listed pair into its own slot, energies and events per block
+  void pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError& error, ContactEnergy& sum,
+                        std::vector<BondEventRecord>& events);
+  void pair_block_one_by_one(std::ptrdiff_t first, int size, detail::FirstError& error, ContactEnergy& sum,
+                             std::vector<BondEventRecord>& events);
   void evaluate_walls();      // substrate, lid, indenter per particle, reactions per block
   void sum_particle_loads();  // per particle: its pairs in ascending order, walls, body force, damping
   void book_step();           // energies, events and wall reactions, serially in a fixed order

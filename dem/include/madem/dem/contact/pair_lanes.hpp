@@ -117,17 +117,42 @@ void run_geometry_lanes(const PairIndex* pairs, int size, const double* position
 /// answer — δ outside the pair's piece, beyond the table's compression, or the columns not yet
 /// filled — which the pair loop evaluates through the law itself (from the pair's bonded flag as
 /// it was: the lanes write no state). The outputs of the other slots are the law's response.
+/// (The pair loop fills the same arrays from the other laws pair by pair.)
 struct NormalLanes {
   static constexpr int capacity = PairBlock::capacity;
   double force[capacity], stiffness[capacity], energy[capacity], contact_radius[capacity];
   double pull_off_force[capacity], zero_load_radius[capacity], loss[capacity];
-  double event[capacity];   // BondEvent as −1, 0, 1
-  double bonded[capacity];  // the new bonded flag (1/0)
-  double fixup[capacity];   // 1: evaluate through the law
+  double event[capacity];       // BondEvent as −1, 0, 1
+  double bonded[capacity];      // the new bonded flag (1/0)
+  double in_contact[capacity];  // (1/0)
+  double fixup[capacity];       // 1: evaluate through the law
 };
-/// `first`: the block's first pair; `flags`: PairState::flags; `approach`: δ per slot.
-void run_table_lanes(const TableColumns& c, std::size_t first, int size, const std::uint8_t* flags,
+/// What the pair loop knows of each slot of a block besides its geometry and normal response.
+struct SlotLanes {
+  static constexpr int capacity = PairBlock::capacity;
+  enum Kind { out = 0, tail = 1, lane = 2, complete = 3 };  // as lane values
+  double live[capacity];  // within the reach or carrying state: the law acts (1/0)
+  // the pair's flags before this step (1/0)
+  double was_bonded[capacity], had_previous[capacity], was_compressive[capacity], was_slipping[capacity];
+  double kind[capacity];        // Kind: out of range; van der Waals tail (ContactModel::tail);
+                                // a contact for the contact lanes; complete() pair by pair
+  double hysteresis[capacity];  // bond-event work of tail and lane slots (ContactModel::bond_event_work)
+};
+/// Per slot: the flags before the step as lane values and `live` — d² < reach² or the history
+/// carries state (PairState::has_state).
+void run_live_lanes(const PairState& state, std::size_t first, int size, const PairGeometry& g, SlotLanes& out,
+                    LaneIsa isa = best_lane_isa());
+/// `first`: the block's first pair; `was_bonded`: the bonded flags before the step (SlotLanes);
+/// `approach`: δ per slot.
+void run_table_lanes(const TableColumns& c, std::size_t first, int size, const double* was_bonded,
                      const double* approach, NormalLanes& out, LaneIsa isa = best_lane_isa());
+/// Per live slot, from its normal response: its kind (the contact lanes only if
+/// `contact_lanes`), and for tail and lane slots the bookkeeping ContactModel::tail and the pair
+/// loop do before the contact lanes, straight into the pair's columns: the bond-event work, the
+/// normal record (previous δ, F, Π) and, for the tail, the springs released. Flags are written by
+/// the pair loop (bytes: not in these lanes).
+void run_booking_lanes(bool contact_lanes, PairState& state, std::size_t first, int size, const PairGeometry& g,
+                       const NormalLanes& n, SlotLanes& out, LaneIsa isa = best_lane_isa());
 /// Fills the uniform lanes of `b` (its switches) for all capacity slots, unless they hold these.
 void set_uniform_lanes(const LaneLaws& laws, PairBlock& b);
 /// Runs the lanes of `b`.
