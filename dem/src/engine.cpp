@@ -592,10 +592,8 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
   run_geometry_lanes(pair, size, xyz, radius, box_.length_x_nm, box_.length_y_nm, neighbors_.range_nm(),
                      slots.geometry);
   run_live_lanes(state, q0, size, geo, sl);
-  if (table) run_table_lanes(table_columns_, q0, size, sl.was_bonded, geo.approach, nl);
-  for (int s = 0; s < size; ++s) {
-    if (sl.live[s] == 0.0 || (table && nl.fixup[s] == 0.0)) continue;  // (answered by the lanes)
-    try {  // through the law: its cache (from the columns, for the tabulated law)
+  auto through_law = [&](int s) {  // the law itself (the tabulated law on the cache its columns hand out)
+    try {
       const std::size_t q = q0 + static_cast<std::size_t>(s);
       const ContactGeometry g = geometry(s);
       bool bonded = sl.was_bonded[s] != 0.0;
@@ -614,6 +612,41 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
       error.capture(first + s);
       sl.live[s] = 0.0;  // (its loads cleared below; the step rethrows)
     }
+  };
+  if (table) {
+    // the lanes; a pair whose δ left its piece (52 % of the JKR table's contacts per step, 0.1 %
+    // of the FE table's) gets its new piece — the one the law would build, on the branch the
+    // law's hysteresis step gives — and the lanes run again, which answer it now; the other
+    // slots they leave (beyond the compression, columns not yet filled) go through the law
+    run_table_lanes(table_columns_, q0, size, sl.was_bonded, geo.approach, nl);
+    int* rebuilt = slots.lane_slot;  // (both lists free until the kinds are known)
+    int* by_law = slots.complete_slot;
+    int n_rebuilt = 0, n_by_law = 0;
+    for (int s = 0; s < size; ++s) {
+      if (sl.live[s] == 0.0 || nl.fixup[s] == 0.0) continue;
+      const std::size_t q = q0 + static_cast<std::size_t>(s);
+      const double delta = geo.approach[s];
+      if (!table_columns_.filled(q) || !(delta <= table_columns_.max_approach[q])) {
+        by_law[n_by_law++] = s;
+        continue;
+      }
+      const table::PairInterpolator::RadiusContext c = table_columns_.context(q);
+      table::LookupHint hint = table_columns_.hint(q);
+      const bool bonded =
+          kernels::table_bond_step(sl.was_bonded[s] != 0.0, delta, c.pull_off_approach_nm, c.jump_in_approach_nm).bonded;
+      (void)table->prepare_piece(c, delta, bonded ? table::Branch::retraction : table::Branch::loading, hint);
+      table_columns_.store_hint(q, hint);
+      rebuilt[n_rebuilt++] = s;
+    }
+    if (n_rebuilt > 0) {
+      run_table_lanes(table_columns_, q0, size, sl.was_bonded, geo.approach, nl);
+      for (int k = 0; k < n_rebuilt; ++k)  // (none expected: the piece now holds δ)
+        if (nl.fixup[rebuilt[k]] != 0.0) by_law[n_by_law++] = rebuilt[k];
+    }
+    for (int k = 0; k < n_by_law; ++k) through_law(by_law[k]);
+  } else {
+    for (int s = 0; s < size; ++s)
+      if (sl.live[s] != 0.0) through_law(s);
   }
   run_booking_lanes(lanes != nullptr, state, q0, size, geo, nl, sl);
   // per slot without branches: loads and records of the tail and out-of-range slots (the

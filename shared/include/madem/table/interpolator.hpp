@@ -138,14 +138,21 @@ class PairInterpolator {
   /// The same with a contact's lookup hint (updated; see LookupHint). Inline: the DEM's
   /// inner loop calls it for every contact and step.
   NormalResponse evaluate(const RadiusContext& c, double approach_nm, Branch branch, LookupHint& hint) const {
+    const double x = prepare_piece(c, approach_nm, branch, hint);
+    const BlendedPiece& p = hint.piece;
+    return piece_value(x - p.base, p.y[0], p.y[1], p.y[2], p.y[3], p.e[0], p.e[1], p.e[2], p.e[3], p.a[0], p.a[1],
+                       p.a[2], p.a[3], c.s.force_nN, c.stiffness_scale, c.s.energy_aJ(), c.s.contact_radius_nm);
+  }
+  /// evaluate()'s first half: hint.piece made the piece holding this approach on this branch
+  /// (built if the one there is not: the DEM's lanes evaluate it then); returns x = δ/Δ_s.
+  double prepare_piece(const RadiusContext& c, double approach_nm, Branch branch, LookupHint& hint) const {
     if (!(approach_nm <= c.max_approach_nm)) beyond_compression(c, approach_nm);
     const double x = approach_nm / c.s.approach_nm;  // a division: grid nodes exact
     const bool after_jump = !(x < (branch == Branch::loading ? c.x_jump_loading : c.x_jump_retraction));
     const int key = piece_key(branch, after_jump);
     const BlendedPiece& p = hint.piece;
     if (!(p.key == key && p.lo <= x && x < p.hi)) build_piece(c, branch, after_jump, x, hint);
-    return piece_value(x - p.base, p.y[0], p.y[1], p.y[2], p.y[3], p.e[0], p.e[1], p.e[2], p.e[3], p.a[0], p.a[1],
-                       p.a[2], p.a[3], c.s.force_nN, c.stiffness_scale, c.s.energy_aJ(), c.s.contact_radius_nm);
+    return x;
   }
   /// BlendedPiece::key of a branch and side of its jump.
   static int piece_key(Branch b, bool after_jump) { return 2 * static_cast<int>(b) + (after_jump ? 1 : 0); }

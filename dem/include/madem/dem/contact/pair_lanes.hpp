@@ -143,7 +143,8 @@ struct SlotLanes {
 void run_live_lanes(const PairState& state, std::size_t first, int size, const PairGeometry& g, SlotLanes& out,
                     LaneIsa isa = best_lane_isa());
 /// `first`: the block's first pair; `was_bonded`: the bonded flags before the step (SlotLanes);
-/// `approach`: δ per slot.
+/// `approach`: δ per slot. (Slots where the law does not act are marked or not: the pair loop
+/// looks at live slots only — reading `live` here made the FE row 5 % slower.)
 void run_table_lanes(const TableColumns& c, std::size_t first, int size, const double* was_bonded,
                      const double* approach, NormalLanes& out, LaneIsa isa = best_lane_isa());
 /// Per live slot, from its normal response: its kind (the contact lanes only if

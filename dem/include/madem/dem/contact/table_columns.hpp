@@ -25,50 +25,74 @@ struct TableColumns {
   // the current piece (BlendedPiece: key = 2 × branch + side of the jump, −1 before the first)
   std::vector<double> lo, hi, base, key;
   std::vector<double> y0, y1, y2, y3, e0, e1, e2, e3, a0, a1, a2, a3;
-  // the intervals of the last lookup, one per bracketing radius
-  std::vector<std::uint32_t> interval0, interval1;
+  std::vector<double> t;  // the blending weight across the radius bracket
+  // the radius bracket and the intervals of the last lookup, one per bracketing radius
+  std::vector<std::uint32_t> bracket, interval0, interval1;
 
-  std::array<std::vector<double>*, 30> columns() {
+  std::array<std::vector<double>*, 31> columns() {
     return {&radius,   &approach_scale, &force_scale,    &radius_scale,  &x_jump_loading, &x_jump_retraction,
             &max_approach, &cutoff,     &jump_in,        &pull_off,      &pull_off_force, &zero_load_radius,
             &jump_in_loss, &pull_off_loss, &lo,          &hi,            &base,           &key,
             &y0,       &y1,             &y2,             &y3,            &e0,             &e1,
-            &e2,       &e3,             &a0,             &a1,            &a2,             &a3};
+            &e2,       &e3,             &a0,             &a1,            &a2,             &a3,
+            &t};
   }
+  std::array<std::vector<std::uint32_t>*, 3> index_columns() { return {&bracket, &interval0, &interval1}; }
   std::size_t size() const { return radius.size(); }
   /// Resizes every column; new entries are unfilled.
   void resize(std::size_t n) {
     for (std::vector<double>* c : columns()) c->resize(n, 0.0);
-    interval0.resize(n, 0);
-    interval1.resize(n, 0);
+    for (std::vector<std::uint32_t>* c : index_columns()) c->resize(n, 0);
   }
   void swap(TableColumns& o) {
     const auto mine = columns(), theirs = o.columns();
     for (std::size_t k = 0; k < mine.size(); ++k) mine[k]->swap(*theirs[k]);
-    interval0.swap(o.interval0);
-    interval1.swap(o.interval1);
+    const auto my_index = index_columns(), their_index = o.index_columns();
+    for (std::size_t k = 0; k < my_index.size(); ++k) my_index[k]->swap(*their_index[k]);
   }
   /// Slot `to` takes `from`'s slot `at`.
   void copy(std::size_t to, TableColumns& from, std::size_t at) {
     const auto mine = columns(), theirs = from.columns();
     for (std::size_t k = 0; k < mine.size(); ++k) (*mine[k])[to] = (*theirs[k])[at];
-    interval0[to] = from.interval0[at];
-    interval1[to] = from.interval1[at];
+    const auto my_index = index_columns(), their_index = from.index_columns();
+    for (std::size_t k = 0; k < my_index.size(); ++k) (*my_index[k])[to] = (*their_index[k])[at];
   }
   void clear(std::size_t q) {
     for (std::vector<double>* c : columns()) (*c)[q] = 0.0;
+    for (std::vector<std::uint32_t>* c : index_columns()) (*c)[q] = 0;
     key[q] = -1.0;
-    interval0[q] = interval1[q] = 0;
   }
   bool filled(std::size_t q) const { return radius[q] != 0.0; }
-  /// Pair q's law cache (context recomputed from R*: the same bits as the stored one), or an
+  /// Pair q's law cache (its context from the columns: the numbers context(R*) gave), or an
   /// empty one for R* = `radius_nm` if the columns are not yet filled.
   LawCache cache(std::size_t q, const table::PairInterpolator& table, double radius_nm) const {
     if (!filled(q)) return {radius_nm, TabulatedCache{table.context(radius_nm), {}}};
-    TabulatedCache c{table.context(radius[q]), {}};
-    c.hint.interval[0] = interval0[q];
-    c.hint.interval[1] = interval1[q];
-    table::BlendedPiece& p = c.hint.piece;
+    return {radius[q], TabulatedCache{context(q), hint(q)}};
+  }
+  /// Pair q's context (filled columns: the numbers context(R*) gave).
+  table::PairInterpolator::RadiusContext context(std::size_t q) const {
+    table::PairInterpolator::RadiusContext x;
+    x.i = bracket[q];
+    x.t = t[q];
+    x.s = table::Scales{force_scale[q], approach_scale[q], radius_scale[q]};
+    x.stiffness_scale = x.s.force_nN / x.s.approach_nm;  // (as context() computes it)
+    x.x_jump_loading = x_jump_loading[q];
+    x.x_jump_retraction = x_jump_retraction[q];
+    x.max_approach_nm = max_approach[q];
+    x.cutoff_approach_nm = cutoff[q];
+    x.jump_in_approach_nm = jump_in[q];
+    x.pull_off_approach_nm = pull_off[q];
+    x.pull_off_force_nN = pull_off_force[q];
+    x.zero_load_contact_radius_nm = zero_load_radius[q];
+    x.jump_in_loss_aJ = jump_in_loss[q];
+    x.pull_off_loss_aJ = pull_off_loss[q];
+    return x;
+  }
+  table::LookupHint hint(std::size_t q) const {
+    table::LookupHint h;
+    h.interval[0] = interval0[q];
+    h.interval[1] = interval1[q];
+    table::BlendedPiece& p = h.piece;
     p.lo = lo[q];
     p.hi = hi[q];
     p.base = base[q];
@@ -81,13 +105,18 @@ struct TableColumns {
       p.e[k] = *e[k];
       p.a[k] = *a[k];
     }
-    return {radius[q], c};
+    return h;
   }
-  /// Writes a law cache (after the law evaluated it) into pair q's columns.
+  /// Writes a law cache (after the law evaluated it) into pair q's columns: its lookup hint,
+  /// and its context too if the columns were not yet filled.
   void store(std::size_t q, const LawCache& k) {
     const TabulatedCache& c = std::get<TabulatedCache>(k.law);
+    store_hint(q, c.hint);
+    if (filled(q)) return;
     const table::PairInterpolator::RadiusContext& x = c.context;
     radius[q] = k.radius_nm;
+    bracket[q] = static_cast<std::uint32_t>(x.i);
+    t[q] = x.t;
     approach_scale[q] = x.s.approach_nm;
     force_scale[q] = x.s.force_nN;
     radius_scale[q] = x.s.contact_radius_nm;
@@ -101,9 +130,11 @@ struct TableColumns {
     zero_load_radius[q] = x.zero_load_contact_radius_nm;
     jump_in_loss[q] = x.jump_in_loss_aJ;
     pull_off_loss[q] = x.pull_off_loss_aJ;
-    interval0[q] = c.hint.interval[0];
-    interval1[q] = c.hint.interval[1];
-    const table::BlendedPiece& p = c.hint.piece;
+  }
+  void store_hint(std::size_t q, const table::LookupHint& h) {
+    interval0[q] = h.interval[0];
+    interval1[q] = h.interval[1];
+    const table::BlendedPiece& p = h.piece;
     lo[q] = p.lo;
     hi[q] = p.hi;
     base[q] = p.base;
