@@ -562,32 +562,6 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
     g.radius_nm = known != 0.0 ? known : contact_theory::effective_radius_nm(radius[pair[s].i], radius[pair[s].j]);
     return g;
   };
-  auto response = [&](int s) {  // a slot's normal response, from nl
-    NormalResponse n;
-    n.force_nN = nl.force[s];
-    n.stiffness_nN_per_nm = nl.stiffness[s];
-    n.stored_energy_aJ = nl.energy[s];
-    n.contact_radius_nm = nl.contact_radius[s];
-    n.pull_off_force_nN = nl.pull_off_force[s];
-    n.zero_load_contact_radius_nm = nl.zero_load_radius[s];
-    n.hysteresis_loss_aJ = nl.loss[s];
-    n.in_contact = nl.in_contact[s] != 0.0;
-    n.event = static_cast<BondEvent>(static_cast<int>(nl.event[s]));
-    return n;
-  };
-  auto into_lanes = [&](int s, const NormalResponse& n, bool bonded) {
-    nl.force[s] = n.force_nN;
-    nl.stiffness[s] = n.stiffness_nN_per_nm;
-    nl.energy[s] = n.stored_energy_aJ;
-    nl.contact_radius[s] = n.contact_radius_nm;
-    nl.pull_off_force[s] = n.pull_off_force_nN;
-    nl.zero_load_radius[s] = n.zero_load_contact_radius_nm;
-    nl.loss[s] = n.hysteresis_loss_aJ;
-    nl.in_contact[s] = n.in_contact ? 1.0 : 0.0;
-    nl.event[s] = static_cast<double>(static_cast<int>(n.event));
-    nl.bonded[s] = bonded ? 1.0 : 0.0;
-  };
-
   // (a) geometry, live slots, the normal law
   run_geometry_lanes(pair, size, xyz, radius, box_.length_x_nm, box_.length_y_nm, neighbors_.range_nm(),
                      slots.geometry);
@@ -607,7 +581,7 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
         if (k.radius_nm == 0.0) k = model.law_cache(g.radius_nm);  // (ContactModel::normal_response)
         n = model.normal_law().evaluate(k, g.approach_nm, bonded);
       }
-      into_lanes(s, n, bonded);
+      nl.set(s, n, bonded);
     } catch (...) {
       error.capture(first + s);
       sl.live[s] = 0.0;  // (its loads cleared below; the step rethrows)
@@ -711,7 +685,7 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
       h.bonded = nl.bonded[s] != 0.0;
       const ContactBodies bodies{vel[i],    vel[j],  spin[i], spin[j], radius[i], radius[j],
                                  mass[i],   mass[j], model.spec().full_radius_slip};
-      const ContactResult r = model.complete(response(s), g, &bodies, h, settings_.time_step_ns);
+      const ContactResult r = model.complete(nl.response(s), g, &bodies, h, settings_.time_step_ns);
       state.set(q, h);
       loads[s] = PairLoad{r.force_on_i_nN, r.torque_on_i_aJ, r.torque_on_j_aJ};
       chain[s] = PairForce{r.normal_force_nN, r.sliding_force_nN, r.in_contact};

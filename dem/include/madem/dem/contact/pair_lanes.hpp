@@ -126,6 +126,32 @@ struct NormalLanes {
   double bonded[capacity];      // the new bonded flag (1/0)
   double in_contact[capacity];  // (1/0)
   double fixup[capacity];       // 1: evaluate through the law
+  /// Slot s as a law's response, and a law's response (with the new bonded flag) into slot s.
+  NormalResponse response(int s) const {
+    NormalResponse n;
+    n.force_nN = force[s];
+    n.stiffness_nN_per_nm = stiffness[s];
+    n.stored_energy_aJ = energy[s];
+    n.contact_radius_nm = contact_radius[s];
+    n.pull_off_force_nN = pull_off_force[s];
+    n.zero_load_contact_radius_nm = zero_load_radius[s];
+    n.hysteresis_loss_aJ = loss[s];
+    n.in_contact = in_contact[s] != 0.0;
+    n.event = static_cast<BondEvent>(static_cast<int>(event[s]));
+    return n;
+  }
+  void set(int s, const NormalResponse& n, bool is_bonded) {
+    force[s] = n.force_nN;
+    stiffness[s] = n.stiffness_nN_per_nm;
+    energy[s] = n.stored_energy_aJ;
+    contact_radius[s] = n.contact_radius_nm;
+    pull_off_force[s] = n.pull_off_force_nN;
+    zero_load_radius[s] = n.zero_load_contact_radius_nm;
+    loss[s] = n.hysteresis_loss_aJ;
+    in_contact[s] = n.in_contact ? 1.0 : 0.0;
+    event[s] = static_cast<double>(static_cast<int>(n.event));
+    bonded[s] = is_bonded ? 1.0 : 0.0;
+  }
 };
 /// What the pair loop knows of each slot of a block besides its geometry and normal response.
 struct SlotLanes {
