@@ -604,13 +604,18 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
         by_law[n_by_law++] = s;
         continue;
       }
-      const table::PairInterpolator::RadiusContext c = table_columns_.context(q);
-      table::LookupHint hint = table_columns_.hint(q);
-      const bool bonded =
-          kernels::table_bond_step(sl.was_bonded[s] != 0.0, delta, c.pull_off_approach_nm, c.jump_in_approach_nm).bonded;
-      (void)table->prepare_piece(c, delta, bonded ? table::Branch::retraction : table::Branch::loading, hint);
-      table_columns_.store_hint(q, hint);
-      rebuilt[n_rebuilt++] = s;
+      try {  // (δ ≤ the compression: nothing here throws; if it did, the step would, as below)
+        const table::PairInterpolator::RadiusContext c = table_columns_.context(q);
+        table::LookupHint hint = table_columns_.hint(q);
+        const bool bonded = kernels::table_bond_step(sl.was_bonded[s] != 0.0, delta, c.pull_off_approach_nm,
+                                                     c.jump_in_approach_nm).bonded;
+        (void)table->prepare_piece(c, delta, bonded ? table::Branch::retraction : table::Branch::loading, hint);
+        table_columns_.store_hint(q, hint);
+        rebuilt[n_rebuilt++] = s;
+      } catch (...) {
+        error.capture(first + s);
+        sl.live[s] = 0.0;
+      }
     }
     if (n_rebuilt > 0) {
       run_table_lanes(table_columns_, q0, size, sl.was_bonded, geo.approach, nl);
