@@ -145,6 +145,7 @@ Engine::Engine(Particles particles, Box box, std::shared_ptr<const ContactModel>
     throw Error("engine: Cundall damping must be in [0, 1)");
   neighbors_ = NeighborList(max_pair_range(p_, *pair_model_), settings_.skin_nm);
   table_lanes_ = settings_.lane_kernel && pair_model_->normal_law().table();
+  jkr_lanes_ = settings_.lane_kernel && pair_model_->normal_law().jkr_lanes();
   wall_loads_.resize(p_.size());
   rebuild_neighbors();
 }
@@ -320,6 +321,10 @@ void Engine::restore_state(EngineState s) {
   } else {
     pair_law_cache_.assign(pair_state_.size(), LawCache{});
   }
+  if (jkr_lanes_) {
+    jkr_columns_.resize(0);
+    jkr_columns_.resize(pair_state_.size());
+  }
   pair_forces_ = std::move(s.pair_forces);
   pair_loads_.assign(pair_state_.size(), PairLoad{});
   energy_ = s.energy;
@@ -346,10 +351,12 @@ void Engine::rebuild_neighbors() {
   rebuild_spare_.history.swap(pair_state_);
   rebuild_spare_.law_cache.swap(pair_law_cache_);
   rebuild_spare_.table.swap(table_columns_);
+  rebuild_spare_.jkr.swap(jkr_columns_);
   const std::vector<PairIndex>& old_pairs = rebuild_spare_.pairs;
   const PairState& old_history = rebuild_spare_.history;
   const std::vector<LawCache>& old_cache = rebuild_spare_.law_cache;
   TableColumns& old_table = rebuild_spare_.table;
+  JkrColumns& old_jkr = rebuild_spare_.jkr;
   neighbors_.build(p_, box_);
   const auto& pairs = neighbors_.pairs();
   // carry histories (and the law caches) over by pair key (both lists sorted); new pairs
@@ -359,6 +366,7 @@ void Engine::rebuild_neighbors() {
   pair_state_.resize(n_new);
   if (table_lanes_) table_columns_.resize(n_new);
   else pair_law_cache_.resize(n_new);
+  if (jkr_lanes_) jkr_columns_.resize(n_new);
 #pragma omp parallel if (n_new > static_cast<std::size_t>(light_parallel_min))
   {
     const auto [b_begin, b_end] = thread_share(n_new);
@@ -373,10 +381,12 @@ void Engine::rebuild_neighbors() {
         pair_state_.copy(b, old_history, a);
         if (table_lanes_) table_columns_.copy(b, old_table, a);
         else pair_law_cache_[b] = old_cache[a];
+        if (jkr_lanes_) jkr_columns_.copy(b, old_jkr, a);
       } else {
         pair_state_.clear(b);
         if (table_lanes_) table_columns_.clear(b);
         else pair_law_cache_[b] = LawCache{};
+        if (jkr_lanes_) jkr_columns_.clear(b);
       }
     }
   }
@@ -579,6 +589,7 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
       } else {
         LawCache& k = pair_law_cache_[q];
         if (k.radius_nm == 0.0) k = model.law_cache(g.radius_nm);  // (ContactModel::normal_response)
+        if (jkr_lanes_ && !jkr_columns_.filled(q)) jkr_columns_.store(q, k);
         n = model.normal_law().evaluate(k, g.approach_nm, bonded);
       }
       nl.set(s, n, bonded);
@@ -623,6 +634,10 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
         if (nl.fixup[rebuilt[k]] != 0.0) by_law[n_by_law++] = rebuilt[k];
     }
     for (int k = 0; k < n_by_law; ++k) through_law(by_law[k]);
+  } else if (jkr_lanes_) {  // the JKR lanes; what they leave through the law
+    run_jkr_lanes(jkr_columns_, q0, size, sl.was_bonded, geo.approach, nl);
+    for (int s = 0; s < size; ++s)
+      if (sl.live[s] != 0.0 && nl.fixup[s] != 0.0) through_law(s);
   } else {
     for (int s = 0; s < size; ++s)
       if (sl.live[s] != 0.0) through_law(s);

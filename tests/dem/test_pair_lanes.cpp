@@ -484,3 +484,86 @@ TEST(PairLanes, SlotLanesGiveTheBaselineBitsOnEveryInstructionSet) {
   }
   std::printf("slot lanes: %zu instruction-set comparisons against the baseline\n", compared);
 }
+
+// The JKR law's lanes (run_jkr_lanes) on every instruction set against the law itself
+// (JKRNormal::evaluate): random pairs (R* 3.5–6.5 nm, silica, w = 7 w0), bonded or not, δ from
+// below the pull-off distance to deep compression, about a tenth of the columns not yet filled.
+// A slot the lanes answer must carry the law's response bit for bit (and have its columns).
+TEST(PairLanes, JkrLanesGiveTheLawsBits) {
+  NormalLawSpec spec;
+  spec.name = "jkr";
+  spec.effective_modulus_GPa = contact_theory::effective_modulus_GPa(test::silica_material, test::silica_material);
+  spec.work_of_adhesion = 7 * 0.10962;
+  const auto law = make_normal_law(spec);
+  ASSERT_TRUE(law->jkr_lanes());
+  std::mt19937_64 rng(2325);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const int n = NormalLanes::capacity - 7;
+  std::size_t answered = 0, marked = 0, events = 0, in_contact = 0, filled_marked = 0;
+  for (int round = 0; round < 60; ++round) {
+    JkrColumns c;
+    c.resize(static_cast<std::size_t>(n));
+    std::vector<double> was(static_cast<std::size_t>(n)), approach(static_cast<std::size_t>(n));
+    std::vector<LawCache> caches(static_cast<std::size_t>(n));
+    for (int s = 0; s < n; ++s) {
+      const std::size_t q = static_cast<std::size_t>(s);
+      const double R = 3.5 + 3.0 * u(rng);
+      caches[q] = law->cache(R);
+      if (s % 10 != 3) c.store(q, caches[q]);  // (else not yet filled)
+      was[q] = u(rng) < 0.6 ? 1.0 : 0.0;
+      const double pod = law->interaction_range_nm(R);
+      approach[q] = -1.2 * pod + (1.2 * pod + 1.5) * u(rng) * u(rng);
+    }
+    NormalLanes reference;
+    run_jkr_lanes(c, 0, n, was.data(), approach.data(), reference, LaneIsa::baseline);
+    for (LaneIsa isa : {LaneIsa::avx2, LaneIsa::avx512}) {
+      if (!lane_isa_available(isa)) continue;
+      NormalLanes got;
+      run_jkr_lanes(c, 0, n, was.data(), approach.data(), got, isa);
+      for (const auto member : {&NormalLanes::force, &NormalLanes::stiffness, &NormalLanes::energy,
+                                &NormalLanes::contact_radius, &NormalLanes::pull_off_force,
+                                &NormalLanes::zero_load_radius, &NormalLanes::loss, &NormalLanes::event,
+                                &NormalLanes::bonded, &NormalLanes::in_contact, &NormalLanes::fixup})
+        ASSERT_EQ(std::memcmp(got.*member, reference.*member, static_cast<std::size_t>(n) * sizeof(double)), 0)
+            << lane_isa_name(isa);
+    }
+    for (int s = 0; s < n; ++s) {
+      const std::size_t q = static_cast<std::size_t>(s);
+      bool bonded = was[q] != 0.0;
+      const NormalResponse want = law->evaluate(caches[q], approach[q], bonded);
+      events += want.event != BondEvent::none;
+      if (reference.fixup[s] != 0.0) {
+        ++marked;
+        filled_marked += c.filled(q);
+        continue;
+      }
+      ASSERT_TRUE(c.filled(q)) << "slot " << s << ": answered without its columns";
+      const double want_values[] = {want.force_nN,
+                                    want.stiffness_nN_per_nm,
+                                    want.stored_energy_aJ,
+                                    want.contact_radius_nm,
+                                    want.pull_off_force_nN,
+                                    want.zero_load_contact_radius_nm,
+                                    want.hysteresis_loss_aJ,
+                                    static_cast<double>(static_cast<int>(want.event)),
+                                    bonded ? 1.0 : 0.0,
+                                    want.in_contact ? 1.0 : 0.0};
+      const double got_values[] = {reference.force[s],          reference.stiffness[s], reference.energy[s],
+                                   reference.contact_radius[s], reference.pull_off_force[s],
+                                   reference.zero_load_radius[s], reference.loss[s],    reference.event[s],
+                                   reference.bonded[s],         reference.in_contact[s]};
+      ASSERT_EQ(std::memcmp(got_values, want_values, sizeof(got_values)), 0) << "slot " << s;
+      ++answered;
+      in_contact += bonded;
+    }
+  }
+  // (the resolvent's trigonometric case is not reached from the law's states — a bond breaks at
+  // δ = −δ_po first — so the marked slots are those without columns)
+  std::printf("jkr lanes: %zu slots answered (%zu in contact), %zu marked (%zu of them with columns), %zu bond "
+              "events\n",
+              answered, in_contact, marked, filled_marked, events);
+  EXPECT_GT(answered, 4000u);
+  EXPECT_GT(in_contact, 2000u);
+  EXPECT_GT(events, 200u);
+  EXPECT_GT(marked, 500u);
+}

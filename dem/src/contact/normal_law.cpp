@@ -30,7 +30,7 @@ class TabulatedNormal final : public NormalLaw {
     NormalResponse r;
     TabulatedCache& cache = std::get<TabulatedCache>(k.law);
     const auto& c = cache.context;
-    const kernels::TableBond bond = kernels::table_bond_step(bonded, delta, c.pull_off_approach_nm, c.jump_in_approach_nm);
+    const kernels::BondStep bond = kernels::table_bond_step(bonded, delta, c.pull_off_approach_nm, c.jump_in_approach_nm);
     bonded = bond.bonded;
     if (bond.broken) {
       r.event = BondEvent::broken;
@@ -145,12 +145,12 @@ class JKRNormal final : public NormalLaw {
   NormalResponse evaluate(LawCache& k, double delta, bool& bonded) const override {
     NormalResponse r;
     const JkrCache& j = std::get<JkrCache>(k.law);
-    if (bonded && delta <= -j.pull_off_distance_nm) {
-      bonded = false;
+    const kernels::BondStep bond = kernels::jkr_bond_step(bonded, delta, j.pull_off_distance_nm);  // LAMMPS: r < Ri + Rj
+    bonded = bond.bonded;
+    if (bond.broken) {
       r.event = BondEvent::broken;
       r.hysteresis_loss_aJ = j.pull_off_loss_aJ;
-    } else if (!bonded && delta > 0.0) {  // LAMMPS: r < Ri + Rj
-      bonded = true;
+    } else if (bond.formed) {
       r.event = BondEvent::formed;
       r.hysteresis_loss_aJ = j.jump_in_loss_aJ;
     }
@@ -168,6 +168,7 @@ class JKRNormal final : public NormalLaw {
   }
   double interaction_range_nm(double R) const override { return pull_off_distance(R); }
   const char* name() const override { return "jkr"; }
+  bool jkr_lanes() const override { return w_ > 0.0; }
   bool cohesive() const override { return true; }
 
  private:

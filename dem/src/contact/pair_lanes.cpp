@@ -141,7 +141,7 @@ inline double minimum_image(double d, double L) {
   for (int s = 0; s < size; ++s) {
     const double delta = approach[s];
     const bool was = was_bonded[s] != 0.0;
-    const TableBond bond = table_bond_step(was, delta, pull_off[s], jump_in[s]);
+    const BondStep bond = table_bond_step(was, delta, pull_off[s], jump_in[s]);
     const bool bonded = bond.bonded;
     const bool separated = (delta < cutoff[s]) & !bonded;  // beyond the interaction range: nothing
     const double x = delta / as[s];
@@ -161,6 +161,52 @@ inline double minimum_image(double d, double L) {
     out.event[s] = bond.broken ? -1.0 : (bond.formed ? 1.0 : 0.0);
     out.bonded[s] = out.in_contact[s] = bonded ? 1.0 : 0.0;
     const bool answered = (radius[s] != 0.0) & (separated | (in_piece & (delta <= max[s])));
+    out.fixup[s] = answered ? 0.0 : 1.0;
+  }
+}
+
+// JKRNormal::evaluate over columns: its hysteresis step (kernels::jkr_bond_step) and, in contact,
+// Curve::contact_radius_from_approach_nm's Cardano case and the curve's force, stiffness (dF/da
+// over dδ/da) and energy, from contact_theory::jkr::kernels; every branch a select.
+[[gnu::always_inline]] inline void jkr_lanes(const JkrColumns& c, std::size_t first, int size,
+                                             const double* __restrict was_bonded, const double* __restrict approach,
+                                             NormalLanes& out) {
+  namespace jk = contact_theory::jkr::kernels;
+  const double *__restrict radius = c.radius.data() + first, *__restrict c1 = c.c1.data() + first;
+  const double *__restrict c2 = c.c2.data() + first, *__restrict d1 = c.d1.data() + first;
+  const double *__restrict d2 = c.d2.data() + first, *__restrict e5 = c.e5.data() + first;
+  const double *__restrict e7 = c.e7.data() + first, *__restrict e2 = c.e2.data() + first;
+  const double *__restrict x_c = c.x_c.data() + first, *__restrict pq = c.pq.data() + first;
+  const double *__restrict qq = c.q.data() + first, *__restrict delta_c = c.delta_c.data() + first;
+  const double *__restrict pod = c.pull_off_distance.data() + first;
+  const double *__restrict loss_off = c.pull_off_loss.data() + first, *__restrict loss_in = c.jump_in_loss.data() + first;
+  const double *__restrict pof = c.pull_off_force.data() + first, *__restrict zl = c.zero_load_radius.data() + first;
+#pragma GCC ivdep
+  for (int s = 0; s < size; ++s) {
+    const double delta = approach[s];
+    const BondStep bond = jkr_bond_step(was_bonded[s] != 0.0, delta, pod[s]);
+    const bool bonded = bond.bonded;
+    const contact_theory::jkr::CurveConstants k{c1[s], c2[s], d1[s], d2[s], e5[s], e7[s], e2[s], x_c[s], pq[s], qq[s]};
+    const double disc = jk::resolvent_discriminant(k, delta);
+    const bool cardano = (disc >= 0.0) & jk::cube_root_in_range(jk::resolvent_cube_argument(k, disc));
+    const double m = jk::resolvent_root_cardano(k, delta, disc);
+    const double a = jk::contact_radius_from_resolvent(k, m, delta);
+    const double force = jk::force(k, a), stiffness = jk::dforce_da(k, a) / jk::dapproach_da(k, a);
+    const double energy = jk::energy(k, a);
+    const double f_po = pof[s], a0 = zl[s], l_off = loss_off[s], l_in = loss_in[s];
+    out.force[s] = bonded ? force : 0.0;
+    out.stiffness[s] = bonded ? stiffness : 0.0;
+    out.energy[s] = bonded ? energy : 0.0;
+    out.contact_radius[s] = bonded ? a : 0.0;
+    out.pull_off_force[s] = bonded ? f_po : 0.0;
+    out.zero_load_radius[s] = bonded ? a0 : 0.0;
+    // (two-way selects only: nested ones made a PHI GCC 12 cannot if-convert; broken and formed
+    // exclude each other, so the event's sum is exact)
+    const double loss_if_formed = bond.formed ? l_in : 0.0;
+    out.loss[s] = bond.broken ? l_off : loss_if_formed;
+    out.event[s] = (bond.broken ? -1.0 : 0.0) + (bond.formed ? 1.0 : 0.0);
+    out.bonded[s] = out.in_contact[s] = bonded ? 1.0 : 0.0;
+    const bool answered = (radius[s] != 0.0) & ((!bonded) | (cardano & (delta >= delta_c[s])));
     out.fixup[s] = answered ? 0.0 : 1.0;
   }
 }
@@ -238,6 +284,10 @@ inline double minimum_image(double d, double L) {
                                    const double* approach, NormalLanes& out) {                                 \
     table_lanes(c, first, size, was_bonded, approach, out);                                                    \
   }                                                                                                            \
+  TARGET void jkr_lanes_##SUFFIX(const JkrColumns& c, std::size_t first, int size, const double* was_bonded,       \
+                                 const double* approach, NormalLanes& out) {                                   \
+    jkr_lanes(c, first, size, was_bonded, approach, out);                                                      \
+  }                                                                                                            \
   TARGET void live_lanes_##SUFFIX(const PairState& state, std::size_t first, int size, const PairGeometry& g,   \
                                   SlotLanes& out) {                                                            \
     live_lanes(state, first, size, g, out);                                                                    \
@@ -303,6 +353,19 @@ void run_table_lanes(const TableColumns& c, std::size_t first, int size, const d
       break;
   }
   table_lanes_baseline(c, first, size, was_bonded, approach, out);
+}
+
+void run_jkr_lanes(const JkrColumns& c, std::size_t first, int size, const double* was_bonded, const double* approach,
+                   NormalLanes& out, LaneIsa isa) {
+  switch (isa) {
+    case LaneIsa::avx512:
+      return jkr_lanes_avx512(c, first, size, was_bonded, approach, out);
+    case LaneIsa::avx2:
+      return jkr_lanes_avx2(c, first, size, was_bonded, approach, out);
+    case LaneIsa::baseline:
+      break;
+  }
+  jkr_lanes_baseline(c, first, size, was_bonded, approach, out);
 }
 
 void run_live_lanes(const PairState& state, std::size_t first, int size, const PairGeometry& g, SlotLanes& out,

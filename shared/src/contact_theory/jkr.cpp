@@ -15,26 +15,6 @@ void require_valid(const AdhesivePair& p) {
     throw std::invalid_argument("JKR: need R* > 0, E* > 0, w >= 0");
 }
 
-// Cube root for the resolvent below: an exponent-third first guess (bits / 3 + a bias, the
-// 64-bit form of fdlibm's B1 = 0x2A9F7893 after Kahan; ≈ 3 % error) and two Halley steps
-// y ← y(y³ + 2v)/(2y³ + v), cubic convergence: relative error ≤ 7e-15, which the Newton
-// step on the quartic then polishes anyway. glibc's cbrt (frexp, scalbn and a division
-// chain) was 15 % of a JKR-mode DEM step. Zero, subnormal, infinite and NaN arguments go to
-// std::cbrt.
-double cube_root(double v) {
-  const double m = std::fabs(v);
-  if (!(m >= 1e-300 && m <= 1e300)) return std::cbrt(v);
-  std::uint64_t bits;
-  std::memcpy(&bits, &m, sizeof bits);
-  bits = bits / 3 + 0x2A9F7893782DA1CEull;
-  double y;
-  std::memcpy(&y, &bits, sizeof y);
-  for (int k = 0; k < 2; ++k) {
-    const double y3 = y * y * y;
-    y *= (y3 + 2.0 * m) / (2.0 * y3 + m);
-  }
-  return std::copysign(y, v);
-}
 }  // namespace
 
 Curve::Curve(const AdhesivePair& p) : radius_(p.radius_nm), work_(p.work_of_adhesion) {
@@ -61,22 +41,23 @@ Curve::Curve(const AdhesivePair& p) : radius_(p.radius_nm), work_(p.work_of_adhe
 double Curve::contact_radius_from_approach_nm(double delta) const {
   if (work_ == 0.0) return delta > 0.0 ? std::sqrt(radius_ * delta) : 0.0;
   if (delta < delta_c_) throw std::domain_error("JKR: approach below the displacement-controlled pull-off δ_c");
-  const double P = delta / d1_, Q = q_;
-  const double disc = 0.25 * Q * Q + P * P * P / 27.0;
+  const CurveConstants k = constants();
+  const double disc = kernels::resolvent_discriminant(k, delta);
   double m;
   if (disc >= 0.0) {
-    const double u = cube_root(-0.5 * Q + std::sqrt(disc));
-    m = u - P / (3.0 * u);
+    const double v = kernels::resolvent_cube_argument(k, disc);
+    if (kernels::cube_root_in_range(v)) {
+      m = kernels::resolvent_root_cardano(k, delta, disc);
+    } else {  // (zero, subnormal, huge: glibc's cbrt)
+      const double P = delta / d1_, u = std::cbrt(v);
+      m = u - P / (3.0 * u);
+    }
   } else {  // P < 0: three real roots, the largest
+    const double P = delta / d1_, Q = q_;
     const double r = std::sqrt(-P / 3.0);
     m = 2.0 * r * std::cos(std::acos(std::clamp(1.5 * Q / (P * r), -1.0, 1.0)) / 3.0);
   }
-  const double s2m = std::sqrt(2.0 * m);
-  double x = 0.5 * (s2m + std::sqrt(std::max(0.0, -2.0 * m - 2.0 * pq_ / s2m)));
-  x = std::max(x, x_c_);
-  const double f = d1_ * x * x * x * x - d2_ * x - delta, df = 4.0 * d1_ * x * x * x - d2_;
-  if (df > 0.0) x = std::max(x_c_, x - f / df);
-  return x * x;
+  return kernels::contact_radius_from_resolvent(k, m, delta);
 }
 
 double approach_from_contact_radius_nm(const AdhesivePair& p, double a) { return Curve(p).approach_from_contact_radius_nm(a); }

@@ -12,6 +12,7 @@
 #include "madem/dem/boundary/walls.hpp"
 #include "madem/dem/box.hpp"
 #include "madem/dem/contact/contact_model.hpp"
+#include "madem/dem/contact/jkr_columns.hpp"
 #include "madem/dem/contact/pair_state.hpp"
 #include "madem/dem/contact/table_columns.hpp"
 #include "madem/dem/energy.hpp"
@@ -212,10 +213,13 @@ class Engine {
   bool table_lanes_ = false;
   TableColumns table_columns_;
   std::vector<LawCache> pair_law_cache_;
+  bool jkr_lanes_ = false;  // the JKR law as lanes: its constants also as columns (beside the law caches)
+  JkrColumns jkr_columns_;
   struct RebuildSpare {  // the previous list's state during a rebuild; capacity kept between rebuilds
     std::vector<PairIndex> pairs;
     PairState history;
     TableColumns table;
+    JkrColumns jkr;
     std::vector<LawCache> law_cache;
   };
   RebuildSpare rebuild_spare_;

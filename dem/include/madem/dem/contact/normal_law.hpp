@@ -27,14 +27,24 @@ struct NormalResponse {
 };
 
 namespace kernels {
-/// The tabulated law's hysteresis (tables/FORMAT.md): an unbonded pair bonds when δ ≥ δ_jump-in,
-/// a bonded one breaks when δ < δ_pull-off. Plain values (the normal lanes run it too).
-struct TableBond {
+/// A law's hysteresis step: the new bonded flag, and whether the bond broke or formed. Plain values
+/// (the normal lanes run these too).
+struct BondStep {
   bool bonded, broken, formed;
 };
-inline TableBond table_bond_step(bool bonded, double approach_nm, double pull_off_nm, double jump_in_nm) {
+/// The tabulated law's (tables/FORMAT.md): an unbonded pair bonds when δ ≥ δ_jump-in, a bonded
+/// one breaks when δ < δ_pull-off.
+inline BondStep table_bond_step(bool bonded, double approach_nm, double pull_off_nm, double jump_in_nm) {
   const bool broken = bonded & (approach_nm < pull_off_nm);  // (& |: no short-circuit branches in lanes)
   const bool formed = !bonded & (approach_nm >= jump_in_nm);
+  const bool now = (bonded & !broken) | formed;
+  return {now, broken, formed};
+}
+/// The JKR law's hysteresis (LAMMPS "jkr"): an unbonded pair bonds when δ > 0, a bonded one breaks
+/// when δ ≤ −δ_po.
+inline BondStep jkr_bond_step(bool bonded, double approach_nm, double pull_off_distance_nm) {
+  const bool broken = bonded & (approach_nm <= -pull_off_distance_nm);
+  const bool formed = !bonded & (approach_nm > 0.0);
   const bool now = (bonded & !broken) | formed;
   return {now, broken, formed};
 }
@@ -82,6 +92,9 @@ class NormalLaw {
   /// The table a tabulated law evaluates (the engine then runs it as lanes over per-pair
   /// columns, table_columns.hpp); null for the analytic laws.
   virtual const table::PairInterpolator* table() const { return nullptr; }
+  /// Whether this is the adhesive JKR law, which the engine runs as lanes over per-pair columns
+  /// (jkr_columns.hpp).
+  virtual bool jkr_lanes() const { return false; }
 };
 
 /// What a law may need. Materials give E*; adhesive laws w; `table` the tabulated law.

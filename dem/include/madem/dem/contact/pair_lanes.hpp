@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "madem/dem/contact/jkr_columns.hpp"
 #include "madem/dem/contact/pair_state.hpp"
 #include "madem/dem/contact/table_columns.hpp"
 #include "madem/dem/neighbor/neighbor_list.hpp"
@@ -153,6 +154,14 @@ struct NormalLanes {
     bonded[s] = is_bonded ? 1.0 : 0.0;
   }
 };
+/// The adhesive JKR law (JKRNormal::evaluate) for a block's pairs, per slot, as lanes over their
+/// columns (JkrColumns): the hysteresis step and, in contact, a(δ) by Ferrari and Cardano and the
+/// curve's force, stiffness and energy (contact_theory::jkr::kernels), the same operations, the
+/// same bits. `fixup` marks what the lanes cannot answer: the columns not yet filled, and in
+/// contact the resolvent's trigonometric case (its discriminant < 0), a cube root outside the
+/// fast range, or δ below the stable branch's end.
+void run_jkr_lanes(const JkrColumns& c, std::size_t first, int size, const double* was_bonded, const double* approach,
+                   NormalLanes& out, LaneIsa isa = best_lane_isa());
 /// What the pair loop knows of each slot of a block besides its geometry and normal response.
 struct SlotLanes {
   static constexpr int capacity = PairBlock::capacity;
