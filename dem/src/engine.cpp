@@ -512,8 +512,9 @@ void Engine::pair_block_one_by_one(std::ptrdiff_t first, int size, detail::First
 
 // As lanes, in passes over the block's slots:
 //  (a) the normal geometry (run_geometry_lanes); the old flags and who is live (run_live_lanes);
-//      the normal law — the tabulated law as lanes over its columns (run_table_lanes), the slots
-//      those leave and any other law pair by pair; the slots' kinds and the bookkeeping of the
+//      the normal law — the tabulated and the adhesive JKR law as lanes over their columns
+//      (run_table_lanes, run_jkr_lanes), the slots those leave and any other law pair by pair
+//      (through_law); the slots' kinds and the bookkeeping of the
 //      tail and the contacts before the contact lanes (run_booking_lanes); then per slot, without
 //      branches, the loads and force-chain records of tail and out-of-range slots, the flags,
 //      and the lists of contacts for the lanes and of pairs for complete();

@@ -295,6 +295,45 @@ TEST(PairLanes, EveryInstructionSetGivesTheBaselineBits) {
   }
 }
 
+namespace {
+// A normal-law lane kernel run(isa, out) on the baseline and on every other instruction set the
+// CPU has: the same bits in every output (gtest failure otherwise); returns the baseline's.
+template <class Run>
+NormalLanes on_every_isa(int n, Run&& run) {
+  NormalLanes reference;
+  run(LaneIsa::baseline, reference);
+  for (LaneIsa isa : {LaneIsa::avx2, LaneIsa::avx512}) {
+    if (!lane_isa_available(isa)) continue;
+    NormalLanes got;
+    run(isa, got);
+    for (const auto member : {&NormalLanes::force, &NormalLanes::stiffness, &NormalLanes::energy,
+                              &NormalLanes::contact_radius, &NormalLanes::pull_off_force,
+                              &NormalLanes::zero_load_radius, &NormalLanes::loss, &NormalLanes::event,
+                              &NormalLanes::bonded, &NormalLanes::in_contact, &NormalLanes::fixup})
+      EXPECT_EQ(std::memcmp(got.*member, reference.*member, static_cast<std::size_t>(n) * sizeof(double)), 0)
+          << lane_isa_name(isa);
+  }
+  return reference;
+}
+// Whether slot s of the lanes holds the law's response and bonded flag, bit for bit.
+bool same_response(const NormalLanes& l, int s, const NormalResponse& want, bool bonded) {
+  const double want_values[] = {want.force_nN,
+                                want.stiffness_nN_per_nm,
+                                want.stored_energy_aJ,
+                                want.contact_radius_nm,
+                                want.pull_off_force_nN,
+                                want.zero_load_contact_radius_nm,
+                                want.hysteresis_loss_aJ,
+                                static_cast<double>(static_cast<int>(want.event)),
+                                bonded ? 1.0 : 0.0,
+                                want.in_contact ? 1.0 : 0.0};
+  const double got_values[] = {l.force[s],          l.stiffness[s],        l.energy[s], l.contact_radius[s],
+                               l.pull_off_force[s], l.zero_load_radius[s], l.loss[s],   l.event[s],
+                               l.bonded[s],         l.in_contact[s]};
+  return std::memcmp(got_values, want_values, sizeof(got_values)) == 0;
+}
+}  // namespace
+
 // The tabulated law's lanes (run_table_lanes) on every instruction set against the law itself
 // (TabulatedNormal::evaluate, the per-contact path): random pairs of a Maugis–Dugdale table (a van
 // der Waals tail before jump-in, jumps on both branches) whose columns hold the piece of a
@@ -347,19 +386,9 @@ TEST(PairLanes, TableLanesGiveTheLawsBits) {
       approach[q] = s % 7 == 1 ? before + (bonded ? -0.02 : 0.02) * u(rng)
                                : before + 0.3 * (2.0 * u(rng) - 1.0) * (s % 3 == 0 ? 1.0 : 0.01);
     }
-    NormalLanes reference;
-    run_table_lanes(c, 0, n, was.data(), approach.data(), reference, LaneIsa::baseline);
-    for (LaneIsa isa : {LaneIsa::avx2, LaneIsa::avx512}) {
-      if (!lane_isa_available(isa)) continue;
-      NormalLanes got;
-      run_table_lanes(c, 0, n, was.data(), approach.data(), got, isa);
-      for (const auto member : {&NormalLanes::force, &NormalLanes::stiffness, &NormalLanes::energy,
-                                &NormalLanes::contact_radius, &NormalLanes::pull_off_force,
-                                &NormalLanes::zero_load_radius, &NormalLanes::loss, &NormalLanes::event,
-                                &NormalLanes::bonded, &NormalLanes::in_contact, &NormalLanes::fixup})
-        ASSERT_EQ(std::memcmp(got.*member, reference.*member, static_cast<std::size_t>(n) * sizeof(double)), 0)
-            << lane_isa_name(isa);
-    }
+    const NormalLanes reference = on_every_isa(n, [&](LaneIsa isa, NormalLanes& out) {
+      run_table_lanes(c, 0, n, was.data(), approach.data(), out, isa);
+    });
     for (int s = 0; s < n; ++s) {
       const std::size_t q = static_cast<std::size_t>(s);
       LawCache k = caches[q];
@@ -381,21 +410,7 @@ TEST(PairLanes, TableLanesGiveTheLawsBits) {
         continue;
       }
       ASSERT_FALSE(threw || rebuilt) << "slot " << s << ": answered by the lanes, but the law " << (threw ? "threw" : "rebuilt its piece");
-      const double want_values[] = {want.force_nN,
-                                    want.stiffness_nN_per_nm,
-                                    want.stored_energy_aJ,
-                                    want.contact_radius_nm,
-                                    want.pull_off_force_nN,
-                                    want.zero_load_contact_radius_nm,
-                                    want.hysteresis_loss_aJ,
-                                    static_cast<double>(static_cast<int>(want.event)),
-                                    bonded ? 1.0 : 0.0};
-      const double got_values[] = {reference.force[s],          reference.stiffness[s], reference.energy[s],
-                                   reference.contact_radius[s], reference.pull_off_force[s],
-                                   reference.zero_load_radius[s], reference.loss[s],    reference.event[s],
-                                   reference.bonded[s]};
-      ASSERT_EQ(std::memcmp(got_values, want_values, sizeof(got_values)), 0) << "slot " << s;
-      ASSERT_EQ(want.in_contact, bonded);
+      ASSERT_TRUE(same_response(reference, s, want, bonded)) << "slot " << s;
       ++answered;
       tail += !bonded && want.force_nN != 0.0;
       separated += !bonded && want.force_nN == 0.0 && want.stored_energy_aJ == 0.0;
@@ -514,19 +529,9 @@ TEST(PairLanes, JkrLanesGiveTheLawsBits) {
       const double pod = law->interaction_range_nm(R);
       approach[q] = -1.2 * pod + (1.2 * pod + 1.5) * u(rng) * u(rng);
     }
-    NormalLanes reference;
-    run_jkr_lanes(c, 0, n, was.data(), approach.data(), reference, LaneIsa::baseline);
-    for (LaneIsa isa : {LaneIsa::avx2, LaneIsa::avx512}) {
-      if (!lane_isa_available(isa)) continue;
-      NormalLanes got;
-      run_jkr_lanes(c, 0, n, was.data(), approach.data(), got, isa);
-      for (const auto member : {&NormalLanes::force, &NormalLanes::stiffness, &NormalLanes::energy,
-                                &NormalLanes::contact_radius, &NormalLanes::pull_off_force,
-                                &NormalLanes::zero_load_radius, &NormalLanes::loss, &NormalLanes::event,
-                                &NormalLanes::bonded, &NormalLanes::in_contact, &NormalLanes::fixup})
-        ASSERT_EQ(std::memcmp(got.*member, reference.*member, static_cast<std::size_t>(n) * sizeof(double)), 0)
-            << lane_isa_name(isa);
-    }
+    const NormalLanes reference = on_every_isa(n, [&](LaneIsa isa, NormalLanes& out) {
+      run_jkr_lanes(c, 0, n, was.data(), approach.data(), out, isa);
+    });
     for (int s = 0; s < n; ++s) {
       const std::size_t q = static_cast<std::size_t>(s);
       bool bonded = was[q] != 0.0;
@@ -538,21 +543,7 @@ TEST(PairLanes, JkrLanesGiveTheLawsBits) {
         continue;
       }
       ASSERT_TRUE(c.filled(q)) << "slot " << s << ": answered without its columns";
-      const double want_values[] = {want.force_nN,
-                                    want.stiffness_nN_per_nm,
-                                    want.stored_energy_aJ,
-                                    want.contact_radius_nm,
-                                    want.pull_off_force_nN,
-                                    want.zero_load_contact_radius_nm,
-                                    want.hysteresis_loss_aJ,
-                                    static_cast<double>(static_cast<int>(want.event)),
-                                    bonded ? 1.0 : 0.0,
-                                    want.in_contact ? 1.0 : 0.0};
-      const double got_values[] = {reference.force[s],          reference.stiffness[s], reference.energy[s],
-                                   reference.contact_radius[s], reference.pull_off_force[s],
-                                   reference.zero_load_radius[s], reference.loss[s],    reference.event[s],
-                                   reference.bonded[s],         reference.in_contact[s]};
-      ASSERT_EQ(std::memcmp(got_values, want_values, sizeof(got_values)), 0) << "slot " << s;
+      ASSERT_TRUE(same_response(reference, s, want, bonded)) << "slot " << s;
       ++answered;
       in_contact += bonded;
     }
