@@ -4,9 +4,11 @@
 // (table::PairInterpolator::RadiusContext, less the two scales the lanes recompute with the
 // same operations: F_s/Δ_s and F_s·Δ_s) and the pair's current blended piece and lookup hint
 // (table::LookupHint). The normal lanes (pair_lanes.hpp) read the columns of a block of pairs
-// and evaluate the piece; a pair whose δ left its piece (0.1 % of pairs and steps on the
-// benchmark) or whose R* constants are not yet filled goes through the law itself, on the
-// LawCache this struct hands out and takes back (cache/store): the same bits either way.
+// and evaluate the piece. A pair whose δ left its piece (0.1 % of pairs and steps on the FE
+// benchmark, 52 % on the JKR table's) gets its new piece from its own context and hint
+// (context/hint/store_hint) and the lanes run again; a pair beyond the compression or whose R*
+// constants are not yet filled goes through the law itself, on the LawCache this struct hands
+// out and takes back (cache/store): the same bits either way.
 // The columns are derived state: rebuilt from R* on first use (never in a checkpoint).
 #include <array>
 #include <cstddef>
