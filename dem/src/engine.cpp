@@ -317,7 +317,6 @@ void Engine::restore_state(EngineState s) {
   if (table_lanes_) {
     table_columns_.resize(0);
     table_columns_.resize(pair_state_.size());
-    for (std::size_t q = 0; q < pair_state_.size(); ++q) table_columns_.clear(q);
   } else {
     pair_law_cache_.assign(pair_state_.size(), LawCache{});
   }
@@ -493,10 +492,8 @@ void Engine::pair_block_one_by_one(std::ptrdiff_t first, int size, detail::First
     ContactGeometry g = contact_normal_geometry(d, Ri, Rj);
     const ContactBodies bodies{p_.velocity[i], p_.velocity[j], p_.angular_velocity[i], p_.angular_velocity[j], Ri, Rj,
                                p_.mass_fg[i],  p_.mass_fg[j],  full_radius_slip};
-    ContactHistory h = pair_state_.get(qu);
-    LawCache k = table_lanes_ ? table_columns_.cache(qu, *model.normal_law().table(), g.radius_nm) : LawCache{};
-    const ContactResult r = model.evaluate(g, bodies, table_lanes_ ? k : pair_law_cache_[qu], h, settings_.time_step_ns);
-    if (table_lanes_) table_columns_.store(qu, k);
+    ContactHistory h = pair_state_.get(qu);  // (the law caches: without lane_kernel no law runs in lanes)
+    const ContactResult r = model.evaluate(g, bodies, pair_law_cache_[qu], h, settings_.time_step_ns);
     pair_state_.set(qu, h);
     pair_loads_[qu] = PairLoad{r.force_on_i_nN, r.torque_on_i_aJ, r.torque_on_j_aJ};
     pair_forces_[qu] = PairForce{r.normal_force_nN, r.sliding_force_nN, r.in_contact};
@@ -564,12 +561,15 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
   NormalLanes& nl = slots.normal;
   ContactEnergy* energy = slots.energy;
   Event* event = slots.event;
+  auto known_radius = [&](int s) {  // R* where the law has met the pair (0 before)
+    const std::size_t q = q0 + static_cast<std::size_t>(s);
+    return table ? table_columns_.radius[q] : pair_law_cache_[q].radius_nm;
+  };
   auto geometry = [&](int s) {  // a slot's normal part (contact_normal_geometry), from the geometry lanes
     ContactGeometry g;
     g.normal = Vec3(geo.nx[s], geo.ny[s], geo.nz[s]);
     g.approach_nm = geo.approach[s];
-    const double known = table ? table_columns_.radius[q0 + static_cast<std::size_t>(s)]
-                               : pair_law_cache_[q0 + static_cast<std::size_t>(s)].radius_nm;
+    const double known = known_radius(s);
     g.radius_nm = known != 0.0 ? known : contact_theory::effective_radius_nm(radius[pair[s].i], radius[pair[s].j]);
     return g;
   };
@@ -681,7 +681,7 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
     b.ny[k] = geo.ny[s];
     b.nz[k] = geo.nz[s];
     b.approach[k] = geo.approach[s];
-    b.radius[k] = table ? table_columns_.radius[q] : pair_law_cache_[q].radius_nm;
+    b.radius[k] = known_radius(s);  // (a contact: its law has met it)
     b.force[k] = nl.force[s];
     b.contact_radius[k] = nl.contact_radius[s];
     b.pull_off_force[k] = nl.pull_off_force[s];

@@ -305,6 +305,21 @@ MADEM_LANE_VARIANTS(avx2, [[gnu::target("arch=x86-64-v3")]])
 MADEM_LANE_VARIANTS(avx512, [[gnu::target("arch=x86-64-v4")]])
 #undef MADEM_LANE_VARIANTS
 
+// A kernel's variant for an instruction set (the three are of one function type).
+template <class F>
+F variant(LaneIsa isa, F avx512, F avx2, F baseline) {
+  switch (isa) {
+    case LaneIsa::avx512:
+      return avx512;
+    case LaneIsa::avx2:
+      return avx2;
+    case LaneIsa::baseline:
+      break;
+  }
+  return baseline;
+}
+#define MADEM_VARIANT(KERNEL) variant(isa, KERNEL##_avx512, KERNEL##_avx2, KERNEL##_baseline)
+
 }  // namespace
 
 LaneIsa best_lane_isa() {
@@ -331,67 +346,27 @@ const char* lane_isa_name(LaneIsa isa) {
 
 void run_geometry_lanes(const PairIndex* pairs, int size, const double* position, const double* radius, double length_x,
                         double length_y, double range, PairGeometry& g, LaneIsa isa) {
-  switch (isa) {
-    case LaneIsa::avx512:
-      return geometry_lanes_avx512(pairs, size, position, radius, length_x, length_y, range, g);
-    case LaneIsa::avx2:
-      return geometry_lanes_avx2(pairs, size, position, radius, length_x, length_y, range, g);
-    case LaneIsa::baseline:
-      break;
-  }
-  geometry_lanes_baseline(pairs, size, position, radius, length_x, length_y, range, g);
+  MADEM_VARIANT(geometry_lanes)(pairs, size, position, radius, length_x, length_y, range, g);
 }
 
 void run_table_lanes(const TableColumns& c, std::size_t first, int size, const double* was_bonded,
                      const double* approach, NormalLanes& out, LaneIsa isa) {
-  switch (isa) {
-    case LaneIsa::avx512:
-      return table_lanes_avx512(c, first, size, was_bonded, approach, out);
-    case LaneIsa::avx2:
-      return table_lanes_avx2(c, first, size, was_bonded, approach, out);
-    case LaneIsa::baseline:
-      break;
-  }
-  table_lanes_baseline(c, first, size, was_bonded, approach, out);
+  MADEM_VARIANT(table_lanes)(c, first, size, was_bonded, approach, out);
 }
 
 void run_jkr_lanes(const JkrColumns& c, std::size_t first, int size, const double* was_bonded, const double* approach,
                    NormalLanes& out, LaneIsa isa) {
-  switch (isa) {
-    case LaneIsa::avx512:
-      return jkr_lanes_avx512(c, first, size, was_bonded, approach, out);
-    case LaneIsa::avx2:
-      return jkr_lanes_avx2(c, first, size, was_bonded, approach, out);
-    case LaneIsa::baseline:
-      break;
-  }
-  jkr_lanes_baseline(c, first, size, was_bonded, approach, out);
+  MADEM_VARIANT(jkr_lanes)(c, first, size, was_bonded, approach, out);
 }
 
 void run_live_lanes(const PairState& state, std::size_t first, int size, const PairGeometry& g, SlotLanes& out,
                     LaneIsa isa) {
-  switch (isa) {
-    case LaneIsa::avx512:
-      return live_lanes_avx512(state, first, size, g, out);
-    case LaneIsa::avx2:
-      return live_lanes_avx2(state, first, size, g, out);
-    case LaneIsa::baseline:
-      break;
-  }
-  live_lanes_baseline(state, first, size, g, out);
+  MADEM_VARIANT(live_lanes)(state, first, size, g, out);
 }
 
 void run_booking_lanes(bool contact_lanes, PairState& state, std::size_t first, int size, const PairGeometry& g,
                        const NormalLanes& n, SlotLanes& out, LaneIsa isa) {
-  switch (isa) {
-    case LaneIsa::avx512:
-      return booking_lanes_avx512(contact_lanes, state, first, size, g, n, out);
-    case LaneIsa::avx2:
-      return booking_lanes_avx2(contact_lanes, state, first, size, g, n, out);
-    case LaneIsa::baseline:
-      break;
-  }
-  booking_lanes_baseline(contact_lanes, state, first, size, g, n, out);
+  MADEM_VARIANT(booking_lanes)(contact_lanes, state, first, size, g, n, out);
 }
 
 void set_uniform_lanes(const LaneLaws& laws, PairBlock& b) {
@@ -406,16 +381,10 @@ void set_uniform_lanes(const LaneLaws& laws, PairBlock& b) {
 }
 
 void run_contact_lanes(const LaneLaws& laws, double dt, const LaneBodies& bodies, PairBlock& b, LaneIsa isa) {
-  const bool m = laws.marshall_rolling;
-  switch (isa) {
-    case LaneIsa::avx512:
-      return m ? marshall_lanes_avx512(laws, dt, bodies, b) : sds_lanes_avx512(laws, dt, bodies, b);
-    case LaneIsa::avx2:
-      return m ? marshall_lanes_avx2(laws, dt, bodies, b) : sds_lanes_avx2(laws, dt, bodies, b);
-    case LaneIsa::baseline:
-      break;
-  }
-  m ? marshall_lanes_baseline(laws, dt, bodies, b) : sds_lanes_baseline(laws, dt, bodies, b);
+  if (laws.marshall_rolling) MADEM_VARIANT(marshall_lanes)(laws, dt, bodies, b);
+  else MADEM_VARIANT(sds_lanes)(laws, dt, bodies, b);
 }
+
+#undef MADEM_VARIANT
 
 }  // namespace madem::dem

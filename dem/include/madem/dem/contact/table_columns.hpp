@@ -41,7 +41,7 @@ struct TableColumns {
   }
   std::array<std::vector<std::uint32_t>*, 3> index_columns() { return {&bracket, &interval0, &interval1}; }
   std::size_t size() const { return radius.size(); }
-  /// Resizes every column; new entries are unfilled.
+  /// Resizes every column; new entries are unfilled (radius 0).
   void resize(std::size_t n) {
     for (std::vector<double>* c : columns()) c->resize(n, 0.0);
     for (std::vector<std::uint32_t>* c : index_columns()) c->resize(n, 0);
@@ -59,11 +59,8 @@ struct TableColumns {
     const auto my_index = index_columns(), their_index = from.index_columns();
     for (std::size_t k = 0; k < my_index.size(); ++k) (*my_index[k])[to] = (*their_index[k])[at];
   }
-  void clear(std::size_t q) {
-    for (std::vector<double>* c : columns()) (*c)[q] = 0.0;
-    for (std::vector<std::uint32_t>* c : index_columns()) (*c)[q] = 0;
-    key[q] = -1.0;
-  }
+  /// Unfilled: of an unfilled slot only `radius` is read (cache() starts it from context(R*)).
+  void clear(std::size_t q) { radius[q] = 0.0; }
   bool filled(std::size_t q) const { return radius[q] != 0.0; }
   /// Pair q's law cache (its context from the columns: the numbers context(R*) gave), or an
   /// empty one for R* = `radius_nm` if the columns are not yet filled.
