@@ -317,9 +317,8 @@ void Engine::restore_state(EngineState s) {
   if (table_lanes_) {
     table_columns_.resize(0);
     table_columns_.resize(pair_state_.size());
-  } else {
-    pair_law_cache_.assign(pair_state_.size(), LawCache{});
   }
+  if (law_cache_per_pair()) pair_law_cache_.assign(pair_state_.size(), LawCache{});
   if (jkr_lanes_) {
     jkr_columns_.resize(0);
     jkr_columns_.resize(pair_state_.size());
@@ -363,9 +362,10 @@ void Engine::rebuild_neighbors() {
   // overwritten in place), over contiguous ranges of the new list in parallel.
   const std::size_t n_new = pairs.size();
   pair_state_.resize(n_new);
+  const bool law_caches = law_cache_per_pair();
   if (table_lanes_) table_columns_.resize(n_new);
-  else pair_law_cache_.resize(n_new);
   if (jkr_lanes_) jkr_columns_.resize(n_new);
+  if (law_caches) pair_law_cache_.resize(n_new);
 #pragma omp parallel if (n_new > static_cast<std::size_t>(light_parallel_min))
   {
     const auto [b_begin, b_end] = thread_share(n_new);
@@ -379,13 +379,13 @@ void Engine::rebuild_neighbors() {
       if (a < old_pairs.size() && old_pairs[a] == key) {
         pair_state_.copy(b, old_history, a);
         if (table_lanes_) table_columns_.copy(b, old_table, a);
-        else pair_law_cache_[b] = old_cache[a];
         if (jkr_lanes_) jkr_columns_.copy(b, old_jkr, a);
+        if (law_caches) pair_law_cache_[b] = old_cache[a];
       } else {
         pair_state_.clear(b);
         if (table_lanes_) table_columns_.clear(b);
-        else pair_law_cache_[b] = LawCache{};
         if (jkr_lanes_) jkr_columns_.clear(b);
+        if (law_caches) pair_law_cache_[b] = LawCache{};
       }
     }
   }
@@ -563,7 +563,7 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
   Event* event = slots.event;
   auto known_radius = [&](int s) {  // R* where the law has met the pair (0 before)
     const std::size_t q = q0 + static_cast<std::size_t>(s);
-    return table ? table_columns_.radius[q] : pair_law_cache_[q].radius_nm;
+    return table ? table_columns_.radius[q] : (jkr_lanes_ ? jkr_columns_.radius[q] : pair_law_cache_[q].radius_nm);
   };
   auto geometry = [&](int s) {  // a slot's normal part (contact_normal_geometry), from the geometry lanes
     ContactGeometry g;
@@ -577,7 +577,7 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
   run_geometry_lanes(pair, size, xyz, radius, box_.length_x_nm, box_.length_y_nm, neighbors_.range_nm(),
                      slots.geometry);
   run_live_lanes(state, q0, size, geo, sl);
-  auto through_law = [&](int s) {  // the law itself (the tabulated law on the cache its columns hand out)
+  auto through_law = [&](int s) {  // the law itself (the tabulated and JKR laws on a cache from their columns or R*)
     try {
       const std::size_t q = q0 + static_cast<std::size_t>(s);
       const ContactGeometry g = geometry(s);
@@ -587,10 +587,13 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
         LawCache k = table_columns_.cache(q, *table, g.radius_nm);
         n = model.normal_law().evaluate(k, g.approach_nm, bonded);
         table_columns_.store(q, k);
+      } else if (jkr_lanes_) {  // (the pair's first meeting, or a case the lanes leave: rare)
+        LawCache k = model.law_cache(g.radius_nm);  // (R* alone: the same as the cache of its first meeting)
+        if (!jkr_columns_.filled(q)) jkr_columns_.store(q, k);
+        n = model.normal_law().evaluate(k, g.approach_nm, bonded);
       } else {
         LawCache& k = pair_law_cache_[q];
         if (k.radius_nm == 0.0) k = model.law_cache(g.radius_nm);  // (ContactModel::normal_response)
-        if (jkr_lanes_ && !jkr_columns_.filled(q)) jkr_columns_.store(q, k);
         n = model.normal_law().evaluate(k, g.approach_nm, bonded);
       }
       nl.set(s, n, bonded);

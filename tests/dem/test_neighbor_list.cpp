@@ -49,6 +49,24 @@ TEST(NeighborList, IdenticalToBruteForceWhenBuiltInParallel) {
   ASSERT_EQ(list.pairs(), ref);
 }
 
+// One list rebuilt over packings of different sizes (its working arrays are kept between
+// builds): each build equal to the O(N²) reference, in parallel (3000) and not (400, 60).
+TEST(NeighborList, RebuiltOverDifferentPackingsIdenticalToBruteForce) {
+  NeighborList list(1.3, 0.7);
+  struct Case {
+    std::size_t n;
+    double lx, ly, lz;
+    unsigned seed;
+  };
+  for (const Case& c : {Case{3000, 300.0, 300.0, 150.0, 5}, Case{400, 160.0, 140.0, 120.0, 6},
+                        Case{3000, 300.0, 300.0, 150.0, 8}, Case{60, 110.0, 200.0, 60.0, 9}}) {
+    const Particles p = test::random_packing(c.n, c.lx, c.ly, c.lz, c.seed, -4.0);
+    const Box box{c.lx, c.ly};
+    list.build(p, box);
+    ASSERT_EQ(list.pairs(), brute_force_pairs(p, box, 1.3, 0.7)) << c.n << " particles, seed " << c.seed;
+  }
+}
+
 TEST(NeighborList, SmallPeriodicBoxFewCells) {
   // two cells along x: every neighbour cell visited once, still equal to brute force
   Particles p = test::random_packing(60, 110.0, 200.0, 60.0, 7, -4.0);
@@ -74,6 +92,36 @@ TEST(NeighborList, RebuildCriterionIsHalfTheSkin) {
   EXPECT_FALSE(list.needs_rebuild(p, box));
   p.position_nm[7].x() += 0.02;
   EXPECT_TRUE(list.needs_rebuild(p, box));
+}
+
+// The criterion through the periodic boundary (the displacement is the minimum image), for
+// positions not wrapped (a whole number of periods away: no displacement), and in parallel
+// (above 1024 particles): the same decisions as Box::separation's displacement against skin/2.
+TEST(NeighborList, RebuildCriterionThroughThePeriodicBoundary) {
+  const double L = 300.0;
+  for (std::size_t n : {50u, 2000u}) {
+    Particles p = test::random_packing(n, L, L, 150.0, 11, -4.0);
+    ASSERT_EQ(p.size(), n);
+    const Box box{L, L};
+    NeighborList list(0.5, 1.0);
+    p.position_nm[7].x() = 0.1;
+    p.position_nm[7].y() = L - 0.1;
+    list.build(p, box);
+    const Vec3 at_build = p.position_nm[7];
+    p.position_nm[7].x() = L - 0.2;  // 0.3 nm through the boundary at x = 0
+    p.position_nm[7].y() = 0.2;      // 0.3 nm through the one at y = L
+    EXPECT_FALSE(list.needs_rebuild(p, box)) << n;  // |d| = 0.42 < 0.5
+    p.position_nm[7].x() = L - 0.35;
+    EXPECT_TRUE(list.needs_rebuild(p, box)) << n;  // |d| = 0.54 (0.45, 0.3)
+    p.position_nm[7] = at_build + Vec3(2.0 * L, -3.0 * L, 0.0);  // not wrapped, periods away
+    EXPECT_FALSE(list.needs_rebuild(p, box)) << n;
+    p.position_nm[7] = at_build + Vec3(2.0 * L + 0.51, -3.0 * L, 0.0);
+    EXPECT_TRUE(list.needs_rebuild(p, box)) << n;
+    p.position_nm[7] = at_build;
+    EXPECT_FALSE(list.needs_rebuild(p, box)) << n;
+    p.position_nm[n - 1].z() += 0.51;  // the last particle (the lanes' tail), along z
+    EXPECT_TRUE(list.needs_rebuild(p, box)) << n;
+  }
 }
 
 // Spatial order (neighbor/spatial_order.hpp): a permutation that keeps every particle's fields

@@ -33,70 +33,78 @@ void NeighborList::build(const Particles& p, const Box& box) {
       cy = std::min(ny - 1, std::max(0, static_cast<int>(std::floor(x.y() / hy))));
       cz = std::min(nz - 1, std::max(0, static_cast<int>(std::floor((x.z() - z_lo) / cutoff))));
     };
-    // counting sort of particles into cells
+    // counting sort of particles into cells (the buffers keep their capacity between builds)
     const std::size_t n_cells = static_cast<std::size_t>(nx) * ny * nz;
-    std::vector<std::uint32_t> cell_start(n_cells + 1, 0), cell_members(n);
-    std::vector<std::uint32_t> cell_index(n);
+    cell_start_.assign(n_cells + 1, 0);
+    cell_members_.resize(n);
+    cell_index_.resize(n);
     for (std::size_t k = 0; k < n; ++k) {
       int cx, cy, cz;
       cell_of(p.position_nm[k], cx, cy, cz);
-      cell_index[k] = static_cast<std::uint32_t>((cz * ny + cy) * nx + cx);
-      ++cell_start[cell_index[k] + 1];
+      cell_index_[k] = static_cast<std::uint32_t>((cz * ny + cy) * nx + cx);
+      ++cell_start_[cell_index_[k] + 1];
     }
-    for (std::size_t c = 0; c < n_cells; ++c) cell_start[c + 1] += cell_start[c];
-    {
-      std::vector<std::uint32_t> fill(cell_start.begin(), cell_start.end() - 1);
-      for (std::size_t k = 0; k < n; ++k) cell_members[fill[cell_index[k]]++] = static_cast<std::uint32_t>(k);
-    }
+    for (std::size_t c = 0; c < n_cells; ++c) cell_start_[c + 1] += cell_start_[c];
+    fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
+    for (std::size_t k = 0; k < n; ++k) cell_members_[fill_[cell_index_[k]]++] = static_cast<std::uint32_t>(k);
     // neighbouring cells (distinct, periodic in x/y); with fewer than 3 cells along a
     // periodic axis every cell is a neighbour once
-    auto neighbours_1d = [](int c, int n_c, bool periodic, std::vector<int>& out) {
-      out.clear();
+    auto neighbours_1d = [](int c, int n_c, bool periodic, int (&out)[3]) {
+      int m = 0;
       if (periodic && n_c < 3) {
-        for (int k = 0; k < n_c; ++k) out.push_back(k);
-        return;
+        for (int k = 0; k < n_c; ++k) out[m++] = k;
+        return m;
       }
       for (int d = -1; d <= 1; ++d) {
         int k = c + d;
         if (periodic) k = (k + n_c) % n_c;
         else if (k < 0 || k >= n_c) continue;
-        out.push_back(k);
+        out[m++] = k;
       }
+      return m;
     };
-    // the search runs over contiguous ranges of i, one per thread, each into its own list;
-    // the lists are joined in range order and sorted, so the result does not depend on the
-    // number of threads
-    std::vector<std::vector<PairIndex>> found;
+    // the search runs over contiguous ranges of i, one per thread, each into its own list,
+    // each i's partners sorted by j (a few to a dozen: insertion sort); the lists joined in
+    // range order are the list sorted by (i, j), whatever the number of threads
+    const std::uint32_t* cell_start = cell_start_.data();
+    const std::uint32_t* cell_members = cell_members_.data();
 #pragma omp parallel if (static_cast<std::ptrdiff_t>(n) > light_parallel_min)
     {
       const auto [t, n_threads] = thread_and_team();
 #pragma omp single
-      found.resize(static_cast<std::size_t>(n_threads));
-      std::vector<PairIndex>& out = found[static_cast<std::size_t>(t)];
-      std::vector<int> ax, ay, az;
+      found_.resize(static_cast<std::size_t>(n_threads));
+      std::vector<PairIndex>& out = found_[static_cast<std::size_t>(t)];
+      out.clear();
+      int ax[3], ay[3], az[3];
       const auto [i_begin, i_end] = thread_share(n);
       for (std::size_t i = i_begin; i < i_end; ++i) {
-        int cx, cy, cz;
-        cell_of(p.position_nm[i], cx, cy, cz);
-        neighbours_1d(cx, nx, true, ax);
-        neighbours_1d(cy, ny, true, ay);
-        neighbours_1d(cz, nz, false, az);
-        for (int kz : az)
-          for (int ky : ay)
-            for (int kx : ax) {
-              const std::size_t c = static_cast<std::size_t>((kz * ny + ky) * nx + kx);
+        const int c_i = static_cast<int>(cell_index_[i]);
+        const int n_ax = neighbours_1d(c_i % nx, nx, true, ax);
+        const int n_ay = neighbours_1d((c_i / nx) % ny, ny, true, ay);
+        const int n_az = neighbours_1d(c_i / (nx * ny), nz, false, az);
+        const std::size_t run = out.size();
+        const Vec3 x_i = p.position_nm[i];
+        const double R_i = p.radius_nm[i];
+        for (int a = 0; a < n_az; ++a)
+          for (int b = 0; b < n_ay; ++b)
+            for (int e = 0; e < n_ax; ++e) {
+              const std::size_t c = static_cast<std::size_t>((az[a] * ny + ay[b]) * nx + ax[e]);
               for (std::uint32_t m = cell_start[c]; m < cell_start[c + 1]; ++m) {
                 const std::uint32_t j = cell_members[m];
                 if (j <= i) continue;
-                const double reach = p.radius_nm[i] + p.radius_nm[j] + range_ + skin_;
-                if (box.separation(p.position_nm[i], p.position_nm[j]).squaredNorm() < reach * reach)
+                const double reach = R_i + p.radius_nm[j] + range_ + skin_;
+                if (box.separation(x_i, p.position_nm[j]).squaredNorm() < reach * reach)
                   out.push_back({static_cast<std::uint32_t>(i), j});
               }
             }
+        for (std::size_t u = run + 1; u < out.size(); ++u)  // (i's run by j)
+          for (std::size_t v = u; v > run && out[v].j < out[v - 1].j; --v) std::swap(out[v], out[v - 1]);
       }
     }
-    for (const auto& list : found) pairs_.insert(pairs_.end(), list.begin(), list.end());
-    std::sort(pairs_.begin(), pairs_.end());
+    std::size_t total = 0;
+    for (const auto& list : found_) total += list.size();
+    pairs_.reserve(total);
+    for (const auto& list : found_) pairs_.insert(pairs_.end(), list.begin(), list.end());
   }
   index_incident_pairs(n);
   position_at_build_ = p.position_nm;
@@ -112,10 +120,10 @@ void NeighborList::index_incident_pairs(std::size_t n) {
   }
   for (std::size_t k = 0; k < n; ++k) offset_[k + 1] += offset_[k];
   incident_.resize(offset_[n]);
-  std::vector<std::uint32_t> fill(offset_.begin(), offset_.end() - 1);
+  fill_.assign(offset_.begin(), offset_.end() - 1);
   for (std::uint32_t q = 0; q < pairs_.size(); ++q) {
-    incident_[fill[pairs_[q].i]++] = q;
-    incident_[fill[pairs_[q].j]++] = q;
+    incident_[fill_[pairs_[q].i]++] = q;
+    incident_[fill_[pairs_[q].j]++] = q;
   }
   // pairs are sorted by i and i < j, so every pair holding k as j (its i < k) precedes every
   // pair holding k as i: the j-role entries come first
@@ -139,14 +147,31 @@ void NeighborList::restore(std::size_t n, std::vector<PairIndex> pairs, std::vec
 bool NeighborList::needs_rebuild(const Particles& p, const Box& box) const {
   if (position_at_build_.size() != p.size()) return true;
   const double limit = 0.25 * skin_ * skin_;  // (skin/2)²
-  bool moved = false;
-  // (in parallel from light_parallel_min particles: serial, it was 3 % of a 2-thread step at
-  // 4000 particles)
-#pragma omp parallel for schedule(static) reduction(|| : moved) \
-    if (static_cast<std::ptrdiff_t>(p.size()) > light_parallel_min)
-  for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(p.size()); ++k)
-    moved = moved || box.separation(p.position_nm[k], position_at_build_[k]).squaredNorm() > limit;
-  return moved;
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
+  // The largest squared displacement since the build, as lanes: wrapped positions differ by
+  // less than 1.5 L along x and y, where Box::minimum_image is one shift by ±L; a larger
+  // difference (positions not wrapped) counts as far and the exact test below decides.
+  // (In parallel from light_parallel_min particles: serial, it was 3 % of a 2-thread step at
+  // 4000 particles.)
+  const double* __restrict x = reinterpret_cast<const double*>(p.position_nm.data());
+  const double* __restrict x0 = reinterpret_cast<const double*>(position_at_build_.data());
+  const double Lx = box.length_x_nm, Ly = box.length_y_nm;
+  double largest = 0.0;
+  bool far = false;
+#pragma omp parallel for simd schedule(static) reduction(max : largest) reduction(|| : far) \
+    if (n > light_parallel_min)
+  for (std::ptrdiff_t k = 0; k < n; ++k) {
+    double dx = x[3 * k] - x0[3 * k], dy = x[3 * k + 1] - x0[3 * k + 1];
+    const double dz = x[3 * k + 2] - x0[3 * k + 2];
+    far = far || !(std::abs(dx) < 1.5 * Lx) || !(std::abs(dy) < 1.5 * Ly);
+    dx += dx > 0.5 * Lx ? -Lx : (dx < -0.5 * Lx ? Lx : 0.0);
+    dy += dy > 0.5 * Ly ? -Ly : (dy < -0.5 * Ly ? Ly : 0.0);
+    largest = std::max(largest, dx * dx + dy * dy + dz * dz);
+  }
+  if (!far) return largest > limit;
+  for (std::ptrdiff_t k = 0; k < n; ++k)
+    if (box.separation(p.position_nm[k], position_at_build_[k]).squaredNorm() > limit) return true;
+  return false;
 }
 
 std::vector<PairIndex> brute_force_pairs(const Particles& p, const Box& box, double range, double skin) {

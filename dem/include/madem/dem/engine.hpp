@@ -209,12 +209,14 @@ class Engine {
   NeighborList neighbors_;
   PairState pair_state_;  // the pairs' histories, aligned with neighbors_.pairs()
   // aligned with pairs: R*-constants and lookup hints, filled on first use — as columns for the
-  // tabulated law run as lanes (table_lanes_), else a law cache per pair
+  // tabulated and the JKR law run as lanes (table_lanes_, jkr_lanes_), else a law cache per pair
+  // (law_cache_per_pair())
   bool table_lanes_ = false;
   TableColumns table_columns_;
-  std::vector<LawCache> pair_law_cache_;
-  bool jkr_lanes_ = false;  // the JKR law as lanes: its constants also as columns (beside the law caches)
+  bool jkr_lanes_ = false;
   JkrColumns jkr_columns_;
+  std::vector<LawCache> pair_law_cache_;
+  bool law_cache_per_pair() const { return !table_lanes_ && !jkr_lanes_; }
   struct RebuildSpare {  // the previous list's state during a rebuild; capacity kept between rebuilds
     std::vector<PairIndex> pairs;
     PairState history;

@@ -45,6 +45,10 @@ class NeighborList {
   std::vector<std::uint32_t> incident_, offset_, split_;
   std::vector<Vec3> position_at_build_;
   std::size_t n_builds_ = 0;
+  // a build's working arrays, kept with their capacity between builds (fresh allocations page-
+  // fault: bench/RESULTS.md)
+  std::vector<std::uint32_t> cell_start_, cell_members_, cell_index_, fill_;
+  std::vector<std::vector<PairIndex>> found_;
   void index_incident_pairs(std::size_t n_particles);
 };
 
