@@ -76,6 +76,30 @@ TEST(NeighborList, SmallPeriodicBoxFewCells) {
   EXPECT_EQ(list.pairs(), brute_force_pairs(p, box, 0.5, 0.5));
 }
 
+// Two cells along x (a 55 nm box, cutoff 25.8 nm: every cell of a row a neighbour once), and
+// positions not wrapped into the box (whole periods away, as a library user may pass them):
+// the same list as the O(N²) reference, whose minimum image takes any displacement.
+TEST(NeighborList, TwoCellsAndUnwrappedPositions) {
+  Particles p = test::random_packing(12, 55.0, 200.0, 60.0, 3, -4.0);
+  const Box two{55.0, 200.0};
+  NeighborList list(0.5, 0.5);
+  list.build(p, two);
+  EXPECT_EQ(list.pairs(), brute_force_pairs(p, two, 0.5, 0.5));
+  Particles q = test::random_packing(400, 160.0, 140.0, 120.0, 6, -4.0);
+  const Box box{160.0, 140.0};
+  const auto wrapped = brute_force_pairs(q, box, 1.3, 0.7);
+  for (std::size_t k = 0; k < q.size(); ++k) {
+    if (k % 3 == 0) q.position_nm[k].x() += 160.0 * double(k % 7) - 480.0;
+    if (k % 5 == 0) q.position_nm[k].y() -= 140.0;
+    if (k % 11 == 0) q.position_nm[k].x() -= 1e-3;  // (slightly outside: the branch-free path)
+  }
+  NeighborList unwrapped(1.3, 0.7);
+  unwrapped.build(q, box);
+  const auto ref = brute_force_pairs(q, box, 1.3, 0.7);
+  EXPECT_EQ(unwrapped.pairs(), ref);
+  EXPECT_GT(ref.size(), 0.9 * double(wrapped.size()));  // (the same packing: the −1e-3 shifts move a few)
+}
+
 TEST(NeighborList, RejectsBoxSmallerThanTwoCutoffs) {
   Particles p = test::random_packing(5, 100.0, 100.0, 50.0, 3);
   NeighborList list(0.5, 0.5);

@@ -28,9 +28,13 @@ void NeighborList::build(const Particles& p, const Box& box) {
     const int ny = std::max(1, static_cast<int>(box.length_y_nm / cutoff));
     const int nz = std::max(1, static_cast<int>((z_hi - z_lo) / cutoff) + 1);
     const double hx = box.length_x_nm / nx, hy = box.length_y_nm / ny;
+    auto periodic_cell = [](double x, double h, int n_c) {  // the cell of x's image in [0, L)
+      const double f = std::floor(x / h);
+      return std::min(n_c - 1, std::max(0, static_cast<int>(f - n_c * std::floor(f / n_c))));
+    };
     auto cell_of = [&](const Vec3& x, int& cx, int& cy, int& cz) {
-      cx = std::min(nx - 1, std::max(0, static_cast<int>(std::floor(x.x() / hx))));
-      cy = std::min(ny - 1, std::max(0, static_cast<int>(std::floor(x.y() / hy))));
+      cx = periodic_cell(x.x(), hx, nx);
+      cy = periodic_cell(x.y(), hy, ny);
       cz = std::min(nz - 1, std::max(0, static_cast<int>(std::floor((x.z() - z_lo) / cutoff))));
     };
     // counting sort of particles into cells (the buffers keep their capacity between builds)
@@ -47,7 +51,7 @@ void NeighborList::build(const Particles& p, const Box& box) {
     for (std::size_t c = 0; c < n_cells; ++c) cell_start_[c + 1] += cell_start_[c];
     fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
     for (std::size_t k = 0; k < n; ++k) cell_members_[fill_[cell_index_[k]]++] = static_cast<std::uint32_t>(k);
-    // neighbouring cells (distinct, periodic in x/y); with fewer than 3 cells along a
+    // neighbouring cells (distinct, periodic in y; not in z); with fewer than 3 cells along a
     // periodic axis every cell is a neighbour once
     auto neighbours_1d = [](int c, int n_c, bool periodic, int (&out)[3]) {
       int m = 0;
@@ -63,11 +67,49 @@ void NeighborList::build(const Particles& p, const Box& box) {
       }
       return m;
     };
+    // along x (periodic, the fastest cell index) the neighbouring cells of a row are one run of
+    // members, two where they wrap: [first, last) cell ranges within the row
+    auto row_ranges = [nx](int c, int (&first)[2], int (&last)[2]) {
+      if (nx < 3) {
+        first[0] = 0, last[0] = nx;
+        return 1;
+      }
+      if (c == 0) {
+        first[0] = 0, last[0] = 2, first[1] = nx - 1, last[1] = nx;
+        return 2;
+      }
+      if (c == nx - 1) {
+        first[0] = 0, last[0] = 1, first[1] = nx - 2, last[1] = nx;
+        return 2;
+      }
+      first[0] = c - 1, last[0] = c + 2;
+      return 1;
+    };
+    // the candidates' positions and radii in cell order (a cell's members contiguous); with
+    // positions wrapped into the box (as the engine keeps them; here within 0.2 L of it),
+    // |x_i − x_j| < 1.5 L along x and y, where Box::minimum_image is one shift by ±L, taken
+    // without a branch; else minimum_image itself
+    cell_x_.resize(n);
+    cell_r_.resize(n);
+    const double Lx = box.length_x_nm, Ly = box.length_y_nm;
+    bool wrapped = true;
+    for (std::size_t m = 0; m < n; ++m) {
+      const std::uint32_t k = cell_members_[m];
+      cell_x_[m] = p.position_nm[k];
+      cell_r_[m] = p.radius_nm[k];
+      const Vec3& x = cell_x_[m];
+      wrapped = wrapped && std::abs(x.x() - 0.5 * Lx) <= 0.7 * Lx && std::abs(x.y() - 0.5 * Ly) <= 0.7 * Ly;
+    }
+    const std::uint32_t* cell_start = cell_start_.data();
+    const std::uint32_t* cell_members = cell_members_.data();
+    const Vec3* cell_x = cell_x_.data();
+    const double* cell_r = cell_r_.data();
+    auto image = [wrapped](double d, double L) {
+      return wrapped ? d + (d > 0.5 * L ? -L : (d < -0.5 * L ? L : 0.0)) : Box::minimum_image(d, L);
+    };
     // the search runs over contiguous ranges of i, one per thread, each into its own list,
     // each i's partners sorted by j (a few to a dozen: insertion sort); the lists joined in
     // range order are the list sorted by (i, j), whatever the number of threads
-    const std::uint32_t* cell_start = cell_start_.data();
-    const std::uint32_t* cell_members = cell_members_.data();
 #pragma omp parallel if (static_cast<std::ptrdiff_t>(n) > light_parallel_min)
     {
       const auto [t, n_threads] = thread_and_team();
@@ -75,30 +117,38 @@ void NeighborList::build(const Particles& p, const Box& box) {
       found_.resize(static_cast<std::size_t>(n_threads));
       std::vector<PairIndex>& out = found_[static_cast<std::size_t>(t)];
       out.clear();
-      int ax[3], ay[3], az[3];
+      std::vector<std::uint32_t> partners(n);  // i's partners (at most n)
+      int ay[3], az[3], x_first[2], x_last[2];
       const auto [i_begin, i_end] = thread_share(n);
       for (std::size_t i = i_begin; i < i_end; ++i) {
         const int c_i = static_cast<int>(cell_index_[i]);
-        const int n_ax = neighbours_1d(c_i % nx, nx, true, ax);
+        const int n_x = row_ranges(c_i % nx, x_first, x_last);
         const int n_ay = neighbours_1d((c_i / nx) % ny, ny, true, ay);
         const int n_az = neighbours_1d(c_i / (nx * ny), nz, false, az);
-        const std::size_t run = out.size();
         const Vec3 x_i = p.position_nm[i];
         const double R_i = p.radius_nm[i];
+        std::uint32_t* found = partners.data();
+        std::size_t n_found = 0;
         for (int a = 0; a < n_az; ++a)
           for (int b = 0; b < n_ay; ++b)
-            for (int e = 0; e < n_ax; ++e) {
-              const std::size_t c = static_cast<std::size_t>((az[a] * ny + ay[b]) * nx + ax[e]);
-              for (std::uint32_t m = cell_start[c]; m < cell_start[c + 1]; ++m) {
+            for (int e = 0; e < n_x; ++e) {
+              const std::size_t row = static_cast<std::size_t>((az[a] * ny + ay[b]) * nx);
+              const std::uint32_t m_end = cell_start[row + static_cast<std::size_t>(x_last[e])];
+              for (std::uint32_t m = cell_start[row + static_cast<std::size_t>(x_first[e])]; m < m_end; ++m) {
+                // Box::separation(x_i, x_j).squaredNorm() < reach² and j > i, as one test kept
+                // without a branch (j > i alone holds for half the candidates, at random)
                 const std::uint32_t j = cell_members[m];
-                if (j <= i) continue;
-                const double reach = R_i + p.radius_nm[j] + range_ + skin_;
-                if (box.separation(x_i, p.position_nm[j]).squaredNorm() < reach * reach)
-                  out.push_back({static_cast<std::uint32_t>(i), j});
+                const double dx = image(x_i.x() - cell_x[m].x(), Lx), dy = image(x_i.y() - cell_x[m].y(), Ly);
+                const double dz = x_i.z() - cell_x[m].z();
+                const double reach = R_i + cell_r[m] + range_ + skin_;
+                const bool listed = (j > i) & (dx * dx + dy * dy + dz * dz < reach * reach);
+                found[n_found] = j;
+                n_found += listed ? 1 : 0;
               }
             }
-        for (std::size_t u = run + 1; u < out.size(); ++u)  // (i's run by j)
-          for (std::size_t v = u; v > run && out[v].j < out[v - 1].j; --v) std::swap(out[v], out[v - 1]);
+        for (std::size_t u = 1; u < n_found; ++u)  // (by j)
+          for (std::size_t v = u; v > 0 && found[v] < found[v - 1]; --v) std::swap(found[v], found[v - 1]);
+        for (std::size_t u = 0; u < n_found; ++u) out.push_back({static_cast<std::uint32_t>(i), found[u]});
       }
     }
     std::size_t total = 0;

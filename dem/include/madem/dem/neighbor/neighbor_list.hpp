@@ -48,6 +48,8 @@ class NeighborList {
   // a build's working arrays, kept with their capacity between builds (fresh allocations page-
   // fault: bench/RESULTS.md)
   std::vector<std::uint32_t> cell_start_, cell_members_, cell_index_, fill_;
+  std::vector<Vec3> cell_x_;
+  std::vector<double> cell_r_;
   std::vector<std::vector<PairIndex>> found_;
   void index_incident_pairs(std::size_t n_particles);
 };
