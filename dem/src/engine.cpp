@@ -42,23 +42,45 @@ constexpr std::ptrdiff_t heavy_parallel_min = 256;
 // thread's pairs and particles stay in its cache from step to step), then the blocks the
 // others have not reached yet, from the far end of their shares — a slower core (one vCPU of
 // a shared VM ran 30 % slower than the other, bench/RESULTS.md) does not hold the step. Each
-// block is claimed once; which thread runs it never changes what it writes.
+// block is claimed once; which thread runs it never changes what it writes. A share's unclaimed
+// blocks are [front, back) in one atomic word on its own cache line, which its owner advances
+// and a thief shortens: a claim is an exchange on a line the owner holds (with one flag per
+// block, both threads' claims met on the flags' shared lines, a transfer between the cores each,
+// ≈ 0.17 µs on this VM's slow periods).
 template <class F>
 void for_each_block(std::ptrdiff_t n_blocks, bool parallel, F&& f) {
-  std::vector<std::atomic<std::uint8_t>> claimed(static_cast<std::size_t>(n_blocks));
-  for (auto& c : claimed) c.store(0, std::memory_order_relaxed);
-  auto claim = [&](std::ptrdiff_t b) {
-    return claimed[static_cast<std::size_t>(b)].exchange(1, std::memory_order_acq_rel) == 0;
+  struct alignas(64) Share {
+    std::atomic<std::uint64_t> front_back;  // front in the low 32 bits, back in the high 32
+  };
+  static_assert(sizeof(Share) == 64, "one share per cache line");
+#ifdef _OPENMP
+  const int n_shares = parallel ? omp_get_max_threads() : 1;
+#else
+  const int n_shares = 1;
+#endif
+  std::vector<Share> shares(static_cast<std::size_t>(n_shares));
+  for (int k = 0; k < n_shares; ++k)
+    shares[static_cast<std::size_t>(k)].front_back.store(
+        static_cast<std::uint64_t>(share_start(n_blocks, k, n_shares)) |
+            static_cast<std::uint64_t>(share_start(n_blocks, k + 1, n_shares)) << 32,
+        std::memory_order_relaxed);
+  auto claim = [&](int k, bool from_front) -> std::ptrdiff_t {  // a block of share k, or −1
+    std::atomic<std::uint64_t>& w = shares[static_cast<std::size_t>(k)].front_back;
+    std::uint64_t v = w.load(std::memory_order_acquire);
+    for (;;) {
+      const std::uint64_t front = v & 0xffffffffu, back = v >> 32;
+      if (front >= back) return -1;
+      const std::uint64_t next = from_front ? v + 1 : (back - 1) << 32 | front;
+      if (w.compare_exchange_weak(v, next, std::memory_order_acq_rel, std::memory_order_acquire))
+        return static_cast<std::ptrdiff_t>(from_front ? front : back - 1);
+    }
   };
 #pragma omp parallel if (parallel)
   {
-    const auto [t, n_threads] = thread_and_team();
-    auto first_block = [&](int k) { return share_start(n_blocks, k, n_threads); };
-    for (std::ptrdiff_t b = first_block(t), end = first_block(t + 1); b < end && claim(b); ++b) f(b);
-    for (int k = 1; k < n_threads; ++k) {
-      const int u = (t + k) % n_threads;
-      for (std::ptrdiff_t b = first_block(u + 1) - 1; b >= first_block(u) && claim(b); --b) f(b);
-    }
+    const int t = thread_and_team().first;  // (a team smaller than n_shares: its shares are taken over)
+    for (std::ptrdiff_t b; (b = claim(t, true)) >= 0;) f(b);
+    for (int k = 1; k < n_shares; ++k)
+      for (std::ptrdiff_t b; (b = claim((t + k) % n_shares, false)) >= 0;) f(b);
   }
 }
 
@@ -456,9 +478,10 @@ void Engine::evaluate_pairs() {
   const std::ptrdiff_t n_pairs = static_cast<std::ptrdiff_t>(neighbors_.pairs().size());
   constexpr std::ptrdiff_t pair_block = PairBlock::capacity;
   const std::ptrdiff_t n_blocks = (n_pairs + pair_block - 1) / pair_block;
-  scratch_.pair_energy.assign(static_cast<std::size_t>(n_blocks), ContactEnergy{});
+  // a block's sum and events are reset by the thread that runs it (set by this thread, they
+  // would move between the cores' caches twice per step)
+  scratch_.pair_energy.resize(static_cast<std::size_t>(n_blocks));
   scratch_.pair_events.resize(static_cast<std::size_t>(n_blocks));  // capacity kept between steps
-  for (auto& list : scratch_.pair_events) list.clear();  // (a step that threw left its events here)
   detail::FirstError pair_error;
   const bool lanes = settings_.lane_kernel;
   for_each_block(n_blocks, n_pairs > heavy_parallel_min, [&](std::ptrdiff_t blk) {
@@ -466,6 +489,8 @@ void Engine::evaluate_pairs() {
     const int size = static_cast<int>(std::min(n_pairs, first + pair_block) - first);
     ContactEnergy& sum = scratch_.pair_energy[static_cast<std::size_t>(blk)];
     std::vector<BondEventRecord>& events = scratch_.pair_events[static_cast<std::size_t>(blk)];
+    sum = ContactEnergy{};
+    events.clear();  // (a step that threw left its events here)
     if (lanes) pair_block_lanes(first, size, pair_error, sum, events);
     else pair_block_one_by_one(first, size, pair_error, sum, events);
   });
@@ -791,16 +816,16 @@ void Engine::evaluate_walls() {
   detail::FirstError wall_error;
   const std::ptrdiff_t block = static_cast<std::ptrdiff_t>(sum_block);
   const std::ptrdiff_t n_particle_blocks = (n + block - 1) / block;
-  scratch_.wall_energy.assign(static_cast<std::size_t>(n_particle_blocks), ContactEnergy{});
-  scratch_.wall_force.assign(static_cast<std::size_t>(n_particle_blocks), WallReactions{});
+  scratch_.wall_energy.resize(static_cast<std::size_t>(n_particle_blocks));  // (each set by its block's thread)
+  scratch_.wall_force.resize(static_cast<std::size_t>(n_particle_blocks));
   scratch_.wall_events.resize(static_cast<std::size_t>(n_particle_blocks));
-  for (auto& list : scratch_.wall_events) list.clear();
   const bool any_wall = substrate_ || top_wall_ || indenter_;
 #pragma omp parallel for schedule(static) if (n > heavy_parallel_min && any_wall)
   for (std::ptrdiff_t b = 0; b < n_particle_blocks; ++b) {
     ContactEnergy energy{};
     WallReactions reaction{};
     auto& events = scratch_.wall_events[static_cast<std::size_t>(b)];
+    events.clear();
     for (std::ptrdiff_t k = b * block, end = std::min(n, (b + 1) * block); k < end; ++k) try {
       WallLoad& load = wall_loads_[k];  // the walls' sum, in the order substrate, top wall, indenter
       auto account = [&](int w, const ContactResult& r) {
