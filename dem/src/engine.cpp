@@ -963,11 +963,7 @@ void Engine::step() {
   const std::size_t n = p_.size();
   auto t = Clock::now();
   // half kick + drift
-#pragma omp parallel for schedule(static) if (static_cast<std::ptrdiff_t>(n) > light_parallel_min)
-  for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(n); ++k) {
-    p_.velocity[k] += 0.5 * dt / p_.mass_fg[k] * p_.force_nN[k];
-    p_.angular_velocity[k] += 0.5 * dt / p_.inertia[k] * p_.torque_aJ[k];
-  }
+  half_kick();
   hold_driven();
   if (settings_.body_acceleration != Vec3::Zero())  // work of the body force over the drift
     energy_.body_force_work += block_sum<double>(n, [&](std::size_t k) {
@@ -1005,14 +1001,35 @@ void Engine::step() {
     for (const DrivenParticle& d : driven_) driver_power += p_.force_nN[d.index].dot(d.velocity);
     energy_.wall_work -= 0.5 * (driver_power_old + driver_power) * dt;
   }
-#pragma omp parallel for schedule(static) if (static_cast<std::ptrdiff_t>(n) > light_parallel_min)
-  for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(n); ++k) {
-    p_.velocity[k] += 0.5 * dt / p_.mass_fg[k] * p_.force_nN[k];
-    p_.angular_velocity[k] += 0.5 * dt / p_.inertia[k] * p_.torque_aJ[k];
-  }
+  half_kick();
   hold_driven();
   update_kinetic();
   lap(t, timings_.integrate_s);
+}
+
+// v += ½Δt/m·F, ω += ½Δt/I·T. The scales first, as a loop over contiguous arrays (its divisions
+// vectorised: as part of the update over the Vec3 arrays they were one scalar division each,
+// most of the integration's time), then the update with them (the same products: the same bits).
+void Engine::half_kick() {
+  const std::size_t n = p_.size();
+  kick_scale_.resize(n);
+  spin_kick_scale_.resize(n);
+  const double half_dt = 0.5 * settings_.time_step_ns;
+  const double *__restrict m = p_.mass_fg.data(), *__restrict inertia = p_.inertia.data();
+  double *__restrict s = kick_scale_.data(), *__restrict r = spin_kick_scale_.data();
+#pragma omp parallel if (static_cast<std::ptrdiff_t>(n) > light_parallel_min)
+  {
+    const auto [begin, end] = thread_share(n);
+#pragma omp simd
+    for (std::size_t k = begin; k < end; ++k) {
+      s[k] = half_dt / m[k];
+      r[k] = half_dt / inertia[k];
+    }
+    for (std::size_t k = begin; k < end; ++k) {
+      p_.velocity[k] += s[k] * p_.force_nN[k];
+      p_.angular_velocity[k] += r[k] * p_.torque_aJ[k];
+    }
+  }
 }
 
 void Engine::run(std::int64_t n_steps) {

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <random>
+#include <vector>
 
 #include "madem/dem/neighbor/neighbor_list.hpp"
 #include "madem/dem/neighbor/spatial_order.hpp"
@@ -145,6 +147,49 @@ TEST(NeighborList, RebuildCriterionThroughThePeriodicBoundary) {
     EXPECT_FALSE(list.needs_rebuild(p, box)) << n;
     p.position_nm[n - 1].z() += 0.51;  // the last particle (the lanes' tail), along z
     EXPECT_TRUE(list.needs_rebuild(p, box)) << n;
+  }
+}
+
+// Box::wrap_axis skips the division for 0 ≤ x < L: the same x and image as
+// x −= L·floor(x/L) everywhere — random values over ±3 periods, both ends of the box and the
+// doubles next to them, signed zeros, subnormals, huge values, NaN.
+TEST(Box, WrapAxisIsTheFloorFormula) {
+  auto reference = [](double x, int image, double L) {
+    const double f = std::floor(x / L);
+    if (f != 0.0) {
+      x -= f * L;
+      image += static_cast<int>(f);
+    }
+    return std::make_pair(x, image);
+  };
+  std::vector<double> xs;
+  std::mt19937_64 rng(17);
+  for (const double L : {370.0, 0.3, 1e-3, 123456.789}) {
+    xs.clear();
+    std::uniform_real_distribution<double> u(-3.0 * L, 3.0 * L);
+    for (int k = 0; k < 200000; ++k) xs.push_back(u(rng));
+    for (const double edge : {0.0, L, L * (1.0 - 0x1p-52), -L, 2.0 * L})
+      for (double x = edge, k = 0; k < 40; ++k) {
+        xs.push_back(x);
+        xs.push_back(std::nextafter(edge, 2.0 * edge + 1.0 + k));
+        x = std::nextafter(x, -1e300);
+      }
+    for (const double x : {-0.0, 0x1p-1074, -0x1p-1074, 1e6 * L, -1e6 * L}) xs.push_back(x);
+    for (const double x0 : xs) {
+      double x = x0;
+      int image = 3;
+      Box::wrap_axis(x, image, L);
+      const auto [x_ref, image_ref] = reference(x0, 3, L);
+      ASSERT_EQ(std::signbit(x), std::signbit(x_ref)) << x0;
+      ASSERT_EQ(x, x_ref) << std::hexfloat << x0 << " L " << L;
+      {
+        ASSERT_EQ(image, image_ref) << x0;
+      }
+    }
+    double nan = std::nan("");
+    int image = 0;
+    Box::wrap_axis(nan, image, L);
+    EXPECT_TRUE(std::isnan(nan));
   }
 }
 

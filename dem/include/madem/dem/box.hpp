@@ -31,9 +31,19 @@ struct Box {
   }
   /// Wraps x into [0, L) in x and y, counting crossings in `image`.
   void wrap(Vec3& x, Eigen::Vector3i& image) const {
-    const double fx = std::floor(x.x() / length_x_nm), fy = std::floor(x.y() / length_y_nm);
-    if (fx != 0.0) { x.x() -= fx * length_x_nm; image.x() += static_cast<int>(fx); }
-    if (fy != 0.0) { x.y() -= fy * length_y_nm; image.y() += static_cast<int>(fy); }
+    wrap_axis(x.x(), image.x(), length_x_nm);
+    wrap_axis(x.y(), image.y(), length_y_nm);
+  }
+  /// x −= L·floor(x/L). For 0 ≤ x < L nothing moves: the double below L is at most
+  /// L(1 − 2⁻⁵³), so x/L rounds below 1 and floor gives 0 — that test first, without the
+  /// division (the same results everywhere).
+  static void wrap_axis(double& x, int& image, double L) {
+    if (x >= 0.0 && x < L) return;
+    const double f = std::floor(x / L);
+    if (f != 0.0) {
+      x -= f * L;
+      image += static_cast<int>(f);
+    }
   }
 };
 
