@@ -1,10 +1,12 @@
 #pragma once
 // The JKR law's per-pair constants as structures of arrays (contact layer v2, issue 22), aligned
 // with the neighbour list beside PairState: the curve's constants (contact_theory::jkr::
-// CurveConstants) and the law's branch thresholds and friction inputs (JkrCache), copied from a
-// pair's law cache when the law fills it. The JKR lanes (pair_lanes.hpp) read them; a pair the
+// CurveConstants) and the law's branch thresholds and friction inputs (JkrCache), copied from the
+// law's cache at the pair's first meeting. The JKR lanes (pair_lanes.hpp) read them; a pair the
 // lanes cannot answer (columns not yet filled, the resolvent's trigonometric case, a cube root out
-// of the fast range) goes through the law on its law cache. Derived state (never in a checkpoint).
+// of the fast range) goes through the law on a cache made from R* again (JKRNormal::cache depends
+// on R* alone: the same numbers), so the engine keeps no LawCache per pair for this law. Derived
+// state (never in a checkpoint).
 #include <array>
 #include <cstddef>
 #include <vector>
