@@ -373,7 +373,7 @@ void Engine::rebuild_neighbors() {
   rebuild_spare_.table.swap(table_columns_);
   rebuild_spare_.jkr.swap(jkr_columns_);
   const std::vector<PairIndex>& old_pairs = rebuild_spare_.pairs;
-  const PairState& old_history = rebuild_spare_.history;
+  PairState& old_history = rebuild_spare_.history;
   const std::vector<LawCache>& old_cache = rebuild_spare_.law_cache;
   TableColumns& old_table = rebuild_spare_.table;
   JkrColumns& old_jkr = rebuild_spare_.jkr;
@@ -395,19 +395,25 @@ void Engine::rebuild_neighbors() {
                         ? static_cast<std::size_t>(std::lower_bound(old_pairs.begin(), old_pairs.end(), pairs[b_begin]) -
                                                    old_pairs.begin())
                         : old_pairs.size();
-    for (std::size_t b = b_begin; b < b_end; ++b) {
+    for (std::size_t b = b_begin; b < b_end;) {
       const PairIndex& key = pairs[b];
       while (a < old_pairs.size() && old_pairs[a] < key) ++a;
-      if (a < old_pairs.size() && old_pairs[a] == key) {
-        pair_state_.copy(b, old_history, a);
-        if (table_lanes_) table_columns_.copy(b, old_table, a);
-        if (jkr_lanes_) jkr_columns_.copy(b, old_jkr, a);
-        if (law_caches) pair_law_cache_[b] = old_cache[a];
+      if (a < old_pairs.size() && old_pairs[a] == key) {  // the run of pairs kept, copied column by column
+        std::size_t n = 1;
+        while (b + n < b_end && a + n < old_pairs.size() && old_pairs[a + n] == pairs[b + n]) ++n;
+        pair_state_.copy_run(b, old_history, a, n);
+        if (table_lanes_) table_columns_.copy_run(b, old_table, a, n);
+        if (jkr_lanes_) jkr_columns_.copy_run(b, old_jkr, a, n);
+        if (law_caches) std::copy_n(old_cache.begin() + static_cast<std::ptrdiff_t>(a), n,
+                                    pair_law_cache_.begin() + static_cast<std::ptrdiff_t>(b));
+        a += n;
+        b += n;
       } else {
         pair_state_.clear(b);
         if (table_lanes_) table_columns_.clear(b);
         if (jkr_lanes_) jkr_columns_.clear(b);
         if (law_caches) pair_law_cache_[b] = LawCache{};
+        ++b;
       }
     }
   }

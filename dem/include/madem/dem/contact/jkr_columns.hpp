@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "madem/dem/contact/column_runs.hpp"
 #include "madem/dem/contact/normal_law.hpp"
 
 namespace madem::dem {
@@ -32,10 +33,9 @@ struct JkrColumns {
     const auto mine = columns(), theirs = o.columns();
     for (std::size_t k = 0; k < mine.size(); ++k) mine[k]->swap(*theirs[k]);
   }
-  /// Slot `to` takes `from`'s slot `at`.
-  void copy(std::size_t to, JkrColumns& from, std::size_t at) {
-    const auto mine = columns(), theirs = from.columns();
-    for (std::size_t k = 0; k < mine.size(); ++k) (*mine[k])[to] = (*theirs[k])[at];
+  /// Slots [to, to + n) take `from`'s [at, at + n).
+  void copy_run(std::size_t to, JkrColumns& from, std::size_t at, std::size_t n) {
+    copy_column_run(columns(), from.columns(), to, at, n);
   }
   void clear(std::size_t q_) { radius[q_] = 0.0; }
   bool filled(std::size_t q_) const { return radius[q_] != 0.0; }

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "madem/dem/contact/column_runs.hpp"
 #include "madem/dem/contact/geometry.hpp"
 
 namespace madem::dem {
@@ -41,8 +42,11 @@ struct PairState {
     const auto mine = columns(), theirs = o.columns();
     for (std::size_t k = 0; k < mine.size(); ++k) mine[k]->swap(*theirs[k]);
   }
-  /// Slot `to` takes the history of `from`'s slot `at`.
-  void copy(std::size_t to, const PairState& from, std::size_t at) { set(to, from.get(at)); }
+  /// Slots [to, to + n) take the histories of `from`'s [at, at + n), column by column.
+  void copy_run(std::size_t to, PairState& from, std::size_t at, std::size_t n) {
+    copy_column_run(std::array<std::vector<std::uint8_t>*, 1>{&flags}, {&from.flags}, to, at, n);
+    copy_column_run(columns(), from.columns(), to, at, n);
+  }
   void clear(std::size_t q) { set(q, ContactHistory{}); }
 
   /// Anything a law must still see (ContactHistory::has_state).

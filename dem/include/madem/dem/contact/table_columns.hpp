@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "madem/dem/contact/column_runs.hpp"
 #include "madem/dem/contact/normal_law.hpp"
 
 namespace madem::dem {
@@ -52,12 +53,10 @@ struct TableColumns {
     const auto my_index = index_columns(), their_index = o.index_columns();
     for (std::size_t k = 0; k < my_index.size(); ++k) my_index[k]->swap(*their_index[k]);
   }
-  /// Slot `to` takes `from`'s slot `at`.
-  void copy(std::size_t to, TableColumns& from, std::size_t at) {
-    const auto mine = columns(), theirs = from.columns();
-    for (std::size_t k = 0; k < mine.size(); ++k) (*mine[k])[to] = (*theirs[k])[at];
-    const auto my_index = index_columns(), their_index = from.index_columns();
-    for (std::size_t k = 0; k < my_index.size(); ++k) (*my_index[k])[to] = (*their_index[k])[at];
+  /// Slots [to, to + n) take `from`'s [at, at + n).
+  void copy_run(std::size_t to, TableColumns& from, std::size_t at, std::size_t n) {
+    copy_column_run(columns(), from.columns(), to, at, n);
+    copy_column_run(index_columns(), from.index_columns(), to, at, n);
   }
   /// Unfilled: of an unfilled slot only `radius` is read (cache() starts it from context(R*)).
   void clear(std::size_t q) { radius[q] = 0.0; }
