@@ -5,6 +5,8 @@
 #   bench/run.sh scaling  cost per particle-step at 4k, 16k, 32k, 64k, 256k particles (tiled packing), 1 and 2 threads
 #   bench/run.sh threads  the FE row per phase on 1 thread (core 0, core 1) and 2 threads, beside two independent
 #                         1-thread runs at once (what the two cores give to work that shares nothing)
+#   (dem and threads also print madem-core-latency before and after: a cache line's round trip between
+#   the two CPUs and an empty 2-thread OpenMP region, the VM's period that two-thread figures depend on)
 #   bench/run.sh lookup   ns per contact-table interpolation
 #   bench/run.sh instructions  instructions per particle-step (valgrind), ours vs LAMMPS, 1 thread: a
 #                         machine-independent figure where wall times are noisy (no memory stalls in it)
@@ -105,6 +107,7 @@ lammps() {  # ranks
   awk -v s="$steps" '/^Loop time of/ {t=$4; n=$(NF-1)} END {printf "lammps: %d particles, %d steps, %s ranks, %.3f s, %.4g particle-steps/s\n", n, s, r, t, n * s / t}' r="$1" lammps_$1.out
 }
 rate() { sed -n 's/.* \([0-9.e+]*\) particle-steps\/s.*/\1/p'; }
+latency() { "$bdir/bench/madem-core-latency" | sed "s/^/$1 /"; }  # the period a two-thread figure was taken in
 median() { sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 
 case "$what" in
@@ -112,6 +115,7 @@ case "$what" in
     "$bdir/dem/madem-dem" export jkr.yaml --overwrite > /dev/null  # run.sh owns its work folder
     lammps_input
     : > runs.txt
+    latency before > latency.txt
     for r in $(seq 1 "$rounds"); do   # alternating, so that machine noise hits every code alike
       for t in 1 2; do
         echo "jkr $t $(ours jkr $t | tee -a log.txt | rate)" >> runs.txt
@@ -130,6 +134,8 @@ case "$what" in
       awk -v t=$t -v j=$j -v k=$k -v b=$b -v l=$l 'BEGIN { printf "| %d | %.3g | %.3g | %.3g | %.3g | %.2f | %.2f | %.2f |\n", t, j, k, b, l, j / l, k / l, b / l }'
     done
     echo "(particle-steps per second, median of $rounds alternating rounds of $steps steps; details: $work/log.txt)"
+    latency after >> latency.txt
+    cat latency.txt
     ;;
   scaling)
     echo "| particles | threads | particle-steps/s | µs per particle-step | breakdown |"
@@ -153,6 +159,7 @@ case "$what" in
     # 1-thread runs at once (one per core: the cores' own 2x, nothing shared), and 2 threads.
     one() { OMP_PLACES="{$1}" OMP_PROC_BIND=close "$bdir/bench/madem-bench" dem tabulated.yaml --steps "$steps" --threads 1; }
     : > threads.txt
+    latency before > latency.txt
     for r in $(seq 1 "$rounds"); do
       echo "core0 $(one 0)" >> threads.txt
       echo "core1 $(one 1)" >> threads.txt
@@ -185,6 +192,8 @@ print(f"\nTwo independent 1-thread runs at once: {both:.3f} ms per step each aga
       f"{med['core0']['step'] / med['threads2']['step']:.2f}x. 2-thread step times of the rounds: "
       + ", ".join(f"{r['step']:.3f}" for r in runs["threads2"]) + " ms.")
 PY
+    latency after >> latency.txt
+    cat latency.txt
     ;;
   lanes)  # one contact's step as a lane loop over structure-of-arrays contacts, per instruction set
     taskset -c 0 "$bdir/bench/madem-lane-ceiling"
