@@ -70,23 +70,18 @@ TEST(NeighborList, RebuiltOverDifferentPackingsIdenticalToBruteForce) {
 }
 
 TEST(NeighborList, SmallPeriodicBoxFewCells) {
-  // two cells along x: every neighbour cell visited once, still equal to brute force
-  Particles p = test::random_packing(60, 110.0, 200.0, 60.0, 7, -4.0);
-  const Box box{110.0, 200.0};
+  // two cells along x (55 nm, cutoff ≈ 25.8 nm: a row's cells are each a neighbour once), still
+  // equal to brute force
+  Particles p = test::random_packing(12, 55.0, 200.0, 60.0, 3, -4.0);
+  const Box box{55.0, 200.0};
   NeighborList list(0.5, 0.5);
   list.build(p, box);
   EXPECT_EQ(list.pairs(), brute_force_pairs(p, box, 0.5, 0.5));
 }
 
-// Two cells along x (a 55 nm box, cutoff 25.8 nm: every cell of a row a neighbour once), and
-// positions not wrapped into the box (whole periods away, as a library user may pass them):
+// Positions not wrapped into the box (whole periods away, as a library user may pass them):
 // the same list as the O(N²) reference, whose minimum image takes any displacement.
-TEST(NeighborList, TwoCellsAndUnwrappedPositions) {
-  Particles p = test::random_packing(12, 55.0, 200.0, 60.0, 3, -4.0);
-  const Box two{55.0, 200.0};
-  NeighborList list(0.5, 0.5);
-  list.build(p, two);
-  EXPECT_EQ(list.pairs(), brute_force_pairs(p, two, 0.5, 0.5));
+TEST(NeighborList, UnwrappedPositions) {
   Particles q = test::random_packing(400, 160.0, 140.0, 120.0, 6, -4.0);
   const Box box{160.0, 140.0};
   const auto wrapped = brute_force_pairs(q, box, 1.3, 0.7);
