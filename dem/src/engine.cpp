@@ -1014,8 +1014,8 @@ void Engine::step() {
 }
 
 // v += ½Δt/m·F, ω += ½Δt/I·T. The scales first, as a loop over contiguous arrays (its divisions
-// vectorised: as part of the update over the Vec3 arrays they were one scalar division each,
-// most of the integration's time), then the update with them (the same products: the same bits).
+// vectorised; inside the update over the Vec3 arrays they were one scalar division each), then
+// the update with them (the same products: the same bits).
 void Engine::half_kick() {
   const std::size_t n = p_.size();
   kick_scale_.resize(n);
