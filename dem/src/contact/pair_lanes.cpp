@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "madem/dem/box.hpp"
 #include "madem/dem/contact/spring_kernels.hpp"
 
 namespace madem::dem {
@@ -89,7 +90,7 @@ template <bool MarshallRolling>
 // Box::minimum_image as selects (one shift for wrapped positions, the rounding beyond that).
 inline double minimum_image(double d, double L) {
   const double half = 0.5 * L;
-  const double shifted = d > half ? d - L : (d < -half ? d + L : d);
+  const double shifted = Box::minimum_image_one_shift(d, L);
   const bool far = shifted > half || shifted < -half;
   return far ? shifted - L * std::nearbyint(shifted / L) : shifted;
 }

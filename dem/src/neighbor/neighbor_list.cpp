@@ -105,7 +105,7 @@ void NeighborList::build(const Particles& p, const Box& box) {
     const Vec3* cell_x = cell_x_.data();
     const double* cell_r = cell_r_.data();
     auto image = [wrapped](double d, double L) {
-      return wrapped ? d + (d > 0.5 * L ? -L : (d < -0.5 * L ? L : 0.0)) : Box::minimum_image(d, L);
+      return wrapped ? Box::minimum_image_one_shift(d, L) : Box::minimum_image(d, L);
     };
     // the search runs over contiguous ranges of i, one per thread, each into its own list,
     // each i's partners sorted by j (a few to a dozen: insertion sort); the lists joined in
@@ -211,11 +211,10 @@ bool NeighborList::needs_rebuild(const Particles& p, const Box& box) const {
 #pragma omp parallel for simd schedule(static) reduction(max : largest) reduction(|| : far) \
     if (n > light_parallel_min)
   for (std::ptrdiff_t k = 0; k < n; ++k) {
-    double dx = x[3 * k] - x0[3 * k], dy = x[3 * k + 1] - x0[3 * k + 1];
+    const double raw_x = x[3 * k] - x0[3 * k], raw_y = x[3 * k + 1] - x0[3 * k + 1];
+    far = far || !(std::abs(raw_x) < 1.5 * Lx) || !(std::abs(raw_y) < 1.5 * Ly);
+    const double dx = Box::minimum_image_one_shift(raw_x, Lx), dy = Box::minimum_image_one_shift(raw_y, Ly);
     const double dz = x[3 * k + 2] - x0[3 * k + 2];
-    far = far || !(std::abs(dx) < 1.5 * Lx) || !(std::abs(dy) < 1.5 * Ly);
-    dx += dx > 0.5 * Lx ? -Lx : (dx < -0.5 * Lx ? Lx : 0.0);
-    dy += dy > 0.5 * Ly ? -Ly : (dy < -0.5 * Ly ? Ly : 0.0);
     largest = std::max(largest, dx * dx + dy * dy + dz * dz);
   }
   if (!far) return largest > limit;

@@ -16,6 +16,12 @@ struct Box {
     d.y() = minimum_image(d.y(), length_y_nm);
     return d;
   }
+  /// d shifted once by ±L towards [−L/2, L/2], as selects (no branch): minimum_image itself,
+  /// the same operations, for |d| < 1.5 L (differences of wrapped positions).
+  static double minimum_image_one_shift(double d, double L) {
+    const double half = 0.5 * L;
+    return d > half ? d - L : (d < -half ? d + L : d);
+  }
   /// d − L·nearbyint(d/L): one comparison for wrapped positions (|d| < 1.5 L), the rounding
   /// call (not inlined without SSE4.1) only beyond that.
   static double minimum_image(double d, double L) {
