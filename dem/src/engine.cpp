@@ -1013,27 +1013,30 @@ void Engine::step() {
   lap(t, timings_.integrate_s);
 }
 
-// v += ½Δt/m·F, ω += ½Δt/I·T. The scales first, as a loop over contiguous arrays (its divisions
-// vectorised; inside the update over the Vec3 arrays they were one scalar division each), then
-// the update with them (the same products: the same bits).
+// v += ½Δt/m·F, ω += ½Δt/I·T. Per chunk of particles the scales first, as a loop over the
+// contiguous mass and inertia arrays (its divisions vectorised; inside the update over the Vec3
+// arrays they were one scalar division each), then the update with them (the same products:
+// the same bits).
 void Engine::half_kick() {
   const std::size_t n = p_.size();
-  kick_scale_.resize(n);
-  spin_kick_scale_.resize(n);
   const double half_dt = 0.5 * settings_.time_step_ns;
   const double *__restrict m = p_.mass_fg.data(), *__restrict inertia = p_.inertia.data();
-  double *__restrict s = kick_scale_.data(), *__restrict r = spin_kick_scale_.data();
 #pragma omp parallel if (static_cast<std::ptrdiff_t>(n) > light_parallel_min)
   {
     const auto [begin, end] = thread_share(n);
+    constexpr std::size_t chunk = 256;
+    double s[chunk], r[chunk];
+    for (std::size_t k0 = begin; k0 < end; k0 += chunk) {
+      const std::size_t size = std::min(chunk, end - k0);
 #pragma omp simd
-    for (std::size_t k = begin; k < end; ++k) {
-      s[k] = half_dt / m[k];
-      r[k] = half_dt / inertia[k];
-    }
-    for (std::size_t k = begin; k < end; ++k) {
-      p_.velocity[k] += s[k] * p_.force_nN[k];
-      p_.angular_velocity[k] += r[k] * p_.torque_aJ[k];
+      for (std::size_t c = 0; c < size; ++c) {
+        s[c] = half_dt / m[k0 + c];
+        r[c] = half_dt / inertia[k0 + c];
+      }
+      for (std::size_t c = 0; c < size; ++c) {
+        p_.velocity[k0 + c] += s[c] * p_.force_nN[k0 + c];
+        p_.angular_velocity[k0 + c] += r[c] * p_.torque_aJ[k0 + c];
+      }
     }
   }
 }

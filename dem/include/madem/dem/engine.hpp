@@ -260,7 +260,6 @@ class Engine {
     std::vector<WallReactions> wall_force;
   };
   ForceScratch scratch_;
-  std::vector<double> kick_scale_, spin_kick_scale_;  // ½Δt/m and ½Δt/I of a half kick (half_kick)
   void half_kick();
   EnergyBudget energy_;
   std::vector<BondEventRecord> events_;
