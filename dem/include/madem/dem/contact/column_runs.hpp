@@ -1,12 +1,19 @@
 #pragma once
-// A run of slots copied between two sets of columns (structures of arrays aligned with the
-// neighbour list: PairState, TableColumns, JkrColumns) when a rebuild carries pairs over.
+// Two sets of columns (structures of arrays aligned with the neighbour list: PairState,
+// TableColumns, JkrColumns) swapped, or a run of their slots copied, when a rebuild carries
+// pairs over.
 #include <algorithm>
 #include <array>
 #include <cstddef>
 #include <vector>
 
 namespace madem::dem {
+
+/// Every column in `mine` swapped with the same column in `theirs`.
+template <class T, std::size_t N>
+void swap_columns(const std::array<std::vector<T>*, N>& mine, const std::array<std::vector<T>*, N>& theirs) {
+  for (std::size_t k = 0; k < N; ++k) mine[k]->swap(*theirs[k]);
+}
 
 /// Slots [to, to + n) of every column in `mine` take [at, at + n) of the same column in `theirs`.
 template <class T, std::size_t N>

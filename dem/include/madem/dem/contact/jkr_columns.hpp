@@ -30,8 +30,7 @@ struct JkrColumns {
     for (std::vector<double>* c : columns()) c->resize(n, 0.0);
   }
   void swap(JkrColumns& o) {
-    const auto mine = columns(), theirs = o.columns();
-    for (std::size_t k = 0; k < mine.size(); ++k) mine[k]->swap(*theirs[k]);
+    swap_columns(columns(), o.columns());
   }
   /// Slots [to, to + n) take `from`'s [at, at + n).
   void copy_run(std::size_t to, JkrColumns& from, std::size_t at, std::size_t n) {

@@ -39,8 +39,7 @@ struct PairState {
   }
   void swap(PairState& o) {
     flags.swap(o.flags);
-    const auto mine = columns(), theirs = o.columns();
-    for (std::size_t k = 0; k < mine.size(); ++k) mine[k]->swap(*theirs[k]);
+    swap_columns(columns(), o.columns());
   }
   /// Slots [to, to + n) take the histories of `from`'s [at, at + n), column by column.
   void copy_run(std::size_t to, PairState& from, std::size_t at, std::size_t n) {

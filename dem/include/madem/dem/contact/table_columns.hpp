@@ -48,10 +48,8 @@ struct TableColumns {
     for (std::vector<std::uint32_t>* c : index_columns()) c->resize(n, 0);
   }
   void swap(TableColumns& o) {
-    const auto mine = columns(), theirs = o.columns();
-    for (std::size_t k = 0; k < mine.size(); ++k) mine[k]->swap(*theirs[k]);
-    const auto my_index = index_columns(), their_index = o.index_columns();
-    for (std::size_t k = 0; k < my_index.size(); ++k) my_index[k]->swap(*their_index[k]);
+    swap_columns(columns(), o.columns());
+    swap_columns(index_columns(), o.index_columns());
   }
   /// Slots [to, to + n) take `from`'s [at, at + n).
   void copy_run(std::size_t to, TableColumns& from, std::size_t at, std::size_t n) {
