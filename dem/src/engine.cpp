@@ -680,7 +680,7 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
   run_booking_lanes(lanes != nullptr, state, q0, size, geo, nl, sl);
   // per slot without branches: loads and records of the tail and out-of-range slots (the
   // others' are written below), energies, events, flags, and the lists
-  int n_lanes = 0, n_complete = 0;
+  int n_complete = 0;
   for (int s = 0; s < size; ++s) {
     const double kind = sl.kind[s];
     const bool tail = kind == SlotLanes::tail, lane = kind == SlotLanes::lane, booked = tail || lane;
@@ -699,32 +699,20 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
         PairState::has_previous | (nl.bonded[s] != 0.0 ? PairState::bonded : 0) |
         (flags[s] & (PairState::compressive | PairState::slipping)));
     flags[s] = tail ? tail_flags : (lane ? lane_flags : flags[s]);
-    slots.lane_slot[n_lanes] = s;
-    n_lanes += lane ? 1 : 0;
     slots.complete_slot[n_complete] = s;
     n_complete += kind == SlotLanes::complete ? 1 : 0;
   }
   // (b) the contacts into lanes (their inputs and springs), and the lanes
-  b.lanes = n_lanes;
+  // (R* of a contact: its law has met it, in its columns or its law cache)
+  const double* radius_column = table ? table_columns_.radius.data() : (jkr_lanes_ ? jkr_columns_.radius.data() : nullptr);
+  pack_contact_lanes(pair, radius_column, state, q0, size, geo, nl, sl, b, slots.lane_slot);
+  const int n_lanes = b.lanes;
   for (int k = 0; k < n_lanes; ++k) {
     const int s = slots.lane_slot[k];
-    const std::size_t q = q0 + static_cast<std::size_t>(s);
-    b.i[k] = static_cast<std::int32_t>(pair[s].i);
-    b.j[k] = static_cast<std::int32_t>(pair[s].j);
-    b.nx[k] = geo.nx[s];
-    b.ny[k] = geo.ny[s];
-    b.nz[k] = geo.nz[s];
-    b.approach[k] = geo.approach[s];
-    b.radius[k] = known_radius(s);  // (a contact: its law has met it)
-    b.force[k] = nl.force[s];
-    b.contact_radius[k] = nl.contact_radius[s];
-    b.pull_off_force[k] = nl.pull_off_force[s];
+    if (!radius_column) b.radius[k] = known_radius(s);
     b.rolling_stiffness[k] = lanes->marshall_rolling ? kernels::marshall_rolling_stiffness(
                                                            nl.pull_off_force[s], nl.contact_radius[s], nl.zero_load_radius[s])
                                                      : lanes->rolling_stiffness;
-    b.was_compressive[k] = sl.was_compressive[s];
-    b.was_slipping[k] = sl.was_slipping[s];
-    load_springs(state, q, b, k);
   }
   if (n_lanes > 0) {
     set_uniform_lanes(*lanes, b);
@@ -753,10 +741,10 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
     }
   }
   // (c) the contacts' results into their pairs' slots
+  if (n_lanes > 0) unpack_contact_springs(b, sl, q0, size, state);
   for (int k = 0; k < n_lanes; ++k) {
     const int s = slots.lane_slot[k];
     const std::size_t q = q0 + static_cast<std::size_t>(s);
-    store_springs(b, k, state, q);
     loads[s] = PairLoad{Vec3(b.fx[k], b.fy[k], b.fz[k]), Vec3(b.tix[k], b.tiy[k], b.tiz[k]),
                         Vec3(b.tjx[k], b.tjy[k], b.tjz[k])};
     chain[s] = PairForce{b.normal_force[k], b.sliding_force[k], true};

@@ -500,6 +500,97 @@ TEST(PairLanes, SlotLanesGiveTheBaselineBitsOnEveryInstructionSet) {
   std::printf("slot lanes: %zu instruction-set comparisons against the baseline\n", compared);
 }
 
+// Packing a block's contact slots into lanes and their springs back (pack_contact_lanes,
+// unpack_contact_springs) on every instruction set against the definition: lane k is the k-th
+// slot of kind `lane`, with that slot's inputs and its pair's columns; the way back writes the
+// lanes' springs into exactly those slots' columns. Blocks of every length class (a partial
+// group of eight, one, a full block), none to all slots in contact, and the block at the
+// columns' very end (AVX-512's masked loads must not read past it).
+TEST(PairLanes, PackAndUnpackMoveExactlyTheContactSlots) {
+  std::mt19937_64 rng(2325);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::size_t compared = 0;
+  for (int n : {1, 7, 8, 9, 61, PairBlock::capacity - 3, PairBlock::capacity})
+    for (double share : {0.0, 0.3, 0.8, 1.0}) {
+      const std::size_t first = 5;
+      PairState state;
+      state.resize(first + static_cast<std::size_t>(n));  // (the block ends where the columns end)
+      for (std::vector<double>* c : state.columns())
+        for (double& x : *c) x = u(rng) - 0.5;
+      std::vector<double> radius(state.size());
+      for (double& r : radius) r = 3.0 + u(rng);
+      std::vector<PairIndex> pairs(static_cast<std::size_t>(n));
+      PairGeometry g;
+      NormalLanes nl;
+      SlotLanes sl;
+      for (int s = 0; s < n; ++s) {
+        pairs[static_cast<std::size_t>(s)] = {static_cast<std::uint32_t>(rng() % 100000u), static_cast<std::uint32_t>(rng() % 100000u)};
+        g.nx[s] = u(rng), g.ny[s] = u(rng), g.nz[s] = u(rng), g.approach[s] = u(rng);
+        nl.force[s] = u(rng), nl.contact_radius[s] = u(rng), nl.pull_off_force[s] = u(rng);
+        sl.was_compressive[s] = u(rng) < 0.5 ? 1.0 : 0.0, sl.was_slipping[s] = u(rng) < 0.5 ? 1.0 : 0.0;
+        const SlotLanes::Kind other = rng() % 3u == 0 ? SlotLanes::out : (rng() % 2u ? SlotLanes::tail : SlotLanes::complete);
+        sl.kind[s] = u(rng) < share ? static_cast<double>(SlotLanes::lane) : static_cast<double>(other);
+      }
+      std::vector<int> want_slot;
+      for (int s = 0; s < n; ++s)
+        if (sl.kind[s] == SlotLanes::lane) want_slot.push_back(s);
+      for (LaneIsa isa : {LaneIsa::baseline, LaneIsa::avx2, LaneIsa::avx512}) {
+        if (!lane_isa_available(isa)) continue;
+        for (bool with_radius : {true, false}) {
+          PairBlock b;
+          for (double& r : b.radius) r = -1.0;
+          int lane_slot[PairBlock::capacity];
+          pack_contact_lanes(pairs.data(), with_radius ? radius.data() : nullptr, state, first, n, g, nl, sl, b, lane_slot,
+                             isa);
+          const std::string where = std::string(lane_isa_name(isa)) + ", n " + std::to_string(n) + ", share " + std::to_string(share);
+          ASSERT_EQ(b.lanes, static_cast<int>(want_slot.size())) << where;
+          for (int k = 0; k < b.lanes; ++k) {
+            const int s = want_slot[static_cast<std::size_t>(k)];
+            const std::size_t q = first + static_cast<std::size_t>(s);
+            ASSERT_EQ(lane_slot[k], s) << where;
+            ASSERT_EQ(b.i[k], static_cast<std::int32_t>(pairs[static_cast<std::size_t>(s)].i)) << where;
+            ASSERT_EQ(b.j[k], static_cast<std::int32_t>(pairs[static_cast<std::size_t>(s)].j)) << where;
+            const double got[] = {b.nx[k], b.ny[k], b.nz[k], b.approach[k], b.force[k], b.contact_radius[k],
+                                  b.pull_off_force[k], b.was_compressive[k], b.was_slipping[k], b.radius[k],
+                                  b.sliding_x[k], b.sliding_y[k], b.sliding_z[k], b.stored_sliding[k],
+                                  b.rolling_x[k], b.rolling_y[k], b.rolling_z[k], b.stored_rolling[k],
+                                  b.twist[k], b.stored_twisting[k]};
+            const double want[] = {g.nx[s], g.ny[s], g.nz[s], g.approach[s], nl.force[s], nl.contact_radius[s],
+                                   nl.pull_off_force[s], sl.was_compressive[s], sl.was_slipping[s],
+                                   with_radius ? radius[q] : -1.0, state.sliding_x[q], state.sliding_y[q],
+                                   state.sliding_z[q], state.stored_sliding[q], state.rolling_x[q], state.rolling_y[q],
+                                   state.rolling_z[q], state.stored_rolling[q], state.twist[q], state.stored_twisting[q]};
+            ASSERT_EQ(std::memcmp(got, want, sizeof(got)), 0) << where << ", lane " << k;
+          }
+          // the way back: new springs in the lanes, only their slots' columns change
+          double* spring[] = {b.sliding_x, b.sliding_y, b.sliding_z, b.stored_sliding, b.rolling_x,
+                              b.rolling_y, b.rolling_z, b.stored_rolling, b.twist,     b.stored_twisting};
+          for (int f = 0; f < 10; ++f)
+            for (int k = 0; k < b.lanes; ++k) spring[f][k] = 100.0 * f + k + 0.25;
+          PairState back = state;
+          unpack_contact_springs(b, sl, first, n, back, isa);
+          const std::vector<double>* before[] = {&state.sliding_x, &state.sliding_y, &state.sliding_z,
+                                                 &state.stored_sliding, &state.rolling_x, &state.rolling_y,
+                                                 &state.rolling_z, &state.stored_rolling, &state.twist,
+                                                 &state.stored_twisting};
+          const std::vector<double>* after[] = {&back.sliding_x, &back.sliding_y, &back.sliding_z,
+                                                &back.stored_sliding, &back.rolling_x, &back.rolling_y,
+                                                &back.rolling_z, &back.stored_rolling, &back.twist,
+                                                &back.stored_twisting};
+          for (int f = 0; f < 10; ++f) {
+            std::vector<double> want = *before[f];
+            for (std::size_t k = 0; k < want_slot.size(); ++k)
+              want[first + static_cast<std::size_t>(want_slot[k])] = 100.0 * f + static_cast<double>(k) + 0.25;
+            ASSERT_EQ(*after[f], want) << where << ", spring column " << f;
+          }
+          ASSERT_EQ(back.previous_approach, state.previous_approach) << where;
+          ++compared;
+        }
+      }
+    }
+  std::printf("pack/unpack: %zu blocks compared with the definition\n", compared);
+}
+
 // The JKR law's lanes (run_jkr_lanes) on every instruction set against the law itself
 // (JKRNormal::evaluate): random pairs (R* 3.5–6.5 nm, silica, w = 7 w0), bonded or not, δ from
 // below the pull-off distance to deep compression, about a tenth of the columns not yet filled.

@@ -5,6 +5,8 @@
 // the bits of the per-contact code.
 #include "madem/dem/contact/pair_lanes.hpp"
 
+#include <immintrin.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -273,6 +275,117 @@ inline double minimum_image(double d, double L) {
   }
 }
 
+// What pack_contact_lanes moves: slot arrays and the pair state's spring columns (at `first`)
+// into the lanes of b, pairs of source and destination.
+struct LaneMoves {
+  static constexpr int slot_inputs = 9, springs = 10;
+  const double* slot_in[slot_inputs];
+  double* lane_in[slot_inputs];
+  const double* column[springs];
+  double* lane_spring[springs];
+};
+inline LaneMoves lane_moves(const PairState& state, std::size_t first, const PairGeometry& g, const NormalLanes& n,
+                            const SlotLanes& sl, PairBlock& b) {
+  const std::size_t q = first;
+  return {{g.nx, g.ny, g.nz, g.approach, n.force, n.contact_radius, n.pull_off_force, sl.was_compressive,
+           sl.was_slipping},
+          {b.nx, b.ny, b.nz, b.approach, b.force, b.contact_radius, b.pull_off_force, b.was_compressive,
+           b.was_slipping},
+          {state.sliding_x.data() + q, state.sliding_y.data() + q, state.sliding_z.data() + q,
+           state.stored_sliding.data() + q, state.rolling_x.data() + q, state.rolling_y.data() + q,
+           state.rolling_z.data() + q, state.stored_rolling.data() + q, state.twist.data() + q,
+           state.stored_twisting.data() + q},
+          {b.sliding_x, b.sliding_y, b.sliding_z, b.stored_sliding, b.rolling_x, b.rolling_y, b.rolling_z,
+           b.stored_rolling, b.twist, b.stored_twisting}};
+}
+// The spring columns and their lanes, for the way back.
+inline void spring_columns(PairState& state, std::size_t q, double* column[LaneMoves::springs]) {
+  double* c[] = {state.sliding_x.data() + q,      state.sliding_y.data() + q, state.sliding_z.data() + q,
+                 state.stored_sliding.data() + q, state.rolling_x.data() + q, state.rolling_y.data() + q,
+                 state.rolling_z.data() + q,      state.stored_rolling.data() + q, state.twist.data() + q,
+                 state.stored_twisting.data() + q};
+  std::copy(c, c + LaneMoves::springs, column);
+}
+inline void spring_lanes(const PairBlock& b, const double* lane[LaneMoves::springs]) {
+  const double* l[] = {b.sliding_x, b.sliding_y, b.sliding_z, b.stored_sliding, b.rolling_x,
+                       b.rolling_y, b.rolling_z, b.stored_rolling, b.twist,     b.stored_twisting};
+  std::copy(l, l + LaneMoves::springs, lane);
+}
+
+// Slot by slot (the x86-64 baseline and AVX2, which have no compress).
+void pack_one_by_one(const PairIndex* pairs, const double* known_radius, const LaneMoves& m, int size,
+                     const SlotLanes& sl, PairBlock& b, int* lane_slot) {
+  int k = 0;
+  for (int s = 0; s < size; ++s) {
+    if (sl.kind[s] != SlotLanes::lane) continue;
+    b.i[k] = static_cast<std::int32_t>(pairs[s].i);
+    b.j[k] = static_cast<std::int32_t>(pairs[s].j);
+    for (int f = 0; f < LaneMoves::slot_inputs; ++f) m.lane_in[f][k] = m.slot_in[f][s];
+    for (int f = 0; f < LaneMoves::springs; ++f) m.lane_spring[f][k] = m.column[f][s];
+    if (known_radius) b.radius[k] = known_radius[s];
+    lane_slot[k++] = s;
+  }
+  b.lanes = k;
+}
+void unpack_one_by_one(const SlotLanes& sl, int size, double* const column[], const double* const lane[]) {
+  int k = 0;
+  for (int s = 0; s < size; ++s) {
+    if (sl.kind[s] != SlotLanes::lane) continue;
+    for (int f = 0; f < LaneMoves::springs; ++f) column[f][s] = lane[f][k];
+    ++k;
+  }
+}
+
+// Eight slots at a time: the lane slots' values compressed into consecutive lanes (register
+// compress and masked stores: vcompresspd to memory is slow on AMD Zen 4); masked loads, so
+// that a block's last group reads no column past its end.
+[[gnu::target("arch=x86-64-v4"), gnu::always_inline]] inline void compress8(__mmask8 valid, __mmask8 lane, __mmask8 out,
+                                                                         const double* from, double* to) {
+  _mm512_mask_storeu_pd(to, out, _mm512_maskz_compress_pd(lane, _mm512_maskz_loadu_pd(valid, from)));
+}
+[[gnu::target("arch=x86-64-v4")]] void pack_avx512(const PairIndex* pairs, const double* known_radius,
+                                                   const LaneMoves& m, int size, const SlotLanes& sl, PairBlock& b,
+                                                   int* lane_slot) {
+  static_assert(sizeof(PairIndex) == 8, "a pair is one 64-bit word (i low, j high)");
+  const __m512d lane_kind = _mm512_set1_pd(SlotLanes::lane);
+  const __m256i slot0 = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  int k = 0;
+  for (int s = 0; s < size; s += 8) {
+    const __mmask8 valid = static_cast<__mmask8>(size - s >= 8 ? 0xFF : (1u << (size - s)) - 1u);
+    const __mmask8 lane = _mm512_mask_cmp_pd_mask(valid, _mm512_maskz_loadu_pd(valid, sl.kind + s), lane_kind, _CMP_EQ_OQ);
+    if (lane == 0) continue;
+    const int count = __builtin_popcount(lane);
+    const __mmask8 out = static_cast<__mmask8>((1u << count) - 1u);
+    for (int f = 0; f < LaneMoves::slot_inputs; ++f) compress8(valid, lane, out, m.slot_in[f] + s, m.lane_in[f] + k);
+    for (int f = 0; f < LaneMoves::springs; ++f) compress8(valid, lane, out, m.column[f] + s, m.lane_spring[f] + k);
+    if (known_radius) compress8(valid, lane, out, known_radius + s, b.radius + k);
+    const __m512i p = _mm512_maskz_compress_epi64(lane, _mm512_maskz_loadu_epi64(valid, pairs + s));
+    _mm256_mask_storeu_epi32(b.i + k, out, _mm512_maskz_cvtepi64_epi32(0xFF, p));
+    _mm256_mask_storeu_epi32(b.j + k, out, _mm512_maskz_cvtepi64_epi32(0xFF, _mm512_maskz_srli_epi64(0xFF, p, 32)));
+    const __m256i slots = _mm256_add_epi32(_mm256_set1_epi32(s), slot0);
+    _mm256_mask_storeu_epi32(lane_slot + k, out, _mm256_maskz_compress_epi32(lane, slots));
+    k += count;
+  }
+  b.lanes = k;
+}
+// The inverse: consecutive lanes expanded into the lane slots' places (masked stores: the
+// other slots' columns untouched).
+[[gnu::target("arch=x86-64-v4")]] void unpack_avx512(const SlotLanes& sl, int size,
+                                                     double* const column[], const double* const lane[]) {
+  const __m512d lane_kind = _mm512_set1_pd(SlotLanes::lane);
+  int k = 0;
+  for (int s = 0; s < size; s += 8) {
+    const __mmask8 valid = static_cast<__mmask8>(size - s >= 8 ? 0xFF : (1u << (size - s)) - 1u);
+    const __mmask8 lanes = _mm512_mask_cmp_pd_mask(valid, _mm512_maskz_loadu_pd(valid, sl.kind + s), lane_kind, _CMP_EQ_OQ);
+    if (lanes == 0) continue;
+    const int count = __builtin_popcount(lanes);
+    const __mmask8 in = static_cast<__mmask8>((1u << count) - 1u);
+    for (int f = 0; f < LaneMoves::springs; ++f)
+      _mm512_mask_storeu_pd(column[f] + s, lanes, _mm512_maskz_expand_pd(lanes, _mm512_maskz_loadu_pd(in, lane[f] + k)));
+    k += count;
+  }
+}
+
 // Each kernel compiled once per instruction set; run_* picks the variant (lane_isa).
 #define MADEM_LANE_VARIANTS(SUFFIX, TARGET)                                                                    \
   TARGET void sds_lanes_##SUFFIX(const LaneLaws& p, double dt, const LaneBodies& bodies, PairBlock& b) {       \
@@ -368,6 +481,25 @@ void run_live_lanes(const PairState& state, std::size_t first, int size, const P
 void run_booking_lanes(bool contact_lanes, PairState& state, std::size_t first, int size, const PairGeometry& g,
                        const NormalLanes& n, SlotLanes& out, LaneIsa isa) {
   MADEM_VARIANT(booking_lanes)(contact_lanes, state, first, size, g, n, out);
+}
+
+void pack_contact_lanes(const PairIndex* pairs, const double* known_radius, const PairState& state, std::size_t first,
+                        int size, const PairGeometry& g, const NormalLanes& n, const SlotLanes& sl, PairBlock& b,
+                        int* lane_slot, LaneIsa isa) {
+  const LaneMoves m = lane_moves(state, first, g, n, sl, b);
+  const double* radius = known_radius ? known_radius + first : nullptr;
+  if (isa == LaneIsa::avx512) pack_avx512(pairs, radius, m, size, sl, b, lane_slot);
+  else pack_one_by_one(pairs, radius, m, size, sl, b, lane_slot);
+}
+
+void unpack_contact_springs(const PairBlock& b, const SlotLanes& sl, std::size_t first, int size, PairState& state,
+                            LaneIsa isa) {
+  double* column[LaneMoves::springs];
+  const double* lane[LaneMoves::springs];
+  spring_columns(state, first, column);
+  spring_lanes(b, lane);
+  if (isa == LaneIsa::avx512) unpack_avx512(sl, size, column, lane);
+  else unpack_one_by_one(sl, size, column, lane);
 }
 
 void set_uniform_lanes(const LaneLaws& laws, PairBlock& b) {

@@ -69,32 +69,6 @@ LaneIsa best_lane_isa();  // x86-64-v4 (AVX-512), x86-64-v3 (AVX2) or the baseli
 bool lane_isa_available(LaneIsa isa);
 const char* lane_isa_name(LaneIsa isa);
 
-/// A contact's springs from its pair's columns into lane k, and back.
-inline void load_springs(const PairState& state, std::size_t q, PairBlock& b, int k) {
-  b.sliding_x[k] = state.sliding_x[q];
-  b.sliding_y[k] = state.sliding_y[q];
-  b.sliding_z[k] = state.sliding_z[q];
-  b.stored_sliding[k] = state.stored_sliding[q];
-  b.rolling_x[k] = state.rolling_x[q];
-  b.rolling_y[k] = state.rolling_y[q];
-  b.rolling_z[k] = state.rolling_z[q];
-  b.stored_rolling[k] = state.stored_rolling[q];
-  b.twist[k] = state.twist[q];
-  b.stored_twisting[k] = state.stored_twisting[q];
-}
-inline void store_springs(const PairBlock& b, int k, PairState& state, std::size_t q) {
-  state.sliding_x[q] = b.sliding_x[k];
-  state.sliding_y[q] = b.sliding_y[k];
-  state.sliding_z[q] = b.sliding_z[k];
-  state.stored_sliding[q] = b.stored_sliding[k];
-  state.rolling_x[q] = b.rolling_x[k];
-  state.rolling_y[q] = b.rolling_y[k];
-  state.rolling_z[q] = b.rolling_z[k];
-  state.stored_rolling[q] = b.stored_rolling[k];
-  state.twist[q] = b.twist[k];
-  state.stored_twisting[q] = b.stored_twisting[k];
-}
-
 /// The particles' motion as the kernel reads it (xyz interleaved, as Vec3 arrays).
 struct LaneBodies {
   const double *velocity, *angular_velocity, *radius, *mass;
@@ -189,6 +163,19 @@ void run_table_lanes(const TableColumns& c, std::size_t first, int size, const d
 /// the pair loop (bytes: not in these lanes).
 void run_booking_lanes(bool contact_lanes, PairState& state, std::size_t first, int size, const PairGeometry& g,
                        const NormalLanes& n, SlotLanes& out, LaneIsa isa = best_lane_isa());
+/// The block's contact slots (kind SlotLanes::lane) packed into the lanes of `b`, in slot order:
+/// their pairs, normal geometry, normal response, records and springs (the pair state's columns
+/// at `first` + slot), and R* from `known_radius` (a column aligned with the pair state, at
+/// `first` + slot; nullptr: the caller fills b.radius); `lane_slot[k]`: lane k's slot. Sets
+/// b.lanes. The rolling stiffness is left to the caller (SDS's constant or Marshall's k_R).
+/// AVX-512 compresses eight slots at a time; the other sets copy slot by slot (the same values).
+void pack_contact_lanes(const PairIndex* pairs, const double* known_radius, const PairState& state, std::size_t first,
+                        int size, const PairGeometry& g, const NormalLanes& n, const SlotLanes& sl, PairBlock& b,
+                        int* lane_slot, LaneIsa isa = best_lane_isa());
+/// The lanes' springs back into their pairs' columns (the inverse of pack_contact_lanes' springs;
+/// the columns of other slots untouched).
+void unpack_contact_springs(const PairBlock& b, const SlotLanes& sl, std::size_t first, int size, PairState& state,
+                            LaneIsa isa = best_lane_isa());
 /// Fills the uniform lanes of `b` (its switches) for all capacity slots, unless they hold these.
 void set_uniform_lanes(const LaneLaws& laws, PairBlock& b);
 /// Runs the lanes of `b`.
