@@ -211,7 +211,7 @@ PY
     echo "| engine lane loop (pair_lanes.cpp line) | vector widths (bytes) |"
     echo "|---|---|"
     missing=0
-    for line in $(grep -n 'for (int s = 0; s < size; ++s)' "$src" | cut -d: -f1); do
+    for line in $(grep -n 'for (int s = 0; s < size; ++s)' "$src" | grep -v 'not a lane loop' | cut -d: -f1); do
       widths=$(echo "$report" | awk -v l="$line" '$1 == l {print $2}' | sort -n -u | tr '\n' ' ')
       echo "| $line | ${widths:-none} |"
       for w in 16 32 64; do case " $widths" in *" $w "*) ;; *) missing=1 ;; esac; done

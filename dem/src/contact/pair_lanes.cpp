@@ -316,7 +316,7 @@ inline void spring_lanes(const PairBlock& b, const double* lane[LaneMoves::sprin
 void pack_one_by_one(const PairIndex* pairs, const double* known_radius, const LaneMoves& m, int size,
                      const SlotLanes& sl, PairBlock& b, int* lane_slot) {
   int k = 0;
-  for (int s = 0; s < size; ++s) {
+  for (int s = 0; s < size; ++s) {  // (slot by slot: not a lane loop)
     if (sl.kind[s] != SlotLanes::lane) continue;
     b.i[k] = static_cast<std::int32_t>(pairs[s].i);
     b.j[k] = static_cast<std::int32_t>(pairs[s].j);
@@ -329,7 +329,7 @@ void pack_one_by_one(const PairIndex* pairs, const double* known_radius, const L
 }
 void unpack_one_by_one(const SlotLanes& sl, int size, double* const column[], const double* const lane[]) {
   int k = 0;
-  for (int s = 0; s < size; ++s) {
+  for (int s = 0; s < size; ++s) {  // (slot by slot: not a lane loop)
     if (sl.kind[s] != SlotLanes::lane) continue;
     for (int f = 0; f < LaneMoves::springs; ++f) column[f][s] = lane[f][k];
     ++k;
