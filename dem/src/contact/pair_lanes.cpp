@@ -339,9 +339,11 @@ void unpack_one_by_one(const SlotLanes& sl, int size, double* const column[], co
 // Eight slots at a time: the lane slots' values compressed into consecutive lanes (register
 // compress and masked stores: vcompresspd to memory is slow on AMD Zen 4); masked loads, so
 // that a block's last group reads no column past its end.
+// (eight contacts in a row, most of the JKR row's groups: a plain copy)
 [[gnu::target("arch=x86-64-v4"), gnu::always_inline]] inline void compress8(__mmask8 valid, __mmask8 lane, __mmask8 out,
                                                                          const double* from, double* to) {
-  _mm512_mask_storeu_pd(to, out, _mm512_maskz_compress_pd(lane, _mm512_maskz_loadu_pd(valid, from)));
+  if (lane == 0xFF) _mm512_storeu_pd(to, _mm512_loadu_pd(from));
+  else _mm512_mask_storeu_pd(to, out, _mm512_maskz_compress_pd(lane, _mm512_maskz_loadu_pd(valid, from)));
 }
 [[gnu::target("arch=x86-64-v4")]] void pack_avx512(const PairIndex* pairs, const double* known_radius,
                                                    const LaneMoves& m, int size, const SlotLanes& sl, PairBlock& b,
@@ -380,8 +382,11 @@ void unpack_one_by_one(const SlotLanes& sl, int size, double* const column[], co
     if (lanes == 0) continue;
     const int count = __builtin_popcount(lanes);
     const __mmask8 in = static_cast<__mmask8>((1u << count) - 1u);
-    for (int f = 0; f < LaneMoves::springs; ++f)
-      _mm512_mask_storeu_pd(column[f] + s, lanes, _mm512_maskz_expand_pd(lanes, _mm512_maskz_loadu_pd(in, lane[f] + k)));
+    if (lanes == 0xFF)
+      for (int f = 0; f < LaneMoves::springs; ++f) _mm512_storeu_pd(column[f] + s, _mm512_loadu_pd(lane[f] + k));
+    else
+      for (int f = 0; f < LaneMoves::springs; ++f)
+        _mm512_mask_storeu_pd(column[f] + s, lanes, _mm512_maskz_expand_pd(lanes, _mm512_maskz_loadu_pd(in, lane[f] + k)));
     k += count;
   }
 }
