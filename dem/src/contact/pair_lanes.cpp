@@ -339,6 +339,19 @@ void unpack_one_by_one(const SlotLanes& sl, int size, double* const column[], co
 // Eight slots at a time: the lane slots' values compressed into consecutive lanes (register
 // compress and masked stores: vcompresspd to memory is slow on AMD Zen 4); masked loads, so
 // that a block's last group reads no column past its end.
+// Slots [s, s + 8) of a block of `size`: which exist, which are contacts, how many, and the
+// mask of as many consecutive lanes.
+struct Group8 {
+  __mmask8 valid, contacts, first_count;
+  int count;
+};
+[[gnu::target("arch=x86-64-v4"), gnu::always_inline]] inline Group8 contact_group(const SlotLanes& sl, int s, int size) {
+  const __mmask8 valid = static_cast<__mmask8>(size - s >= 8 ? 0xFF : (1u << (size - s)) - 1u);
+  const __mmask8 contacts = _mm512_mask_cmp_pd_mask(valid, _mm512_maskz_loadu_pd(valid, sl.kind + s),
+                                                    _mm512_set1_pd(SlotLanes::lane), _CMP_EQ_OQ);
+  const int count = __builtin_popcount(contacts);
+  return {valid, contacts, static_cast<__mmask8>((1u << count) - 1u), count};
+}
 // (eight contacts in a row, most of the JKR row's groups: a plain copy)
 [[gnu::target("arch=x86-64-v4"), gnu::always_inline]] inline void compress8(__mmask8 valid, __mmask8 lane, __mmask8 out,
                                                                          const double* from, double* to) {
@@ -349,15 +362,13 @@ void unpack_one_by_one(const SlotLanes& sl, int size, double* const column[], co
                                                    const LaneMoves& m, int size, const SlotLanes& sl, PairBlock& b,
                                                    int* lane_slot) {
   static_assert(sizeof(PairIndex) == 8, "a pair is one 64-bit word (i low, j high)");
-  const __m512d lane_kind = _mm512_set1_pd(SlotLanes::lane);
   const __m256i slot0 = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
   int k = 0;
   for (int s = 0; s < size; s += 8) {
-    const __mmask8 valid = static_cast<__mmask8>(size - s >= 8 ? 0xFF : (1u << (size - s)) - 1u);
-    const __mmask8 lane = _mm512_mask_cmp_pd_mask(valid, _mm512_maskz_loadu_pd(valid, sl.kind + s), lane_kind, _CMP_EQ_OQ);
-    if (lane == 0) continue;
-    const int count = __builtin_popcount(lane);
-    const __mmask8 out = static_cast<__mmask8>((1u << count) - 1u);
+    const Group8 group = contact_group(sl, s, size);
+    if (group.count == 0) continue;
+    const __mmask8 valid = group.valid, lane = group.contacts, out = group.first_count;
+    const int count = group.count;
     for (int f = 0; f < LaneMoves::slot_inputs; ++f) compress8(valid, lane, out, m.slot_in[f] + s, m.lane_in[f] + k);
     for (int f = 0; f < LaneMoves::springs; ++f) compress8(valid, lane, out, m.column[f] + s, m.lane_spring[f] + k);
     if (known_radius) compress8(valid, lane, out, known_radius + s, b.radius + k);
@@ -374,14 +385,12 @@ void unpack_one_by_one(const SlotLanes& sl, int size, double* const column[], co
 // other slots' columns untouched).
 [[gnu::target("arch=x86-64-v4")]] void unpack_avx512(const SlotLanes& sl, int size,
                                                      double* const column[], const double* const lane[]) {
-  const __m512d lane_kind = _mm512_set1_pd(SlotLanes::lane);
   int k = 0;
   for (int s = 0; s < size; s += 8) {
-    const __mmask8 valid = static_cast<__mmask8>(size - s >= 8 ? 0xFF : (1u << (size - s)) - 1u);
-    const __mmask8 lanes = _mm512_mask_cmp_pd_mask(valid, _mm512_maskz_loadu_pd(valid, sl.kind + s), lane_kind, _CMP_EQ_OQ);
-    if (lanes == 0) continue;
-    const int count = __builtin_popcount(lanes);
-    const __mmask8 in = static_cast<__mmask8>((1u << count) - 1u);
+    const Group8 group = contact_group(sl, s, size);
+    if (group.count == 0) continue;
+    const __mmask8 lanes = group.contacts, in = group.first_count;
+    const int count = group.count;
     if (lanes == 0xFF)
       for (int f = 0; f < LaneMoves::springs; ++f) _mm512_storeu_pd(column[f] + s, _mm512_loadu_pd(lane[f] + k));
     else
