@@ -583,6 +583,7 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
     SlotLanes slot;
     NormalLanes normal;
     int lane_slot[PairBlock::capacity], complete_slot[PairBlock::capacity];
+    int lane_of[PairBlock::capacity] = {};  // (every entry a lane index: zero, then lanes)
     ContactEnergy energy[PairBlock::capacity];
     Event event[PairBlock::capacity];
   } slots;
@@ -678,37 +679,15 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
       if (sl.live[s] != 0.0) through_law(s);
   }
   run_booking_lanes(lanes != nullptr, state, q0, size, geo, nl, sl);
-  // per slot without branches: loads and records of the tail and out-of-range slots (the
-  // others' are written below), energies, events, flags, and the lists
-  int n_complete = 0;
-  for (int s = 0; s < size; ++s) {
-    const double kind = sl.kind[s];
-    const bool tail = kind == SlotLanes::tail, lane = kind == SlotLanes::lane, booked = tail || lane;
-    const double F = nl.force[s];
-    loads[s] = PairLoad{Vec3(tail ? F * geo.nx[s] : 0.0, tail ? F * geo.ny[s] : 0.0, tail ? F * geo.nz[s] : 0.0),
-                        Vec3::Zero(), Vec3::Zero()};
-    chain[s] = PairForce{tail ? F : 0.0, 0.0, false};
-    energy[s] = ContactEnergy{};
-    energy[s].stored_normal = booked ? nl.energy[s] : 0.0;
-    energy[s].hysteresis = sl.hysteresis[s];
-    event[s] = Event{lane ? static_cast<BondEvent>(static_cast<int>(nl.event[s])) : BondEvent::none, false,
-                     SlipSwitch::none, 0.0, 0.0};
-    // tail: has a record, f_n's sign, nothing else; lane: bonded as the law says, the old records
-    const std::uint8_t tail_flags = static_cast<std::uint8_t>(PairState::has_previous | (F > 0.0 ? PairState::compressive : 0));
-    const std::uint8_t lane_flags = static_cast<std::uint8_t>(
-        PairState::has_previous | (nl.bonded[s] != 0.0 ? PairState::bonded : 0) |
-        (flags[s] & (PairState::compressive | PairState::slipping)));
-    flags[s] = tail ? tail_flags : (lane ? lane_flags : flags[s]);
-    slots.complete_slot[n_complete] = s;
-    n_complete += kind == SlotLanes::complete ? 1 : 0;
-  }
-  // (b) the contacts into lanes (their inputs and springs), and the lanes
+  // (b) the contacts into lanes (their inputs and springs), the lanes, their springs back
   // (R* of a contact: its law has met it, in its columns or its law cache)
   const double* radius_column = table ? table_columns_.radius.data() : (jkr_lanes_ ? jkr_columns_.radius.data() : nullptr);
   pack_contact_lanes(pair, radius_column, state, q0, size, geo, nl, sl, b, slots.lane_slot);
   const int n_lanes = b.lanes;
+  int* lane_of = slots.lane_of;  // a lane slot's lane (other slots: any lane, read and not used)
   for (int k = 0; k < n_lanes; ++k) {
     const int s = slots.lane_slot[k];
+    lane_of[s] = k;
     if (!radius_column) b.radius[k] = known_radius(s);
     b.rolling_stiffness[k] = lanes->marshall_rolling ? kernels::marshall_rolling_stiffness(
                                                            nl.pull_off_force[s], nl.contact_radius[s], nl.zero_load_radius[s])
@@ -717,6 +696,52 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
   if (n_lanes > 0) {
     set_uniform_lanes(*lanes, b);
     run_contact_lanes(*lanes, settings_.time_step_ns, lane_bodies, b);
+    unpack_contact_springs(b, sl, q0, size, state);
+  }
+  // (c) per slot without branches: loads, force-chain records, energies, events and flags of
+  // the tail, out-of-range and lane slots (a lane's results from its lane), and the list of the
+  // others (their results are written below)
+  int n_complete = 0;
+  for (int s = 0; s < size; ++s) {
+    const double kind = sl.kind[s];
+    const bool tail = kind == SlotLanes::tail, lane = kind == SlotLanes::lane, booked = tail || lane;
+    const int k = lane_of[s];
+    const double F = nl.force[s];
+    loads[s] = PairLoad{Vec3(lane ? b.fx[k] : (tail ? F * geo.nx[s] : 0.0), lane ? b.fy[k] : (tail ? F * geo.ny[s] : 0.0),
+                             lane ? b.fz[k] : (tail ? F * geo.nz[s] : 0.0)),
+                        Vec3(lane ? b.tix[k] : 0.0, lane ? b.tiy[k] : 0.0, lane ? b.tiz[k] : 0.0),
+                        Vec3(lane ? b.tjx[k] : 0.0, lane ? b.tjy[k] : 0.0, lane ? b.tjz[k] : 0.0)};
+    const double normal = lane ? b.normal_force[k] : (tail ? F : 0.0), sliding = lane ? b.sliding_force[k] : 0.0;
+    chain[s] = PairForce{normal, sliding, lane};
+    ContactEnergy& e = energy[s];
+    e.stored_normal = booked ? nl.energy[s] : 0.0;
+    e.stored_sliding = lane ? b.stored_sliding[k] : 0.0;
+    e.stored_rolling = lane ? b.stored_rolling[k] : 0.0;
+    e.stored_twisting = lane ? b.stored_twisting[k] : 0.0;
+    e.sliding = lane ? b.dissipated_sliding[k] : 0.0;
+    e.rolling = lane ? b.dissipated_rolling[k] : 0.0;
+    e.twisting = lane ? b.dissipated_twisting[k] : 0.0;
+    e.hysteresis = sl.hysteresis[s];
+    e.damping = lane ? b.dissipated_damping[k] : 0.0;
+    // a lane's records: f_n's sign and stick/slip, before and now
+    const bool was_compressive = sl.was_compressive[s] != 0.0, was_slipping = sl.was_slipping[s] != 0.0;
+    const bool compressive = lane & (b.compressive[k] != 0.0), slipping = lane & (b.slipping[k] != 0.0);
+    const BondEvent bond = lane ? static_cast<BondEvent>(static_cast<int>(nl.event[s])) : BondEvent::none;
+    const bool sign_switch = lane & (compressive != was_compressive) & (bond == BondEvent::none);
+    event[s] = Event{bond, sign_switch,
+                     lane ? slip_switch(was_slipping, slipping) : SlipSwitch::none, lane ? normal : 0.0, lane ? sliding : 0.0};
+    // tail: has a record, f_n's sign, nothing else; lane: bonded as the law says, its records
+    // (as masks: GCC made the selects a branch on the kind, which alternates at random)
+    constexpr unsigned has_previous = PairState::has_previous, bonded = PairState::bonded;
+    constexpr unsigned compressive_flag = PairState::compressive, slipping_flag = PairState::slipping;
+    const unsigned tail_flags = has_previous | (F > 0.0 ? compressive_flag : 0u);
+    const unsigned lane_flags = has_previous | (nl.bonded[s] != 0.0 ? bonded : 0u) |
+                                (compressive ? compressive_flag : 0u) | (slipping ? slipping_flag : 0u);
+    const unsigned tail_mask = 0u - static_cast<unsigned>(tail), lane_mask = 0u - static_cast<unsigned>(lane);
+    flags[s] = static_cast<std::uint8_t>((tail_flags & tail_mask) | (lane_flags & lane_mask) |
+                                         (flags[s] & ~(tail_mask | lane_mask)));
+    slots.complete_slot[n_complete] = s;
+    n_complete += kind == SlotLanes::complete ? 1 : 0;
   }
   for (int c = 0; c < n_complete; ++c) {  // the others one by one: their history from the columns
     const int s = slots.complete_slot[c];
@@ -739,31 +764,6 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
       error.capture(first + s);
       loads[s] = PairLoad{};
     }
-  }
-  // (c) the contacts' results into their pairs' slots
-  if (n_lanes > 0) unpack_contact_springs(b, sl, q0, size, state);
-  for (int k = 0; k < n_lanes; ++k) {
-    const int s = slots.lane_slot[k];
-    const std::size_t q = q0 + static_cast<std::size_t>(s);
-    loads[s] = PairLoad{Vec3(b.fx[k], b.fy[k], b.fz[k]), Vec3(b.tix[k], b.tiy[k], b.tiz[k]),
-                        Vec3(b.tjx[k], b.tjy[k], b.tjz[k])};
-    chain[s] = PairForce{b.normal_force[k], b.sliding_force[k], true};
-    ContactEnergy& e = energy[s];
-    e.stored_sliding = b.stored_sliding[k];
-    e.stored_rolling = b.stored_rolling[k];
-    e.stored_twisting = b.stored_twisting[k];
-    e.sliding = b.dissipated_sliding[k];
-    e.rolling = b.dissipated_rolling[k];
-    e.twisting = b.dissipated_twisting[k];
-    e.damping = b.dissipated_damping[k];
-    const bool was_compressive = b.was_compressive[k] != 0.0, was_slipping = b.was_slipping[k] != 0.0;
-    const bool compressive = b.compressive[k] != 0.0, slipping = b.slipping[k] != 0.0;
-    state.set_records(q, compressive, slipping);
-    Event& ev = event[s];
-    ev.sign_switch = compressive != was_compressive && ev.event == BondEvent::none;
-    ev.slip_switch = slip_switch(was_slipping, slipping);
-    ev.normal_force_nN = b.normal_force[k];
-    ev.sliding_force_nN = b.sliding_force[k];
   }
   // the energies in pair order (a slot without a contribution holds zeros, which leave a sum as
   // it is: sums from +0 never become −0), then the events in pair order
