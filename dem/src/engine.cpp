@@ -634,6 +634,7 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
       sl.live[s] = 0.0;  // (its loads cleared below; the step rethrows)
     }
   };
+  auto left_by_lanes = [&] { return count_left_by_lanes(sl, nl, size); };
   if (table) {
     // the lanes; a pair whose δ left its piece (52 % of the JKR table's contacts per step, 0.1 %
     // of the FE table's) gets its new piece — the one the law would build, on the branch the
@@ -643,8 +644,9 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
     int* rebuilt = slots.lane_slot;  // (both lists free until the kinds are known)
     int* by_law = slots.complete_slot;
     int n_rebuilt = 0, n_by_law = 0;
-    for (int s = 0; s < size; ++s) {
+    for (int s = 0, n_left = left_by_lanes(); n_left > 0 && s < size; ++s) {
       if (sl.live[s] == 0.0 || nl.fixup[s] == 0.0) continue;
+      --n_left;
       const std::size_t q = q0 + static_cast<std::size_t>(s);
       const double delta = geo.approach[s];
       if (!table_columns_.filled(q) || !(delta <= table_columns_.max_approach[q])) {
@@ -672,8 +674,11 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
     for (int k = 0; k < n_by_law; ++k) through_law(by_law[k]);
   } else if (jkr_lanes_) {  // the JKR lanes; what they leave through the law
     run_jkr_lanes(jkr_columns_, q0, size, sl.was_bonded, geo.approach, nl);
-    for (int s = 0; s < size; ++s)
-      if (sl.live[s] != 0.0 && nl.fixup[s] != 0.0) through_law(s);
+    for (int s = 0, n_left = left_by_lanes(); n_left > 0 && s < size; ++s)
+      if (sl.live[s] != 0.0 && nl.fixup[s] != 0.0) {
+        --n_left;
+        through_law(s);
+      }
   } else {
     for (int s = 0; s < size; ++s)
       if (sl.live[s] != 0.0) through_law(s);

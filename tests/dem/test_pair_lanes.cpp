@@ -500,6 +500,26 @@ TEST(PairLanes, SlotLanesGiveTheBaselineBitsOnEveryInstructionSet) {
   std::printf("slot lanes: %zu instruction-set comparisons against the baseline\n", compared);
 }
 
+// The count of live slots the normal lanes left (count_left_by_lanes), on every instruction set
+// against a plain count, for every block length up to a full block.
+TEST(PairLanes, CountLeftByLanesIsThePlainCount) {
+  std::mt19937_64 rng(2326);
+  SlotLanes sl;
+  NormalLanes nl;
+  for (int s = 0; s < PairBlock::capacity; ++s) {
+    sl.live[s] = rng() % 4u != 0 ? 1.0 : 0.0;
+    nl.fixup[s] = rng() % 5u == 0 ? 1.0 : 0.0;
+  }
+  for (int n = 0; n <= PairBlock::capacity; ++n) {
+    int want = 0;
+    for (int s = 0; s < n; ++s) want += sl.live[s] != 0.0 && nl.fixup[s] != 0.0 ? 1 : 0;
+    for (LaneIsa isa : {LaneIsa::baseline, LaneIsa::avx2, LaneIsa::avx512}) {
+      if (!lane_isa_available(isa)) continue;
+      ASSERT_EQ(count_left_by_lanes(sl, nl, n, isa), want) << lane_isa_name(isa) << ", n " << n;
+    }
+  }
+}
+
 // Packing a block's contact slots into lanes and their springs back (pack_contact_lanes,
 // unpack_contact_springs) on every instruction set against the definition: lane k is the k-th
 // slot of kind `lane`, with that slot's inputs and its pair's columns; the way back writes the

@@ -400,6 +400,12 @@ struct Group8 {
   }
 }
 
+[[gnu::always_inline]] inline int left_by_lanes(const SlotLanes& sl, const NormalLanes& n, int size) {
+  int left = 0;
+  for (int s = 0; s < size; ++s) left += (sl.live[s] != 0.0) & (n.fixup[s] != 0.0) ? 1 : 0;
+  return left;
+}
+
 // Each kernel compiled once per instruction set; run_* picks the variant (lane_isa).
 #define MADEM_LANE_VARIANTS(SUFFIX, TARGET)                                                                    \
   TARGET void sds_lanes_##SUFFIX(const LaneLaws& p, double dt, const LaneBodies& bodies, PairBlock& b) {       \
@@ -423,6 +429,9 @@ struct Group8 {
   TARGET void booking_lanes_##SUFFIX(bool contact_lanes, PairState& state, std::size_t first, int size,        \
                                      const PairGeometry& g, const NormalLanes& n, SlotLanes& out) {            \
     booking_lanes(contact_lanes, state, first, size, g, n, out);                                               \
+  }                                                                                                            \
+  TARGET int left_by_lanes_##SUFFIX(const SlotLanes& sl, const NormalLanes& n, int size) {                     \
+    return left_by_lanes(sl, n, size);                                                                         \
   }                                                                                                            \
   TARGET void geometry_lanes_##SUFFIX(const PairIndex* pairs, int size, const double* x, const double* radius, \
                                       double length_x, double length_y, double range, PairGeometry& g) {       \
@@ -485,6 +494,10 @@ void run_table_lanes(const TableColumns& c, std::size_t first, int size, const d
 void run_jkr_lanes(const JkrColumns& c, std::size_t first, int size, const double* was_bonded, const double* approach,
                    NormalLanes& out, LaneIsa isa) {
   MADEM_VARIANT(jkr_lanes)(c, first, size, was_bonded, approach, out);
+}
+
+int count_left_by_lanes(const SlotLanes& sl, const NormalLanes& n, int size, LaneIsa isa) {
+  return MADEM_VARIANT(left_by_lanes)(sl, n, size);
 }
 
 void run_live_lanes(const PairState& state, std::size_t first, int size, const PairGeometry& g, SlotLanes& out,

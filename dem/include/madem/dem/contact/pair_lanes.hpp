@@ -163,6 +163,8 @@ void run_table_lanes(const TableColumns& c, std::size_t first, int size, const d
 /// the pair loop (bytes: not in these lanes).
 void run_booking_lanes(bool contact_lanes, PairState& state, std::size_t first, int size, const PairGeometry& g,
                        const NormalLanes& n, SlotLanes& out, LaneIsa isa = best_lane_isa());
+/// How many live slots the normal lanes left to the law (`fixup`).
+int count_left_by_lanes(const SlotLanes& sl, const NormalLanes& n, int size, LaneIsa isa = best_lane_isa());
 /// The block's contact slots (kind SlotLanes::lane) packed into the lanes of `b`, in slot order:
 /// their pairs, normal geometry, normal response, records and springs (the pair state's columns
 /// at `first` + slot), and R* from `known_radius` (a column aligned with the pair state, at
