@@ -703,54 +703,66 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
     run_contact_lanes(*lanes, settings_.time_step_ns, lane_bodies, b);
     unpack_contact_springs(b, sl, q0, size, state);
   }
-  // (c) per slot without branches: loads, force-chain records, energies, events and flags of
-  // the tail, out-of-range and lane slots (a lane's results from its lane), and the list of the
-  // others (their results are written below)
-  int n_complete = 0;
-  for (int s = 0; s < size; ++s) {
-    const double kind = sl.kind[s];
-    const bool tail = kind == SlotLanes::tail, lane = kind == SlotLanes::lane, booked = tail || lane;
-    const int k = lane_of[s];
-    const double F = nl.force[s];
-    loads[s] = PairLoad{Vec3(lane ? b.fx[k] : (tail ? F * geo.nx[s] : 0.0), lane ? b.fy[k] : (tail ? F * geo.ny[s] : 0.0),
-                             lane ? b.fz[k] : (tail ? F * geo.nz[s] : 0.0)),
-                        Vec3(lane ? b.tix[k] : 0.0, lane ? b.tiy[k] : 0.0, lane ? b.tiz[k] : 0.0),
-                        Vec3(lane ? b.tjx[k] : 0.0, lane ? b.tjy[k] : 0.0, lane ? b.tjz[k] : 0.0)};
-    const double normal = lane ? b.normal_force[k] : (tail ? F : 0.0), sliding = lane ? b.sliding_force[k] : 0.0;
-    chain[s] = PairForce{normal, sliding, lane};
-    ContactEnergy& e = energy[s];
-    e.stored_normal = booked ? nl.energy[s] : 0.0;
-    e.stored_sliding = lane ? b.stored_sliding[k] : 0.0;
-    e.stored_rolling = lane ? b.stored_rolling[k] : 0.0;
-    e.stored_twisting = lane ? b.stored_twisting[k] : 0.0;
-    e.sliding = lane ? b.dissipated_sliding[k] : 0.0;
-    e.rolling = lane ? b.dissipated_rolling[k] : 0.0;
-    e.twisting = lane ? b.dissipated_twisting[k] : 0.0;
-    e.hysteresis = sl.hysteresis[s];
-    e.damping = lane ? b.dissipated_damping[k] : 0.0;
-    // a lane's records: f_n's sign and stick/slip, before and now
-    const bool was_compressive = sl.was_compressive[s] != 0.0, was_slipping = sl.was_slipping[s] != 0.0;
-    const bool compressive = lane & (b.compressive[k] != 0.0), slipping = lane & (b.slipping[k] != 0.0);
-    const BondEvent bond = lane ? static_cast<BondEvent>(static_cast<int>(nl.event[s])) : BondEvent::none;
-    const bool sign_switch = lane & (compressive != was_compressive) & (bond == BondEvent::none);
-    event[s] = Event{bond, sign_switch,
-                     lane ? slip_switch(was_slipping, slipping) : SlipSwitch::none, lane ? normal : 0.0, lane ? sliding : 0.0};
-    // tail: has a record, f_n's sign, nothing else; lane: bonded as the law says, its records
-    // (as masks: GCC made the selects a branch on the kind, which alternates at random)
-    constexpr unsigned has_previous = PairState::has_previous, bonded = PairState::bonded;
-    constexpr unsigned compressive_flag = PairState::compressive, slipping_flag = PairState::slipping;
-    const unsigned tail_flags = has_previous | (F > 0.0 ? compressive_flag : 0u);
-    const unsigned lane_flags = has_previous | (nl.bonded[s] != 0.0 ? bonded : 0u) |
-                                (compressive ? compressive_flag : 0u) | (slipping ? slipping_flag : 0u);
-    const unsigned tail_mask = 0u - static_cast<unsigned>(tail), lane_mask = 0u - static_cast<unsigned>(lane);
-    flags[s] = static_cast<std::uint8_t>((tail_flags & tail_mask) | (lane_flags & lane_mask) |
-                                         (flags[s] & ~(tail_mask | lane_mask)));
-    slots.complete_slot[n_complete] = s;
-    n_complete += kind == SlotLanes::complete ? 1 : 0;
-  }
+  // (c) per slot without branches: loads, force-chain records, energies and flags of the tail,
+  // out-of-range and lane slots (a lane's results from its lane), the lane slots with events,
+  // and the list of the others (their results are written below). Without those others (the
+  // rule) the energies go straight into the block's sum, in pair order; with them into `energy`
+  // per slot, summed after them.
+  int* event_slot = slots.lane_slot;  // (free now)
+  int n_events = 0, n_complete = 0;
+  auto per_slot = [&](auto direct) {
+    constexpr bool direct_sum = decltype(direct)::value;
+    ContactEnergy acc = sum;
+    for (int s = 0; s < size; ++s) {
+      const double kind = sl.kind[s];
+      const bool tail = kind == SlotLanes::tail, lane = kind == SlotLanes::lane, booked = tail || lane;
+      const int k = lane_of[s];
+      const double F = nl.force[s];
+      loads[s] = PairLoad{Vec3(lane ? b.fx[k] : (tail ? F * geo.nx[s] : 0.0), lane ? b.fy[k] : (tail ? F * geo.ny[s] : 0.0),
+                               lane ? b.fz[k] : (tail ? F * geo.nz[s] : 0.0)),
+                          Vec3(lane ? b.tix[k] : 0.0, lane ? b.tiy[k] : 0.0, lane ? b.tiz[k] : 0.0),
+                          Vec3(lane ? b.tjx[k] : 0.0, lane ? b.tjy[k] : 0.0, lane ? b.tjz[k] : 0.0)};
+      const double normal = lane ? b.normal_force[k] : (tail ? F : 0.0), sliding = lane ? b.sliding_force[k] : 0.0;
+      chain[s] = PairForce{normal, sliding, lane};
+      const ContactEnergy e{booked ? nl.energy[s] : 0.0,
+                            lane ? b.stored_sliding[k] : 0.0,
+                            lane ? b.stored_rolling[k] : 0.0,
+                            lane ? b.stored_twisting[k] : 0.0,
+                            lane ? b.dissipated_sliding[k] : 0.0,
+                            lane ? b.dissipated_rolling[k] : 0.0,
+                            lane ? b.dissipated_twisting[k] : 0.0,
+                            sl.hysteresis[s],
+                            lane ? b.dissipated_damping[k] : 0.0};
+      if constexpr (direct_sum) acc += e;
+      else energy[s] = e;
+      // a lane's records, f_n's sign and stick/slip, before and now; an event: a bond formed or
+      // broken, or either record switched (any_event)
+      const bool was_compressive = sl.was_compressive[s] != 0.0, was_slipping = sl.was_slipping[s] != 0.0;
+      const bool compressive = lane & (b.compressive[k] != 0.0), slipping = lane & (b.slipping[k] != 0.0);
+      event_slot[n_events] = s;
+      n_events += lane & ((nl.event[s] != 0.0) | (compressive != was_compressive) | (slipping != was_slipping)) ? 1 : 0;
+      // tail: has a record, f_n's sign, nothing else; lane: bonded as the law says, its records
+      // (as masks: GCC made the selects a branch on the kind, which alternates at random)
+      constexpr unsigned has_previous = PairState::has_previous, bonded = PairState::bonded;
+      constexpr unsigned compressive_flag = PairState::compressive, slipping_flag = PairState::slipping;
+      const unsigned tail_flags = has_previous | (F > 0.0 ? compressive_flag : 0u);
+      const unsigned lane_flags = has_previous | (nl.bonded[s] != 0.0 ? bonded : 0u) |
+                                  (compressive ? compressive_flag : 0u) | (slipping ? slipping_flag : 0u);
+      const unsigned tail_mask = 0u - static_cast<unsigned>(tail), lane_mask = 0u - static_cast<unsigned>(lane);
+      flags[s] = static_cast<std::uint8_t>((tail_flags & tail_mask) | (lane_flags & lane_mask) |
+                                           (flags[s] & ~(tail_mask | lane_mask)));
+      slots.complete_slot[n_complete] = s;
+      n_complete += kind == SlotLanes::complete ? 1 : 0;
+    }
+    if constexpr (direct_sum) sum = acc;
+  };
+  const bool direct_sum = count_complete_slots(sl, size) == 0;
+  if (direct_sum) per_slot(std::true_type{});
+  else per_slot(std::false_type{});
   for (int c = 0; c < n_complete; ++c) {  // the others one by one: their history from the columns
     const int s = slots.complete_slot[c];
     const std::size_t q = q0 + static_cast<std::size_t>(s);
+    event[s] = Event{BondEvent::none, false, SlipSwitch::none, 0.0, 0.0};
     try {
       const std::uint32_t i = pair[s].i, j = pair[s].j;
       ContactGeometry g = geometry(s);
@@ -771,10 +783,21 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
     }
   }
   // the energies in pair order (a slot without a contribution holds zeros, which leave a sum as
-  // it is: sums from +0 never become −0), then the events in pair order
-  for (int s = 0; s < size; ++s) sum += energy[s];
-  for (int s = 0; s < size; ++s) {
-    const Event& ev = event[s];
+  // it is: sums from +0 never become −0)
+  if (!direct_sum)
+    for (int s = 0; s < size; ++s) sum += energy[s];
+  // the events in pair order: the lanes' (rebuilt from their lanes) and the others' merged
+  auto lane_event = [&](int s) {
+    const int k = lane_of[s];
+    const bool compressive = b.compressive[k] != 0.0, slipping = b.slipping[k] != 0.0;
+    const BondEvent bond = static_cast<BondEvent>(static_cast<int>(nl.event[s]));
+    return Event{bond, compressive != (sl.was_compressive[s] != 0.0) && bond == BondEvent::none,
+                 slip_switch(sl.was_slipping[s] != 0.0, slipping), b.normal_force[k], b.sliding_force[k]};
+  };
+  for (int l = 0, c = 0; l < n_events || c < n_complete;) {
+    const bool from_lanes = c == n_complete || (l < n_events && event_slot[l] < slots.complete_slot[c]);
+    const int s = from_lanes ? event_slot[l++] : slots.complete_slot[c++];
+    const Event ev = from_lanes ? lane_event(s) : event[s];
     if (any_event(ev.event, ev.sign_switch, ev.slip_switch))
       append_events(ev.event, ev.sign_switch, ev.slip_switch, ev.normal_force_nN, ev.sliding_force_nN,
                     p_.id[pair[s].i], p_.id[pair[s].j], events);

@@ -406,6 +406,12 @@ struct Group8 {
   return left;
 }
 
+[[gnu::always_inline]] inline int complete_slots(const SlotLanes& sl, int size) {
+  int n = 0;
+  for (int s = 0; s < size; ++s) n += sl.kind[s] == SlotLanes::complete ? 1 : 0;
+  return n;
+}
+
 // Each kernel compiled once per instruction set; run_* picks the variant (lane_isa).
 #define MADEM_LANE_VARIANTS(SUFFIX, TARGET)                                                                    \
   TARGET void sds_lanes_##SUFFIX(const LaneLaws& p, double dt, const LaneBodies& bodies, PairBlock& b) {       \
@@ -433,6 +439,7 @@ struct Group8 {
   TARGET int left_by_lanes_##SUFFIX(const SlotLanes& sl, const NormalLanes& n, int size) {                     \
     return left_by_lanes(sl, n, size);                                                                         \
   }                                                                                                            \
+  TARGET int complete_slots_##SUFFIX(const SlotLanes& sl, int size) { return complete_slots(sl, size); }         \
   TARGET void geometry_lanes_##SUFFIX(const PairIndex* pairs, int size, const double* x, const double* radius, \
                                       double length_x, double length_y, double range, PairGeometry& g) {       \
     geometry_lanes(pairs, size, x, radius, length_x, length_y, range, g);                                      \
@@ -499,6 +506,8 @@ void run_jkr_lanes(const JkrColumns& c, std::size_t first, int size, const doubl
 int count_left_by_lanes(const SlotLanes& sl, const NormalLanes& n, int size, LaneIsa isa) {
   return MADEM_VARIANT(left_by_lanes)(sl, n, size);
 }
+
+int count_complete_slots(const SlotLanes& sl, int size, LaneIsa isa) { return MADEM_VARIANT(complete_slots)(sl, size); }
 
 void run_live_lanes(const PairState& state, std::size_t first, int size, const PairGeometry& g, SlotLanes& out,
                     LaneIsa isa) {

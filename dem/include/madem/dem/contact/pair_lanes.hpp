@@ -165,6 +165,8 @@ void run_booking_lanes(bool contact_lanes, PairState& state, std::size_t first, 
                        const NormalLanes& n, SlotLanes& out, LaneIsa isa = best_lane_isa());
 /// How many live slots the normal lanes left to the law (`fixup`).
 int count_left_by_lanes(const SlotLanes& sl, const NormalLanes& n, int size, LaneIsa isa = best_lane_isa());
+/// How many slots are of kind SlotLanes::complete.
+int count_complete_slots(const SlotLanes& sl, int size, LaneIsa isa = best_lane_isa());
 /// The block's contact slots (kind SlotLanes::lane) packed into the lanes of `b`, in slot order:
 /// their pairs, normal geometry, normal response, records and springs (the pair state's columns
 /// at `first` + slot), and R* from `known_radius` (a column aligned with the pair state, at
