@@ -739,8 +739,10 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
       // broken, or either record switched (any_event)
       const bool was_compressive = sl.was_compressive[s] != 0.0, was_slipping = sl.was_slipping[s] != 0.0;
       const bool compressive = lane & (b.compressive[k] != 0.0), slipping = lane & (b.slipping[k] != 0.0);
-      event_slot[n_events] = s;
-      n_events += lane & ((nl.event[s] != 0.0) | (compressive != was_compressive) | (slipping != was_slipping)) ? 1 : 0;
+      // (rare: a branch, which the predictor gets right, and no chain of list positions from
+      // slot to slot, which a branch-free append makes)
+      if (lane & ((nl.event[s] != 0.0) | (compressive != was_compressive) | (slipping != was_slipping)))
+        event_slot[n_events++] = s;
       // tail: has a record, f_n's sign, nothing else; lane: bonded as the law says, its records
       // (as masks: GCC made the selects a branch on the kind, which alternates at random)
       constexpr unsigned has_previous = PairState::has_previous, bonded = PairState::bonded;
@@ -751,8 +753,7 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
       const unsigned tail_mask = 0u - static_cast<unsigned>(tail), lane_mask = 0u - static_cast<unsigned>(lane);
       flags[s] = static_cast<std::uint8_t>((tail_flags & tail_mask) | (lane_flags & lane_mask) |
                                            (flags[s] & ~(tail_mask | lane_mask)));
-      slots.complete_slot[n_complete] = s;
-      n_complete += kind == SlotLanes::complete ? 1 : 0;
+      if (kind == SlotLanes::complete) slots.complete_slot[n_complete++] = s;  // (rare, as the events)
     }
     if constexpr (direct_sum) sum = acc;
   };
