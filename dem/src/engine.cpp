@@ -703,11 +703,11 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
     run_contact_lanes(*lanes, settings_.time_step_ns, lane_bodies, b);
     unpack_contact_springs(b, sl, q0, size, state);
   }
-  // (c) per slot without branches: loads, force-chain records, energies and flags of the tail,
-  // out-of-range and lane slots (a lane's results from its lane), the lane slots with events,
-  // and the list of the others (their results are written below). Without those others (the
-  // rule) the energies go straight into the block's sum, in pair order; with them into `energy`
-  // per slot, summed after them.
+  // (c) per slot, branch-free but for two rare lists: loads, force-chain records, energies and
+  // flags of the tail, out-of-range and lane slots (a lane's results from its lane), the lane
+  // slots with events, and the list of the others (their results are written below). Without
+  // those others (the rule) the energies go straight into the block's sum, in pair order; with
+  // them into `energy` per slot, summed after them.
   int* event_slot = slots.lane_slot;  // (free now)
   int n_events = 0, n_complete = 0;
   auto per_slot = [&](auto direct) {

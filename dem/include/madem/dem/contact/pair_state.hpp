@@ -65,11 +65,6 @@ struct PairState {
     h.rolling_displacement = Vec3(rolling_x[q], rolling_y[q], rolling_z[q]);
     h.twist_angle = twist[q];
   }
-  /// The stick/slip and f_n-sign records alone.
-  void set_records(std::size_t q, bool is_compressive, bool is_slipping) {
-    flags[q] = static_cast<std::uint8_t>((flags[q] & ~(compressive | slipping)) | (is_compressive ? compressive : 0) |
-                                         (is_slipping ? slipping : 0));
-  }
   /// The flags, stored energies and normal record (all but the spring vectors: what the
   /// normal law, the tail test and the bond-event work need).
   void get_normal(std::size_t q, ContactHistory& h) const {
