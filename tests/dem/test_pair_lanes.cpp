@@ -500,22 +500,28 @@ TEST(PairLanes, SlotLanesGiveTheBaselineBitsOnEveryInstructionSet) {
   std::printf("slot lanes: %zu instruction-set comparisons against the baseline\n", compared);
 }
 
-// The count of live slots the normal lanes left (count_left_by_lanes), on every instruction set
-// against a plain count, for every block length up to a full block.
-TEST(PairLanes, CountLeftByLanesIsThePlainCount) {
+// The counts of live slots the normal lanes left (count_left_by_lanes) and of complete() slots
+// (count_complete_slots), on every instruction set against plain counts, for every block length
+// up to a full block (kinds as the booking lanes give them: a slot out of range is not live).
+TEST(PairLanes, SlotCountsAreThePlainCounts) {
   std::mt19937_64 rng(2326);
   SlotLanes sl;
   NormalLanes nl;
   for (int s = 0; s < PairBlock::capacity; ++s) {
     sl.live[s] = rng() % 4u != 0 ? 1.0 : 0.0;
     nl.fixup[s] = rng() % 5u == 0 ? 1.0 : 0.0;
+    sl.kind[s] = sl.live[s] == 0.0 ? static_cast<double>(SlotLanes::out) : static_cast<double>(1u + rng() % 3u);
   }
   for (int n = 0; n <= PairBlock::capacity; ++n) {
-    int want = 0;
-    for (int s = 0; s < n; ++s) want += sl.live[s] != 0.0 && nl.fixup[s] != 0.0 ? 1 : 0;
+    int left = 0, complete = 0;
+    for (int s = 0; s < n; ++s) {
+      left += sl.live[s] != 0.0 && nl.fixup[s] != 0.0 ? 1 : 0;
+      complete += sl.kind[s] == SlotLanes::complete ? 1 : 0;
+    }
     for (LaneIsa isa : {LaneIsa::baseline, LaneIsa::avx2, LaneIsa::avx512}) {
       if (!lane_isa_available(isa)) continue;
-      ASSERT_EQ(count_left_by_lanes(sl, nl, n, isa), want) << lane_isa_name(isa) << ", n " << n;
+      ASSERT_EQ(count_left_by_lanes(sl, nl, n, isa), left) << lane_isa_name(isa) << ", n " << n;
+      ASSERT_EQ(count_complete_slots(sl, n, isa), complete) << lane_isa_name(isa) << ", n " << n;
     }
   }
 }

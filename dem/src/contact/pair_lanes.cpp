@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "madem/dem/box.hpp"
 #include "madem/dem/contact/spring_kernels.hpp"
@@ -275,6 +276,22 @@ inline double minimum_image(double d, double L) {
   }
 }
 
+// The springs' columns of the pair state at `q` and their lanes in a block, in one order (`Ptr`:
+// double* or const double*, as the state and block are).
+template <class State, class Ptr>
+inline void spring_columns(State& state, std::size_t q, Ptr* out) {
+  Ptr c[] = {state.sliding_x.data() + q,      state.sliding_y.data() + q, state.sliding_z.data() + q,
+             state.stored_sliding.data() + q, state.rolling_x.data() + q, state.rolling_y.data() + q,
+             state.rolling_z.data() + q,      state.stored_rolling.data() + q, state.twist.data() + q,
+             state.stored_twisting.data() + q};
+  std::copy(std::begin(c), std::end(c), out);
+}
+template <class Block, class Ptr>
+inline void spring_lanes(Block& b, Ptr* out) {
+  Ptr l[] = {b.sliding_x, b.sliding_y, b.sliding_z, b.stored_sliding, b.rolling_x,
+             b.rolling_y, b.rolling_z, b.stored_rolling, b.twist,     b.stored_twisting};
+  std::copy(std::begin(l), std::end(l), out);
+}
 // What pack_contact_lanes moves: slot arrays and the pair state's spring columns (at `first`)
 // into the lanes of b, pairs of source and destination.
 struct LaneMoves {
@@ -286,30 +303,15 @@ struct LaneMoves {
 };
 inline LaneMoves lane_moves(const PairState& state, std::size_t first, const PairGeometry& g, const NormalLanes& n,
                             const SlotLanes& sl, PairBlock& b) {
-  const std::size_t q = first;
-  return {{g.nx, g.ny, g.nz, g.approach, n.force, n.contact_radius, n.pull_off_force, sl.was_compressive,
-           sl.was_slipping},
-          {b.nx, b.ny, b.nz, b.approach, b.force, b.contact_radius, b.pull_off_force, b.was_compressive,
-           b.was_slipping},
-          {state.sliding_x.data() + q, state.sliding_y.data() + q, state.sliding_z.data() + q,
-           state.stored_sliding.data() + q, state.rolling_x.data() + q, state.rolling_y.data() + q,
-           state.rolling_z.data() + q, state.stored_rolling.data() + q, state.twist.data() + q,
-           state.stored_twisting.data() + q},
-          {b.sliding_x, b.sliding_y, b.sliding_z, b.stored_sliding, b.rolling_x, b.rolling_y, b.rolling_z,
-           b.stored_rolling, b.twist, b.stored_twisting}};
-}
-// The spring columns and their lanes, for the way back.
-inline void spring_columns(PairState& state, std::size_t q, double* column[LaneMoves::springs]) {
-  double* c[] = {state.sliding_x.data() + q,      state.sliding_y.data() + q, state.sliding_z.data() + q,
-                 state.stored_sliding.data() + q, state.rolling_x.data() + q, state.rolling_y.data() + q,
-                 state.rolling_z.data() + q,      state.stored_rolling.data() + q, state.twist.data() + q,
-                 state.stored_twisting.data() + q};
-  std::copy(c, c + LaneMoves::springs, column);
-}
-inline void spring_lanes(const PairBlock& b, const double* lane[LaneMoves::springs]) {
-  const double* l[] = {b.sliding_x, b.sliding_y, b.sliding_z, b.stored_sliding, b.rolling_x,
-                       b.rolling_y, b.rolling_z, b.stored_rolling, b.twist,     b.stored_twisting};
-  std::copy(l, l + LaneMoves::springs, lane);
+  LaneMoves m{{g.nx, g.ny, g.nz, g.approach, n.force, n.contact_radius, n.pull_off_force, sl.was_compressive,
+               sl.was_slipping},
+              {b.nx, b.ny, b.nz, b.approach, b.force, b.contact_radius, b.pull_off_force, b.was_compressive,
+               b.was_slipping},
+              {},
+              {}};
+  spring_columns(state, first, m.column);
+  spring_lanes(b, m.lane_spring);
+  return m;
 }
 
 // Slot by slot (the x86-64 baseline and AVX2, which have no compress).
@@ -336,9 +338,6 @@ void unpack_one_by_one(const SlotLanes& sl, int size, double* const column[], co
   }
 }
 
-// Eight slots at a time: the lane slots' values compressed into consecutive lanes (register
-// compress and masked stores: vcompresspd to memory is slow on AMD Zen 4); masked loads, so
-// that a block's last group reads no column past its end.
 // Slots [s, s + 8) of a block of `size`: which exist, which are contacts, how many, and the
 // mask of as many consecutive lanes.
 struct Group8 {
@@ -358,6 +357,9 @@ struct Group8 {
   if (lane == 0xFF) _mm512_storeu_pd(to, _mm512_loadu_pd(from));
   else _mm512_mask_storeu_pd(to, out, _mm512_maskz_compress_pd(lane, _mm512_maskz_loadu_pd(valid, from)));
 }
+// Eight slots at a time: the lane slots' values compressed into consecutive lanes (register
+// compress and masked stores: vcompresspd to memory is slow on AMD Zen 4); masked loads, so
+// that a block's last group reads no column past its end.
 [[gnu::target("arch=x86-64-v4")]] void pack_avx512(const PairIndex* pairs, const double* known_radius,
                                                    const LaneMoves& m, int size, const SlotLanes& sl, PairBlock& b,
                                                    int* lane_slot) {
@@ -408,7 +410,9 @@ struct Group8 {
 
 [[gnu::always_inline]] inline int complete_slots(const SlotLanes& sl, int size) {
   int n = 0;
-  for (int s = 0; s < size; ++s) n += sl.kind[s] == SlotLanes::complete ? 1 : 0;
+  // (a complete slot is live, so the second test changes no count; with it GCC 12 vectorises the
+  // loop for the baseline's SSE2 too, bench/run.sh lanes)
+  for (int s = 0; s < size; ++s) n += (sl.kind[s] == SlotLanes::complete) & (sl.live[s] != 0.0) ? 1 : 0;
   return n;
 }
 
