@@ -703,63 +703,17 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
     run_contact_lanes(*lanes, settings_.time_step_ns, lane_bodies, b);
     unpack_contact_springs(b, sl, q0, size, state);
   }
-  // (c) per slot, branch-free but for two rare lists: loads, force-chain records, energies and
-  // flags of the tail, out-of-range and lane slots (a lane's results from its lane), the lane
-  // slots with events, and the list of the others (their results are written below). Without
-  // those others (the rule) the energies go straight into the block's sum, in pair order; with
-  // them into `energy` per slot, summed after them.
-  int* event_slot = slots.lane_slot;  // (free now)
-  int n_events = 0, n_complete = 0;
-  auto per_slot = [&](auto direct) {
-    constexpr bool direct_sum = decltype(direct)::value;
-    ContactEnergy acc = sum;
-    for (int s = 0; s < size; ++s) {
-      const double kind = sl.kind[s];
-      const bool tail = kind == SlotLanes::tail, lane = kind == SlotLanes::lane, booked = tail || lane;
-      const int k = lane_of[s];
-      const double F = nl.force[s];
-      loads[s] = PairLoad{Vec3(lane ? b.fx[k] : (tail ? F * geo.nx[s] : 0.0), lane ? b.fy[k] : (tail ? F * geo.ny[s] : 0.0),
-                               lane ? b.fz[k] : (tail ? F * geo.nz[s] : 0.0)),
-                          Vec3(lane ? b.tix[k] : 0.0, lane ? b.tiy[k] : 0.0, lane ? b.tiz[k] : 0.0),
-                          Vec3(lane ? b.tjx[k] : 0.0, lane ? b.tjy[k] : 0.0, lane ? b.tjz[k] : 0.0)};
-      const double normal = lane ? b.normal_force[k] : (tail ? F : 0.0), sliding = lane ? b.sliding_force[k] : 0.0;
-      chain[s] = PairForce{normal, sliding, lane};
-      const ContactEnergy e{booked ? nl.energy[s] : 0.0,
-                            lane ? b.stored_sliding[k] : 0.0,
-                            lane ? b.stored_rolling[k] : 0.0,
-                            lane ? b.stored_twisting[k] : 0.0,
-                            lane ? b.dissipated_sliding[k] : 0.0,
-                            lane ? b.dissipated_rolling[k] : 0.0,
-                            lane ? b.dissipated_twisting[k] : 0.0,
-                            sl.hysteresis[s],
-                            lane ? b.dissipated_damping[k] : 0.0};
-      if constexpr (direct_sum) acc += e;
-      else energy[s] = e;
-      // a lane's records, f_n's sign and stick/slip, before and now; an event: a bond formed or
-      // broken, or either record switched (any_event)
-      const bool was_compressive = sl.was_compressive[s] != 0.0, was_slipping = sl.was_slipping[s] != 0.0;
-      const bool compressive = lane & (b.compressive[k] != 0.0), slipping = lane & (b.slipping[k] != 0.0);
-      // (rare: a branch, which the predictor gets right, and no chain of list positions from
-      // slot to slot, which a branch-free append makes)
-      if (lane & ((nl.event[s] != 0.0) | (compressive != was_compressive) | (slipping != was_slipping)))
-        event_slot[n_events++] = s;
-      // tail: has a record, f_n's sign, nothing else; lane: bonded as the law says, its records
-      // (as masks: GCC made the selects a branch on the kind, which alternates at random)
-      constexpr unsigned has_previous = PairState::has_previous, bonded = PairState::bonded;
-      constexpr unsigned compressive_flag = PairState::compressive, slipping_flag = PairState::slipping;
-      const unsigned tail_flags = has_previous | (F > 0.0 ? compressive_flag : 0u);
-      const unsigned lane_flags = has_previous | (nl.bonded[s] != 0.0 ? bonded : 0u) |
-                                  (compressive ? compressive_flag : 0u) | (slipping ? slipping_flag : 0u);
-      const unsigned tail_mask = 0u - static_cast<unsigned>(tail), lane_mask = 0u - static_cast<unsigned>(lane);
-      flags[s] = static_cast<std::uint8_t>((tail_flags & tail_mask) | (lane_flags & lane_mask) |
-                                           (flags[s] & ~(tail_mask | lane_mask)));
-      if (kind == SlotLanes::complete) slots.complete_slot[n_complete++] = s;  // (rare, as the events)
-    }
-    if constexpr (direct_sum) sum = acc;
-  };
+  // (c) per slot (finish_slots): loads, force-chain records, energies and flags of the tail,
+  // out-of-range and lane slots, the lane slots with events, and the list of the others (their
+  // results are written below). Without those others (the rule) the energies go straight into
+  // the block's sum, in pair order; with them into `energy` per slot, summed after them.
+  static_assert(sizeof(PairLoad) == 9 * sizeof(double), "a pair's load is nine doubles (finish_slots)");
+  SlotResults results{reinterpret_cast<double*>(loads), chain, flags, slots.lane_slot /* (free now) */,
+                      slots.complete_slot};
   const bool direct_sum = count_complete_slots(sl, size) == 0;
-  if (direct_sum) per_slot(std::true_type{});
-  else per_slot(std::false_type{});
+  finish_slots(b, geo, nl, sl, size, direct_sum ? &sum : nullptr, energy, results);
+  const int* event_slot = results.event_slot;
+  const int n_events = results.n_events, n_complete = results.n_complete;
   for (int c = 0; c < n_complete; ++c) {  // the others one by one: their history from the columns
     const int s = slots.complete_slot[c];
     const std::size_t q = q0 + static_cast<std::size_t>(s);

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -615,6 +616,126 @@ TEST(PairLanes, PackAndUnpackMoveExactlyTheContactSlots) {
       }
     }
   std::printf("pack/unpack: %zu blocks compared with the definition\n", compared);
+}
+
+// Pass (c) (finish_slots) on every instruction set against its definition, written out here
+// slot by slot: random blocks of every kind mix, the lanes' outputs random, with and without
+// complete() slots (the direct sum and the per-slot energies). Every slot's load, force-chain
+// record, flags and energy bit for bit, the sum in slot order, the lists, nothing past the block.
+TEST(PairLanes, FinishSlotsWritesWhatEachSlotKindDefines) {
+  std::mt19937_64 rng(4711);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  auto bit = [&] { return rng() % 2u ? 1.0 : 0.0; };
+  std::size_t compared = 0;
+  for (int n : {1, 7, 8, 9, 61, PairBlock::capacity - 3, PairBlock::capacity})
+    for (double share : {0.0, 0.3, 0.8, 1.0})
+      for (bool with_complete : {false, true}) {
+        PairBlock b;
+        PairGeometry g;
+        NormalLanes nl;
+        SlotLanes sl;
+        std::vector<int> lane_of(static_cast<std::size_t>(n), -1);
+        int lanes = 0;
+        for (int s = 0; s < n; ++s) {
+          g.nx[s] = u(rng), g.ny[s] = u(rng), g.nz[s] = u(rng);
+          nl.force[s] = u(rng), nl.energy[s] = u(rng), nl.bonded[s] = bit();
+          nl.event[s] = static_cast<double>(static_cast<int>(rng() % 3u) - 1);
+          sl.was_compressive[s] = bit(), sl.was_slipping[s] = bit(), sl.hysteresis[s] = u(rng);
+          SlotLanes::Kind kind = rng() % 2u ? SlotLanes::out : SlotLanes::tail;
+          if (with_complete && rng() % 4u == 0) kind = SlotLanes::complete;
+          if (u(rng) * 0.5 + 0.5 < share) kind = SlotLanes::lane;
+          sl.kind[s] = static_cast<double>(kind);
+          if (kind == SlotLanes::lane) lane_of[static_cast<std::size_t>(s)] = lanes++;
+        }
+        double* out[] = {b.fx, b.fy, b.fz, b.tix, b.tiy, b.tiz, b.tjx, b.tjy, b.tjz, b.normal_force, b.sliding_force,
+                         b.stored_sliding, b.stored_rolling, b.stored_twisting, b.dissipated_sliding,
+                         b.dissipated_rolling, b.dissipated_twisting, b.dissipated_damping};
+        for (double* column : out)
+          for (int k = 0; k < PairBlock::capacity; ++k) column[k] = u(rng);
+        for (int k = 0; k < PairBlock::capacity; ++k) b.compressive[k] = bit(), b.slipping[k] = bit();
+        b.lanes = lanes;
+        const bool any_complete = std::any_of(sl.kind, sl.kind + n, [](double k) { return k == SlotLanes::complete; });
+        std::vector<std::uint8_t> flags_before(static_cast<std::size_t>(n) + 8);
+        for (auto& f : flags_before) f = static_cast<std::uint8_t>(rng() % 16u);
+        // the definition
+        std::vector<double> want_load(9 * static_cast<std::size_t>(n));
+        std::vector<PairForce> want_chain(static_cast<std::size_t>(n));
+        std::vector<ContactEnergy> want_energy(static_cast<std::size_t>(n));
+        std::vector<std::uint8_t> want_flags = flags_before;
+        std::vector<int> want_events, want_complete;
+        ContactEnergy start;
+        start.stored_normal = 0.5, start.sliding = 2.0, start.damping = 0.125;
+        ContactEnergy want_sum = start;
+        for (int s = 0; s < n; ++s) {
+          const std::size_t us = static_cast<std::size_t>(s);
+          const bool tail = sl.kind[s] == SlotLanes::tail, lane = sl.kind[s] == SlotLanes::lane;
+          const int k = lane_of[us];
+          const double F = nl.force[s];
+          double* l = want_load.data() + 9 * us;
+          if (lane)
+            for (int c = 0; c < 9; ++c) l[c] = out[c][k];
+          else if (tail)
+            l[0] = F * g.nx[s], l[1] = F * g.ny[s], l[2] = F * g.nz[s];
+          if (lane) want_chain[us] = {b.normal_force[k], b.sliding_force[k], true};
+          else if (tail) want_chain[us] = {F, 0.0, false};
+          ContactEnergy& e = want_energy[us];
+          e.hysteresis = sl.hysteresis[s];
+          if (tail || lane) e.stored_normal = nl.energy[s];
+          if (lane) {
+            e.stored_sliding = b.stored_sliding[k], e.stored_rolling = b.stored_rolling[k];
+            e.stored_twisting = b.stored_twisting[k], e.sliding = b.dissipated_sliding[k];
+            e.rolling = b.dissipated_rolling[k], e.twisting = b.dissipated_twisting[k], e.damping = b.dissipated_damping[k];
+          }
+          want_sum += e;
+          if (tail) want_flags[us] = PairState::has_previous | (F > 0.0 ? PairState::compressive : 0);
+          if (lane) {
+            const bool compressive = b.compressive[k] != 0.0, slipping = b.slipping[k] != 0.0;
+            want_flags[us] = PairState::has_previous | (nl.bonded[s] != 0.0 ? PairState::bonded : 0) |
+                             (compressive ? PairState::compressive : 0) | (slipping ? PairState::slipping : 0);
+            if (nl.event[s] != 0.0 || compressive != (sl.was_compressive[s] != 0.0) ||
+                slipping != (sl.was_slipping[s] != 0.0))
+              want_events.push_back(s);
+          }
+          if (sl.kind[s] == SlotLanes::complete) want_complete.push_back(s);
+        }
+        for (LaneIsa isa : {LaneIsa::baseline, LaneIsa::avx2, LaneIsa::avx512}) {
+          if (!lane_isa_available(isa)) continue;
+          for (bool direct : {true, false}) {
+            if (direct && any_complete) continue;  // (finish_slots' precondition)
+            const std::string where = std::string(lane_isa_name(isa)) + ", n " + std::to_string(n) + ", share " +
+                                      std::to_string(share) + (direct ? ", direct sum" : ", per slot");
+            std::vector<double> load(9 * static_cast<std::size_t>(n) + 9, -7.0);  // (one slot past the block)
+            std::vector<PairForce> chain(static_cast<std::size_t>(n) + 1, PairForce{-7.0, -7.0, true});
+            std::vector<std::uint8_t> flags = flags_before;
+            std::vector<ContactEnergy> energy(PairBlock::capacity);
+            int event_slot[PairBlock::capacity], complete_slot[PairBlock::capacity];
+            SlotResults r{load.data(), chain.data(), flags.data(), event_slot, complete_slot};
+            ContactEnergy sum = start;
+            finish_slots(b, g, nl, sl, n, direct ? &sum : nullptr, energy.data(), r, isa);
+            ASSERT_EQ(std::memcmp(load.data(), want_load.data(), want_load.size() * sizeof(double)), 0) << where;
+            for (std::size_t c = want_load.size(); c < load.size(); ++c) ASSERT_EQ(load[c], -7.0) << where;
+            for (int s = 0; s <= n; ++s) {
+              const PairForce& want = s < n ? want_chain[static_cast<std::size_t>(s)] : PairForce{-7.0, -7.0, true};
+              const PairForce& got = chain[static_cast<std::size_t>(s)];
+              ASSERT_TRUE(std::memcmp(&got.normal_force_nN, &want.normal_force_nN, 2 * sizeof(double)) == 0 &&
+                          got.in_contact == want.in_contact)
+                  << where << ", slot " << s;
+            }
+            ASSERT_EQ(flags, want_flags) << where;
+            ASSERT_EQ(std::vector<int>(event_slot, event_slot + r.n_events), want_events) << where;
+            ASSERT_EQ(std::vector<int>(complete_slot, complete_slot + r.n_complete), want_complete) << where;
+            if (direct) {
+              ASSERT_EQ(std::memcmp(&sum, &want_sum, sizeof sum), 0) << where;
+            } else {
+              ASSERT_EQ(std::memcmp(&sum, &start, sizeof sum), 0) << where;
+              ASSERT_EQ(std::memcmp(energy.data(), want_energy.data(), want_energy.size() * sizeof(ContactEnergy)), 0)
+                  << where;
+            }
+            ++compared;
+          }
+        }
+      }
+  std::printf("finish_slots: %zu blocks compared with the definition\n", compared);
 }
 
 // The JKR law's lanes (run_jkr_lanes) on every instruction set against the law itself

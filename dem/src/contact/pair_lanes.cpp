@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstring>
 #include <iterator>
 
 #include "madem/dem/box.hpp"
@@ -402,6 +404,183 @@ struct Group8 {
   }
 }
 
+// Pass (c) slot by slot (the engine's per-slot pass; lane k is the k-th lane slot).
+template <bool DirectSum>
+[[gnu::always_inline]] inline void finish_one_by_one(const PairBlock& b, const PairGeometry& g, const NormalLanes& n,
+                                                     const SlotLanes& sl, int size, ContactEnergy* sum,
+                                                     ContactEnergy* per_slot, SlotResults& out) {
+  ContactEnergy acc = DirectSum ? *sum : ContactEnergy{};
+  int lanes = 0, n_events = 0, n_complete = 0;
+  double* load = out.load;
+  std::uint8_t* flags = out.flags;
+  for (int s = 0; s < size; ++s) {  // (slot by slot: not a lane loop)
+    const double kind = sl.kind[s];
+    const bool tail = kind == SlotLanes::tail, lane = kind == SlotLanes::lane, booked = tail || lane;
+    const int k = lane ? lanes : 0;
+    lanes += lane ? 1 : 0;
+    const double F = n.force[s];
+    double* l = load + 9 * s;
+    l[0] = lane ? b.fx[k] : (tail ? F * g.nx[s] : 0.0);
+    l[1] = lane ? b.fy[k] : (tail ? F * g.ny[s] : 0.0);
+    l[2] = lane ? b.fz[k] : (tail ? F * g.nz[s] : 0.0);
+    l[3] = lane ? b.tix[k] : 0.0;
+    l[4] = lane ? b.tiy[k] : 0.0;
+    l[5] = lane ? b.tiz[k] : 0.0;
+    l[6] = lane ? b.tjx[k] : 0.0;
+    l[7] = lane ? b.tjy[k] : 0.0;
+    l[8] = lane ? b.tjz[k] : 0.0;
+    out.chain[s] = PairForce{lane ? b.normal_force[k] : (tail ? F : 0.0), lane ? b.sliding_force[k] : 0.0, lane};
+    const ContactEnergy e{booked ? n.energy[s] : 0.0,
+                          lane ? b.stored_sliding[k] : 0.0,
+                          lane ? b.stored_rolling[k] : 0.0,
+                          lane ? b.stored_twisting[k] : 0.0,
+                          lane ? b.dissipated_sliding[k] : 0.0,
+                          lane ? b.dissipated_rolling[k] : 0.0,
+                          lane ? b.dissipated_twisting[k] : 0.0,
+                          sl.hysteresis[s],
+                          lane ? b.dissipated_damping[k] : 0.0};
+    if constexpr (DirectSum) acc += e;
+    else per_slot[s] = e;
+    // a lane's records, f_n's sign and stick/slip, before and now; an event: a bond formed or
+    // broken, or either record switched (any_event)
+    const bool was_compressive = sl.was_compressive[s] != 0.0, was_slipping = sl.was_slipping[s] != 0.0;
+    const bool compressive = lane && b.compressive[k] != 0.0, slipping = lane && b.slipping[k] != 0.0;
+    if (lane && (n.event[s] != 0.0 || compressive != was_compressive || slipping != was_slipping))
+      out.event_slot[n_events++] = s;
+    // tail: has a record, f_n's sign, nothing else; lane: bonded as the law says, its records
+    constexpr unsigned has_previous = PairState::has_previous, bonded = PairState::bonded;
+    constexpr unsigned compressive_flag = PairState::compressive, slipping_flag = PairState::slipping;
+    if (tail) flags[s] = static_cast<std::uint8_t>(has_previous | (F > 0.0 ? compressive_flag : 0u));
+    else if (lane)
+      flags[s] = static_cast<std::uint8_t>(has_previous | (n.bonded[s] != 0.0 ? bonded : 0u) |
+                                           (compressive ? compressive_flag : 0u) | (slipping ? slipping_flag : 0u));
+    if (kind == SlotLanes::complete) out.complete_slot[n_complete++] = s;
+  }
+  if constexpr (DirectSum) *sum = acc;
+  out.n_events = n_events;
+  out.n_complete = n_complete;
+}
+
+// An 8 × 8 block of doubles transposed: row r of the result holds element r of each c[0..7].
+[[gnu::target("arch=x86-64-v4"), gnu::always_inline]] inline void transpose8(const __m512d c[8], __m512d r[8]) {
+  // (the masked forms with the full mask: GCC 12 warns of the plain forms' undefined source)
+  __m512d t[8], u[8];
+  for (int k = 0; k < 4; ++k) {
+    t[2 * k] = _mm512_mask_unpacklo_pd(c[2 * k], 0xFF, c[2 * k], c[2 * k + 1]); // c0[0] c1[0] c0[2] c1[2] …
+    t[2 * k + 1] = _mm512_mask_unpackhi_pd(c[2 * k], 0xFF, c[2 * k], c[2 * k + 1]); // c0[1] c1[1] c0[3] c1[3] …
+  }
+  for (int h = 0; h < 2; ++h) {  // (c0..c3 and c4..c7)
+    __m512d* tt = t + 4 * h;
+    __m512d* uu = u + 4 * h;
+    uu[0] = _mm512_mask_shuffle_f64x2(tt[0], 0xFF, tt[0], tt[2], 0x88);  // elements 0, 4 of c0..c3
+    uu[1] = _mm512_mask_shuffle_f64x2(tt[0], 0xFF, tt[0], tt[2], 0xDD);  // 2, 6
+    uu[2] = _mm512_mask_shuffle_f64x2(tt[1], 0xFF, tt[1], tt[3], 0x88);  // 1, 5
+    uu[3] = _mm512_mask_shuffle_f64x2(tt[1], 0xFF, tt[1], tt[3], 0xDD);  // 3, 7
+  }
+  r[0] = _mm512_mask_shuffle_f64x2(u[0], 0xFF, u[0], u[4], 0x88);
+  r[4] = _mm512_mask_shuffle_f64x2(u[0], 0xFF, u[0], u[4], 0xDD);
+  r[2] = _mm512_mask_shuffle_f64x2(u[1], 0xFF, u[1], u[5], 0x88);
+  r[6] = _mm512_mask_shuffle_f64x2(u[1], 0xFF, u[1], u[5], 0xDD);
+  r[1] = _mm512_mask_shuffle_f64x2(u[2], 0xFF, u[2], u[6], 0x88);
+  r[5] = _mm512_mask_shuffle_f64x2(u[2], 0xFF, u[2], u[6], 0xDD);
+  r[3] = _mm512_mask_shuffle_f64x2(u[3], 0xFF, u[3], u[7], 0x88);
+  r[7] = _mm512_mask_shuffle_f64x2(u[3], 0xFF, u[3], u[7], 0xDD);
+}
+
+// Pass (c) eight slots at a time, the energies summed into *sum (a block without complete
+// slots): each result as eight slots' values — a lane slot's expanded from the lanes, a tail's
+// selected — then transposed into the slots' records (loads, energies) or scattered (the force-
+// chain records, the loads' ninth value); the energies added slot after slot, as slot by slot.
+[[gnu::target("arch=x86-64-v4")]] void finish_direct_avx512(const PairBlock& b, const PairGeometry& g,
+                                                            const NormalLanes& n, const SlotLanes& sl, int size,
+                                                            ContactEnergy& sum, SlotResults& out) {
+  static_assert(sizeof(ContactEnergy) == 9 * sizeof(double), "ContactEnergy is its nine fields");
+  static_assert(sizeof(PairForce) == 3 * sizeof(double) && offsetof(PairForce, in_contact) == 2 * sizeof(double),
+                "a force-chain record is three words: normal, sliding, in contact");
+  double acc_in[9];
+  std::memcpy(acc_in, &sum, sizeof acc_in);
+  __m512d acc = _mm512_loadu_pd(acc_in);  // the first eight fields; damping apart
+  double damping = acc_in[8];
+  const __m512i nine = _mm512_setr_epi64(0, 9, 18, 27, 36, 45, 54, 63), three = _mm512_setr_epi64(0, 3, 6, 9, 12, 15, 18, 21);
+  const __m256i slot0 = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m512d zero = _mm512_setzero_pd();
+  constexpr int has_previous = PairState::has_previous, bonded = PairState::bonded;
+  constexpr int compressive_flag = PairState::compressive, slipping_flag = PairState::slipping;
+  int k = 0, n_events = 0;
+  for (int s = 0; s < size; s += 8) {
+    const Group8 group = contact_group(sl, s, size);
+    const __mmask8 valid = group.valid, lane = group.contacts, in = group.first_count;
+    const int slots = std::min(8, size - s);
+    const __mmask8 tail = _mm512_mask_cmp_pd_mask(valid, _mm512_maskz_loadu_pd(valid, sl.kind + s),
+                                                  _mm512_set1_pd(SlotLanes::tail), _CMP_EQ_OQ);
+    const __mmask8 booked = tail | lane;
+// (the slots' values of a column; the lane slots' from their lanes, the others' from `other`)
+#define MADEM_AT(x) _mm512_maskz_loadu_pd(valid, (x) + s)
+#define MADEM_FROM_LANES(other, x) _mm512_mask_expand_pd((other), lane, _mm512_maskz_loadu_pd(in, (x) + k))
+    const __m512d F = MADEM_AT(n.force);
+    __m512d load[8];
+    load[0] = MADEM_FROM_LANES(_mm512_maskz_mul_pd(tail, F, MADEM_AT(g.nx)), b.fx);
+    load[1] = MADEM_FROM_LANES(_mm512_maskz_mul_pd(tail, F, MADEM_AT(g.ny)), b.fy);
+    load[2] = MADEM_FROM_LANES(_mm512_maskz_mul_pd(tail, F, MADEM_AT(g.nz)), b.fz);
+    load[3] = MADEM_FROM_LANES(zero, b.tix);
+    load[4] = MADEM_FROM_LANES(zero, b.tiy);
+    load[5] = MADEM_FROM_LANES(zero, b.tiz);
+    load[6] = MADEM_FROM_LANES(zero, b.tjx);
+    load[7] = MADEM_FROM_LANES(zero, b.tjy);
+    const __m512d tjz = MADEM_FROM_LANES(zero, b.tjz);
+    __m512d row[8];
+    transpose8(load, row);
+    double* l = out.load + 9 * s;
+    for (int r = 0; r < slots; ++r) _mm512_storeu_pd(l + 9 * r, row[r]);  // (each slot's first eight values)
+    _mm512_mask_i64scatter_pd(l + 8, valid, nine, tjz, 8);
+    double* chain = reinterpret_cast<double*>(out.chain + s);
+    _mm512_mask_i64scatter_pd(chain, valid, three, MADEM_FROM_LANES(_mm512_maskz_mov_pd(tail, F), b.normal_force), 8);
+    _mm512_mask_i64scatter_pd(chain + 1, valid, three, MADEM_FROM_LANES(zero, b.sliding_force), 8);
+    _mm512_mask_i64scatter_epi64(chain + 2, valid, three, _mm512_maskz_set1_epi64(lane, 1), 8);  // (bool, zero padding)
+    __m512d energy[8];
+    energy[0] = _mm512_maskz_mov_pd(booked, MADEM_AT(n.energy));
+    energy[1] = MADEM_FROM_LANES(zero, b.stored_sliding);
+    energy[2] = MADEM_FROM_LANES(zero, b.stored_rolling);
+    energy[3] = MADEM_FROM_LANES(zero, b.stored_twisting);
+    energy[4] = MADEM_FROM_LANES(zero, b.dissipated_sliding);
+    energy[5] = MADEM_FROM_LANES(zero, b.dissipated_rolling);
+    energy[6] = MADEM_FROM_LANES(zero, b.dissipated_twisting);
+    energy[7] = MADEM_AT(sl.hysteresis);
+    double damp[8];
+    _mm512_storeu_pd(damp, MADEM_FROM_LANES(zero, b.dissipated_damping));
+    transpose8(energy, row);
+    for (int r = 0; r < slots; ++r) {
+      acc = _mm512_add_pd(acc, row[r]);
+      damping += damp[r];
+    }
+    // the records and flags (as above, per slot), the events listed
+    const __mmask8 compressive = _mm512_mask_cmp_pd_mask(lane, MADEM_FROM_LANES(zero, b.compressive), zero, _CMP_NEQ_UQ);
+    const __mmask8 slipping = _mm512_mask_cmp_pd_mask(lane, MADEM_FROM_LANES(zero, b.slipping), zero, _CMP_NEQ_UQ);
+    const __mmask8 was_compressive = _mm512_cmp_pd_mask(MADEM_AT(sl.was_compressive), zero, _CMP_NEQ_UQ) & valid;
+    const __mmask8 was_slipping = _mm512_cmp_pd_mask(MADEM_AT(sl.was_slipping), zero, _CMP_NEQ_UQ) & valid;
+    const __mmask8 bond_event = _mm512_mask_cmp_pd_mask(lane, MADEM_AT(n.event), zero, _CMP_NEQ_UQ);
+    const __mmask8 is_bonded = _mm512_mask_cmp_pd_mask(lane, MADEM_AT(n.bonded), zero, _CMP_NEQ_UQ);
+    const __mmask8 pushing = _mm512_mask_cmp_pd_mask(tail, F, zero, _CMP_GT_OQ);
+    const __mmask8 events = lane & (bond_event | (compressive ^ was_compressive) | (slipping ^ was_slipping));
+    _mm256_mask_storeu_epi32(out.event_slot + n_events, static_cast<__mmask8>((1u << __builtin_popcount(events)) - 1u),
+                             _mm256_maskz_compress_epi32(events, _mm256_add_epi32(_mm256_set1_epi32(s), slot0)));
+    n_events += __builtin_popcount(events);
+    const __m128i flag = _mm_or_si128(
+        _mm_or_si128(_mm_maskz_set1_epi8(booked, has_previous), _mm_maskz_set1_epi8(pushing | compressive, compressive_flag)),
+        _mm_or_si128(_mm_maskz_set1_epi8(is_bonded, bonded), _mm_maskz_set1_epi8(slipping, slipping_flag)));
+    _mm_mask_storeu_epi8(out.flags + s, booked, flag);  // (the others' flags untouched)
+    k += group.count;
+  }
+  double acc_out[9];
+  _mm512_storeu_pd(acc_out, acc);
+  acc_out[8] = damping;
+  std::memcpy(&sum, acc_out, sizeof acc_out);
+  out.n_events = n_events;
+  out.n_complete = 0;
+}
+#undef MADEM_AT
+#undef MADEM_FROM_LANES
+
 [[gnu::always_inline]] inline int left_by_lanes(const SlotLanes& sl, const NormalLanes& n, int size) {
   int left = 0;
   for (int s = 0; s < size; ++s) left += (sl.live[s] != 0.0) & (n.fixup[s] != 0.0) ? 1 : 0;
@@ -444,6 +623,14 @@ struct Group8 {
     return left_by_lanes(sl, n, size);                                                                         \
   }                                                                                                            \
   TARGET int complete_slots_##SUFFIX(const SlotLanes& sl, int size) { return complete_slots(sl, size); }         \
+  TARGET void finish_direct_##SUFFIX(const PairBlock& b, const PairGeometry& g, const NormalLanes& n,             \
+                                     const SlotLanes& sl, int size, ContactEnergy* sum, SlotResults& out) {     \
+    finish_one_by_one<true>(b, g, n, sl, size, sum, nullptr, out);                                             \
+  }                                                                                                            \
+  TARGET void finish_per_slot_##SUFFIX(const PairBlock& b, const PairGeometry& g, const NormalLanes& n,          \
+                                       const SlotLanes& sl, int size, ContactEnergy* per_slot, SlotResults& out) { \
+    finish_one_by_one<false>(b, g, n, sl, size, nullptr, per_slot, out);                                       \
+  }                                                                                                            \
   TARGET void geometry_lanes_##SUFFIX(const PairIndex* pairs, int size, const double* x, const double* radius, \
                                       double length_x, double length_y, double range, PairGeometry& g) {       \
     geometry_lanes(pairs, size, x, radius, length_x, length_y, range, g);                                      \
@@ -540,6 +727,13 @@ void unpack_contact_springs(const PairBlock& b, const SlotLanes& sl, std::size_t
   spring_lanes(b, lane);
   if (isa == LaneIsa::avx512) unpack_avx512(sl, size, column, lane);
   else unpack_one_by_one(sl, size, column, lane);
+}
+
+void finish_slots(const PairBlock& b, const PairGeometry& g, const NormalLanes& n, const SlotLanes& sl, int size,
+                  ContactEnergy* sum, ContactEnergy* per_slot, SlotResults& out, LaneIsa isa) {
+  if (!sum) MADEM_VARIANT(finish_per_slot)(b, g, n, sl, size, per_slot, out);
+  else if (isa == LaneIsa::avx512) finish_direct_avx512(b, g, n, sl, size, *sum, out);
+  else MADEM_VARIANT(finish_direct)(b, g, n, sl, size, sum, out);
 }
 
 void set_uniform_lanes(const LaneLaws& laws, PairBlock& b) {

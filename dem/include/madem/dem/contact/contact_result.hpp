@@ -35,4 +35,27 @@ struct ContactResult {
   bool has_event() const { return any_event(event, sign_switch, slip_switch); }
 };
 
+struct PairForce {  // last evaluation of a listed pair (force chains)
+  double normal_force_nN = 0.0, sliding_force_nN = 0.0;
+  bool in_contact = false;
+};
+
+/// The energy fields of contact results, summable (the engine sums them per block of pairs or particles).
+struct ContactEnergy {
+  double stored_normal = 0, stored_sliding = 0, stored_rolling = 0, stored_twisting = 0;
+  double sliding = 0, rolling = 0, twisting = 0, hysteresis = 0, damping = 0;
+  ContactEnergy& operator+=(const ContactEnergy& o) {
+    stored_normal += o.stored_normal; stored_sliding += o.stored_sliding; stored_rolling += o.stored_rolling;
+    stored_twisting += o.stored_twisting; sliding += o.sliding; rolling += o.rolling; twisting += o.twisting;
+    hysteresis += o.hysteresis; damping += o.damping;
+    return *this;
+  }
+  ContactEnergy& operator+=(const ContactResult& r) {
+    stored_normal += r.stored_normal; stored_sliding += r.stored_sliding; stored_rolling += r.stored_rolling;
+    stored_twisting += r.stored_twisting; sliding += r.dissipated_sliding; rolling += r.dissipated_rolling;
+    twisting += r.dissipated_twisting; hysteresis += r.dissipated_hysteresis; damping += r.dissipated_damping;
+    return *this;
+  }
+};
+
 }  // namespace madem::dem

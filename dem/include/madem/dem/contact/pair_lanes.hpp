@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "madem/dem/contact/contact_result.hpp"
 #include "madem/dem/contact/jkr_columns.hpp"
 #include "madem/dem/contact/pair_state.hpp"
 #include "madem/dem/contact/table_columns.hpp"
@@ -180,6 +181,26 @@ void pack_contact_lanes(const PairIndex* pairs, const double* known_radius, cons
 /// the columns of other slots untouched).
 void unpack_contact_springs(const PairBlock& b, const SlotLanes& sl, std::size_t first, int size, PairState& state,
                             LaneIsa isa = best_lane_isa());
+/// Where pass (c) of the pair loop writes a block's per-slot results (each array at the block's
+/// first pair) and lists the slots it leaves to the caller.
+struct SlotResults {
+  double* load;          // per slot nine doubles: force on i, torque on i, torque on j (the engine's pair loads)
+  PairForce* chain;      // per slot its force-chain record
+  std::uint8_t* flags;   // per slot the pair state's flags (PairState::Flag)
+  int* event_slot;       // out: the lane slots with an event (a bond, an f_n sign or a stick/slip switch), ascending
+  int* complete_slot;    // out: the slots of kind SlotLanes::complete, ascending (their results the caller's)
+  int n_events = 0, n_complete = 0;
+};
+/// Pass (c) per slot: loads, force-chain records, energies and flags of the tail, out-of-range and
+/// lane slots — a lane slot's from its lane of `b` (the lanes hold the block's lane slots in slot
+/// order), a tail slot's F·n and its normal record, an out-of-range slot's zeros — and the lists of
+/// SlotResults. The energies (ContactEnergy's fields, a slot without a contribution zeros) go
+/// into `*sum` in slot order if `sum` is set — only for a block without complete slots — else
+/// into `per_slot[s]`. The flags: a tail slot has a previous step and f_n's sign, a lane slot
+/// also its bond and stick/slip; the others' untouched. AVX-512 does eight slots at a time (the
+/// direct sum), the other sets and the per-slot energies slot by slot: the same values.
+void finish_slots(const PairBlock& b, const PairGeometry& g, const NormalLanes& n, const SlotLanes& sl, int size,
+                  ContactEnergy* sum, ContactEnergy* per_slot, SlotResults& out, LaneIsa isa = best_lane_isa());
 /// Fills the uniform lanes of `b` (its switches) for all capacity slots, unless they hold these.
 void set_uniform_lanes(const LaneLaws& laws, PairBlock& b);
 /// Runs the lanes of `b`.
