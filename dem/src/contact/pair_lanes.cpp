@@ -20,12 +20,16 @@ namespace madem::dem {
 namespace {
 using namespace kernels;
 
+// A block's lanes rounded up to whole vectors of eight (≤ PairBlock::capacity, a multiple of eight).
+constexpr int padded_lanes(int lanes) { return (lanes + 7) & ~7; }
+static_assert(PairBlock::capacity % 8 == 0, "the lanes pad to whole vectors of eight");
+
 template <bool MarshallRolling>
 [[gnu::always_inline]] inline void contact_lanes(const LaneLaws& laws, double dt, const LaneBodies& bodies,
                                                  PairBlock& b) {
   const LaneLaws p = laws;  // by value: read once, not per lane
   const double *v = bodies.velocity, *w = bodies.angular_velocity, *radius = bodies.radius, *mass = bodies.mass;
-  const int size = b.lanes;
+  const int size = padded_lanes(b.lanes);  // (lanes past b.lanes: copies of the last, results not read)
 #pragma GCC ivdep
   for (int s = 0; s < size; ++s) {
     const std::int32_t i = b.i[s], j = b.j[s];
@@ -487,6 +491,60 @@ template <bool DirectSum>
   r[7] = _mm512_mask_shuffle_f64x2(u[3], 0xFF, u[3], u[7], 0xDD);
 }
 
+// Eight slots' records of nine doubles (the first eight of slot r in row[r], the ninth in
+// ninth[r]) stored one after the other, `slots` of them: as nine vectors of consecutive memory,
+// each from two rows and one ninth by lane shifts (valignq). Output m holds doubles 8m … 8m + 7,
+// i.e. the last m − 1 of row m − 1, ninth[m − 1], the first 8 − m of row m.
+// (a vector of consecutive memory, its first `left` words if fewer than eight)
+[[gnu::target("arch=x86-64-v4"), gnu::always_inline]] inline void store_words(double* to, int left, __m512i x) {
+  if (left >= 8) _mm512_storeu_si512(to, x);
+  else if (left > 0) _mm512_mask_storeu_epi64(to, static_cast<__mmask8>((1u << left) - 1u), x);
+}
+[[gnu::target("arch=x86-64-v4"), gnu::always_inline]] inline void store_nine_per_slot(const __m512d row_pd[8],
+                                                                                   __m512d ninth_pd, int slots,
+                                                                                   double* to) {
+  const __mmask8 all = 0xFF;
+  __m512i row[8];
+  for (int r = 0; r < 8; ++r) row[r] = _mm512_castpd_si512(row_pd[r]);
+  const __m512i ninth = _mm512_castpd_si512(ninth_pd);
+  const int n = 9 * slots;  // words to write
+  store_words(to, n, row[0]);
+  for (int m = 1; m < 8; ++m) {
+    const __m512i t = _mm512_maskz_permutexvar_epi64(all, _mm512_set1_epi64(m - 1), ninth);  // ninth[m − 1] everywhere
+    const __m512i lead = _mm512_maskz_alignr_epi64(all, row[m], t, 7);  // ninth[m − 1], row m's first seven
+    // (valignq by 9 − m: the last m − 1 of row m − 1, then `lead`; m = 1: `lead` itself)
+    __m512i x = lead;
+    switch (m) {
+      case 2: x = _mm512_maskz_alignr_epi64(all, lead, row[1], 7); break;
+      case 3: x = _mm512_maskz_alignr_epi64(all, lead, row[2], 6); break;
+      case 4: x = _mm512_maskz_alignr_epi64(all, lead, row[3], 5); break;
+      case 5: x = _mm512_maskz_alignr_epi64(all, lead, row[4], 4); break;
+      case 6: x = _mm512_maskz_alignr_epi64(all, lead, row[5], 3); break;
+      case 7: x = _mm512_maskz_alignr_epi64(all, lead, row[6], 2); break;
+      default: break;
+    }
+    store_words(to + 8 * m, n - 8 * m, x);
+  }
+  // output 8: row 7's last seven, ninth[7]
+  const __m512i last = _mm512_maskz_permutexvar_epi64(all, _mm512_set1_epi64(7), ninth);
+  store_words(to + 64, n - 64, _mm512_maskz_alignr_epi64(all, last, row[7], 1));
+}
+// Eight slots' records of three words (a, b, c per slot) one after the other, `slots` of them:
+// three vectors of consecutive memory by two-source permutes.
+[[gnu::target("arch=x86-64-v4"), gnu::always_inline]] inline void store_three_per_slot(__m512d a, __m512d b, __m512d c,
+                                                                                    int slots, double* to) {
+  // words 0–7: a0 b0 c0 a1 b1 c1 a2 b2; 8–15: c2 a3 b3 c3 a4 b4 c4 a5; 16–23: b5 c5 a6 b6 c6 a7 b7 c7
+  // (index i < 8: a[i], i ≥ 8: b[i − 8]; the c places filled after)
+  const __m512i ab0 = _mm512_setr_epi64(0, 8, 0, 1, 9, 0, 2, 10), c0 = _mm512_setr_epi64(0, 0, 0, 0, 0, 1, 0, 0);
+  const __m512i ab1 = _mm512_setr_epi64(0, 3, 11, 0, 4, 12, 0, 5), c1 = _mm512_setr_epi64(2, 0, 0, 3, 0, 0, 4, 0);
+  const __m512i ab2 = _mm512_setr_epi64(13, 0, 6, 14, 0, 7, 15, 0), c2 = _mm512_setr_epi64(0, 5, 0, 0, 6, 0, 0, 7);
+  const __m512d out[3] = {
+      _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(a, ab0, b), 0x24, c0, c),
+      _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(a, ab1, b), 0x49, c1, c),
+      _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(a, ab2, b), 0x92, c2, c)};
+  for (int m = 0; m < 3; ++m) store_words(to + 8 * m, 3 * slots - 8 * m, _mm512_castpd_si512(out[m]));
+}
+
 // Pass (c) eight slots at a time, the energies summed into *sum (a block without complete
 // slots): each result as eight slots' values — a lane slot's expanded from the lanes, a tail's
 // selected — then transposed into the slots' records (loads, energies) or scattered (the force-
@@ -501,7 +559,6 @@ template <bool DirectSum>
   std::memcpy(acc_in, &sum, sizeof acc_in);
   __m512d acc = _mm512_loadu_pd(acc_in);  // the first eight fields; damping apart
   double damping = acc_in[8];
-  const __m512i nine = _mm512_setr_epi64(0, 9, 18, 27, 36, 45, 54, 63), three = _mm512_setr_epi64(0, 3, 6, 9, 12, 15, 18, 21);
   const __m256i slot0 = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
   const __m512d zero = _mm512_setzero_pd();
   constexpr int has_previous = PairState::has_previous, bonded = PairState::bonded;
@@ -530,13 +587,11 @@ template <bool DirectSum>
     const __m512d tjz = MADEM_FROM_LANES(zero, b.tjz);
     __m512d row[8];
     transpose8(load, row);
-    double* l = out.load + 9 * s;
-    for (int r = 0; r < slots; ++r) _mm512_storeu_pd(l + 9 * r, row[r]);  // (each slot's first eight values)
-    _mm512_mask_i64scatter_pd(l + 8, valid, nine, tjz, 8);
-    double* chain = reinterpret_cast<double*>(out.chain + s);
-    _mm512_mask_i64scatter_pd(chain, valid, three, MADEM_FROM_LANES(_mm512_maskz_mov_pd(tail, F), b.normal_force), 8);
-    _mm512_mask_i64scatter_pd(chain + 1, valid, three, MADEM_FROM_LANES(zero, b.sliding_force), 8);
-    _mm512_mask_i64scatter_epi64(chain + 2, valid, three, _mm512_maskz_set1_epi64(lane, 1), 8);  // (bool, zero padding)
+    store_nine_per_slot(row, tjz, slots, out.load + 9 * s);
+    const __m512d normal = MADEM_FROM_LANES(_mm512_maskz_mov_pd(tail, F), b.normal_force);
+    const __m512d contact = _mm512_castsi512_pd(_mm512_maskz_set1_epi64(lane, 1));  // (the bool, its padding zero)
+    store_three_per_slot(normal, MADEM_FROM_LANES(zero, b.sliding_force), contact, slots,
+                         reinterpret_cast<double*>(out.chain + s));
     __m512d energy[8];
     energy[0] = _mm512_maskz_mov_pd(booked, MADEM_AT(n.energy));
     energy[1] = MADEM_FROM_LANES(zero, b.stored_sliding);
@@ -562,9 +617,11 @@ template <bool DirectSum>
     const __mmask8 is_bonded = _mm512_mask_cmp_pd_mask(lane, MADEM_AT(n.bonded), zero, _CMP_NEQ_UQ);
     const __mmask8 pushing = _mm512_mask_cmp_pd_mask(tail, F, zero, _CMP_GT_OQ);
     const __mmask8 events = lane & (bond_event | (compressive ^ was_compressive) | (slipping ^ was_slipping));
-    _mm256_mask_storeu_epi32(out.event_slot + n_events, static_cast<__mmask8>((1u << __builtin_popcount(events)) - 1u),
-                             _mm256_maskz_compress_epi32(events, _mm256_add_epi32(_mm256_set1_epi32(s), slot0)));
-    n_events += __builtin_popcount(events);
+    if (events != 0) {  // (rare)
+      _mm256_mask_storeu_epi32(out.event_slot + n_events, static_cast<__mmask8>((1u << __builtin_popcount(events)) - 1u),
+                               _mm256_maskz_compress_epi32(events, _mm256_add_epi32(_mm256_set1_epi32(s), slot0)));
+      n_events += __builtin_popcount(events);
+    }
     const __m128i flag = _mm_or_si128(
         _mm_or_si128(_mm_maskz_set1_epi8(booked, has_previous), _mm_maskz_set1_epi8(pushing | compressive, compressive_flag)),
         _mm_or_si128(_mm_maskz_set1_epi8(is_bonded, bonded), _mm_maskz_set1_epi8(slipping, slipping_flag)));
@@ -748,6 +805,18 @@ void set_uniform_lanes(const LaneLaws& laws, PairBlock& b) {
 }
 
 void run_contact_lanes(const LaneLaws& laws, double dt, const LaneBodies& bodies, PairBlock& b, LaneIsa isa) {
+  // The lanes up to a multiple of eight: copies of the last contact's inputs (so every vector
+  // of the kernel is full — its remainder loop, slot by slot, took a fifth of the kernel's time
+  // — and the extra lanes compute what a real contact does); their results are not read.
+  const int n = b.lanes, padded = padded_lanes(n);
+  if (n > 0 && padded > n) {
+    for (int k = n; k < padded; ++k) b.i[k] = b.i[n - 1], b.j[k] = b.j[n - 1];
+    double* const input[] = {b.nx, b.ny, b.nz, b.approach, b.radius, b.force, b.contact_radius, b.pull_off_force,
+                             b.rolling_stiffness, b.was_compressive, b.was_slipping, b.sliding_x, b.sliding_y,
+                             b.sliding_z, b.stored_sliding, b.rolling_x, b.rolling_y, b.rolling_z, b.stored_rolling,
+                             b.twist, b.stored_twisting};
+    for (double* x : input) std::fill(x + n, x + padded, x[n - 1]);
+  }
   if (laws.marshall_rolling) MADEM_VARIANT(marshall_lanes)(laws, dt, bodies, b);
   else MADEM_VARIANT(sds_lanes)(laws, dt, bodies, b);
 }
