@@ -141,8 +141,8 @@ TEST(PairLanes, SameBitsAsPerContactEvaluation) {
 
 // Every instruction set the kernels are compiled for that this CPU runs gives the bits of the
 // x86-64 baseline variant (the engine test above runs the best one only): the contact lanes on
-// random contacts (about half at their sliding limit, springs off the tangent plane, Marshall
-// stiffnesses that vanish for some), the geometry lanes on random pairs including separations
+// random contacts (about half at their sliding limit, some beyond the twisting limit, springs
+// off the tangent plane, Marshall stiffnesses that vanish for some), the geometry lanes on random pairs including separations
 // of several periods (the rounding branch of the minimum image) — and the geometry lanes
 // against Box::separation and contact_normal_geometry.
 namespace {
@@ -174,7 +174,7 @@ PairBlock random_block(std::mt19937_64& rng, int lanes, int particles) {
     b.rolling_y[k] = 0.02 * u(rng);
     b.rolling_z[k] = 0.02 * u(rng);
     b.stored_rolling[k] = k % 4 == 0 ? 0.0 : 0.003 * (u(rng) + 1.0);
-    b.twist[k] = 0.01 * u(rng);
+    b.twist[k] = (k % 6 == 0 ? 0.5 : 0.01) * u(rng);  // (some beyond the twisting limit)
     b.stored_twisting[k] = 0.001 * (u(rng) + 1.0);
   }
   return b;
