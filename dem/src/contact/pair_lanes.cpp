@@ -470,8 +470,8 @@ template <bool DirectSum>
   // (the masked forms with the full mask: GCC 12 warns of the plain forms' undefined source)
   __m512d t[8], u[8];
   for (int k = 0; k < 4; ++k) {
-    t[2 * k] = _mm512_mask_unpacklo_pd(c[2 * k], 0xFF, c[2 * k], c[2 * k + 1]); // c0[0] c1[0] c0[2] c1[2] …
-    t[2 * k + 1] = _mm512_mask_unpackhi_pd(c[2 * k], 0xFF, c[2 * k], c[2 * k + 1]); // c0[1] c1[1] c0[3] c1[3] …
+    t[2 * k] = _mm512_mask_unpacklo_pd(c[2 * k], 0xFF, c[2 * k], c[2 * k + 1]);  // c0[0] c1[0] c0[2] …
+    t[2 * k + 1] = _mm512_mask_unpackhi_pd(c[2 * k], 0xFF, c[2 * k], c[2 * k + 1]);  // c0[1] c1[1] c0[3] …
   }
   for (int h = 0; h < 2; ++h) {  // (c0..c3 and c4..c7)
     __m512d* tt = t + 4 * h;
@@ -491,15 +491,15 @@ template <bool DirectSum>
   r[7] = _mm512_mask_shuffle_f64x2(u[3], 0xFF, u[3], u[7], 0xDD);
 }
 
-// Eight slots' records of nine doubles (the first eight of slot r in row[r], the ninth in
-// ninth[r]) stored one after the other, `slots` of them: as nine vectors of consecutive memory,
-// each from two rows and one ninth by lane shifts (valignq). Output m holds doubles 8m … 8m + 7,
-// i.e. the last m − 1 of row m − 1, ninth[m − 1], the first 8 − m of row m.
-// (a vector of consecutive memory, its first `left` words if fewer than eight)
+// A vector into consecutive memory, its first `left` words if fewer than eight.
 [[gnu::target("arch=x86-64-v4"), gnu::always_inline]] inline void store_words(double* to, int left, __m512i x) {
   if (left >= 8) _mm512_storeu_si512(to, x);
   else if (left > 0) _mm512_mask_storeu_epi64(to, static_cast<__mmask8>((1u << left) - 1u), x);
 }
+// Eight slots' records of nine doubles (the first eight of slot r in row[r], the ninth in
+// ninth[r]) stored one after the other, `slots` of them: as nine vectors of consecutive memory,
+// each from two rows and one ninth by lane shifts (valignq). Output m holds doubles 8m … 8m + 7,
+// i.e. the last m − 1 of row m − 1, ninth[m − 1], the first 8 − m of row m.
 [[gnu::target("arch=x86-64-v4"), gnu::always_inline]] inline void store_nine_per_slot(const __m512d row_pd[8],
                                                                                    __m512d ninth_pd, int slots,
                                                                                    double* to) {
@@ -547,8 +547,9 @@ template <bool DirectSum>
 
 // Pass (c) eight slots at a time, the energies summed into *sum (a block without complete
 // slots): each result as eight slots' values — a lane slot's expanded from the lanes, a tail's
-// selected — then transposed into the slots' records (loads, energies) or scattered (the force-
-// chain records, the loads' ninth value); the energies added slot after slot, as slot by slot.
+// selected — then transposed into the slots' records (loads, energies) and stored as whole
+// vectors (loads, force-chain records: four scatters per group had cost ≈ 3 % of the FE row);
+// the energies added slot after slot, as slot by slot.
 [[gnu::target("arch=x86-64-v4")]] void finish_direct_avx512(const PairBlock& b, const PairGeometry& g,
                                                             const NormalLanes& n, const SlotLanes& sl, int size,
                                                             ContactEnergy& sum, SlotResults& out) {
@@ -806,8 +807,9 @@ void set_uniform_lanes(const LaneLaws& laws, PairBlock& b) {
 
 void run_contact_lanes(const LaneLaws& laws, double dt, const LaneBodies& bodies, PairBlock& b, LaneIsa isa) {
   // The lanes up to a multiple of eight: copies of the last contact's inputs (so every vector
-  // of the kernel is full — its remainder loop, slot by slot, took a fifth of the kernel's time
-  // — and the extra lanes compute what a real contact does); their results are not read.
+  // of the kernel is full — its remainder ran slot by slot: the FE row's contact lanes went from
+  // 26.9 to 23.2 % of the step — and the extra lanes compute what a real contact does); their
+  // results are not read.
   const int n = b.lanes, padded = padded_lanes(n);
   if (n > 0 && padded > n) {
     for (int k = n; k < padded; ++k) b.i[k] = b.i[n - 1], b.j[k] = b.j[n - 1];

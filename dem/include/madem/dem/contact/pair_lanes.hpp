@@ -161,7 +161,7 @@ void run_table_lanes(const TableColumns& c, std::size_t first, int size, const d
 /// `contact_lanes`), and for tail and lane slots the bookkeeping ContactModel::tail and the pair
 /// loop do before the contact lanes, straight into the pair's columns: the bond-event work, the
 /// normal record (previous δ, F, Π) and, for the tail, the springs released. Flags are written by
-/// the pair loop (bytes: not in these lanes).
+/// finish_slots (bytes: not in these lanes).
 void run_booking_lanes(bool contact_lanes, PairState& state, std::size_t first, int size, const PairGeometry& g,
                        const NormalLanes& n, SlotLanes& out, LaneIsa isa = best_lane_isa());
 /// How many live slots the normal lanes left to the law (`fixup`).
