@@ -542,14 +542,15 @@ void Engine::pair_block_one_by_one(std::ptrdiff_t first, int size, detail::First
 //  (a) the normal geometry (run_geometry_lanes); the old flags and who is live (run_live_lanes);
 //      the normal law — the tabulated and the adhesive JKR law as lanes over their columns
 //      (run_table_lanes, run_jkr_lanes), the slots those leave and any other law pair by pair
-//      (through_law); the slots' kinds and the bookkeeping of the
-//      tail and the contacts before the contact lanes (run_booking_lanes); then per slot, without
-//      branches, the loads and force-chain records of tail and out-of-range slots, the flags,
-//      and the lists of contacts for the lanes and of pairs for complete();
-//  (b) the contacts packed into lanes and the contact lanes (run_contact_lanes); the others
-//      through ContactModel::complete;
-//  (c) the lanes' results into their pairs' slots and columns, then the energies and events in
-//      pair order (the same addends in the same order as pair by pair).
+//      (through_law); the slots' kinds and the bookkeeping of the tail and the contacts before
+//      the contact lanes (run_booking_lanes);
+//  (b) the contacts packed into lanes (pack_contact_lanes), the contact lanes
+//      (run_contact_lanes), their springs back into the columns (unpack_contact_springs);
+//  (c) every tail, out-of-range and lane slot's loads, force-chain record, flags and energies
+//      (finish_slots: a lane slot's from its lane), with the lists of lane slots with events and
+//      of the other pairs, which go through ContactModel::complete; then the energies (when
+//      summed per slot) and the events in pair order (the same addends in the same order as
+//      pair by pair).
 void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError& error, ContactEnergy& sum,
                               std::vector<BondEventRecord>& events) {
   // The loop reads the particle arrays through plain pointers: its writes (histories, loads)
@@ -689,7 +690,7 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
   const double* radius_column = table ? table_columns_.radius.data() : (jkr_lanes_ ? jkr_columns_.radius.data() : nullptr);
   pack_contact_lanes(pair, radius_column, state, q0, size, geo, nl, sl, b, slots.lane_slot);
   const int n_lanes = b.lanes;
-  int* lane_of = slots.lane_of;  // a lane slot's lane (other slots: any lane, read and not used)
+  int* lane_of = slots.lane_of;  // a lane slot's lane (for its events; other slots' entries are stale)
   for (int k = 0; k < n_lanes; ++k) {
     const int s = slots.lane_slot[k];
     lane_of[s] = k;
