@@ -142,9 +142,9 @@ TEST(PairLanes, SameBitsAsPerContactEvaluation) {
 // Every instruction set the kernels are compiled for that this CPU runs gives the bits of the
 // x86-64 baseline variant (the engine test above runs the best one only): the contact lanes on
 // random contacts (about half at their sliding limit, some beyond the twisting limit, springs
-// off the tangent plane, Marshall stiffnesses that vanish for some), the geometry lanes on random pairs including separations
-// of several periods (the rounding branch of the minimum image) — and the geometry lanes
-// against Box::separation and contact_normal_geometry.
+// off the tangent plane, Marshall stiffnesses that vanish for some), the geometry lanes on
+// random pairs including separations of several periods (the rounding branch of the minimum
+// image) — and the geometry lanes against Box::separation and contact_normal_geometry.
 namespace {
 PairBlock random_block(std::mt19937_64& rng, int lanes, int particles) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
