@@ -31,10 +31,12 @@ madem_warnings(madem_dem)
 # No fused multiply-adds anywhere in the engine: the lane kernel's AVX-512 / AVX2 clones have
 # them, and the per-contact path would have them under MADEM_NATIVE; both must give the bits of
 # the x86-64 baseline, which has none. The lane kernel also needs vectorised square roots (no
-# errno) and selects (no traps).
+# errno) and selects (no traps). Never through link-time optimisation: in a build with
+# CMAKE_INTERPROCEDURAL_OPTIMIZATION this file's kernels made the FE benchmark 2.4× slower, the
+# same build with this file alone outside LTO ran at its usual speed (bench/RESULTS.md 2026-12-24).
 target_compile_options(madem_dem PRIVATE -ffp-contract=off)
 set_source_files_properties(src/contact/pair_lanes.cpp PROPERTIES
-  COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno;-fno-trapping-math")
+  COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno;-fno-trapping-math;-fno-lto")
 
 add_executable(madem-dem apps/madem_dem.cpp)
 target_link_libraries(madem-dem PRIVATE madem_dem CLI11::CLI11)
