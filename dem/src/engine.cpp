@@ -584,7 +584,7 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
     SlotLanes slot;
     NormalLanes normal;
     int lane_slot[PairBlock::capacity], complete_slot[PairBlock::capacity];
-    int lane_of[PairBlock::capacity] = {};  // (every entry a lane index: zero, then lanes)
+    int lane_of[PairBlock::capacity];  // a lane slot's lane (set for the block's lane slots only)
     ContactEnergy energy[PairBlock::capacity];
     Event event[PairBlock::capacity];
   } slots;
@@ -690,7 +690,7 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
   const double* radius_column = table ? table_columns_.radius.data() : (jkr_lanes_ ? jkr_columns_.radius.data() : nullptr);
   pack_contact_lanes(pair, radius_column, state, q0, size, geo, nl, sl, b, slots.lane_slot);
   const int n_lanes = b.lanes;
-  int* lane_of = slots.lane_of;  // a lane slot's lane (for its events; other slots' entries are stale)
+  int* lane_of = slots.lane_of;  // (read for the lane slots with events only)
   for (int k = 0; k < n_lanes; ++k) {
     const int s = slots.lane_slot[k];
     lane_of[s] = k;

@@ -813,10 +813,11 @@ void run_contact_lanes(const LaneLaws& laws, double dt, const LaneBodies& bodies
   const int n = b.lanes, padded = padded_lanes(n);
   if (n > 0 && padded > n) {
     for (int k = n; k < padded; ++k) b.i[k] = b.i[n - 1], b.j[k] = b.j[n - 1];
-    double* const input[] = {b.nx, b.ny, b.nz, b.approach, b.radius, b.force, b.contact_radius, b.pull_off_force,
-                             b.rolling_stiffness, b.was_compressive, b.was_slipping, b.sliding_x, b.sliding_y,
-                             b.sliding_z, b.stored_sliding, b.rolling_x, b.rolling_y, b.rolling_z, b.stored_rolling,
-                             b.twist, b.stored_twisting};
+    constexpr int others = 11;  // (the inputs besides the springs)
+    double* input[others + LaneMoves::springs] = {b.nx, b.ny, b.nz, b.approach, b.radius, b.force, b.contact_radius,
+                                                  b.pull_off_force, b.rolling_stiffness, b.was_compressive,
+                                                  b.was_slipping};
+    spring_lanes(b, input + others);
     for (double* x : input) std::fill(x + n, x + padded, x[n - 1]);
   }
   if (laws.marshall_rolling) MADEM_VARIANT(marshall_lanes)(laws, dt, bodies, b);

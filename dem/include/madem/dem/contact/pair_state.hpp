@@ -1,8 +1,9 @@
 #pragma once
 // The histories of the listed pairs stored as structures of arrays (contact layer v2, issue 22):
 // one column per field of ContactHistory, aligned with the neighbour list's pairs. The pair loop
-// reads the normal part per pair (get_normal/set_normal) and moves the contacts' springs between
-// these columns and the block's lanes (pack_contact_lanes/unpack_contact_springs, pair_lanes.hpp):
+// reads and writes the flags, stored energies and normal record in lanes over a block's columns
+// (pair_lanes.hpp: run_live_lanes, run_booking_lanes, finish_slots) and moves the contacts'
+// springs between these columns and the block's lanes (pack_contact_lanes/unpack_contact_springs):
 // ten doubles per contact each way (lanes fed from whole 120-byte per-pair records lost 20 %,
 // bench/RESULTS.md 2026-12-17, 12-23). Per-contact code (other law combinations,
 // checkpoints, output) goes through get()/set(), the same numbers as a ContactHistory.
