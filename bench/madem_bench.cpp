@@ -135,7 +135,7 @@ int main(int argc, char** argv) {
     Engine e(pf.particles, pf.box, std::make_shared<const ContactModel>(rc.particle_particle), rc.engine);
     e.set_substrate(pf.substrate_height_nm, std::make_shared<const ContactModel>(rc.particle_substrate));
     e.restore_pair_histories(pf.pair_histories);
-    if (!pf.substrate_histories.empty()) *e.substrate_histories() = pf.substrate_histories;
+    if (!pf.substrate_histories.empty()) e.restore_substrate_histories(pf.substrate_histories);
     e.run(warmup);
     const EngineTimings before = e.timings();
     const auto builds0 = e.neighbors().n_builds();

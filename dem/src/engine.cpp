@@ -273,6 +273,16 @@ void Engine::restore_pair_histories(const std::vector<PairHistoryRecord>& record
   forces_valid_ = false;
 }
 
+void Engine::restore_substrate_histories(std::vector<ContactHistory> histories) {
+  require_not_started("restore_substrate_histories");
+  if (!substrate_) throw Error("engine: substrate histories given but no substrate is set");
+  if (histories.size() != p_.size())
+    throw Error("engine: " + std::to_string(histories.size()) + " substrate histories for " +
+                std::to_string(p_.size()) + " particles");
+  substrate_->history = std::move(histories);
+  forces_valid_ = false;
+}
+
 EngineState Engine::state() const {
   EngineState s;
   s.particles = p_;
@@ -775,9 +785,15 @@ std::optional<ContactResult> Engine::plane_contact(PlaneWall& w, std::ptrdiff_t 
 
 // The indenter's contact with particle k, if within its range or carrying state.
 std::optional<ContactResult> Engine::indenter_contact(std::ptrdiff_t k) {
-  ContactHistory& h = indenter_->history[k];
   const double R = p_.radius_nm[k];
   const Vec3 d = box_.separation(p_.position_nm[k], indenter_->center_nm);
+  // Far beyond the reach R + R_tip + range (by a relative 1e-6 in |d|²), the gap below is beyond
+  // the range too, whatever its roundings (each ≤ 2⁻⁵³ |d|): the root, whose latency was most of
+  // this function's time, is not needed to say so.
+  const double reach = R + indenter_->radius_nm + indenter_->range_nm[k];
+  const bool far = reach > 0.0 && d.squaredNorm() > reach * reach * (1.0 + 1e-6);
+  ContactHistory& h = indenter_->history[k];
+  if (far && !h.has_state()) return std::nullopt;
   const double gap = d.norm() - R - indenter_->radius_nm;
   if (!(gap < indenter_->range_nm[k] || h.has_state())) return std::nullopt;
   ContactGeometry g = contact_normal_geometry(d, R, indenter_->radius_nm);

@@ -379,3 +379,43 @@ TEST(Engine, SlipLeverArmsReachThePairLoop) {
   EXPECT_GT(std::fabs(b.imbalance()), 0.5 * share * b.sliding_dissipated);
   EXPECT_LT(std::fabs(b.imbalance()), 2.0 * share * b.sliding_dissipated);
 }
+
+// A wall meets a particle beyond its range while the history still has state (a bond): the
+// law must see it once, break the bond and clear the history — for histories given by
+// restore_substrate_histories (one per particle) and by restore_state, and for the indenter,
+// whose test skips the root for particles far beyond its reach.
+TEST(Engine, WallsSeeRestoredStateBeyondTheirRange) {
+  Particles p;
+  p.add(7, Vec3(50.0, 50.0, 40.0), 10.0, test::silica_density);  // 30 nm above the substrate, 20 nm below the tip
+  const auto m = model("jkr", 0.3, 0.05);
+  ContactHistory bonded;
+  bonded.bonded = true;
+  auto broken_with = [](const Engine& e, ParticleId wall) {
+    for (const BondEventRecord& r : e.events())
+      if (r.kind == BondEventRecord::Kind::broken && r.id_i == 7 && r.id_j == wall) return true;
+    return false;
+  };
+  {
+    Engine e(p, Box{100.0, 100.0}, m, settings(1e-4));
+    e.set_substrate(0.0, m);
+    EXPECT_THROW(e.restore_substrate_histories(std::vector<ContactHistory>(2)), Error);  // one per particle
+    e.restore_substrate_histories({bonded});
+    e.step();
+    EXPECT_FALSE(e.substrate()->history[0].has_state());
+    EXPECT_TRUE(broken_with(e, -1));
+  }
+  {
+    auto indented = [&] {
+      auto e = std::make_unique<Engine>(p, Box{100.0, 100.0}, m, settings(1e-4));
+      e->set_indenter(Vec3(50.0, 50.0, 78.0), 8.0, Vec3::Zero(), m);
+      return e;
+    };
+    EngineState s = indented()->state();
+    s.indenter.history[0] = bonded;
+    auto e = indented();
+    e->restore_state(std::move(s));
+    e->step();
+    EXPECT_FALSE(e->indenter()->history[0].has_state());
+    EXPECT_TRUE(broken_with(*e, -3));
+  }
+}

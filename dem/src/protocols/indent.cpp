@@ -271,7 +271,7 @@ int run_indent(const RunConfig& rc, const ProtocolOptions& opt) {
     Engine e(pf.particles, pf.box, pair_model, es);
     e.set_substrate(pf.substrate_height_nm, substrate_model);
     e.restore_pair_histories(pf.pair_histories);
-    if (!pf.substrate_histories.empty()) *e.substrate_histories() = pf.substrate_histories;
+    if (!pf.substrate_histories.empty()) e.restore_substrate_histories(pf.substrate_histories);
     const ResolvedSpot& spot_at = spots[loc];
     const std::size_t target = spot_at.target;
     // start_gap above the tip's first contact on the spot's axis (through the target's centre)

@@ -418,7 +418,7 @@ int run_prepare(const RunConfig& rc, const ProtocolOptions& opt) {
     relaxed.restore_state(std::move(resume.engine));
   } else if (!frictionless) {
     relaxed.restore_pair_histories(carried_pairs);
-    *relaxed.substrate_histories() = carried_substrate;
+    relaxed.restore_substrate_histories(carried_substrate);
   }
   const double ke_max = c.kinetic_energy_per_particle_aJ;
   const double ufr_max = c.unbalanced_force_ratio;

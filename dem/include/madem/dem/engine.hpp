@@ -144,7 +144,8 @@ class Engine {
   std::vector<PairHistoryRecord> pair_history_records() const;
   /// Restores pair histories by ids (pairs must be within neighbour range).
   void restore_pair_histories(const std::vector<PairHistoryRecord>& records);
-  std::vector<ContactHistory>* substrate_histories() { return substrate_ ? &substrate_->history : nullptr; }
+  /// Sets the substrate's histories (one per particle; before the first step).
+  void restore_substrate_histories(std::vector<ContactHistory> histories);
   /// Number of pairs in contact and mean coordination (pair contacts per particle).
   std::size_t contact_count() const;
 
