@@ -419,3 +419,41 @@ TEST(Engine, WallsSeeRestoredStateBeyondTheirRange) {
     EXPECT_TRUE(broken_with(*e, -3));
   }
 }
+
+// The indenter meets exactly the particles whose gap |d| − R − R_tip is below its range (or
+// that carry state): its test skips the root for particles far beyond the reach, with a margin
+// that must never drop one within it. Particles on a sphere about the tip at R + R_tip + range
+// times (1 ± ε), ε from 1e-16 to 1e-4: a particle is met (its law cache filled on first use) if
+// and only if the gap, computed here as the engine's contact geometry does, is below the range.
+TEST(Engine, IndenterMeetsExactlyTheParticlesWithinItsRange) {
+  const double R = 2.0, R_tip = 8.0;
+  const Vec3 tip(60.0, 60.0, 60.0);
+  const auto m = model("jkr", 0.3, 0.05);
+  Particles probe;  // (the range at this R*)
+  probe.add(1, Vec3(60.0, 60.0, 20.0), R, test::silica_density);
+  Engine e0(probe, Box{120.0, 120.0}, m, settings(1e-4));
+  e0.set_indenter(tip, R_tip, Vec3::Zero(), m);
+  const double range = e0.indenter()->range_nm[0];
+  Particles p;
+  const int n = 120;
+  for (int k = 0; k < n; ++k) {  // a Fibonacci sphere (spacing ≈ 4 R)
+    const double z = 1.0 - (2.0 * k + 1.0) / n, r = std::sqrt(1.0 - z * z), phi = 2.399963229728653 * k;
+    const double eps = std::pow(10.0, -16.0 + 12.0 * (k / 2) / (n / 2 - 1)) * (k % 2 == 0 ? 1.0 : -1.0);
+    const double dist = (R + R_tip + range) * (1.0 + eps);
+    p.add(100 + k, tip + dist * Vec3(r * std::cos(phi), r * std::sin(phi), z), R, test::silica_density);
+  }
+  Engine e(p, Box{120.0, 120.0}, m, settings(1e-4));
+  e.set_indenter(tip, R_tip, Vec3::Zero(), m);
+  e.step();
+  int met = 0, within = 0;
+  for (int k = 0; k < n; ++k) {
+    const Vec3 d = p.position_nm[k] - tip;
+    const bool inside = d.norm() - R - R_tip < range;
+    within += inside ? 1 : 0;
+    const bool was_met = e.indenter()->law_cache[k].radius_nm != 0.0;
+    met += was_met ? 1 : 0;
+    EXPECT_EQ(was_met, inside) << "particle " << k << " at " << (d.norm() / (R + R_tip + range) - 1.0);
+  }
+  EXPECT_GT(within, 20);  // both sides are sampled
+  EXPECT_LT(within, n - 20);
+}
