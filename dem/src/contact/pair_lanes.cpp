@@ -307,14 +307,22 @@ struct LaneMoves {
   const double* column[springs];
   double* lane_spring[springs];
 };
+// The lanes of b filled from slot arrays, in lane_moves' order.
+template <class Block, class Ptr>
+inline void slot_input_lanes(Block& b, Ptr* out) {
+  Ptr l[] = {b.nx, b.ny, b.nz, b.approach, b.force, b.contact_radius, b.pull_off_force, b.was_compressive,
+             b.was_slipping};
+  static_assert(std::size(l) == LaneMoves::slot_inputs, "LaneMoves::slot_inputs counts these lanes");
+  std::copy(std::begin(l), std::end(l), out);
+}
 inline LaneMoves lane_moves(const PairState& state, std::size_t first, const PairGeometry& g, const NormalLanes& n,
                             const SlotLanes& sl, PairBlock& b) {
   LaneMoves m{{g.nx, g.ny, g.nz, g.approach, n.force, n.contact_radius, n.pull_off_force, sl.was_compressive,
                sl.was_slipping},
-              {b.nx, b.ny, b.nz, b.approach, b.force, b.contact_radius, b.pull_off_force, b.was_compressive,
-               b.was_slipping},
+              {},
               {},
               {}};
+  slot_input_lanes(b, m.lane_in);
   spring_columns(state, first, m.column);
   spring_lanes(b, m.lane_spring);
   return m;
@@ -813,10 +821,12 @@ void run_contact_lanes(const LaneLaws& laws, double dt, const LaneBodies& bodies
   const int n = b.lanes, padded = padded_lanes(n);
   if (n > 0 && padded > n) {
     for (int k = n; k < padded; ++k) b.i[k] = b.i[n - 1], b.j[k] = b.j[n - 1];
-    constexpr int others = 11;  // (the inputs besides the springs)
-    double* input[others + LaneMoves::springs] = {b.nx, b.ny, b.nz, b.approach, b.radius, b.force, b.contact_radius,
-                                                  b.pull_off_force, b.rolling_stiffness, b.was_compressive,
-                                                  b.was_slipping};
+    // (the inputs packed from the slots, R* and k_R, the springs)
+    constexpr int others = LaneMoves::slot_inputs + 2;
+    double* input[others + LaneMoves::springs] = {};
+    slot_input_lanes(b, input);
+    input[LaneMoves::slot_inputs] = b.radius;
+    input[LaneMoves::slot_inputs + 1] = b.rolling_stiffness;
     spring_lanes(b, input + others);
     for (double* x : input) std::fill(x + n, x + padded, x[n - 1]);
   }
