@@ -2,7 +2,8 @@
 # On-demand benchmarks (not part of the test suite). Builds Release into build-bench and prints tables.
 #   bench/run.sh dem      our DEM (analytic JKR, a JKR table, the FE table) vs LAMMPS pair granular on the default
 #                         4000-particle packing, 1 and 2 threads / MPI ranks, alternating runs (3 rounds)
-#   bench/run.sh scaling  cost per particle-step at 4k, 16k, 32k, 64k, 256k particles (tiled packing), 1 and 2 threads
+#   bench/run.sh scaling  cost per particle-step at 4k, 16k, 32k, 64k, 256k particles (tiled packing), 1 and 2 threads,
+#                         ours (FE table) beside LAMMPS (JKR, `replicate`d) on the same particles
 #   bench/run.sh threads  the FE row per phase on 1 thread (core 0, core 1) and 2 threads, beside two independent
 #                         1-thread runs at once (what the two cores give to work that shares nothing)
 #   (dem and threads also print madem-core-latency before and after: a cache line's round trip between
@@ -100,9 +101,9 @@ ours() {  # config threads tile-x [tile-y]
   OMP_PLACES=cores OMP_PROC_BIND=close \
     "$bdir/bench/madem-bench" dem "$1.yaml" --steps "$steps" --threads "$2" --tile "${3:-1}" --tile-y "${4:-${3:-1}}"
 }
-lammps() {  # ranks
+lammps() {  # ranks [input]
   if ! command -v lmp > /dev/null; then echo "lmp: not installed (apt-get install lammps)" >&2; return 1; fi
-  OMP_NUM_THREADS=1 mpirun --allow-run-as-root --oversubscribe --bind-to core -np "$1" lmp -in in.bench -log none -screen lammps_$1.out > /dev/null
+  OMP_NUM_THREADS=1 mpirun --allow-run-as-root --oversubscribe --bind-to core -np "$1" lmp -in "${2:-in.bench}" -log none -screen lammps_$1.out > /dev/null
   # Loop time of the timed run (the second `run`), particle-steps per second
   awk -v s="$steps" '/^Loop time of/ {t=$4; n=$(NF-1)} END {printf "lammps: %d particles, %d steps, %s ranks, %.3f s, %.4g particle-steps/s\n", n, s, r, t, n * s / t}' r="$1" lammps_$1.out
 }
@@ -138,16 +139,23 @@ case "$what" in
     cat latency.txt
     ;;
   scaling)
-    echo "| particles | threads | particle-steps/s | µs per particle-step | breakdown |"
-    echo "|---|---|---|---|---|"
+    # Ours (FE table) and LAMMPS (its JKR, as in `dem`) on the same tiled packing, alternating
+    # per size and thread count: LAMMPS tiles the exported packing with `replicate`, the copies
+    # we tile (madem-bench --tile), so both codes see the same particles.
+    "$bdir/dem/madem-dem" export jkr.yaml --overwrite > /dev/null
+    lammps_input
+    echo "| particles | threads | ours, particle-steps/s | ours, µs per particle-step | LAMMPS, µs per particle-step | ours / LAMMPS | our breakdown |"
+    echo "|---|---|---|---|---|---|---|"
     for k in 1x1 2x2 4x2 4x4 8x8; do  # copies in x × y of the 4000-particle packing
+      sed "s/^read_data packing.data\$/read_data packing.data\nreplicate ${k%x*} ${k#*x} 1/" in.bench > "in.scale_$k"
       for t in 1 2; do
         line=$(ours tabulated $t ${k%x*} ${k#*x})
         echo "$line" >> log.txt
         n=$(echo "$line" | sed -n 's/^dem: \([0-9]*\) particles.*/\1/p')
         r=$(echo "$line" | rate)
         br=$(echo "$line" | cut -d'|' -f2)
-        awk -v n=$n -v t=$t -v r=$r -v b="$br" 'BEGIN { printf "| %d | %d | %.3g | %.3f | %s |\n", n, t, r, 1e6 / r, b }'
+        l=$(lammps $t "in.scale_$k" | tee -a log.txt | rate)
+        awk -v n=$n -v t=$t -v r=$r -v l=$l -v b="$br" 'BEGIN { printf "| %d | %d | %.3g | %.3f | %.3f | %.2f | %s |\n", n, t, r, 1e6 / r, 1e6 / l, r / l, b }'
       done
     done
     ;;
