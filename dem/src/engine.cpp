@@ -110,15 +110,23 @@ namespace {
 
 // Largest interaction range over the pairs that can occur: R* runs from R_min/2 to R_max/2
 // (R* = RiRj/(Ri+Rj) is monotone in each radius), sampled at both ends and in between.
-double max_pair_range(const Particles& p, const ContactModel& m) {
+template <class F>
+double max_over_pairs(const Particles& p, F&& range) {
   if (p.size() < 2) return 0.0;  // no pairs (the pair law is then never asked, not even for its range)
   const auto [lo, hi] = std::minmax_element(p.radius_nm.begin(), p.radius_nm.end());
   double r = 0.0;
   for (int k = 0; k <= 8; ++k) {
     const double R = 0.5 * (*lo + (*hi - *lo) * k / 8.0);
-    r = std::max(r, m.interaction_range_nm(R));
+    r = std::max(r, range(R));
   }
   return r;
+}
+double max_pair_range(const Particles& p, const ContactModel& m) {
+  return max_over_pairs(p, [&](double R) { return m.interaction_range_nm(R); });
+}
+// Largest gap at which a pair can hold a contact (NormalLaw::bond_range_nm), the same samples.
+double max_bond_range(const Particles& p, const ContactModel& m) {
+  return max_over_pairs(p, [&](double R) { return m.normal_law().bond_range_nm(R); });
 }
 
 // Sums f(k) over k in [0, n) in fixed blocks: the blocks run in parallel, their partial sums
@@ -166,6 +174,8 @@ Engine::Engine(Particles particles, Box box, std::shared_ptr<const ContactModel>
   if (settings_.cundall_damping < 0.0 || settings_.cundall_damping >= 1.0)
     throw Error("engine: Cundall damping must be in [0, 1)");
   neighbors_ = NeighborList(max_pair_range(p_, *pair_model_), settings_.skin_nm);
+  // a pair can move by up to the skin (both ends by half) before the next build
+  if (settings_.contacts_first) neighbors_.set_near_gap(max_bond_range(p_, *pair_model_) + settings_.skin_nm);
   table_lanes_ = settings_.lane_kernel && pair_model_->normal_law().table();
   jkr_lanes_ = settings_.lane_kernel && pair_model_->normal_law().jkr_lanes();
   wall_loads_.resize(p_.size());
@@ -245,7 +255,7 @@ void Engine::remove_indenter() {
 std::vector<PairHistoryRecord> Engine::pair_history_records() const {
   std::vector<PairHistoryRecord> out;
   const auto& pairs = neighbors_.pairs();
-  for (std::size_t q = 0; q < pairs.size(); ++q)
+  for (const std::uint32_t q : neighbors_.key_order())  // (in (i, j) order, whatever the runs)
     if (pair_state_.has_state(q)) out.push_back({p_.id[pairs[q].i], p_.id[pairs[q].j], pair_state_.get(q)});
   return out;
 }
@@ -254,21 +264,20 @@ void Engine::restore_pair_histories(const std::vector<PairHistoryRecord>& record
   require_not_started("restore_pair_histories");
   std::unordered_map<ParticleId, std::uint32_t> index;
   for (std::size_t k = 0; k < p_.size(); ++k) index[p_.id[k]] = static_cast<std::uint32_t>(k);
-  const auto& pairs = neighbors_.pairs();
   for (const auto& r : records) {
     const auto a = index.find(r.id_i), b = index.find(r.id_j);
     if (a == index.end() || b == index.end())
       throw Error("contact history refers to unknown particle id " + std::to_string(a == index.end() ? r.id_i : r.id_j));
     PairIndex key{std::min(a->second, b->second), std::max(a->second, b->second)};
-    const auto it = std::lower_bound(pairs.begin(), pairs.end(), key);
-    if (it == pairs.end() || !(*it == key))
+    const std::ptrdiff_t q = neighbors_.find(key);
+    if (q < 0)
       throw Error("contact history for particles " + std::to_string(r.id_i) + "–" + std::to_string(r.id_j) +
                   " but they are not within contact range");
     ContactHistory h = r.history;
     // stored from the other side: the force on i flips; rolling displacement R*(ωi−ωj)×n and
     // twist (ωi−ωj)·n do not (both factors change sign)
     if (a->second > b->second) h.sliding_force = -h.sliding_force;
-    pair_state_.set(static_cast<std::size_t>(it - pairs.begin()), h);
+    pair_state_.set(static_cast<std::size_t>(q), h);
   }
   forces_valid_ = false;
 }
@@ -378,52 +387,64 @@ void Engine::rebuild_neighbors() {
   // keep their capacity from build to build: a rebuild then writes into memory the process
   // already has (fresh allocations page-faulted ≈ 2 % of a step on this VM, bench/RESULTS.md).
   rebuild_spare_.pairs = neighbors_.pairs();
+  rebuild_spare_.key_order = neighbors_.key_order();
   rebuild_spare_.history.swap(pair_state_);
   rebuild_spare_.law_cache.swap(pair_law_cache_);
   rebuild_spare_.table.swap(table_columns_);
   rebuild_spare_.jkr.swap(jkr_columns_);
   const std::vector<PairIndex>& old_pairs = rebuild_spare_.pairs;
+  const std::vector<std::uint32_t>& old_order = rebuild_spare_.key_order;
   PairState& old_history = rebuild_spare_.history;
   const std::vector<LawCache>& old_cache = rebuild_spare_.law_cache;
   TableColumns& old_table = rebuild_spare_.table;
   JkrColumns& old_jkr = rebuild_spare_.jkr;
   neighbors_.build(p_, box_);
   const auto& pairs = neighbors_.pairs();
-  // carry histories (and the law caches) over by pair key (both lists sorted); new pairs
-  // start empty. Each slot is assigned once (the buffers hold the state of two builds ago,
-  // overwritten in place), over contiguous ranges of the new list in parallel.
-  const std::size_t n_new = pairs.size();
+  const std::vector<std::uint32_t>& order = neighbors_.key_order();
+  // carry histories (and the law caches) over by pair key: both lists walked in key order
+  // (their runs merged); new pairs start empty. Each slot is assigned once (the buffers hold
+  // the state of two builds ago, overwritten in place), over contiguous ranges of the new
+  // key order in parallel; runs of pairs consecutive in both lists copied column by column.
+  const std::size_t n_new = pairs.size(), n_old = old_pairs.size();
   pair_state_.resize(n_new);
   const bool law_caches = law_cache_per_pair();
   if (table_lanes_) table_columns_.resize(n_new);
   if (jkr_lanes_) jkr_columns_.resize(n_new);
   if (law_caches) pair_law_cache_.resize(n_new);
+  auto old_key = [&](std::size_t u) { return old_pairs[old_order[u]]; };
 #pragma omp parallel if (n_new > static_cast<std::size_t>(light_parallel_min))
   {
-    const auto [b_begin, b_end] = thread_share(n_new);
-    std::size_t a = b_begin < n_new
-                        ? static_cast<std::size_t>(std::lower_bound(old_pairs.begin(), old_pairs.end(), pairs[b_begin]) -
-                                                   old_pairs.begin())
-                        : old_pairs.size();
-    for (std::size_t b = b_begin; b < b_end;) {
+    const auto [u_begin, u_end] = thread_share(n_new);
+    std::size_t a = 0, hi = n_old;  // the first old position (in key order) not below the range's first key
+    if (u_begin < n_new)
+      while (a < hi) {
+        const std::size_t mid = a + (hi - a) / 2;
+        if (old_key(mid) < pairs[order[u_begin]]) a = mid + 1;
+        else hi = mid;
+      }
+    for (std::size_t u = u_begin; u < u_end;) {
+      const std::size_t b = order[u];
       const PairIndex& key = pairs[b];
-      while (a < old_pairs.size() && old_pairs[a] < key) ++a;
-      if (a < old_pairs.size() && old_pairs[a] == key) {  // the run of pairs kept, copied column by column
+      while (a < n_old && old_key(a) < key) ++a;
+      if (a < n_old && old_key(a) == key) {  // kept: with the pairs after it in both lists' slots
+        const std::size_t from = old_order[a];
         std::size_t n = 1;
-        while (b + n < b_end && a + n < old_pairs.size() && old_pairs[a + n] == pairs[b + n]) ++n;
-        pair_state_.copy_run(b, old_history, a, n);
-        if (table_lanes_) table_columns_.copy_run(b, old_table, a, n);
-        if (jkr_lanes_) jkr_columns_.copy_run(b, old_jkr, a, n);
-        if (law_caches) std::copy_n(old_cache.begin() + static_cast<std::ptrdiff_t>(a), n,
+        while (u + n < u_end && a + n < n_old && order[u + n] == b + n && old_order[a + n] == from + n &&
+               old_pairs[from + n] == pairs[b + n])
+          ++n;
+        pair_state_.copy_run(b, old_history, from, n);
+        if (table_lanes_) table_columns_.copy_run(b, old_table, from, n);
+        if (jkr_lanes_) jkr_columns_.copy_run(b, old_jkr, from, n);
+        if (law_caches) std::copy_n(old_cache.begin() + static_cast<std::ptrdiff_t>(from), n,
                                     pair_law_cache_.begin() + static_cast<std::ptrdiff_t>(b));
         a += n;
-        b += n;
+        u += n;
       } else {
         pair_state_.clear(b);
         if (table_lanes_) table_columns_.clear(b);
         if (jkr_lanes_) jkr_columns_.clear(b);
         if (law_caches) pair_law_cache_[b] = LawCache{};
-        ++b;
+        ++u;
       }
     }
   }
@@ -457,6 +478,17 @@ double Engine::contact_time_scale_ns() const {
 
 void Engine::append_events(const ContactResult& r, ParticleId a, ParticleId b, std::vector<BondEventRecord>& out) const {
   append_events(r.event, r.sign_switch, r.slip_switch, r.normal_force_nN, r.sliding_force_nN, a, b, out);
+}
+// A pair's events, with its index into the list (book_step puts them in (i, j) order).
+void Engine::append_pair_events(const ContactResult& r, std::size_t q, PairEvents& out) const {
+  append_pair_events(r.event, r.sign_switch, r.slip_switch, r.normal_force_nN, r.sliding_force_nN, q, out);
+}
+void Engine::append_pair_events(BondEvent event, bool sign_switch, SlipSwitch slip_switch, double normal_force_nN,
+                                double sliding_force_nN, std::size_t q, PairEvents& out) const {
+  const PairIndex& pr = neighbors_.pairs()[q];
+  append_events(event, sign_switch, slip_switch, normal_force_nN, sliding_force_nN, p_.id[pr.i], p_.id[pr.j],
+                out.records);
+  out.pair.resize(out.records.size(), static_cast<std::uint32_t>(q));
 }
 void Engine::append_events(BondEvent event, bool sign_switch, SlipSwitch slip_switch, double normal_force_nN,
                            double sliding_force_nN, ParticleId a, ParticleId b, std::vector<BondEventRecord>& out) const {
@@ -504,7 +536,7 @@ void Engine::evaluate_pairs() {
     const std::ptrdiff_t first = blk * pair_block;
     const int size = static_cast<int>(std::min(n_pairs, first + pair_block) - first);
     ContactEnergy& sum = scratch_.pair_energy[static_cast<std::size_t>(blk)];
-    std::vector<BondEventRecord>& events = scratch_.pair_events[static_cast<std::size_t>(blk)];
+    PairEvents& events = scratch_.pair_events[static_cast<std::size_t>(blk)];
     sum = ContactEnergy{};
     events.clear();  // (a step that threw left its events here)
     if (lanes) pair_block_lanes(first, size, pair_error, sum, events);
@@ -515,7 +547,7 @@ void Engine::evaluate_pairs() {
 
 // The reference: each pair as a wall contact is evaluated, through ContactModel::evaluate.
 void Engine::pair_block_one_by_one(std::ptrdiff_t first, int size, detail::FirstError& error, ContactEnergy& sum,
-                                   std::vector<BondEventRecord>& events) {
+                                   PairEvents& events) {
   const ContactModel& model = *pair_model_;
   const double range = neighbors_.range_nm();
   const bool full_radius_slip = model.spec().full_radius_slip;
@@ -541,7 +573,7 @@ void Engine::pair_block_one_by_one(std::ptrdiff_t first, int size, detail::First
     ContactEnergy e;
     e += r;
     sum += e;
-    if (r.has_event()) append_events(r, p_.id[i], p_.id[j], events);
+    if (r.has_event()) append_pair_events(r, qu, events);
   } catch (...) {
     error.capture(q);
     pair_loads_[static_cast<std::size_t>(q)] = PairLoad{};
@@ -562,7 +594,7 @@ void Engine::pair_block_one_by_one(std::ptrdiff_t first, int size, detail::First
 //      summed per slot) and the events in pair order (the same addends in the same order as
 //      pair by pair).
 void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError& error, ContactEnergy& sum,
-                              std::vector<BondEventRecord>& events) {
+                              PairEvents& events) {
   // The loop reads the particle arrays through plain pointers: its writes (histories, loads)
   // could otherwise alias the vectors' own pointers, which the compiler then reloads per use.
   const PairIndex* pair = neighbors_.pairs().data() + first;
@@ -765,8 +797,8 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
     const int s = from_lanes ? event_slot[l++] : slots.complete_slot[c++];
     const Event ev = from_lanes ? lane_event(s) : event[s];
     if (any_event(ev.event, ev.sign_switch, ev.slip_switch))
-      append_events(ev.event, ev.sign_switch, ev.slip_switch, ev.normal_force_nN, ev.sliding_force_nN,
-                    p_.id[pair[s].i], p_.id[pair[s].j], events);
+      append_pair_events(ev.event, ev.sign_switch, ev.slip_switch, ev.normal_force_nN, ev.sliding_force_nN,
+                         q0 + static_cast<std::size_t>(s), events);
   }
 }
 
@@ -915,8 +947,19 @@ void Engine::book_step() {
   add_energy(energy_, pair_energy);
   for (const ContactEnergy& e : scratch_.wall_energy) wall_energy += e;
   add_energy(energy_, wall_energy);
-  for (const auto* lists : {&scratch_.pair_events, &scratch_.wall_events})
-    for (const auto& list : *lists) events_.insert(events_.end(), list.begin(), list.end());
+  // the pairs' events in (i, j) order: as the blocks give them if the list is in that order, else
+  // sorted by key (stable: a pair's own records keep their order); then the walls'
+  const auto& pairs = neighbors_.pairs();
+  const bool sort_by_key = !neighbors_.in_key_order();
+  std::vector<std::pair<PairIndex, BondEventRecord>>& keyed = scratch_.keyed_events;
+  keyed.clear();
+  for (const PairEvents& list : scratch_.pair_events)
+    if (sort_by_key)
+      for (std::size_t e = 0; e < list.records.size(); ++e) keyed.emplace_back(pairs[list.pair[e]], list.records[e]);
+    else events_.insert(events_.end(), list.records.begin(), list.records.end());
+  std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& k : keyed) events_.push_back(k.second);
+  for (const auto& list : scratch_.wall_events) events_.insert(events_.end(), list.begin(), list.end());
   WallReactions wf{};
   for (const WallReactions& r : scratch_.wall_force) wf += r;
   if (substrate_) substrate_->force_on_wall_z_nN = wf.substrate;

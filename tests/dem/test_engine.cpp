@@ -5,11 +5,13 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <map>
 #include <memory>
+#include <set>
 
 #include "madem/contact_theory/hertz.hpp"
 #include "madem/contact_theory/jkr.hpp"
@@ -291,6 +293,137 @@ TEST(Engine, BitwiseIdenticalAtOneAndTwoThreads) {
     ASSERT_EQ(std::memcmp(a.angular_velocity[k].data(), b.angular_velocity[k].data(), sizeof(double) * 3), 0) << k;
   }
   EXPECT_EQ(std::memcmp(&ea, &eb, sizeof(EnergyBudget)), 0);
+}
+
+// The neighbour list with the contacts first (EngineSettings::contacts_first, the default) and
+// as one sorted list: the same trajectory bit for bit — each particle sums its pairs in (i, j)
+// order either way — the same events in the same order and the same pair histories (by pair);
+// only the energies' sums run in another order: equal within round-off (1e-12 relative).
+TEST(Engine, ContactsFirstChangesNeitherTrajectoryNorEvents) {
+  struct Run {
+    Particles p;
+    EnergyBudget energy;
+    std::vector<BondEventRecord> events;
+    std::vector<PairHistoryRecord> histories;
+    bool reordered;
+  };
+  auto run = [](bool contacts_first) {
+    Particles p = test::random_packing(1500, 300.0, 300.0, 120.0, 77, 0.1);
+    for (int k = 0; k < static_cast<int>(p.size()); ++k) p.velocity[k] = Vec3(4.0 * std::sin(1.7 * k), 4.0 * std::cos(0.9 * k), -4.0);
+    const auto m = model("tabulated", 0.3, 0.05);
+    EngineSettings s = settings(5e-4);
+    s.body_acceleration = Vec3(0, 0, -5.0);
+    s.contacts_first = contacts_first;
+    Engine e(p, Box{300.0, 300.0}, m, s);
+    e.set_substrate(0.0, m);
+    bool reordered = false;
+    for (int k = 0; k < 6; ++k) {
+      e.run(100);
+      reordered = reordered || !e.neighbors().in_key_order();
+    }
+    EXPECT_GT(e.neighbors().n_builds(), 2u);  // rebuilds (and their carry-over) happened
+    return Run{e.particles(), e.energy(), e.events(), e.pair_history_records(), reordered};
+  };
+  const Run a = run(true), b = run(false);
+  EXPECT_TRUE(a.reordered);   // the near pairs were put first
+  EXPECT_FALSE(b.reordered);  // one sorted list
+  ASSERT_EQ(a.p.size(), b.p.size());
+  for (std::size_t k = 0; k < a.p.size(); ++k) {
+    ASSERT_EQ(std::memcmp(a.p.position_nm[k].data(), b.p.position_nm[k].data(), sizeof(double) * 3), 0) << k;
+    ASSERT_EQ(std::memcmp(a.p.velocity[k].data(), b.p.velocity[k].data(), sizeof(double) * 3), 0) << k;
+    ASSERT_EQ(std::memcmp(a.p.angular_velocity[k].data(), b.p.angular_velocity[k].data(), sizeof(double) * 3), 0) << k;
+  }
+  ASSERT_GT(a.events.size(), 10u);
+  ASSERT_EQ(a.events.size(), b.events.size());
+  for (std::size_t k = 0; k < a.events.size(); ++k) {
+    const BondEventRecord &x = a.events[k], &y = b.events[k];
+    ASSERT_TRUE(x.step == y.step && x.kind == y.kind && x.id_i == y.id_i && x.id_j == y.id_j &&
+                x.normal_force_nN == y.normal_force_nN && x.sliding_force_nN == y.sliding_force_nN)
+        << "event " << k;
+  }
+  ASSERT_GT(a.histories.size(), 20u);
+  ASSERT_EQ(a.histories.size(), b.histories.size());
+  for (std::size_t k = 0; k < a.histories.size(); ++k) {
+    const PairHistoryRecord &x = a.histories[k], &y = b.histories[k];
+    ASSERT_TRUE(x.id_i == y.id_i && x.id_j == y.id_j && x.history.bonded == y.history.bonded &&
+                x.history.sliding_force == y.history.sliding_force &&
+                x.history.rolling_displacement == y.history.rolling_displacement &&
+                x.history.twist_angle == y.history.twist_angle &&
+                x.history.previous_normal_force_nN == y.history.previous_normal_force_nN)
+        << "history " << k;
+  }
+  const double fa[] = {a.energy.normal_stored,       a.energy.sliding_stored,        a.energy.rolling_stored,
+                       a.energy.twisting_stored,     a.energy.sliding_dissipated,    a.energy.rolling_dissipated,
+                       a.energy.twisting_dissipated, a.energy.hysteresis_dissipated, a.energy.contact_damping_dissipated};
+  const double fb[] = {b.energy.normal_stored,       b.energy.sliding_stored,        b.energy.rolling_stored,
+                       b.energy.twisting_stored,     b.energy.sliding_dissipated,    b.energy.rolling_dissipated,
+                       b.energy.twisting_dissipated, b.energy.hysteresis_dissipated, b.energy.contact_damping_dissipated};
+  for (int k = 0; k < 9; ++k) {
+    if (k < 8) {  // (this model has no contact damping)
+      EXPECT_NE(fa[k], 0.0) << "energy " << k;
+    }
+    EXPECT_NEAR(fa[k], fb[k], 1e-12 * std::abs(fb[k])) << "energy " << k;
+  }
+  EXPECT_EQ(a.energy.kinetic(), b.energy.kinetic());
+}
+
+// A list restored in another order (a checkpoint keeps the list's own; here reversed, so that
+// every step with two or more pair events gives them in the opposite order of the pairs):
+// the same trajectory bit for bit and the same events in the same order — (i, j) order, not
+// the list's — as the list restored as it was, up to the next rebuild (a wide skin: rebuilds
+// rare) and across it.
+TEST(Engine, ListInAnyOrderGivesTheSameRun) {
+  Particles p = test::random_packing(1500, 300.0, 300.0, 120.0, 77, 0.1);
+  for (int k = 0; k < static_cast<int>(p.size()); ++k)
+    p.velocity[k] = Vec3(4.0 * std::sin(1.7 * k), 4.0 * std::cos(0.9 * k), -4.0);
+  const auto m = model("tabulated", 0.3, 0.05);
+  EngineSettings s = settings(5e-4);
+  s.skin_nm = 2.0;
+  s.body_acceleration = Vec3(0, 0, -5.0);
+  auto build = [&]() {
+    auto e = std::make_unique<Engine>(p, Box{300.0, 300.0}, m, s);
+    e->set_substrate(0.0, m);
+    return e;
+  };
+  auto first = build();
+  first->run(200);
+  EngineState as_is = first->state(), reversed = first->state();
+  std::reverse(reversed.pairs.begin(), reversed.pairs.end());
+  std::reverse(reversed.pair_history.begin(), reversed.pair_history.end());
+  std::reverse(reversed.pair_forces.begin(), reversed.pair_forces.end());
+  auto a = build(), b = build();
+  a->restore_state(std::move(as_is));
+  b->restore_state(std::move(reversed));
+  EXPECT_FALSE(b->neighbors().in_key_order());
+  const std::size_t events_before = a->events().size(), builds_before = a->neighbors().n_builds();
+  int steps_reversed = 0;
+  for (; steps_reversed < 400 && b->neighbors().n_builds() == builds_before; ++steps_reversed) {
+    a->step();
+    b->step();
+  }
+  // the steps in the reversed list: events of several pairs at once, as in the list as it was
+  std::map<std::int64_t, std::set<std::pair<ParticleId, ParticleId>>> pairs_per_step;
+  for (std::size_t k = events_before; k < a->events().size(); ++k)
+    if (a->events()[k].id_j >= 0) pairs_per_step[a->events()[k].step].insert({a->events()[k].id_i, a->events()[k].id_j});
+  int several = 0;
+  for (const auto& [step, pairs] : pairs_per_step) several += pairs.size() > 1 ? 1 : 0;
+  EXPECT_GT(several, 10) << "over " << steps_reversed << " steps";
+  a->run(200);  // and across rebuilds
+  b->run(200);
+  EXPECT_GT(a->neighbors().n_builds(), builds_before);
+  ASSERT_EQ(a->events().size(), b->events().size());
+  for (std::size_t k = events_before; k < a->events().size(); ++k) {
+    const BondEventRecord &x = a->events()[k], &y = b->events()[k];
+    ASSERT_TRUE(x.step == y.step && x.kind == y.kind && x.id_i == y.id_i && x.id_j == y.id_j &&
+                x.normal_force_nN == y.normal_force_nN && x.sliding_force_nN == y.sliding_force_nN)
+        << "event " << k << " at step " << x.step;
+  }
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    ASSERT_EQ(std::memcmp(a->particles().position_nm[k].data(), b->particles().position_nm[k].data(), sizeof(double) * 3), 0) << k;
+    ASSERT_EQ(std::memcmp(a->particles().velocity[k].data(), b->particles().velocity[k].data(), sizeof(double) * 3), 0) << k;
+  }
+  const double ea = a->energy().stored() + a->energy().dissipated(), eb = b->energy().stored() + b->energy().dissipated();
+  EXPECT_NEAR(ea, eb, 1e-12 * std::abs(ea));
 }
 
 // Checkpoint: the state written to HDF5 after 300 steps and restored into a freshly built

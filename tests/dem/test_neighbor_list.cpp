@@ -51,6 +51,99 @@ TEST(NeighborList, IdenticalToBruteForceWhenBuiltInParallel) {
   ASSERT_EQ(list.pairs(), ref);
 }
 
+// With a near gap (contacts first): the same pairs as the O(N²) reference, in segments of
+// NeighborList::segment_particles consecutive i, each holding first its pairs with a gap below
+// the near gap (computed here from the positions), then the others, each run sorted by (i, j);
+// key_order() sorts the list; every particle's incident pairs in key order with the j-role ones
+// before the split; find() locates every pair and nothing else. 3000 particles: six segments,
+// the search in parallel (this test runs at 1 and 2 threads).
+TEST(NeighborList, NearPairsFirstInEachSegment) {
+  Particles p = test::random_packing(3000, 300.0, 300.0, 150.0, 7, -4.0);
+  const Box box{300.0, 300.0};
+  const double near_gap = 0.4;
+  NeighborList list(1.3, 0.7);
+  list.set_near_gap(near_gap);
+  list.build(p, box);
+  auto ref = brute_force_pairs(p, box, 1.3, 0.7);
+  const auto& pairs = list.pairs();
+  ASSERT_EQ(pairs.size(), ref.size());
+  EXPECT_FALSE(list.in_key_order());
+  auto near = [&](const PairIndex& q) {
+    const double gap = box.separation(p.position_nm[q.i], p.position_nm[q.j]).norm() - p.radius_nm[q.i] - p.radius_nm[q.j];
+    return gap < near_gap;
+  };
+  std::size_t n_near = 0, q = 0;
+  for (std::size_t i0 = 0; i0 < p.size(); i0 += NeighborList::segment_particles) {
+    const std::size_t i_end = i0 + NeighborList::segment_particles;
+    const std::size_t first = q;
+    for (; q < pairs.size() && pairs[q].i < i_end && near(pairs[q]); ++q) {
+      EXPECT_GE(pairs[q].i, i0);
+      if (q > first) {
+        EXPECT_LT(pairs[q - 1], pairs[q]) << q;
+      }
+      ++n_near;
+    }
+    const std::size_t mid = q;
+    for (; q < pairs.size() && pairs[q].i < i_end; ++q) {
+      ASSERT_FALSE(near(pairs[q])) << "a near pair after the segment's far ones, at " << q;
+      if (q > mid) {
+        EXPECT_LT(pairs[q - 1], pairs[q]) << q;
+      }
+    }
+  }
+  EXPECT_EQ(q, pairs.size());
+  EXPECT_GT(n_near, pairs.size() / 10);
+  EXPECT_LT(n_near, pairs.size() * 9 / 10);
+  // the key order: a permutation that sorts the list (the reference's order)
+  const auto& order = list.key_order();
+  ASSERT_EQ(order.size(), pairs.size());
+  std::vector<PairIndex> by_key;
+  for (const std::uint32_t k : order) by_key.push_back(pairs[k]);
+  EXPECT_EQ(by_key, ref);
+  std::vector<std::size_t> position(pairs.size());
+  for (std::size_t u = 0; u < order.size(); ++u) position[order[u]] = u;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const std::uint32_t* split = list.incident_split(k);
+    for (const auto* e = list.incident_begin(k); e != list.incident_end(k); ++e) {
+      EXPECT_EQ(pairs[*e].j == k, e < split) << "particle " << k;
+      if (e + 1 != list.incident_end(k)) {
+        EXPECT_LT(position[*e], position[*(e + 1)]) << "particle " << k;
+      }
+    }
+  }
+  for (std::size_t k = 0; k < pairs.size(); k += 7) EXPECT_EQ(list.find(pairs[k]), static_cast<std::ptrdiff_t>(k));
+  EXPECT_EQ(list.find(PairIndex{0, 0}), -1);
+  EXPECT_EQ(list.find(PairIndex{2998, 2999}) >= 0,
+            std::binary_search(ref.begin(), ref.end(), PairIndex{2998, 2999}));
+}
+
+// restore() takes a list in any order (a checkpoint keeps the list's own), each pair once:
+// the same key order, incident lists and find() as the build it came from; a pair listed twice
+// or out of range is refused.
+TEST(NeighborList, RestoresAListInItsOwnOrder) {
+  Particles p = test::random_packing(1500, 300.0, 300.0, 150.0, 11, -4.0);
+  const Box box{300.0, 300.0};
+  NeighborList built(1.3, 0.7);
+  built.set_near_gap(0.4);
+  built.build(p, box);
+  NeighborList restored(1.3, 0.7);
+  restored.restore(p.size(), built.pairs(), built.position_at_build(), built.n_builds());
+  EXPECT_EQ(restored.pairs(), built.pairs());
+  EXPECT_EQ(restored.key_order(), built.key_order());
+  EXPECT_EQ(restored.in_key_order(), built.in_key_order());
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    ASSERT_EQ(restored.incident_end(k) - restored.incident_begin(k), built.incident_end(k) - built.incident_begin(k));
+    EXPECT_TRUE(std::equal(built.incident_begin(k), built.incident_end(k), restored.incident_begin(k))) << k;
+    EXPECT_EQ(restored.incident_split(k) - restored.incident_begin(k), built.incident_split(k) - built.incident_begin(k));
+  }
+  std::vector<PairIndex> twice = built.pairs();
+  twice.push_back(twice[twice.size() / 2]);
+  EXPECT_THROW(restored.restore(p.size(), twice, built.position_at_build(), 1), std::invalid_argument);
+  std::vector<PairIndex> outside = built.pairs();
+  outside.push_back({0, static_cast<std::uint32_t>(p.size())});
+  EXPECT_THROW(restored.restore(p.size(), outside, built.position_at_build(), 1), std::invalid_argument);
+}
+
 // One list rebuilt over packings of different sizes (its working arrays are kept between
 // builds): each build equal to the O(N²) reference, in parallel (3000) and not (400, 60).
 TEST(NeighborList, RebuiltOverDifferentPackingsIdenticalToBruteForce) {

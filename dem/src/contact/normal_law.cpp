@@ -1,6 +1,7 @@
 // Normal laws and their registry.
 #include "madem/dem/contact/normal_law.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -53,6 +54,10 @@ class TabulatedNormal final : public NormalLaw {
     return r;
   }
   double interaction_range_nm(double R) const override { return -pair_->cutoff_approach_nm(R); }
+  // bonded from the jump-in (loading) down to the pull-off (retraction)
+  double bond_range_nm(double R) const override {
+    return std::max({0.0, -pair_->jump_in_approach_nm(R), -pair_->pull_off_approach_nm(R)});
+  }
   const char* name() const override { return "tabulated"; }
   bool cohesive() const override { return true; }
   const table::PairInterpolator* table() const override { return pair_; }
@@ -167,6 +172,7 @@ class JKRNormal final : public NormalLaw {
     return r;
   }
   double interaction_range_nm(double R) const override { return pull_off_distance(R); }
+  double bond_range_nm(double R) const override { return pull_off_distance(R); }
   const char* name() const override { return "jkr"; }
   bool jkr_lanes() const override { return w_ > 0.0; }
   bool cohesive() const override { return true; }

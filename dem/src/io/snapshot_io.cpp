@@ -82,7 +82,7 @@ void write_vtk_polydata(const std::string& path, const Engine& e, const Snapshot
     std::size_t a, b, q;
   };
   std::vector<Line> lines;
-  for (std::size_t q = 0; q < pairs.size(); ++q) {
+  for (const std::size_t q : e.neighbors().key_order()) {  // (in (i, j) order, whatever the list's runs)
     if (!drawn(forces[q], hist[q])) continue;
     const std::size_t i = pairs[q].i, j = pairs[q].j;
     const Vec3 xj = p.position_nm[i] - e.box().separation(p.position_nm[i], p.position_nm[j]);

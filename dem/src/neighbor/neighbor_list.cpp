@@ -114,9 +114,15 @@ void NeighborList::build(const Particles& p, const Box& box) {
     {
       const auto [t, n_threads] = thread_and_team();
 #pragma omp single
-      found_.resize(static_cast<std::size_t>(n_threads));
+      {
+        found_.resize(static_cast<std::size_t>(n_threads));
+        found_far_.resize(static_cast<std::size_t>(n_threads));
+      }
       std::vector<PairIndex>& out = found_[static_cast<std::size_t>(t)];
+      std::vector<PairIndex>& out_far = found_far_[static_cast<std::size_t>(t)];
       out.clear();
+      out_far.clear();
+      const bool split = near_gap_ > -std::numeric_limits<double>::infinity();
       std::vector<std::uint32_t> partners(n);  // i's partners (at most n)
       int ay[3], az[3], x_first[2], x_last[2];
       const auto [i_begin, i_end] = thread_share(n);
@@ -148,20 +154,60 @@ void NeighborList::build(const Particles& p, const Box& box) {
             }
         for (std::size_t u = 1; u < n_found; ++u)  // (by j)
           for (std::size_t v = u; v > 0 && found[v] < found[v - 1]; --v) std::swap(found[v], found[v - 1]);
-        for (std::size_t u = 0; u < n_found; ++u) out.push_back({static_cast<std::uint32_t>(i), found[u]});
+        for (std::size_t u = 0; u < n_found; ++u) {
+          const std::uint32_t j = found[u];
+          bool near = true;
+          if (split) {  // the gap below the near gap (the same separation as the search's)
+            const Vec3& x_j = p.position_nm[j];
+            const double dx = image(x_i.x() - x_j.x(), Lx), dy = image(x_i.y() - x_j.y(), Ly);
+            const double dz = x_i.z() - x_j.z();
+            const double reach = R_i + p.radius_nm[j] + near_gap_;
+            near = reach > 0.0 && dx * dx + dy * dy + dz * dz < reach * reach;
+          }
+          (near ? out : out_far).push_back({static_cast<std::uint32_t>(i), j});
+        }
       }
     }
+    // the threads' lists joined in range order — segment by segment its near pairs, then its far
+    // ones: each run sorted by (i, j), whatever the number of threads — and the key order, each
+    // segment's two runs merged
     std::size_t total = 0;
-    for (const auto& list : found_) total += list.size();
-    pairs_.reserve(total);
-    for (const auto& list : found_) pairs_.insert(pairs_.end(), list.begin(), list.end());
+    for (const auto* lists : {&found_, &found_far_})
+      for (const auto& list : *lists) total += list.size();
+    pairs_.resize(total);
+    key_order_.resize(total);
+    const std::size_t n_threads = found_.size();
+    std::vector<std::size_t> near_at(n_threads, 0), far_at(n_threads, 0);
+    auto append_run = [&](std::vector<std::vector<PairIndex>>& lists, std::vector<std::size_t>& at, std::uint32_t i_end,
+                          std::size_t& o) {
+      for (std::size_t t = 0; t < n_threads; ++t)
+        for (const std::vector<PairIndex>& l = lists[t]; at[t] < l.size() && l[at[t]].i < i_end; ++at[t])
+          pairs_[o++] = l[at[t]];
+    };
+    std::size_t o = 0;
+    in_key_order_ = true;
+    for (std::size_t i0 = 0; i0 < n; i0 += segment_particles) {
+      const std::uint32_t i_end = static_cast<std::uint32_t>(std::min(n, i0 + segment_particles));
+      const std::size_t first = o;
+      append_run(found_, near_at, i_end, o);
+      const std::size_t mid = o;
+      append_run(found_far_, far_at, i_end, o);
+      for (std::size_t a = first, b = mid, k = first; k < o; ++k) {
+        const bool near_first = b == o || (a < mid && pairs_[a] < pairs_[b]);
+        key_order_[k] = static_cast<std::uint32_t>(near_first ? a++ : b++);
+        in_key_order_ = in_key_order_ && key_order_[k] == k;
+      }
+    }
+  } else {
+    key_order_.clear();
+    in_key_order_ = true;
   }
   index_incident_pairs(n);
   position_at_build_ = p.position_nm;
   ++n_builds_;
 }
 
-// incidence lists (CSR), ascending pair index per particle
+// The incidence lists (CSR), in key order.
 void NeighborList::index_incident_pairs(std::size_t n) {
   offset_.assign(n + 1, 0);
   for (const auto& pr : pairs_) {
@@ -171,12 +217,12 @@ void NeighborList::index_incident_pairs(std::size_t n) {
   for (std::size_t k = 0; k < n; ++k) offset_[k + 1] += offset_[k];
   incident_.resize(offset_[n]);
   fill_.assign(offset_.begin(), offset_.end() - 1);
-  for (std::uint32_t q = 0; q < pairs_.size(); ++q) {
+  for (const std::uint32_t q : key_order_) {
     incident_[fill_[pairs_[q].i]++] = q;
     incident_[fill_[pairs_[q].j]++] = q;
   }
-  // pairs are sorted by i and i < j, so every pair holding k as j (its i < k) precedes every
-  // pair holding k as i: the j-role entries come first
+  // in key order pairs run by i and i < j, so every pair holding k as j (its i < k) precedes
+  // every pair holding k as i: the j-role entries come first
   split_.assign(n, 0);
   for (const auto& pr : pairs_) ++split_[pr.j];
   for (std::size_t k = 0; k < n; ++k) split_[k] += offset_[k];
@@ -184,14 +230,31 @@ void NeighborList::index_incident_pairs(std::size_t n) {
 
 void NeighborList::restore(std::size_t n, std::vector<PairIndex> pairs, std::vector<Vec3> position_at_build,
                            std::size_t n_builds) {
-  if (position_at_build.size() != n || !std::is_sorted(pairs.begin(), pairs.end()))
-    throw std::invalid_argument("neighbour list: restored state does not match the particles");
+  if (position_at_build.size() != n) throw std::invalid_argument("neighbour list: restored state does not match the particles");
   for (const auto& pr : pairs)
     if (!(pr.i < pr.j && pr.j < n)) throw std::invalid_argument("neighbour list: restored pair out of range");
+  // the key order by sorting (a restore is rare); no pair twice
+  std::vector<std::uint32_t> order(pairs.size());
+  for (std::size_t q = 0; q < order.size(); ++q) order[q] = static_cast<std::uint32_t>(q);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return pairs[a] < pairs[b]; });
+  bool sorted = true;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    if (k > 0 && pairs[order[k - 1]] == pairs[order[k]])
+      throw std::invalid_argument("neighbour list: a restored pair is listed twice");
+    sorted = sorted && order[k] == k;
+  }
   pairs_ = std::move(pairs);
+  key_order_ = std::move(order);
+  in_key_order_ = sorted;
+  index_incident_pairs(n);
   position_at_build_ = std::move(position_at_build);
   n_builds_ = n_builds;
-  index_incident_pairs(n);
+}
+
+std::ptrdiff_t NeighborList::find(const PairIndex& key) const {
+  const auto it = std::lower_bound(key_order_.begin(), key_order_.end(), key,
+                                   [&](std::uint32_t q, const PairIndex& k) { return pairs_[q] < k; });
+  return it != key_order_.end() && pairs_[*it] == key ? static_cast<std::ptrdiff_t>(*it) : -1;
 }
 
 bool NeighborList::needs_rebuild(const Particles& p, const Box& box) const {

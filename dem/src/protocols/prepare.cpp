@@ -224,11 +224,13 @@ PackingStatistics packing_statistics(const Engine& e, double substrate_height) {
   double f_net = 0.0, f_contact = 0.0;
   std::size_t n_contact = 0;
   for (std::size_t k = 0; k < p.size(); ++k) f_net += p.force_nN[k].norm();
-  for (const auto& f : e.pair_forces())
+  for (const std::uint32_t q : e.neighbors().key_order()) {  // (in (i, j) order: the same sum whatever the list's runs)
+    const PairForce& f = e.pair_forces()[q];
     if (f.in_contact) {
       f_contact += std::fabs(f.normal_force_nN);
       ++n_contact;
     }
+  }
   s.unbalanced_force_ratio =
       n_contact > 0 && f_contact > 0 ? (f_net / static_cast<double>(p.size())) / (f_contact / static_cast<double>(n_contact)) : 1.0;
   return s;
@@ -237,15 +239,16 @@ PackingStatistics packing_statistics(const Engine& e, double substrate_height) {
 ContactForceStatistics contact_force_statistics(const Engine& e) {
   ContactForceStatistics s;
   std::vector<double> fn, fs, ratio;
-  for (const auto& f : e.pair_forces())
+  const std::vector<ContactHistory> histories = e.pair_histories();
+  for (const std::uint32_t q : e.neighbors().key_order()) {  // (in (i, j) order, whatever the list's runs)
+    const PairForce& f = e.pair_forces()[q];
     if (f.in_contact) {
       fn.push_back(f.normal_force_nN);
       fs.push_back(f.sliding_force_nN);
       if (f.normal_force_nN != 0.0) ratio.push_back(f.sliding_force_nN / std::fabs(f.normal_force_nN));
     }
-  for (const auto& h : e.pair_histories()) {
-    s.stored_sliding_aJ += h.stored_sliding;
-    s.stored_rolling_aJ += h.stored_rolling;
+    s.stored_sliding_aJ += histories[q].stored_sliding;
+    s.stored_rolling_aJ += histories[q].stored_rolling;
   }
   s.contacts = fn.size();
   s.normal_q05_nN = quantile(fn, 0.05);

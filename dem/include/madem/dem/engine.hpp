@@ -33,6 +33,12 @@ struct EngineSettings {
   /// implements the model's laws; false: every contact one by one (ContactModel::complete).
   /// The same bits either way (tests/dem/test_pair_lanes.cpp); false is for cross-checks.
   bool lane_kernel = true;
+  /// The neighbour list holds the pairs that can be in contact before its next build first
+  /// (NeighborList::set_near_gap: gap below the law's bond range plus the skin), then the
+  /// others: the same forces and state bits either way (each particle sums its pairs in (i, j)
+  /// order); the energies' sums run in list order, so they differ in round-off. false: one
+  /// sorted list.
+  bool contacts_first = true;
 };
 
 struct BondEventRecord {
@@ -164,10 +170,18 @@ class Engine {
   // one force evaluation (compute_forces) and its four phases, in order
   void compute_forces();
   void evaluate_pairs();      // every listed pair into its own slot, energies and events per block
+  struct PairEvents {  // a block's events, and each one's pair (its index into the list)
+    std::vector<BondEventRecord> records;
+    std::vector<std::uint32_t> pair;
+    void clear() { records.clear(), pair.clear(); }
+  };
   void pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError& error, ContactEnergy& sum,
-                        std::vector<BondEventRecord>& events);
+                        PairEvents& events);
   void pair_block_one_by_one(std::ptrdiff_t first, int size, detail::FirstError& error, ContactEnergy& sum,
-                             std::vector<BondEventRecord>& events);
+                             PairEvents& events);
+  void append_pair_events(const ContactResult& r, std::size_t q, PairEvents& out) const;
+  void append_pair_events(BondEvent event, bool sign_switch, SlipSwitch slip_switch, double normal_force_nN,
+                          double sliding_force_nN, std::size_t q, PairEvents& out) const;
   void evaluate_walls();      // substrate, lid, indenter per particle, reactions per block
   void sum_particle_loads();  // per particle: its pairs in ascending order, walls, body force, damping
   void book_step();           // energies, events and wall reactions, serially in a fixed order
@@ -197,6 +211,7 @@ class Engine {
   bool law_cache_per_pair() const { return !table_lanes_ && !jkr_lanes_; }
   struct RebuildSpare {  // the previous list's state during a rebuild; capacity kept between rebuilds
     std::vector<PairIndex> pairs;
+    std::vector<std::uint32_t> key_order;
     PairState history;
     TableColumns table;
     JkrColumns jkr;
@@ -234,7 +249,9 @@ class Engine {
   };
   struct ForceScratch {  // per-block results of one force evaluation (capacity kept between steps)
     std::vector<ContactEnergy> pair_energy, wall_energy;
-    std::vector<std::vector<BondEventRecord>> pair_events, wall_events;  // emptied by each evaluation
+    std::vector<PairEvents> pair_events;  // emptied by each evaluation
+    std::vector<std::vector<BondEventRecord>> wall_events;
+    std::vector<std::pair<PairIndex, BondEventRecord>> keyed_events;  // (book_step: the pairs' in key order)
     std::vector<WallReactions> wall_force;
   };
   ForceScratch scratch_;

@@ -86,6 +86,9 @@ class NormalLaw {
   }
   /// Largest separation (−δ) at which the law can still act at this R* (neighbour cutoff).
   virtual double interaction_range_nm(double radius_nm) const = 0;
+  /// Largest separation (−δ) at which a contact of this R* can be in contact, bonded (≥ 0; 0 for
+  /// laws in contact only at δ > 0). The neighbour list puts the pairs within it first.
+  virtual double bond_range_nm(double /*radius_nm*/) const { return 0.0; }
   virtual const char* name() const = 0;
   /// True if F_n0 = |F_ne + 2F_po| (cohesive laws); false: F_n0 = |F_n|.
   virtual bool cohesive() const = 0;
