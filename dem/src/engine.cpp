@@ -515,9 +515,9 @@ void Engine::compute_forces() {
 }
 
 // 1. Every listed pair once, into its own slot (force and torques, force-chain record), in
-//    blocks of 128 pairs (PairBlock::capacity). Blocks also sum their energies (in pair order,
+//    blocks of 128 pairs (PairBlock::capacity). Blocks also sum their energies (in list order,
 //    then the blocks in order: the same bits at any thread count) and collect their events (in
-//    pair order). Blocks are split statically (see light_parallel_min; dynamic hand-out moved
+//    list order, with their pairs: book_step puts them in (i, j) order). Blocks are split statically (see light_parallel_min; dynamic hand-out moved
 //    each block's pair state between cores every step): which thread runs a block never
 //    changes what it writes. Blocks are small (128 pairs) so that for_each_block evens the
 //    threads out to within a block. A block runs as lanes (pair_block_lanes) or, with
@@ -878,10 +878,11 @@ void Engine::evaluate_walls() {
   wall_error.rethrow();
 }
 
-// 3. Each particle sums its pairs in ascending pair order (deterministic), plus walls, body
-//    force and global damping; and is checked for finite results. In chunks handed out as the
-//    pair blocks are (for_each_block): on the 2-vCPU VM one core took 2–3× as long as the
-//    other over its static half (bench/RESULTS.md 2026-12-18b).
+// 3. Each particle sums its pairs in (i, j) order (NeighborList::key_order: deterministic,
+//    whatever the list's order), plus walls, body force and global damping; and is checked for
+//    finite results. In chunks handed out as the pair blocks are (for_each_block): on the 2-vCPU
+//    VM one core took 2–3× as long as the other over its static half (bench/RESULTS.md
+//    2026-12-18b).
 void Engine::sum_particle_loads() {
   const double dt = settings_.time_step_ns;
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p_.size());
@@ -939,7 +940,7 @@ void Engine::sum_particle_loads() {
 }
 
 // 4. Energies, events and wall reactions, serially in a fixed order: the stored energies are
-//    those of this evaluation; events pairs in pair order, then walls in particle order.
+//    those of this evaluation; events pairs in (i, j) order, then walls in particle order.
 void Engine::book_step() {
   energy_.normal_stored = energy_.sliding_stored = energy_.rolling_stored = energy_.twisting_stored = 0.0;
   ContactEnergy pair_energy{}, wall_energy{};

@@ -183,7 +183,7 @@ class Engine {
   void append_pair_events(BondEvent event, bool sign_switch, SlipSwitch slip_switch, double normal_force_nN,
                           double sliding_force_nN, std::size_t q, PairEvents& out) const;
   void evaluate_walls();      // substrate, lid, indenter per particle, reactions per block
-  void sum_particle_loads();  // per particle: its pairs in ascending order, walls, body force, damping
+  void sum_particle_loads();  // per particle: its pairs in (i, j) order, walls, body force, damping
   void book_step();           // energies, events and wall reactions, serially in a fixed order
   std::optional<ContactResult> plane_contact(PlaneWall& w, std::ptrdiff_t k);
   std::optional<ContactResult> indenter_contact(std::ptrdiff_t k);
