@@ -401,8 +401,8 @@ void Engine::rebuild_neighbors() {
   neighbors_.build(p_, box_);
   const auto& pairs = neighbors_.pairs();
   const std::vector<std::uint32_t>& order = neighbors_.key_order();
-  // carry histories (and the law caches) over by pair key: both lists walked in key order
-  // (their runs merged); new pairs start empty. Each slot is assigned once (the buffers hold
+  // carry histories (and the law caches) over by pair key: both lists walked in key order;
+  // new pairs start empty. Each slot is assigned once (the buffers hold
   // the state of two builds ago, overwritten in place), over contiguous ranges of the new
   // key order in parallel; runs of pairs consecutive in both lists copied column by column.
   const std::size_t n_new = pairs.size(), n_old = old_pairs.size();
@@ -517,7 +517,8 @@ void Engine::compute_forces() {
 // 1. Every listed pair once, into its own slot (force and torques, force-chain record), in
 //    blocks of 128 pairs (PairBlock::capacity). Blocks also sum their energies (in list order,
 //    then the blocks in order: the same bits at any thread count) and collect their events (in
-//    list order, with their pairs: book_step puts them in (i, j) order). Blocks are split statically (see light_parallel_min; dynamic hand-out moved
+//    list order, with their pairs: book_step puts them in (i, j) order). Blocks are split
+//    statically (see light_parallel_min; dynamic hand-out moved
 //    each block's pair state between cores every step): which thread runs a block never
 //    changes what it writes. Blocks are small (128 pairs) so that for_each_block evens the
 //    threads out to within a block. A block runs as lanes (pair_block_lanes) or, with
@@ -591,7 +592,7 @@ void Engine::pair_block_one_by_one(std::ptrdiff_t first, int size, detail::First
 //  (c) every tail, out-of-range and lane slot's loads, force-chain record, flags and energies
 //      (finish_slots: a lane slot's from its lane), with the lists of lane slots with events and
 //      of the other pairs, which go through ContactModel::complete; then the energies (when
-//      summed per slot) and the events in pair order (the same addends in the same order as
+//      summed per slot) and the events in list order (the same addends in the same order as
 //      pair by pair).
 void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError& error, ContactEnergy& sum,
                               PairEvents& events) {
@@ -749,7 +750,7 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
   // (c) per slot (finish_slots): loads, force-chain records, energies and flags of the tail,
   // out-of-range and lane slots, the lane slots with events, and the list of the others (their
   // results are written below). Without those others (the rule) the energies go straight into
-  // the block's sum, in pair order; with them into `energy` per slot, summed after them.
+  // the block's sum, in list order; with them into `energy` per slot, summed after them.
   static_assert(sizeof(PairLoad) == 9 * sizeof(double), "a pair's load is nine doubles (finish_slots)");
   SlotResults results{reinterpret_cast<double*>(loads), chain, flags, slots.lane_slot /* (free now) */,
                       slots.complete_slot};
@@ -780,11 +781,12 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
       loads[s] = PairLoad{};
     }
   }
-  // the energies in pair order (a slot without a contribution holds zeros, which leave a sum as
+  // the energies in list order (a slot without a contribution holds zeros, which leave a sum as
   // it is: sums from +0 never become −0)
   if (!direct_sum)
     for (int s = 0; s < size; ++s) sum += energy[s];
-  // the events in pair order: the lanes' (rebuilt from their lanes) and the others' merged
+  // the events in list order (book_step puts them in (i, j) order): the lanes' (rebuilt from
+  // their lanes) and the others' merged
   auto lane_event = [&](int s) {
     const int k = lane_of[s];
     const bool compressive = b.compressive[k] != 0.0, slipping = b.slipping[k] != 0.0;

@@ -2,8 +2,9 @@
 // Verlet half list built from a cell list, with a skin (Allen & Tildesley §5.3).
 // A pair (i < j) is listed if |x_i − x_j| < R_i + R_j + range + skin, where `range` covers
 // the largest separation at which the contact law acts (adhesive pull-off distance, table
-// cutoff). Rebuild when any particle moved more than skin/2 since the last build. Pairs are
-// sorted by (i, j), so the list — and everything summed over it — is deterministic.
+// cutoff). Rebuild when any particle moved more than skin/2 since the last build. The order of
+// the pairs is a function of the positions alone (sorted by (i, j), or contacts first, below),
+// so the list — and everything summed over it — is deterministic.
 // O(N) per build; periodic in x and y through the Box's minimum image.
 //
 // Contacts first (contact layer v2, issue 22): with a near gap set (set_near_gap), the list
