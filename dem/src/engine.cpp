@@ -415,13 +415,13 @@ void Engine::rebuild_neighbors() {
 #pragma omp parallel if (n_new > static_cast<std::size_t>(light_parallel_min))
   {
     const auto [u_begin, u_end] = thread_share(n_new);
-    std::size_t a = 0, hi = n_old;  // the first old position (in key order) not below the range's first key
+    // the first old position (in key order) not below the range's first key
+    std::size_t a = n_old;
     if (u_begin < n_new)
-      while (a < hi) {
-        const std::size_t mid = a + (hi - a) / 2;
-        if (old_key(mid) < pairs[order[u_begin]]) a = mid + 1;
-        else hi = mid;
-      }
+      a = static_cast<std::size_t>(
+          std::lower_bound(old_order.begin(), old_order.end(), pairs[order[u_begin]],
+                           [&](std::uint32_t q, const PairIndex& k) { return old_pairs[q] < k; }) -
+          old_order.begin());
     for (std::size_t u = u_begin; u < u_end;) {
       const std::size_t b = order[u];
       const PairIndex& key = pairs[b];

@@ -39,6 +39,20 @@ EngineSettings settings(double dt_ns) {
   return s;
 }
 double total_energy(const Engine& e) { return e.energy().kinetic() + e.energy().stored(); }
+// 1500 particles (above the sizes from which the list build and the rebuild criterion run in
+// parallel, 1024) with scattered velocities of about `speed` nm/ns, falling (−5 nm/ns²): the
+// list is rebuilt and contacts form and break.
+Particles falling_packing(double speed) {
+  Particles p = test::random_packing(1500, 300.0, 300.0, 120.0, 77, 0.1);
+  for (int k = 0; k < static_cast<int>(p.size()); ++k)
+    p.velocity[k] = Vec3(speed * std::sin(1.7 * k), speed * std::cos(0.9 * k), -speed);
+  return p;
+}
+EngineSettings falling_settings() {
+  EngineSettings s = settings(5e-4);
+  s.body_acceleration = Vec3(0, 0, -5.0);
+  return s;
+}
 }  // namespace
 
 TEST(Engine, HertzHeadOnCollision) {
@@ -270,14 +284,10 @@ TEST(Engine, NonFiniteForceStopsTheStepNamingTheFirstParticle) {
 TEST(Engine, BitwiseIdenticalAtOneAndTwoThreads) {
   auto run = [](int threads) {
     omp_set_num_threads(threads);
-    // 1500 particles: above the sizes from which the list build and rebuild criterion run in
-    // parallel (1024), so that their threaded paths are compared too
-    Particles p = test::random_packing(1500, 300.0, 300.0, 120.0, 77, 0.1);
-    for (int k = 0; k < static_cast<int>(p.size()); ++k) p.velocity[k] = Vec3(std::sin(1.7 * k), std::cos(0.9 * k), -1.0);
+    // (the list build and rebuild criterion in parallel: their threaded paths compared too)
+    const Particles p = falling_packing(1.0);
     const auto m = model("tabulated", 0.3, 0.05);
-    EngineSettings s = settings(5e-4);
-    s.body_acceleration = Vec3(0, 0, -5.0);
-    Engine e(p, Box{300.0, 300.0}, m, s);
+    Engine e(p, Box{300.0, 300.0}, m, falling_settings());
     e.set_substrate(0.0, m);
     e.run(600);
     EXPECT_GT(e.neighbors().n_builds(), 2u);  // rebuilds (and their carry-over) happened
@@ -308,11 +318,9 @@ TEST(Engine, ContactsFirstChangesNeitherTrajectoryNorEvents) {
     bool reordered;
   };
   auto run = [](bool contacts_first) {
-    Particles p = test::random_packing(1500, 300.0, 300.0, 120.0, 77, 0.1);
-    for (int k = 0; k < static_cast<int>(p.size()); ++k) p.velocity[k] = Vec3(4.0 * std::sin(1.7 * k), 4.0 * std::cos(0.9 * k), -4.0);
+    const Particles p = falling_packing(4.0);
     const auto m = model("tabulated", 0.3, 0.05);
-    EngineSettings s = settings(5e-4);
-    s.body_acceleration = Vec3(0, 0, -5.0);
+    EngineSettings s = falling_settings();
     s.contacts_first = contacts_first;
     Engine e(p, Box{300.0, 300.0}, m, s);
     e.set_substrate(0.0, m);
@@ -373,13 +381,10 @@ TEST(Engine, ContactsFirstChangesNeitherTrajectoryNorEvents) {
 // the list's — as the list restored as it was, up to the next rebuild (a wide skin: rebuilds
 // rare) and across it.
 TEST(Engine, ListInAnyOrderGivesTheSameRun) {
-  Particles p = test::random_packing(1500, 300.0, 300.0, 120.0, 77, 0.1);
-  for (int k = 0; k < static_cast<int>(p.size()); ++k)
-    p.velocity[k] = Vec3(4.0 * std::sin(1.7 * k), 4.0 * std::cos(0.9 * k), -4.0);
+  const Particles p = falling_packing(4.0);
   const auto m = model("tabulated", 0.3, 0.05);
-  EngineSettings s = settings(5e-4);
+  EngineSettings s = falling_settings();
   s.skin_nm = 2.0;
-  s.body_acceleration = Vec3(0, 0, -5.0);
   auto build = [&]() {
     auto e = std::make_unique<Engine>(p, Box{300.0, 300.0}, m, s);
     e->set_substrate(0.0, m);

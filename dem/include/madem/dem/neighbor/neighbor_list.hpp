@@ -38,7 +38,6 @@ class NeighborList {
   /// Pairs with a gap below `gap_nm` at a build come first in their segment (−∞, the default:
   /// one sorted list).
   void set_near_gap(double gap_nm) { near_gap_ = gap_nm; }
-  double near_gap_nm() const { return near_gap_; }
   void build(const Particles& p, const Box& box);
   bool needs_rebuild(const Particles& p, const Box& box) const;
   /// Reinstates a list saved from build() (checkpoints): the pairs (in the list's order: any
