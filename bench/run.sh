@@ -225,6 +225,23 @@ PY
       for w in 16 32 64; do case " $widths" in *" $w "*) ;; *) missing=1 ;; esac; done
     done
     [ "$missing" = 0 ] || { echo "a lane loop is not vectorised for every instruction set (16, 32, 64 bytes)" >&2; exit 1; }
+    # The report is per source line; a line of a template instantiated several times (the contact
+    # kernel: SDS or Marshall rolling, with or without dashpots) counts as vectorised if one
+    # instantiation is. So each contact kernel variant of the built object is checked too: its
+    # packed arithmetic on the registers of its set (xmm, ymm, zmm).
+    obj="$bdir/dem/CMakeFiles/madem_dem.dir/src/contact/pair_lanes.cpp.o"
+    echo "| contact kernel variant | packed double operations on its set's registers |"
+    echo "|---|---|"
+    counts=$(objdump -d -C --no-show-raw-insn "$obj" | awk '
+      /^[0-9a-f]+ <.*>:$/ { name = ""; if (match($0, /[a-z_]*(sds|marshall)_lanes_(baseline|avx2|avx512)\(/)) name = substr($0, RSTART, RLENGTH - 1); next }
+      name == "" { next }
+      { reg = name ~ /_avx512$/ ? "%zmm" : (name ~ /_avx2$/ ? "%ymm" : "%xmm") }
+      /\t(v?(mul|add|sub|div|sqrt)pd) / && index($0, reg) { n[name]++ }
+      { seen[name] = 1 }
+      END { for (k in seen) print k, n[k] + 0 }' | sort)
+    echo "$counts" | awk '{print "| " $1 " | " $2 " |"}'
+    [ "$(echo "$counts" | wc -l)" = 12 ] && ! echo "$counts" | awk '$2 == 0 {bad = 1} END {exit !bad}' ||
+      { echo "a contact kernel variant is missing or not vectorised" >&2; exit 1; }
     ;;
   instructions)  # Ir of a 40-step run minus a 10-step run: setup cancels, 30 steps remain
     command -v valgrind > /dev/null || { echo "valgrind: not installed (apt-get install valgrind)" >&2; exit 1; }

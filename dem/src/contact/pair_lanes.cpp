@@ -24,7 +24,11 @@ using namespace kernels;
 constexpr int padded_lanes(int lanes) { return (lanes + 7) & ~7; }
 static_assert(PairBlock::capacity % 8 == 0, "the lanes pad to whole vectors of eight");
 
-template <bool MarshallRolling>
+// `Damped`: normal damping on (η0 ≠ 0). Without it every dashpot but the rolling one is zero (η_t =
+// ratio × η_n, η_tw ∝ η_n): the undamped variant gives them as zeros, so that neither m* (a
+// division) nor the damped sliding force (a root) is computed in every lane for nothing — the same
+// values (the tangential damping ratio is finite, run_config.cpp).
+template <bool MarshallRolling, bool Damped>
 [[gnu::always_inline]] inline void contact_lanes(const LaneLaws& laws, double dt, const LaneBodies& bodies,
                                                  PairBlock& b) {
   const LaneLaws p = laws;  // by value: read once, not per lane
@@ -39,14 +43,16 @@ template <bool MarshallRolling>
         n, b.approach[s], R, {v[3 * i], v[3 * i + 1], v[3 * i + 2]}, {v[3 * j], v[3 * j + 1], v[3 * j + 2]},
         {w[3 * i], w[3 * i + 1], w[3 * i + 2]}, {w[3 * j], w[3 * j + 1], w[3 * j + 2]}, radius[i], radius[j], mass[i],
         mass[j], false, false, b.full_radius_slip[s] != 0.0);
-    const NormalDamping nd = normal_damping(b.normal_damping[s], k.effective_mass, a, k.normal_velocity, dt);
+    const NormalDamping nd = Damped ? normal_damping(b.normal_damping[s], k.effective_mass, a, k.normal_velocity, dt)
+                                    : NormalDamping{0.0, 0.0, 0.0};  // (normal_damping for η0 = 0)
     const double normal = F + nd.force;
     const ContactLoad load0{scaled(n, normal), {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
     const double fn0 = friction_scale(b.cohesive[s] != 0.0, F, F_po, normal);
     double damping = 0.0 + nd.dissipated;
     const MindlinStep m = mindlin_step({b.sliding_x[s], b.sliding_y[s], b.sliding_z[s]}, b.stored_sliding[s], n,
                                        k.slip_velocity, dt, k.lever_i, k.lever_j, p.shear_modulus, a,
-                                       p.sliding_friction, fn0, p.tangential_damping_ratio * nd.eta, load0);
+                                       p.sliding_friction, fn0, Damped ? p.tangential_damping_ratio * nd.eta : 0.0,
+                                       load0);
     damping += m.damping;
     const Lane3 xi_old{b.rolling_x[s], b.rolling_y[s], b.rolling_z[s]};
     RollingSpring spring;
@@ -661,14 +667,19 @@ template <bool DirectSum>
   return n;
 }
 
-// Each kernel compiled once per instruction set; run_* picks the variant (lane_isa).
+// Each kernel compiled once per instruction set; run_* picks the variant (lane_isa). The contact
+// kernels are flattened: with four of them per set, GCC 12 stopped inlining the spring kernels
+// into them (its unit growth limit) and vectorised none (the FE row 1.8× slower).
+#define MADEM_CONTACT_VARIANT(NAME, SUFFIX, TARGET, MARSHALL, DAMPED)                                          \
+  TARGET [[gnu::flatten]] void NAME##_##SUFFIX(const LaneLaws& p, double dt, const LaneBodies& bodies,         \
+                                               PairBlock& b) {                                                 \
+    contact_lanes<MARSHALL, DAMPED>(p, dt, bodies, b);                                                         \
+  }
 #define MADEM_LANE_VARIANTS(SUFFIX, TARGET)                                                                    \
-  TARGET void sds_lanes_##SUFFIX(const LaneLaws& p, double dt, const LaneBodies& bodies, PairBlock& b) {       \
-    contact_lanes<false>(p, dt, bodies, b);                                                                    \
-  }                                                                                                            \
-  TARGET void marshall_lanes_##SUFFIX(const LaneLaws& p, double dt, const LaneBodies& bodies, PairBlock& b) {  \
-    contact_lanes<true>(p, dt, bodies, b);                                                                     \
-  }                                                                                                            \
+  MADEM_CONTACT_VARIANT(sds_lanes, SUFFIX, TARGET, false, true)                                               \
+  MADEM_CONTACT_VARIANT(marshall_lanes, SUFFIX, TARGET, true, true)                                            \
+  MADEM_CONTACT_VARIANT(undamped_sds_lanes, SUFFIX, TARGET, false, false)                                      \
+  MADEM_CONTACT_VARIANT(undamped_marshall_lanes, SUFFIX, TARGET, true, false)                                  \
   TARGET void table_lanes_##SUFFIX(const TableColumns& c, std::size_t first, int size, const double* was_bonded,   \
                                    const double* approach, NormalLanes& out) {                                 \
     table_lanes(c, first, size, was_bonded, approach, out);                                                    \
@@ -705,6 +716,7 @@ MADEM_LANE_VARIANTS(baseline, )
 MADEM_LANE_VARIANTS(avx2, [[gnu::target("arch=x86-64-v3")]])
 MADEM_LANE_VARIANTS(avx512, [[gnu::target("arch=x86-64-v4")]])
 #undef MADEM_LANE_VARIANTS
+#undef MADEM_CONTACT_VARIANT
 
 // A kernel's variant for an instruction set (the three are of one function type).
 template <class F>
@@ -830,8 +842,14 @@ void run_contact_lanes(const LaneLaws& laws, double dt, const LaneBodies& bodies
     spring_lanes(b, input + others);
     for (double* x : input) std::fill(x + n, x + padded, x[n - 1]);
   }
-  if (laws.marshall_rolling) MADEM_VARIANT(marshall_lanes)(laws, dt, bodies, b);
-  else MADEM_VARIANT(sds_lanes)(laws, dt, bodies, b);
+  const bool damped = laws.normal_damping != 0.0;  // (η0 = 0: the variant without dashpots)
+  if (laws.marshall_rolling) {
+    if (damped) MADEM_VARIANT(marshall_lanes)(laws, dt, bodies, b);
+    else MADEM_VARIANT(undamped_marshall_lanes)(laws, dt, bodies, b);
+  } else {
+    if (damped) MADEM_VARIANT(sds_lanes)(laws, dt, bodies, b);
+    else MADEM_VARIANT(undamped_sds_lanes)(laws, dt, bodies, b);
+  }
 }
 
 #undef MADEM_VARIANT
