@@ -8,6 +8,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -342,6 +343,8 @@ bool same_response(const NormalLanes& l, int s, const NormalResponse& want, bool
 // a jump, form and break bonds, lie beyond the cutoff, go beyond the table's compression, or
 // have no columns yet. A slot the lanes answer must carry the law's response bit for bit, and
 // the law must not have needed to rebuild its piece there; every other slot must be marked.
+// Every third and fourth round no pair is bonded (a tail block: the unbonded lanes), in the
+// fourth none reaches jump-in either (the unbonded lanes' outputs are the answer).
 TEST(PairLanes, TableLanesGiveTheLawsBits) {
   const auto fe = std::make_shared<const table::TableInterpolator>(
       table::read_table(std::string(MADEM_SOURCE_DIR) + "/tables/silica_fe_w7.h5"), "silica_fe_w7.h5");
@@ -349,7 +352,9 @@ TEST(PairLanes, TableLanesGiveTheLawsBits) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const int n = NormalLanes::capacity - 5;  // a remainder for the vector loops
   std::size_t answered = 0, marked = 0, events = 0, tail = 0, separated = 0, beyond = 0;
+  std::size_t unbonded_answered = 0, unbonded_formed = 0;
   for (int round = 0; round < 60; ++round) {
+  const bool none_bonded = round % 4 >= 2, none_bonds = round % 4 == 3;
   NormalLawSpec spec;  // the shipped FE table (Sauer–Li: a tail) and a Maugis–Dugdale table, by turns
   spec.name = "tabulated";
   spec.table = round % 2 == 0 ? fe : test::silica_interpolator(table::AnalyticLaw::maugis_dugdale);
@@ -369,12 +374,13 @@ TEST(PairLanes, TableLanesGiveTheLawsBits) {
       radius[q] = R;
       LawCache k = law->cache(R);
       const double lo = t.cutoff_approach_nm(R) - 0.3, hi = t.max_approach_nm(R);
-      bool bonded = u(rng) < 0.5;
+      bool bonded = !none_bonded && u(rng) < 0.5;
       double before = s % 11 == 0 ? hi - 0.05 * u(rng) : lo + (hi - lo) * u(rng) * u(rng);
       if (s % 7 == 1) {  // just before a jump: unbonded below jump-in, bonded above pull-off
-        bonded = s % 2 == 0;
+        bonded = !none_bonded && s % 2 == 0;
         before = bonded ? t.pull_off_approach_nm(R) + 0.01 * u(rng) : t.jump_in_approach_nm(R) - 0.01 * u(rng);
       }
+      if (none_bonded) before = std::min(before, std::nextafter(t.jump_in_approach_nm(R), -1.0));  // (stays unbonded)
       if (s % 13 == 0) {
         c.clear(q);  // not yet filled
       } else {
@@ -386,7 +392,9 @@ TEST(PairLanes, TableLanesGiveTheLawsBits) {
       was[q] = bonded ? 1.0 : 0.0;
       approach[q] = s % 7 == 1 ? before + (bonded ? -0.02 : 0.02) * u(rng)
                                : before + 0.3 * (2.0 * u(rng) - 1.0) * (s % 3 == 0 ? 1.0 : 0.01);
+      if (none_bonds) approach[q] = std::min(approach[q], std::nextafter(t.jump_in_approach_nm(R), -1.0));
     }
+    if (none_bonds) { int nb = 0; for (int s = 0; s < n; ++s) nb += c.radius[s] != 0.0 && approach[s] >= c.jump_in[s]; std::printf("DEBUG round %d bonding %d\n", round, nb); }
     const NormalLanes reference = on_every_isa(n, [&](LaneIsa isa, NormalLanes& out) {
       run_table_lanes(c, 0, n, was.data(), approach.data(), out, isa);
     });
@@ -406,6 +414,7 @@ TEST(PairLanes, TableLanesGiveTheLawsBits) {
       const bool rebuilt = !c.filled(q) || after.key != piece.key || std::memcmp(&after.lo, &piece.lo, 2 * sizeof(double)) != 0;
       beyond += threw;
       events += !threw && want.event != BondEvent::none;  // (through the law: the branch, so the piece, changes)
+      unbonded_formed += none_bonded && !threw && want.event == BondEvent::formed;
       if (reference.fixup[s] != 0.0) {
         ++marked;
         continue;
@@ -413,6 +422,7 @@ TEST(PairLanes, TableLanesGiveTheLawsBits) {
       ASSERT_FALSE(threw || rebuilt) << "slot " << s << ": answered by the lanes, but the law " << (threw ? "threw" : "rebuilt its piece");
       ASSERT_TRUE(same_response(reference, s, want, bonded)) << "slot " << s;
       ++answered;
+      unbonded_answered += none_bonded;
       tail += !bonded && want.force_nN != 0.0;
       separated += !bonded && want.force_nN == 0.0 && want.stored_energy_aJ == 0.0;
     }
@@ -427,6 +437,10 @@ TEST(PairLanes, TableLanesGiveTheLawsBits) {
   EXPECT_GT(separated, 50u);
   EXPECT_GT(marked, 200u);
   EXPECT_GT(beyond, 20u);
+  std::printf("blocks without bonds: %zu slots answered, %zu bonds formed (marked)\n", unbonded_answered,
+              unbonded_formed);
+  EXPECT_GT(unbonded_answered, 1000u);
+  EXPECT_GT(unbonded_formed, 10u);
 }
 
 // The pair loop's slot lanes (run_live_lanes, run_booking_lanes) on every instruction set give

@@ -135,9 +135,16 @@ inline double minimum_image(double d, double L) {
 // of the jump and the piece test of PairInterpolator::evaluate, and the piece's cubics
 // (PairInterpolator::piece_value) with the scales F_s/Δ_s and F_s·Δ_s recomputed as the context
 // computes them; every branch a select.
-[[gnu::always_inline]] inline void table_lanes(const TableColumns& c, std::size_t first, int size,
-                                               const double* __restrict was_bonded, const double* __restrict approach,
-                                               NormalLanes& out) {
+// `Unbonded`: for a block none of whose pairs was bonded (the van der Waals tail blocks of the
+// contacts-first list): the lanes as if none bonds this step either, without the columns only a
+// bond reads (the contact-radius cubic and scale, the retraction jump, pull-off and the bond
+// events' losses: 11 of the 30 columns read). Returns how many filled pairs bond (δ ≥ jump-in); if
+// any did, the caller runs the full lanes (whose outputs are then the law's); if none, the outputs
+// are the full lanes' (the same operations on the values they select for an unbonded pair).
+template <bool Unbonded>
+[[gnu::always_inline]] inline int table_lanes(const TableColumns& c, std::size_t first, int size,
+                                              const double* __restrict was_bonded, const double* __restrict approach,
+                                              NormalLanes& out) {
   const double *__restrict radius = c.radius.data() + first, *__restrict as = c.approach_scale.data() + first;
   const double *__restrict fs = c.force_scale.data() + first, *__restrict rs = c.radius_scale.data() + first;
   const double *__restrict xjl = c.x_jump_loading.data() + first, *__restrict xjr = c.x_jump_retraction.data() + first;
@@ -153,32 +160,54 @@ inline double minimum_image(double d, double L) {
   const double *__restrict e2 = c.e2.data() + first, *__restrict e3 = c.e3.data() + first;
   const double *__restrict a0 = c.a0.data() + first, *__restrict a1 = c.a1.data() + first;
   const double *__restrict a2 = c.a2.data() + first, *__restrict a3 = c.a3.data() + first;
+  int bonding = 0;
 #pragma GCC ivdep
   for (int s = 0; s < size; ++s) {
     const double delta = approach[s];
-    const bool was = was_bonded[s] != 0.0;
-    const BondStep bond = table_bond_step(was, delta, pull_off[s], jump_in[s]);
-    const bool bonded = bond.bonded;
+    bool bonded;
+    BondStep bond{};
+    if constexpr (Unbonded) {
+      // (table_bond_step's formed; an unfilled slot's columns are zeros, and the lanes mark it)
+      bonding += (radius[s] != 0.0) & (delta >= jump_in[s]) ? 1 : 0;
+      bonded = false;
+    } else {
+      bond = table_bond_step(was_bonded[s] != 0.0, delta, pull_off[s], jump_in[s]);
+      bonded = bond.bonded;
+    }
     const bool separated = (delta < cutoff[s]) & !bonded;  // beyond the interaction range: nothing
     const double x = delta / as[s];
-    const bool after_jump = !(x < (bonded ? xjr[s] : xjl[s]));
+    const bool after_jump = !(x < (Unbonded ? xjl[s] : (bonded ? xjr[s] : xjl[s])));
     const double k = (bonded ? 2.0 : 0.0) + (after_jump ? 1.0 : 0.0);  // piece_key
     const bool in_piece = (k == key[s]) & (lo[s] <= x) & (x < hi[s]);
     const table::NormalResponse r = table::PairInterpolator::piece_value(
-        x - base[s], y0[s], y1[s], y2[s], y3[s], e0[s], e1[s], e2[s], e3[s], a0[s], a1[s], a2[s], a3[s], fs[s],
-        fs[s] / as[s], fs[s] * as[s], rs[s]);
+        x - base[s], y0[s], y1[s], y2[s], y3[s], e0[s], e1[s], e2[s], e3[s], Unbonded ? 0.0 : a0[s],
+        Unbonded ? 0.0 : a1[s], Unbonded ? 0.0 : a2[s], Unbonded ? 0.0 : a3[s], fs[s], fs[s] / as[s], fs[s] * as[s],
+        Unbonded ? 0.0 : rs[s]);
     out.force[s] = separated ? 0.0 : r.force_nN;
     out.stiffness[s] = separated ? 0.0 : r.stiffness_nN_per_nm;
     out.energy[s] = separated ? 0.0 : r.energy_aJ;
-    out.contact_radius[s] = bonded ? r.contact_radius_nm : 0.0;  // (a bonded pair is never separated)
-    out.pull_off_force[s] = bonded ? pof[s] : 0.0;
-    out.zero_load_radius[s] = bonded ? zl[s] : 0.0;
-    out.loss[s] = bond.broken ? loss_off[s] : (bond.formed ? loss_in[s] : 0.0);
-    out.event[s] = bond.broken ? -1.0 : (bond.formed ? 1.0 : 0.0);
-    out.bonded[s] = out.in_contact[s] = bonded ? 1.0 : 0.0;
+    if constexpr (Unbonded) {
+      out.contact_radius[s] = out.pull_off_force[s] = out.zero_load_radius[s] = 0.0;
+      out.loss[s] = out.event[s] = out.bonded[s] = out.in_contact[s] = 0.0;
+    } else {
+      out.contact_radius[s] = bonded ? r.contact_radius_nm : 0.0;  // (a bonded pair is never separated)
+      out.pull_off_force[s] = bonded ? pof[s] : 0.0;
+      out.zero_load_radius[s] = bonded ? zl[s] : 0.0;
+      out.loss[s] = bond.broken ? loss_off[s] : (bond.formed ? loss_in[s] : 0.0);
+      out.event[s] = bond.broken ? -1.0 : (bond.formed ? 1.0 : 0.0);
+      out.bonded[s] = out.in_contact[s] = bonded ? 1.0 : 0.0;
+    }
     const bool answered = (radius[s] != 0.0) & (separated | (in_piece & (delta <= max[s])));
     out.fixup[s] = answered ? 0.0 : 1.0;
   }
+  return bonding;
+}
+
+// Whether any of a block's pairs was bonded (1/0 lane values).
+[[gnu::always_inline]] inline bool any_bonded(const double* __restrict was_bonded, int size) {
+  int n = 0;
+  for (int s = 0; s < size; ++s) n += was_bonded[s] != 0.0 ? 1 : 0;  // (not a lane loop: GCC 12's SSE2 keeps it scalar)
+  return n > 0;
 }
 
 // JKRNormal::evaluate over columns: its hysteresis step (kernels::jkr_bond_step) and, in contact,
@@ -682,7 +711,8 @@ template <bool DirectSum>
   MADEM_CONTACT_VARIANT(undamped_marshall_lanes, SUFFIX, TARGET, true, false)                                  \
   TARGET void table_lanes_##SUFFIX(const TableColumns& c, std::size_t first, int size, const double* was_bonded,   \
                                    const double* approach, NormalLanes& out) {                                 \
-    table_lanes(c, first, size, was_bonded, approach, out);                                                    \
+    if (any_bonded(was_bonded, size) || table_lanes<true>(c, first, size, was_bonded, approach, out) > 0)       \
+      table_lanes<false>(c, first, size, was_bonded, approach, out);                                           \
   }                                                                                                            \
   TARGET void jkr_lanes_##SUFFIX(const JkrColumns& c, std::size_t first, int size, const double* was_bonded,       \
                                  const double* approach, NormalLanes& out) {                                   \
