@@ -226,8 +226,8 @@ PY
     done
     [ "$missing" = 0 ] || { echo "a lane loop is not vectorised for every instruction set (16, 32, 64 bytes)" >&2; exit 1; }
     # The report is per source line; a line of a template instantiated several times (the contact
-    # kernel: SDS or Marshall rolling, with or without dashpots) counts as vectorised if one
-    # instantiation is. So each contact kernel variant of the built object is checked too: its
+    # kernel: SDS or Marshall rolling, with or without dashpots, a particle or a plane for body j)
+    # counts as vectorised if one instantiation is. So each contact kernel variant of the built object is checked too: its
     # packed arithmetic on the registers of its set (xmm, ymm, zmm).
     obj="$bdir/dem/CMakeFiles/madem_dem.dir/src/contact/pair_lanes.cpp.o"
     echo "| contact kernel variant | packed double operations on its set's registers |"
@@ -240,7 +240,7 @@ PY
       { seen[name] = 1 }
       END { for (k in seen) print k, n[k] + 0 }' | sort)
     echo "$counts" | awk '{print "| " $1 " | " $2 " |"}'
-    [ "$(echo "$counts" | wc -l)" = 12 ] && ! echo "$counts" | awk '$2 == 0 {bad = 1} END {exit !bad}' ||
+    [ "$(echo "$counts" | wc -l)" = 24 ] && ! echo "$counts" | awk '$2 == 0 {bad = 1} END {exit !bad}' ||
       { echo "a contact kernel variant is missing or not vectorised" >&2; exit 1; }
     ;;
   instructions)  # Ir of a 40-step run minus a 10-step run: setup cancels, 30 steps remain

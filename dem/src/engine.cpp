@@ -817,6 +817,114 @@ std::optional<ContactResult> Engine::plane_contact(PlaneWall& w, std::ptrdiff_t 
   return w.model->evaluate(g, bodies, w.law_cache[k], h, settings_.time_step_ns);
 }
 
+// plane_contact over a run of particles, the contacts' tangential part as lanes: each particle's
+// normal law and tail test as plane_contact's ContactModel::evaluate does them; a contact's
+// records before the tangential laws as ContactModel::complete (its events' work), its
+// tangential part in lanes with a plane for body j (the same bits as complete(): the kernels
+// are the laws' own, tests/dem/test_engine.cpp); a pair out of contact with springs to release
+// through complete() itself. Lane k's contact result and history from its lane, as complete()
+// fills them.
+void Engine::plane_contact_lanes(PlaneWall& w, std::ptrdiff_t first, int size, std::optional<ContactResult>* out,
+                                 detail::FirstError& error) {
+  const ContactModel& model = *w.model;
+  const LaneLaws& laws = *model.lane_laws();
+  thread_local PairBlock b;  // (≈ 60 kB: not on the stack; its uniform lanes are set once per model)
+  int slot_of[PairBlock::capacity];
+  const double dt = settings_.time_step_ns;
+  int lanes = 0;
+  for (int s = 0; s < size; ++s) try {
+    const std::ptrdiff_t k = first + s;
+    out[s].reset();
+    ContactHistory& h = w.history[k];
+    const double R = p_.radius_nm[k];
+    const double dz = w.facing_up ? p_.position_nm[k].z() - w.height_nm : w.height_nm - p_.position_nm[k].z();
+    if (!(dz - R < w.range_nm[k] || h.has_state())) continue;
+    const Vec3 d(0.0, 0.0, w.facing_up ? dz : -dz);
+    ContactGeometry g = contact_normal_geometry(d, R, inf);
+    const NormalResponse n = model.normal_response(g, w.law_cache[k], h);
+    if (ContactModel::tail(n, g, h)) {
+      out[s] = ContactModel::tail_result(n, g);
+      continue;
+    }
+    if (!n.in_contact) {  // (releases its springs: complete() without kinematics)
+      const Vec3 wall_velocity(0.0, 0.0, w.velocity_z), no_spin = Vec3::Zero();
+      const ContactBodies bodies{p_.velocity[k], wall_velocity, p_.angular_velocity[k], no_spin, R, inf, p_.mass_fg[k], inf};
+      out[s] = model.complete(n, g, &bodies, h, dt);
+      continue;
+    }
+    ContactResult r;  // complete()'s records before the tangential laws
+    r.event = n.event;
+    r.in_contact = true;
+    r.stored_normal = n.stored_energy_aJ;
+    r.dissipated_hysteresis = ContactModel::bond_event_work(n, g.approach_nm, h);
+    out[s] = r;
+    slot_of[lanes] = s;
+    b.i[lanes] = static_cast<std::int32_t>(k);
+    b.j[lanes] = 0;
+    b.nx[lanes] = g.normal.x();
+    b.ny[lanes] = g.normal.y();
+    b.nz[lanes] = g.normal.z();
+    b.approach[lanes] = g.approach_nm;
+    b.radius[lanes] = g.radius_nm;
+    b.force[lanes] = n.force_nN;
+    b.contact_radius[lanes] = n.contact_radius_nm;
+    b.pull_off_force[lanes] = n.pull_off_force_nN;
+    b.rolling_stiffness[lanes] =
+        laws.marshall_rolling
+            ? kernels::marshall_rolling_stiffness(n.pull_off_force_nN, n.contact_radius_nm, n.zero_load_contact_radius_nm)
+            : laws.rolling_stiffness;
+    b.was_compressive[lanes] = h.compressive ? 1.0 : 0.0;
+    b.was_slipping[lanes] = h.slipping ? 1.0 : 0.0;
+    b.sliding_x[lanes] = h.sliding_force.x();
+    b.sliding_y[lanes] = h.sliding_force.y();
+    b.sliding_z[lanes] = h.sliding_force.z();
+    b.stored_sliding[lanes] = h.stored_sliding;
+    b.rolling_x[lanes] = h.rolling_displacement.x();
+    b.rolling_y[lanes] = h.rolling_displacement.y();
+    b.rolling_z[lanes] = h.rolling_displacement.z();
+    b.stored_rolling[lanes] = h.stored_rolling;
+    b.twist[lanes] = h.twist_angle;
+    b.stored_twisting[lanes] = h.stored_twisting;
+    ++lanes;
+  } catch (...) {
+    error.capture(first + s);
+    out[s].reset();
+  }
+  if (lanes == 0) return;
+  b.lanes = lanes;
+  set_uniform_lanes(laws, b);
+  LaneBodies bodies{reinterpret_cast<const double*>(p_.velocity.data()),
+                    reinterpret_cast<const double*>(p_.angular_velocity.data()), p_.radius_nm.data(), p_.mass_fg.data()};
+  bodies.plane = true;
+  bodies.plane_velocity_z = w.velocity_z;
+  run_contact_lanes(laws, dt, bodies, b);
+  for (int l = 0; l < lanes; ++l) {
+    const int s = slot_of[l];
+    ContactHistory& h = w.history[first + s];
+    ContactResult& r = *out[s];
+    r.normal_force_nN = b.normal_force[l];
+    r.sliding_force_nN = b.sliding_force[l];
+    r.force_on_i_nN = Vec3(b.fx[l], b.fy[l], b.fz[l]);
+    r.torque_on_i_aJ = Vec3(b.tix[l], b.tiy[l], b.tiz[l]);
+    r.torque_on_j_aJ = Vec3(b.tjx[l], b.tjy[l], b.tjz[l]);
+    r.stored_sliding = h.stored_sliding = b.stored_sliding[l];
+    r.stored_rolling = h.stored_rolling = b.stored_rolling[l];
+    r.stored_twisting = h.stored_twisting = b.stored_twisting[l];
+    r.dissipated_sliding = b.dissipated_sliding[l];
+    r.dissipated_rolling = b.dissipated_rolling[l];
+    r.dissipated_twisting = b.dissipated_twisting[l];
+    r.dissipated_damping = b.dissipated_damping[l];
+    h.sliding_force = Vec3(b.sliding_x[l], b.sliding_y[l], b.sliding_z[l]);
+    h.rolling_displacement = Vec3(b.rolling_x[l], b.rolling_y[l], b.rolling_z[l]);
+    h.twist_angle = b.twist[l];
+    const bool compressive = b.compressive[l] != 0.0, slipping = b.slipping[l] != 0.0;
+    r.sign_switch = compressive != h.compressive && r.event == BondEvent::none;
+    r.slip_switch = slip_switch(h.slipping, slipping);
+    h.compressive = compressive;
+    h.slipping = slipping;
+  }
+}
+
 // The indenter's contact with particle k, if within its range or carrying state.
 std::optional<ContactResult> Engine::indenter_contact(std::ptrdiff_t k) {
   const double R = p_.radius_nm[k];
@@ -848,13 +956,23 @@ void Engine::evaluate_walls() {
   scratch_.wall_force.resize(static_cast<std::size_t>(n_particle_blocks));
   scratch_.wall_events.resize(static_cast<std::size_t>(n_particle_blocks));
   const bool any_wall = substrate_ || top_wall_ || indenter_;
+  const bool substrate_lanes = substrate_ && settings_.lane_kernel && substrate_->model->lane_laws().has_value();
 #pragma omp parallel for schedule(static) if (n > heavy_parallel_min && any_wall)
   for (std::ptrdiff_t b = 0; b < n_particle_blocks; ++b) {
     ContactEnergy energy{};
     WallReactions reaction{};
     auto& events = scratch_.wall_events[static_cast<std::size_t>(b)];
     events.clear();
+    // the substrate's contacts as lanes, a run of particles at a time (plane_contact_lanes)
+    std::optional<ContactResult> substrate_result[PairBlock::capacity];
+    std::ptrdiff_t run_first = b * block, run_end = b * block;
     for (std::ptrdiff_t k = b * block, end = std::min(n, (b + 1) * block); k < end; ++k) try {
+      if (substrate_lanes && k == run_end) {
+        run_first = k;
+        run_end = std::min(end, k + PairBlock::capacity);
+        plane_contact_lanes(*substrate_, run_first, static_cast<int>(run_end - run_first), substrate_result,
+                            wall_error);
+      }
       WallLoad& load = wall_loads_[k];  // the walls' sum, in the order substrate, top wall, indenter
       auto account = [&](int w, const ContactResult& r) {
         load.force_on_i_nN += r.force_on_i_nN;
@@ -865,8 +983,11 @@ void Engine::evaluate_walls() {
         if (r.has_event()) append_events(r, p_.id[k], -1 - w, events);
       };
       load = WallLoad{};
-      if (substrate_)
+      if (substrate_lanes) {
+        if (const auto& r = substrate_result[k - run_first]) account(0, *r);
+      } else if (substrate_) {
         if (const auto r = plane_contact(*substrate_, k)) account(0, *r);
+      }
       if (top_wall_)
         if (const auto r = plane_contact(*top_wall_, k)) account(1, *r);
       if (indenter_)

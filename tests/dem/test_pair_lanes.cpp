@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <memory>
 #include <random>
 #include <string>
@@ -39,13 +40,15 @@ std::shared_ptr<const table::TableInterpolator> fe_table() {
 
 struct Outcome {
   Particles particles;
-  std::vector<ContactHistory> histories;
+  std::vector<ContactHistory> histories, substrate_histories;
   EnergyBudget energy;
   std::vector<BondEventRecord> events;
   std::size_t contacts = 0;
 };
 
-Outcome run(const Variant& v, bool lanes, int threads) {
+// `layer`: a monolayer thrown onto the substrate (its contacts: Engine::plane_contact_lanes or,
+// without lanes, plane_contact), else a 3D packing that falls onto it.
+Outcome run(const Variant& v, bool lanes, int threads, bool layer = false) {
   omp_set_num_threads(threads);
   ContactModelSpec spec = test::silica_spec(v.normal, 0.3, 0.05);
   spec.rolling = v.rolling;
@@ -57,21 +60,26 @@ Outcome run(const Variant& v, bool lanes, int threads) {
   if (v.fe_table) spec.normal.table = fe_table();
   const auto model = std::make_shared<const ContactModel>(spec);
   EXPECT_EQ(model->lane_laws().has_value(), v.rolling != "none") << v.name << ": the lane kernel's combinations";
-  Particles p = test::random_packing(400, 100.0, 100.0, 60.0, 11, 0.1);
+  const double L = layer ? 240.0 : 100.0;  // (the box's sides)
+  Particles p = layer ? test::random_packing(120, L, L, 0.0, 13, 0.5) : test::random_packing(400, L, L, 60.0, 11, 0.1);
   for (int k = 0; k < static_cast<int>(p.size()); ++k) {
     p.velocity[k] = Vec3(15.0 * std::sin(1.7 * k), 15.0 * std::cos(0.9 * k), 15.0 * std::sin(2.3 * k) - 5.0);
     p.angular_velocity[k] = Vec3(0.05 * std::cos(1.1 * k), 0.05 * std::sin(0.3 * k), 0.05 * std::sin(2.1 * k));
+    if (layer) p.velocity[k].z() = -12.0 - 4.0 * std::sin(2.3 * k);  // (all land within the run)
   }
+  // the layer's substrate just below its lowest particle: the largest land first, all within the run
+  double bottom = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < static_cast<int>(p.size()); ++k) bottom = std::min(bottom, p.position_nm[k].z() - p.radius_nm[k]);
   EngineSettings s;
   s.time_step_ns = 5e-4;
   s.body_acceleration = Vec3(0, 0, -8.0);
   s.lane_kernel = lanes;
-  Engine e(p, Box{100.0, 100.0}, model, s);
+  Engine e(p, Box{L, L}, model, s);
   ContactModelSpec wall = spec;  // (the FE table's own substrate pair: the particle-particle R* range is [3.5, 6.5] nm)
   if (v.fe_table) wall.normal.table_pair = "particle-substrate";
-  e.set_substrate(0.0, v.fe_table ? std::make_shared<const ContactModel>(wall) : model);
+  e.set_substrate(layer ? bottom - 0.2 : 0.0, v.fe_table ? std::make_shared<const ContactModel>(wall) : model);
   e.run(1000);
-  return {e.particles(), e.pair_histories(), e.energy(), e.events(), e.contact_count()};
+  return {e.particles(), e.pair_histories(), e.substrate()->history, e.energy(), e.events(), e.contact_count()};
 }
 
 bool same_bits(const Vec3& a, const Vec3& b) { return std::memcmp(a.data(), b.data(), 3 * sizeof(double)) == 0; }
@@ -84,15 +92,19 @@ void expect_identical(const Outcome& a, const Outcome& b, const std::string& wha
         << what << ", particle " << k;
   }
   ASSERT_EQ(a.histories.size(), b.histories.size()) << what;
-  for (std::size_t q = 0; q < a.histories.size(); ++q) {
-    const ContactHistory &x = a.histories[q], &y = b.histories[q];
+  ASSERT_EQ(a.substrate_histories.size(), b.substrate_histories.size()) << what;
+  for (std::size_t q = 0; q < a.histories.size() + a.substrate_histories.size(); ++q) {
+    const bool wall = q >= a.histories.size();  // (the substrate's, per particle, after the pairs')
+    const std::size_t at = wall ? q - a.histories.size() : q;
+    const ContactHistory &x = (wall ? a.substrate_histories : a.histories)[at];
+    const ContactHistory &y = (wall ? b.substrate_histories : b.histories)[at];
     ASSERT_TRUE(x.bonded == y.bonded && x.slipping == y.slipping && x.compressive == y.compressive &&
                 x.has_previous == y.has_previous && same_bits(x.sliding_force, y.sliding_force) &&
                 same_bits(x.rolling_displacement, y.rolling_displacement) &&
                 std::memcmp(&x.twist_angle, &y.twist_angle, sizeof(double)) == 0 &&
                 std::memcmp(&x.stored_sliding, &y.stored_sliding, 3 * sizeof(double)) == 0 &&
                 std::memcmp(&x.previous_approach_nm, &y.previous_approach_nm, 3 * sizeof(double)) == 0)
-        << what << ", pair " << q;
+        << what << (wall ? ", substrate contact of particle " : ", pair ") << at;
   }
   EXPECT_EQ(std::memcmp(&a.energy, &b.energy, sizeof(EnergyBudget)), 0) << what;
   ASSERT_EQ(a.events.size(), b.events.size()) << what;
@@ -136,6 +148,40 @@ TEST(PairLanes, SameBitsAsPerContactEvaluation) {
     for (int threads : {1, 2})
       expect_identical(reference, run(v, true, threads), v.name + ", lanes, " + std::to_string(threads) + " threads");
     expect_identical(reference, run(v, false, 2), v.name + ", per contact, 2 threads");
+  }
+  omp_set_num_threads(threads_before);
+}
+
+// The substrate's contacts as lanes (Engine::plane_contact_lanes) against plane_contact, on a
+// monolayer thrown onto the substrate: the same bits (the substrate's histories too), for every
+// law combination of the kernel.
+TEST(PairLanes, SubstrateLanesGiveThePerContactBits) {
+  const Variant variants[] = {
+      {"tabulated, SDS rolling", "tabulated", "sds"},
+      {"tabulated, Marshall rolling", "tabulated", "marshall"},
+      {"tabulated, dashpots", "tabulated", "sds", 2.0, 0.5},
+      {"jkr, Marshall rolling, dashpots, given twisting friction", "jkr", "marshall", 1.0, 0.3, 0.02},
+      {"hertz (not cohesive), SDS rolling", "hertz", "sds"},
+      {"FE table, SDS rolling", "tabulated", "sds", 0.0, 0.0, -1.0, false, true},
+  };
+  const int threads_before = omp_get_max_threads();
+  for (const Variant& v : variants) {
+    const Outcome reference = run(v, false, 1, true);
+    std::size_t formed = 0, slips = 0, contacts = 0;
+    for (const auto& ev : reference.events) {
+      formed += ev.id_j == -1 && ev.kind == BondEventRecord::Kind::formed;  // (the substrate: id −1)
+      slips += ev.id_j == -1 && ev.kind == BondEventRecord::Kind::stick_to_slip;
+    }
+    for (const ContactHistory& h : reference.substrate_histories) contacts += h.stored_sliding != 0.0;
+    std::printf("%s: %zu of %zu particles on the substrate at the end, %zu formed, %zu stick-to-slip\n",
+                v.name.c_str(), contacts, reference.particles.size(), formed, slips);
+    EXPECT_GT(slips, 20u) << v.name;
+    if (v.normal != "hertz") {  // (without adhesion the layer bounces off: slips only)
+      EXPECT_GT(contacts, 40u) << v.name;
+      EXPECT_GT(formed, 80u) << v.name;
+    }
+    for (int threads : {1, 2})
+      expect_identical(reference, run(v, true, threads, true), v.name + ", lanes, " + std::to_string(threads) + " threads");
   }
   omp_set_num_threads(threads_before);
 }
@@ -228,16 +274,18 @@ TEST(PairLanes, EveryInstructionSetGivesTheBaselineBits) {
     radius[static_cast<std::size_t>(k)] = 10.0 + 2.4 * u(rng);
     mass[static_cast<std::size_t>(k)] = 9.0 + 3.0 * u(rng);
   }
-  const LaneBodies bodies{v.data(), w.data(), radius.data(), mass.data()};
   std::size_t compared = 0, capped = 0;
-  for (int variant = 0; variant < 4; ++variant) {
+  for (int variant = 0; variant < 8; ++variant) {  // (4 to 7: body j a plane wall moving along z)
+    LaneBodies bodies{v.data(), w.data(), radius.data(), mass.data()};
+    bodies.plane = variant >= 4;
+    bodies.plane_velocity_z = variant == 5 ? -0.7 : 0.0;
     LaneLaws laws;
     laws.marshall_rolling = variant % 2 == 1;
-    laws.cohesive = variant != 2;
+    laws.cohesive = variant % 4 != 2;
     laws.full_radius_slip = variant == 3;
-    laws.normal_damping = variant >= 2 ? 1.5 : 0.0;
-    laws.tangential_damping_ratio = variant >= 2 ? 0.5 : 0.0;
-    laws.twisting_friction = variant == 3 ? 0.02 : -1.0;
+    laws.normal_damping = variant % 4 >= 2 ? 1.5 : 0.0;
+    laws.tangential_damping_ratio = variant % 4 >= 2 ? 0.5 : 0.0;
+    laws.twisting_friction = variant % 4 == 3 ? 0.02 : -1.0;
     laws.shear_modulus = 31.0;
     laws.sliding_friction = 0.3;
     laws.rolling_friction = 0.05;

@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstring>
 #include <iterator>
+#include <limits>
 
 #include "madem/dem/box.hpp"
 #include "madem/dem/contact/spring_kernels.hpp"
@@ -28,21 +29,26 @@ static_assert(PairBlock::capacity % 8 == 0, "the lanes pad to whole vectors of e
 // ratio × η_n, η_tw ∝ η_n): the undamped variant gives them as zeros, so that neither m* (a
 // division) nor the damped sliding force (a root) is computed in every lane for nothing — the same
 // values (the tangential damping ratio is finite, run_config.cpp).
-template <bool MarshallRolling, bool Damped>
+// `Plane`: body j is a plane wall (Engine::plane_contact's bodies: at rest but for its velocity
+// along z, no spin, infinite radius and mass; b.j unused), else particle j.
+template <bool MarshallRolling, bool Damped, bool Plane>
 [[gnu::always_inline]] inline void contact_lanes(const LaneLaws& laws, double dt, const LaneBodies& bodies,
                                                  PairBlock& b) {
   const LaneLaws p = laws;  // by value: read once, not per lane
   const double *v = bodies.velocity, *w = bodies.angular_velocity, *radius = bodies.radius, *mass = bodies.mass;
+  const double plane_vz = bodies.plane_velocity_z, inf = std::numeric_limits<double>::infinity();
   const int size = padded_lanes(b.lanes);  // (lanes past b.lanes: copies of the last, results not read)
 #pragma GCC ivdep
   for (int s = 0; s < size; ++s) {
-    const std::int32_t i = b.i[s], j = b.j[s];
+    const std::int32_t i = b.i[s], j = Plane ? 0 : b.j[s];
     const Lane3 n{b.nx[s], b.ny[s], b.nz[s]};
     const double R = b.radius[s], a = b.contact_radius[s], F = b.force[s], F_po = b.pull_off_force[s];
+    const Lane3 v_j = Plane ? Lane3{0.0, 0.0, plane_vz} : Lane3{v[3 * j], v[3 * j + 1], v[3 * j + 2]};
+    const Lane3 w_j = Plane ? Lane3{0.0, 0.0, 0.0} : Lane3{w[3 * j], w[3 * j + 1], w[3 * j + 2]};
     const Kinematics k = contact_kinematics(
-        n, b.approach[s], R, {v[3 * i], v[3 * i + 1], v[3 * i + 2]}, {v[3 * j], v[3 * j + 1], v[3 * j + 2]},
-        {w[3 * i], w[3 * i + 1], w[3 * i + 2]}, {w[3 * j], w[3 * j + 1], w[3 * j + 2]}, radius[i], radius[j], mass[i],
-        mass[j], false, false, b.full_radius_slip[s] != 0.0);
+        n, b.approach[s], R, {v[3 * i], v[3 * i + 1], v[3 * i + 2]}, v_j, {w[3 * i], w[3 * i + 1], w[3 * i + 2]}, w_j,
+        radius[i], Plane ? inf : radius[j], mass[i], Plane ? inf : mass[j], Plane, Plane,
+        b.full_radius_slip[s] != 0.0);
     const NormalDamping nd = Damped ? normal_damping(b.normal_damping[s], k.effective_mass, a, k.normal_velocity, dt)
                                     : NormalDamping{0.0, 0.0, 0.0};  // (normal_damping for η0 = 0)
     const double normal = F + nd.force;
@@ -699,16 +705,20 @@ template <bool DirectSum>
 // Each kernel compiled once per instruction set; run_* picks the variant (lane_isa). The contact
 // kernels are flattened: with four of them per set, GCC 12 stopped inlining the spring kernels
 // into them (its unit growth limit) and vectorised none (the FE row 1.8× slower).
-#define MADEM_CONTACT_VARIANT(NAME, SUFFIX, TARGET, MARSHALL, DAMPED)                                          \
+#define MADEM_CONTACT_VARIANT(NAME, SUFFIX, TARGET, MARSHALL, DAMPED, PLANE)                                   \
   TARGET [[gnu::flatten]] void NAME##_##SUFFIX(const LaneLaws& p, double dt, const LaneBodies& bodies,         \
                                                PairBlock& b) {                                                 \
-    contact_lanes<MARSHALL, DAMPED>(p, dt, bodies, b);                                                         \
+    contact_lanes<MARSHALL, DAMPED, PLANE>(p, dt, bodies, b);                                                  \
   }
 #define MADEM_LANE_VARIANTS(SUFFIX, TARGET)                                                                    \
-  MADEM_CONTACT_VARIANT(sds_lanes, SUFFIX, TARGET, false, true)                                               \
-  MADEM_CONTACT_VARIANT(marshall_lanes, SUFFIX, TARGET, true, true)                                            \
-  MADEM_CONTACT_VARIANT(undamped_sds_lanes, SUFFIX, TARGET, false, false)                                      \
-  MADEM_CONTACT_VARIANT(undamped_marshall_lanes, SUFFIX, TARGET, true, false)                                  \
+  MADEM_CONTACT_VARIANT(sds_lanes, SUFFIX, TARGET, false, true, false)                                        \
+  MADEM_CONTACT_VARIANT(marshall_lanes, SUFFIX, TARGET, true, true, false)                                     \
+  MADEM_CONTACT_VARIANT(undamped_sds_lanes, SUFFIX, TARGET, false, false, false)                               \
+  MADEM_CONTACT_VARIANT(undamped_marshall_lanes, SUFFIX, TARGET, true, false, false)                           \
+  MADEM_CONTACT_VARIANT(plane_sds_lanes, SUFFIX, TARGET, false, true, true)                                    \
+  MADEM_CONTACT_VARIANT(plane_marshall_lanes, SUFFIX, TARGET, true, true, true)                                \
+  MADEM_CONTACT_VARIANT(undamped_plane_sds_lanes, SUFFIX, TARGET, false, false, true)                          \
+  MADEM_CONTACT_VARIANT(undamped_plane_marshall_lanes, SUFFIX, TARGET, true, false, true)                      \
   TARGET void table_lanes_##SUFFIX(const TableColumns& c, std::size_t first, int size, const double* was_bonded,   \
                                    const double* approach, NormalLanes& out) {                                 \
     if (any_bonded(was_bonded, size) || table_lanes<true>(c, first, size, was_bonded, approach, out) > 0)       \
@@ -872,14 +882,14 @@ void run_contact_lanes(const LaneLaws& laws, double dt, const LaneBodies& bodies
     spring_lanes(b, input + others);
     for (double* x : input) std::fill(x + n, x + padded, x[n - 1]);
   }
-  const bool damped = laws.normal_damping != 0.0;  // (η0 = 0: the variant without dashpots)
-  if (laws.marshall_rolling) {
-    if (damped) MADEM_VARIANT(marshall_lanes)(laws, dt, bodies, b);
-    else MADEM_VARIANT(undamped_marshall_lanes)(laws, dt, bodies, b);
-  } else {
-    if (damped) MADEM_VARIANT(sds_lanes)(laws, dt, bodies, b);
-    else MADEM_VARIANT(undamped_sds_lanes)(laws, dt, bodies, b);
-  }
+  using Kernel = void (*)(const LaneLaws&, double, const LaneBodies&, PairBlock&);
+  // [plane][η0 ≠ 0][Marshall rolling] (η0 = 0: the variant without dashpots)
+  const Kernel kernel[2][2][2] = {
+      {{MADEM_VARIANT(undamped_sds_lanes), MADEM_VARIANT(undamped_marshall_lanes)},
+       {MADEM_VARIANT(sds_lanes), MADEM_VARIANT(marshall_lanes)}},
+      {{MADEM_VARIANT(undamped_plane_sds_lanes), MADEM_VARIANT(undamped_plane_marshall_lanes)},
+       {MADEM_VARIANT(plane_sds_lanes), MADEM_VARIANT(plane_marshall_lanes)}}};
+  kernel[bodies.plane ? 1 : 0][laws.normal_damping != 0.0 ? 1 : 0][laws.marshall_rolling ? 1 : 0](laws, dt, bodies, b);
 }
 
 #undef MADEM_VARIANT

@@ -186,6 +186,10 @@ class Engine {
   void sum_particle_loads();  // per particle: its pairs in (i, j) order, walls, body force, damping
   void book_step();           // energies, events and wall reactions, serially in a fixed order
   std::optional<ContactResult> plane_contact(PlaneWall& w, std::ptrdiff_t k);
+  /// plane_contact for particles [first, first + size) (size ≤ PairBlock::capacity) into out[0, size),
+  /// the contacts' tangential part as lanes (run_contact_lanes with a plane body): the same results.
+  void plane_contact_lanes(PlaneWall& w, std::ptrdiff_t first, int size, std::optional<ContactResult>* out,
+                           detail::FirstError& error);
   std::optional<ContactResult> indenter_contact(std::ptrdiff_t k);
   void rebuild_neighbors();
   void update_kinetic();

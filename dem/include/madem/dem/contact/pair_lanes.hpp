@@ -70,9 +70,13 @@ LaneIsa best_lane_isa();  // x86-64-v4 (AVX-512), x86-64-v3 (AVX2) or the baseli
 bool lane_isa_available(LaneIsa isa);
 const char* lane_isa_name(LaneIsa isa);
 
-/// The particles' motion as the kernel reads it (xyz interleaved, as Vec3 arrays).
+/// The particles' motion as the kernel reads it (xyz interleaved, as Vec3 arrays). `plane`: body
+/// j of every lane is a plane wall moving along z at `plane_velocity_z` (PairBlock::j unused),
+/// as Engine::plane_contact has it; else lane k's j is particle PairBlock::j[k].
 struct LaneBodies {
   const double *velocity, *angular_velocity, *radius, *mass;
+  bool plane = false;
+  double plane_velocity_z = 0.0;
 };
 
 /// The normal geometry of a block of consecutive listed pairs, per slot, as lanes: the minimum-
