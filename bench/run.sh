@@ -222,7 +222,9 @@ PY
     for line in $(grep -n 'for (int s = 0; s < size; ++s)' "$src" | grep -v 'not a lane loop' | cut -d: -f1); do
       widths=$(echo "$report" | awk -v l="$line" '$1 == l {print $2}' | sort -n -u | tr '\n' ' ')
       echo "| $line | ${widths:-none} |"
-      for w in 16 32 64; do case " $widths" in *" $w "*) ;; *) missing=1 ;; esac; done
+      need="16 32 64"  # (a loop whose AVX-512 variant is written with intrinsics says so on its line)
+      sed -n "${line}p" "$src" | grep -q '(AVX-512: ' && need="16 32"
+      for w in $need; do case " $widths" in *" $w "*) ;; *) missing=1 ;; esac; done
     done
     [ "$missing" = 0 ] || { echo "a lane loop is not vectorised for every instruction set (16, 32, 64 bytes)" >&2; exit 1; }
     # The report is per source line; a line of a template instantiated several times (the contact

@@ -533,6 +533,16 @@ void Engine::evaluate_pairs() {
   scratch_.pair_events.resize(static_cast<std::size_t>(n_blocks));  // capacity kept between steps
   detail::FirstError pair_error;
   const bool lanes = settings_.lane_kernel;
+  if (lanes) {  // the bodies as the geometry lanes read them (x, y, z, R per particle)
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p_.size()), chunk = 1024;
+    packed_bodies_.resize(4 * p_.size());
+    static_assert(sizeof(Vec3) == 3 * sizeof(double), "the lanes read Vec3 arrays as xyz triples");
+    const double* xyz = reinterpret_cast<const double*>(p_.position_nm.data());
+#pragma omp parallel for schedule(static) if (n > heavy_parallel_min)
+    for (std::ptrdiff_t c = 0; c < (n + chunk - 1) / chunk; ++c)
+      pack_bodies(xyz, p_.radius_nm.data(), static_cast<std::size_t>(c * chunk),
+                  static_cast<std::size_t>(std::min(n, (c + 1) * chunk)), packed_bodies_.data());
+  }
   for_each_block(n_blocks, n_pairs > heavy_parallel_min, [&](std::ptrdiff_t blk) {
     const std::ptrdiff_t first = blk * pair_block;
     const int size = static_cast<int>(std::min(n_pairs, first + pair_block) - first);
@@ -599,10 +609,9 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
   // The loop reads the particle arrays through plain pointers: its writes (histories, loads)
   // could otherwise alias the vectors' own pointers, which the compiler then reloads per use.
   const PairIndex* pair = neighbors_.pairs().data() + first;
-  const Vec3 *pos = p_.position_nm.data(), *vel = p_.velocity.data(), *spin = p_.angular_velocity.data();
+  const Vec3 *vel = p_.velocity.data(), *spin = p_.angular_velocity.data();
   const double *radius = p_.radius_nm.data(), *mass = p_.mass_fg.data();
   static_assert(sizeof(Vec3) == 3 * sizeof(double), "the lanes read Vec3 arrays as xyz triples");
-  const double* xyz = reinterpret_cast<const double*>(pos);  // (no dereference: the arrays may be empty)
   const LaneBodies lane_bodies{reinterpret_cast<const double*>(vel), reinterpret_cast<const double*>(spin), radius,
                                mass};
   PairState& state = pair_state_;
@@ -650,7 +659,7 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
     return g;
   };
   // (a) geometry, live slots, the normal law
-  run_geometry_lanes(pair, size, xyz, radius, box_.length_x_nm, box_.length_y_nm, neighbors_.range_nm(),
+  run_geometry_lanes(pair, size, packed_bodies_.data(), box_.length_x_nm, box_.length_y_nm, neighbors_.range_nm(),
                      slots.geometry);
   run_live_lanes(state, q0, size, geo, sl);
   auto through_law = [&](int s) {  // the law itself (the tabulated and JKR laws on a cache from their columns or R*)

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <iterator>
 #include <limits>
 #include <memory>
 #include <random>
@@ -325,13 +326,16 @@ TEST(PairLanes, EveryInstructionSetGivesTheBaselineBits) {
     pairs.push_back({a, (a * 13 + 5) % static_cast<std::uint32_t>(particles) == a
                             ? (a + 1) % particles
                             : (a * 13 + 5) % static_cast<std::uint32_t>(particles)});
-  const int n = static_cast<int>(pairs.size());
+  const int n = static_cast<int>(pairs.size()) - 3;  // (a remainder for the vector loops)
   const double range = 1.3;
+  std::vector<double> bodies(4 * particles);
+  pack_bodies(x.data()->data(), radius.data(), 0, particles, bodies.data());
   for (LaneIsa isa : {LaneIsa::baseline, LaneIsa::avx2, LaneIsa::avx512}) {
     if (!lane_isa_available(isa)) continue;
     PairGeometry g;
-    run_geometry_lanes(pairs.data(), n, x.data()->data(), radius.data(), box.length_x_nm, box.length_y_nm, range, g,
-                       isa);
+    std::fill(std::begin(g.nx), std::end(g.nx), -7.0);  // (the slots past n must stay as they were)
+    run_geometry_lanes(pairs.data(), n, bodies.data(), box.length_x_nm, box.length_y_nm, range, g, isa);
+    for (int s = n; s < PairBlock::capacity; ++s) ASSERT_EQ(g.nx[s], -7.0) << lane_isa_name(isa) << ", slot " << s;
     for (int s = 0; s < n; ++s) {
       const std::uint32_t i = pairs[static_cast<std::size_t>(s)].i, j = pairs[static_cast<std::size_t>(s)].j;
       const Vec3 d = box.separation(x[i], x[j]);

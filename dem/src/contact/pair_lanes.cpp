@@ -116,24 +116,89 @@ inline double minimum_image(double d, double L) {
   return far ? shifted - L * std::nearbyint(shifted / L) : shifted;
 }
 
+// `b`: per particle x, y, z, R (PackedBodies).
 [[gnu::always_inline]] inline void geometry_lanes(const PairIndex* __restrict pairs, int size,
-                                                  const double* __restrict x, const double* __restrict radius,
-                                                  double length_x, double length_y, double range, PairGeometry& g) {
+                                                  const double* __restrict b, double length_x, double length_y,
+                                                  double range, PairGeometry& g) {
 #pragma GCC ivdep
-  for (int s = 0; s < size; ++s) {
+  for (int s = 0; s < size; ++s) {  // (AVX-512: geometry_avx512)
     const std::uint32_t i = pairs[s].i, j = pairs[s].j;
-    const double dx = minimum_image(x[3 * i] - x[3 * j], length_x);
-    const double dy = minimum_image(x[3 * i + 1] - x[3 * j + 1], length_y);
-    const double dz = x[3 * i + 2] - x[3 * j + 2];
+    const double dx = minimum_image(b[4 * i] - b[4 * j], length_x);
+    const double dy = minimum_image(b[4 * i + 1] - b[4 * j + 1], length_y);
+    const double dz = b[4 * i + 2] - b[4 * j + 2];
     const double d2 = dx * dx + dy * dy + dz * dz;
     const double dist = std::sqrt(d2), inv = 1.0 / dist;
     g.nx[s] = dx * inv;
     g.ny[s] = dy * inv;
     g.nz[s] = dz * inv;
-    g.approach[s] = radius[i] + radius[j] - dist;
+    const double Ri = b[4 * i + 3], Rj = b[4 * j + 3];
+    g.approach[s] = Ri + Rj - dist;
     g.distance2[s] = d2;
-    const double reach = radius[i] + radius[j] + range;
+    const double reach = Ri + Rj + range;
     g.reach2[s] = reach * reach;
+  }
+}
+
+// geometry_lanes eight pairs at a time: each body's x, y, z, R as one 256-bit load (GCC's loop
+// gathers them element by element), transposed; the same operations (minimum_image's rounding
+// branch only for a group that needs it: the others' selects give what it would leave).
+[[gnu::target("arch=x86-64-v4"), gnu::always_inline]] inline void bodies8(const double* b, __m256i index, __m512d out[4]) {
+  alignas(32) std::uint32_t at[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(at), index);
+  __m512d z[4];
+  for (int k = 0; k < 4; ++k) {  // z[k]: body k in the low half, body k + 4 in the high half
+    // (the masked forms with the full mask: GCC 12 warns of the plain forms' undefined source)
+    const __m512d zero = _mm512_setzero_pd();
+    const __m512d low = _mm512_mask_insertf64x4(zero, 0xFF, zero, _mm256_loadu_pd(b + 4 * std::size_t{at[k]}), 0);
+    z[k] = _mm512_mask_insertf64x4(low, 0xFF, low, _mm256_loadu_pd(b + 4 * std::size_t{at[k + 4]}), 1);
+  }
+  const __m512d t0 = _mm512_mask_unpacklo_pd(z[0], 0xFF, z[0], z[1]);  // x0 x1 z0 z1 | x4 x5 z4 z5
+  const __m512d t1 = _mm512_mask_unpackhi_pd(z[0], 0xFF, z[0], z[1]);  // y0 y1 R0 R1 | y4 y5 R4 R5
+  const __m512d t2 = _mm512_mask_unpacklo_pd(z[2], 0xFF, z[2], z[3]);  // x2 x3 z2 z3 | x6 x7 z6 z7
+  const __m512d t3 = _mm512_mask_unpackhi_pd(z[2], 0xFF, z[2], z[3]);
+  const __m512i lo = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13), hi = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
+  out[0] = _mm512_permutex2var_pd(t0, lo, t2);  // x0 … x7
+  out[1] = _mm512_permutex2var_pd(t1, lo, t3);  // y
+  out[2] = _mm512_permutex2var_pd(t0, hi, t2);  // z
+  out[3] = _mm512_permutex2var_pd(t1, hi, t3);  // R
+}
+[[gnu::target("arch=x86-64-v4"), gnu::always_inline]] inline __m512d minimum_image8(__m512d d, double L) {
+  const __m512d half = _mm512_set1_pd(0.5 * L), length = _mm512_set1_pd(L);
+  const __mmask8 above = _mm512_cmp_pd_mask(d, half, _CMP_GT_OQ);
+  const __mmask8 below = _mm512_cmp_pd_mask(d, _mm512_sub_pd(_mm512_setzero_pd(), half), _CMP_LT_OQ);
+  __m512d shifted = _mm512_mask_add_pd(d, below & ~above, d, length);  // (minimum_image_one_shift)
+  shifted = _mm512_mask_sub_pd(shifted, above, d, length);
+  const __mmask8 far = _mm512_cmp_pd_mask(shifted, half, _CMP_GT_OQ) |
+                       _mm512_cmp_pd_mask(shifted, _mm512_sub_pd(_mm512_setzero_pd(), half), _CMP_LT_OQ);
+  if (far == 0) return shifted;  // (rare otherwise: a position several periods out)
+  const __m512d q =
+      _mm512_maskz_roundscale_pd(0xFF, _mm512_div_pd(shifted, length), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+  return _mm512_mask_sub_pd(shifted, far, shifted, _mm512_mul_pd(length, q));
+}
+[[gnu::target("arch=x86-64-v4")]] void geometry_avx512(const PairIndex* pairs, int size, const double* b,
+                                                       double length_x, double length_y, double range,
+                                                       PairGeometry& g) {
+  static_assert(sizeof(PairIndex) == 8, "a pair is one 64-bit word (i low, j high)");
+  for (int s = 0; s < size; s += 8) {
+    const __mmask8 valid = static_cast<__mmask8>(size - s >= 8 ? 0xFF : (1u << (size - s)) - 1u);
+    // (the slots past the block's end: body 0 for both, their results not stored)
+    const __m512i p = _mm512_maskz_loadu_epi64(valid, pairs + s);
+    __m512d bi[4], bj[4];
+    bodies8(b, _mm512_maskz_cvtepi64_epi32(0xFF, p), bi);
+    bodies8(b, _mm512_maskz_cvtepi64_epi32(0xFF, _mm512_maskz_srli_epi64(0xFF, p, 32)), bj);
+    const __m512d dx = minimum_image8(_mm512_sub_pd(bi[0], bj[0]), length_x);
+    const __m512d dy = minimum_image8(_mm512_sub_pd(bi[1], bj[1]), length_y);
+    const __m512d dz = _mm512_sub_pd(bi[2], bj[2]);
+    const __m512d d2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
+    const __m512d dist = _mm512_maskz_sqrt_pd(0xFF, d2), inv = _mm512_div_pd(_mm512_set1_pd(1.0), dist);
+    const __m512d sum_r = _mm512_add_pd(bi[3], bj[3]);
+    const __m512d reach = _mm512_add_pd(sum_r, _mm512_set1_pd(range));
+    _mm512_mask_storeu_pd(g.nx + s, valid, _mm512_mul_pd(dx, inv));
+    _mm512_mask_storeu_pd(g.ny + s, valid, _mm512_mul_pd(dy, inv));
+    _mm512_mask_storeu_pd(g.nz + s, valid, _mm512_mul_pd(dz, inv));
+    _mm512_mask_storeu_pd(g.approach + s, valid, _mm512_sub_pd(sum_r, dist));
+    _mm512_mask_storeu_pd(g.distance2 + s, valid, d2);
+    _mm512_mask_storeu_pd(g.reach2 + s, valid, _mm512_mul_pd(reach, reach));
   }
 }
 
@@ -748,9 +813,9 @@ template <bool DirectSum>
                                        const SlotLanes& sl, int size, ContactEnergy* per_slot, SlotResults& out) { \
     finish_one_by_one<false>(b, g, n, sl, size, nullptr, per_slot, out);                                       \
   }                                                                                                            \
-  TARGET void geometry_lanes_##SUFFIX(const PairIndex* pairs, int size, const double* x, const double* radius, \
-                                      double length_x, double length_y, double range, PairGeometry& g) {       \
-    geometry_lanes(pairs, size, x, radius, length_x, length_y, range, g);                                      \
+  TARGET void geometry_lanes_##SUFFIX(const PairIndex* pairs, int size, const double* bodies, double length_x,    \
+                                      double length_y, double range, PairGeometry& g) {                        \
+    geometry_lanes(pairs, size, bodies, length_x, length_y, range, g);                                         \
   }
 MADEM_LANE_VARIANTS(baseline, )
 MADEM_LANE_VARIANTS(avx2, [[gnu::target("arch=x86-64-v3")]])
@@ -797,9 +862,19 @@ const char* lane_isa_name(LaneIsa isa) {
   return "x86-64 baseline (SSE2)";
 }
 
-void run_geometry_lanes(const PairIndex* pairs, int size, const double* position, const double* radius, double length_x,
-                        double length_y, double range, PairGeometry& g, LaneIsa isa) {
-  MADEM_VARIANT(geometry_lanes)(pairs, size, position, radius, length_x, length_y, range, g);
+void run_geometry_lanes(const PairIndex* pairs, int size, const double* bodies, double length_x, double length_y,
+                        double range, PairGeometry& g, LaneIsa isa) {
+  if (isa == LaneIsa::avx512) geometry_avx512(pairs, size, bodies, length_x, length_y, range, g);
+  else MADEM_VARIANT(geometry_lanes)(pairs, size, bodies, length_x, length_y, range, g);
+}
+
+void pack_bodies(const double* position, const double* radius, std::size_t first, std::size_t end, double* bodies) {
+  for (std::size_t k = first; k < end; ++k) {
+    bodies[4 * k] = position[3 * k];
+    bodies[4 * k + 1] = position[3 * k + 1];
+    bodies[4 * k + 2] = position[3 * k + 2];
+    bodies[4 * k + 3] = radius[k];
+  }
 }
 
 void run_table_lanes(const TableColumns& c, std::size_t first, int size, const double* was_bonded,

@@ -230,6 +230,7 @@ class Engine {
   };
   std::vector<PairLoad> pair_loads_;  // aligned with pairs
   std::vector<PairForce> pair_forces_;
+  std::vector<double> packed_bodies_;  // per particle x, y, z, R for the geometry lanes (refilled each evaluation)
   std::optional<PlaneWall> substrate_, top_wall_;
   std::optional<SphericalIndenter> indenter_;
   struct DrivenParticle {

@@ -87,9 +87,13 @@ struct PairGeometry {
   double nx[PairBlock::capacity], ny[PairBlock::capacity], nz[PairBlock::capacity];
   double approach[PairBlock::capacity], distance2[PairBlock::capacity], reach2[PairBlock::capacity];
 };
-/// `pairs`: the block's `size` pairs; `position`: xyz triples.
-void run_geometry_lanes(const PairIndex* pairs, int size, const double* position, const double* radius, double length_x,
-                        double length_y, double range, PairGeometry& g, LaneIsa isa = best_lane_isa());
+/// `pairs`: the block's `size` pairs; `bodies`: per particle x, y, z, R (pack_bodies). AVX-512
+/// reads each body as one 256-bit load (the other sets element by element).
+void run_geometry_lanes(const PairIndex* pairs, int size, const double* bodies, double length_x, double length_y,
+                        double range, PairGeometry& g, LaneIsa isa = best_lane_isa());
+/// Particles [first, end) as run_geometry_lanes reads them: `bodies[4k … 4k + 3]` = x, y, z of
+/// `position` (xyz triples) and `radius[k]`.
+void pack_bodies(const double* position, const double* radius, std::size_t first, std::size_t end, double* bodies);
 
 /// The tabulated normal law (TabulatedNormal::evaluate) for a block of consecutive listed pairs,
 /// per slot, as lanes over their columns (TableColumns): the hysteresis step and the current
