@@ -353,6 +353,7 @@ void Engine::restore_state(EngineState s) {
     mismatch(e.what());
   }
   p_ = std::move(s.particles);
+  packed_bodies_current_ = false;
   pair_state_.assign(s.pair_history);
   // derived: recomputed on first use
   if (table_lanes_) {
@@ -533,7 +534,7 @@ void Engine::evaluate_pairs() {
   scratch_.pair_events.resize(static_cast<std::size_t>(n_blocks));  // capacity kept between steps
   detail::FirstError pair_error;
   const bool lanes = settings_.lane_kernel;
-  if (lanes) {  // the bodies as the geometry lanes read them (x, y, z, R per particle)
+  if (lanes && !packed_bodies_current_) {  // (the drift packs them as it moves the particles)
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p_.size()), chunk = 1024;
     packed_bodies_.resize(4 * p_.size());
     static_assert(sizeof(Vec3) == 3 * sizeof(double), "the lanes read Vec3 arrays as xyz triples");
@@ -542,6 +543,7 @@ void Engine::evaluate_pairs() {
     for (std::ptrdiff_t c = 0; c < (n + chunk - 1) / chunk; ++c)
       pack_bodies(xyz, p_.radius_nm.data(), static_cast<std::size_t>(c * chunk),
                   static_cast<std::size_t>(std::min(n, (c + 1) * chunk)), packed_bodies_.data());
+    packed_bodies_current_ = true;
   }
   for_each_block(n_blocks, n_pairs > heavy_parallel_min, [&](std::ptrdiff_t blk) {
     const std::ptrdiff_t first = blk * pair_block;
@@ -1139,11 +1141,19 @@ void Engine::step() {
     energy_.body_force_work += block_sum<double>(n, [&](std::size_t k) {
       return p_.mass_fg[k] * settings_.body_acceleration.dot(dt * p_.velocity[k]);
     });
+  // the drift; with the lanes, the particles packed for the geometry lanes as they move (one
+  // parallel region less per step than a pass of its own)
+  const bool pack = settings_.lane_kernel;
+  packed_bodies_.resize(pack ? 4 * n : 0);
+  double* bodies = packed_bodies_.data();
 #pragma omp parallel for schedule(static) if (static_cast<std::ptrdiff_t>(n) > light_parallel_min)
   for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(n); ++k) {
     p_.position_nm[k] += dt * p_.velocity[k];
     box_.wrap(p_.position_nm[k], p_.image[k]);
+    if (pack)
+      pack_bodies(p_.position_nm[k].data(), &p_.radius_nm[k], 0, 1, bodies + 4 * k);
   }
+  packed_bodies_current_ = pack;
   Vec3 f_ind_old = Vec3::Zero();
   double f_top_old = 0.0;
   double driver_power_old = 0.0;  // Σ F·v of the driven particles at the start of the step

@@ -431,9 +431,10 @@ TEST(Engine, ListInAnyOrderGivesTheSameRun) {
   EXPECT_NEAR(ea, eb, 1e-12 * std::abs(ea));
 }
 
-// Checkpoint: the state written to HDF5 after 300 steps and restored into a freshly built
-// engine continues bit-identically to the uninterrupted 700-step run (adhesive, frictional,
-// substrate and moving indenter; neighbour rebuilds happen on both sides of the cut).
+// Checkpoint: the state written to HDF5 after 300 steps and restored into an engine built
+// alike, which had run 40 steps of its own (nothing of them may survive the restore), continues
+// bit-identically to the uninterrupted 700-step run (adhesive, frictional, substrate and moving
+// indenter; neighbour rebuilds happen on both sides of the cut).
 TEST(Engine, CheckpointRestoredRunIsBitIdentical) {
   Particles p = test::random_packing(300, 120.0, 120.0, 60.0, 5, 0.1);
   for (int k = 0; k < static_cast<int>(p.size()); ++k) p.velocity[k] = Vec3(std::sin(1.3 * k), std::cos(0.7 * k), -2.0);
@@ -458,6 +459,7 @@ TEST(Engine, CheckpointRestoredRunIsBitIdentical) {
     f.commit();
   }
   auto resumed = build();
+  resumed->run(40);
   {
     const h5::File f = h5::File::open_read_only(path);
     resumed->restore_state(read_engine_state(f.root().open_group("engine")));
@@ -477,6 +479,23 @@ TEST(Engine, CheckpointRestoredRunIsBitIdentical) {
   EXPECT_EQ(reference->indenter()->force_on_indenter_nN, resumed->indenter()->force_on_indenter_nN);
   EXPECT_GT(reference->contact_count(), 0u);
   EXPECT_EQ(reference->events().size(), resumed->events().size());
+
+  // a state without forces (they are evaluated from it at the next step) restored into an
+  // engine that has run gives what it gives in a fresh one: that evaluation sees the restored
+  // positions, not the engine's own last ones
+  EngineState no_forces = first->state();
+  no_forces.forces_valid = false;
+  auto fresh = build(), used = build();
+  used->run(40);
+  fresh->restore_state(EngineState(no_forces));
+  used->restore_state(EngineState(no_forces));
+  fresh->run(100);
+  used->run(100);
+  EXPECT_GT(fresh->contact_count(), 0u);
+  for (std::size_t k = 0; k < a.size(); ++k)
+    ASSERT_EQ(std::memcmp(fresh->particles().position_nm[k].data(), used->particles().position_nm[k].data(),
+                          sizeof(double) * 3), 0)
+        << k;
 
   // a checkpoint of another run is refused with a reason
   Particles other = p;

@@ -128,7 +128,10 @@ class Engine {
 
   const Particles& particles() const { return p_; }
   /// Direct access for setting initial states (velocities); call before run().
-  Particles& particles_for_setup() { return p_; }
+  Particles& particles_for_setup() {
+    packed_bodies_current_ = false;  // (positions may change)
+    return p_;
+  }
   const Box& box() const { return box_; }
   const EnergyBudget& energy() const { return energy_; }
   const std::vector<BondEventRecord>& events() const { return events_; }
@@ -230,7 +233,10 @@ class Engine {
   };
   std::vector<PairLoad> pair_loads_;  // aligned with pairs
   std::vector<PairForce> pair_forces_;
-  std::vector<double> packed_bodies_;  // per particle x, y, z, R for the geometry lanes (refilled each evaluation)
+  // per particle x, y, z, R for the geometry lanes: packed by the drift, else (the first force
+  // evaluation, after a restore) by evaluate_pairs
+  std::vector<double> packed_bodies_;
+  bool packed_bodies_current_ = false;
   std::optional<PlaneWall> substrate_, top_wall_;
   std::optional<SphericalIndenter> indenter_;
   struct DrivenParticle {
