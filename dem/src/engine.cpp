@@ -832,7 +832,7 @@ std::optional<ContactResult> Engine::plane_contact(PlaneWall& w, std::ptrdiff_t 
 // normal law and tail test as plane_contact's ContactModel::evaluate does them; a contact's
 // records before the tangential laws as ContactModel::complete (its events' work), its
 // tangential part in lanes with a plane for body j (the same bits as complete(): the kernels
-// are the laws' own, tests/dem/test_engine.cpp); a pair out of contact with springs to release
+// are the laws' own, PairLanes.SubstrateLanesGiveThePerContactBits); a contact out of reach with springs to release
 // through complete() itself. Lane k's contact result and history from its lane, as complete()
 // fills them.
 void Engine::plane_contact_lanes(PlaneWall& w, std::ptrdiff_t first, int size, std::optional<ContactResult>* out,

@@ -116,7 +116,7 @@ inline double minimum_image(double d, double L) {
   return far ? shifted - L * std::nearbyint(shifted / L) : shifted;
 }
 
-// `b`: per particle x, y, z, R (PackedBodies).
+// `b`: per particle x, y, z, R (pack_bodies).
 [[gnu::always_inline]] inline void geometry_lanes(const PairIndex* __restrict pairs, int size,
                                                   const double* __restrict b, double length_x, double length_y,
                                                   double range, PairGeometry& g) {
