@@ -229,8 +229,8 @@ PY
     [ "$missing" = 0 ] || { echo "a lane loop is not vectorised for every instruction set (16, 32, 64 bytes)" >&2; exit 1; }
     # The report is per source line; a line of a template instantiated several times (the contact
     # kernel: SDS or Marshall rolling, with or without dashpots, a particle or a plane for body j)
-    # counts as vectorised if one instantiation is. So each contact kernel variant of the built object is checked too: its
-    # packed arithmetic on the registers of its set (xmm, ymm, zmm).
+    # counts as vectorised if one instantiation is. So each contact kernel variant of the built
+    # object is checked too: its packed arithmetic on the registers of its set (xmm, ymm, zmm).
     obj="$bdir/dem/CMakeFiles/madem_dem.dir/src/contact/pair_lanes.cpp.o"
     echo "| contact kernel variant | packed double operations on its set's registers |"
     echo "|---|---|"
