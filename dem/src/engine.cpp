@@ -815,17 +815,24 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
   }
 }
 
-// A plane wall's contact with particle k, if within the wall's range or carrying state.
-std::optional<ContactResult> Engine::plane_contact(PlaneWall& w, std::ptrdiff_t k) {
-  ContactHistory& h = w.history[k];
+// A plane wall's normal geometry with particle k, if within the wall's range or carrying state.
+std::optional<ContactGeometry> Engine::plane_geometry(const PlaneWall& w, std::ptrdiff_t k) const {
   const double R = p_.radius_nm[k];
   const double dz = w.facing_up ? p_.position_nm[k].z() - w.height_nm : w.height_nm - p_.position_nm[k].z();
-  if (!(dz - R < w.range_nm[k] || h.has_state())) return std::nullopt;
-  const Vec3 d(0.0, 0.0, w.facing_up ? dz : -dz);
-  ContactGeometry g = contact_normal_geometry(d, R, inf);
-  const Vec3 wall_velocity(0.0, 0.0, w.velocity_z), no_spin = Vec3::Zero();
-  const ContactBodies bodies{p_.velocity[k], wall_velocity, p_.angular_velocity[k], no_spin, R, inf, p_.mass_fg[k], inf};
-  return w.model->evaluate(g, bodies, w.law_cache[k], h, settings_.time_step_ns);
+  if (!(dz - R < w.range_nm[k] || w.history[k].has_state())) return std::nullopt;
+  return contact_normal_geometry(Vec3(0.0, 0.0, w.facing_up ? dz : -dz), R, inf);
+}
+// The bodies of particle k's contact with a plane wall: the wall moves along z, does not spin.
+ContactBodies Engine::plane_bodies(const PlaneWall& w, std::ptrdiff_t k) const {
+  return {p_.velocity[k], Vec3(0.0, 0.0, w.velocity_z), p_.angular_velocity[k], Vec3::Zero(), p_.radius_nm[k], inf,
+          p_.mass_fg[k],  inf};
+}
+
+// A plane wall's contact with particle k, if within the wall's range or carrying state.
+std::optional<ContactResult> Engine::plane_contact(PlaneWall& w, std::ptrdiff_t k) {
+  std::optional<ContactGeometry> g = plane_geometry(w, k);
+  if (!g) return std::nullopt;
+  return w.model->evaluate(*g, plane_bodies(w, k), w.law_cache[k], w.history[k], settings_.time_step_ns);
 }
 
 // plane_contact over a run of particles, the contacts' tangential part as lanes: each particle's
@@ -846,29 +853,21 @@ void Engine::plane_contact_lanes(PlaneWall& w, std::ptrdiff_t first, int size, s
   for (int s = 0; s < size; ++s) try {
     const std::ptrdiff_t k = first + s;
     out[s].reset();
+    std::optional<ContactGeometry> geometry = plane_geometry(w, k);
+    if (!geometry) continue;
+    ContactGeometry& g = *geometry;
     ContactHistory& h = w.history[k];
-    const double R = p_.radius_nm[k];
-    const double dz = w.facing_up ? p_.position_nm[k].z() - w.height_nm : w.height_nm - p_.position_nm[k].z();
-    if (!(dz - R < w.range_nm[k] || h.has_state())) continue;
-    const Vec3 d(0.0, 0.0, w.facing_up ? dz : -dz);
-    ContactGeometry g = contact_normal_geometry(d, R, inf);
     const NormalResponse n = model.normal_response(g, w.law_cache[k], h);
     if (ContactModel::tail(n, g, h)) {
       out[s] = ContactModel::tail_result(n, g);
       continue;
     }
     if (!n.in_contact) {  // (releases its springs: complete() without kinematics)
-      const Vec3 wall_velocity(0.0, 0.0, w.velocity_z), no_spin = Vec3::Zero();
-      const ContactBodies bodies{p_.velocity[k], wall_velocity, p_.angular_velocity[k], no_spin, R, inf, p_.mass_fg[k], inf};
+      const ContactBodies bodies = plane_bodies(w, k);
       out[s] = model.complete(n, g, &bodies, h, dt);
       continue;
     }
-    ContactResult r;  // complete()'s records before the tangential laws
-    r.event = n.event;
-    r.in_contact = true;
-    r.stored_normal = n.stored_energy_aJ;
-    r.dissipated_hysteresis = ContactModel::bond_event_work(n, g.approach_nm, h);
-    out[s] = r;
+    out[s] = ContactModel::normal_records(n, g.approach_nm, h);  // (complete()'s, before the tangential laws)
     slot_of[lanes] = s;
     b.i[lanes] = static_cast<std::int32_t>(k);
     b.j[lanes] = 0;
@@ -928,11 +927,7 @@ void Engine::plane_contact_lanes(PlaneWall& w, std::ptrdiff_t first, int size, s
     h.sliding_force = Vec3(b.sliding_x[l], b.sliding_y[l], b.sliding_z[l]);
     h.rolling_displacement = Vec3(b.rolling_x[l], b.rolling_y[l], b.rolling_z[l]);
     h.twist_angle = b.twist[l];
-    const bool compressive = b.compressive[l] != 0.0, slipping = b.slipping[l] != 0.0;
-    r.sign_switch = compressive != h.compressive && r.event == BondEvent::none;
-    r.slip_switch = slip_switch(h.slipping, slipping);
-    h.compressive = compressive;
-    h.slipping = slipping;
+    ContactModel::record_switches(b.compressive[l] != 0.0, b.slipping[l] != 0.0, h, r);
   }
 }
 
@@ -1146,12 +1141,13 @@ void Engine::step() {
   const bool pack = settings_.lane_kernel;
   packed_bodies_.resize(pack ? 4 * n : 0);
   double* bodies = packed_bodies_.data();
+  const double* xyz = reinterpret_cast<const double*>(p_.position_nm.data());
 #pragma omp parallel for schedule(static) if (static_cast<std::ptrdiff_t>(n) > light_parallel_min)
   for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(n); ++k) {
     p_.position_nm[k] += dt * p_.velocity[k];
     box_.wrap(p_.position_nm[k], p_.image[k]);
-    if (pack)
-      pack_bodies(p_.position_nm[k].data(), &p_.radius_nm[k], 0, 1, bodies + 4 * k);
+    const std::size_t ku = static_cast<std::size_t>(k);
+    if (pack) pack_bodies(xyz, p_.radius_nm.data(), ku, ku + 1, bodies);
   }
   packed_bodies_current_ = pack;
   Vec3 f_ind_old = Vec3::Zero();

@@ -69,8 +69,12 @@ Outcome run(const Variant& v, bool lanes, int threads, bool layer = false) {
     if (layer) p.velocity[k].z() = -12.0 - 4.0 * std::sin(2.3 * k);  // (all land within the run)
   }
   // the layer's substrate just below its lowest particle: the largest land first, all within the run
-  double bottom = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < static_cast<int>(p.size()); ++k) bottom = std::min(bottom, p.position_nm[k].z() - p.radius_nm[k]);
+  double substrate_height = 0.0;
+  if (layer) {
+    double bottom = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < static_cast<int>(p.size()); ++k) bottom = std::min(bottom, p.position_nm[k].z() - p.radius_nm[k]);
+    substrate_height = bottom - 0.2;
+  }
   EngineSettings s;
   s.time_step_ns = 5e-4;
   s.body_acceleration = Vec3(0, 0, -8.0);
@@ -78,7 +82,7 @@ Outcome run(const Variant& v, bool lanes, int threads, bool layer = false) {
   Engine e(p, Box{L, L}, model, s);
   ContactModelSpec wall = spec;  // (the FE table's own substrate pair: the particle-particle R* range is [3.5, 6.5] nm)
   if (v.fe_table) wall.normal.table_pair = "particle-substrate";
-  e.set_substrate(layer ? bottom - 0.2 : 0.0, v.fe_table ? std::make_shared<const ContactModel>(wall) : model);
+  e.set_substrate(substrate_height, v.fe_table ? std::make_shared<const ContactModel>(wall) : model);
   e.run(1000);
   return {e.particles(), e.pair_histories(), e.substrate()->history, e.energy(), e.events(), e.contact_count()};
 }

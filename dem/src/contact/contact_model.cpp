@@ -42,11 +42,7 @@ ContactResult ContactModel::evaluate(ContactGeometry& g, const ContactBodies* bo
 
 ContactResult ContactModel::complete(const NormalResponse& n, ContactGeometry& g, const ContactBodies* bodies,
                                      ContactHistory& h, double dt) const {
-  ContactResult r;
-  r.event = n.event;
-  r.in_contact = n.in_contact;
-  r.stored_normal = n.stored_energy_aJ;
-  r.dissipated_hysteresis = bond_event_work(n, g.approach_nm, h);
+  ContactResult r = normal_records(n, g.approach_nm, h);
   if (!n.in_contact) {  // separated after a break or with springs to release: the normal force only
     r.normal_force_nN = n.force_nN;
     r.force_on_i_nN = n.force_nN * g.normal;
@@ -76,10 +72,7 @@ ContactResult ContactModel::complete(const NormalResponse& n, ContactGeometry& g
   // the f_n sign and stick/slip records, each with its hysteresis band (spring_kernels.hpp)
   const bool compressive = kernels::compressive_record(r.normal_force_nN, n.pull_off_force_nN, h.compressive);
   const bool slipping = kernels::slipping_record(r.slipping, h.slipping, r.sliding_load_ratio);
-  r.sign_switch = compressive != h.compressive && r.event == BondEvent::none;
-  r.slip_switch = slip_switch(h.slipping, slipping);
-  h.compressive = compressive;
-  h.slipping = slipping;
+  record_switches(compressive, slipping, h, r);
   return r;
 }
 

@@ -188,6 +188,8 @@ class Engine {
   void evaluate_walls();      // substrate, lid, indenter per particle, reactions per block
   void sum_particle_loads();  // per particle: its pairs in (i, j) order, walls, body force, damping
   void book_step();           // energies, events and wall reactions, serially in a fixed order
+  std::optional<ContactGeometry> plane_geometry(const PlaneWall& w, std::ptrdiff_t k) const;
+  ContactBodies plane_bodies(const PlaneWall& w, std::ptrdiff_t k) const;
   std::optional<ContactResult> plane_contact(PlaneWall& w, std::ptrdiff_t k);
   /// plane_contact for particles [first, first + size) (size ≤ PairBlock::capacity) into out[0, size),
   /// the contacts' tangential part as lanes (run_contact_lanes with a plane body): the same results.

@@ -81,6 +81,24 @@ class ContactModel {
   /// A bond event's dissipation (the normal force's work over the step minus the change of Π;
   /// 0 for a smooth step or a first evaluation); records the normal state in `h`.
   static double bond_event_work(const NormalResponse& n, double approach_nm, ContactHistory& h);
+  /// complete()'s first records, before any tangential law: the event, contact, Π and the bond
+  /// event's work (bond_event_work: records the normal state in `h`).
+  static ContactResult normal_records(const NormalResponse& n, double approach_nm, ContactHistory& h) {
+    ContactResult r;
+    r.event = n.event;
+    r.in_contact = n.in_contact;
+    r.stored_normal = n.stored_energy_aJ;
+    r.dissipated_hysteresis = bond_event_work(n, approach_nm, h);
+    return r;
+  }
+  /// complete()'s last records: the f_n sign and stick/slip records of this step into `h`, and
+  /// their switches (against `h`'s records of the last step) into `r`.
+  static void record_switches(bool compressive, bool slipping, ContactHistory& h, ContactResult& r) {
+    r.sign_switch = compressive != h.compressive && r.event == BondEvent::none;
+    r.slip_switch = slip_switch(h.slipping, slipping);
+    h.compressive = compressive;
+    h.slipping = slipping;
+  }
   /// The lane kernel's settings (pair_lanes.hpp) if it implements this model's tangential laws
   /// (sliding mindlin, rolling sds or marshall, twisting marshall); none otherwise (the engine
   /// then evaluates contacts one by one through complete()).
