@@ -505,6 +505,7 @@ void Engine::append_events(BondEvent event, bool sign_switch, SlipSwitch slip_sw
 // own slots (pairs, particles, blocks) and sums in a fixed order: the same bits at any thread count.
 void Engine::compute_forces() {
   auto phase = Clock::now();
+  if (settings_.lane_kernel) pack_particles();
   evaluate_pairs();
   lap(phase, timings_.pair_kernel_s);
   evaluate_walls();
@@ -534,17 +535,6 @@ void Engine::evaluate_pairs() {
   scratch_.pair_events.resize(static_cast<std::size_t>(n_blocks));  // capacity kept between steps
   detail::FirstError pair_error;
   const bool lanes = settings_.lane_kernel;
-  if (lanes && !packed_bodies_current_) {  // (the drift packs them as it moves the particles)
-    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p_.size()), chunk = 1024;
-    packed_bodies_.resize(4 * p_.size());
-    static_assert(sizeof(Vec3) == 3 * sizeof(double), "the lanes read Vec3 arrays as xyz triples");
-    const double* xyz = reinterpret_cast<const double*>(p_.position_nm.data());
-#pragma omp parallel for schedule(static) if (n > heavy_parallel_min)
-    for (std::ptrdiff_t c = 0; c < (n + chunk - 1) / chunk; ++c)
-      pack_bodies(xyz, p_.radius_nm.data(), static_cast<std::size_t>(c * chunk),
-                  static_cast<std::size_t>(std::min(n, (c + 1) * chunk)), packed_bodies_.data());
-    packed_bodies_current_ = true;
-  }
   for_each_block(n_blocks, n_pairs > heavy_parallel_min, [&](std::ptrdiff_t blk) {
     const std::ptrdiff_t first = blk * pair_block;
     const int size = static_cast<int>(std::min(n_pairs, first + pair_block) - first);
@@ -556,6 +546,33 @@ void Engine::evaluate_pairs() {
     else pair_block_one_by_one(first, size, pair_error, sum, events);
   });
   pair_error.rethrow();
+}
+
+double* Engine::packed_motion(std::size_t n) {
+  motion_storage_.resize(8 * n + 8);  // (one record more: room to align)
+  const std::uintptr_t at = reinterpret_cast<std::uintptr_t>(motion_storage_.data());
+  return reinterpret_cast<double*>((at + 63) & ~std::uintptr_t{63});
+}
+
+// The particles as the lanes read them — positions and radii (pack_bodies), motion records
+// (pack_motion) — where the drift did not pack them for this evaluation.
+void Engine::pack_particles() {
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p_.size()), chunk = 1024;
+  static_assert(sizeof(Vec3) == 3 * sizeof(double), "the lanes read Vec3 arrays as xyz triples");
+  const bool bodies = !packed_bodies_current_, motion = !packed_motion_current_;
+  if (!bodies && !motion) return;
+  if (bodies) packed_bodies_.resize(4 * p_.size());
+  double* const records = packed_motion(p_.size());
+  const double* xyz = reinterpret_cast<const double*>(p_.position_nm.data());
+  const double* v = reinterpret_cast<const double*>(p_.velocity.data());
+  const double* w = reinterpret_cast<const double*>(p_.angular_velocity.data());
+#pragma omp parallel for schedule(static) if (n > heavy_parallel_min)
+  for (std::ptrdiff_t c = 0; c < (n + chunk - 1) / chunk; ++c) {
+    const std::size_t begin = static_cast<std::size_t>(c * chunk), end = static_cast<std::size_t>(std::min(n, (c + 1) * chunk));
+    if (bodies) pack_bodies(xyz, p_.radius_nm.data(), begin, end, packed_bodies_.data());
+    if (motion) pack_motion(v, w, p_.radius_nm.data(), p_.mass_fg.data(), begin, end, records);
+  }
+  packed_bodies_current_ = packed_motion_current_ = true;
 }
 
 // The reference: each pair as a wall contact is evaluated, through ContactModel::evaluate.
@@ -614,8 +631,8 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
   const Vec3 *vel = p_.velocity.data(), *spin = p_.angular_velocity.data();
   const double *radius = p_.radius_nm.data(), *mass = p_.mass_fg.data();
   static_assert(sizeof(Vec3) == 3 * sizeof(double), "the lanes read Vec3 arrays as xyz triples");
-  const LaneBodies lane_bodies{reinterpret_cast<const double*>(vel), reinterpret_cast<const double*>(spin), radius,
-                               mass};
+  LaneBodies lane_bodies{reinterpret_cast<const double*>(vel), reinterpret_cast<const double*>(spin), radius, mass};
+  lane_bodies.motion = packed_motion(p_.size());  // (pack_particles: current)
   PairState& state = pair_state_;
   std::uint8_t* flags = state.flags.data() + first;
   PairLoad* loads = pair_loads_.data() + first;
@@ -905,6 +922,7 @@ void Engine::plane_contact_lanes(PlaneWall& w, std::ptrdiff_t first, int size, s
   set_uniform_lanes(laws, b);
   LaneBodies bodies{reinterpret_cast<const double*>(p_.velocity.data()),
                     reinterpret_cast<const double*>(p_.angular_velocity.data()), p_.radius_nm.data(), p_.mass_fg.data()};
+  bodies.motion = packed_motion(p_.size());  // (pack_particles: current)
   bodies.plane = true;
   bodies.plane_velocity_z = w.velocity_z;
   run_contact_lanes(laws, dt, bodies, b);
@@ -1112,6 +1130,7 @@ void Engine::update_kinetic() {
 
 void Engine::step() {
   const double dt = settings_.time_step_ns;
+  packed_motion_current_ = false;  // (velocities change between steps: the drift packs them anew)
   if (!forces_valid_) {
     if (step_ == 0) {
       const double tc = contact_time_scale_ns();
@@ -1136,20 +1155,26 @@ void Engine::step() {
     energy_.body_force_work += block_sum<double>(n, [&](std::size_t k) {
       return p_.mass_fg[k] * settings_.body_acceleration.dot(dt * p_.velocity[k]);
     });
-  // the drift; with the lanes, the particles packed for the geometry lanes as they move (one
-  // parallel region less per step than a pass of its own)
+  // the drift; with the lanes, the particles packed for the lanes as they move, positions and
+  // motion (one parallel region less per step than a pass of its own)
   const bool pack = settings_.lane_kernel;
   packed_bodies_.resize(pack ? 4 * n : 0);
   double* bodies = packed_bodies_.data();
+  double* motion = pack ? packed_motion(n) : nullptr;
   const double* xyz = reinterpret_cast<const double*>(p_.position_nm.data());
+  const double* v = reinterpret_cast<const double*>(p_.velocity.data());
+  const double* w = reinterpret_cast<const double*>(p_.angular_velocity.data());
 #pragma omp parallel for schedule(static) if (static_cast<std::ptrdiff_t>(n) > light_parallel_min)
   for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(n); ++k) {
     p_.position_nm[k] += dt * p_.velocity[k];
     box_.wrap(p_.position_nm[k], p_.image[k]);
     const std::size_t ku = static_cast<std::size_t>(k);
-    if (pack) pack_bodies(xyz, p_.radius_nm.data(), ku, ku + 1, bodies);
+    if (pack) {
+      pack_bodies(xyz, p_.radius_nm.data(), ku, ku + 1, bodies);
+      pack_motion(v, w, p_.radius_nm.data(), p_.mass_fg.data(), ku, ku + 1, motion);
+    }
   }
-  packed_bodies_current_ = pack;
+  packed_bodies_current_ = packed_motion_current_ = pack;
   Vec3 f_ind_old = Vec3::Zero();
   double f_top_old = 0.0;
   double driver_power_old = 0.0;  // Σ F·v of the driven particles at the start of the step

@@ -35,19 +35,20 @@ template <bool MarshallRolling, bool Damped, bool Plane>
 [[gnu::always_inline]] inline void contact_lanes(const LaneLaws& laws, double dt, const LaneBodies& bodies,
                                                  PairBlock& b) {
   const LaneLaws p = laws;  // by value: read once, not per lane
-  const double *v = bodies.velocity, *w = bodies.angular_velocity, *radius = bodies.radius, *mass = bodies.mass;
   const double plane_vz = bodies.plane_velocity_z, inf = std::numeric_limits<double>::infinity();
   const int size = padded_lanes(b.lanes);  // (lanes past b.lanes: copies of the last, results not read)
+  using Field = PairBlock::BodyField;
+  const auto &bi = b.body_i, &bj = b.body_j;  // (filled by body_lanes)
 #pragma GCC ivdep
   for (int s = 0; s < size; ++s) {
-    const std::int32_t i = b.i[s], j = Plane ? 0 : b.j[s];
     const Lane3 n{b.nx[s], b.ny[s], b.nz[s]};
     const double R = b.radius[s], a = b.contact_radius[s], F = b.force[s], F_po = b.pull_off_force[s];
-    const Lane3 v_j = Plane ? Lane3{0.0, 0.0, plane_vz} : Lane3{v[3 * j], v[3 * j + 1], v[3 * j + 2]};
-    const Lane3 w_j = Plane ? Lane3{0.0, 0.0, 0.0} : Lane3{w[3 * j], w[3 * j + 1], w[3 * j + 2]};
+    const Lane3 v_j = Plane ? Lane3{0.0, 0.0, plane_vz} : Lane3{bj[Field::velocity_x][s], bj[Field::velocity_y][s], bj[Field::velocity_z][s]};
+    const Lane3 w_j = Plane ? Lane3{0.0, 0.0, 0.0} : Lane3{bj[Field::spin_x][s], bj[Field::spin_y][s], bj[Field::spin_z][s]};
     const Kinematics k = contact_kinematics(
-        n, b.approach[s], R, {v[3 * i], v[3 * i + 1], v[3 * i + 2]}, v_j, {w[3 * i], w[3 * i + 1], w[3 * i + 2]}, w_j,
-        radius[i], Plane ? inf : radius[j], mass[i], Plane ? inf : mass[j], Plane, Plane,
+        n, b.approach[s], R, {bi[Field::velocity_x][s], bi[Field::velocity_y][s], bi[Field::velocity_z][s]}, v_j,
+        {bi[Field::spin_x][s], bi[Field::spin_y][s], bi[Field::spin_z][s]}, w_j, bi[Field::body_radius][s],
+        Plane ? inf : bj[Field::body_radius][s], bi[Field::body_mass][s], Plane ? inf : bj[Field::body_mass][s], Plane, Plane,
         b.full_radius_slip[s] != 0.0);
     const NormalDamping nd = Damped ? normal_damping(b.normal_damping[s], k.effective_mass, a, k.normal_velocity, dt)
                                     : NormalDamping{0.0, 0.0, 0.0};  // (normal_damping for η0 = 0)
@@ -605,6 +606,38 @@ template <bool DirectSum>
   r[7] = _mm512_mask_shuffle_f64x2(u[3], 0xFF, u[3], u[7], 0xDD);
 }
 
+// The body lanes of run_contact_lanes (PairBlock::body_i, body_j) for lanes [0, size), `size` a
+// multiple of eight: from the motion records eight bodies as eight 512-bit loads, transposed
+// (the contact kernel's loop gathered its 14 to 16 fields element by element: a third of its
+// instructions). The same values as body_lanes_one_by_one.
+[[gnu::target("arch=x86-64-v4")]] void body_lanes_avx512(const double* motion, const std::int32_t* index, int size,
+                                                         double (*out)[PairBlock::capacity]) {
+  for (int s = 0; s < size; s += 8) {
+    __m512d c[8], r[8];
+    for (int k = 0; k < 8; ++k) c[k] = _mm512_load_pd(motion + 8 * static_cast<std::size_t>(index[s + k]));
+    transpose8(c, r);
+    for (int f = 0; f < PairBlock::body_fields; ++f) _mm512_storeu_pd(out[f] + s, r[f]);
+  }
+}
+void body_lanes_one_by_one(const LaneBodies& bodies, const std::int32_t* index, int size,
+                           double (*out)[PairBlock::capacity]) {
+  using Field = PairBlock::BodyField;
+  for (int s = 0; s < size; ++s) {
+    const std::size_t k = static_cast<std::size_t>(index[s]);
+    if (bodies.motion) {
+      for (int f = 0; f < PairBlock::body_fields; ++f) out[f][s] = bodies.motion[8 * k + static_cast<std::size_t>(f)];
+      continue;
+    }
+    for (int c = 0; c < 3; ++c) {
+      out[Field::velocity_x + c][s] = bodies.velocity[3 * k + static_cast<std::size_t>(c)];
+      out[Field::spin_x + c][s] = bodies.angular_velocity[3 * k + static_cast<std::size_t>(c)];
+    }
+    out[Field::body_radius][s] = bodies.radius[k];
+    out[Field::body_mass][s] = bodies.mass[k];
+  }
+}
+static_assert(PairBlock::body_fields == 8, "a motion record is eight doubles, one 512-bit word");
+
 // A vector into consecutive memory, its first `left` words if fewer than eight.
 [[gnu::target("arch=x86-64-v4"), gnu::always_inline]] inline void store_words(double* to, int left, __m512i x) {
   if (left >= 8) _mm512_storeu_si512(to, x);
@@ -929,6 +962,19 @@ void finish_slots(const PairBlock& b, const PairGeometry& g, const NormalLanes& 
   else MADEM_VARIANT(finish_direct)(b, g, n, sl, size, sum, out);
 }
 
+void pack_motion(const double* velocity, const double* angular_velocity, const double* radius, const double* mass,
+                 std::size_t first, std::size_t end, double* motion) {
+  for (std::size_t k = first; k < end; ++k) {
+    double* m = motion + 8 * k;
+    for (std::size_t c = 0; c < 3; ++c) {
+      m[c] = velocity[3 * k + c];
+      m[3 + c] = angular_velocity[3 * k + c];
+    }
+    m[6] = radius[k];
+    m[7] = mass[k];
+  }
+}
+
 void set_uniform_lanes(const LaneLaws& laws, PairBlock& b) {
   double* const lane[] = {b.full_radius_slip, b.cohesive, b.normal_damping, b.rolling_damping, b.twisting_friction};
   const double value[] = {laws.full_radius_slip ? 1.0 : 0.0, laws.cohesive ? 1.0 : 0.0, laws.normal_damping,
@@ -957,6 +1003,13 @@ void run_contact_lanes(const LaneLaws& laws, double dt, const LaneBodies& bodies
     spring_lanes(b, input + others);
     for (double* x : input) std::fill(x + n, x + padded, x[n - 1]);
   }
+  // the bodies' motion into lanes
+  auto body_lanes = [&](const std::int32_t* index, double(*out)[PairBlock::capacity]) {
+    if (isa == LaneIsa::avx512 && bodies.motion) body_lanes_avx512(bodies.motion, index, padded, out);
+    else body_lanes_one_by_one(bodies, index, padded, out);
+  };
+  body_lanes(b.i, b.body_i);
+  if (!bodies.plane) body_lanes(b.j, b.body_j);
   using Kernel = void (*)(const LaneLaws&, double, const LaneBodies&, PairBlock&);
   // [plane][η0 ≠ 0][Marshall rolling] (η0 = 0: the variant without dashpots)
   const Kernel kernel[2][2][2] = {

@@ -239,6 +239,13 @@ class Engine {
   // evaluation, after a restore) by evaluate_pairs
   std::vector<double> packed_bodies_;
   bool packed_bodies_current_ = false;
+  // per particle v, ω, R, m for the contact lanes (pack_motion), 64-byte records: packed by the
+  // drift for the step's force evaluation, else (the first one, after a restore) by pack_particles.
+  // Current only from the drift to that evaluation (step() clears it: velocities change after).
+  std::vector<double> motion_storage_;
+  bool packed_motion_current_ = false;
+  double* packed_motion(std::size_t n);  // the records of n particles (the storage sized, 64-byte aligned)
+  void pack_particles();                 // what the lanes read, unless current
   std::optional<PlaneWall> substrate_, top_wall_;
   std::optional<SphericalIndenter> indenter_;
   struct DrivenParticle {

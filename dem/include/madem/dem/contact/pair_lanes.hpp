@@ -53,6 +53,10 @@ struct PairBlock {
   double sliding_x[capacity], sliding_y[capacity], sliding_z[capacity], stored_sliding[capacity];
   double rolling_x[capacity], rolling_y[capacity], rolling_z[capacity], stored_rolling[capacity];
   double twist[capacity], stored_twisting[capacity];
+  // the bodies' motion, per lane (run_contact_lanes fills them from LaneBodies): body i's and body
+  // j's fields in the order of a motion record (pack_motion); body j's not for a plane
+  enum BodyField { velocity_x, velocity_y, velocity_z, spin_x, spin_y, spin_z, body_radius, body_mass, body_fields };
+  double body_i[body_fields][capacity], body_j[body_fields][capacity];
   // outputs
   double normal_force[capacity], sliding_force[capacity];
   double fx[capacity], fy[capacity], fz[capacity];
@@ -73,11 +77,18 @@ const char* lane_isa_name(LaneIsa isa);
 /// The particles' motion as the kernel reads it (xyz interleaved, as Vec3 arrays). `plane`: body
 /// j of every lane is a plane wall moving along z at `plane_velocity_z` (PairBlock::j unused),
 /// as Engine::plane_contact has it; else lane k's j is particle PairBlock::j[k].
+/// `motion`, if set: the same per particle as one 64-byte record (pack_motion, aligned to 64 bytes),
+/// which AVX-512 reads as one load per body (the arrays: element by element).
 struct LaneBodies {
   const double *velocity, *angular_velocity, *radius, *mass;
   bool plane = false;
   double plane_velocity_z = 0.0;
+  const double* motion = nullptr;
 };
+/// Particles [first, end) as motion records: `motion[8k … 8k + 7]` = v_k (xyz), ω_k (xyz), R_k,
+/// m_k (the order of PairBlock::BodyField).
+void pack_motion(const double* velocity, const double* angular_velocity, const double* radius, const double* mass,
+                 std::size_t first, std::size_t end, double* motion);
 
 /// The normal geometry of a block of consecutive listed pairs, per slot, as lanes: the minimum-
 /// image separation (periodic x, y; Box::separation), its squared length, the unit normal from j
