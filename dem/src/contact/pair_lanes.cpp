@@ -622,7 +622,7 @@ template <bool DirectSum>
 void body_lanes_one_by_one(const LaneBodies& bodies, const std::int32_t* index, int size,
                            double (*out)[PairBlock::capacity]) {
   using Field = PairBlock::BodyField;
-  for (int s = 0; s < size; ++s) {
+  for (int s = 0; s < size; ++s) {  // (not a lane loop: a copy, compiled once)
     const std::size_t k = static_cast<std::size_t>(index[s]);
     if (bodies.motion) {
       for (int f = 0; f < PairBlock::body_fields; ++f) out[f][s] = bodies.motion[8 * k + static_cast<std::size_t>(f)];
