@@ -667,7 +667,7 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
   Event* event = slots.event;
   auto known_radius = [&](int s) {  // R* where the law has met the pair (0 before)
     const std::size_t q = q0 + static_cast<std::size_t>(s);
-    return table ? table_columns_.radius[q] : (jkr_lanes_ ? jkr_columns_.radius[q] : pair_law_cache_[q].radius_nm);
+    return table ? table_columns_(TableColumns::radius, q) : (jkr_lanes_ ? jkr_columns_.radius[q] : pair_law_cache_[q].radius_nm);
   };
   auto geometry = [&](int s) {  // a slot's normal part (contact_normal_geometry), from the geometry lanes
     ContactGeometry g;
@@ -721,7 +721,7 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
       --n_left;
       const std::size_t q = q0 + static_cast<std::size_t>(s);
       const double delta = geo.approach[s];
-      if (!table_columns_.filled(q) || !(delta <= table_columns_.max_approach[q])) {
+      if (!table_columns_.filled(q) || !(delta <= table_columns_(TableColumns::max_approach, q))) {
         by_law[n_by_law++] = s;
         continue;
       }
@@ -758,7 +758,8 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
   run_booking_lanes(lanes != nullptr, state, q0, size, geo, nl, sl);
   // (b) the contacts into lanes (their inputs and springs), the lanes, their springs back
   // (R* of a contact: its law has met it, in its columns or its law cache)
-  const double* radius_column = table ? table_columns_.radius.data() : (jkr_lanes_ ? jkr_columns_.radius.data() : nullptr);
+  const double* radius_column = table ? table_columns_.block(TableColumns::radius, q0)
+                                     : (jkr_lanes_ ? jkr_columns_.radius.data() + q0 : nullptr);  // (per slot)
   pack_contact_lanes(pair, radius_column, state, q0, size, geo, nl, sl, b, slots.lane_slot);
   const int n_lanes = b.lanes;
   int* lane_of = slots.lane_of;  // (read for the lane slots with events only)

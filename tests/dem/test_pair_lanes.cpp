@@ -462,7 +462,6 @@ TEST(PairLanes, TableLanesGiveTheLawsBits) {
                                : before + 0.3 * (2.0 * u(rng) - 1.0) * (s % 3 == 0 ? 1.0 : 0.01);
       if (none_bonds) approach[q] = std::min(approach[q], std::nextafter(t.jump_in_approach_nm(R), -1.0));
     }
-    if (none_bonds) { int nb = 0; for (int s = 0; s < n; ++s) nb += c.radius[s] != 0.0 && approach[s] >= c.jump_in[s]; std::printf("DEBUG round %d bonding %d\n", round, nb); }
     const NormalLanes reference = on_every_isa(n, [&](LaneIsa isa, NormalLanes& out) {
       run_table_lanes(c, 0, n, was.data(), approach.data(), out, isa);
     });
@@ -649,7 +648,7 @@ TEST(PairLanes, PackAndUnpackMoveExactlyTheContactSlots) {
           PairBlock b;
           for (double& r : b.radius) r = -1.0;
           int lane_slot[PairBlock::capacity];
-          pack_contact_lanes(pairs.data(), with_radius ? radius.data() : nullptr, state, first, n, g, nl, sl, b, lane_slot,
+          pack_contact_lanes(pairs.data(), with_radius ? radius.data() + first : nullptr, state, first, n, g, nl, sl, b, lane_slot,
                              isa);
           const std::string where = std::string(lane_isa_name(isa)) + ", n " + std::to_string(n) + ", share " + std::to_string(share);
           ASSERT_EQ(b.lanes, static_cast<int>(want_slot.size())) << where;
@@ -877,4 +876,53 @@ TEST(PairLanes, JkrLanesGiveTheLawsBits) {
   EXPECT_GT(in_contact, 2000u);
   EXPECT_GT(events, 200u);
   EXPECT_GT(marked, 500u);
+}
+
+// The pair fields' block layout (BlockColumns, the table columns' storage): runs copied across
+// block boundaries and slots left by a shrink give what one vector per field would.
+TEST(PairLanes, BlockColumnsActAsOneVectorPerField) {
+  constexpr int fields = 3;
+  using Store = BlockColumns<fields>;
+  std::mt19937_64 rng(77);
+  auto filled = [&](std::size_t n, std::vector<std::vector<double>>& plain) {
+    Store s;
+    s.resize(n);
+    plain.assign(fields, std::vector<double>(n));
+    for (int f = 0; f < fields; ++f)
+      for (std::size_t q = 0; q < n; ++q) s.at(f, q) = plain[static_cast<std::size_t>(f)][q] = static_cast<double>(rng() % 1000u) + 1.0;
+    return s;
+  };
+  auto same = [&](const Store& s, const std::vector<std::vector<double>>& plain) {
+    ASSERT_EQ(s.size(), plain[0].size());
+    for (int f = 0; f < fields; ++f)
+      for (std::size_t q = 0; q < s.size(); ++q) ASSERT_EQ(s.at(f, q), plain[static_cast<std::size_t>(f)][q]) << f << " " << q;
+  };
+  for (int round = 0; round < 200; ++round) {
+    const std::size_t n_from = 1 + rng() % 700u, n_to = 1 + rng() % 700u;
+    std::vector<std::vector<double>> from_plain, to_plain;
+    const Store from = filled(n_from, from_plain);
+    Store to = filled(n_to, to_plain);
+    const std::size_t at = rng() % n_from, dst = rng() % n_to;
+    const std::size_t n = rng() % (std::min(n_from - at, n_to - dst) + 1);
+    to.copy_run(dst, from, at, n);
+    for (int f = 0; f < fields; ++f)
+      std::copy_n(from_plain[static_cast<std::size_t>(f)].begin() + static_cast<std::ptrdiff_t>(at), n,
+                  to_plain[static_cast<std::size_t>(f)].begin() + static_cast<std::ptrdiff_t>(dst));
+    same(to, to_plain);
+    // a shrink and a regrowth: the slots back are zeros, the others kept
+    const std::size_t smaller = rng() % (n_to + 1), larger = smaller + rng() % 400u;
+    to.resize(smaller);
+    to.resize(larger);
+    for (auto& c : to_plain) {
+      c.resize(smaller);
+      c.resize(larger, 0.0);
+    }
+    same(to, to_plain);
+    // a field's slots of one block are contiguous, the blocks 64-byte aligned
+    if (larger > 0) {
+      const std::size_t q = rng() % larger, first = q - q % Store::block;
+      EXPECT_EQ(to.field(1, q), to.field(1, first) + (q - first));
+      EXPECT_EQ(reinterpret_cast<std::uintptr_t>(to.field(0, first)) % 64, 0u);
+    }
+  }
 }

@@ -217,21 +217,22 @@ template <bool Unbonded>
 [[gnu::always_inline]] inline int table_lanes(const TableColumns& c, std::size_t first, int size,
                                               const double* __restrict was_bonded, const double* __restrict approach,
                                               NormalLanes& out) {
-  const double *__restrict radius = c.radius.data() + first, *__restrict as = c.approach_scale.data() + first;
-  const double *__restrict fs = c.force_scale.data() + first, *__restrict rs = c.radius_scale.data() + first;
-  const double *__restrict xjl = c.x_jump_loading.data() + first, *__restrict xjr = c.x_jump_retraction.data() + first;
-  const double *__restrict max = c.max_approach.data() + first, *__restrict cutoff = c.cutoff.data() + first;
-  const double *__restrict jump_in = c.jump_in.data() + first, *__restrict pull_off = c.pull_off.data() + first;
-  const double *__restrict pof = c.pull_off_force.data() + first, *__restrict zl = c.zero_load_radius.data() + first;
-  const double *__restrict loss_in = c.jump_in_loss.data() + first, *__restrict loss_off = c.pull_off_loss.data() + first;
-  const double *__restrict lo = c.lo.data() + first, *__restrict hi = c.hi.data() + first;
-  const double *__restrict base = c.base.data() + first, *__restrict key = c.key.data() + first;
-  const double *__restrict y0 = c.y0.data() + first, *__restrict y1 = c.y1.data() + first;
-  const double *__restrict y2 = c.y2.data() + first, *__restrict y3 = c.y3.data() + first;
-  const double *__restrict e0 = c.e0.data() + first, *__restrict e1 = c.e1.data() + first;
-  const double *__restrict e2 = c.e2.data() + first, *__restrict e3 = c.e3.data() + first;
-  const double *__restrict a0 = c.a0.data() + first, *__restrict a1 = c.a1.data() + first;
-  const double *__restrict a2 = c.a2.data() + first, *__restrict a3 = c.a3.data() + first;
+  using C = TableColumns;  // (a block's fields at `first`: the pair loop's blocks are the columns' blocks)
+  const double *__restrict radius = c.block(C::radius, first), *__restrict as = c.block(C::approach_scale, first);
+  const double *__restrict fs = c.block(C::force_scale, first), *__restrict rs = c.block(C::radius_scale, first);
+  const double *__restrict xjl = c.block(C::x_jump_loading, first), *__restrict xjr = c.block(C::x_jump_retraction, first);
+  const double *__restrict max = c.block(C::max_approach, first), *__restrict cutoff = c.block(C::cutoff, first);
+  const double *__restrict jump_in = c.block(C::jump_in, first), *__restrict pull_off = c.block(C::pull_off, first);
+  const double *__restrict pof = c.block(C::pull_off_force, first), *__restrict zl = c.block(C::zero_load_radius, first);
+  const double *__restrict loss_in = c.block(C::jump_in_loss, first), *__restrict loss_off = c.block(C::pull_off_loss, first);
+  const double *__restrict lo = c.block(C::lo, first), *__restrict hi = c.block(C::hi, first);
+  const double *__restrict base = c.block(C::base, first), *__restrict key = c.block(C::key, first);
+  const double *__restrict y0 = c.block(C::y0, first), *__restrict y1 = c.block(C::y1, first);
+  const double *__restrict y2 = c.block(C::y2, first), *__restrict y3 = c.block(C::y3, first);
+  const double *__restrict e0 = c.block(C::e0, first), *__restrict e1 = c.block(C::e1, first);
+  const double *__restrict e2 = c.block(C::e2, first), *__restrict e3 = c.block(C::e3, first);
+  const double *__restrict a0 = c.block(C::a0, first), *__restrict a1 = c.block(C::a1, first);
+  const double *__restrict a2 = c.block(C::a2, first), *__restrict a3 = c.block(C::a3, first);
   int bonding = 0;
 #pragma GCC ivdep
   for (int s = 0; s < size; ++s) {
@@ -940,9 +941,8 @@ void pack_contact_lanes(const PairIndex* pairs, const double* known_radius, cons
                         int size, const PairGeometry& g, const NormalLanes& n, const SlotLanes& sl, PairBlock& b,
                         int* lane_slot, LaneIsa isa) {
   const LaneMoves m = lane_moves(state, first, g, n, sl, b);
-  const double* radius = known_radius ? known_radius + first : nullptr;
-  if (isa == LaneIsa::avx512) pack_avx512(pairs, radius, m, size, sl, b, lane_slot);
-  else pack_one_by_one(pairs, radius, m, size, sl, b, lane_slot);
+  if (isa == LaneIsa::avx512) pack_avx512(pairs, known_radius, m, size, sl, b, lane_slot);
+  else pack_one_by_one(pairs, known_radius, m, size, sl, b, lane_slot);
 }
 
 void unpack_contact_springs(const PairBlock& b, const SlotLanes& sl, std::size_t first, int size, PairState& state,

@@ -189,8 +189,8 @@ int count_left_by_lanes(const SlotLanes& sl, const NormalLanes& n, int size, Lan
 int count_complete_slots(const SlotLanes& sl, int size, LaneIsa isa = best_lane_isa());
 /// The block's contact slots (kind SlotLanes::lane) packed into the lanes of `b`, in slot order:
 /// their pairs, normal geometry, normal response, records and springs (the pair state's columns
-/// at `first` + slot), and R* from `known_radius` (a column aligned with the pair state, at
-/// `first` + slot; nullptr: the caller fills b.radius); `lane_slot[k]`: lane k's slot. Sets
+/// at `first` + slot), and R* from `known_radius` (the block's, per slot: slot s's at
+/// `known_radius[s]`; nullptr: the caller fills b.radius); `lane_slot[k]`: lane k's slot. Sets
 /// b.lanes. The rolling stiffness is left to the caller (SDS's constant or Marshall's k_R).
 /// AVX-512 compresses eight slots at a time; the other sets copy slot by slot (the same values).
 void pack_contact_lanes(const PairIndex* pairs, const double* known_radius, const PairState& state, std::size_t first,
