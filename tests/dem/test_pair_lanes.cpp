@@ -267,6 +267,13 @@ std::vector<double> lane_outputs(const PairBlock& b) {
 }
 }  // namespace
 
+// Field f of every slot of a pair state, as one vector.
+std::vector<double> field_values(const PairState& s, PairState::Field f) {
+  std::vector<double> v(s.size());
+  for (std::size_t q = 0; q < v.size(); ++q) v[q] = s(f, q);
+  return v;
+}
+
 TEST(PairLanes, EveryInstructionSetGivesTheBaselineBits) {
   std::mt19937_64 rng(2312);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -517,7 +524,7 @@ TEST(PairLanes, SlotLanesGiveTheBaselineBitsOnEveryInstructionSet) {
   std::mt19937_64 rng(2324);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const int n = PairBlock::capacity - 3;
-  const std::size_t first = 7;  // the block's first pair: not the columns' first
+  const std::size_t first = PairBlock::capacity;  // the block's first pair: not the columns' first
   PairState state;
   state.resize(first + static_cast<std::size_t>(n));
   for (std::size_t q = 0; q < state.size(); ++q) {
@@ -559,7 +566,10 @@ TEST(PairLanes, SlotLanesGiveTheBaselineBitsOnEveryInstructionSet) {
                               &SlotLanes::was_compressive, &SlotLanes::was_slipping, &SlotLanes::kind,
                               &SlotLanes::hysteresis})
       out.insert(out.end(), sl.*member, sl.*member + n);
-    for (const std::vector<double>* c : st.columns()) out.insert(out.end(), c->begin(), c->end());
+    for (int f = 0; f < PairState::fields; ++f) {
+      const std::vector<double> c = field_values(st, static_cast<PairState::Field>(f));
+      out.insert(out.end(), c.begin(), c.end());
+    }
     return out;
   };
   std::size_t compared = 0;
@@ -615,16 +625,17 @@ TEST(PairLanes, SlotCountsAreThePlainCounts) {
 // group of eight, one, a full block), none to all slots in contact, and the block at the
 // columns' very end (AVX-512's masked loads must not read past it).
 TEST(PairLanes, PackAndUnpackMoveExactlyTheContactSlots) {
+  using P = PairState;
   std::mt19937_64 rng(2325);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::size_t compared = 0;
   for (int n : {1, 7, 8, 9, 61, PairBlock::capacity - 3, PairBlock::capacity})
     for (double share : {0.0, 0.3, 0.8, 1.0}) {
-      const std::size_t first = 5;
+      const std::size_t first = PairBlock::capacity;  // (the second block)
       PairState state;
       state.resize(first + static_cast<std::size_t>(n));  // (the block ends where the columns end)
-      for (std::vector<double>* c : state.columns())
-        for (double& x : *c) x = u(rng) - 0.5;
+      for (int f = 0; f < PairState::fields; ++f)
+        for (std::size_t q = 0; q < state.size(); ++q) state(static_cast<PairState::Field>(f), q) = u(rng) - 0.5;
       std::vector<double> radius(state.size());
       for (double& r : radius) r = 3.0 + u(rng);
       std::vector<PairIndex> pairs(static_cast<std::size_t>(n));
@@ -665,9 +676,10 @@ TEST(PairLanes, PackAndUnpackMoveExactlyTheContactSlots) {
                                   b.twist[k], b.stored_twisting[k]};
             const double want[] = {g.nx[s], g.ny[s], g.nz[s], g.approach[s], nl.force[s], nl.contact_radius[s],
                                    nl.pull_off_force[s], sl.was_compressive[s], sl.was_slipping[s],
-                                   with_radius ? radius[q] : -1.0, state.sliding_x[q], state.sliding_y[q],
-                                   state.sliding_z[q], state.stored_sliding[q], state.rolling_x[q], state.rolling_y[q],
-                                   state.rolling_z[q], state.stored_rolling[q], state.twist[q], state.stored_twisting[q]};
+                                   with_radius ? radius[q] : -1.0, state(P::sliding_x, q), state(P::sliding_y, q),
+                                   state(P::sliding_z, q), state(P::stored_sliding, q), state(P::rolling_x, q),
+                                   state(P::rolling_y, q), state(P::rolling_z, q), state(P::stored_rolling, q),
+                                   state(P::twist, q), state(P::stored_twisting, q)};
             ASSERT_EQ(std::memcmp(got, want, sizeof(got)), 0) << where << ", lane " << k;
           }
           // the way back: new springs in the lanes, only their slots' columns change
@@ -677,21 +689,16 @@ TEST(PairLanes, PackAndUnpackMoveExactlyTheContactSlots) {
             for (int k = 0; k < b.lanes; ++k) spring[f][k] = 100.0 * f + k + 0.25;
           PairState back = state;
           unpack_contact_springs(b, sl, first, n, back, isa);
-          const std::vector<double>* before[] = {&state.sliding_x, &state.sliding_y, &state.sliding_z,
-                                                 &state.stored_sliding, &state.rolling_x, &state.rolling_y,
-                                                 &state.rolling_z, &state.stored_rolling, &state.twist,
-                                                 &state.stored_twisting};
-          const std::vector<double>* after[] = {&back.sliding_x, &back.sliding_y, &back.sliding_z,
-                                                &back.stored_sliding, &back.rolling_x, &back.rolling_y,
-                                                &back.rolling_z, &back.stored_rolling, &back.twist,
-                                                &back.stored_twisting};
+          const P::Field spring_field[] = {P::sliding_x, P::sliding_y,      P::sliding_z, P::stored_sliding,
+                                           P::rolling_x, P::rolling_y,      P::rolling_z, P::stored_rolling,
+                                           P::twist,     P::stored_twisting};
           for (int f = 0; f < 10; ++f) {
-            std::vector<double> want = *before[f];
+            std::vector<double> want = field_values(state, spring_field[f]);
             for (std::size_t k = 0; k < want_slot.size(); ++k)
               want[first + static_cast<std::size_t>(want_slot[k])] = 100.0 * f + static_cast<double>(k) + 0.25;
-            ASSERT_EQ(*after[f], want) << where << ", spring column " << f;
+            ASSERT_EQ(field_values(back, spring_field[f]), want) << where << ", spring column " << f;
           }
-          ASSERT_EQ(back.previous_approach, state.previous_approach) << where;
+          ASSERT_EQ(field_values(back, P::previous_approach), field_values(state, P::previous_approach)) << where;
           ++compared;
         }
       }

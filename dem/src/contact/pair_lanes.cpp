@@ -341,8 +341,9 @@ template <bool Unbonded>
     out.was_compressive[s] = (f & PairState::compressive) != 0 ? 1.0 : 0.0;
     out.was_slipping[s] = (f & PairState::slipping) != 0 ? 1.0 : 0.0;
   }
-  const double *__restrict ss = state.stored_sliding.data() + first, *__restrict sr = state.stored_rolling.data() + first;
-  const double* __restrict st = state.stored_twisting.data() + first;
+  using P = PairState;
+  const double *__restrict ss = state.block(P::stored_sliding, first), *__restrict sr = state.block(P::stored_rolling, first);
+  const double* __restrict st = state.block(P::stored_twisting, first);
 #pragma GCC ivdep
   for (int s = 0; s < size; ++s) {
     const bool has_state = (out.was_bonded[s] != 0.0) | (ss[s] != 0.0) | (sr[s] != 0.0) | (st[s] != 0.0);
@@ -355,14 +356,15 @@ template <bool Unbonded>
 // a slot of another kind keeps every column as it was.
 [[gnu::always_inline]] inline void booking_lanes(bool contact_lanes, PairState& state, std::size_t first, int size,
                                                  const PairGeometry& g, const NormalLanes& n, SlotLanes& out) {
-  double *__restrict ss = state.stored_sliding.data() + first, *__restrict sr = state.stored_rolling.data() + first;
-  double *__restrict st = state.stored_twisting.data() + first;
-  double *__restrict pa = state.previous_approach.data() + first, *__restrict pf = state.previous_force.data() + first;
-  double *__restrict pe = state.previous_energy.data() + first;
-  double *__restrict sx = state.sliding_x.data() + first, *__restrict sy = state.sliding_y.data() + first;
-  double *__restrict sz = state.sliding_z.data() + first, *__restrict rx = state.rolling_x.data() + first;
-  double *__restrict ry = state.rolling_y.data() + first, *__restrict rz = state.rolling_z.data() + first;
-  double* __restrict tw = state.twist.data() + first;
+  using P = PairState;
+  double *__restrict ss = state.block(P::stored_sliding, first), *__restrict sr = state.block(P::stored_rolling, first);
+  double *__restrict st = state.block(P::stored_twisting, first);
+  double *__restrict pa = state.block(P::previous_approach, first), *__restrict pf = state.block(P::previous_force, first);
+  double *__restrict pe = state.block(P::previous_energy, first);
+  double *__restrict sx = state.block(P::sliding_x, first), *__restrict sy = state.block(P::sliding_y, first);
+  double *__restrict sz = state.block(P::sliding_z, first), *__restrict rx = state.block(P::rolling_x, first);
+  double *__restrict ry = state.block(P::rolling_y, first), *__restrict rz = state.block(P::rolling_z, first);
+  double* __restrict tw = state.block(P::twist, first);
   const double lanes_on = contact_lanes ? 1.0 : 0.0;  // (a lane value: see PairBlock's switches)
 #pragma GCC ivdep
   for (int s = 0; s < size; ++s) {
@@ -390,14 +392,15 @@ template <bool Unbonded>
   }
 }
 
-// The springs' columns of the pair state at `q` and their lanes in a block, in one order (`Ptr`:
+// The springs' fields of the pair state at `q` (a block's first slot) and their lanes in a block, in one order (`Ptr`:
 // double* or const double*, as the state and block are).
 template <class State, class Ptr>
 inline void spring_columns(State& state, std::size_t q, Ptr* out) {
-  Ptr c[] = {state.sliding_x.data() + q,      state.sliding_y.data() + q, state.sliding_z.data() + q,
-             state.stored_sliding.data() + q, state.rolling_x.data() + q, state.rolling_y.data() + q,
-             state.rolling_z.data() + q,      state.stored_rolling.data() + q, state.twist.data() + q,
-             state.stored_twisting.data() + q};
+  using P = PairState;
+  Ptr c[] = {state.block(P::sliding_x, q),      state.block(P::sliding_y, q), state.block(P::sliding_z, q),
+             state.block(P::stored_sliding, q), state.block(P::rolling_x, q), state.block(P::rolling_y, q),
+             state.block(P::rolling_z, q),      state.block(P::stored_rolling, q), state.block(P::twist, q),
+             state.block(P::stored_twisting, q)};
   std::copy(std::begin(c), std::end(c), out);
 }
 template <class Block, class Ptr>

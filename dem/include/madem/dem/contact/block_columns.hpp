@@ -4,7 +4,10 @@
 // fields one after another, each field's `block` values contiguous. A pass over a block's slots
 // that reads many fields reads one contiguous region: with one vector per field (a region per
 // field, 25 at once in the table lanes) the same bytes came at 31–66 GB/s, as blocks at 40–98
-// (bench/RESULTS.md 2026-12-24 "blocks"). Storage 64-byte aligned; new slots are zeros.
+// (bench/RESULTS.md 2026-12-24 "blocks"). A field's values are followed by one cache line of
+// padding: fields 4 kB apart would make a store to one and a load from another at the same slot
+// look dependent to the core (4K aliasing; the pair state's booking pass stores and loads its
+// fields slot by slot). Storage 64-byte aligned; new slots are zeros.
 #include <algorithm>
 #include <cstddef>
 #include <new>
@@ -31,15 +34,16 @@ template <int Fields, class T = double, std::size_t Block = 128>
 class BlockColumns {
  public:
   static constexpr std::size_t block = Block;
+  static constexpr std::size_t stride = Block + 64 / sizeof(T);  // a field's values and their padding
   std::size_t size() const { return n_; }
   /// n slots; slots [size(), n) zeros (also where a shrink left old values in a block).
   void resize(std::size_t n) {
     const std::size_t kept = std::min(n, n_);
-    data_.resize((n + Block - 1) / Block * Fields * Block, T{});
+    data_.resize((n + Block - 1) / Block * Fields * stride, T{});
     for (std::size_t q = kept; q < std::min(n, capacity_); ++q)
       for (int f = 0; f < Fields; ++f) at(f, q) = T{};
     n_ = n;
-    capacity_ = data_.size() / Fields;
+    capacity_ = data_.size() / (Fields * stride) * Block;
   }
   void swap(BlockColumns& o) {
     data_.swap(o.data_);
@@ -47,9 +51,9 @@ class BlockColumns {
     std::swap(capacity_, o.capacity_);
   }
   /// Field f of slot q; the slots after it up to the end of q's block follow it.
-  T* field(int f, std::size_t q) { return data_.data() + (q / Block * Fields + static_cast<std::size_t>(f)) * Block + q % Block; }
+  T* field(int f, std::size_t q) { return data_.data() + (q / Block * Fields + static_cast<std::size_t>(f)) * stride + q % Block; }
   const T* field(int f, std::size_t q) const {
-    return data_.data() + (q / Block * Fields + static_cast<std::size_t>(f)) * Block + q % Block;
+    return data_.data() + (q / Block * Fields + static_cast<std::size_t>(f)) * stride + q % Block;
   }
   T& at(int f, std::size_t q) { return *field(f, q); }
   const T& at(int f, std::size_t q) const { return *field(f, q); }
