@@ -667,7 +667,7 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
   Event* event = slots.event;
   auto known_radius = [&](int s) {  // R* where the law has met the pair (0 before)
     const std::size_t q = q0 + static_cast<std::size_t>(s);
-    return table ? table_columns_(TableColumns::radius, q) : (jkr_lanes_ ? jkr_columns_.radius[q] : pair_law_cache_[q].radius_nm);
+    return table ? table_columns_(TableColumns::radius, q) : (jkr_lanes_ ? jkr_columns_(JkrColumns::radius, q) : pair_law_cache_[q].radius_nm);
   };
   auto geometry = [&](int s) {  // a slot's normal part (contact_normal_geometry), from the geometry lanes
     ContactGeometry g;
@@ -759,7 +759,7 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
   // (b) the contacts into lanes (their inputs and springs), the lanes, their springs back
   // (R* of a contact: its law has met it, in its columns or its law cache)
   const double* radius_column = table ? table_columns_.block(TableColumns::radius, q0)
-                                     : (jkr_lanes_ ? jkr_columns_.radius.data() + q0 : nullptr);  // (per slot)
+                                     : (jkr_lanes_ ? jkr_columns_.block(JkrColumns::radius, q0) : nullptr);  // (per slot)
   pack_contact_lanes(pair, radius_column, state, q0, size, geo, nl, sl, b, slots.lane_slot);
   const int n_lanes = b.lanes;
   int* lane_of = slots.lane_of;  // (read for the lane slots with events only)

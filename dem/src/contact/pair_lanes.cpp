@@ -290,15 +290,16 @@ template <bool Unbonded>
                                              const double* __restrict was_bonded, const double* __restrict approach,
                                              NormalLanes& out) {
   namespace jk = contact_theory::jkr::kernels;
-  const double *__restrict radius = c.radius.data() + first, *__restrict c1 = c.c1.data() + first;
-  const double *__restrict c2 = c.c2.data() + first, *__restrict d1 = c.d1.data() + first;
-  const double *__restrict d2 = c.d2.data() + first, *__restrict e5 = c.e5.data() + first;
-  const double *__restrict e7 = c.e7.data() + first, *__restrict e2 = c.e2.data() + first;
-  const double *__restrict x_c = c.x_c.data() + first, *__restrict pq = c.pq.data() + first;
-  const double *__restrict qq = c.q.data() + first, *__restrict delta_c = c.delta_c.data() + first;
-  const double *__restrict pod = c.pull_off_distance.data() + first;
-  const double *__restrict loss_off = c.pull_off_loss.data() + first, *__restrict loss_in = c.jump_in_loss.data() + first;
-  const double *__restrict pof = c.pull_off_force.data() + first, *__restrict zl = c.zero_load_radius.data() + first;
+  using J = JkrColumns;
+  const double *__restrict radius = c.block(J::radius, first), *__restrict c1 = c.block(J::c1, first);
+  const double *__restrict c2 = c.block(J::c2, first), *__restrict d1 = c.block(J::d1, first);
+  const double *__restrict d2 = c.block(J::d2, first), *__restrict e5 = c.block(J::e5, first);
+  const double *__restrict e7 = c.block(J::e7, first), *__restrict e2 = c.block(J::e2, first);
+  const double *__restrict x_c = c.block(J::x_c, first), *__restrict pq = c.block(J::pq, first);
+  const double *__restrict qq = c.block(J::q, first), *__restrict delta_c = c.block(J::delta_c, first);
+  const double *__restrict pod = c.block(J::pull_off_distance, first);
+  const double *__restrict loss_off = c.block(J::pull_off_loss, first), *__restrict loss_in = c.block(J::jump_in_loss, first);
+  const double *__restrict pof = c.block(J::pull_off_force, first), *__restrict zl = c.block(J::zero_load_radius, first);
 #pragma GCC ivdep
   for (int s = 0; s < size; ++s) {
     const double delta = approach[s];

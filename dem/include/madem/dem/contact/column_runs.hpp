@@ -1,7 +1,7 @@
 #pragma once
-// Two sets of columns (structures of arrays aligned with the neighbour list: PairState,
-// TableColumns, JkrColumns) swapped, or a run of their slots copied, when a rebuild carries
-// pairs over.
+// Two sets of plain columns (one vector per field, aligned with the neighbour list: TableColumns'
+// lookup indices; the fields the lanes read are BlockColumns) swapped, or a run of their slots
+// copied, when a rebuild carries pairs over.
 #include <algorithm>
 #include <array>
 #include <cstddef>
