@@ -550,8 +550,11 @@ void Engine::evaluate_pairs() {
 
 double* Engine::packed_motion(std::size_t n) {
   motion_storage_.resize(8 * n + 8);  // (one record more: room to align)
+  return const_cast<double*>(std::as_const(*this).packed_motion());
+}
+const double* Engine::packed_motion() const {
   const std::uintptr_t at = reinterpret_cast<std::uintptr_t>(motion_storage_.data());
-  return reinterpret_cast<double*>((at + 63) & ~std::uintptr_t{63});
+  return reinterpret_cast<const double*>((at + 63) & ~std::uintptr_t{63});
 }
 
 // The particles as the lanes read them — positions and radii (pack_bodies), motion records
@@ -632,7 +635,7 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
   const double *radius = p_.radius_nm.data(), *mass = p_.mass_fg.data();
   static_assert(sizeof(Vec3) == 3 * sizeof(double), "the lanes read Vec3 arrays as xyz triples");
   LaneBodies lane_bodies{reinterpret_cast<const double*>(vel), reinterpret_cast<const double*>(spin), radius, mass};
-  lane_bodies.motion = packed_motion(p_.size());  // (pack_particles: current)
+  lane_bodies.motion = packed_motion();  // (pack_particles: current)
   PairState& state = pair_state_;
   std::uint8_t* flags = state.flags.data() + first;
   PairLoad* loads = pair_loads_.data() + first;
@@ -923,7 +926,7 @@ void Engine::plane_contact_lanes(PlaneWall& w, std::ptrdiff_t first, int size, s
   set_uniform_lanes(laws, b);
   LaneBodies bodies{reinterpret_cast<const double*>(p_.velocity.data()),
                     reinterpret_cast<const double*>(p_.angular_velocity.data()), p_.radius_nm.data(), p_.mass_fg.data()};
-  bodies.motion = packed_motion(p_.size());  // (pack_particles: current)
+  bodies.motion = packed_motion();  // (pack_particles: current)
   bodies.plane = true;
   bodies.plane_velocity_z = w.velocity_z;
   run_contact_lanes(laws, dt, bodies, b);

@@ -245,6 +245,7 @@ class Engine {
   std::vector<double> motion_storage_;
   bool packed_motion_current_ = false;
   double* packed_motion(std::size_t n);  // the records of n particles (the storage sized, 64-byte aligned)
+  const double* packed_motion() const;    // the records as they are (no resize: safe inside parallel regions)
   void pack_particles();                 // what the lanes read, unless current
   std::optional<PlaneWall> substrate_, top_wall_;
   std::optional<SphericalIndenter> indenter_;
