@@ -571,7 +571,8 @@ void Engine::pack_particles() {
   const double* w = reinterpret_cast<const double*>(p_.angular_velocity.data());
 #pragma omp parallel for schedule(static) if (n > heavy_parallel_min)
   for (std::ptrdiff_t c = 0; c < (n + chunk - 1) / chunk; ++c) {
-    const std::size_t begin = static_cast<std::size_t>(c * chunk), end = static_cast<std::size_t>(std::min(n, (c + 1) * chunk));
+    const std::size_t begin = static_cast<std::size_t>(c * chunk);
+    const std::size_t end = static_cast<std::size_t>(std::min(n, (c + 1) * chunk));
     if (bodies) pack_bodies(xyz, p_.radius_nm.data(), begin, end, packed_bodies_.data());
     if (motion) pack_motion(v, w, p_.radius_nm.data(), p_.mass_fg.data(), begin, end, records);
   }
@@ -670,7 +671,8 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
   Event* event = slots.event;
   auto known_radius = [&](int s) {  // R* where the law has met the pair (0 before)
     const std::size_t q = q0 + static_cast<std::size_t>(s);
-    return table ? table_columns_(TableColumns::radius, q) : (jkr_lanes_ ? jkr_columns_(JkrColumns::radius, q) : pair_law_cache_[q].radius_nm);
+    return table ? table_columns_(TableColumns::radius, q)
+                 : (jkr_lanes_ ? jkr_columns_(JkrColumns::radius, q) : pair_law_cache_[q].radius_nm);
   };
   auto geometry = [&](int s) {  // a slot's normal part (contact_normal_geometry), from the geometry lanes
     ContactGeometry g;

@@ -43,13 +43,14 @@ template <bool MarshallRolling, bool Damped, bool Plane>
   for (int s = 0; s < size; ++s) {
     const Lane3 n{b.nx[s], b.ny[s], b.nz[s]};
     const double R = b.radius[s], a = b.contact_radius[s], F = b.force[s], F_po = b.pull_off_force[s];
-    const Lane3 v_j = Plane ? Lane3{0.0, 0.0, plane_vz} : Lane3{bj[Field::velocity_x][s], bj[Field::velocity_y][s], bj[Field::velocity_z][s]};
+    const Lane3 v_i{bi[Field::velocity_x][s], bi[Field::velocity_y][s], bi[Field::velocity_z][s]};
+    const Lane3 w_i{bi[Field::spin_x][s], bi[Field::spin_y][s], bi[Field::spin_z][s]};
+    const Lane3 v_j = Plane ? Lane3{0.0, 0.0, plane_vz}
+                            : Lane3{bj[Field::velocity_x][s], bj[Field::velocity_y][s], bj[Field::velocity_z][s]};
     const Lane3 w_j = Plane ? Lane3{0.0, 0.0, 0.0} : Lane3{bj[Field::spin_x][s], bj[Field::spin_y][s], bj[Field::spin_z][s]};
-    const Kinematics k = contact_kinematics(
-        n, b.approach[s], R, {bi[Field::velocity_x][s], bi[Field::velocity_y][s], bi[Field::velocity_z][s]}, v_j,
-        {bi[Field::spin_x][s], bi[Field::spin_y][s], bi[Field::spin_z][s]}, w_j, bi[Field::body_radius][s],
-        Plane ? inf : bj[Field::body_radius][s], bi[Field::body_mass][s], Plane ? inf : bj[Field::body_mass][s], Plane, Plane,
-        b.full_radius_slip[s] != 0.0);
+    const double R_j = Plane ? inf : bj[Field::body_radius][s], m_j = Plane ? inf : bj[Field::body_mass][s];
+    const Kinematics k = contact_kinematics(n, b.approach[s], R, v_i, v_j, w_i, w_j, bi[Field::body_radius][s], R_j,
+                                            bi[Field::body_mass][s], m_j, Plane, Plane, b.full_radius_slip[s] != 0.0);
     const NormalDamping nd = Damped ? normal_damping(b.normal_damping[s], k.effective_mass, a, k.normal_velocity, dt)
                                     : NormalDamping{0.0, 0.0, 0.0};  // (normal_damping for η0 = 0)
     const double normal = F + nd.force;
@@ -224,7 +225,8 @@ template <bool Unbonded>
   const double *__restrict max = c.block(C::max_approach, first), *__restrict cutoff = c.block(C::cutoff, first);
   const double *__restrict jump_in = c.block(C::jump_in, first), *__restrict pull_off = c.block(C::pull_off, first);
   const double *__restrict pof = c.block(C::pull_off_force, first), *__restrict zl = c.block(C::zero_load_radius, first);
-  const double *__restrict loss_in = c.block(C::jump_in_loss, first), *__restrict loss_off = c.block(C::pull_off_loss, first);
+  const double *__restrict loss_in = c.block(C::jump_in_loss, first);
+  const double *__restrict loss_off = c.block(C::pull_off_loss, first);
   const double *__restrict lo = c.block(C::lo, first), *__restrict hi = c.block(C::hi, first);
   const double *__restrict base = c.block(C::base, first), *__restrict key = c.block(C::key, first);
   const double *__restrict y0 = c.block(C::y0, first), *__restrict y1 = c.block(C::y1, first);
@@ -298,7 +300,8 @@ template <bool Unbonded>
   const double *__restrict x_c = c.block(J::x_c, first), *__restrict pq = c.block(J::pq, first);
   const double *__restrict qq = c.block(J::q, first), *__restrict delta_c = c.block(J::delta_c, first);
   const double *__restrict pod = c.block(J::pull_off_distance, first);
-  const double *__restrict loss_off = c.block(J::pull_off_loss, first), *__restrict loss_in = c.block(J::jump_in_loss, first);
+  const double *__restrict loss_off = c.block(J::pull_off_loss, first);
+  const double *__restrict loss_in = c.block(J::jump_in_loss, first);
   const double *__restrict pof = c.block(J::pull_off_force, first), *__restrict zl = c.block(J::zero_load_radius, first);
 #pragma GCC ivdep
   for (int s = 0; s < size; ++s) {
@@ -343,8 +346,8 @@ template <bool Unbonded>
     out.was_slipping[s] = (f & PairState::slipping) != 0 ? 1.0 : 0.0;
   }
   using P = PairState;
-  const double *__restrict ss = state.block(P::stored_sliding, first), *__restrict sr = state.block(P::stored_rolling, first);
-  const double* __restrict st = state.block(P::stored_twisting, first);
+  const double *__restrict ss = state.block(P::stored_sliding, first);
+  const double *__restrict sr = state.block(P::stored_rolling, first), *__restrict st = state.block(P::stored_twisting, first);
 #pragma GCC ivdep
   for (int s = 0; s < size; ++s) {
     const bool has_state = (out.was_bonded[s] != 0.0) | (ss[s] != 0.0) | (sr[s] != 0.0) | (st[s] != 0.0);
@@ -393,8 +396,8 @@ template <bool Unbonded>
   }
 }
 
-// The springs' fields of the pair state at `q` (a block's first slot) and their lanes in a block, in one order (`Ptr`:
-// double* or const double*, as the state and block are).
+// The springs' fields of the pair state at `q` (a block's first slot) and their lanes in a block,
+// in one order (`Ptr`: double* or const double*, as the state and block are).
 template <class State, class Ptr>
 inline void spring_columns(State& state, std::size_t q, Ptr* out) {
   using P = PairState;

@@ -51,10 +51,8 @@ class BlockColumns {
     std::swap(capacity_, o.capacity_);
   }
   /// Field f of slot q; the slots after it up to the end of q's block follow it.
-  T* field(int f, std::size_t q) { return data_.data() + (q / Block * Fields + static_cast<std::size_t>(f)) * stride + q % Block; }
-  const T* field(int f, std::size_t q) const {
-    return data_.data() + (q / Block * Fields + static_cast<std::size_t>(f)) * stride + q % Block;
-  }
+  T* field(int f, std::size_t q) { return data_.data() + offset(f, q); }
+  const T* field(int f, std::size_t q) const { return data_.data() + offset(f, q); }
   T& at(int f, std::size_t q) { return *field(f, q); }
   const T& at(int f, std::size_t q) const { return *field(f, q); }
   /// Slots [to, to + n) take every field of `from`'s [at, at + n), in runs within blocks.
@@ -69,6 +67,9 @@ class BlockColumns {
   }
 
  private:
+  static std::size_t offset(int f, std::size_t q) {
+    return (q / Block * Fields + static_cast<std::size_t>(f)) * stride + q % Block;
+  }
   std::vector<T, CacheLineAllocator<T>> data_;
   std::size_t n_ = 0, capacity_ = 0;  // capacity_: the slots data_ holds
 };

@@ -1,8 +1,8 @@
 #pragma once
 // The JKR law's per-pair constants as structures of arrays (contact layer v2, issue 22), aligned
-// with the neighbour list beside PairState, in blocks of 128 slots (BlockColumns): the curve's constants (contact_theory::jkr::
-// CurveConstants) and the law's branch thresholds and friction inputs (JkrCache), copied from the
-// law's cache at the pair's first meeting. The JKR lanes (pair_lanes.hpp) read them; a pair the
+// with the neighbour list beside PairState, in blocks of 128 slots (BlockColumns): the curve's
+// constants (contact_theory::jkr::CurveConstants) and the law's branch thresholds and friction
+// inputs (JkrCache), copied from the law's cache at the pair's first meeting. The JKR lanes (pair_lanes.hpp) read them; a pair the
 // lanes cannot answer (columns not yet filled, the resolvent's trigonometric case, a cube root out
 // of the fast range) goes through the law on a cache made from R* again (JKRNormal::cache depends
 // on R* alone: the same numbers), so the engine keeps no LawCache per pair for this law. Derived
@@ -32,7 +32,9 @@ struct JkrColumns {
   void resize(std::size_t n) { d.resize(n); }
   void swap(JkrColumns& o) { d.swap(o.d); }
   /// Slots [to, to + n) take `from`'s [at, at + n).
-  void copy_run(std::size_t to, const JkrColumns& from, std::size_t at, std::size_t n) { d.copy_run(to, from.d, at, n); }
+  void copy_run(std::size_t to, const JkrColumns& from, std::size_t at, std::size_t n) {
+    d.copy_run(to, from.d, at, n);
+  }
   void clear(std::size_t s) { d.at(radius, s) = 0.0; }
   bool filled(std::size_t s) const { return d.at(radius, s) != 0.0; }
   /// Pair s's columns from its (filled) law cache.

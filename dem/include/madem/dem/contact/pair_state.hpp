@@ -49,7 +49,8 @@ struct PairState {
   }
   /// Slots [to, to + n) take the histories of `from`'s [at, at + n), column by column.
   void copy_run(std::size_t to, const PairState& from, std::size_t at, std::size_t n) {
-    std::copy_n(from.flags.begin() + static_cast<std::ptrdiff_t>(at), n, flags.begin() + static_cast<std::ptrdiff_t>(to));
+    std::copy_n(from.flags.begin() + static_cast<std::ptrdiff_t>(at), n,
+                flags.begin() + static_cast<std::ptrdiff_t>(to));
     d.copy_run(to, from.d, at, n);
   }
   void clear(std::size_t q) { set(q, ContactHistory{}); }
