@@ -16,6 +16,7 @@
 #include <limits>
 #include <memory>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -265,14 +266,13 @@ std::vector<double> lane_outputs(const PairBlock& b) {
     out.insert(out.end(), a, a + b.lanes);
   return out;
 }
-}  // namespace
-
 // Field f of every slot of a pair state, as one vector.
 std::vector<double> field_values(const PairState& s, PairState::Field f) {
   std::vector<double> v(s.size());
   for (std::size_t q = 0; q < v.size(); ++q) v[q] = s(f, q);
   return v;
 }
+}  // namespace
 
 TEST(PairLanes, EveryInstructionSetGivesTheBaselineBits) {
   std::mt19937_64 rng(2312);
@@ -932,4 +932,13 @@ TEST(PairLanes, BlockColumnsActAsOneVectorPerField) {
       EXPECT_EQ(reinterpret_cast<std::uintptr_t>(to.field(0, first)) % 64, 0u);
     }
   }
+  // the lane passes take one whole block's slots only (a range across two would read the
+  // second block's slots from the first's fields)
+  PairState state;
+  state.resize(3 * PairBlock::capacity);
+  PairGeometry g{};
+  SlotLanes sl;
+  EXPECT_NO_THROW(run_live_lanes(state, PairBlock::capacity, PairBlock::capacity, g, sl));
+  EXPECT_THROW(run_live_lanes(state, 5, 8, g, sl), std::logic_error);
+  EXPECT_THROW(run_live_lanes(state, PairBlock::capacity, PairBlock::capacity + 1, g, sl), std::logic_error);
 }

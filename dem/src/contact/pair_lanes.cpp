@@ -13,6 +13,8 @@
 #include <cstring>
 #include <iterator>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "madem/dem/box.hpp"
 #include "madem/dem/contact/spring_kernels.hpp"
@@ -879,6 +881,14 @@ F variant(LaneIsa isa, F avx512, F avx2, F baseline) {
 }
 #define MADEM_VARIANT(KERNEL) variant(isa, KERNEL##_avx512, KERNEL##_avx2, KERNEL##_baseline)
 
+// The passes over a block's per-pair fields (BlockColumns) read them at the block's first slot:
+// a range that is not one block's would read another block's fields.
+void require_block(std::size_t first, int size) {
+  if (first % PairBlock::capacity != 0 || size < 0 || size > PairBlock::capacity)
+    throw std::logic_error("pair lanes: slots [" + std::to_string(first) + ", +" + std::to_string(size) +
+                           ") are not one block of the pair state");
+}
+
 }  // namespace
 
 LaneIsa best_lane_isa() {
@@ -920,11 +930,13 @@ void pack_bodies(const double* position, const double* radius, std::size_t first
 
 void run_table_lanes(const TableColumns& c, std::size_t first, int size, const double* was_bonded,
                      const double* approach, NormalLanes& out, LaneIsa isa) {
+  require_block(first, size);
   MADEM_VARIANT(table_lanes)(c, first, size, was_bonded, approach, out);
 }
 
 void run_jkr_lanes(const JkrColumns& c, std::size_t first, int size, const double* was_bonded, const double* approach,
                    NormalLanes& out, LaneIsa isa) {
+  require_block(first, size);
   MADEM_VARIANT(jkr_lanes)(c, first, size, was_bonded, approach, out);
 }
 
@@ -936,17 +948,20 @@ int count_complete_slots(const SlotLanes& sl, int size, LaneIsa isa) { return MA
 
 void run_live_lanes(const PairState& state, std::size_t first, int size, const PairGeometry& g, SlotLanes& out,
                     LaneIsa isa) {
+  require_block(first, size);
   MADEM_VARIANT(live_lanes)(state, first, size, g, out);
 }
 
 void run_booking_lanes(bool contact_lanes, PairState& state, std::size_t first, int size, const PairGeometry& g,
                        const NormalLanes& n, SlotLanes& out, LaneIsa isa) {
+  require_block(first, size);
   MADEM_VARIANT(booking_lanes)(contact_lanes, state, first, size, g, n, out);
 }
 
 void pack_contact_lanes(const PairIndex* pairs, const double* known_radius, const PairState& state, std::size_t first,
                         int size, const PairGeometry& g, const NormalLanes& n, const SlotLanes& sl, PairBlock& b,
                         int* lane_slot, LaneIsa isa) {
+  require_block(first, size);
   const LaneMoves m = lane_moves(state, first, g, n, sl, b);
   if (isa == LaneIsa::avx512) pack_avx512(pairs, known_radius, m, size, sl, b, lane_slot);
   else pack_one_by_one(pairs, known_radius, m, size, sl, b, lane_slot);
@@ -954,6 +969,7 @@ void pack_contact_lanes(const PairIndex* pairs, const double* known_radius, cons
 
 void unpack_contact_springs(const PairBlock& b, const SlotLanes& sl, std::size_t first, int size, PairState& state,
                             LaneIsa isa) {
+  require_block(first, size);
   double* column[LaneMoves::springs];
   const double* lane[LaneMoves::springs];
   spring_columns(state, first, column);
