@@ -353,7 +353,6 @@ void Engine::restore_state(EngineState s) {
     mismatch(e.what());
   }
   p_ = std::move(s.particles);
-  packed_bodies_current_ = false;
   pair_state_.assign(s.pair_history);
   // derived: recomputed on first use
   if (table_lanes_) {
@@ -562,9 +561,8 @@ const double* Engine::packed_motion() const {
 void Engine::pack_particles() {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p_.size()), chunk = 1024;
   static_assert(sizeof(Vec3) == 3 * sizeof(double), "the lanes read Vec3 arrays as xyz triples");
-  const bool bodies = !packed_bodies_current_, motion = !packed_motion_current_;
-  if (!bodies && !motion) return;
-  if (bodies) packed_bodies_.resize(4 * p_.size());
+  if (packed_current_) return;
+  packed_bodies_.resize(4 * p_.size());
   double* const records = packed_motion(p_.size());
   const double* xyz = reinterpret_cast<const double*>(p_.position_nm.data());
   const double* v = reinterpret_cast<const double*>(p_.velocity.data());
@@ -573,10 +571,10 @@ void Engine::pack_particles() {
   for (std::ptrdiff_t c = 0; c < (n + chunk - 1) / chunk; ++c) {
     const std::size_t begin = static_cast<std::size_t>(c * chunk);
     const std::size_t end = static_cast<std::size_t>(std::min(n, (c + 1) * chunk));
-    if (bodies) pack_bodies(xyz, p_.radius_nm.data(), begin, end, packed_bodies_.data());
-    if (motion) pack_motion(v, w, p_.radius_nm.data(), p_.mass_fg.data(), begin, end, records);
+    pack_bodies(xyz, p_.radius_nm.data(), begin, end, packed_bodies_.data());
+    pack_motion(v, w, p_.radius_nm.data(), p_.mass_fg.data(), begin, end, records);
   }
-  packed_bodies_current_ = packed_motion_current_ = true;
+  packed_current_ = true;
 }
 
 // The reference: each pair as a wall contact is evaluated, through ContactModel::evaluate.
@@ -634,9 +632,7 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
   const PairIndex* pair = neighbors_.pairs().data() + first;
   const Vec3 *vel = p_.velocity.data(), *spin = p_.angular_velocity.data();
   const double *radius = p_.radius_nm.data(), *mass = p_.mass_fg.data();
-  static_assert(sizeof(Vec3) == 3 * sizeof(double), "the lanes read Vec3 arrays as xyz triples");
-  LaneBodies lane_bodies{reinterpret_cast<const double*>(vel), reinterpret_cast<const double*>(spin), radius, mass};
-  lane_bodies.motion = packed_motion();  // (pack_particles: current)
+  const LaneBodies lane_bodies{packed_motion()};  // (pack_particles: current)
   PairState& state = pair_state_;
   std::uint8_t* flags = state.flags.data() + first;
   PairLoad* loads = pair_loads_.data() + first;
@@ -926,9 +922,7 @@ void Engine::plane_contact_lanes(PlaneWall& w, std::ptrdiff_t first, int size, s
   if (lanes == 0) return;
   b.lanes = lanes;
   set_uniform_lanes(laws, b);
-  LaneBodies bodies{reinterpret_cast<const double*>(p_.velocity.data()),
-                    reinterpret_cast<const double*>(p_.angular_velocity.data()), p_.radius_nm.data(), p_.mass_fg.data()};
-  bodies.motion = packed_motion();  // (pack_particles: current)
+  LaneBodies bodies{packed_motion()};  // (pack_particles: current)
   bodies.plane = true;
   bodies.plane_velocity_z = w.velocity_z;
   run_contact_lanes(laws, dt, bodies, b);
@@ -1136,7 +1130,7 @@ void Engine::update_kinetic() {
 
 void Engine::step() {
   const double dt = settings_.time_step_ns;
-  packed_motion_current_ = false;  // (velocities change between steps: the drift packs them anew)
+  packed_current_ = false;  // (the particles change between steps: the drift packs them anew)
   if (!forces_valid_) {
     if (step_ == 0) {
       const double tc = contact_time_scale_ns();
@@ -1180,7 +1174,7 @@ void Engine::step() {
       pack_motion(v, w, p_.radius_nm.data(), p_.mass_fg.data(), ku, ku + 1, motion);
     }
   }
-  packed_bodies_current_ = packed_motion_current_ = pack;
+  packed_current_ = pack;
   Vec3 f_ind_old = Vec3::Zero();
   double f_top_old = 0.0;
   double driver_power_old = 0.0;  // Σ F·v of the driven particles at the start of the step

@@ -287,14 +287,25 @@ TEST(PairLanes, EveryInstructionSetGivesTheBaselineBits) {
     radius[static_cast<std::size_t>(k)] = 10.0 + 2.4 * u(rng);
     mass[static_cast<std::size_t>(k)] = 9.0 + 3.0 * u(rng);
   }
-  // the same bodies as motion records (pack_motion), 64-byte aligned as the engine keeps them
+  // the bodies as motion records (pack_motion), 64-byte aligned as the engine keeps them: each
+  // record the particle's own numbers in PairBlock::BodyField's order
   std::vector<double> record_storage(8 * particles + 8);
   double* records = reinterpret_cast<double*>((reinterpret_cast<std::uintptr_t>(record_storage.data()) + 63) &
                                               ~std::uintptr_t{63});
   pack_motion(v.data(), w.data(), radius.data(), mass.data(), 0, particles, records);
+  using Field = PairBlock::BodyField;
+  for (std::size_t k = 0; k < static_cast<std::size_t>(particles); ++k) {
+    const double* r = records + PairBlock::body_fields * k;
+    for (std::size_t c = 0; c < 3; ++c) {
+      ASSERT_EQ(r[Field::velocity_x + c], v[3 * k + c]) << k;
+      ASSERT_EQ(r[Field::spin_x + c], w[3 * k + c]) << k;
+    }
+    ASSERT_EQ(r[Field::body_radius], radius[k]) << k;
+    ASSERT_EQ(r[Field::body_mass], mass[k]) << k;
+  }
   std::size_t compared = 0, capped = 0;
   for (int variant = 0; variant < 8; ++variant) {  // (4 to 7: body j a plane wall moving along z)
-    LaneBodies bodies{v.data(), w.data(), radius.data(), mass.data()};
+    LaneBodies bodies{records};
     bodies.plane = variant >= 4;
     bodies.plane_velocity_z = variant == 5 ? -0.7 : 0.0;
     LaneLaws laws;
@@ -316,22 +327,16 @@ TEST(PairLanes, EveryInstructionSetGivesTheBaselineBits) {
     run_contact_lanes(laws, 1e-3, bodies, reference, LaneIsa::baseline);
     const std::vector<double> expected = lane_outputs(reference);
     for (int k = 0; k < reference.lanes; ++k) capped += reference.slipping[k] != 0.0;
-    for (LaneIsa isa : {LaneIsa::baseline, LaneIsa::avx2, LaneIsa::avx512})
-      for (bool from_records : {false, true}) {  // (the bodies from the arrays or from motion records)
-        if (!lane_isa_available(isa) || (isa == LaneIsa::baseline && !from_records)) continue;
-        PairBlock b = input;
-        set_uniform_lanes(laws, b);
-        LaneBodies given = bodies;
-        if (from_records) {  // (the arrays poisoned: the kernel must read the records)
-          given.motion = records;
-          given.velocity = given.angular_velocity = given.radius = given.mass = nullptr;
-        }
-        run_contact_lanes(laws, 1e-3, given, b, isa);
-        const std::vector<double> got = lane_outputs(b);
-        ASSERT_EQ(std::memcmp(got.data(), expected.data(), got.size() * sizeof(double)), 0)
-            << lane_isa_name(isa) << ", law variant " << variant << (from_records ? ", motion records" : "");
-        ++compared;
-      }
+    for (LaneIsa isa : {LaneIsa::avx2, LaneIsa::avx512}) {
+      if (!lane_isa_available(isa)) continue;
+      PairBlock b = input;
+      set_uniform_lanes(laws, b);
+      run_contact_lanes(laws, 1e-3, bodies, b, isa);
+      const std::vector<double> got = lane_outputs(b);
+      ASSERT_EQ(std::memcmp(got.data(), expected.data(), got.size() * sizeof(double)), 0)
+          << lane_isa_name(isa) << ", law variant " << variant;
+      ++compared;
+    }
   }
   std::printf(
       "contact lanes: %zu instruction-set comparisons against the baseline (best here: %s), %zu lanes slipping\n",

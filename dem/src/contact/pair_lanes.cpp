@@ -619,7 +619,7 @@ template <bool DirectSum>
 // The body lanes of run_contact_lanes (PairBlock::body_i, body_j) for lanes [0, size), `size` a
 // multiple of eight: from the motion records eight bodies as eight 512-bit loads, transposed
 // (the contact kernel's loop gathered its 14 to 16 fields element by element: a third of its
-// instructions). The same values as body_lanes_one_by_one.
+// instructions). The same values as body_lanes_one_by_one, which copies them one by one.
 [[gnu::target("arch=x86-64-v4")]] void body_lanes_avx512(const double* motion, const std::int32_t* index, int size,
                                                          double (*out)[PairBlock::capacity]) {
   for (int s = 0; s < size; s += 8) {
@@ -629,21 +629,11 @@ template <bool DirectSum>
     for (int f = 0; f < PairBlock::body_fields; ++f) _mm512_storeu_pd(out[f] + s, r[f]);
   }
 }
-void body_lanes_one_by_one(const LaneBodies& bodies, const std::int32_t* index, int size,
+void body_lanes_one_by_one(const double* motion, const std::int32_t* index, int size,
                            double (*out)[PairBlock::capacity]) {
-  using Field = PairBlock::BodyField;
   for (int s = 0; s < size; ++s) {  // (not a lane loop: a copy, compiled once)
-    const std::size_t k = static_cast<std::size_t>(index[s]);
-    if (bodies.motion) {
-      for (int f = 0; f < PairBlock::body_fields; ++f) out[f][s] = bodies.motion[8 * k + static_cast<std::size_t>(f)];
-      continue;
-    }
-    for (int c = 0; c < 3; ++c) {
-      out[Field::velocity_x + c][s] = bodies.velocity[3 * k + static_cast<std::size_t>(c)];
-      out[Field::spin_x + c][s] = bodies.angular_velocity[3 * k + static_cast<std::size_t>(c)];
-    }
-    out[Field::body_radius][s] = bodies.radius[k];
-    out[Field::body_mass][s] = bodies.mass[k];
+    const double* record = motion + PairBlock::body_fields * static_cast<std::size_t>(index[s]);
+    for (int f = 0; f < PairBlock::body_fields; ++f) out[f][s] = record[f];
   }
 }
 static_assert(PairBlock::body_fields == 8, "a motion record is eight doubles, one 512-bit word");
@@ -987,14 +977,15 @@ void finish_slots(const PairBlock& b, const PairGeometry& g, const NormalLanes& 
 
 void pack_motion(const double* velocity, const double* angular_velocity, const double* radius, const double* mass,
                  std::size_t first, std::size_t end, double* motion) {
+  using Field = PairBlock::BodyField;
   for (std::size_t k = first; k < end; ++k) {
-    double* m = motion + 8 * k;
+    double* m = motion + PairBlock::body_fields * k;
     for (std::size_t c = 0; c < 3; ++c) {
-      m[c] = velocity[3 * k + c];
-      m[3 + c] = angular_velocity[3 * k + c];
+      m[Field::velocity_x + c] = velocity[3 * k + c];
+      m[Field::spin_x + c] = angular_velocity[3 * k + c];
     }
-    m[6] = radius[k];
-    m[7] = mass[k];
+    m[Field::body_radius] = radius[k];
+    m[Field::body_mass] = mass[k];
   }
 }
 
@@ -1028,8 +1019,8 @@ void run_contact_lanes(const LaneLaws& laws, double dt, const LaneBodies& bodies
   }
   // the bodies' motion into lanes
   auto body_lanes = [&](const std::int32_t* index, double(*out)[PairBlock::capacity]) {
-    if (isa == LaneIsa::avx512 && bodies.motion) body_lanes_avx512(bodies.motion, index, padded, out);
-    else body_lanes_one_by_one(bodies, index, padded, out);
+    if (isa == LaneIsa::avx512) body_lanes_avx512(bodies.motion, index, padded, out);
+    else body_lanes_one_by_one(bodies.motion, index, padded, out);
   };
   body_lanes(b.i, b.body_i);
   if (!bodies.plane) body_lanes(b.j, b.body_j);

@@ -128,10 +128,7 @@ class Engine {
 
   const Particles& particles() const { return p_; }
   /// Direct access for setting initial states (velocities); call before run().
-  Particles& particles_for_setup() {
-    packed_bodies_current_ = false;  // (positions may change)
-    return p_;
-  }
+  Particles& particles_for_setup() { return p_; }
   const Box& box() const { return box_; }
   const EnergyBudget& energy() const { return energy_; }
   const std::vector<BondEventRecord>& events() const { return events_; }
@@ -235,15 +232,14 @@ class Engine {
   };
   std::vector<PairLoad> pair_loads_;  // aligned with pairs
   std::vector<PairForce> pair_forces_;
-  // per particle x, y, z, R for the geometry lanes: packed by the drift, else (the first force
-  // evaluation, after a restore) by evaluate_pairs
+  // The particles as the lanes read them: per particle x, y, z, R for the geometry lanes
+  // (pack_bodies) and v, ω, R, m for the contact lanes (pack_motion, 64-byte records). Packed by
+  // the drift for the step's force evaluation, else (the first one, after a restore or a setup)
+  // by pack_particles; current only from the drift to that evaluation (step() clears the flag:
+  // velocities, and through setup or a restore positions, change after it).
   std::vector<double> packed_bodies_;
-  bool packed_bodies_current_ = false;
-  // per particle v, ω, R, m for the contact lanes (pack_motion), 64-byte records: packed by the
-  // drift for the step's force evaluation, else (the first one, after a restore) by pack_particles.
-  // Current only from the drift to that evaluation (step() clears it: velocities change after).
   std::vector<double> motion_storage_;
-  bool packed_motion_current_ = false;
+  bool packed_current_ = false;
   double* packed_motion(std::size_t n);  // the records of n particles (the storage sized, 64-byte aligned)
   const double* packed_motion() const;    // the records as they are (no resize: safe inside parallel regions)
   void pack_particles();                 // what the lanes read, unless current

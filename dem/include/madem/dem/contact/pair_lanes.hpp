@@ -74,19 +74,17 @@ LaneIsa best_lane_isa();  // x86-64-v4 (AVX-512), x86-64-v3 (AVX2) or the baseli
 bool lane_isa_available(LaneIsa isa);
 const char* lane_isa_name(LaneIsa isa);
 
-/// The particles' motion as the kernel reads it (xyz interleaved, as Vec3 arrays). `plane`: body
-/// j of every lane is a plane wall moving along z at `plane_velocity_z` (PairBlock::j unused),
-/// as Engine::plane_contact has it; else lane k's j is particle PairBlock::j[k].
-/// `motion`, if set: the same per particle as one 64-byte record (pack_motion, aligned to 64 bytes),
-/// which AVX-512 reads as one load per body (the arrays: element by element).
+/// The particles' motion as the kernel reads it: `motion`, per particle one 64-byte record
+/// (pack_motion, aligned to 64 bytes), which AVX-512 reads as one load per body. `plane`: body j
+/// of every lane is a plane wall moving along z at `plane_velocity_z` (PairBlock::j unused), as
+/// Engine::plane_contact has it; else lane k's j is particle PairBlock::j[k].
 struct LaneBodies {
-  const double *velocity, *angular_velocity, *radius, *mass;
+  const double* motion;
   bool plane = false;
   double plane_velocity_z = 0.0;
-  const double* motion = nullptr;
 };
 /// Particles [first, end) as motion records: `motion[8k … 8k + 7]` = v_k (xyz), ω_k (xyz), R_k,
-/// m_k (the order of PairBlock::BodyField).
+/// m_k (the order of PairBlock::BodyField; velocity and angular_velocity xyz triples).
 void pack_motion(const double* velocity, const double* angular_velocity, const double* radius, const double* mass,
                  std::size_t first, std::size_t end, double* motion);
 
