@@ -542,6 +542,10 @@ TEST(PairLanes, SlotLanesGiveTheBaselineBitsOnEveryInstructionSet) {
     h.sliding_force = Vec3(u(rng), u(rng), u(rng));
     h.rolling_displacement = Vec3(u(rng), u(rng), u(rng));
     h.twist_angle = u(rng);
+    if (u(rng) < 0.15) {  // springs of zeros, one −0.0 (a tail's springs become +0.0 even so)
+      h.sliding_force = h.rolling_displacement = Vec3::Zero();
+      h.twist_angle = -0.0;
+    }
     h.stored_sliding = springs ? u(rng) : 0.0;
     h.stored_rolling = springs && u(rng) < 0.5 ? u(rng) : 0.0;
     h.stored_twisting = springs && u(rng) < 0.5 ? u(rng) : 0.0;
@@ -586,6 +590,25 @@ TEST(PairLanes, SlotLanesGiveTheBaselineBitsOnEveryInstructionSet) {
       if (k == SlotLanes::lane && !contact_lanes) EXPECT_EQ(kinds[k], 0u);
       else EXPECT_GT(kinds[k], 5u) << "kind " << k;
     }
+    // against the definition (ContactModel::tail): a tail slot's seven springs are released to
+    // +0.0, every other slot's springs are as they were
+    const std::size_t spring_fields[] = {PairState::sliding_x, PairState::sliding_y, PairState::sliding_z,
+                                         PairState::rolling_x, PairState::rolling_y, PairState::rolling_z,
+                                         PairState::twist};
+    std::size_t released = 0, negative_zeros = 0;
+    for (int s = 0; s < n; ++s) {
+      const bool tail = reference[static_cast<std::size_t>(5 * n + s)] == SlotLanes::tail;
+      for (const std::size_t f : spring_fields) {
+        const double got = reference[7 * static_cast<std::size_t>(n) + f * state.size() + first + static_cast<std::size_t>(s)];
+        const double before = state(static_cast<PairState::Field>(f), first + static_cast<std::size_t>(s));
+        const double want = tail ? 0.0 : before;
+        ASSERT_EQ(std::memcmp(&got, &want, sizeof got), 0) << "slot " << s << ", field " << f;
+        released += tail && !(before == 0.0 && !std::signbit(before)) ? 1 : 0;
+        negative_zeros += tail && before == 0.0 && std::signbit(before) ? 1 : 0;
+      }
+    }
+    EXPECT_GT(released, 20u);       // (tails' springs that were not +0.0)
+    EXPECT_GT(negative_zeros, 0u);  // (of them −0.0)
     for (LaneIsa isa : {LaneIsa::avx2, LaneIsa::avx512}) {
       if (!lane_isa_available(isa)) continue;
       const std::vector<double> got = run(isa, contact_lanes);

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <cstring>
 #include <iterator>
 #include <limits>
@@ -388,13 +389,24 @@ template <bool Unbonded>
     pa[s] = booked ? delta : pa[s];
     pf[s] = booked ? F : pf[s];
     pe[s] = booked ? E : pe[s];
-    sx[s] = tail ? 0.0 : sx[s];
-    sy[s] = tail ? 0.0 : sy[s];
-    sz[s] = tail ? 0.0 : sz[s];
-    rx[s] = tail ? 0.0 : rx[s];
-    ry[s] = tail ? 0.0 : ry[s];
-    rz[s] = tail ? 0.0 : rz[s];
-    tw[s] = tail ? 0.0 : tw[s];
+  }
+  // A tail slot's springs are released (+0.0), stored only where one is not +0.0 already (its
+  // bits): a tail has no stored spring energy, so its springs are zeros nearly always. As selects
+  // in the loop above, every slot's seven spring fields were rewritten with their own values each
+  // step: dirty lines for the cache to write back, from the van der Waals tail blocks too (≈ 40 %
+  // of the FE table's pairs). Without them the 64 000-particle FE row runs ≈ 4 % faster; the
+  // same bits (bench/RESULTS.md 2026-12-24, evening).
+  double* spring[] = {sx, sy, sz, rx, ry, rz, tw};
+  for (int s = 0; s < size; ++s) {
+    if (out.kind[s] != SlotLanes::tail) continue;
+    std::uint64_t bits = 0;
+    for (const double* c : spring) {
+      std::uint64_t b;
+      std::memcpy(&b, c + s, sizeof b);
+      bits |= b;
+    }
+    if (bits != 0)
+      for (double* c : spring) c[s] = 0.0;
   }
 }
 
