@@ -12,6 +12,8 @@
 #include <unordered_map>
 #include <utility>
 
+#include <unistd.h>  // (sysconf: the cache size)
+
 #include "madem/dem/parallel.hpp"
 #include "madem/error.hpp"
 
@@ -366,6 +368,7 @@ void Engine::restore_state(EngineState s) {
   }
   pair_forces_ = std::move(s.pair_forces);
   pair_loads_.assign(pair_state_.size(), PairLoad{});
+  stream_pair_loads_ = loads_past_caches(pair_loads_.size());
   energy_ = s.energy;
   events_ = std::move(s.events);
   time_ns_ = s.time_ns;
@@ -452,6 +455,22 @@ void Engine::rebuild_neighbors() {
   // (cannot happen for a contact: the list covers the interaction range plus skin)
   pair_loads_.assign(pairs.size(), PairLoad{});
   pair_forces_.assign(pairs.size(), PairForce{});
+  stream_pair_loads_ = loads_past_caches(pair_loads_.size());
+}
+
+// Whether the pair loop writes the pairs' loads past the caches (streaming stores: no read of each
+// line before it is written, and the loads do not push the pair state and columns out of the
+// cache; the force sums then read them from memory). Only where the loads would not stay cached
+// until the sums anyway: more than a quarter of the last-level cache (8 MB of 32 here). FE row, 1
+// thread, streamed against not: 64 000 particles −4 % (2 threads −1.4 %), 256 000 −7 %; 4000
+// particles (1.8 MB of loads) +15 %, so below the threshold never (bench/RESULTS.md 2026-12-24,
+// evening). The same values either way.
+bool Engine::loads_past_caches(std::size_t n_pairs) {
+  static const std::size_t threshold = [] {
+    const long l3 = sysconf(_SC_LEVEL3_CACHE_SIZE);  // (0 or −1 where the system does not say)
+    return l3 > 0 ? static_cast<std::size_t>(l3) / 4 : std::size_t{8} << 20;
+  }();
+  return n_pairs * sizeof(PairLoad) > threshold;
 }
 
 double Engine::contact_time_scale_ns() const {
@@ -784,6 +803,7 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
   static_assert(sizeof(PairLoad) == 9 * sizeof(double), "a pair's load is nine doubles (finish_slots)");
   SlotResults results{reinterpret_cast<double*>(loads), chain, flags, slots.lane_slot /* (free now) */,
                       slots.complete_slot};
+  results.stream_loads = stream_pair_loads_;
   const bool direct_sum = count_complete_slots(sl, size) == 0;
   finish_slots(b, geo, nl, sl, size, direct_sum ? &sum : nullptr, energy, results);
   const int* event_slot = results.event_slot;

@@ -816,16 +816,20 @@ TEST(PairLanes, FinishSlotsWritesWhatEachSlotKindDefines) {
         }
         for (LaneIsa isa : {LaneIsa::baseline, LaneIsa::avx2, LaneIsa::avx512}) {
           if (!lane_isa_available(isa)) continue;
-          for (bool direct : {true, false}) {
+          for (bool direct : {true, false})
+          for (bool stream : {false, true}) {  // (stores past the caches: the same records)
             if (direct && any_complete) continue;  // (finish_slots' precondition)
             const std::string where = std::string(lane_isa_name(isa)) + ", n " + std::to_string(n) + ", share " +
-                                      std::to_string(share) + (direct ? ", direct sum" : ", per slot");
-            std::vector<double> load(9 * static_cast<std::size_t>(n) + 9, -7.0);  // (one slot past the block)
+                                      std::to_string(share) + (direct ? ", direct sum" : ", per slot") +
+                                      (stream ? ", streamed" : "");
+            // (one slot past the block; aligned as the engine's loads, which streaming stores need)
+            std::vector<double, CacheLineAllocator<double>> load(9 * static_cast<std::size_t>(n) + 9, -7.0);
             std::vector<PairForce> chain(static_cast<std::size_t>(n) + 1, PairForce{-7.0, -7.0, true});
             std::vector<std::uint8_t> flags = flags_before;
             std::vector<ContactEnergy> energy(PairBlock::capacity);
             int event_slot[PairBlock::capacity], complete_slot[PairBlock::capacity];
             SlotResults r{load.data(), chain.data(), flags.data(), event_slot, complete_slot};
+            r.stream_loads = stream;
             ContactEnergy sum = start;
             finish_slots(b, g, nl, sl, n, direct ? &sum : nullptr, energy.data(), r, isa);
             ASSERT_EQ(std::memcmp(load.data(), want_load.data(), want_load.size() * sizeof(double)), 0) << where;

@@ -651,8 +651,10 @@ void body_lanes_one_by_one(const double* motion, const std::int32_t* index, int 
 static_assert(PairBlock::body_fields == 8, "a motion record is eight doubles, one 512-bit word");
 
 // A vector into consecutive memory, its first `left` words if fewer than eight.
-[[gnu::target("arch=x86-64-v4"), gnu::always_inline]] inline void store_words(double* to, int left, __m512i x) {
-  if (left >= 8) _mm512_storeu_si512(to, x);
+[[gnu::target("arch=x86-64-v4"), gnu::always_inline]] inline void store_words(double* to, int left, __m512i x,
+                                                                           bool stream = false) {
+  if (left >= 8 && stream) _mm512_stream_si512(reinterpret_cast<__m512i*>(to), x);
+  else if (left >= 8) _mm512_storeu_si512(to, x);
   else if (left > 0) _mm512_mask_storeu_epi64(to, static_cast<__mmask8>((1u << left) - 1u), x);
 }
 // Eight slots' records of nine doubles (the first eight of slot r in row[r], the ninth in
@@ -661,13 +663,13 @@ static_assert(PairBlock::body_fields == 8, "a motion record is eight doubles, on
 // i.e. the last m − 1 of row m − 1, ninth[m − 1], the first 8 − m of row m.
 [[gnu::target("arch=x86-64-v4"), gnu::always_inline]] inline void store_nine_per_slot(const __m512d row_pd[8],
                                                                                    __m512d ninth_pd, int slots,
-                                                                                   double* to) {
+                                                                                   double* to, bool stream) {
   const __mmask8 all = 0xFF;
   __m512i row[8];
   for (int r = 0; r < 8; ++r) row[r] = _mm512_castpd_si512(row_pd[r]);
   const __m512i ninth = _mm512_castpd_si512(ninth_pd);
   const int n = 9 * slots;  // words to write
-  store_words(to, n, row[0]);
+  store_words(to, n, row[0], stream);
   for (int m = 1; m < 8; ++m) {
     const __m512i t = _mm512_maskz_permutexvar_epi64(all, _mm512_set1_epi64(m - 1), ninth);  // ninth[m − 1] everywhere
     const __m512i lead = _mm512_maskz_alignr_epi64(all, row[m], t, 7);  // ninth[m − 1], row m's first seven
@@ -682,11 +684,11 @@ static_assert(PairBlock::body_fields == 8, "a motion record is eight doubles, on
       case 7: x = _mm512_maskz_alignr_epi64(all, lead, row[6], 2); break;
       default: break;
     }
-    store_words(to + 8 * m, n - 8 * m, x);
+    store_words(to + 8 * m, n - 8 * m, x, stream);
   }
   // output 8: row 7's last seven, ninth[7]
   const __m512i last = _mm512_maskz_permutexvar_epi64(all, _mm512_set1_epi64(7), ninth);
-  store_words(to + 64, n - 64, _mm512_maskz_alignr_epi64(all, last, row[7], 1));
+  store_words(to + 64, n - 64, _mm512_maskz_alignr_epi64(all, last, row[7], 1), stream);
 }
 // Eight slots' records of three words (a, b, c per slot) one after the other, `slots` of them:
 // three vectors of consecutive memory by two-source permutes.
@@ -715,6 +717,8 @@ static_assert(PairBlock::body_fields == 8, "a motion record is eight doubles, on
   static_assert(sizeof(ContactEnergy) == 9 * sizeof(double), "ContactEnergy is its nine fields");
   static_assert(sizeof(PairForce) == 3 * sizeof(double) && offsetof(PairForce, in_contact) == 2 * sizeof(double),
                 "a force-chain record is three words: normal, sliding, in contact");
+  // (streaming stores need the records 64-byte aligned: eight slots' are 9 cache lines from there)
+  const bool stream = out.stream_loads && reinterpret_cast<std::uintptr_t>(out.load) % 64 == 0;
   double acc_in[9];
   std::memcpy(acc_in, &sum, sizeof acc_in);
   __m512d acc = _mm512_loadu_pd(acc_in);  // the first eight fields; damping apart
@@ -747,7 +751,7 @@ static_assert(PairBlock::body_fields == 8, "a motion record is eight doubles, on
     const __m512d tjz = MADEM_FROM_LANES(zero, b.tjz);
     __m512d row[8];
     transpose8(load, row);
-    store_nine_per_slot(row, tjz, slots, out.load + 9 * s);
+    store_nine_per_slot(row, tjz, slots, out.load + 9 * s, stream);
     const __m512d normal = MADEM_FROM_LANES(_mm512_maskz_mov_pd(tail, F), b.normal_force);
     const __m512d contact = _mm512_castsi512_pd(_mm512_maskz_set1_epi64(lane, 1));  // (the bool, its padding zero)
     store_three_per_slot(normal, MADEM_FROM_LANES(zero, b.sliding_force), contact, slots,
@@ -788,6 +792,7 @@ static_assert(PairBlock::body_fields == 8, "a motion record is eight doubles, on
     _mm_mask_storeu_epi8(out.flags + s, booked, flag);  // (the others' flags untouched)
     k += group.count;
   }
+  if (stream) _mm_sfence();  // (the streamed loads ordered before whatever reads them)
   double acc_out[9];
   _mm512_storeu_pd(acc_out, acc);
   acc_out[8] = damping;
