@@ -824,7 +824,8 @@ TEST(PairLanes, FinishSlotsWritesWhatEachSlotKindDefines) {
                                       (stream ? ", streamed" : "");
             // (one slot past the block; aligned as the engine's loads, which streaming stores need)
             std::vector<double, CacheLineAllocator<double>> load(9 * static_cast<std::size_t>(n) + 9, -7.0);
-            std::vector<PairForce> chain(static_cast<std::size_t>(n) + 1, PairForce{-7.0, -7.0, true});
+            std::vector<PairForce, CacheLineAllocator<PairForce>> chain(static_cast<std::size_t>(n) + 1,
+                                                                        PairForce{-7.0, -7.0, true});
             std::vector<std::uint8_t> flags = flags_before;
             std::vector<ContactEnergy> energy(PairBlock::capacity);
             int event_slot[PairBlock::capacity], complete_slot[PairBlock::capacity];

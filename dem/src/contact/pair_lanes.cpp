@@ -693,7 +693,8 @@ static_assert(PairBlock::body_fields == 8, "a motion record is eight doubles, on
 // Eight slots' records of three words (a, b, c per slot) one after the other, `slots` of them:
 // three vectors of consecutive memory by two-source permutes.
 [[gnu::target("arch=x86-64-v4"), gnu::always_inline]] inline void store_three_per_slot(__m512d a, __m512d b, __m512d c,
-                                                                                    int slots, double* to) {
+                                                                                    int slots, double* to,
+                                                                                    bool stream) {
   // words 0–7: a0 b0 c0 a1 b1 c1 a2 b2; 8–15: c2 a3 b3 c3 a4 b4 c4 a5; 16–23: b5 c5 a6 b6 c6 a7 b7 c7
   // (index i < 8: a[i], i ≥ 8: b[i − 8]; the c places filled after)
   const __m512i ab0 = _mm512_setr_epi64(0, 8, 0, 1, 9, 0, 2, 10), c0 = _mm512_setr_epi64(0, 0, 0, 0, 0, 1, 0, 0);
@@ -703,7 +704,7 @@ static_assert(PairBlock::body_fields == 8, "a motion record is eight doubles, on
       _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(a, ab0, b), 0x24, c0, c),
       _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(a, ab1, b), 0x49, c1, c),
       _mm512_mask_permutexvar_pd(_mm512_permutex2var_pd(a, ab2, b), 0x92, c2, c)};
-  for (int m = 0; m < 3; ++m) store_words(to + 8 * m, 3 * slots - 8 * m, _mm512_castpd_si512(out[m]));
+  for (int m = 0; m < 3; ++m) store_words(to + 8 * m, 3 * slots - 8 * m, _mm512_castpd_si512(out[m]), stream);
 }
 
 // Pass (c) eight slots at a time, the energies summed into *sum (a block without complete
@@ -719,6 +720,7 @@ static_assert(PairBlock::body_fields == 8, "a motion record is eight doubles, on
                 "a force-chain record is three words: normal, sliding, in contact");
   // (streaming stores need the records 64-byte aligned: eight slots' are 9 cache lines from there)
   const bool stream = out.stream_loads && reinterpret_cast<std::uintptr_t>(out.load) % 64 == 0;
+  const bool stream_chain = out.stream_loads && reinterpret_cast<std::uintptr_t>(out.chain) % 64 == 0;
   double acc_in[9];
   std::memcpy(acc_in, &sum, sizeof acc_in);
   __m512d acc = _mm512_loadu_pd(acc_in);  // the first eight fields; damping apart
@@ -755,7 +757,7 @@ static_assert(PairBlock::body_fields == 8, "a motion record is eight doubles, on
     const __m512d normal = MADEM_FROM_LANES(_mm512_maskz_mov_pd(tail, F), b.normal_force);
     const __m512d contact = _mm512_castsi512_pd(_mm512_maskz_set1_epi64(lane, 1));  // (the bool, its padding zero)
     store_three_per_slot(normal, MADEM_FROM_LANES(zero, b.sliding_force), contact, slots,
-                         reinterpret_cast<double*>(out.chain + s));
+                         reinterpret_cast<double*>(out.chain + s), stream_chain);
     __m512d energy[8];
     energy[0] = _mm512_maskz_mov_pd(booked, MADEM_AT(n.energy));
     energy[1] = MADEM_FROM_LANES(zero, b.stored_sliding);
@@ -792,7 +794,7 @@ static_assert(PairBlock::body_fields == 8, "a motion record is eight doubles, on
     _mm_mask_storeu_epi8(out.flags + s, booked, flag);  // (the others' flags untouched)
     k += group.count;
   }
-  if (stream) _mm_sfence();  // (the streamed loads ordered before whatever reads them)
+  if (stream || stream_chain) _mm_sfence();  // (the streamed loads ordered before whatever reads them)
   double acc_out[9];
   _mm512_storeu_pd(acc_out, acc);
   acc_out[8] = damping;

@@ -23,6 +23,10 @@ namespace detail {
 class FirstError;  // the first exception of a parallel loop (engine.cpp)
 }
 
+/// The listed pairs' force-chain records, a cache line aligned (the pair loop writes a block's as whole
+/// lines, past the caches for large lists: Engine::loads_past_caches).
+using PairForces = std::vector<PairForce, CacheLineAllocator<PairForce>>;
+
 struct EngineSettings {
   double time_step_ns = 1e-3;            // 1 ps
   double skin_nm = 0.5;
@@ -84,7 +88,7 @@ struct EngineState {
   Particles particles;  // with the forces and torques of the current step
   std::vector<PairIndex> pairs;
   std::vector<ContactHistory> pair_history;  // aligned with pairs
-  std::vector<PairForce> pair_forces;        // aligned with pairs
+  PairForces pair_forces;                    // aligned with pairs
   std::vector<Vec3> neighbor_positions_at_build;
   std::int64_t neighbor_builds = 0;
   Wall substrate, top_wall;
@@ -135,7 +139,7 @@ class Engine {
   /// Hands over the events logged since the last call (protocols record them as they occur).
   std::vector<BondEventRecord> take_events() { return std::exchange(events_, {}); }
   const NeighborList& neighbors() const { return neighbors_; }
-  const std::vector<PairForce>& pair_forces() const { return pair_forces_; }
+  const PairForces& pair_forces() const { return pair_forces_; }
   /// Contact histories aligned with neighbors().pairs() (bond and slip states for output).
   std::vector<ContactHistory> pair_histories() const { return pair_state_.histories(); }
   const std::optional<SphericalIndenter>& indenter() const { return indenter_; }
@@ -233,7 +237,7 @@ class Engine {
   std::vector<PairLoad, CacheLineAllocator<PairLoad>> pair_loads_;  // aligned with pairs (a block's: a cache line)
   bool stream_pair_loads_ = false;  // written past the caches (loads_past_caches)
   static bool loads_past_caches(std::size_t n_pairs);
-  std::vector<PairForce> pair_forces_;
+  PairForces pair_forces_;  // (a block's records at a cache line: see loads_past_caches)
   // The particles as the lanes read them: per particle x, y, z, R for the geometry lanes
   // (pack_bodies) and v, ω, R, m for the contact lanes (pack_motion, 64-byte records). Packed by
   // the drift for the step's force evaluation, else (the first one, after a restore or a setup)
