@@ -18,6 +18,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "madem/table/table_io.hpp"
@@ -599,8 +600,9 @@ TEST(PairLanes, SlotLanesGiveTheBaselineBitsOnEveryInstructionSet) {
     for (int s = 0; s < n; ++s) {
       const bool tail = reference[static_cast<std::size_t>(5 * n + s)] == SlotLanes::tail;
       for (const std::size_t f : spring_fields) {
-        const double got = reference[7 * static_cast<std::size_t>(n) + f * state.size() + first + static_cast<std::size_t>(s)];
-        const double before = state(static_cast<PairState::Field>(f), first + static_cast<std::size_t>(s));
+        const std::size_t q = first + static_cast<std::size_t>(s);  // (the run's fields: every slot of the state)
+        const double got = reference[7 * static_cast<std::size_t>(n) + f * state.size() + q];
+        const double before = state(static_cast<PairState::Field>(f), q);
         const double want = tail ? 0.0 : before;
         ASSERT_EQ(std::memcmp(&got, &want, sizeof got), 0) << "slot " << s << ", field " << f;
         released += tail && !(before == 0.0 && !std::signbit(before)) ? 1 : 0;
@@ -816,8 +818,8 @@ TEST(PairLanes, FinishSlotsWritesWhatEachSlotKindDefines) {
         }
         for (LaneIsa isa : {LaneIsa::baseline, LaneIsa::avx2, LaneIsa::avx512}) {
           if (!lane_isa_available(isa)) continue;
-          for (bool direct : {true, false})
-          for (bool stream : {false, true}) {  // (stores past the caches: the same records)
+          for (const auto& [direct, stream] :  // (stream: stores past the caches, the same records)
+               {std::pair{true, false}, std::pair{true, true}, std::pair{false, false}, std::pair{false, true}}) {
             if (direct && any_complete) continue;  // (finish_slots' precondition)
             const std::string where = std::string(lane_isa_name(isa)) + ", n " + std::to_string(n) + ", share " +
                                       std::to_string(share) + (direct ? ", direct sum" : ", per slot") +

@@ -207,7 +207,9 @@ struct SlotResults {
   int* event_slot;       // out: the lane slots with an event (a bond, an f_n sign or a stick/slip switch), ascending
   int* complete_slot;    // out: the slots of kind SlotLanes::complete, ascending (their results the caller's)
   int n_events = 0, n_complete = 0;
-  bool stream_loads = false;  // `load` written past the caches (AVX-512 and `load` 64-byte aligned; the same values)
+  // `load` and `chain` written past the caches (streaming stores: AVX-512, each where 64-byte
+  // aligned; the same values)
+  bool stream_loads = false;
 };
 /// Pass (c) per slot: loads, force-chain records, energies and flags of the tail, out-of-range and
 /// lane slots — a lane slot's from its lane of `b` (the lanes hold the block's lane slots in slot
