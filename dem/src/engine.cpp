@@ -368,7 +368,6 @@ void Engine::restore_state(EngineState s) {
   }
   pair_forces_ = std::move(s.pair_forces);
   pair_loads_.assign(pair_state_.size(), PairLoad{});
-  stream_pair_loads_ = loads_past_caches(pair_loads_.size());
   energy_ = s.energy;
   events_ = std::move(s.events);
   time_ns_ = s.time_ns;
@@ -455,7 +454,6 @@ void Engine::rebuild_neighbors() {
   // (cannot happen for a contact: the list covers the interaction range plus skin)
   pair_loads_.assign(pairs.size(), PairLoad{});
   pair_forces_.assign(pairs.size(), PairForce{});
-  stream_pair_loads_ = loads_past_caches(pair_loads_.size());
 }
 
 // Whether the pair loop writes the pairs' loads past the caches (streaming stores: no read of each
@@ -803,7 +801,7 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
   static_assert(sizeof(PairLoad) == 9 * sizeof(double), "a pair's load is nine doubles (finish_slots)");
   SlotResults results{reinterpret_cast<double*>(loads), chain, flags, slots.lane_slot /* (free now) */,
                       slots.complete_slot};
-  results.stream_loads = stream_pair_loads_;
+  results.stream_loads = loads_past_caches(pair_loads_.size());
   const bool direct_sum = count_complete_slots(sl, size) == 0;
   finish_slots(b, geo, nl, sl, size, direct_sum ? &sum : nullptr, energy, results);
   const int* event_slot = results.event_slot;

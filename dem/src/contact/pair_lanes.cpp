@@ -652,7 +652,7 @@ static_assert(PairBlock::body_fields == 8, "a motion record is eight doubles, on
 
 // A vector into consecutive memory, its first `left` words if fewer than eight.
 [[gnu::target("arch=x86-64-v4"), gnu::always_inline]] inline void store_words(double* to, int left, __m512i x,
-                                                                           bool stream = false) {
+                                                                           bool stream) {
   if (left >= 8 && stream) _mm512_stream_si512(reinterpret_cast<__m512i*>(to), x);
   else if (left >= 8) _mm512_storeu_si512(to, x);
   else if (left > 0) _mm512_mask_storeu_epi64(to, static_cast<__mmask8>((1u << left) - 1u), x);

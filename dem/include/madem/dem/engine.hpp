@@ -235,8 +235,7 @@ class Engine {
     Vec3 force_on_i_nN = Vec3::Zero(), torque_on_i_aJ = Vec3::Zero();
   };
   std::vector<PairLoad, CacheLineAllocator<PairLoad>> pair_loads_;  // aligned with pairs (a block's: a cache line)
-  bool stream_pair_loads_ = false;  // written past the caches (loads_past_caches)
-  static bool loads_past_caches(std::size_t n_pairs);
+  static bool loads_past_caches(std::size_t n_pairs);  // whether the pair loop writes them past the caches
   PairForces pair_forces_;  // (a block's records at a cache line: see loads_past_caches)
   // The particles as the lanes read them: per particle x, y, z, R for the geometry lanes
   // (pack_bodies) and v, ω, R, m for the contact lanes (pack_motion, 64-byte records). Packed by
