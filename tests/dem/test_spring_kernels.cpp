@@ -1,6 +1,6 @@
 // The tangential laws' stateless cores (dem/…/contact/spring_kernels.hpp): the rotation onto
 // the tangent plane against its definition, and the cores run as a lane loop over contacts in
-// structure-of-arrays form (`omp simd`: SSE2 lanes, and AVX2 lanes where the CPU has them)
+// structure-of-arrays form (`omp simd`: SSE2 lanes, and AVX2 + FMA lanes where the CPU has them)
 // against the per-contact laws (Mindlin, SDS rolling, Marshall twisting) bit for bit, on random
 // contacts of which about half reach their limit. Built with -ffp-contract=off (tests/CMakeLists.txt).
 #include <gtest/gtest.h>
@@ -75,7 +75,7 @@ void lanes_baseline(const Contacts& c, Outputs& o) {
 #pragma omp simd
   for (std::size_t q = 0; q < c.size; ++q) step_contact(c, o, q);
 }
-__attribute__((target("avx2"))) void lanes_avx2(const Contacts& c, Outputs& o) {
+__attribute__((target("arch=x86-64-v3"))) void lanes_avx2(const Contacts& c, Outputs& o) {
 #pragma omp simd
   for (std::size_t q = 0; q < c.size; ++q) step_contact(c, o, q);
 }
@@ -169,13 +169,13 @@ TEST(SpringKernels, SlidingCoreStoresTheWorkWhileStickingAndDissipatesAtTheLimit
   const double k = 50.0, f_crit = 0.2;
   // sticking (|F| = 0.05 < 0.2): all work in is stored, |F| = k|ds|
   const kernels::SlidingStep stick = kernels::sliding_spring_step({0, 0, 0}, 0.0, n, ds, k, f_crit);
-  EXPECT_FALSE(stick.slipping);
+  EXPECT_EQ(stick.slipping, 0.0);
   EXPECT_DOUBLE_EQ(stick.force.x, -k * 1e-3);
   EXPECT_NEAR(stick.dissipated, 0.0, 1e-15);
   EXPECT_DOUBLE_EQ(stick.stored, 0.5 * stick.elastic * stick.elastic / k);
   // at the limit: |F| = f_crit, dissipated = work in − Δ stored with the spring full
   const kernels::SlidingStep slip = kernels::sliding_spring_step({-f_crit, 0, 0}, 0.5 * f_crit * f_crit / k, n, ds, k, f_crit);
-  EXPECT_TRUE(slip.slipping);
+  EXPECT_EQ(slip.slipping, 1.0);
   EXPECT_DOUBLE_EQ(slip.elastic, f_crit);
   EXPECT_DOUBLE_EQ(slip.load_ratio, 1.0);
   EXPECT_NEAR(slip.dissipated, f_crit * 1e-3, 1e-15);  // −½(F_old + F)·ds = f_crit ds, nothing stored
@@ -194,11 +194,41 @@ TEST(SpringKernels, LaneLoopsGiveThePerContactLawsBits) {
   Outputs sse2(c.size);
   lanes_baseline(c, sse2);
   EXPECT_EQ(differing(c, sse2, laws), 0u) << "SSE2 lanes";
-  if (__builtin_cpu_supports("avx2")) {
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
     Outputs avx2(c.size);
     lanes_avx2(c, avx2);
-    EXPECT_EQ(differing(c, avx2, laws), 0u) << "AVX2 lanes";
+    EXPECT_EQ(differing(c, avx2, laws), 0u) << "AVX2 + FMA lanes";
   } else {
-    std::printf("AVX2 lanes not checked: this CPU has no AVX2\n");
+    std::printf("AVX2 lanes not checked: this CPU has no AVX2 with FMA\n");
   }
+}
+
+// The twisting spring's work is the trapezoid of the moments the integrator applied: the last
+// step's moment −k_old θ_old, not −k θ_old with this step's stiffness. A contact whose radius (so
+// k = ½ 8G* a³) grows and shrinks while it twists back and forth, below and at its limit: the
+// work each step reports (dissipated + Δ stored) against −½(M_prev + M) dθ from the moments the
+// steps returned, and over the whole history Σ dissipated = Σ work − stored at the end.
+TEST(SpringKernels, TwistingWorkUsesTheMomentOfTheLastStep) {
+  double angle = 0.0, stored = 0.0, m_prev = 0.0, work = 0.0, dissipated = 0.0, largest = 0.0;
+  int capped = 0;
+  for (int step = 0; step < 4000; ++step) {
+    const double a = 2.0 + 0.8 * std::sin(0.013 * step);  // nm
+    const double k = 0.5 * 8.0 * 30.0 * a * a * a;        // G* = 30 GPa
+    const double d_angle = 2e-4 * std::cos(0.004 * step);
+    const double m_crit = 40.0;
+    const kernels::TwistingStep t = kernels::twisting_spring_step(angle, stored, d_angle, k, m_crit);
+    const double expected = -0.5 * (m_prev + t.moment) * d_angle;
+    const double reported = t.dissipated + (t.stored - stored);
+    largest = std::max(largest, std::fabs(expected));
+    ASSERT_NEAR(reported, expected, 1e-12 * (std::fabs(m_prev) + std::fabs(t.moment)) * std::fabs(d_angle))
+        << "step " << step;
+    capped += std::fabs(t.moment) == m_crit;
+    work += expected;
+    dissipated += t.dissipated;
+    angle = t.angle, stored = t.stored, m_prev = t.moment;
+  }
+  EXPECT_GT(capped, 100);    // the limit was reached
+  EXPECT_LT(capped, 3900);   // and left
+  EXPECT_GT(largest, 0.0);
+  EXPECT_NEAR(dissipated, work - stored, 1e-9 * std::fabs(work));
 }

@@ -34,7 +34,7 @@ class MindlinSliding final : public SlidingLaw {
         to_lane(h.sliding_force), h.stored_sliding, to_lane(g.normal), to_lane(g.slip_velocity), in.dt_ns,
         g.lever_i_nm, g.lever_j_nm, p.shear_modulus_GPa, in.contact_radius_nm, p.sliding_friction, in.fn0_nN,
         p.tangential_damping_ratio * in.normal_damping, load);
-    r.slipping = r.slipping || m.spring.slipping;
+    r.slipping = r.slipping || m.spring.slipping != 0.0;
     r.sliding_load_ratio = m.spring.load_ratio;
     r.dissipated_sliding = m.spring.dissipated;
     r.dissipated_damping += m.damping;

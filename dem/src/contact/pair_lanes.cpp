@@ -1,8 +1,9 @@
 // The pair loop's lane kernel (pair_lanes.hpp): ContactModel::complete's in-contact part for a
 // block of pairs as one vectorised loop over the kernels of spring_kernels.hpp. Compiled with
-// -ffp-contract=off -fno-math-errno -fno-trapping-math (dem/CMakeLists.txt): no fused
-// multiply-adds (AVX-512 has them; the x86-64 baseline does not), so every target clone gives
-// the bits of the per-contact code.
+// -ffp-contract=off -fno-math-errno -fno-trapping-math (dem/CMakeLists.txt): the only fused
+// multiply-adds are the kernels' explicit `std::fma` (spring_kernels.hpp, piece_value), exact on
+// every target (one instruction on x86-64-v3 and v4, glibc's routine on the baseline), so every
+// target clone gives the bits of the per-contact code.
 #include "madem/dem/contact/pair_lanes.hpp"
 
 #include <immintrin.h>
@@ -81,7 +82,7 @@ template <bool MarshallRolling, bool Damped, bool Plane>
     const ContactLoad load = t.load;
     damping += t.damping;
     const double compressive = compressive_record(normal, F_po, b.was_compressive[s]);
-    const double slipping = slipping_record(m.spring.slipping, b.was_slipping[s], m.spring.load_ratio);
+    const double slipping = slipping_record(m.spring.slipping != 0.0, b.was_slipping[s], m.spring.load_ratio);
     // the springs and the outputs
     b.sliding_x[s] = m.spring.force.x;
     b.sliding_y[s] = m.spring.force.y;

@@ -13,6 +13,7 @@
 // Out of range: R* outside the tabulated radii or δ beyond the tabulated compression throws
 // OutOfTableRange. Below the separated end (the cutoff) the force is zero by definition.
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -158,15 +159,17 @@ class PairInterpolator {
   static int piece_key(Branch b, bool after_jump) { return 2 * static_cast<int>(b) + (after_jump ? 1 : 0); }
   /// A piece's cubics at u = x − base, scaled: evaluate()'s arithmetic, also run by the DEM's
   /// lanes over pieces held as columns (plain doubles by value, selects only: it vectorises).
-  static NormalResponse piece_value(double u, double y0, double y1, double y2, double y3, double e0, double e1,
+  [[gnu::always_inline]] static NormalResponse piece_value(double u, double y0, double y1, double y2, double y3, double e0, double e1,
                                     double e2, double e3, double a0, double a1, double a2, double a3,
                                     double force_scale, double stiffness_scale, double energy_scale,
                                     double radius_scale) {
     NormalResponse out;
-    out.force_nN = (y0 + u * (y1 + u * (y2 + u * y3))) * force_scale;
-    out.stiffness_nN_per_nm = (y1 + u * (2.0 * y2 + u * (3.0 * y3))) * stiffness_scale;
-    out.energy_aJ = (e0 + u * (e1 + u * (e2 + u * e3))) * energy_scale;
-    const double a = a0 + u * (a1 + u * (a2 + u * a3));
+    // Horner's rule, each step a fused multiply-add (one rounding; std::fma gives the same bits
+    // with or without FMA hardware)
+    out.force_nN = std::fma(u, std::fma(u, std::fma(u, y3, y2), y1), y0) * force_scale;
+    out.stiffness_nN_per_nm = std::fma(u, std::fma(u, 3.0 * y3, 2.0 * y2), y1) * stiffness_scale;
+    out.energy_aJ = std::fma(u, std::fma(u, std::fma(u, e3, e2), e1), e0) * energy_scale;
+    const double a = std::fma(u, std::fma(u, std::fma(u, a3, a2), a1), a0);
     out.contact_radius_nm = (0.0 < a ? a : 0.0) * radius_scale;  // std::max(0.0, a)
     return out;
   }

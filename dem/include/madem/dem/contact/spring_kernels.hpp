@@ -4,9 +4,14 @@
 // (dem/src/contact/friction_laws.cpp) and usable as the body of a lane loop over contacts held
 // as structures of arrays (bench/lane_ceiling.cpp measures such a loop; GCC vectorises these
 // inline functions under `omp simd`). Branches are written as selects where a lane loop needs
-// it; every operation is the one the laws did before, in the same order, so results are bit for
-// bit those of the per-contact code (no FMA contraction: the x86-64 baseline has none, and lane
-// builds must be compiled with -ffp-contract=off).
+// it; the per-contact code and every lane build run the same operations in the same order, so
+// their results are the same bits. Fused multiply-adds are written out (`std::fma`: one
+// rounding, the same bits with FMA hardware or glibc's exact routine on the x86-64 baseline) in
+// the dot products, a ± s·b and Horner's rule; no other contraction (builds use
+// -ffp-contract=off). Cross products and the lever-arm sum stay unfused so that their exact
+// cancellations (a × a = 0, pure rolling without slip) survive. The functions are inlined into
+// the lane kernels, where `fma` is one instruction (x86-64-v3, v4). A flag a lane loop carries
+// is a double (1/0): GCC 12 does not vectorise a loop whose inlined result struct holds a bool.
 #include <cmath>
 
 namespace madem::dem::kernels {
@@ -15,11 +20,21 @@ namespace madem::dem::kernels {
 struct Lane3 {
   double x, y, z;
 };
-inline double dot(Lane3 a, Lane3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+/// a·b = (a_x b_x + a_y b_y) + a_z b_z, each addition a fused multiply-add (one rounding)
+inline double dot(Lane3 a, Lane3 b) { return std::fma(a.z, b.z, std::fma(a.y, b.y, a.x * b.x)); }
 inline Lane3 scaled(Lane3 a, double s) { return {a.x * s, a.y * s, a.z * s}; }
 inline Lane3 plus(Lane3 a, Lane3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 inline Lane3 minus(Lane3 a, Lane3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-/// a × b
+/// a + s b, fused
+inline Lane3 plus_scaled(Lane3 a, Lane3 b, double s) {
+  return {std::fma(b.x, s, a.x), std::fma(b.y, s, a.y), std::fma(b.z, s, a.z)};
+}
+/// a − s b, fused
+inline Lane3 minus_scaled(Lane3 a, Lane3 b, double s) {
+  return {std::fma(-b.x, s, a.x), std::fma(-b.y, s, a.y), std::fma(-b.z, s, a.z)};
+}
+/// a × b, not fused: a fused difference of products keeps one product's rounding error, so
+/// a × a would not vanish nor a × b be −(b × a) exactly
 inline Lane3 cross(Lane3 a, Lane3 b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
@@ -31,7 +46,7 @@ inline Lane3 select(bool c, Lane3 a, Lane3 b) { return {c ? a.x : b.x, c ? a.y :
 /// (v = 0) or one along n stays zero.
 inline Lane3 rotate_onto_plane(Lane3 v, Lane3 n) {
   const double len2 = dot(v, v);
-  const Lane3 t = minus(v, scaled(n, dot(v, n)));
+  const Lane3 t = minus_scaled(v, n, dot(v, n));
   const double lt2 = dot(t, t);
   const bool keep = len2 != 0.0 && lt2 > 0.0;
   const double s = std::sqrt(len2 / (keep ? lt2 : 1.0));
@@ -48,12 +63,12 @@ struct SlidingStep {
   double dissipated;    // work in − Δ stored
   double elastic;       // |F|
   double load_ratio;    // |F| / f_crit (1 while slipping; 0 without a limit)
-  bool slipping;        // capped this step
+  double slipping;      // capped this step (1/0)
 };
 inline SlidingStep sliding_spring_step(Lane3 history, double stored_before, Lane3 n, Lane3 ds,
                                        double k, double f_crit) {
   const Lane3 f_old = rotate_onto_plane(history, n);
-  Lane3 f = minus(f_old, scaled(ds, k));
+  Lane3 f = minus_scaled(f_old, ds, k);
   double mag2 = dot(f, f);
   const bool slipping = mag2 > f_crit * f_crit;
   const double cap = slipping ? f_crit / std::sqrt(slipping ? mag2 : 1.0) : 1.0;  // mag2 > 0 when capped
@@ -61,7 +76,7 @@ inline SlidingStep sliding_spring_step(Lane3 history, double stored_before, Lane
   mag2 = slipping ? dot(f, f) : mag2;
   SlidingStep r;
   r.force = f;
-  r.slipping = slipping;
+  r.slipping = slipping ? 1.0 : 0.0;
   r.elastic = std::sqrt(mag2);
   r.load_ratio = f_crit > 0.0 ? r.elastic / (f_crit > 0.0 ? f_crit : 1.0) : (slipping ? 1.0 : 0.0);
   const double work_in = -0.5 * dot(plus(f_old, f), ds);
@@ -92,14 +107,16 @@ inline RollingStep rolling_spring_step(Lane3 history, double stored_before, Lane
   RollingStep r;
   r.displacement = xi;
   r.force = f;
-  const double work_in = 0.5 * dot(plus(scaled(xi_old, k_prev), scaled(xi, k)), ds);  // −½(F_old + F_new)·ds
+  const double work_in = 0.5 * dot(plus_scaled(scaled(xi_old, k_prev), xi, k), ds);  // −½(F_old + F_new)·ds
   r.stored = 0.5 * k * dot(xi, xi);
   r.dissipated = work_in - (r.stored - stored_before);
   return r;
 }
 
 /// One step of a twisting spring on the angle θ (k > 0): θ = θ_old + dθ, moment M = −k θ
-/// capped at ±m_crit (θ reset to −M/k); stored ½kθ², dissipated −½(M_old + M)dθ − Δ stored.
+/// capped at ±m_crit (θ reset to −M/k); stored ½kθ², dissipated −½(M_old + M)dθ − Δ stored, with
+/// M_old the moment the integrator applied over the last step, −k_old θ_old = −2 stored_old/θ_old
+/// (k = ½ 8G* a³ follows the contact radius between steps; as the rolling spring's k_prev).
 struct TwistingStep {
   double angle, moment, stored, dissipated;
 };
@@ -111,7 +128,9 @@ inline TwistingStep twisting_spring_step(double angle_before, double stored_befo
   const bool capped = std::fabs(m) > m_crit;
   m = capped ? (m > 0.0 ? m_crit : -m_crit) : m;
   th = capped ? -m / k : th;
-  const double work_in = 0.5 * k * (angle_before + th) * d_angle;
+  const bool loaded = angle_before != 0.0;
+  const double k_old_angle_old = loaded ? 2.0 * stored_before / (loaded ? angle_before : 1.0) : 0.0;  // −M_old
+  const double work_in = 0.5 * (k_old_angle_old - m) * d_angle;
   r.angle = th;
   r.moment = m;
   r.stored = 0.5 * k * th * th;
@@ -142,7 +161,7 @@ struct MindlinStep {
   double damping;        // η_t |v_slip|² dt (0 without a dashpot)
   ContactLoad load;      // the load it was given, with this law's part added
 };
-inline MindlinStep mindlin_step(Lane3 history, double stored_before, Lane3 n, Lane3 slip,
+[[gnu::always_inline]] inline MindlinStep mindlin_step(Lane3 history, double stored_before, Lane3 n, Lane3 slip,
                                 double dt, double lever_i, double lever_j, double shear_modulus, double a,
                                 double mu_s, double fn0, double eta_t, ContactLoad load) {
   const double k = 8.0 * shear_modulus * a;
@@ -150,14 +169,14 @@ inline MindlinStep mindlin_step(Lane3 history, double stored_before, Lane3 n, La
   r.spring = sliding_spring_step(history, stored_before, n, scaled(slip, dt), k, mu_s * fn0);
   const bool damped = eta_t != 0.0;
   const Lane3 f = r.spring.force;
-  const Lane3 force = select(damped, minus(f, scaled(slip, eta_t)), f);  // elastic + viscous
+  const Lane3 force = select(damped, minus_scaled(f, slip, eta_t), f);  // elastic + viscous
   r.damping = damped ? eta_t * dot(slip, slip) * dt : 0.0;
   r.sliding_force = damped ? std::sqrt(dot(force, force)) : r.spring.elastic;
   load.force_on_i = plus(load.force_on_i, force);
   // torque about each centre: the contact point lies at −ℓ_i n from i and +ℓ_j n from j
   const Lane3 n_cross_f = cross(n, force);
-  load.torque_on_i = minus(load.torque_on_i, scaled(n_cross_f, lever_i));
-  load.torque_on_j = minus(load.torque_on_j, scaled(n_cross_f, lever_j));
+  load.torque_on_i = minus_scaled(load.torque_on_i, n_cross_f, lever_i);
+  load.torque_on_j = minus_scaled(load.torque_on_j, n_cross_f, lever_j);
   r.load = load;
   return r;
 }
@@ -175,7 +194,7 @@ inline RollingLawStep rolling_law_step(Lane3 history, double stored_before, Lane
   const bool acts = k > 0.0;
   const RollingStep s = rolling_spring_step(history, stored_before, n, scaled(rolling_velocity, dt), k, k_prev, f_crit);
   const bool damped = gamma != 0.0;
-  const Lane3 f = select(damped, minus(s.force, scaled(rolling_velocity, gamma)), s.force);  // spring + dashpot
+  const Lane3 f = select(damped, minus_scaled(s.force, rolling_velocity, gamma), s.force);  // spring + dashpot
   const Lane3 torque = scaled(cross(n, f), radius);
   load.torque_on_i = select(acts, plus(load.torque_on_i, torque), load.torque_on_i);
   load.torque_on_j = select(acts, minus(load.torque_on_j, torque), load.torque_on_j);
@@ -234,12 +253,12 @@ inline Kinematics contact_kinematics(Lane3 n, double approach, double radius, La
   k.effective_mass = rigid_j ? mass_i : mass_i * mass_j / (mass_i + mass_j);
   const Lane3 v_rel = minus(v_i, v_j);
   k.normal_velocity = dot(v_rel, n);
-  const Lane3 v_t = minus(v_rel, scaled(n, k.normal_velocity));
+  const Lane3 v_t = minus_scaled(v_rel, n, k.normal_velocity);
   k.lever_i = plane || rigid_j ? radius_i : radius_i - 0.5 * approach;
   k.lever_j = plane ? 0.0 : radius_j - 0.5 * approach;
   const double arm_i = lammps_slip ? radius_i : k.lever_i;
   const double arm_j = plane ? 0.0 : (lammps_slip ? radius_j : k.lever_j);
-  k.slip_velocity = minus(v_t, cross(plus(scaled(w_i, arm_i), scaled(w_j, arm_j)), n));
+  k.slip_velocity = minus(v_t, cross(plus(scaled(w_i, arm_i), scaled(w_j, arm_j)), n));  // (not fused: pure rolling, ℓ_i ω_i = −ℓ_j ω_j, has no slip exactly)
   const Lane3 rel_rot = minus(w_i, w_j);
   k.rolling_velocity = scaled(cross(rel_rot, n), radius);
   k.twist_rate = dot(rel_rot, n);
