@@ -17,6 +17,7 @@
 #include "madem/error.hpp"
 #include "madem/hdf5/h5.hpp"
 #include "madem/io/atomic_file.hpp"
+#include "madem/io/output_claim.hpp"
 
 using namespace madem;
 namespace fs = std::filesystem;
@@ -186,5 +187,39 @@ TEST(AtomicWrite, WriterKilledMidFileLeavesNoTemporary) {
   }
   ::close(ready[0]);
   ::close(ready[1]);
+  fs::remove_all(d);
+}
+
+// A claimed output directory after a run that failed (the claim released without finish()):
+// the directories the run made — the claimed one, its missing parents, snapshots/ inside —
+// are gone if empty; one holding a file (a checkpoint) stays; a directory that existed before
+// the run stays, and so does whatever else is in it; a finished run keeps everything.
+TEST(OutputClaim, FailedRunLeavesNoEmptyDirectoryItMade) {
+  const fs::path d = fresh_dir("claim");
+  {
+    io::OutputClaim claim((d / "a/b/run").string(), /*directory=*/true, io::Reuse::fresh);
+    io::create_output_directory((d / "a/b/run/snapshots").string());
+    EXPECT_TRUE(fs::is_directory(d / "a/b/run/snapshots"));
+  }
+  EXPECT_FALSE(fs::exists(d / "a")) << "the run's empty directories and the parents it made are left";
+  EXPECT_TRUE(fs::is_directory(d));
+  {
+    io::OutputClaim claim((d / "kept/run").string(), /*directory=*/true, io::Reuse::fresh);
+    io::create_output_directory((d / "kept/run/snapshots").string());
+    io::write_atomically((d / "kept/run/checkpoint.h5").string(), "state");
+  }
+  EXPECT_TRUE(fs::exists(d / "kept/run/checkpoint.h5"));
+  EXPECT_FALSE(fs::exists(d / "kept/run/snapshots"));
+  fs::create_directories(d / "mine/empty_of_mine");
+  {
+    io::OutputClaim claim((d / "mine").string(), /*directory=*/true, io::Reuse::overwrite);
+  }
+  EXPECT_TRUE(fs::is_directory(d / "mine/empty_of_mine")) << "a directory the run did not make was removed";
+  {
+    io::OutputClaim claim((d / "done").string(), /*directory=*/true, io::Reuse::fresh);
+    io::create_output_directory((d / "done/snapshots").string());
+    claim.finish();
+  }
+  EXPECT_TRUE(fs::is_directory(d / "done/snapshots"));
   fs::remove_all(d);
 }

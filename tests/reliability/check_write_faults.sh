@@ -5,7 +5,8 @@
 # exit status 1 (not a signal), a message naming the file and "No space left on device", no
 # temporary, no file under that final name, the previous final file untouched; a checkpoint
 # write that fails leaves the previous checkpoint, and --restart from it reproduces the
-# uninterrupted run. With root and tmpfs, the same on a real full file system (ENOSPC).
+# uninterrupted run; a failed run leaves no empty directory it made (the output directory, its
+# parents, snapshots/). With root and tmpfs, the same on a real full file system (ENOSPC).
 # usage: check_write_faults.sh MADEM_DEM MADEM_TABLE FIXTURES_DIR TABLE_SPEC WORKDIR
 set -u
 dem=$1 table=$2 fixtures=$3 spec=$4 work=$5
@@ -50,6 +51,7 @@ for what in load_curve.csv energy.csv bond_events.csv indent.h5 summary.txt snap
   MADEM_FAULT_WRITE=$what:1 expect_fault "indent_$what" "$d" "$dem" indent "$fixtures/small_indent.yaml" --quiet -o "$d"
   [ -e "$d/$what" ] || [ -e "$d/snapshots/$what" ] && fail "indent_$what: partial file under the final name"
   [ -e "$d/.madem.lock" ] && fail "indent_$what: lock left"
+  if find "$d" -type d -empty 2>/dev/null | grep -q .; then find "$d" -type d -empty; fail "indent_$what: empty directory left"; fi
 done
 
 # a checkpoint write that fails: the previous checkpoint stays and --restart completes the run
@@ -84,7 +86,8 @@ if [ "$(id -u)" = 0 ] && mkdir -p "$work/tmpfs" && mount -t tmpfs -o size=256k t
   expect_fault tmpfs_export "$work/tmpfs" "$dem" export "$work/export.yaml" --overwrite -o "$work/tmpfs/p.data"
   [ -e "$work/tmpfs/p.data" ] && fail "tmpfs_export: partial file"
   expect_fault tmpfs_table "$work/tmpfs" "$table" write "$spec" -o "$work/tmpfs/t.h5"
-  expect_fault tmpfs_indent "$work/tmpfs" "$dem" indent "$fixtures/small_indent.yaml" --quiet -o "$work/tmpfs/indent"
+  expect_fault tmpfs_indent "$work/tmpfs" "$dem" indent "$fixtures/small_indent.yaml" --quiet -o "$work/tmpfs/indent/run"
+  [ -e "$work/tmpfs/indent" ] && { find "$work/tmpfs/indent"; fail "tmpfs_indent: the directories it made are left"; }
   echo "real ENOSPC on a full tmpfs: 3 programs"
   # a read-only file system: refused by the validation pass (run and --check), nothing written
   mkdir -p "$work/ro" && mount -t tmpfs -o ro,size=64k tmpfs "$work/ro" && trap 'umount "$work/tmpfs" "$work/ro" 2>/dev/null' EXIT

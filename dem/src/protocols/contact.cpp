@@ -22,6 +22,7 @@
 #include "madem/dem/io/packing_io.hpp"
 #include "madem/dem/protocols/protocols.hpp"
 #include "madem/error.hpp"
+#include "madem/io/output_claim.hpp"
 #include "madem/table/table_io.hpp"
 #include "../io/output_file.hpp"
 #include "indent_spot.hpp"  // one_line
@@ -274,9 +275,7 @@ int run_contact(const RunConfig& rc, const ProtocolOptions& opt) {
   for (std::string l; std::getline(cfg, l);) sum << "#   " << l << "\n";
 
   const fs::path dir = s.output_dir;
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw Error(dir.string() + ": cannot create output directory");
+  madem::io::create_output_directory(dir.string());
   write_file_atomically(dir / "curve.csv", csv.str());
   write_file_atomically(dir / "summary.txt", sum.str());
   claim.finish();

@@ -18,6 +18,7 @@
 #include "madem/dem/io/packing_io.hpp"
 #include "madem/dem/protocols/protocols.hpp"
 #include "madem/error.hpp"
+#include "madem/io/output_claim.hpp"
 #include "../io/output_file.hpp"
 #include "progress.hpp"
 #include "run_checks.hpp"
@@ -265,8 +266,7 @@ int run_indent(const RunConfig& rc, const ProtocolOptions& opt) {
     char name[32];
     std::snprintf(name, sizeof name, "location_%02zu", loc + 1);
     const fs::path dir = n_loc == 1 ? out_dir : out_dir / name;
-    fs::create_directories(dir, ec);
-    if (ec) throw Error(dir.string() + ": cannot create output directory");
+    madem::io::create_output_directory(dir.string());
 
     Engine e(pf.particles, pf.box, pair_model, es);
     e.set_substrate(pf.substrate_height_nm, substrate_model);

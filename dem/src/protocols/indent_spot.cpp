@@ -8,6 +8,7 @@
 #include "../io/array_io.hpp"
 #include "madem/dem/io/snapshot_io.hpp"
 #include "madem/error.hpp"
+#include "madem/io/output_claim.hpp"
 #include "madem/table/table_io.hpp"
 #include "../io/output_file.hpp"
 
@@ -292,9 +293,7 @@ void IndentSpot::snapshot(SnapshotReason reason, double value, double depth, dou
   }
   const SnapshotFields f = snapshot_fields(e_, ref_x_, ref_image_, cutoff);
   const std::filesystem::path dir = out_dir_ / "snapshots";
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw Error(dir.string() + ": cannot create snapshot directory");
+  madem::io::create_output_directory(dir.string());
   std::ostringstream title;
   title << "madem-dem indent snapshot " << row.index << ": cycle " << row.cycle << ", " << reason_name(reason) << ", t = "
         << row.time_ns << " ns, depth = " << depth << " nm, load = " << load << " nN";

@@ -30,6 +30,10 @@ std::vector<std::string>& written_list() {
   static std::vector<std::string> v;
   return v;
 }
+std::vector<std::string>& created_list() {  // directories this process made (under written_mutex)
+  static std::vector<std::string> v;
+  return v;
+}
 
 std::string lock_path_of(const std::string& path, bool directory) {
   return directory ? (fs::path(path) / lock_name).string() : path + ".lock";
@@ -108,6 +112,26 @@ void record_written(const std::string& final_path) {
   written_list().push_back(fs::absolute(final_path).lexically_normal().string());
 }
 
+std::vector<std::string> create_output_directory(const std::string& dir) {
+  const fs::path target = fs::absolute(dir).lexically_normal();
+  std::vector<fs::path> missing;  // deepest first
+  std::error_code ec;
+  for (fs::path p = target; !p.empty() && !fs::exists(fs::symlink_status(p, ec)); p = p.parent_path()) {
+    missing.push_back(p);
+    if (p == p.parent_path()) break;
+  }
+  std::vector<std::string> made;
+  for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
+    if (!fs::create_directory(*it, ec) && ec)
+      throw Error(it->string() + ": cannot create output directory: " + ec.message());
+    made.push_back(it->string());
+    std::lock_guard<std::mutex> g(written_mutex());
+    created_list().push_back(it->string());
+  }
+  if (!fs::is_directory(target, ec)) throw Error(target.string() + ": cannot create output directory: not a directory");
+  return made;
+}
+
 std::vector<std::string> written_files() {
   std::lock_guard<std::mutex> g(written_mutex());
   return written_list();
@@ -164,10 +188,7 @@ OutputClaim::OutputClaim(const std::string& path, bool directory, Reuse reuse)
   // everything but a held lock is known before anything is created
   if (const auto p = problems_of(path, directory, reuse, /*ask_lock=*/false); !p.empty()) throw Error(p.front());
   std::error_code ec;
-  if (directory) {
-    fs::create_directories(path, ec);
-    if (ec || !fs::is_directory(path)) throw Error(path + ": cannot create output directory" + (ec ? ": " + ec.message() : ""));
-  }
+  if (directory) made_ = create_output_directory(path);
   // lock: open (never following a link), flock, and make sure the file locked is still the one
   // at the lock's name (a holder that finished may have removed it meanwhile)
   for (int attempt = 0; attempt < 100; ++attempt) {
@@ -222,7 +243,10 @@ OutputClaim::OutputClaim(const std::string& path, bool directory, Reuse reuse)
 }
 
 void OutputClaim::finish() {
-  if (!directory_) return;
+  if (!directory_) {
+    finished_ = true;
+    return;
+  }
   const fs::path root = fs::absolute(path_).lexically_normal();
   std::ostringstream m;
   std::string prefix = root.string();
@@ -240,12 +264,29 @@ void OutputClaim::finish() {
       listed.push_back(f);
   for (const std::string& f : listed) m << f.substr(prefix.size()) << '\n';
   write_atomically((root / manifest_name).string(), m.str());
+  finished_ = true;
 }
 
 OutputClaim::~OutputClaim() {
   if (fd_ < 0) return;
   ::unlink(lock_path_.c_str());  // while held: a run waiting to lock re-checks the name (above)
   ::close(fd_);
+  if (finished_ || !directory_) return;
+  // a failed run: the directories it made in the claimed one, that one and its parents the claim
+  // made, deepest first, each if still empty; a real directory only (a link planted at the name
+  // is neither followed nor removed)
+  const std::string root = fs::absolute(path_).lexically_normal().string();
+  std::vector<std::string> made = made_;
+  {
+    std::lock_guard<std::mutex> g(written_mutex());
+    for (const std::string& d : created_list())
+      if (d == root || (d.size() > root.size() && d.compare(0, root.size(), root) == 0 && d[root.size()] == '/'))
+        made.push_back(d);
+  }
+  std::sort(made.begin(), made.end(), [](const std::string& a, const std::string& b) { return a.size() > b.size(); });
+  std::error_code ec;
+  for (const std::string& d : made)
+    if (fs::is_directory(fs::symlink_status(d, ec)) && fs::is_empty(d, ec) && !ec) fs::remove(d, ec);
 }
 
 }  // namespace madem::io

@@ -12,7 +12,10 @@
 //  - restart (`--restart`): continues into the used directory or beside the checkpoint.
 // At the end of a successful run the directory's manifest lists every file the run wrote there
 // (io::written_files(), recorded by the one write path; after --restart, every file in the
-// directory, since the interrupted invocations wrote the others).
+// directory, since the interrupted invocations wrote the others). A run that fails (the claim
+// released without finish(): a full disk, a bad input found late) leaves no empty directory it
+// created: each one made by the claim or create_output_directory is removed if it is still empty
+// (a checkpoint inside keeps it).
 #include <string>
 #include <vector>
 
@@ -39,9 +42,15 @@ class OutputClaim {
 
  private:
   std::string path_, lock_path_;
-  bool directory_ = false, restart_ = false;
+  bool directory_ = false, restart_ = false, finished_ = false;
+  std::vector<std::string> made_;  // the directories the claim created (the claimed one and parents)
   int fd_ = -1;
 };
+
+/// Creates `dir` and its missing parents, recording each directory it made (removed again if a
+/// claim is released without finish() and the directory is still empty). Throws Error naming it.
+/// Returns the directories it made, deepest last.
+std::vector<std::string> create_output_directory(const std::string& dir);
 
 /// Every final path written by this process through the one write path (write_atomically).
 std::vector<std::string> written_files();
