@@ -1,7 +1,7 @@
 # campaign paper: indentation run depth_w0.1_mu0.1
-# written by pipelines/workflow/campaign.py; inputs: "/work/main/tables/silica_fe_w0.1.h5"
+# written by pipelines/workflow/campaign.py; inputs: "/work/wt-paper/tables/silica_fe_w0.1.h5"
 version: 1
-table: /work/main/tables/silica_fe_w0.1.h5
+table: /work/wt-paper/tables/silica_fe_w0.1.h5
 particles:
   density_kg_per_m3: 2200
   youngs_modulus_GPa: 72.0
@@ -50,5 +50,5 @@ indent:
   targeting: first_touch
   particle_id: 618
   max_depth_nm: 6.82
-  packing: /work/main/results/paper/packings/w0.1.h5
-  output_dir: /work/main/results/paper/indents/depth_w0.1_mu0.1
+  packing: /work/wt-paper/results/paper/packings/w0.1.h5
+  output_dir: /work/wt-paper/results/paper/indents/depth_w0.1_mu0.1

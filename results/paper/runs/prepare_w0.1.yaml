@@ -1,7 +1,7 @@
 # campaign paper: packing at w = 0.1 w0 for every mu_s (relaxed without friction)
-# written by pipelines/workflow/campaign.py; inputs: "/work/main/tables/silica_fe_w0.1.h5"
+# written by pipelines/workflow/campaign.py; inputs: "/work/wt-paper/tables/silica_fe_w0.1.h5"
 version: 1
-table: /work/main/tables/silica_fe_w0.1.h5
+table: /work/wt-paper/tables/silica_fe_w0.1.h5
 particles:
   density_kg_per_m3: 2200
   youngs_modulus_GPa: 72.0
@@ -46,4 +46,4 @@ prepare:
   compaction_time_ns: 20
   relaxation:
     friction: none
-  output: /work/main/results/paper/packings/w0.1.h5
+  output: /work/wt-paper/results/paper/packings/w0.1.h5
