@@ -122,8 +122,10 @@ std::vector<std::string> create_output_directory(const std::string& dir) {
   }
   std::vector<std::string> made;
   for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
-    if (!fs::create_directory(*it, ec) && ec)
-      throw Error(it->string() + ": cannot create output directory: " + ec.message());
+    if (!fs::create_directory(*it, ec)) {
+      if (ec) throw Error(it->string() + ": cannot create output directory: " + ec.message());
+      continue;  // made meanwhile by someone else: not this run's
+    }
     made.push_back(it->string());
     std::lock_guard<std::mutex> g(written_mutex());
     created_list().push_back(it->string());
