@@ -6,7 +6,8 @@
 # temporary, no file under that final name, the previous final file untouched; a checkpoint
 # write that fails leaves the previous checkpoint, and --restart from it reproduces the
 # uninterrupted run; a failed run leaves no empty directory it made (the output directory, its
-# parents, snapshots/). With root and tmpfs, the same on a real full file system (ENOSPC).
+# parents, snapshots/). With root and tmpfs, the same on a real full file system (ENOSPC), where
+# indent, which knows a lower bound of its snapshots' size, refuses in its validation pass.
 # usage: check_write_faults.sh MADEM_DEM MADEM_TABLE FIXTURES_DIR TABLE_SPEC WORKDIR
 set -u
 dem=$1 table=$2 fixtures=$3 spec=$4 work=$5
@@ -86,9 +87,17 @@ if [ "$(id -u)" = 0 ] && mkdir -p "$work/tmpfs" && mount -t tmpfs -o size=256k t
   expect_fault tmpfs_export "$work/tmpfs" "$dem" export "$work/export.yaml" --overwrite -o "$work/tmpfs/p.data"
   [ -e "$work/tmpfs/p.data" ] && fail "tmpfs_export: partial file"
   expect_fault tmpfs_table "$work/tmpfs" "$table" write "$spec" -o "$work/tmpfs/t.h5"
-  expect_fault tmpfs_indent "$work/tmpfs" "$dem" indent "$fixtures/small_indent.yaml" --quiet -o "$work/tmpfs/indent/run"
-  [ -e "$work/tmpfs/indent" ] && { find "$work/tmpfs/indent"; fail "tmpfs_indent: the directories it made are left"; }
-  echo "real ENOSPC on a full tmpfs: 3 programs"
+  # indent knows a lower bound of what its snapshots need: refused by the validation pass, at once
+  # (file:line:col, the space free and needed), nothing created; run and --check alike
+  for extra in --quiet --check; do
+    "$dem" indent "$fixtures/small_indent.yaml" $extra -o "$work/tmpfs/indent/run" > "$work/tmpfs_indent.log" 2>&1; rc=$?
+    [ $rc -eq 1 ] || { cat "$work/tmpfs_indent.log"; fail "tmpfs_indent ($extra): exit $rc, not 1"; }
+    grep -q "small_indent.yaml:[0-9]*:[0-9]*: indent.output_dir: .*not enough free space: 0.00 MB free" "$work/tmpfs_indent.log" ||
+      { cat "$work/tmpfs_indent.log"; fail "tmpfs_indent ($extra): no clear message"; }
+    [ -e "$work/tmpfs/indent" ] && { find "$work/tmpfs/indent"; fail "tmpfs_indent ($extra): it created directories"; }
+  done
+  n=$((n + 1))
+  echo "real ENOSPC on a full tmpfs: 2 programs fail cleanly, indent refuses before any work"
   # a read-only file system: refused by the validation pass (run and --check), nothing written
   mkdir -p "$work/ro" && mount -t tmpfs -o ro,size=64k tmpfs "$work/ro" && trap 'umount "$work/tmpfs" "$work/ro" 2>/dev/null' EXIT
   for extra in --check --quiet; do

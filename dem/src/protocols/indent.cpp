@@ -136,7 +136,24 @@ void check_indent_inputs(const RunConfig& rc, const ProtocolOptions& opt, config
     const auto [r_min, r_max] = std::minmax_element(pf.particles.radius_nm.begin(), pf.particles.radius_nm.end());
     if (r_min != pf.particles.radius_nm.end())
       checks::table_covers(rc, doc, *r_min, *r_max, s.radius_nm, config_position(rc, rc.root["indent"]["radius_nm"]));
-    (void)resolve_spots(s, pf.particles, pf.box);
+    const std::size_t spots = resolve_spots(s, pf.particles, pf.box).size();
+    // A full disk is an input too: refuse a run whose snapshots alone cannot fit, before any
+    // work. A lower bound (the maximum load and the end of withdrawal per spot; ≥ 120 B per
+    // particle in a LAMMPS dump, ≥ 250 B in VTK with the contact network: 174 and 377 B measured
+    // on the default packing), so that no run that fits is refused.
+    const double per_particle = (s.write_dump ? 120.0 : 0.0) + (s.write_vtk ? 250.0 : 0.0);
+    const double needed = s.snapshot_turning_points ? 2.0 * static_cast<double>(spots) *
+                                                          static_cast<double>(pf.particles.size()) * per_particle
+                                                    : 0.0;
+    const double free_bytes = static_cast<double>(io::writable_bytes(s.output_dir, opt.reuse()));
+    if (needed > 0.0 && free_bytes < needed) {
+      char m[512];
+      std::snprintf(m, sizeof m,
+                    "indent.output_dir: %s: not enough free space: %.2f MB free, the snapshots alone need at least "
+                    "%.2f MB (2 per spot, %zu spot(s), %zu particles)",
+                    s.output_dir.c_str(), free_bytes / 1e6, needed / 1e6, spots, pf.particles.size());
+      doc.add_problem(config::ErrorCode::io, config_position(rc, rc.root["indent"]["output_dir"]) + ": " + m);
+    }
   });
 }
 

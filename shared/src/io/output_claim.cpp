@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <mutex>
 #include <sstream>
 
@@ -132,6 +133,19 @@ std::vector<std::string> create_output_directory(const std::string& dir) {
   }
   if (!fs::is_directory(target, ec)) throw Error(target.string() + ": cannot create output directory: not a directory");
   return made;
+}
+
+unsigned long long writable_bytes(const std::string& path, Reuse reuse) {
+  std::error_code ec;
+  fs::path p = fs::absolute(path, ec);
+  while (!p.empty() && !fs::exists(p, ec) && p != p.parent_path()) p = p.parent_path();
+  struct statvfs info {};
+  if (::statvfs(p.c_str(), &info) != 0) return std::numeric_limits<unsigned long long>::max();  // unknown: refuse nothing
+  unsigned long long bytes = static_cast<unsigned long long>(info.f_bavail) * info.f_frsize;
+  if (reuse != Reuse::fresh && fs::is_directory(fs::symlink_status(path, ec)))
+    for (fs::recursive_directory_iterator it(path, ec), end; !ec && it != end; it.increment(ec))
+      if (it->is_regular_file(ec)) bytes += it->file_size(ec);
+  return bytes;
 }
 
 std::vector<std::string> written_files() {

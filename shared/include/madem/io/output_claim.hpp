@@ -52,6 +52,12 @@ class OutputClaim {
 /// Returns the directories it made, deepest last.
 std::vector<std::string> create_output_directory(const std::string& dir);
 
+/// Bytes a run may still write at `path` (the nearest existing ancestor's file system, as an
+/// unprivileged user: statvfs f_bavail), plus, unless `fresh`, the regular files already in the
+/// directory (an --overwrite or --restart replaces them). The largest value if it cannot be told
+/// (nothing is refused on a guess).
+unsigned long long writable_bytes(const std::string& path, Reuse reuse);
+
 /// Every final path written by this process through the one write path (write_atomically).
 std::vector<std::string> written_files();
 void record_written(const std::string& final_path);
