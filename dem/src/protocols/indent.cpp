@@ -138,10 +138,11 @@ void check_indent_inputs(const RunConfig& rc, const ProtocolOptions& opt, config
       checks::table_covers(rc, doc, *r_min, *r_max, s.radius_nm, config_position(rc, rc.root["indent"]["radius_nm"]));
     const std::size_t spots = resolve_spots(s, pf.particles, pf.box).size();
     // A full disk is an input too: refuse a run whose snapshots alone cannot fit, before any
-    // work. A lower bound (the maximum load and the end of withdrawal per spot; ≥ 120 B per
-    // particle in a LAMMPS dump, ≥ 250 B in VTK with the contact network: 174 and 377 B measured
-    // on the default packing), so that no run that fits is refused.
-    const double per_particle = (s.write_dump ? 120.0 : 0.0) + (s.write_vtk ? 250.0 : 0.0);
+    // work. A lower bound, so that no run that fits is refused: the maximum load and the end of
+    // withdrawal per spot; ≥ 64 B per particle in a LAMMPS dump (14 columns, a position at full
+    // precision) and ≥ 96 B in VTK (its point and its nine point fields), against 174 and 377 B
+    // (with the contact network) measured on the default packing.
+    const double per_particle = (s.write_dump ? 64.0 : 0.0) + (s.write_vtk ? 96.0 : 0.0);
     const double needed = s.snapshot_turning_points ? 2.0 * static_cast<double>(spots) *
                                                           static_cast<double>(pf.particles.size()) * per_particle
                                                     : 0.0;
