@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -85,25 +86,27 @@ std::string list_of(const std::vector<std::string>& names, std::size_t total) {
   return s;
 }
 
+// `path` if it exists, else its nearest existing ancestor (where it would be created).
+fs::path nearest_existing(const fs::path& path) {
+  std::error_code ec;
+  fs::path p = fs::absolute(path, ec);
+  while (!p.empty() && !fs::exists(fs::status(p, ec)) && p != p.parent_path()) p = p.parent_path();
+  return p;
+}
+
 // Is `dir` (or the nearest existing ancestor, where it would be created) a writable directory?
 std::string unusable_directory(const fs::path& dir) {
   std::error_code ec;
-  fs::path p = fs::absolute(dir, ec);
-  while (!p.empty()) {
-    const auto st = fs::status(p, ec);
-    if (!ec && fs::exists(st)) {
-      if (!fs::is_directory(st)) return p == fs::absolute(dir) ? "exists and is not a directory" : p.string() + " is not a directory";
-      struct statvfs fs_info {};
-      if (::statvfs(p.c_str(), &fs_info) == 0 && (fs_info.f_flag & ST_RDONLY)) return "is on a read-only file system";
-      if (::access(p.c_str(), W_OK | X_OK) != 0)
-        return (p == fs::absolute(dir) ? std::string("is not writable") : p.string() + " is not writable") + " (" +
-               errno_text(errno) + ")";
-      return "";
-    }
-    if (p == p.parent_path()) break;
-    p = p.parent_path();
-  }
-  return "no existing parent directory";
+  const fs::path target = fs::absolute(dir, ec), p = nearest_existing(dir);
+  const auto st = fs::status(p, ec);
+  if (ec || !fs::exists(st)) return "no existing parent directory";
+  if (!fs::is_directory(st)) return p == target ? "exists and is not a directory" : p.string() + " is not a directory";
+  struct statvfs fs_info {};
+  if (::statvfs(p.c_str(), &fs_info) == 0 && (fs_info.f_flag & ST_RDONLY)) return "is on a read-only file system";
+  if (::access(p.c_str(), W_OK | X_OK) != 0)
+    return (p == target ? std::string("is not writable") : p.string() + " is not writable") + " (" + errno_text(errno) +
+           ")";
+  return "";
 }
 
 }  // namespace
@@ -136,15 +139,17 @@ std::vector<std::string> create_output_directory(const std::string& dir) {
 }
 
 unsigned long long writable_bytes(const std::string& path, Reuse reuse) {
-  std::error_code ec;
-  fs::path p = fs::absolute(path, ec);
-  while (!p.empty() && !fs::exists(p, ec) && p != p.parent_path()) p = p.parent_path();
   struct statvfs info {};
-  if (::statvfs(p.c_str(), &info) != 0) return std::numeric_limits<unsigned long long>::max();  // unknown: refuse nothing
+  if (::statvfs(nearest_existing(path).c_str(), &info) != 0)
+    return std::numeric_limits<unsigned long long>::max();  // unknown: refuse nothing
   unsigned long long bytes = static_cast<unsigned long long>(info.f_bavail) * info.f_frsize;
+  std::error_code ec;
   if (reuse != Reuse::fresh && fs::is_directory(fs::symlink_status(path, ec)))
-    for (fs::recursive_directory_iterator it(path, ec), end; !ec && it != end; it.increment(ec))
-      if (it->is_regular_file(ec)) bytes += it->file_size(ec);
+    for (fs::recursive_directory_iterator it(path, ec), end; !ec && it != end; it.increment(ec)) {
+      const std::uintmax_t size = it->is_regular_file(ec) ? it->file_size(ec) : 0;
+      if (ec) return std::numeric_limits<unsigned long long>::max();  // unknown: refuse nothing
+      bytes += size;
+    }
   return bytes;
 }
 

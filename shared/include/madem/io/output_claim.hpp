@@ -54,8 +54,8 @@ std::vector<std::string> create_output_directory(const std::string& dir);
 
 /// Bytes a run may still write at `path` (the nearest existing ancestor's file system, as an
 /// unprivileged user: statvfs f_bavail), plus, unless `fresh`, the regular files already in the
-/// directory (an --overwrite or --restart replaces them). The largest value if it cannot be told
-/// (nothing is refused on a guess).
+/// directory (an --overwrite or --restart may replace them; counted whole, so that the estimate
+/// errs towards free). The largest value if it cannot be told (nothing is refused on a guess).
 unsigned long long writable_bytes(const std::string& path, Reuse reuse);
 
 /// Every final path written by this process through the one write path (write_atomically).

@@ -161,6 +161,8 @@ struct MindlinStep {
   double damping;        // η_t |v_slip|² dt (0 without a dashpot)
   ContactLoad load;      // the load it was given, with this law's part added
 };
+// (always inlined: left out of line, GCC 12 calls it from the lane kernels, its std::fma calls
+// then libm's, and the contact kernels are not vectorised)
 [[gnu::always_inline]] inline MindlinStep mindlin_step(Lane3 history, double stored_before, Lane3 n, Lane3 slip,
                                 double dt, double lever_i, double lever_j, double shear_modulus, double a,
                                 double mu_s, double fn0, double eta_t, ContactLoad load) {
