@@ -53,11 +53,18 @@ set_tests_properties(io.shipped_tables PROPERTIES LABELS "unit;io;table" PASS_RE
 # the shipped campaign results: every run made by a clean commit on the table bytes tables/ ships
 add_test(NAME io.shipped_results COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/io/check_shipped_results.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(io.shipped_results PROPERTIES LABELS "unit;io" PASS_REGULAR_EXPRESSION "shipped results are current")
-# corrupt tables (NaN, flags, energy vs force, E* vs moduli, absurd extents) are refused
+# corrupt tables (NaN, flags, energy vs force, E* vs moduli, absurd extents, jump records off
+# their curves, Tabor/Maugis parameters off their definitions) are refused
 add_test(NAME io.corrupt_tables COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/io/check_corrupt_tables.py
                                         $<TARGET_FILE:madem-table> ${PROJECT_SOURCE_DIR}/tables/silica_md_w7.h5
-                                        ${CMAKE_CURRENT_BINARY_DIR}/corrupt_tables)
-set_tests_properties(io.corrupt_tables PROPERTIES LABELS "unit;io;table;reliability" PASS_REGULAR_EXPRESSION "9 passed, 0 failed")
+                                        ${CMAKE_CURRENT_BINARY_DIR}/corrupt_tables ${PROJECT_SOURCE_DIR}/tables/silica_fe_w7.h5)
+set_tests_properties(io.corrupt_tables PROPERTIES LABELS "unit;io;table;reliability" PASS_REGULAR_EXPRESSION "15 passed, 0 failed")
+# every uncompressed number of the FE table halved or doubled in the file's bytes: refused, except
+# the FE's own error estimates (not re-derivable), which are the only ones accepted
+add_test(NAME io.table_bit_flips COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/io/check_table_bit_flips.py
+                                         $<TARGET_FILE:madem-table> ${PROJECT_SOURCE_DIR}/tables/silica_fe_w7.h5
+                                         ${CMAKE_CURRENT_BINARY_DIR}/table_bit_flips)
+set_tests_properties(io.table_bit_flips PROPERTIES LABELS "unit;io;table;reliability" PASS_REGULAR_EXPRESSION "; 0 failed")
 
 if(MADEM_HAVE_FE_CONTACT)
   madem_add_gtest(NAME test_fe_table_exchange SOURCES io/test_fe_table_exchange.cpp LIBS madem_shared LABELS "unit;io;fe")

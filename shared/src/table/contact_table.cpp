@@ -79,6 +79,55 @@ void validate_branch(const BranchCurve& b, const JumpPoint& jump, const std::str
                     std::to_string(std::fabs(b.force_nN.front())) + " nN");
 }
 
+// A jump record against its branch (FORMAT.md, "Branches, jumps, cutoff"). With a jump its forces
+// and energies are the two samples of the duplicated node (the lower-δ side first: loading
+// before/after jump-in, retraction after/before pull-off). Without one it marks the contact
+// onset: equal values before and after, a sample's values where it sits on one (the writers
+// take it from the dense path, which the sampling may thin away), and the contact radius zero
+// at every sample below it and positive above it. The DEM bonds and breaks pairs at these
+// approaches and books the energy steps as hysteresis: a record that left its curve (a flipped
+// bit, an edit) would change both with no other check failing. Tolerance 1e-9 of the scales.
+void validate_jump_record(const BranchCurve& b, const JumpPoint& j, bool lower_side_is_before,
+                          const std::string& where, const Scales& sc) {
+  const double tol_f = 1e-9 * sc.force_nN, tol_e = 1e-9 * sc.energy_aJ();
+  const std::string kind = lower_side_is_before ? "jump-in" : "pull-off";
+  auto disagree = [&](const char* what, double recorded, double curve) {
+    std::ostringstream m;
+    m.precision(17);
+    m << kind << " record's " << what << " " << recorded << " disagrees with the branch's sample " << curve
+      << " at its approach " << j.approach_nm << " nm";
+    fail(where, m.str());
+  };
+  const std::vector<double>& d = b.approach_nm;
+  if (!(j.approach_nm >= d.front() && j.approach_nm <= d.back()))
+    fail(where, kind + " approach " + std::to_string(j.approach_nm) + " nm outside the branch's approach range");
+  const std::size_t k = static_cast<std::size_t>(std::lower_bound(d.begin(), d.end(), j.approach_nm) - d.begin());
+  const bool at_node = d[k] == j.approach_nm;
+  // (present: validate_branch found the duplicated node k, k + 1 at the recorded approach)
+  const std::size_t before = j.present && !lower_side_is_before ? k + 1 : k;
+  const std::size_t after = j.present && lower_side_is_before ? k + 1 : k;
+  if (!j.present && (std::fabs(j.force_before_nN - j.force_after_nN) > tol_f ||
+                     std::fabs(j.energy_before_aJ - j.energy_after_aJ) > tol_e))
+    fail(where, kind + " record without a jump (the contact onset) has different values before and after");
+  if (j.present || at_node) {
+    if (std::fabs(j.force_before_nN - b.force_nN[before]) > tol_f) disagree("force before", j.force_before_nN, b.force_nN[before]);
+    if (std::fabs(j.force_after_nN - b.force_nN[after]) > tol_f) disagree("force after", j.force_after_nN, b.force_nN[after]);
+    if (std::fabs(j.energy_before_aJ - b.energy_aJ[before]) > tol_e)
+      disagree("energy before", j.energy_before_aJ, b.energy_aJ[before]);
+    if (std::fabs(j.energy_after_aJ - b.energy_aJ[after]) > tol_e)
+      disagree("energy after", j.energy_after_aJ, b.energy_aJ[after]);
+  }
+  if (j.present || !b.has_contact_radius()) return;
+  for (std::size_t i = 0; i < d.size(); ++i)
+    if ((d[i] < j.approach_nm && b.contact_radius_nm[i] != 0.0) || (d[i] > j.approach_nm && !(b.contact_radius_nm[i] > 0.0))) {
+      std::ostringstream m;
+      m.precision(17);
+      m << kind << " record without a jump marks the contact onset at " << j.approach_nm << " nm, but the contact radius is "
+        << b.contact_radius_nm[i] << " nm at sample " << i << " (approach " << d[i] << " nm)";
+      fail(where, m.str());
+    }
+}
+
 }  // namespace
 
 void validate(const ContactTable& table, const std::string& origin) {
@@ -112,9 +161,24 @@ void validate(const ContactTable& table, const std::string& origin) {
             !std::isfinite(j->energy_before_aJ) || !std::isfinite(j->energy_after_aJ))
           fail(w.str(), std::string(j == &r.jump_in ? "jump-in" : "pull-off") + " point has a non-finite value");
       if (i > 0 && !(r.radius_nm > p.radii[i - 1].radius_nm)) fail(w.str(), "radii must increase strictly");
-      const double fs = scales_for(p, r.radius_nm).force_nN;
-      validate_branch(r.loading, r.jump_in, w.str() + ", loading", fs);
-      validate_branch(r.retraction, r.pull_off, w.str() + ", retraction", fs);
+      const Scales sc = scales_for(p, r.radius_nm);
+      validate_branch(r.loading, r.jump_in, w.str() + ", loading", sc.force_nN);
+      validate_branch(r.retraction, r.pull_off, w.str() + ", retraction", sc.force_nN);
+      validate_jump_record(r.loading, r.jump_in, true, w.str() + ", loading", sc);
+      validate_jump_record(r.retraction, r.pull_off, false, w.str() + ", retraction", sc);
+      if (p.work_of_adhesion > 0.0) {  // (FORMAT.md: μ and λ from R*, w, E*, z0; informational, but printed and plotted)
+        const contact_theory::AdhesivePair ap = p.adhesive_pair(r.radius_nm);
+        const double mu = contact_theory::tabor_parameter(ap, p.equilibrium_gap_nm);
+        const double lambda = contact_theory::maugis_parameter(
+            ap, contact_theory::lj_peak_stress_GPa(p.work_of_adhesion, p.equilibrium_gap_nm));
+        if (!(std::fabs(r.tabor_parameter - mu) <= 1e-9 * mu) || !(std::fabs(r.maugis_parameter - lambda) <= 1e-9 * lambda)) {
+          std::ostringstream m;
+          m.precision(17);
+          m << "Tabor and Maugis parameters " << r.tabor_parameter << ", " << r.maugis_parameter
+            << " disagree with their definitions from R*, w, E* and z0 (" << mu << ", " << lambda << ")";
+          fail(w.str(), m.str());
+        }
+      }
       if (r.loading.approach_nm.front() != r.retraction.approach_nm.front() ||
           r.loading.approach_nm.back() != r.retraction.approach_nm.back())
         fail(w.str(), "loading and retraction must span the same approach range");
