@@ -243,7 +243,7 @@ add_test(NAME cli.madem_dem.corrupt_checkpoint
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dem/check_corrupt_checkpoint.sh $<TARGET_FILE:madem-dem>
                  ${dembad}/small_indent_restart.yaml ${CMAKE_CURRENT_BINARY_DIR}/corrupt_checkpoint)
 set_tests_properties(cli.madem_dem.corrupt_checkpoint PROPERTIES LABELS "dem;cli;restart;reliability"
-                     PASS_REGULAR_EXPRESSION "corrupt checkpoints are refused")
+                     PASS_REGULAR_EXPRESSION "corrupt checkpoints are refused with the field named, changed bytes by the seal")
 # the fixture compacts for 15000 steps and checkpoints every 250: stopped 600 steps into a stage,
 # the last checkpoint is 100 steps back in that stage
 foreach(stage_stop "0:600" "1:15600")

@@ -6,8 +6,10 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <limits>
+#include <string>
 
 #include "madem/dem/io/packing_io.hpp"
 #include "madem/error.hpp"
@@ -87,4 +89,25 @@ TEST(PackingValidation, AllProblemsAtOnce) {
   EXPECT_NE(m.find("velocity is not finite"), std::string::npos) << m;
   EXPECT_NE(m.find("below the substrate"), std::string::npos) << m;
   EXPECT_NE(m.find("radius must be finite"), std::string::npos) << m;
+}
+
+// The digest behind the tables' provenance and the checkpoints' seals, against FIPS 180-4's
+// examples (and the million-'a' message of its test suite, which crosses many blocks), and a
+// file's digest after a skipped header equal to the digest of the rest.
+TEST(Sha256, KnownDigests) {
+  using madem::dem::sha256_of_bytes;
+  EXPECT_EQ(sha256_of_bytes(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(sha256_of_bytes("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(sha256_of_bytes("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
+            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+  EXPECT_EQ(sha256_of_bytes(std::string(1000000, 'a')),
+            "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / ("madem_sha256_" + std::to_string(getpid()));
+  {
+    std::ofstream out(file, std::ios::binary);
+    out << std::string(512, 'x') << std::string(70000, 'a') << "abc";  // (past the reader's 64 kB buffer)
+  }
+  EXPECT_EQ(madem::dem::sha256_of_file(file.string(), 512), sha256_of_bytes(std::string(70000, 'a') + "abc"));
+  EXPECT_EQ(madem::dem::sha256_of_file(file.string()), sha256_of_bytes(std::string(512, 'x') + std::string(70000, 'a') + "abc"));
+  std::filesystem::remove(file);
 }

@@ -1,9 +1,11 @@
 // SHA-256 (FIPS 180-4), for recording which table files a run used.
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "madem/dem/io/packing_io.hpp"
@@ -40,33 +42,60 @@ void compress(std::array<std::uint32_t, 8>& h, const unsigned char* block) {
   }
   h[0] += a; h[1] += b; h[2] += c; h[3] += d; h[4] += e; h[5] += f; h[6] += g; h[7] += hh;
 }
+// FIPS 180-4's padding and the final digest, streamed: update() any number of times, then hex().
+class Sha256 {
+ public:
+  void update(const unsigned char* data, std::size_t n) {
+    total_ += n;
+    if (!tail_.empty()) {  // complete the pending block first
+      const std::size_t take = std::min(n, 64 - tail_.size());
+      tail_.insert(tail_.end(), data, data + take);
+      data += take;
+      n -= take;
+      if (tail_.size() == 64) {
+        compress(h_, tail_.data());
+        tail_.clear();
+      }
+    }
+    for (; n >= 64; data += 64, n -= 64) compress(h_, data);
+    tail_.insert(tail_.end(), data, data + n);
+  }
+  std::string hex() {
+    tail_.push_back(0x80);
+    while (tail_.size() % 64 != 56) tail_.push_back(0);
+    const std::uint64_t bits = total_ * 8;
+    for (int i = 7; i >= 0; --i) tail_.push_back(static_cast<unsigned char>(bits >> (8 * i)));
+    for (std::size_t off = 0; off < tail_.size(); off += 64) compress(h_, tail_.data() + off);
+    char out[65];
+    for (int i = 0; i < 8; ++i) std::snprintf(out + 8 * i, 9, "%08x", h_[i]);
+    return std::string(out, 64);
+  }
+
+ private:
+  std::array<std::uint32_t, 8> h_{0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
+                                  0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
+  std::uint64_t total_ = 0;
+  std::vector<unsigned char> tail_;
+};
 }  // namespace
 
-std::string sha256_of_file(const std::string& path) {
+std::string sha256_of_file(const std::string& path, std::uintmax_t skip_bytes) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot read file for checksum");
-  std::array<std::uint32_t, 8> h{0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
-                                 0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
+  if (skip_bytes > 0 && !in.seekg(static_cast<std::streamoff>(skip_bytes))) throw Error(path + ": shorter than its header");
+  Sha256 sha;
   std::vector<unsigned char> buf(1 << 16);
-  std::uint64_t total = 0;
-  std::vector<unsigned char> tail;
   while (in) {
     in.read(reinterpret_cast<char*>(buf.data()), static_cast<std::streamsize>(buf.size()));
-    const std::size_t got = static_cast<std::size_t>(in.gcount());
-    total += got;
-    tail.insert(tail.end(), buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(got));
-    std::size_t off = 0;
-    for (; off + 64 <= tail.size(); off += 64) compress(h, tail.data() + off);
-    tail.erase(tail.begin(), tail.begin() + static_cast<std::ptrdiff_t>(off));
+    sha.update(buf.data(), static_cast<std::size_t>(in.gcount()));
   }
-  tail.push_back(0x80);
-  while (tail.size() % 64 != 56) tail.push_back(0);
-  const std::uint64_t bits = total * 8;
-  for (int i = 7; i >= 0; --i) tail.push_back(static_cast<unsigned char>(bits >> (8 * i)));
-  for (std::size_t off = 0; off < tail.size(); off += 64) compress(h, tail.data() + off);
-  char hex[65];
-  for (int i = 0; i < 8; ++i) std::snprintf(hex + 8 * i, 9, "%08x", h[i]);
-  return std::string(hex, 64);
+  return sha.hex();
+}
+
+std::string sha256_of_bytes(std::string_view bytes) {
+  Sha256 sha;
+  sha.update(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size());
+  return sha.hex();
 }
 
 }  // namespace madem::dem

@@ -129,14 +129,16 @@ void check_indent_inputs(const RunConfig& rc, const ProtocolOptions& opt, config
   Settings s;
   if (!checks::attempt(doc, [&] { s = read_indent_settings(rc); })) return;
   checks::output_usable(rc, doc, "indent", "output_dir", s.output_dir, /*directory=*/true, opt.reuse());
-  if (const fs::path cp = fs::path(s.output_dir) / "checkpoint.h5"; opt.restart && !fs::exists(cp))
-    doc.add_problem(config::ErrorCode::io, cp.string() + ": no checkpoint to restart from");
+  const fs::path cp = fs::path(s.output_dir) / "checkpoint.h5";
+  if (opt.restart && !fs::exists(cp)) doc.add_problem(config::ErrorCode::io, cp.string() + ": no checkpoint to restart from");
+  std::size_t n_spots = 0;  // (0: the packing did not resolve)
   checks::attempt(doc, [&] {
     const PackingFile pf = checks::read_packing_at(rc, "indent", "packing", s.packing);
     const auto [r_min, r_max] = std::minmax_element(pf.particles.radius_nm.begin(), pf.particles.radius_nm.end());
     if (r_min != pf.particles.radius_nm.end())
       checks::table_covers(rc, doc, *r_min, *r_max, s.radius_nm, config_position(rc, rc.root["indent"]["radius_nm"]));
     const std::size_t spots = resolve_spots(s, pf.particles, pf.box).size();
+    n_spots = spots;
     // A full disk is an input too: refuse a run whose snapshots alone cannot fit, before any
     // work. A lower bound, so that no run that fits is refused: the maximum load and the end of
     // withdrawal per spot; ≥ 64 B per particle in a LAMMPS dump (14 columns, a position at full
@@ -156,6 +158,14 @@ void check_indent_inputs(const RunConfig& rc, const ProtocolOptions& opt, config
       doc.add_problem(config::ErrorCode::io, config_position(rc, rc.root["indent"]["output_dir"]) + ": " + m);
     }
   });
+  // --restart: the checkpoint as the run reads it before its first step (its configuration and
+  // packing, every field, its location among the spots), so that --check refuses what the run
+  // would (it only looked for the file before)
+  if (opt.restart && n_spots > 0 && fs::exists(cp))
+    checks::attempt(doc, [&] {
+      const Checkpoint c = read_checkpoint(cp, rc.resolved_yaml, sha256_of_file(s.packing));
+      if (c.location >= n_spots) throw Error(cp.string() + ": location index out of range");
+    });
 }
 
 namespace {

@@ -165,6 +165,10 @@ std::string prepare_checkpoint_path(const std::string& output) {
   return std::filesystem::path(output).replace_extension(".checkpoint.h5").string();
 }
 
+namespace {
+void read_prepare_checkpoint_only(const std::string& path, const std::string& resolved);  // (below)
+}  // namespace
+
 void check_prepare_inputs(const RunConfig& rc, const ProtocolOptions& opt, config::Document& doc) {
   namespace fs = std::filesystem;
   PrepareSettings s;
@@ -176,6 +180,10 @@ void check_prepare_inputs(const RunConfig& rc, const ProtocolOptions& opt, confi
     doc.add_problem(config::ErrorCode::io, config_position(rc, rc.root["prepare"]["output"]) + ": prepare.output: " + checkpoint +
                                                " holds an interrupted run: pass --restart to continue it or --overwrite to start over");
   if (opt.restart && !fs::exists(checkpoint)) doc.add_problem(config::ErrorCode::io, checkpoint + ": no checkpoint to restart from");
+  // --restart: the checkpoint as the run reads it (its configuration, every field), so that
+  // --check refuses what the run would
+  if (opt.restart && fs::exists(checkpoint))
+    checks::attempt(doc, [&] { read_prepare_checkpoint_only(checkpoint, rc.resolved_yaml); });
   if (s.diameter_distribution == "file" &&
       !checks::attempt(doc, [&] {
         try {
@@ -286,6 +294,10 @@ PrepareCheckpoint read_prepare_checkpoint(const std::string& path, const std::st
   c.compaction_time_ns = root.read_double_attribute("compaction_time_ns");
   c.engine = read_engine_state(root.open_group("engine"));
   return c;
+}
+
+void read_prepare_checkpoint_only(const std::string& path, const std::string& resolved) {
+  (void)read_prepare_checkpoint(path, resolved);
 }
 
 // Steps this invocation may still run (--stop-after-steps; < 0: no limit).

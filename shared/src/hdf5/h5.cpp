@@ -1,5 +1,6 @@
 #include "madem/hdf5/h5.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
@@ -274,7 +275,7 @@ std::vector<double> Group::read_dataset(const std::string& name, const std::stri
 // unpredictable temporary, full write, rename). HDF5 itself never writes to disk, so a full disk
 // is an error of ours, with the reason, and never a failed H5Fclose that leaves the library with
 // an object it cannot close (that ended in a SIGSEGV at exit).
-File File::create(const std::string& path) {
+File File::create(const std::string& path, std::size_t userblock_bytes) {
   quiet_hdf5();
   static std::atomic<unsigned long> serial{0};
   const std::string memory_name = path + ".in-memory." + std::to_string(serial++);
@@ -282,11 +283,12 @@ File File::create(const std::string& path) {
   if (!fapl.valid() || H5Pset_fapl_core(fapl.id(), 1 << 20, 0) < 0)
     throw TableError(path + ": cannot set up the in-memory HDF5 file");
   Handle fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);  // the root group without modification times
-  if (!fcpl.valid() || H5Pset_obj_track_times(fcpl.id(), false) < 0)
+  if (!fcpl.valid() || H5Pset_obj_track_times(fcpl.id(), false) < 0 ||
+      (userblock_bytes > 0 && H5Pset_userblock(fcpl.id(), userblock_bytes) < 0))
     throw TableError(path + ": cannot set up the in-memory HDF5 file");
   hid_t f = H5Fcreate(memory_name.c_str(), H5F_ACC_TRUNC, fcpl.id(), fapl.id());
   if (f < 0) throw TableError(path + ": cannot create the HDF5 file");
-  return File(Group(Handle(f, H5Fclose), path, "/"), path, memory_name);
+  return File(Group(Handle(f, H5Fclose), path, "/"), path, memory_name, userblock_bytes);
 }
 
 File File::open_read_only(const std::string& path) {
@@ -314,6 +316,17 @@ void File::commit() {
   if (H5Fget_file_image(root_.id(), image.data(), image.size()) != size)
     throw TableError(final_path_ + ": cannot take the file image");
   root_ = Group(Handle(), final_path_, "/");  // closes the in-memory file
+  if (userblock_ > 0) {  // (the image starts at the superblock: the user block goes in front)
+    std::string block(userblock_, '\0');
+    if (seal_) {
+      const std::string text = seal_(image);
+      if (text.size() > userblock_) throw TableError(final_path_ + ": the seal does not fit the user block");
+      std::copy(text.begin(), text.end(), block.begin());
+    }
+    image.insert(0, block);
+  } else if (seal_) {
+    throw TableError(final_path_ + ": no user block to seal");
+  }
   try {
     io::write_atomically(final_path_, image);
   } catch (const Error& e) {

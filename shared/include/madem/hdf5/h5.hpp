@@ -7,7 +7,9 @@
 #include <hdf5.h>
 
 #include <cstdint>
+#include <functional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -80,24 +82,33 @@ class Group {
 /// the final name, nor a temporary, and a full disk is an Error with the reason.
 class File {
  public:
-  static File create(const std::string& path);
+  /// `userblock_bytes` > 0 (a power of two ≥ 512): the file starts with that many bytes the HDF5
+  /// library ignores (its user block), which seal() fills at commit.
+  static File create(const std::string& path, std::size_t userblock_bytes = 0);
   static File open_read_only(const std::string& path);
   Group& root() { return root_; }
   const Group& root() const { return root_; }
+  /// At commit, the user block gets `text(rest)`, rest = the file's bytes after the user block
+  /// (a digest of them, say); the text must fit the user block.
+  void seal(std::function<std::string(std::string_view rest)> text) { seal_ = std::move(text); }
   /// Flushes, closes and writes the file to its final name atomically.
   void commit();
   ~File();
   File(File&& o) noexcept
       : root_(std::move(o.root_)), final_path_(std::move(o.final_path_)),
-        tmp_path_(std::exchange(o.tmp_path_, std::string())), committed_(o.committed_) {}
+        tmp_path_(std::exchange(o.tmp_path_, std::string())), committed_(o.committed_),
+        userblock_(o.userblock_), seal_(std::move(o.seal_)) {}
   File& operator=(File&&) = delete;
 
  private:
-  File(Group root, std::string final_path, std::string tmp_path)
-      : root_(std::move(root)), final_path_(std::move(final_path)), tmp_path_(std::move(tmp_path)) {}
+  File(Group root, std::string final_path, std::string tmp_path, std::size_t userblock = 0)
+      : root_(std::move(root)), final_path_(std::move(final_path)), tmp_path_(std::move(tmp_path)),
+        userblock_(userblock) {}
   Group root_;
   std::string final_path_, tmp_path_;
   bool committed_ = false;
+  std::size_t userblock_ = 0;
+  std::function<std::string(std::string_view)> seal_;
 };
 
 }  // namespace madem::h5

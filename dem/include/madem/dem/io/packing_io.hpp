@@ -12,8 +12,10 @@
 //                previous_normal_force (nN), previous_normal_energy (aJ) — 1.0 files still read
 //   /substrate_contacts  same per particle (id_j = −1)
 //   /statistics  attributes of the preparation (packing fraction, coordination, …)
+#include <cstdint>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "madem/dem/engine.hpp"
@@ -38,7 +40,9 @@ PackingFile read_packing(const std::string& path, double density);
 /// runs use (neighbor/spatial_order.hpp); pair histories are keyed by id and stay as they are.
 PackingFile in_spatial_order(PackingFile p);
 
-/// SHA-256 of a file, hex (provenance of tables used).
-std::string sha256_of_file(const std::string& path);
+/// SHA-256 of a file's bytes (after its first `skip_bytes`), as 64 hex digits.
+std::string sha256_of_file(const std::string& path, std::uintmax_t skip_bytes = 0);
+/// SHA-256 of `bytes`, as 64 hex digits.
+std::string sha256_of_bytes(std::string_view bytes);
 
 }  // namespace madem::dem
