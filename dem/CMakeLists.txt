@@ -12,6 +12,7 @@ add_library(madem_dem STATIC
   src/config/protocol_settings.cpp
   src/io/packing_io.cpp
   src/io/sha256.cpp
+  src/io/sealed_file.cpp
   src/io/array_io.cpp
   src/io/checkpoint_io.cpp
   src/io/snapshot_io.cpp

@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <string>
 
@@ -110,4 +112,41 @@ TEST(Sha256, KnownDigests) {
   EXPECT_EQ(madem::dem::sha256_of_file(file.string(), 512), sha256_of_bytes(std::string(70000, 'a') + "abc"));
   EXPECT_EQ(madem::dem::sha256_of_file(file.string()), sha256_of_bytes(std::string(512, 'x') + std::string(70000, 'a') + "abc"));
   std::filesystem::remove(file);
+}
+
+// A packing is written sealed (format 1.2): read back as written; one byte changed anywhere
+// after the seal — here a letter of a text attribute — or the seal
+// removed is refused naming the file; the unsealed 1.1 fixture is still read.
+TEST(PackingValidation, SealedOnWriteChangedBytesRefused) {
+  const PackingFile p = read_packing(fixture.string(), density);
+  const fs::path out = fs::temp_directory_path() / ("madem_sealed_packing_" + std::to_string(::getpid()) + ".h5");
+  write_packing(p, out.string());
+  EXPECT_EQ(read_packing(out.string(), density).particles.size(), p.particles.size());
+  std::string bytes;
+  {
+    std::ifstream in(out, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  ASSERT_EQ(bytes.compare(0, 13, "MADEM-SHA256 "), 0) << "not sealed";
+  const std::size_t at = bytes.find("madem-packing");  // (the format attribute's text)
+  ASSERT_NE(at, std::string::npos);
+  auto read_back = [&](const std::string& b) {
+    std::ofstream(out, std::ios::binary | std::ios::trunc) << b;
+    try {
+      (void)read_packing(out.string(), density);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  std::string changed = bytes;
+  changed[at] = 'M';
+  const std::string e1 = read_back(changed);
+  EXPECT_NE(e1.find("its SHA-256 seal does not match"), std::string::npos) << e1;
+  EXPECT_NE(e1.find(out.string()), std::string::npos) << e1;
+  std::string unsealed = bytes;
+  std::fill(unsealed.begin(), unsealed.begin() + 512, '\0');
+  const std::string e2 = read_back(unsealed);
+  EXPECT_NE(e2.find("without its seal"), std::string::npos) << e2;
+  fs::remove(out);
 }

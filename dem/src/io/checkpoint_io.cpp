@@ -3,11 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <string_view>
 
 #include "array_io.hpp"
 #include "madem/dem/io/packing_io.hpp"
+#include "madem/dem/io/sealed_file.hpp"
 #include "madem/error.hpp"
 
 namespace madem::dem {
@@ -222,42 +221,21 @@ EngineState read_engine_state(const h5::Group& g) {
   return s;
 }
 
-// A checkpoint is sealed (format 1.1): its first 512 bytes, which HDF5 leaves to the user, hold
-// the SHA-256 of the rest of the file. A restart must reproduce the uninterrupted run bit for
-// bit, and most of a checkpoint — an indenter's velocity, the energy and load series so far —
-// has no invariant a reader could check: a changed byte (bit rot, a bad copy) is found by the
-// digest, not by validation.
-constexpr std::size_t seal_bytes = 512;
-constexpr std::string_view seal_magic = "MADEM-SHA256 ";
-
+// A checkpoint is sealed (format 1.1, sealed_file.hpp): a restart must reproduce the
+// uninterrupted run bit for bit, and much of a checkpoint — an indenter's velocity, the energy
+// and load series so far — has no invariant a reader could check.
 h5::File create_checkpoint(const std::string& path, const std::string& format, const std::string& resolved) {
-  h5::File f = h5::File::create(path, seal_bytes);
+  h5::File f = create_sealed(path);
   const h5::Group& root = f.root();
   root.write_attribute("format", format);
   root.write_attribute("format_version", std::string("1.1"));
   write_program_provenance(root, resolved);
-  f.seal([](std::string_view rest) { return std::string(seal_magic) + sha256_of_bytes(rest) + "\n"; });
   return f;
 }
 
-namespace {
-// The seal of a checkpoint: the digest it records ("" if its user block holds none).
-std::string recorded_digest(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string head(seal_magic.size() + 64, '\0');
-  if (!in.read(head.data(), static_cast<std::streamsize>(head.size())) || head.compare(0, seal_magic.size(), seal_magic) != 0)
-    return "";
-  return head.substr(seal_magic.size());
-}
-}  // namespace
-
 h5::File open_checkpoint(const std::string& path, const std::string& format, const std::string& resolved) {
   if (!std::filesystem::exists(path)) throw Error(path + ": no checkpoint to restart from");
-  // the seal before the HDF5 library parses anything
-  const std::string recorded = recorded_digest(path);
-  if (!recorded.empty() && recorded != sha256_of_file(path, seal_bytes))
-    throw Error(path + ": the checkpoint's bytes differ from those it was written with (its SHA-256 seal does not "
-                       "match): the file is corrupt or was changed");
+  const bool sealed = verify_seal(path);  // (before the HDF5 library parses anything)
   h5::File f = h5::File::open_read_only(path);
   const h5::Group& root = f.root();
   if (!root.has_attribute("format") || root.read_string_attribute("format") != format)
@@ -266,7 +244,7 @@ h5::File open_checkpoint(const std::string& path, const std::string& format, con
   const std::string version = root.has_attribute("format_version") ? root.read_string_attribute("format_version") : "";
   if (version != "1.0" && version != "1.1")
     root.fail("/", "format_version '" + version + "' is not one this program reads (1.0, 1.1)");
-  if (version == "1.1" && recorded.empty())
+  if (version == "1.1" && !sealed)
     root.fail("/", "a sealed checkpoint (format 1.1) without its seal: the file is corrupt");
   if (root.read_string_attribute("input_config") != resolved)
     root.fail("/", "the checkpoint was written with a different configuration (compare its attribute input_config)");

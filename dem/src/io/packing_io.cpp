@@ -5,6 +5,7 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "madem/dem/io/sealed_file.hpp"
 #include "madem/dem/neighbor/spatial_order.hpp"
 #include "madem/error.hpp"
 #include "madem/hdf5/h5.hpp"
@@ -37,10 +38,10 @@ std::vector<PairHistoryRecord> read_records(const h5::Group& g) {
 }  // namespace
 
 void write_packing(const PackingFile& p, const std::string& path) {
-  h5::File file = h5::File::create(path);
+  h5::File file = create_sealed(path);
   const h5::Group& root = file.root();
   root.write_attribute("format", std::string("madem-packing"));
-  root.write_attribute("format_version", std::string("1.1"));
+  root.write_attribute("format_version", std::string("1.2"));
   root.write_attribute("creator", p.creator.empty() ? std::string("madem-dem") : p.creator);
   write_program_provenance(root, p.input_config);
   root.write_attribute("table_file", p.table_file);
@@ -147,12 +148,15 @@ void validate_packing(const PackingFile& p, const std::string& path) {
 }  // namespace
 
 PackingFile read_packing(const std::string& path, double density) {
+  const bool sealed = verify_seal(path);  // (before the HDF5 library parses anything)
   h5::File file = h5::File::open_read_only(path);
   const h5::Group& root = file.root();
   if (!root.has_attribute("format") || root.read_string_attribute("format") != "madem-packing")
     root.fail("/", "not a MADEM packing file (attribute 'format' missing or different)");
   const std::string version = root.read_string_attribute("format_version");
   if (version.rfind("1.", 0) != 0) root.fail("/", "unsupported packing format_version " + version);
+  if (!sealed && version != "1.0" && version != "1.1")  // (1.2 on: sealed, sealed_file.hpp)
+    root.fail("/", "a sealed packing (format " + version + ") without its seal: the file is corrupt");
   PackingFile p;
   p.input_config = root.read_string_attribute("input_config");
   p.table_file = root.read_string_attribute("table_file");

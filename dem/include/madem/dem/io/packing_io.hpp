@@ -1,7 +1,9 @@
 #pragma once
 // Packing files (HDF5): particles, box, substrate, contact histories and bond states, so an
 // indentation starts from the relaxed, bonded state. Layout:
-//   /            format "madem-packing", format_version "1.1", creator, creator_version,
+//   (from 1.2 sealed: the SHA-256 of the file in its user block, sealed_file.hpp; 1.0 and 1.1
+//   files, unsealed, still read)
+//   /            format "madem-packing", format_version "1.2", creator, creator_version,
 //                git_commit, created_utc, input_config (resolved YAML), table_file, table_sha256
 //   /box         attributes length_x_nm, length_y_nm, substrate_height_nm
 //   /particles   id (1), radius (nm), position (nm, n×3), velocity (m/s, n×3),
