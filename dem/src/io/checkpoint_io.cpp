@@ -5,7 +5,6 @@
 #include <filesystem>
 
 #include "array_io.hpp"
-#include "madem/dem/io/packing_io.hpp"
 #include "madem/dem/io/sealed_file.hpp"
 #include "madem/error.hpp"
 
