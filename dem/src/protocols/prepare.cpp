@@ -166,7 +166,33 @@ std::string prepare_checkpoint_path(const std::string& output) {
 }
 
 namespace {
-void read_prepare_checkpoint_only(const std::string& path, const std::string& resolved);  // (below)
+// Checkpoints of `prepare` (<output>.checkpoint.h5): the stage (0 compaction, 1 relaxation),
+// the engine of that stage, and the compaction time; written atomically between chunks.
+struct PrepareCheckpoint {
+  std::int64_t stage = 0;
+  double compaction_time_ns = 0.0;
+  EngineState engine;
+};
+
+void write_prepare_checkpoint(const std::string& path, const std::string& resolved, const PrepareCheckpoint& c) {
+  h5::File f = create_checkpoint(path, "madem-prepare-checkpoint", resolved);
+  const h5::Group& root = f.root();
+  root.write_attribute("stage", c.stage);
+  root.write_attribute("compaction_time_ns", c.compaction_time_ns);
+  write_engine_state(root.create_group("engine"), c.engine);
+  f.commit();
+}
+
+PrepareCheckpoint read_prepare_checkpoint(const std::string& path, const std::string& resolved) {
+  const h5::File f = open_checkpoint(path, "madem-prepare-checkpoint", resolved);
+  const h5::Group& root = f.root();
+  PrepareCheckpoint c;
+  c.stage = root.read_int_attribute("stage");
+  c.compaction_time_ns = root.read_double_attribute("compaction_time_ns");
+  c.engine = read_engine_state(root.open_group("engine"));
+  return c;
+}
+
 }  // namespace
 
 void check_prepare_inputs(const RunConfig& rc, const ProtocolOptions& opt, config::Document& doc) {
@@ -183,7 +209,7 @@ void check_prepare_inputs(const RunConfig& rc, const ProtocolOptions& opt, confi
   // --restart: the checkpoint as the run reads it (its configuration, every field), so that
   // --check refuses what the run would
   if (opt.restart && fs::exists(checkpoint))
-    checks::attempt(doc, [&] { read_prepare_checkpoint_only(checkpoint, rc.resolved_yaml); });
+    checks::attempt(doc, [&] { (void)read_prepare_checkpoint(checkpoint, rc.resolved_yaml); });
   if (s.diameter_distribution == "file" &&
       !checks::attempt(doc, [&] {
         try {
@@ -269,37 +295,6 @@ ContactForceStatistics contact_force_statistics(const Engine& e) {
 }
 
 namespace {
-// Checkpoints of `prepare` (<output>.checkpoint.h5): the stage (0 compaction, 1 relaxation),
-// the engine of that stage, and the compaction time; written atomically between chunks.
-struct PrepareCheckpoint {
-  std::int64_t stage = 0;
-  double compaction_time_ns = 0.0;
-  EngineState engine;
-};
-
-void write_prepare_checkpoint(const std::string& path, const std::string& resolved, const PrepareCheckpoint& c) {
-  h5::File f = create_checkpoint(path, "madem-prepare-checkpoint", resolved);
-  const h5::Group& root = f.root();
-  root.write_attribute("stage", c.stage);
-  root.write_attribute("compaction_time_ns", c.compaction_time_ns);
-  write_engine_state(root.create_group("engine"), c.engine);
-  f.commit();
-}
-
-PrepareCheckpoint read_prepare_checkpoint(const std::string& path, const std::string& resolved) {
-  const h5::File f = open_checkpoint(path, "madem-prepare-checkpoint", resolved);
-  const h5::Group& root = f.root();
-  PrepareCheckpoint c;
-  c.stage = root.read_int_attribute("stage");
-  c.compaction_time_ns = root.read_double_attribute("compaction_time_ns");
-  c.engine = read_engine_state(root.open_group("engine"));
-  return c;
-}
-
-void read_prepare_checkpoint_only(const std::string& path, const std::string& resolved) {
-  (void)read_prepare_checkpoint(path, resolved);
-}
-
 // Steps this invocation may still run (--stop-after-steps; < 0: no limit).
 struct StepBudget {
   std::int64_t left = -1, done = 0;
