@@ -144,6 +144,10 @@ TEST(PackingValidation, SealedOnWriteChangedBytesRefused) {
   const std::string e1 = read_back(changed);
   EXPECT_NE(e1.find("its SHA-256 seal does not match"), std::string::npos) << e1;
   EXPECT_NE(e1.find(out.string()), std::string::npos) << e1;
+  std::string padding = bytes;  // (a byte of the user block after the seal's text: HDF5 skips it)
+  padding[300] = 'x';
+  const std::string e3 = read_back(padding);
+  EXPECT_NE(e3.find("its SHA-256 seal does not match"), std::string::npos) << e3;
   std::string unsealed = bytes;
   std::fill(unsealed.begin(), unsealed.begin() + 512, '\0');
   const std::string e2 = read_back(unsealed);

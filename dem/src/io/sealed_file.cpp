@@ -1,5 +1,6 @@
 #include "madem/dem/io/sealed_file.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <string_view>
 
@@ -10,20 +11,28 @@ namespace madem::dem {
 namespace {
 constexpr std::size_t seal_bytes = 512;
 constexpr std::string_view seal_magic = "MADEM-SHA256 ";
+// The user block's text for a digest of the bytes after it (the rest of the block: zeros).
+std::string seal_text(const std::string& digest) { return std::string(seal_magic) + digest + "\n"; }
 }  // namespace
 
 h5::File create_sealed(const std::string& path) {
   h5::File f = h5::File::create(path, seal_bytes);
-  f.seal([](std::string_view rest) { return std::string(seal_magic) + sha256_of_bytes(rest) + "\n"; });
+  f.seal([](std::string_view rest) { return seal_text(sha256_of_bytes(rest)); });
   return f;
 }
 
 bool verify_seal(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  std::string head(seal_magic.size() + 64, '\0');
-  if (!in.read(head.data(), static_cast<std::streamsize>(head.size())) || head.compare(0, seal_magic.size(), seal_magic) != 0)
-    return false;
-  if (head.substr(seal_magic.size()) != sha256_of_file(path, seal_bytes))
+  std::string head(seal_magic.size(), '\0');
+  if (!in.read(head.data(), static_cast<std::streamsize>(head.size())) || head != seal_magic) return false;
+  // the whole user block as create_sealed wrote it: the seal's text for these bytes, then zeros
+  // (the digest covers the bytes after the block, this comparison the block itself)
+  std::string block(seal_bytes, '\0');
+  const std::string text = seal_text(sha256_of_file(path, seal_bytes));
+  std::copy(text.begin(), text.end(), block.begin());
+  std::string found(seal_bytes, '\0');
+  in.seekg(0);
+  if (!in.read(found.data(), static_cast<std::streamsize>(found.size())) || found != block)
     throw Error(path + ": the file's bytes differ from those it was written with (its SHA-256 seal does not match): it is "
                        "corrupt or was changed");
   return true;
