@@ -84,13 +84,16 @@ struct Checkpoint {
   std::vector<LocationResult> done;
 };
 
-Checkpoint read_checkpoint(const fs::path& path, const std::string& resolved, const std::string& packing_sha) {
+// `n_spots`: the run's locations (the checkpoint's must be one of them).
+Checkpoint read_checkpoint(const fs::path& path, const std::string& resolved, const std::string& packing_sha,
+                           std::size_t n_spots) {
   const h5::File f = open_checkpoint(path.string(), "madem-indent-checkpoint", resolved);
   const h5::Group& root = f.root();
   if (root.read_string_attribute("packing_sha256") != packing_sha)
     root.fail("/", "the checkpoint was written for a different packing file");
   Checkpoint c;
   c.location = static_cast<std::size_t>(root.read_int_attribute("location"));
+  if (c.location >= n_spots) throw Error(path.string() + ": location index out of range");
   c.engine = read_engine_state(root.open_group("engine"));
   c.spot = read_spot_state(root.open_group("spot"));
   const h5::Group dg = root.open_group("finished_locations");
@@ -137,15 +140,14 @@ void check_indent_inputs(const RunConfig& rc, const ProtocolOptions& opt, config
     const auto [r_min, r_max] = std::minmax_element(pf.particles.radius_nm.begin(), pf.particles.radius_nm.end());
     if (r_min != pf.particles.radius_nm.end())
       checks::table_covers(rc, doc, *r_min, *r_max, s.radius_nm, config_position(rc, rc.root["indent"]["radius_nm"]));
-    const std::size_t spots = resolve_spots(s, pf.particles, pf.box).size();
-    n_spots = spots;
+    n_spots = resolve_spots(s, pf.particles, pf.box).size();
     // A full disk is an input too: refuse a run whose snapshots alone cannot fit, before any
     // work. A lower bound, so that no run that fits is refused: the maximum load and the end of
     // withdrawal per spot; ≥ 64 B per particle in a LAMMPS dump (14 columns, a position at full
     // precision) and ≥ 96 B in VTK (its point and its nine point fields), against 174 and 377 B
     // (with the contact network) measured on the default packing.
     const double per_particle = (s.write_dump ? 64.0 : 0.0) + (s.write_vtk ? 96.0 : 0.0);
-    const double needed = s.snapshot_turning_points ? 2.0 * static_cast<double>(spots) *
+    const double needed = s.snapshot_turning_points ? 2.0 * static_cast<double>(n_spots) *
                                                           static_cast<double>(pf.particles.size()) * per_particle
                                                     : 0.0;
     const double free_bytes = static_cast<double>(io::writable_bytes(s.output_dir, opt.reuse()));
@@ -154,7 +156,7 @@ void check_indent_inputs(const RunConfig& rc, const ProtocolOptions& opt, config
       std::snprintf(m, sizeof m,
                     "indent.output_dir: %s: not enough free space: %.2f MB free, the snapshots alone need at least "
                     "%.2f MB (2 per spot, %zu spot(s), %zu particles)",
-                    s.output_dir.c_str(), free_bytes / 1e6, needed / 1e6, spots, pf.particles.size());
+                    s.output_dir.c_str(), free_bytes / 1e6, needed / 1e6, n_spots, pf.particles.size());
       doc.add_problem(config::ErrorCode::io, config_position(rc, rc.root["indent"]["output_dir"]) + ": " + m);
     }
   });
@@ -162,10 +164,7 @@ void check_indent_inputs(const RunConfig& rc, const ProtocolOptions& opt, config
   // packing, every field, its location among the spots), so that --check refuses what the run
   // would (it only looked for the file before)
   if (opt.restart && n_spots > 0 && fs::exists(cp))
-    checks::attempt(doc, [&] {
-      const Checkpoint c = read_checkpoint(cp, rc.resolved_yaml, sha256_of_file(s.packing));
-      if (c.location >= n_spots) throw Error(cp.string() + ": location index out of range");
-    });
+    checks::attempt(doc, [&] { (void)read_checkpoint(cp, rc.resolved_yaml, sha256_of_file(s.packing), n_spots); });
 }
 
 namespace {
@@ -269,8 +268,7 @@ int run_indent(const RunConfig& rc, const ProtocolOptions& opt) {
   const fs::path checkpoint_path = out_dir / "checkpoint.h5";
   Checkpoint resume;
   if (opt.restart) {  // before anything is created
-    resume = read_checkpoint(checkpoint_path, rc.resolved_yaml, prov.packing_sha256);
-    if (resume.location >= spots.size()) throw Error(checkpoint_path.string() + ": location index out of range");
+    resume = read_checkpoint(checkpoint_path, rc.resolved_yaml, prov.packing_sha256, spots.size());
     std::fprintf(stderr, "indent: restarting location %zu at step %lld (t = %.6g ns)\n", resume.location + 1,
                  static_cast<long long>(resume.engine.step), resume.engine.time_ns);
   }
