@@ -1,6 +1,7 @@
 #!/bin/bash
-# A checkpoint with an implausible field (step < 0, a NaN velocity) is refused by --restart with
-# the field named, instead of continuing "successfully" with different results; the file sealed
+# A checkpoint with an implausible field (step < 0, a NaN velocity, a location the run does not
+# have) is refused by --restart with the field named, instead of continuing "successfully" with
+# different results; the file sealed
 # again after the edit (its SHA-256 seal in the user block made anew), as a writer that wrote
 # such a field would have sealed it. A checkpoint with a flipped byte and its old seal (bit rot,
 # a bad copy: an indenter velocity no check could tell wrong) is refused by the seal, and so is
@@ -10,7 +11,7 @@ set -u
 dem=$1 config=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
 export OMP_NUM_THREADS=1
-for defect in step nan_velocity flipped_byte no_seal; do
+for defect in step nan_velocity location flipped_byte no_seal; do
   out="$work/$defect"
   "$dem" indent "$config" --quiet -o "$out" --stop-after-steps 2100 > "$work/$defect.stop.log" 2>&1
   [ $? -eq 3 ] || { cat "$work/$defect.stop.log"; echo "FAIL: no stopped run to corrupt"; exit 1; }
@@ -19,6 +20,8 @@ import sys, h5py, numpy as np
 with h5py.File(sys.argv[1], "r+") as f:
     if sys.argv[2] == "step":
         f["engine"].attrs["step"] = np.int64(-5)
+    elif sys.argv[2] == "location":
+        f.attrs["location"] = np.int64(7)  # (the config has one location)
     elif sys.argv[2] == "nan_velocity":
         v = f["engine/particles/velocity"]
         a = v[()]
@@ -45,6 +48,7 @@ PY
   case $defect in
     step) expected="step -5 is negative" ;;
     nan_velocity) expected="is not finite" ;;
+    location) expected="location index out of range" ;;
     flipped_byte) expected="its SHA-256 seal does not match" ;;
     no_seal) expected="without its seal" ;;
   esac
