@@ -852,11 +852,18 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
   }
 }
 
-// A plane wall's normal geometry with particle k, if within the wall's range or carrying state.
-std::optional<ContactGeometry> Engine::plane_geometry(const PlaneWall& w, std::ptrdiff_t k) const {
+// Whether particle k is within a plane wall's range or carries state with it (plane_geometry's
+// test: a particle that fails it has no contact with the wall this step).
+[[gnu::always_inline]] inline bool Engine::plane_candidate(const PlaneWall& w, std::ptrdiff_t k) const {
   const double R = p_.radius_nm[k];
   const double dz = w.facing_up ? p_.position_nm[k].z() - w.height_nm : w.height_nm - p_.position_nm[k].z();
-  if (!(dz - R < w.range_nm[k] || w.history[k].has_state())) return std::nullopt;
+  return dz - R < w.range_nm[k] || w.history[k].has_state();
+}
+// A plane wall's normal geometry with particle k, if within the wall's range or carrying state.
+std::optional<ContactGeometry> Engine::plane_geometry(const PlaneWall& w, std::ptrdiff_t k) const {
+  if (!plane_candidate(w, k)) return std::nullopt;
+  const double R = p_.radius_nm[k];
+  const double dz = w.facing_up ? p_.position_nm[k].z() - w.height_nm : w.height_nm - p_.position_nm[k].z();
   return contact_normal_geometry(Vec3(0.0, 0.0, w.facing_up ? dz : -dz), R, inf);
 }
 // The bodies of particle k's contact with a plane wall: the wall moves along z, does not spin.
@@ -879,8 +886,8 @@ std::optional<ContactResult> Engine::plane_contact(PlaneWall& w, std::ptrdiff_t 
 // are the laws' own, PairLanes.SubstrateLanesGiveThePerContactBits); a contact out of reach with springs to release
 // through complete() itself. Lane k's contact result and history from its lane, as complete()
 // fills them.
-void Engine::plane_contact_lanes(PlaneWall& w, std::ptrdiff_t first, int size, std::optional<ContactResult>* out,
-                                 detail::FirstError& error) {
+void Engine::plane_contact_lanes(PlaneWall& w, const std::ptrdiff_t* particles, int size,
+                                 std::optional<ContactResult>* out, detail::FirstError& error) {
   const ContactModel& model = *w.model;
   const LaneLaws& laws = *model.lane_laws();
   thread_local PairBlock b;  // (≈ 60 kB: not on the stack; its uniform lanes are set once per model)
@@ -888,7 +895,7 @@ void Engine::plane_contact_lanes(PlaneWall& w, std::ptrdiff_t first, int size, s
   const double dt = settings_.time_step_ns;
   int lanes = 0;
   for (int s = 0; s < size; ++s) try {
-    const std::ptrdiff_t k = first + s;
+    const std::ptrdiff_t k = particles[s];
     out[s].reset();
     std::optional<ContactGeometry> geometry = plane_geometry(w, k);
     if (!geometry) continue;
@@ -934,7 +941,7 @@ void Engine::plane_contact_lanes(PlaneWall& w, std::ptrdiff_t first, int size, s
     b.stored_twisting[lanes] = h.stored_twisting;
     ++lanes;
   } catch (...) {
-    error.capture(first + s);
+    error.capture(particles[s]);
     out[s].reset();
   }
   if (lanes == 0) return;
@@ -946,7 +953,7 @@ void Engine::plane_contact_lanes(PlaneWall& w, std::ptrdiff_t first, int size, s
   run_contact_lanes(laws, dt, bodies, b);
   for (int l = 0; l < lanes; ++l) {
     const int s = slot_of[l];
-    ContactHistory& h = w.history[first + s];
+    ContactHistory& h = w.history[particles[s]];
     ContactResult& r = *out[s];
     r.normal_force_nN = b.normal_force[l];
     r.sliding_force_nN = b.sliding_force[l];
@@ -967,17 +974,27 @@ void Engine::plane_contact_lanes(PlaneWall& w, std::ptrdiff_t first, int size, s
   }
 }
 
+// Whether particle k is not far beyond the indenter's reach R + R_tip + range (by a relative 1e-6
+// in |d|²), or carries state with it. Far beyond it, the gap indenter_contact computes is beyond
+// the range too, whatever its roundings (each ≤ 2⁻⁵³ |d|): the root, whose latency was most of
+// that function's time, is not needed to say so. Most particles are far by their height alone:
+// the rounded |d|² is a sum of non-negative rounded squares, so it is at least the rounded dz²
+// (z is not periodic: the separation's dz is this difference), and the periodic x and y images
+// are not needed for them.
+[[gnu::always_inline]] inline bool Engine::indenter_candidate(std::ptrdiff_t k) const {
+  const double reach = p_.radius_nm[k] + indenter_->radius_nm + indenter_->range_nm[k];
+  const double far_squared = reach * reach * (1.0 + 1e-6);
+  const double dz = p_.position_nm[k].z() - indenter_->center_nm.z();
+  bool far = reach > 0.0 && dz * dz > far_squared;
+  if (!far) far = reach > 0.0 && box_.separation(p_.position_nm[k], indenter_->center_nm).squaredNorm() > far_squared;
+  return !far || indenter_->history[k].has_state();
+}
 // The indenter's contact with particle k, if within its range or carrying state.
 std::optional<ContactResult> Engine::indenter_contact(std::ptrdiff_t k) {
+  if (!indenter_candidate(k)) return std::nullopt;
   const double R = p_.radius_nm[k];
   const Vec3 d = box_.separation(p_.position_nm[k], indenter_->center_nm);
-  // Far beyond the reach R + R_tip + range (by a relative 1e-6 in |d|²), the gap below is beyond
-  // the range too, whatever its roundings (each ≤ 2⁻⁵³ |d|): the root, whose latency was most of
-  // this function's time, is not needed to say so.
-  const double reach = R + indenter_->radius_nm + indenter_->range_nm[k];
-  const bool far = reach > 0.0 && d.squaredNorm() > reach * reach * (1.0 + 1e-6);
   ContactHistory& h = indenter_->history[k];
-  if (far && !h.has_state()) return std::nullopt;
   const double gap = d.norm() - R - indenter_->radius_nm;
   if (!(gap < indenter_->range_nm[k] || h.has_state())) return std::nullopt;
   ContactGeometry g = contact_normal_geometry(d, R, indenter_->radius_nm);
@@ -989,6 +1006,10 @@ std::optional<ContactResult> Engine::indenter_contact(std::ptrdiff_t k) {
 
 // 2. Walls, into one slot per particle (the present walls' sum), in blocks of particles that
 //    sum their energies, reactions and events in particle order (deterministic, as for the pairs).
+//    A block first lists, per wall, the particles that pass its candidate test (within its range
+//    or carrying state with it: about a tenth of the default packing against the substrate); the
+//    others have no contact with that wall this step and only their slot is cleared. (Taking
+//    every particle through the walls' full path was most of this phase's time.)
 void Engine::evaluate_walls() {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p_.size());
   detail::FirstError wall_error;
@@ -999,43 +1020,67 @@ void Engine::evaluate_walls() {
   scratch_.wall_events.resize(static_cast<std::size_t>(n_particle_blocks));
   const bool any_wall = substrate_ || top_wall_ || indenter_;
   const bool substrate_lanes = substrate_ && settings_.lane_kernel && substrate_->model->lane_laws().has_value();
+  enum : int { substrate = 0, top = 1, tip = 2 };  // (the walls' order in a particle's sum)
 #pragma omp parallel for schedule(static) if (n > heavy_parallel_min && any_wall)
   for (std::ptrdiff_t b = 0; b < n_particle_blocks; ++b) {
     ContactEnergy energy{};
     WallReactions reaction{};
     auto& events = scratch_.wall_events[static_cast<std::size_t>(b)];
     events.clear();
-    // the substrate's contacts as lanes, a run of particles at a time (plane_contact_lanes)
-    std::optional<ContactResult> substrate_result[PairBlock::capacity];
-    std::ptrdiff_t run_first = b * block, run_end = b * block;
-    for (std::ptrdiff_t k = b * block, end = std::min(n, (b + 1) * block); k < end; ++k) try {
-      if (substrate_lanes && k == run_end) {
-        run_first = k;
-        run_end = std::min(end, k + PairBlock::capacity);
-        plane_contact_lanes(*substrate_, run_first, static_cast<int>(run_end - run_first), substrate_result,
-                            wall_error);
+    const std::ptrdiff_t begin = b * block, end = std::min(n, (b + 1) * block);
+    for (std::ptrdiff_t k = begin; k < end; ++k) wall_loads_[k] = WallLoad{};
+    // each wall's candidates, in particle order
+    std::ptrdiff_t listed[3][sum_block];
+    int n_listed[3] = {0, 0, 0};
+    auto list = [&](int w, auto&& candidate) {
+      for (std::ptrdiff_t k = begin; k < end; ++k) {
+        listed[w][n_listed[w]] = k;
+        n_listed[w] += candidate(k) ? 1 : 0;
       }
+    };
+    if (substrate_) list(substrate, [&](std::ptrdiff_t k) { return plane_candidate(*substrate_, k); });
+    if (top_wall_) list(top, [&](std::ptrdiff_t k) { return plane_candidate(*top_wall_, k); });
+    if (indenter_) list(tip, [&](std::ptrdiff_t k) { return indenter_candidate(k); });
+    int next[3] = {0, 0, 0};  // each list's first particle not yet taken
+    auto head = [&](int w) { return next[w] < n_listed[w] ? listed[w][next[w]] : end; };
+    // the substrate's contacts as lanes, a run of its candidates at a time (plane_contact_lanes)
+    std::optional<ContactResult> substrate_result[PairBlock::capacity];
+    int run_first = 0, run_end = 0;
+    for (std::ptrdiff_t k; (k = std::min({head(substrate), head(top), head(tip)})) < end;) try {
       WallLoad& load = wall_loads_[k];  // the walls' sum, in the order substrate, top wall, indenter
       auto account = [&](int w, const ContactResult& r) {
         load.force_on_i_nN += r.force_on_i_nN;
         load.torque_on_i_aJ += r.torque_on_i_aJ;
         energy += r;
-        if (w == 2) reaction.indenter -= r.force_on_i_nN;
-        else (w == 0 ? reaction.substrate : reaction.top) -= r.force_on_i_nN.z();
+        if (w == tip) reaction.indenter -= r.force_on_i_nN;
+        else (w == substrate ? reaction.substrate : reaction.top) -= r.force_on_i_nN.z();
         if (r.has_event()) append_events(r, p_.id[k], -1 - w, events);
       };
-      load = WallLoad{};
-      if (substrate_lanes) {
-        if (const auto& r = substrate_result[k - run_first]) account(0, *r);
-      } else if (substrate_) {
-        if (const auto r = plane_contact(*substrate_, k)) account(0, *r);
+      if (head(substrate) == k) {
+        const int c = next[substrate]++;
+        if (substrate_lanes) {
+          if (c == run_end) {
+            run_first = c;
+            run_end = std::min(n_listed[substrate], c + PairBlock::capacity);
+            plane_contact_lanes(*substrate_, listed[substrate] + c, run_end - c, substrate_result, wall_error);
+          }
+          if (const auto& r = substrate_result[c - run_first]) account(substrate, *r);
+        } else if (const auto r = plane_contact(*substrate_, k)) {
+          account(substrate, *r);
+        }
       }
-      if (top_wall_)
-        if (const auto r = plane_contact(*top_wall_, k)) account(1, *r);
-      if (indenter_)
-        if (const auto r = indenter_contact(k)) account(2, *r);
+      if (head(top) == k) {
+        ++next[top];
+        if (const auto r = plane_contact(*top_wall_, k)) account(top, *r);
+      }
+      if (head(tip) == k) {
+        ++next[tip];
+        if (const auto r = indenter_contact(k)) account(tip, *r);
+      }
     } catch (...) {
       wall_error.capture(k);
+      for (int w : {substrate, top, tip})  // (the particle's remaining walls are skipped, as its sum is)
+        if (head(w) == k) ++next[w];
     }
     scratch_.wall_energy[static_cast<std::size_t>(b)] = energy;
     scratch_.wall_force[static_cast<std::size_t>(b)] = reaction;

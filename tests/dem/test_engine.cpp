@@ -613,4 +613,17 @@ TEST(Engine, IndenterMeetsExactlyTheParticlesWithinItsRange) {
   }
   EXPECT_GT(within, 20);  // both sides are sampled
   EXPECT_LT(within, n - 20);
+  // Straight above and below the tip, where the test decides by the height alone (its first
+  // step): one particle per engine, at the same distances.
+  for (const double z_sign : {1.0, -1.0})
+    for (int k = 0; k < 14; ++k) {
+      const double eps = std::pow(10.0, -16.0 + 12.0 * (k / 2) / 6.0) * (k % 2 == 0 ? 1.0 : -1.0);
+      Particles one;
+      one.add(1, tip + Vec3(0.0, 0.0, z_sign * (R + R_tip + range) * (1.0 + eps)), R, test::silica_density);
+      Engine e1(one, Box{120.0, 120.0}, m, settings(1e-4));
+      e1.set_indenter(tip, R_tip, Vec3::Zero(), m);
+      e1.step();
+      const bool inside = (one.position_nm[0] - tip).norm() - R - R_tip < range;
+      EXPECT_EQ(e1.indenter()->law_cache[0].radius_nm != 0.0, inside) << "on the axis, " << z_sign << " at " << eps;
+    }
 }

@@ -189,13 +189,15 @@ class Engine {
   void evaluate_walls();      // substrate, lid, indenter per particle, reactions per block
   void sum_particle_loads();  // per particle: its pairs in (i, j) order, walls, body force, damping
   void book_step();           // energies, events and wall reactions, serially in a fixed order
+  bool plane_candidate(const PlaneWall& w, std::ptrdiff_t k) const;  // within the wall's range or carrying state
   std::optional<ContactGeometry> plane_geometry(const PlaneWall& w, std::ptrdiff_t k) const;
   ContactBodies plane_bodies(const PlaneWall& w, std::ptrdiff_t k) const;
   std::optional<ContactResult> plane_contact(PlaneWall& w, std::ptrdiff_t k);
-  /// plane_contact for particles [first, first + size) (size ≤ PairBlock::capacity) into out[0, size),
-  /// the contacts' tangential part as lanes (run_contact_lanes with a plane body): the same results.
-  void plane_contact_lanes(PlaneWall& w, std::ptrdiff_t first, int size, std::optional<ContactResult>* out,
+  /// plane_contact for particles[0, size) (size ≤ PairBlock::capacity) into out[0, size), the
+  /// contacts' tangential part as lanes (run_contact_lanes with a plane body): the same results.
+  void plane_contact_lanes(PlaneWall& w, const std::ptrdiff_t* particles, int size, std::optional<ContactResult>* out,
                            detail::FirstError& error);
+  bool indenter_candidate(std::ptrdiff_t k) const;  // not far beyond the indenter's reach, or carrying state
   std::optional<ContactResult> indenter_contact(std::ptrdiff_t k);
   void rebuild_neighbors();
   void update_kinetic();
