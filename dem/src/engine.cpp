@@ -189,6 +189,7 @@ void Engine::set_substrate(double height_nm, std::shared_ptr<const ContactModel>
   substrate_ = PlaneWall{height_nm, true, 0.0, std::move(model), std::vector<ContactHistory>(p_.size()), {}, 0.0,
                          std::vector<LawCache>(p_.size())};
   for (double R : p_.radius_nm) substrate_->range_nm.push_back(substrate_->model->interaction_range_nm(R));
+  walls_carrying_stale_ = true;
   forces_valid_ = false;
 }
 void Engine::set_top_wall(double height_nm, double velocity_z, std::shared_ptr<const ContactModel> model) {
@@ -196,6 +197,7 @@ void Engine::set_top_wall(double height_nm, double velocity_z, std::shared_ptr<c
   top_wall_ = PlaneWall{height_nm, false, velocity_z, std::move(model), std::vector<ContactHistory>(p_.size()), {}, 0.0,
                          std::vector<LawCache>(p_.size())};
   for (double R : p_.radius_nm) top_wall_->range_nm.push_back(top_wall_->model->interaction_range_nm(R));
+  walls_carrying_stale_ = true;
   forces_valid_ = false;
 }
 void Engine::set_top_wall_velocity(double v) {
@@ -204,6 +206,7 @@ void Engine::set_top_wall_velocity(double v) {
 void Engine::remove_top_wall() {
   require_not_started("remove_top_wall");
   top_wall_.reset();
+  walls_carrying_stale_ = true;
   forces_valid_ = false;
 }
 void Engine::set_indenter(const Vec3& c, double radius_nm, const Vec3& v, std::shared_ptr<const ContactModel> model) {
@@ -211,6 +214,7 @@ void Engine::set_indenter(const Vec3& c, double radius_nm, const Vec3& v, std::s
   indenter_ = SphericalIndenter{c, radius_nm, v, std::move(model), std::vector<ContactHistory>(p_.size()), {}, Vec3::Zero(),
                                 std::vector<LawCache>(p_.size())};
   for (double R : p_.radius_nm) indenter_->range_nm.push_back(indenter_->model->interaction_range_nm(contact_theory::effective_radius_nm(R, radius_nm)));
+  walls_carrying_stale_ = true;
   forces_valid_ = false;
 }
 void Engine::set_indenter_velocity(const Vec3& v) {
@@ -251,6 +255,7 @@ void Engine::require_not_started(const char* what) const {
 void Engine::remove_indenter() {
   require_not_started("remove_indenter");
   indenter_.reset();
+  walls_carrying_stale_ = true;
   forces_valid_ = false;
 }
 
@@ -291,6 +296,7 @@ void Engine::restore_substrate_histories(std::vector<ContactHistory> histories) 
     throw Error("engine: " + std::to_string(histories.size()) + " substrate histories for " +
                 std::to_string(p_.size()) + " particles");
   substrate_->history = std::move(histories);
+  walls_carrying_stale_ = true;
   forces_valid_ = false;
 }
 
@@ -337,6 +343,7 @@ void Engine::restore_state(EngineState s) {
     w->force_on_wall_z_nN = in.force_z_nN;
     w->history = std::move(in.history);
   };
+  walls_carrying_stale_ = true;
   wall(substrate_, s.substrate, "substrate");
   wall(top_wall_, s.top_wall, "top wall");
   if (s.indenter.present != indenter_.has_value()) mismatch("indenter presence");
@@ -852,12 +859,16 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
   }
 }
 
+// Whether particle k is within a plane wall's range (plane_candidate without the history).
+[[gnu::always_inline]] inline bool Engine::plane_near(const PlaneWall& w, std::ptrdiff_t k) const {
+  const double R = p_.radius_nm[k];
+  const double dz = w.facing_up ? p_.position_nm[k].z() - w.height_nm : w.height_nm - p_.position_nm[k].z();
+  return dz - R < w.range_nm[k];
+}
 // Whether particle k is within a plane wall's range or carries state with it (plane_geometry's
 // test: a particle that fails it has no contact with the wall this step).
 [[gnu::always_inline]] inline bool Engine::plane_candidate(const PlaneWall& w, std::ptrdiff_t k) const {
-  const double R = p_.radius_nm[k];
-  const double dz = w.facing_up ? p_.position_nm[k].z() - w.height_nm : w.height_nm - p_.position_nm[k].z();
-  return dz - R < w.range_nm[k] || w.history[k].has_state();
+  return plane_near(w, k) || w.history[k].has_state();
 }
 // A plane wall's normal geometry with particle k, if within the wall's range or carrying state.
 std::optional<ContactGeometry> Engine::plane_geometry(const PlaneWall& w, std::ptrdiff_t k) const {
@@ -975,19 +986,21 @@ void Engine::plane_contact_lanes(PlaneWall& w, const std::ptrdiff_t* particles, 
 }
 
 // Whether particle k is not far beyond the indenter's reach R + R_tip + range (by a relative 1e-6
-// in |d|²), or carries state with it. Far beyond it, the gap indenter_contact computes is beyond
-// the range too, whatever its roundings (each ≤ 2⁻⁵³ |d|): the root, whose latency was most of
-// that function's time, is not needed to say so. Most particles are far by their height alone:
+// in |d|²; indenter_candidate: or carries state with it). Far beyond it, the gap indenter_contact
+// computes is beyond the range too, whatever its roundings (each ≤ 2⁻⁵³ |d|): the root, whose
+// latency was most of that function's time, is not needed to say so. Most particles are far by their height alone:
 // the rounded |d|² is a sum of non-negative rounded squares, so it is at least the rounded dz²
 // (z is not periodic: the separation's dz is this difference), and the periodic x and y images
 // are not needed for them.
-[[gnu::always_inline]] inline bool Engine::indenter_candidate(std::ptrdiff_t k) const {
+[[gnu::always_inline]] inline bool Engine::indenter_near(std::ptrdiff_t k) const {
   const double reach = p_.radius_nm[k] + indenter_->radius_nm + indenter_->range_nm[k];
   const double far_squared = reach * reach * (1.0 + 1e-6);
   const double dz = p_.position_nm[k].z() - indenter_->center_nm.z();
-  bool far = reach > 0.0 && dz * dz > far_squared;
-  if (!far) far = reach > 0.0 && box_.separation(p_.position_nm[k], indenter_->center_nm).squaredNorm() > far_squared;
-  return !far || indenter_->history[k].has_state();
+  if (reach > 0.0 && dz * dz > far_squared) return false;
+  return !(reach > 0.0 && box_.separation(p_.position_nm[k], indenter_->center_nm).squaredNorm() > far_squared);
+}
+[[gnu::always_inline]] inline bool Engine::indenter_candidate(std::ptrdiff_t k) const {
+  return indenter_near(k) || indenter_->history[k].has_state();
 }
 // The indenter's contact with particle k, if within its range or carrying state.
 std::optional<ContactResult> Engine::indenter_contact(std::ptrdiff_t k) {
@@ -1002,6 +1015,18 @@ std::optional<ContactResult> Engine::indenter_contact(std::ptrdiff_t k) {
   const ContactBodies bodies{p_.velocity[k], indenter_->velocity, p_.angular_velocity[k], no_spin,
                              R,              indenter_->radius_nm, p_.mass_fg[k],        inf};
   return indenter_->model->evaluate(g, bodies, indenter_->law_cache[k], h, settings_.time_step_ns);
+}
+
+void Engine::refresh_wall_carrying() {
+  const std::vector<ContactHistory>* history[3] = {substrate_ ? &substrate_->history : nullptr,
+                                                   top_wall_ ? &top_wall_->history : nullptr,
+                                                   indenter_ ? &indenter_->history : nullptr};
+  for (int w = 0; w < 3; ++w) {
+    wall_carrying_[w].clear();
+    if (history[w])
+      for (const ContactHistory& h : *history[w]) wall_carrying_[w].push_back(h.has_state() ? 1 : 0);
+  }
+  walls_carrying_stale_ = false;
 }
 
 // 2. Walls, into one slot per particle (the present walls' sum), in blocks of particles that
@@ -1021,6 +1046,8 @@ void Engine::evaluate_walls() {
   const bool any_wall = substrate_ || top_wall_ || indenter_;
   const bool substrate_lanes = substrate_ && settings_.lane_kernel && substrate_->model->lane_laws().has_value();
   enum : int { substrate = 0, top = 1, tip = 2 };  // (the walls' order in a particle's sum)
+  if (walls_carrying_stale_) refresh_wall_carrying();
+  std::array<std::vector<std::uint8_t>, 3>& carrying = wall_carrying_;
 #pragma omp parallel for schedule(static) if (n > heavy_parallel_min && any_wall)
   for (std::ptrdiff_t b = 0; b < n_particle_blocks; ++b) {
     ContactEnergy energy{};
@@ -1038,11 +1065,17 @@ void Engine::evaluate_walls() {
         n_listed[w] += candidate(k) ? 1 : 0;
       }
     };
-    if (substrate_) list(substrate, [&](std::ptrdiff_t k) { return plane_candidate(*substrate_, k); });
-    if (top_wall_) list(top, [&](std::ptrdiff_t k) { return plane_candidate(*top_wall_, k); });
-    if (indenter_) list(tip, [&](std::ptrdiff_t k) { return indenter_candidate(k); });
+    // (carrying: the histories' has_state, without reading them)
+    if (substrate_) list(substrate, [&](std::ptrdiff_t k) { return plane_near(*substrate_, k) || carrying[0][k]; });
+    if (top_wall_) list(top, [&](std::ptrdiff_t k) { return plane_near(*top_wall_, k) || carrying[1][k]; });
+    if (indenter_) list(tip, [&](std::ptrdiff_t k) { return indenter_near(k) || carrying[2][k]; });
     int next[3] = {0, 0, 0};  // each list's first particle not yet taken
     auto head = [&](int w) { return next[w] < n_listed[w] ? listed[w][next[w]] : end; };
+    auto carried = [&](int w, std::ptrdiff_t k) {  // (after the wall evaluated k)
+      const ContactHistory& h =
+          w == substrate ? substrate_->history[k] : (w == top ? top_wall_->history[k] : indenter_->history[k]);
+      carrying[w][k] = h.has_state() ? 1 : 0;
+    };
     // the substrate's contacts as lanes, a run of its candidates at a time (plane_contact_lanes)
     std::optional<ContactResult> substrate_result[PairBlock::capacity];
     int run_first = 0, run_end = 0;
@@ -1068,19 +1101,24 @@ void Engine::evaluate_walls() {
         } else if (const auto r = plane_contact(*substrate_, k)) {
           account(substrate, *r);
         }
+        carried(substrate, k);
       }
       if (head(top) == k) {
         ++next[top];
         if (const auto r = plane_contact(*top_wall_, k)) account(top, *r);
+        carried(top, k);
       }
       if (head(tip) == k) {
         ++next[tip];
         if (const auto r = indenter_contact(k)) account(tip, *r);
+        carried(tip, k);
       }
     } catch (...) {
       wall_error.capture(k);
       for (int w : {substrate, top, tip})  // (the particle's remaining walls are skipped, as its sum is)
         if (head(w) == k) ++next[w];
+      for (int w : {substrate, top, tip})  // (a history the throwing law may have changed)
+        if (!carrying[w].empty()) carried(w, k);
     }
     scratch_.wall_energy[static_cast<std::size_t>(b)] = energy;
     scratch_.wall_force[static_cast<std::size_t>(b)] = reaction;

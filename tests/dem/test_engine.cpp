@@ -575,6 +575,60 @@ TEST(Engine, WallsSeeRestoredStateBeyondTheirRange) {
     EXPECT_FALSE(e->indenter()->history[0].has_state());
     EXPECT_TRUE(broken_with(*e, -3));
   }
+  {  // restored into an engine that has already run (its walls' record of state is from before)
+    Engine e(p, Box{100.0, 100.0}, m, settings(1e-4));
+    e.set_substrate(0.0, m);
+    EngineState s = e.state();
+    s.substrate.history[0] = bonded;
+    e.step();
+    e.restore_state(std::move(s));
+    e.step();
+    EXPECT_FALSE(e.substrate()->history[0].has_state());
+    EXPECT_TRUE(broken_with(e, -1));
+  }
+}
+
+// A particle bonded to a wall and carried out of the wall's range within one step (a driven
+// velocity of range + 5 nm per step) still has state with it: the wall must see it once more,
+// break the bond and clear the history (the walls list such particles from their own record of
+// which histories have state, kept as each particle is evaluated) — for the substrate and the
+// indenter.
+TEST(Engine, WallsSeeAParticleCarriedOutOfTheirRangeInOneStep) {
+  const auto m = model("jkr", 0.3, 0.05);
+  const double dt = 1e-4;
+  auto broken_with = [](const Engine& e, ParticleId wall) {
+    for (const BondEventRecord& r : e.events())
+      if (r.kind == BondEventRecord::Kind::broken && r.id_i == 7 && r.id_j == wall) return true;
+    return false;
+  };
+  {
+    Particles p;
+    p.add(7, Vec3(50.0, 50.0, 9.9), 10.0, test::silica_density);  // 0.1 nm into the substrate
+    Engine e(p, Box{100.0, 100.0}, m, settings(dt));
+    e.set_substrate(0.0, m);
+    e.step();
+    ASSERT_TRUE(e.substrate()->history[0].bonded);
+    const double range = e.substrate()->range_nm[0];
+    e.set_driven_velocity(0, Vec3(0.0, 0.0, (range + 5.0) / dt));
+    e.step();
+    EXPECT_GT(e.particles().position_nm[0].z() - 10.0, range);  // out of the range after the step
+    EXPECT_TRUE(broken_with(e, -1));
+    EXPECT_FALSE(e.substrate()->history[0].has_state());
+  }
+  {
+    Particles p;
+    p.add(7, Vec3(50.0, 50.0, 50.0), 10.0, test::silica_density);
+    Engine e(p, Box{100.0, 100.0}, m, settings(dt));
+    e.set_indenter(Vec3(50.0, 50.0, 67.9), 8.0, Vec3::Zero(), m);  // 0.1 nm into the tip
+    e.step();
+    ASSERT_TRUE(e.indenter()->history[0].bonded);
+    const double range = e.indenter()->range_nm[0];
+    e.set_driven_velocity(0, Vec3(0.0, 0.0, -(range + 5.0) / dt));
+    e.step();
+    EXPECT_GT(67.9 - e.particles().position_nm[0].z() - 18.0, range);
+    EXPECT_TRUE(broken_with(e, -3));
+    EXPECT_FALSE(e.indenter()->history[0].has_state());
+  }
 }
 
 // The indenter meets exactly the particles whose gap |d| − R − R_tip is below its range (or

@@ -3,6 +3,7 @@
 // Verlet for translation and rotation, the energy budget and the bond-event log.
 // Results are bitwise independent of the number of OpenMP threads: each pair is evaluated
 // once into its own slot, then each particle sums its pairs in a fixed (ascending) order.
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -189,6 +190,7 @@ class Engine {
   void evaluate_walls();      // substrate, lid, indenter per particle, reactions per block
   void sum_particle_loads();  // per particle: its pairs in (i, j) order, walls, body force, damping
   void book_step();           // energies, events and wall reactions, serially in a fixed order
+  bool plane_near(const PlaneWall& w, std::ptrdiff_t k) const;       // within the wall's range
   bool plane_candidate(const PlaneWall& w, std::ptrdiff_t k) const;  // within the wall's range or carrying state
   std::optional<ContactGeometry> plane_geometry(const PlaneWall& w, std::ptrdiff_t k) const;
   ContactBodies plane_bodies(const PlaneWall& w, std::ptrdiff_t k) const;
@@ -197,6 +199,7 @@ class Engine {
   /// contacts' tangential part as lanes (run_contact_lanes with a plane body): the same results.
   void plane_contact_lanes(PlaneWall& w, const std::ptrdiff_t* particles, int size, std::optional<ContactResult>* out,
                            detail::FirstError& error);
+  bool indenter_near(std::ptrdiff_t k) const;       // not far beyond the indenter's reach
   bool indenter_candidate(std::ptrdiff_t k) const;  // not far beyond the indenter's reach, or carrying state
   std::optional<ContactResult> indenter_contact(std::ptrdiff_t k);
   void rebuild_neighbors();
@@ -262,6 +265,13 @@ class Engine {
   // this step — one slot, not one per wall (the per-particle sum read 3 × 48 B per step; only
   // a particle touching two walls at once sees different rounding from that)
   std::vector<WallLoad> wall_loads_;
+  // Per wall (substrate, top wall, indenter) and particle: whether its history with the wall has
+  // state (ContactHistory::has_state), so that a block lists the wall's candidates without reading
+  // the histories of the particles out of its range. Rebuilt from the histories after any of them
+  // is set or restored (walls_carrying_stale_), updated for each particle a wall evaluates.
+  std::array<std::vector<std::uint8_t>, 3> wall_carrying_;
+  bool walls_carrying_stale_ = true;
+  void refresh_wall_carrying();
   std::vector<double> particle_damping_;      // per particle global-damping work this step
   struct WallReactions {  // the walls' reactions summed over a block of particles
     Vec3 indenter = Vec3::Zero();
