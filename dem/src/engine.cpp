@@ -1077,7 +1077,9 @@ void Engine::evaluate_walls() {
       carrying[w][k] = h.has_state() ? 1 : 0;
     };
     // the substrate's contacts as lanes, a run of its candidates at a time (plane_contact_lanes)
-    std::optional<ContactResult> substrate_result[PairBlock::capacity];
+    // (per thread, kept between blocks: ≈ 25 kB that a local array would clear every block;
+    // plane_contact_lanes sets each entry it hands out)
+    thread_local std::optional<ContactResult> substrate_result[PairBlock::capacity];
     int run_first = 0, run_end = 0;
     for (std::ptrdiff_t k; (k = std::min({head(substrate), head(top), head(tip)})) < end;) try {
       WallLoad& load = wall_loads_[k];  // the walls' sum, in the order substrate, top wall, indenter
