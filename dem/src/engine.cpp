@@ -1267,14 +1267,20 @@ void Engine::step() {
   const double* xyz = reinterpret_cast<const double*>(p_.position_nm.data());
   const double* v = reinterpret_cast<const double*>(p_.velocity.data());
   const double* w = reinterpret_cast<const double*>(p_.angular_velocity.data());
-#pragma omp parallel for schedule(static) if (static_cast<std::ptrdiff_t>(n) > light_parallel_min)
-  for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(n); ++k) {
-    p_.position_nm[k] += dt * p_.velocity[k];
-    box_.wrap(p_.position_nm[k], p_.image[k]);
-    const std::size_t ku = static_cast<std::size_t>(k);
+  // (in chunks, each packed as a run while it is in the L1: packed particle by particle, the two
+  // calls cost ≈ 95 instructions per particle)
+  const std::ptrdiff_t n_all = static_cast<std::ptrdiff_t>(n), chunk = 256;
+#pragma omp parallel for schedule(static) if (n_all > light_parallel_min)
+  for (std::ptrdiff_t c = 0; c < (n_all + chunk - 1) / chunk; ++c) {
+    const std::ptrdiff_t begin = c * chunk, end = std::min(n_all, begin + chunk);
+    for (std::ptrdiff_t k = begin; k < end; ++k) {
+      p_.position_nm[k] += dt * p_.velocity[k];
+      box_.wrap(p_.position_nm[k], p_.image[k]);
+    }
     if (pack) {
-      pack_bodies(xyz, p_.radius_nm.data(), ku, ku + 1, bodies);
-      pack_motion(v, w, p_.radius_nm.data(), p_.mass_fg.data(), ku, ku + 1, motion);
+      const std::size_t first = static_cast<std::size_t>(begin), last = static_cast<std::size_t>(end);
+      pack_bodies(xyz, p_.radius_nm.data(), first, last, bodies);
+      pack_motion(v, w, p_.radius_nm.data(), p_.mass_fg.data(), first, last, motion);
     }
   }
   packed_current_ = pack;
