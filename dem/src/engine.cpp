@@ -988,10 +988,10 @@ void Engine::plane_contact_lanes(PlaneWall& w, const std::ptrdiff_t* particles, 
 // Whether particle k is not far beyond the indenter's reach R + R_tip + range (by a relative 1e-6
 // in |d|²; indenter_candidate: or carries state with it). Far beyond it, the gap indenter_contact
 // computes is beyond the range too, whatever its roundings (each ≤ 2⁻⁵³ |d|): the root, whose
-// latency was most of that function's time, is not needed to say so. Most particles are far by their height alone:
-// the rounded |d|² is a sum of non-negative rounded squares, so it is at least the rounded dz²
-// (z is not periodic: the separation's dz is this difference), and the periodic x and y images
-// are not needed for them.
+// latency was most of that function's time, is not needed to say so. Most particles are far by
+// their height alone: the rounded |d|² is a sum of non-negative rounded squares, so it is at
+// least the rounded dz² (z is not periodic: the separation's dz is this difference), and the
+// periodic x and y images are not needed for them.
 [[gnu::always_inline]] inline bool Engine::indenter_near(std::ptrdiff_t k) const {
   const double reach = p_.radius_nm[k] + indenter_->radius_nm + indenter_->range_nm[k];
   const double far_squared = reach * reach * (1.0 + 1e-6);
