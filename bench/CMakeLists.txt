@@ -14,3 +14,8 @@ add_executable(madem-core-latency core_latency.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(madem-core-latency PRIVATE OpenMP::OpenMP_CXX Threads::Threads)
 madem_warnings(madem-core-latency)
+
+# how fast one thread reads per-pair columns in the pair loop's block layout against others
+# (bench/run.sh layout)
+add_executable(madem-layout-probe layout_probe.cpp)
+madem_warnings(madem-layout-probe)

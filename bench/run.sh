@@ -9,6 +9,8 @@
 #   (dem and threads also print madem-core-latency before and after: a cache line's round trip between
 #   the two CPUs and an empty 2-thread OpenMP region, the VM's period that two-thread figures depend on)
 #   bench/run.sh lookup   ns per contact-table interpolation
+#   bench/run.sh layout   GB/s one thread reads per-pair columns at in the pair loop's blocks of 128 slots, against
+#                         the same bytes in order, in blocks of 16 and 8, and with the next block prefetched
 #   bench/run.sh instructions  instructions per particle-step (valgrind), ours vs LAMMPS, 1 thread: a
 #                         machine-independent figure where wall times are noisy (no memory stalls in it)
 #   bench/run.sh profile  where the instructions go (callgrind, 1 thread, 40 − 10 steps): per particle-step for the
@@ -161,6 +163,9 @@ case "$what" in
     ;;
   lookup)
     "$bdir/bench/madem-bench" lookup tabulated.yaml
+    ;;
+  layout)
+    for f in 30 16 8; do taskset -c 0 "$bdir/bench/madem-layout-probe" "$rounds" $f; done  # fields read at once
     ;;
   threads)  # what two threads gain per phase, against what the two cores give to independent work
     # Alternating rounds of the FE row: 1 thread on core 0, 1 thread on core 1, two independent
@@ -351,5 +356,5 @@ print(f"sum over radii: {total(one):.0f} s (1 rank), {total(two):.0f} s (radii o
       f"{total(split):.0f} s (2 ranks per radius)")
 PY
     ;;
-  *) echo "usage: bench/run.sh dem|scaling|threads|lookup|lanes|instructions|profile|fe" >&2; exit 2 ;;
+  *) echo "usage: bench/run.sh dem|scaling|threads|lookup|layout|lanes|instructions|profile|fe" >&2; exit 2 ;;
 esac
