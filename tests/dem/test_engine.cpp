@@ -4,11 +4,13 @@
 // thread-count independence.
 #include <gtest/gtest.h>
 #include <omp.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <set>
@@ -452,7 +454,11 @@ TEST(Engine, CheckpointRestoredRunIsBitIdentical) {
 
   auto first = build();
   first->run(300);
-  const std::string path = "engine_checkpoint_test.h5";
+  // (a file of this process's own: ctest runs the 1- and 2-thread registrations of this test at
+  // once, which shared one name in the working directory)
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("madem_engine_checkpoint_" + std::to_string(::getpid()) + ".h5"))
+          .string();
   {
     h5::File f = h5::File::create(path);
     write_engine_state(f.root().create_group("engine"), first->state());
@@ -464,6 +470,7 @@ TEST(Engine, CheckpointRestoredRunIsBitIdentical) {
     const h5::File f = h5::File::open_read_only(path);
     resumed->restore_state(read_engine_state(f.root().open_group("engine")));
   }
+  std::filesystem::remove(path);
   resumed->run(400);
   EXPECT_GT(resumed->neighbors().n_builds(), 1u);
   const Particles& a = reference->particles();
