@@ -859,23 +859,19 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
   }
 }
 
-// Whether particle k is within a plane wall's range (plane_candidate without the history).
-[[gnu::always_inline]] inline bool Engine::plane_near(const PlaneWall& w, std::ptrdiff_t k) const {
-  const double R = p_.radius_nm[k];
-  const double dz = w.facing_up ? p_.position_nm[k].z() - w.height_nm : w.height_nm - p_.position_nm[k].z();
-  return dz - R < w.range_nm[k];
+// Particle k's centre above a plane wall's face (below it, for a wall facing down).
+[[gnu::always_inline]] inline double Engine::plane_height(const PlaneWall& w, std::ptrdiff_t k) const {
+  return w.facing_up ? p_.position_nm[k].z() - w.height_nm : w.height_nm - p_.position_nm[k].z();
 }
-// Whether particle k is within a plane wall's range or carries state with it (plane_geometry's
-// test: a particle that fails it has no contact with the wall this step).
-[[gnu::always_inline]] inline bool Engine::plane_candidate(const PlaneWall& w, std::ptrdiff_t k) const {
-  return plane_near(w, k) || w.history[k].has_state();
+// Whether particle k is within a plane wall's range.
+[[gnu::always_inline]] inline bool Engine::plane_near(const PlaneWall& w, std::ptrdiff_t k) const {
+  return plane_height(w, k) - p_.radius_nm[k] < w.range_nm[k];
 }
 // A plane wall's normal geometry with particle k, if within the wall's range or carrying state.
 std::optional<ContactGeometry> Engine::plane_geometry(const PlaneWall& w, std::ptrdiff_t k) const {
-  if (!plane_candidate(w, k)) return std::nullopt;
-  const double R = p_.radius_nm[k];
-  const double dz = w.facing_up ? p_.position_nm[k].z() - w.height_nm : w.height_nm - p_.position_nm[k].z();
-  return contact_normal_geometry(Vec3(0.0, 0.0, w.facing_up ? dz : -dz), R, inf);
+  if (!(plane_near(w, k) || w.history[k].has_state())) return std::nullopt;
+  const double dz = plane_height(w, k);
+  return contact_normal_geometry(Vec3(0.0, 0.0, w.facing_up ? dz : -dz), p_.radius_nm[k], inf);
 }
 // The bodies of particle k's contact with a plane wall: the wall moves along z, does not spin.
 ContactBodies Engine::plane_bodies(const PlaneWall& w, std::ptrdiff_t k) const {
@@ -986,9 +982,10 @@ void Engine::plane_contact_lanes(PlaneWall& w, const std::ptrdiff_t* particles, 
 }
 
 // Whether particle k is not far beyond the indenter's reach R + R_tip + range (by a relative 1e-6
-// in |d|²; indenter_candidate: or carries state with it). Far beyond it, the gap indenter_contact
-// computes is beyond the range too, whatever its roundings (each ≤ 2⁻⁵³ |d|): the root, whose
-// latency was most of that function's time, is not needed to say so. Most particles are far by
+// in |d|²): evaluate_walls lists only such particles, and those carrying state, for the indenter.
+// Far beyond it, the gap indenter_contact computes is beyond the range too, whatever its
+// roundings (each ≤ 2⁻⁵³ |d|): the root, whose latency was most of that function's time, is not
+// needed to say so. Most particles are far by
 // their height alone: the rounded |d|² is a sum of non-negative rounded squares, so it is at
 // least the rounded dz² (z is not periodic: the separation's dz is this difference), and the
 // periodic x and y images are not needed for them.
@@ -999,12 +996,8 @@ void Engine::plane_contact_lanes(PlaneWall& w, const std::ptrdiff_t* particles, 
   if (reach > 0.0 && dz * dz > far_squared) return false;
   return !(reach > 0.0 && box_.separation(p_.position_nm[k], indenter_->center_nm).squaredNorm() > far_squared);
 }
-[[gnu::always_inline]] inline bool Engine::indenter_candidate(std::ptrdiff_t k) const {
-  return indenter_near(k) || indenter_->history[k].has_state();
-}
 // The indenter's contact with particle k, if within its range or carrying state.
 std::optional<ContactResult> Engine::indenter_contact(std::ptrdiff_t k) {
-  if (!indenter_candidate(k)) return std::nullopt;
   const double R = p_.radius_nm[k];
   const Vec3 d = box_.separation(p_.position_nm[k], indenter_->center_nm);
   ContactHistory& h = indenter_->history[k];
@@ -1017,14 +1010,17 @@ std::optional<ContactResult> Engine::indenter_contact(std::ptrdiff_t k) {
   return indenter_->model->evaluate(g, bodies, indenter_->law_cache[k], h, settings_.time_step_ns);
 }
 
+// The histories of wall w (0 substrate, 1 top wall, 2 indenter), or null if it is absent.
+const std::vector<ContactHistory>* Engine::wall_histories(int w) const {
+  if (w == 0) return substrate_ ? &substrate_->history : nullptr;
+  if (w == 1) return top_wall_ ? &top_wall_->history : nullptr;
+  return indenter_ ? &indenter_->history : nullptr;
+}
 void Engine::refresh_wall_carrying() {
-  const std::vector<ContactHistory>* history[3] = {substrate_ ? &substrate_->history : nullptr,
-                                                   top_wall_ ? &top_wall_->history : nullptr,
-                                                   indenter_ ? &indenter_->history : nullptr};
   for (int w = 0; w < 3; ++w) {
     wall_carrying_[w].clear();
-    if (history[w])
-      for (const ContactHistory& h : *history[w]) wall_carrying_[w].push_back(h.has_state() ? 1 : 0);
+    if (const std::vector<ContactHistory>* history = wall_histories(w))
+      for (const ContactHistory& h : *history) wall_carrying_[w].push_back(h.has_state() ? 1 : 0);
   }
   walls_carrying_stale_ = false;
 }
@@ -1066,15 +1062,14 @@ void Engine::evaluate_walls() {
       }
     };
     // (carrying: the histories' has_state, without reading them)
-    if (substrate_) list(substrate, [&](std::ptrdiff_t k) { return plane_near(*substrate_, k) || carrying[0][k]; });
-    if (top_wall_) list(top, [&](std::ptrdiff_t k) { return plane_near(*top_wall_, k) || carrying[1][k]; });
-    if (indenter_) list(tip, [&](std::ptrdiff_t k) { return indenter_near(k) || carrying[2][k]; });
+    if (substrate_)
+      list(substrate, [&](std::ptrdiff_t k) { return plane_near(*substrate_, k) || carrying[substrate][k]; });
+    if (top_wall_) list(top, [&](std::ptrdiff_t k) { return plane_near(*top_wall_, k) || carrying[top][k]; });
+    if (indenter_) list(tip, [&](std::ptrdiff_t k) { return indenter_near(k) || carrying[tip][k]; });
     int next[3] = {0, 0, 0};  // each list's first particle not yet taken
     auto head = [&](int w) { return next[w] < n_listed[w] ? listed[w][next[w]] : end; };
     auto carried = [&](int w, std::ptrdiff_t k) {  // (after the wall evaluated k)
-      const ContactHistory& h =
-          w == substrate ? substrate_->history[k] : (w == top ? top_wall_->history[k] : indenter_->history[k]);
-      carrying[w][k] = h.has_state() ? 1 : 0;
+      carrying[w][k] = (*wall_histories(w))[static_cast<std::size_t>(k)].has_state() ? 1 : 0;
     };
     // the substrate's contacts as lanes, a run of its candidates at a time (plane_contact_lanes)
     // (per thread, kept between blocks: ≈ 25 kB that a local array would clear every block;

@@ -190,8 +190,8 @@ class Engine {
   void evaluate_walls();      // substrate, lid, indenter per particle, reactions per block
   void sum_particle_loads();  // per particle: its pairs in (i, j) order, walls, body force, damping
   void book_step();           // energies, events and wall reactions, serially in a fixed order
+  double plane_height(const PlaneWall& w, std::ptrdiff_t k) const;  // particle k's centre above the wall's face
   bool plane_near(const PlaneWall& w, std::ptrdiff_t k) const;       // within the wall's range
-  bool plane_candidate(const PlaneWall& w, std::ptrdiff_t k) const;  // within the wall's range or carrying state
   std::optional<ContactGeometry> plane_geometry(const PlaneWall& w, std::ptrdiff_t k) const;
   ContactBodies plane_bodies(const PlaneWall& w, std::ptrdiff_t k) const;
   std::optional<ContactResult> plane_contact(PlaneWall& w, std::ptrdiff_t k);
@@ -199,8 +199,7 @@ class Engine {
   /// contacts' tangential part as lanes (run_contact_lanes with a plane body): the same results.
   void plane_contact_lanes(PlaneWall& w, const std::ptrdiff_t* particles, int size, std::optional<ContactResult>* out,
                            detail::FirstError& error);
-  bool indenter_near(std::ptrdiff_t k) const;       // not far beyond the indenter's reach
-  bool indenter_candidate(std::ptrdiff_t k) const;  // not far beyond the indenter's reach, or carrying state
+  bool indenter_near(std::ptrdiff_t k) const;  // not far beyond the indenter's reach
   std::optional<ContactResult> indenter_contact(std::ptrdiff_t k);
   void rebuild_neighbors();
   void update_kinetic();
@@ -272,6 +271,7 @@ class Engine {
   std::array<std::vector<std::uint8_t>, 3> wall_carrying_;
   bool walls_carrying_stale_ = true;
   void refresh_wall_carrying();
+  const std::vector<ContactHistory>* wall_histories(int w) const;  // 0 substrate, 1 top wall, 2 indenter
   std::vector<double> particle_damping_;      // per particle global-damping work this step
   struct WallReactions {  // the walls' reactions summed over a block of particles
     Vec3 indenter = Vec3::Zero();
