@@ -41,6 +41,12 @@ EngineSettings settings(double dt_ns) {
   return s;
 }
 double total_energy(const Engine& e) { return e.energy().kinetic() + e.energy().stored(); }
+// Whether the engine logged the breaking of particle 7's bond with `wall` (−1 substrate, −3 indenter).
+bool broken_with(const Engine& e, ParticleId wall) {
+  for (const BondEventRecord& r : e.events())
+    if (r.kind == BondEventRecord::Kind::broken && r.id_i == 7 && r.id_j == wall) return true;
+  return false;
+}
 // 1500 particles (above the sizes from which the list build and the rebuild criterion run in
 // parallel, 1024) with scattered velocities of about `speed` nm/ns, falling (−5 nm/ns²): the
 // list is rebuilt and contacts form and break.
@@ -554,11 +560,6 @@ TEST(Engine, WallsSeeRestoredStateBeyondTheirRange) {
   const auto m = model("jkr", 0.3, 0.05);
   ContactHistory bonded;
   bonded.bonded = true;
-  auto broken_with = [](const Engine& e, ParticleId wall) {
-    for (const BondEventRecord& r : e.events())
-      if (r.kind == BondEventRecord::Kind::broken && r.id_i == 7 && r.id_j == wall) return true;
-    return false;
-  };
   {
     Engine e(p, Box{100.0, 100.0}, m, settings(1e-4));
     e.set_substrate(0.0, m);
@@ -603,11 +604,6 @@ TEST(Engine, WallsSeeRestoredStateBeyondTheirRange) {
 TEST(Engine, WallsSeeAParticleCarriedOutOfTheirRangeInOneStep) {
   const auto m = model("jkr", 0.3, 0.05);
   const double dt = 1e-4;
-  auto broken_with = [](const Engine& e, ParticleId wall) {
-    for (const BondEventRecord& r : e.events())
-      if (r.kind == BondEventRecord::Kind::broken && r.id_i == 7 && r.id_j == wall) return true;
-    return false;
-  };
   {
     Particles p;
     p.add(7, Vec3(50.0, 50.0, 9.9), 10.0, test::silica_density);  // 0.1 nm into the substrate
