@@ -22,17 +22,17 @@ h5::File create_sealed(const std::string& path) {
 }
 
 bool verify_seal(const std::string& path) {
+  // the user block, read once (a file shorter than the block keeps zeros where it ends)
   std::ifstream in(path, std::ios::binary);
-  std::string head(seal_magic.size(), '\0');
-  if (!in.read(head.data(), static_cast<std::streamsize>(head.size())) || head != seal_magic) return false;
-  // the whole user block as create_sealed wrote it: the seal's text for these bytes, then zeros
-  // (the digest covers the bytes after the block, this comparison the block itself)
+  std::string found(seal_bytes, '\0');
+  const bool whole = static_cast<bool>(in.read(found.data(), static_cast<std::streamsize>(found.size())));
+  if (found.compare(0, seal_magic.size(), seal_magic) != 0) return false;
+  // the whole block as create_sealed wrote it: the seal's text for these bytes, then zeros (the
+  // digest covers the bytes after the block, this comparison the block itself)
   std::string block(seal_bytes, '\0');
   const std::string text = seal_text(sha256_of_file(path, seal_bytes));
   std::copy(text.begin(), text.end(), block.begin());
-  std::string found(seal_bytes, '\0');
-  in.seekg(0);
-  if (!in.read(found.data(), static_cast<std::streamsize>(found.size())) || found != block)
+  if (!whole || found != block)
     throw Error(path + ": the file's bytes differ from those it was written with (its SHA-256 seal does not match): it is "
                        "corrupt or was changed");
   return true;
