@@ -1052,20 +1052,19 @@ void Engine::evaluate_walls() {
     events.clear();
     const std::ptrdiff_t begin = b * block, end = std::min(n, (b + 1) * block);
     for (std::ptrdiff_t k = begin; k < end; ++k) wall_loads_[k] = WallLoad{};
-    // each wall's candidates, in particle order
+    // each wall's candidates, in particle order: near it, or carrying state with it (the
+    // histories' has_state, from the record, without reading them)
     std::ptrdiff_t listed[3][sum_block];
     int n_listed[3] = {0, 0, 0};
-    auto list = [&](int w, auto&& candidate) {
+    auto list = [&](int w, auto&& near) {
       for (std::ptrdiff_t k = begin; k < end; ++k) {
         listed[w][n_listed[w]] = k;
-        n_listed[w] += candidate(k) ? 1 : 0;
+        n_listed[w] += near(k) || carrying[w][k] ? 1 : 0;
       }
     };
-    // (carrying: the histories' has_state, without reading them)
-    if (substrate_)
-      list(substrate, [&](std::ptrdiff_t k) { return plane_near(*substrate_, k) || carrying[substrate][k]; });
-    if (top_wall_) list(top, [&](std::ptrdiff_t k) { return plane_near(*top_wall_, k) || carrying[top][k]; });
-    if (indenter_) list(tip, [&](std::ptrdiff_t k) { return indenter_near(k) || carrying[tip][k]; });
+    if (substrate_) list(substrate, [&](std::ptrdiff_t k) { return plane_near(*substrate_, k); });
+    if (top_wall_) list(top, [&](std::ptrdiff_t k) { return plane_near(*top_wall_, k); });
+    if (indenter_) list(tip, [&](std::ptrdiff_t k) { return indenter_near(k); });
     int next[3] = {0, 0, 0};  // each list's first particle not yet taken
     auto head = [&](int w) { return next[w] < n_listed[w] ? listed[w][next[w]] : end; };
     auto carried = [&](int w, std::ptrdiff_t k) {  // (after the wall evaluated k)
