@@ -211,11 +211,13 @@ inline double minimum_image(double d, double L) {
 // TabulatedNormal::evaluate over columns: its hysteresis step (kernels::table_bond_step), the side
 // of the jump and the piece test of PairInterpolator::evaluate, and the piece's cubics
 // (PairInterpolator::piece_value) with the scales F_s/Δ_s and F_s·Δ_s recomputed as the context
-// computes them; every branch a select.
+// computes them (the piece's base from its lower end: TableColumns::piece_base); every branch a
+// select, but for the bond events' losses, read for the slots with an event only (26 of the 29
+// columns read per slot).
 // `Unbonded`: for a block none of whose pairs was bonded (the van der Waals tail blocks of the
 // contacts-first list): the lanes as if none bonds this step either, without the columns only a
 // bond reads (the contact-radius cubic and scale, the retraction jump, pull-off and the bond
-// events' losses: 11 of the 30 columns read). Returns how many filled pairs bond (δ ≥ jump-in); if
+// events' losses: 18 of the 29 columns read). Returns how many filled pairs bond (δ ≥ jump-in); if
 // any did, the caller runs the full lanes (whose outputs are then the law's); if none, the outputs
 // are the full lanes' (the same operations on the values they select for an unbonded pair).
 template <bool Unbonded>
@@ -229,10 +231,8 @@ template <bool Unbonded>
   const double *__restrict max = c.block(C::max_approach, first), *__restrict cutoff = c.block(C::cutoff, first);
   const double *__restrict jump_in = c.block(C::jump_in, first), *__restrict pull_off = c.block(C::pull_off, first);
   const double *__restrict pof = c.block(C::pull_off_force, first), *__restrict zl = c.block(C::zero_load_radius, first);
-  const double *__restrict loss_in = c.block(C::jump_in_loss, first);
-  const double *__restrict loss_off = c.block(C::pull_off_loss, first);
   const double *__restrict lo = c.block(C::lo, first), *__restrict hi = c.block(C::hi, first);
-  const double *__restrict base = c.block(C::base, first), *__restrict key = c.block(C::key, first);
+  const double* __restrict key = c.block(C::key, first);
   const double *__restrict y0 = c.block(C::y0, first), *__restrict y1 = c.block(C::y1, first);
   const double *__restrict y2 = c.block(C::y2, first), *__restrict y3 = c.block(C::y3, first);
   const double *__restrict e0 = c.block(C::e0, first), *__restrict e1 = c.block(C::e1, first);
@@ -259,7 +259,7 @@ template <bool Unbonded>
     const double k = (bonded ? 2.0 : 0.0) + (after_jump ? 1.0 : 0.0);  // piece_key
     const bool in_piece = (k == key[s]) & (lo[s] <= x) & (x < hi[s]);
     const table::NormalResponse r = table::PairInterpolator::piece_value(
-        x - base[s], y0[s], y1[s], y2[s], y3[s], e0[s], e1[s], e2[s], e3[s], Unbonded ? 0.0 : a0[s],
+        x - TableColumns::piece_base(lo[s]), y0[s], y1[s], y2[s], y3[s], e0[s], e1[s], e2[s], e3[s], Unbonded ? 0.0 : a0[s],
         Unbonded ? 0.0 : a1[s], Unbonded ? 0.0 : a2[s], Unbonded ? 0.0 : a3[s], fs[s], fs[s] / as[s], fs[s] * as[s],
         Unbonded ? 0.0 : rs[s]);
     out.force[s] = separated ? 0.0 : r.force_nN;
@@ -272,12 +272,19 @@ template <bool Unbonded>
       out.contact_radius[s] = bonded ? r.contact_radius_nm : 0.0;  // (a bonded pair is never separated)
       out.pull_off_force[s] = bonded ? pof[s] : 0.0;
       out.zero_load_radius[s] = bonded ? zl[s] : 0.0;
-      out.loss[s] = bond.broken ? loss_off[s] : (bond.formed ? loss_in[s] : 0.0);
+      out.loss[s] = 0.0;  // (a bond event's: below)
       out.event[s] = bond.broken ? -1.0 : (bond.formed ? 1.0 : 0.0);
       out.bonded[s] = out.in_contact[s] = bonded ? 1.0 : 0.0;
     }
     const bool answered = (radius[s] != 0.0) & (separated | (in_piece & (delta <= max[s])));
     out.fixup[s] = answered ? 0.0 : 1.0;
+  }
+  if constexpr (!Unbonded) {
+    // A bond event's loss, read for the slots with one only (a few per step): as selects in the
+    // loop above, the two loss columns were read for every slot, 16 of the ≈ 230 bytes per pair
+    const double *__restrict loss_in = c.block(C::jump_in_loss, first), *__restrict loss_off = c.block(C::pull_off_loss, first);
+    for (int s = 0; s < size; ++s)  // (not a lane loop)
+      if (out.event[s] != 0.0) out.loss[s] = out.event[s] < 0.0 ? loss_off[s] : loss_in[s];
   }
   return bonding;
 }
