@@ -313,6 +313,39 @@ TEST(Engine, BitwiseIdenticalAtOneAndTwoThreads) {
   EXPECT_EQ(std::memcmp(&ea, &eb, sizeof(EnergyBudget)), 0);
 }
 
+// PairState::springs_clear is set only where a pair's seven spring fields are all +0.0 (the
+// booking pass skips reading those): checked after every step of a falling packing whose contacts
+// form, slip and break and whose list is rebuilt, on the lanes' path. The flag must be set on
+// tail pairs (not a test of nothing) and there must be contacts with springs it must not claim.
+TEST(Engine, SpringsClearFlagOnlyWhereTheSpringsAreZero) {
+  const Particles p = falling_packing(4.0);
+  const auto m = model("tabulated", 0.3, 0.05);
+  Engine e(p, Box{300.0, 300.0}, m, falling_settings());
+  e.set_substrate(0.0, m);
+  const PairState::Field spring[] = {PairState::sliding_x, PairState::sliding_y, PairState::sliding_z,
+                                     PairState::rolling_x, PairState::rolling_y, PairState::rolling_z,
+                                     PairState::twist};
+  std::size_t flagged = 0, with_springs = 0;
+  for (int step = 0; step < 600; ++step) {
+    e.run(1);
+    const PairState& st = e.pair_state();
+    for (std::size_t q = 0; q < st.size(); ++q) {
+      bool zero = true;
+      for (const PairState::Field f : spring) {
+        const double v = st(f, q);
+        zero = zero && v == 0.0 && !std::signbit(v);
+      }
+      with_springs += zero ? 0 : 1;
+      if ((st.flags[q] & PairState::springs_clear) == 0) continue;
+      ++flagged;
+      ASSERT_TRUE(zero) << "pair " << q << " at step " << e.step_count() << ": flagged springs_clear, springs not +0.0";
+    }
+  }
+  EXPECT_GT(e.neighbors().n_builds(), 2u);
+  EXPECT_GT(flagged, 10000u);
+  EXPECT_GT(with_springs, 10000u);
+}
+
 // The neighbour list with the contacts first (EngineSettings::contacts_first, the default) and
 // as one sorted list: the same trajectory bit for bit — each particle sums its pairs in (i, j)
 // order either way — the same events in the same order and the same pair histories (by pair);

@@ -805,7 +805,8 @@ TEST(PairLanes, FinishSlotsWritesWhatEachSlotKindDefines) {
             e.rolling = b.dissipated_rolling[k], e.twisting = b.dissipated_twisting[k], e.damping = b.dissipated_damping[k];
           }
           want_sum += e;
-          if (tail) want_flags[us] = PairState::has_previous | (F > 0.0 ? PairState::compressive : 0);
+          if (tail)
+            want_flags[us] = PairState::has_previous | PairState::springs_clear | (F > 0.0 ? PairState::compressive : 0);
           if (lane) {
             const bool compressive = b.compressive[k] != 0.0, slipping = b.slipping[k] != 0.0;
             want_flags[us] = PairState::has_previous | (nl.bonded[s] != 0.0 ? PairState::bonded : 0) |

@@ -404,9 +404,12 @@ template <bool Unbonded>
   // step: dirty lines for the cache to write back, from the van der Waals tail blocks too (≈ 40 %
   // of the FE table's pairs). Without them the 64 000-particle FE row runs ≈ 4 % faster; the
   // same bits (bench/RESULTS.md 2026-12-24, evening).
+  // A tail slot flagged springs_clear (a tail last step too: its springs released then, and
+  // nothing has written them since) is not read at all.
   double* spring[] = {sx, sy, sz, rx, ry, rz, tw};
+  const std::uint8_t* __restrict flags = state.flags.data() + first;
   for (int s = 0; s < size; ++s) {
-    if (out.kind[s] != SlotLanes::tail) continue;
+    if (out.kind[s] != SlotLanes::tail || (flags[s] & PairState::springs_clear) != 0) continue;
     std::uint64_t bits = 0;
     for (const double* c : spring) {
       std::uint64_t b;
@@ -599,7 +602,8 @@ template <bool DirectSum>
     // tail: has a record, f_n's sign, nothing else; lane: bonded as the law says, its records
     constexpr unsigned has_previous = PairState::has_previous, bonded = PairState::bonded;
     constexpr unsigned compressive_flag = PairState::compressive, slipping_flag = PairState::slipping;
-    if (tail) flags[s] = static_cast<std::uint8_t>(has_previous | (F > 0.0 ? compressive_flag : 0u));
+    constexpr unsigned springs_clear = PairState::springs_clear;  // (booking released a tail's springs)
+    if (tail) flags[s] = static_cast<std::uint8_t>(has_previous | springs_clear | (F > 0.0 ? compressive_flag : 0u));
     else if (lane)
       flags[s] = static_cast<std::uint8_t>(has_previous | (n.bonded[s] != 0.0 ? bonded : 0u) |
                                            (compressive ? compressive_flag : 0u) | (slipping ? slipping_flag : 0u));
@@ -737,6 +741,7 @@ static_assert(PairBlock::body_fields == 8, "a motion record is eight doubles, on
   const __m512d zero = _mm512_setzero_pd();
   constexpr int has_previous = PairState::has_previous, bonded = PairState::bonded;
   constexpr int compressive_flag = PairState::compressive, slipping_flag = PairState::slipping;
+  constexpr int springs_clear = PairState::springs_clear;
   int k = 0, n_events = 0;
   for (int s = 0; s < size; s += 8) {
     const Group8 group = contact_group(sl, s, size);
@@ -798,7 +803,8 @@ static_assert(PairBlock::body_fields == 8, "a motion record is eight doubles, on
     }
     const __m128i flag = _mm_or_si128(
         _mm_or_si128(_mm_maskz_set1_epi8(booked, has_previous), _mm_maskz_set1_epi8(pushing | compressive, compressive_flag)),
-        _mm_or_si128(_mm_maskz_set1_epi8(is_bonded, bonded), _mm_maskz_set1_epi8(slipping, slipping_flag)));
+        _mm_or_si128(_mm_or_si128(_mm_maskz_set1_epi8(is_bonded, bonded), _mm_maskz_set1_epi8(slipping, slipping_flag)),
+                     _mm_maskz_set1_epi8(tail, springs_clear)));
     _mm_mask_storeu_epi8(out.flags + s, booked, flag);  // (the others' flags untouched)
     k += group.count;
   }

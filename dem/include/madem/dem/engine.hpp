@@ -143,6 +143,9 @@ class Engine {
   const PairForces& pair_forces() const { return pair_forces_; }
   /// Contact histories aligned with neighbors().pairs() (bond and slip states for output).
   std::vector<ContactHistory> pair_histories() const { return pair_state_.histories(); }
+  /// The pair state itself, aligned with neighbors().pairs() (its flags and columns: for tests
+  /// of what the lanes keep there beyond the histories, PairState::springs_clear).
+  const PairState& pair_state() const { return pair_state_; }
   const std::optional<SphericalIndenter>& indenter() const { return indenter_; }
   const std::optional<PlaneWall>& substrate() const { return substrate_; }
   const std::optional<PlaneWall>& top_wall() const { return top_wall_; }

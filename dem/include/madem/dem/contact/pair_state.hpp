@@ -20,7 +20,12 @@
 namespace madem::dem {
 
 struct PairState {
-  enum Flag : std::uint8_t { bonded = 1, slipping = 2, compressive = 4, has_previous = 8 };
+  // springs_clear: set only where the seven spring fields are all +0.0 — finish_slots sets it on a
+  // tail slot, whose springs the booking pass has just released; every other writer of the flags
+  // (set_normal, a lane or complete slot's finish, new slots) leaves it clear. The booking pass
+  // then skips reading those slots' springs (the van der Waals tail's, ≈ 40 % of the FE table's
+  // pairs: 56 bytes each that no other pass reads). Not part of any history (get_normal ignores it).
+  enum Flag : std::uint8_t { bonded = 1, slipping = 2, compressive = 4, has_previous = 8, springs_clear = 16 };
   enum Field : int {
     // springs: Mindlin elastic force, rolling displacement, twist angle, and their stored energies
     sliding_x, sliding_y, sliding_z, rolling_x, rolling_y, rolling_z, twist, stored_sliding, stored_rolling,
