@@ -553,7 +553,13 @@ TEST(PairLanes, SlotLanesGiveTheBaselineBitsOnEveryInstructionSet) {
     h.previous_approach_nm = u(rng) - 0.5;
     h.previous_normal_force_nN = 10.0 * (u(rng) - 0.5);
     h.previous_normal_energy_aJ = u(rng);
+    const bool clear = u(rng) < 0.1;  // (springs of +0.0, flagged so: what finish_slots leaves on a tail)
+    if (clear) {
+      h.sliding_force = h.rolling_displacement = Vec3::Zero();
+      h.twist_angle = h.stored_sliding = h.stored_rolling = h.stored_twisting = 0.0;
+    }
     state.set(q, h);
+    if (clear) state.flags[q] |= PairState::springs_clear;
   }
   PairGeometry g;
   NormalLanes nl;
@@ -574,7 +580,7 @@ TEST(PairLanes, SlotLanesGiveTheBaselineBitsOnEveryInstructionSet) {
     std::vector<double> out;
     for (const auto member : {&SlotLanes::live, &SlotLanes::was_bonded, &SlotLanes::had_previous,
                               &SlotLanes::was_compressive, &SlotLanes::was_slipping, &SlotLanes::kind,
-                              &SlotLanes::hysteresis})
+                              &SlotLanes::hysteresis, &SlotLanes::springs_clear})
       out.insert(out.end(), sl.*member, sl.*member + n);
     for (int f = 0; f < PairState::fields; ++f) {
       const std::vector<double> c = field_values(st, static_cast<PairState::Field>(f));
@@ -601,7 +607,7 @@ TEST(PairLanes, SlotLanesGiveTheBaselineBitsOnEveryInstructionSet) {
       const bool tail = reference[static_cast<std::size_t>(5 * n + s)] == SlotLanes::tail;
       for (const std::size_t f : spring_fields) {
         const std::size_t q = first + static_cast<std::size_t>(s);  // (the run's fields: every slot of the state)
-        const double got = reference[7 * static_cast<std::size_t>(n) + f * state.size() + q];
+        const double got = reference[8 * static_cast<std::size_t>(n) + f * state.size() + q];
         const double before = state(static_cast<PairState::Field>(f), q);
         const double want = tail ? 0.0 : before;
         ASSERT_EQ(std::memcmp(&got, &want, sizeof got), 0) << "slot " << s << ", field " << f;
@@ -609,6 +615,14 @@ TEST(PairLanes, SlotLanesGiveTheBaselineBitsOnEveryInstructionSet) {
         negative_zeros += tail && before == 0.0 && std::signbit(before) ? 1 : 0;
       }
     }
+    std::size_t flagged = 0;  // the flag's lane value, and tails among the flagged slots
+    for (int s = 0; s < n; ++s) {
+      const std::size_t q = first + static_cast<std::size_t>(s);
+      const double clear = (state.flags[q] & PairState::springs_clear) != 0 ? 1.0 : 0.0;
+      ASSERT_EQ(reference[7 * static_cast<std::size_t>(n) + static_cast<std::size_t>(s)], clear) << "slot " << s;
+      flagged += clear != 0.0 && reference[static_cast<std::size_t>(5 * n + s)] == SlotLanes::tail ? 1 : 0;
+    }
+    EXPECT_GT(flagged, 0u);
     EXPECT_GT(released, 20u);       // (tails' springs that were not +0.0)
     EXPECT_GT(negative_zeros, 0u);  // (of them −0.0)
     for (LaneIsa isa : {LaneIsa::avx2, LaneIsa::avx512}) {

@@ -239,7 +239,7 @@ template <bool Unbonded>
   const double *__restrict e2 = c.block(C::e2, first), *__restrict e3 = c.block(C::e3, first);
   const double *__restrict a0 = c.block(C::a0, first), *__restrict a1 = c.block(C::a1, first);
   const double *__restrict a2 = c.block(C::a2, first), *__restrict a3 = c.block(C::a3, first);
-  int bonding = 0;
+  int bonding = 0, events = 0;
 #pragma GCC ivdep
   for (int s = 0; s < size; ++s) {
     const double delta = approach[s];
@@ -252,6 +252,7 @@ template <bool Unbonded>
     } else {
       bond = table_bond_step(was_bonded[s] != 0.0, delta, pull_off[s], jump_in[s]);
       bonded = bond.bonded;
+      events += bond.broken | bond.formed ? 1 : 0;
     }
     const bool separated = (delta < cutoff[s]) & !bonded;  // beyond the interaction range: nothing
     const double x = delta / as[s];
@@ -279,9 +280,10 @@ template <bool Unbonded>
     const bool answered = (radius[s] != 0.0) & (separated | (in_piece & (delta <= max[s])));
     out.fixup[s] = answered ? 0.0 : 1.0;
   }
-  if constexpr (!Unbonded) {
-    // A bond event's loss, read for the slots with one only (a few per step): as selects in the
-    // loop above, the two loss columns were read for every slot, 16 of the ≈ 230 bytes per pair
+  if (!Unbonded && events > 0) {
+    // A bond event's loss, read for the slots with one only (a few per step, in a few blocks): as
+    // selects in the loop above, the two loss columns were read for every slot, 16 of the ≈ 230
+    // bytes per pair
     const double *__restrict loss_in = c.block(C::jump_in_loss, first), *__restrict loss_off = c.block(C::pull_off_loss, first);
     for (int s = 0; s < size; ++s)  // (not a lane loop)
       if (out.event[s] != 0.0) out.loss[s] = out.event[s] < 0.0 ? loss_off[s] : loss_in[s];
@@ -355,6 +357,7 @@ template <bool Unbonded>
     out.had_previous[s] = (f & PairState::has_previous) != 0 ? 1.0 : 0.0;
     out.was_compressive[s] = (f & PairState::compressive) != 0 ? 1.0 : 0.0;
     out.was_slipping[s] = (f & PairState::slipping) != 0 ? 1.0 : 0.0;
+    out.springs_clear[s] = (f & PairState::springs_clear) != 0 ? 1.0 : 0.0;
   }
   using P = PairState;
   const double *__restrict ss = state.block(P::stored_sliding, first);
@@ -407,9 +410,8 @@ template <bool Unbonded>
   // A tail slot flagged springs_clear (a tail last step too: its springs released then, and
   // nothing has written them since) is not read at all.
   double* spring[] = {sx, sy, sz, rx, ry, rz, tw};
-  const std::uint8_t* __restrict flags = state.flags.data() + first;
   for (int s = 0; s < size; ++s) {
-    if (out.kind[s] != SlotLanes::tail || (flags[s] & PairState::springs_clear) != 0) continue;
+    if (out.kind[s] != SlotLanes::tail || out.springs_clear[s] != 0.0) continue;
     std::uint64_t bits = 0;
     for (const double* c : spring) {
       std::uint64_t b;

@@ -161,6 +161,7 @@ struct SlotLanes {
   double live[capacity];  // within the reach or carrying state: the law acts (1/0)
   // the pair's flags before this step (1/0)
   double was_bonded[capacity], had_previous[capacity], was_compressive[capacity], was_slipping[capacity];
+  double springs_clear[capacity];  // PairState::springs_clear: the springs known to be +0.0
   double kind[capacity];        // Kind: out of range; van der Waals tail (ContactModel::tail);
                                 // a contact for the contact lanes; complete() pair by pair
   double hysteresis[capacity];  // bond-event work of tail and lane slots (ContactModel::bond_event_work)
