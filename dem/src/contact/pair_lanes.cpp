@@ -239,7 +239,7 @@ template <bool Unbonded>
   const double *__restrict e2 = c.block(C::e2, first), *__restrict e3 = c.block(C::e3, first);
   const double *__restrict a0 = c.block(C::a0, first), *__restrict a1 = c.block(C::a1, first);
   const double *__restrict a2 = c.block(C::a2, first), *__restrict a3 = c.block(C::a3, first);
-  int bonding = 0, events = 0;
+  int bonding = 0;
 #pragma GCC ivdep
   for (int s = 0; s < size; ++s) {
     const double delta = approach[s];
@@ -252,7 +252,6 @@ template <bool Unbonded>
     } else {
       bond = table_bond_step(was_bonded[s] != 0.0, delta, pull_off[s], jump_in[s]);
       bonded = bond.bonded;
-      events += bond.broken | bond.formed ? 1 : 0;
     }
     const bool separated = (delta < cutoff[s]) & !bonded;  // beyond the interaction range: nothing
     const double x = delta / as[s];
@@ -280,13 +279,18 @@ template <bool Unbonded>
     const bool answered = (radius[s] != 0.0) & (separated | (in_piece & (delta <= max[s])));
     out.fixup[s] = answered ? 0.0 : 1.0;
   }
-  if (!Unbonded && events > 0) {
+  if constexpr (!Unbonded) {
     // A bond event's loss, read for the slots with one only (a few per step, in a few blocks): as
     // selects in the loop above, the two loss columns were read for every slot, 16 of the ≈ 230
-    // bytes per pair
-    const double *__restrict loss_in = c.block(C::jump_in_loss, first), *__restrict loss_off = c.block(C::pull_off_loss, first);
-    for (int s = 0; s < size; ++s)  // (not a lane loop)
-      if (out.event[s] != 0.0) out.loss[s] = out.event[s] < 0.0 ? loss_off[s] : loss_in[s];
+    // bytes per pair. (The events counted in a loop of their own: counted in the loop above, the
+    // FE row's table lanes took twice as long.)
+    int events = 0;
+    for (int s = 0; s < size; ++s) events += out.event[s] != 0.0 ? 1 : 0;  // (not a lane loop: SSE2 keeps it scalar)
+    if (events > 0) {
+      const double *__restrict loss_in = c.block(C::jump_in_loss, first), *__restrict loss_off = c.block(C::pull_off_loss, first);
+      for (int s = 0; s < size; ++s)  // (not a lane loop)
+        if (out.event[s] != 0.0) out.loss[s] = out.event[s] < 0.0 ? loss_off[s] : loss_in[s];
+    }
   }
   return bonding;
 }
