@@ -229,13 +229,18 @@ PY
       echo "| $line | ${widths:-none} |"
       need="16 32 64"  # (a loop whose AVX-512 variant is written with intrinsics says so on its line)
       sed -n "${line}p" "$src" | grep -q '(AVX-512: ' && need="16 32"
+      # (a loop whose baseline clone is scalar by design says so: the contact kernel's std::fma are
+      # glibc calls on x86-64, which has no FMA instruction; the same bits, a slower fallback)
+      sed -n "${line}p" "$src" | grep -q '(baseline: scalar' && need="32 64"
       for w in $need; do case " $widths" in *" $w "*) ;; *) missing=1 ;; esac; done
     done
     [ "$missing" = 0 ] || { echo "a lane loop is not vectorised for every instruction set (16, 32, 64 bytes)" >&2; exit 1; }
     # The report is per source line; a line of a template instantiated several times (the contact
     # kernel: SDS or Marshall rolling, with or without dashpots, a particle or a plane for body j)
     # counts as vectorised if one instantiation is. So each contact kernel variant of the built
-    # object is checked too: its packed arithmetic on the registers of its set (xmm, ymm, zmm).
+    # object is checked too: its packed arithmetic on the registers of its set (xmm, ymm, zmm);
+    # the AVX2 and AVX-512 variants must have some, the baseline's are listed (scalar by design,
+    # above: its fused multiply-adds are calls).
     obj="$bdir/dem/CMakeFiles/madem_dem.dir/src/contact/pair_lanes.cpp.o"
     echo "| contact kernel variant | packed double operations on its set's registers |"
     echo "|---|---|"
@@ -247,7 +252,7 @@ PY
       { seen[name] = 1 }
       END { for (k in seen) print k, n[k] + 0 }' | sort)
     echo "$counts" | awk '{print "| " $1 " | " $2 " |"}'
-    [ "$(echo "$counts" | wc -l)" = 24 ] && ! echo "$counts" | awk '$2 == 0 {bad = 1} END {exit !bad}' ||
+    [ "$(echo "$counts" | wc -l)" = 24 ] && ! echo "$counts" | awk '$1 !~ /_baseline$/ && $2 == 0 {bad = 1} END {exit !bad}' ||
       { echo "a contact kernel variant is missing or not vectorised" >&2; exit 1; }
     ;;
   instructions)  # Ir of a 40-step run minus a 10-step run: setup cancels, 30 steps remain

@@ -44,7 +44,7 @@ template <bool MarshallRolling, bool Damped, bool Plane>
   using Field = PairBlock::BodyField;
   const auto &bi = b.body_i, &bj = b.body_j;  // (filled by body_lanes)
 #pragma GCC ivdep
-  for (int s = 0; s < size; ++s) {
+  for (int s = 0; s < size; ++s) {  // (baseline: scalar, its std::fma are glibc calls: x86-64 has no FMA)
     const Lane3 n{b.nx[s], b.ny[s], b.nz[s]};
     const double R = b.radius[s], a = b.contact_radius[s], F = b.force[s], F_po = b.pull_off_force[s];
     const Lane3 v_i{bi[Field::velocity_x][s], bi[Field::velocity_y][s], bi[Field::velocity_z][s]};
