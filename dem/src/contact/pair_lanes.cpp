@@ -211,7 +211,7 @@ inline double minimum_image(double d, double L) {
 // TabulatedNormal::evaluate over columns: its hysteresis step (kernels::table_bond_step), the side
 // of the jump and the piece test of PairInterpolator::evaluate, and the piece's cubics
 // (PairInterpolator::piece_value) with the scales F_s/Δ_s and F_s·Δ_s recomputed as the context
-// computes them (the piece's base from its lower end: TableColumns::piece_base); every branch a
+// computes them (the piece's base from its lower end: table::BlendedPiece::base_of); every branch a
 // select, but for the bond events' losses, read for the slots with an event only (26 of the 29
 // columns read per slot).
 // `Unbonded`: for a block none of whose pairs was bonded (the van der Waals tail blocks of the
@@ -259,7 +259,7 @@ template <bool Unbonded>
     const double k = (bonded ? 2.0 : 0.0) + (after_jump ? 1.0 : 0.0);  // piece_key
     const bool in_piece = (k == key[s]) & (lo[s] <= x) & (x < hi[s]);
     const table::NormalResponse r = table::PairInterpolator::piece_value(
-        x - TableColumns::piece_base(lo[s]), y0[s], y1[s], y2[s], y3[s], e0[s], e1[s], e2[s], e3[s], Unbonded ? 0.0 : a0[s],
+        x - table::BlendedPiece::base_of(lo[s]), y0[s], y1[s], y2[s], y3[s], e0[s], e1[s], e2[s], e3[s], Unbonded ? 0.0 : a0[s],
         Unbonded ? 0.0 : a1[s], Unbonded ? 0.0 : a2[s], Unbonded ? 0.0 : a3[s], fs[s], fs[s] / as[s], fs[s] * as[s],
         Unbonded ? 0.0 : rs[s]);
     out.force[s] = separated ? 0.0 : r.force_nN;

@@ -290,7 +290,7 @@ void PairInterpolator::build_piece(const RadiusContext& c, Branch b, bool after_
     p.lo = std::max({p.lo, r.x_min, q.x0});
     p.hi = std::min(p.hi, q.x1);
   }
-  p.base = std::isfinite(p.lo) ? p.lo : 0.0;  // lo = −∞ only if nothing contributes
+  p.base = BlendedPiece::base_of(p.lo);
   auto add = [](const double* cj, double w, double alpha, double beta, double* d) {
     const double a2 = alpha * alpha, b2 = beta * beta;
     d[0] += w * (cj[0] + cj[1] * alpha + cj[2] * a2 + cj[3] * a2 * alpha);

@@ -58,9 +58,13 @@ class IntervalLocator {
 /// radius is clamped at zero after the blend; Steffen's slopes keep each radius's cubic ≥ 0
 /// inside its interval.)
 struct BlendedPiece {
-  double lo = 0.0, hi = -1.0, base = 0.0;  // empty until built
+  double lo = 0.0, hi = -1.0, base = 0.0;  // empty until built; base = base_of(lo)
   int key = -1;                             // 2 × branch + side of the jump
   double y[4] = {}, e[4] = {}, a[4] = {};   // force, energy, contact radius
+  /// The base a piece with lower end `lo` has: lo where finite (lo = −∞ only if no radius
+  /// contributes), else 0 — isfinite(lo) ? lo : 0, written as a select that vectorises (the
+  /// DEM's table lanes derive it from lo rather than store it).
+  static double base_of(double lo) { return std::fabs(lo) < std::numeric_limits<double>::infinity() ? lo : 0.0; }
 };
 
 /// What a contact's lookups keep (the DEM holds one per contact): the intervals its last

@@ -11,10 +11,8 @@
 // out and takes back (cache/store): the same bits either way.
 // The columns are derived state: rebuilt from R* on first use (never in a checkpoint).
 #include <array>
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <limits>
 #include <vector>
 
 #include "madem/dem/contact/block_columns.hpp"
@@ -29,7 +27,7 @@ struct TableColumns {
     radius, approach_scale, force_scale, radius_scale, x_jump_loading, x_jump_retraction, max_approach, cutoff,
     jump_in, pull_off, pull_off_force, zero_load_radius, jump_in_loss, pull_off_loss,
     // the current piece (BlendedPiece: key = 2 × branch + side of the jump, −1 before the first;
-    // its base is not stored: build_piece makes it lo where lo is finite, else 0 — piece_base)
+    // its base is not stored: table::BlendedPiece::base_of(lo) gives it)
     lo, hi, key, y0, y1, y2, y3, e0, e1, e2, e3, a0, a1, a2, a3,
     t,  // the blending weight across the radius bracket
     fields
@@ -39,9 +37,6 @@ struct TableColumns {
   // only when a piece is built: plain columns)
   std::vector<std::uint32_t> bracket, interval0, interval1;
 
-  /// A piece's base from its lower end, as PairInterpolator::build_piece sets it (isfinite(lo) ?
-  /// lo : 0, written as a select the lanes vectorise; an empty piece's lo 0 gives 0).
-  static double piece_base(double lo) { return std::fabs(lo) < std::numeric_limits<double>::infinity() ? lo : 0.0; }
   double& operator()(Field f, std::size_t q) { return d.at(f, q); }
   double operator()(Field f, std::size_t q) const { return d.at(f, q); }
   /// Field f of slots [first, first + size) of one block (`first` a multiple of the block).
@@ -99,7 +94,7 @@ struct TableColumns {
     table::BlendedPiece& p = h.piece;
     p.lo = c(lo, q);
     p.hi = c(hi, q);
-    p.base = piece_base(p.lo);
+    p.base = table::BlendedPiece::base_of(p.lo);
     p.key = static_cast<int>(c(key, q));
     for (int k = 0; k < 4; ++k) {
       p.y[k] = c(static_cast<Field>(y0 + k), q);
