@@ -1140,8 +1140,12 @@ void Engine::sum_particle_loads() {
   const Vec3 *force = pair_loads_.force_on_i_nN.data(), *torque_i = pair_loads_.torque_on_i_aJ.data(),
              *torque_j = pair_loads_.torque_on_j_aJ.data();
   const Vec3 no_torque = Vec3::Zero();
+  const std::uintptr_t none = reinterpret_cast<std::uintptr_t>(&no_torque);
   auto torque = [&](const Vec3* of, std::uint32_t q) -> const Vec3& {
-    return *((flags[q] & PairState::springs_clear) != 0 ? &no_torque : of + q);
+    // (the address selected by a mask, not a branch: GCC branched on `clear ? a : b`, and tails
+    // and contacts alternate in the incident lists)
+    const std::uintptr_t clear = std::uintptr_t{0} - ((flags[q] & PairState::springs_clear) != 0 ? 1u : 0u);
+    return *reinterpret_cast<const Vec3*>((reinterpret_cast<std::uintptr_t>(of + q) & ~clear) | (none & clear));
   };
   for_each_block(n_chunks, n > heavy_parallel_min, [&](std::ptrdiff_t chunk) {
     for (std::ptrdiff_t k = chunk * particle_chunk, end = std::min(n, (chunk + 1) * particle_chunk); k < end; ++k) {

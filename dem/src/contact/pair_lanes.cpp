@@ -570,24 +570,25 @@ template <bool DirectSum>
   ContactEnergy acc = DirectSum ? *sum : ContactEnergy{};
   int lanes = 0, n_events = 0, n_complete = 0;
   std::uint8_t* flags = out.flags;
+  double *__restrict force = out.force, *__restrict torque_i = out.torque_i, *__restrict torque_j = out.torque_j;
   for (int s = 0; s < size; ++s) {  // (slot by slot: not a lane loop)
     const double kind = sl.kind[s];
     const bool tail = kind == SlotLanes::tail, lane = kind == SlotLanes::lane, booked = tail || lane;
     const int k = lane ? lanes : 0;
     lanes += lane ? 1 : 0;
     const double F = n.force[s];
-    double *force = out.force + 3 * s, *ti = out.torque_i + 3 * s, *tj = out.torque_j + 3 * s;
-    force[0] = lane ? b.fx[k] : (tail ? F * g.nx[s] : 0.0);
-    force[1] = lane ? b.fy[k] : (tail ? F * g.ny[s] : 0.0);
-    force[2] = lane ? b.fz[k] : (tail ? F * g.nz[s] : 0.0);
-    if (!tail) {  // (a tail's torques, zero, are not stored: its flags say so, springs_clear)
-      ti[0] = lane ? b.tix[k] : 0.0;
-      ti[1] = lane ? b.tiy[k] : 0.0;
-      ti[2] = lane ? b.tiz[k] : 0.0;
-      tj[0] = lane ? b.tjx[k] : 0.0;
-      tj[1] = lane ? b.tjy[k] : 0.0;
-      tj[2] = lane ? b.tjz[k] : 0.0;
-    }
+    double *__restrict f = force + 3 * s, *__restrict ti = torque_i + 3 * s, *__restrict tj = torque_j + 3 * s;
+    f[0] = lane ? b.fx[k] : (tail ? F * g.nx[s] : 0.0);
+    f[1] = lane ? b.fy[k] : (tail ? F * g.ny[s] : 0.0);
+    f[2] = lane ? b.fz[k] : (tail ? F * g.nz[s] : 0.0);
+    // (a tail's torques too, zeros, which the sums do not read: skipped by a branch here, the pass
+    // took 18 % more instructions on the AVX2 path)
+    ti[0] = lane ? b.tix[k] : 0.0;
+    ti[1] = lane ? b.tiy[k] : 0.0;
+    ti[2] = lane ? b.tiz[k] : 0.0;
+    tj[0] = lane ? b.tjx[k] : 0.0;
+    tj[1] = lane ? b.tjy[k] : 0.0;
+    tj[2] = lane ? b.tjz[k] : 0.0;
     out.chain[s] = PairForce{lane ? b.normal_force[k] : (tail ? F : 0.0), lane ? b.sliding_force[k] : 0.0, lane};
     const ContactEnergy e{booked ? n.energy[s] : 0.0,
                           lane ? b.stored_sliding[k] : 0.0,

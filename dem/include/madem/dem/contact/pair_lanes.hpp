@@ -220,8 +220,8 @@ struct SlotResults {
 };
 /// Pass (c) per slot: loads, force-chain records, energies and flags of the tail, out-of-range and
 /// lane slots — a lane slot's from its lane of `b` (the lanes hold the block's lane slots in slot
-/// order), a tail slot's F·n (its torques, zero, not written) and its normal record, an
-/// out-of-range slot's zeros — and the lists of SlotResults. The energies (ContactEnergy's fields, a slot without a contribution zeros) go
+/// order), a tail slot's F·n (its torques, zero, not written by the AVX-512 pass in a group of
+/// tails) and its normal record, an out-of-range slot's zeros — and the lists of SlotResults. The energies (ContactEnergy's fields, a slot without a contribution zeros) go
 /// into `*sum` in slot order if `sum` is set — only for a block without complete slots — else
 /// into `per_slot[s]`. The flags: a tail slot has a previous step, f_n's sign and springs_clear,
 /// a lane slot also its bond and stick/slip (no springs_clear); the others' untouched. AVX-512 does eight slots at a time (the
