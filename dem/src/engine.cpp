@@ -374,7 +374,7 @@ void Engine::restore_state(EngineState s) {
     jkr_columns_.resize(pair_state_.size());
   }
   pair_forces_ = std::move(s.pair_forces);
-  pair_loads_.assign(pair_state_.size());
+  pair_loads_.assign(pair_state_.size(), PairLoad{});
   energy_ = s.energy;
   events_ = std::move(s.events);
   time_ns_ = s.time_ns;
@@ -459,7 +459,7 @@ void Engine::rebuild_neighbors() {
   }
   // a pair dropped from the list is out of range: its stored friction energy is released
   // (cannot happen for a contact: the list covers the interaction range plus skin)
-  pair_loads_.assign(pairs.size());
+  pair_loads_.assign(pairs.size(), PairLoad{});
   pair_forces_.assign(pairs.size(), PairForce{});
 }
 
@@ -475,7 +475,7 @@ bool Engine::loads_past_caches(std::size_t n_pairs) {
     const long l3 = sysconf(_SC_LEVEL3_CACHE_SIZE);  // (0 or −1 where the system does not say)
     return l3 > 0 ? static_cast<std::size_t>(l3) / 4 : std::size_t{8} << 20;
   }();
-  return n_pairs * 3 * sizeof(Vec3) > threshold;  // (all three arrays, as if every pair had torques)
+  return n_pairs * sizeof(PairLoad) > threshold;
 }
 
 double Engine::contact_time_scale_ns() const {
@@ -614,7 +614,7 @@ void Engine::pair_block_one_by_one(std::ptrdiff_t first, int size, detail::First
     const Vec3 d = box_.separation(p_.position_nm[i], p_.position_nm[j]);
     const double reach = Ri + Rj + range;
     if (d.squaredNorm() >= reach * reach && !pair_state_.has_state(qu)) {  // listed (skin) but out of range
-      pair_loads_.clear(qu);
+      pair_loads_[qu] = PairLoad{};
       pair_forces_[qu] = PairForce{};
       continue;
     }
@@ -624,7 +624,7 @@ void Engine::pair_block_one_by_one(std::ptrdiff_t first, int size, detail::First
     ContactHistory h = pair_state_.get(qu);  // (the law caches: without lane_kernel no law runs in lanes)
     const ContactResult r = model.evaluate(g, bodies, pair_law_cache_[qu], h, settings_.time_step_ns);
     pair_state_.set(qu, h);
-    pair_loads_.set(qu, r.force_on_i_nN, r.torque_on_i_aJ, r.torque_on_j_aJ);
+    pair_loads_[qu] = PairLoad{r.force_on_i_nN, r.torque_on_i_aJ, r.torque_on_j_aJ};
     pair_forces_[qu] = PairForce{r.normal_force_nN, r.sliding_force_nN, r.in_contact};
     ContactEnergy e;
     e += r;
@@ -632,7 +632,7 @@ void Engine::pair_block_one_by_one(std::ptrdiff_t first, int size, detail::First
     if (r.has_event()) append_pair_events(r, qu, events);
   } catch (...) {
     error.capture(q);
-    pair_loads_.clear(static_cast<std::size_t>(q));
+    pair_loads_[static_cast<std::size_t>(q)] = PairLoad{};
   }
 }
 
@@ -659,6 +659,7 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
   const LaneBodies lane_bodies{packed_motion()};  // (pack_particles: current)
   PairState& state = pair_state_;
   std::uint8_t* flags = state.flags.data() + first;
+  PairLoad* loads = pair_loads_.data() + first;
   PairForce* chain = pair_forces_.data() + first;
   const ContactModel& model = *pair_model_;
   const table::PairInterpolator* table = table_lanes_ ? model.normal_law().table() : nullptr;
@@ -804,9 +805,8 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
   // out-of-range and lane slots, the lane slots with events, and the list of the others (their
   // results are written below). Without those others (the rule) the energies go straight into
   // the block's sum, in list order; with them into `energy` per slot, summed after them.
-  static_assert(sizeof(Vec3) == 3 * sizeof(double), "a load's vector is three doubles (finish_slots)");
-  SlotResults results{pair_loads_.force_on_i_nN[q0].data(), pair_loads_.torque_on_i_aJ[q0].data(),
-                      pair_loads_.torque_on_j_aJ[q0].data(), chain, flags, slots.lane_slot /* (free now) */,
+  static_assert(sizeof(PairLoad) == 9 * sizeof(double), "a pair's load is nine doubles (finish_slots)");
+  SlotResults results{reinterpret_cast<double*>(loads), chain, flags, slots.lane_slot /* (free now) */,
                       slots.complete_slot};
   results.stream_loads = loads_past_caches(pair_loads_.size());
   const bool direct_sum = count_complete_slots(sl, size) == 0;
@@ -826,14 +826,14 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
                                  mass[i],   mass[j], model.spec().full_radius_slip};
       const ContactResult r = model.complete(nl.response(s), g, &bodies, h, settings_.time_step_ns);
       state.set(q, h);
-      pair_loads_.set(q, r.force_on_i_nN, r.torque_on_i_aJ, r.torque_on_j_aJ);  // (state.set: no springs_clear)
+      loads[s] = PairLoad{r.force_on_i_nN, r.torque_on_i_aJ, r.torque_on_j_aJ};
       chain[s] = PairForce{r.normal_force_nN, r.sliding_force_nN, r.in_contact};
       energy[s] = ContactEnergy{};
       energy[s] += r;
       event[s] = Event{r.event, r.sign_switch, r.slip_switch, r.normal_force_nN, r.sliding_force_nN};
     } catch (...) {
       error.capture(first + s);
-      pair_loads_.clear(q);
+      loads[s] = PairLoad{};
     }
   }
   // the energies in list order (a slot without a contribution holds zeros, which leave a sum as
@@ -1134,30 +1134,17 @@ void Engine::sum_particle_loads() {
   particle_damping_.resize(p_.size());
   std::atomic<bool> non_finite{false};  // set only on failure: no traffic between the threads
   const std::ptrdiff_t particle_chunk = 128, n_chunks = (n + particle_chunk - 1) / particle_chunk;
-  // a pair's torques where it has any: none (+0, what a tail's would be) where its flags have
-  // springs_clear, whose torques the pair loop does not store (PairLoads)
-  const std::uint8_t* flags = pair_state_.flags.data();
-  const Vec3 *force = pair_loads_.force_on_i_nN.data(), *torque_i = pair_loads_.torque_on_i_aJ.data(),
-             *torque_j = pair_loads_.torque_on_j_aJ.data();
-  const Vec3 no_torque = Vec3::Zero();
-  const std::uintptr_t none = reinterpret_cast<std::uintptr_t>(&no_torque);
-  auto torque = [&](const Vec3* of, std::uint32_t q) -> const Vec3& {
-    // (the address selected by a mask, not a branch: GCC branched on `clear ? a : b`, and tails
-    // and contacts alternate in the incident lists)
-    const std::uintptr_t clear = std::uintptr_t{0} - ((flags[q] & PairState::springs_clear) != 0 ? 1u : 0u);
-    return *reinterpret_cast<const Vec3*>((reinterpret_cast<std::uintptr_t>(of + q) & ~clear) | (none & clear));
-  };
   for_each_block(n_chunks, n > heavy_parallel_min, [&](std::ptrdiff_t chunk) {
     for (std::ptrdiff_t k = chunk * particle_chunk, end = std::min(n, (chunk + 1) * particle_chunk); k < end; ++k) {
       Vec3 f = Vec3::Zero(), t = Vec3::Zero();
       const std::uint32_t* split = neighbors_.incident_split(k);
       for (const std::uint32_t* q = neighbors_.incident_begin(k); q != split; ++q) {  // k is j
-        f -= force[*q];
-        t += torque(torque_j, *q);
+        f -= pair_loads_[*q].force_on_i_nN;
+        t += pair_loads_[*q].torque_on_j_aJ;
       }
       for (const std::uint32_t* q = split; q != neighbors_.incident_end(k); ++q) {  // k is i
-        f += force[*q];
-        t += torque(torque_i, *q);
+        f += pair_loads_[*q].force_on_i_nN;
+        t += pair_loads_[*q].torque_on_i_aJ;
       }
       f += wall_loads_[k].force_on_i_nN;
       t += wall_loads_[k].torque_on_i_aJ;

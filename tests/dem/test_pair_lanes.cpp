@@ -752,9 +752,8 @@ TEST(PairLanes, PackAndUnpackMoveExactlyTheContactSlots) {
 
 // Pass (c) (finish_slots) on every instruction set against its definition, written out here
 // slot by slot: random blocks of every kind mix, the lanes' outputs random, with and without
-// complete() slots (the direct sum and the per-slot energies). Every slot's force, force-chain
-// record, flags and energy bit for bit, its torques too unless its flags end with springs_clear
-// (then unwritten or +0.0), the sum in slot order, the lists, nothing past the block.
+// complete() slots (the direct sum and the per-slot energies). Every slot's load, force-chain
+// record, flags and energy bit for bit, the sum in slot order, the lists, nothing past the block.
 TEST(PairLanes, FinishSlotsWritesWhatEachSlotKindDefines) {
   std::mt19937_64 rng(4711);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -789,7 +788,7 @@ TEST(PairLanes, FinishSlotsWritesWhatEachSlotKindDefines) {
         b.lanes = lanes;
         const bool any_complete = std::any_of(sl.kind, sl.kind + n, [](double k) { return k == SlotLanes::complete; });
         std::vector<std::uint8_t> flags_before(static_cast<std::size_t>(n) + 8);
-        for (auto& f : flags_before) f = static_cast<std::uint8_t>(rng() % 32u);  // (springs_clear included)
+        for (auto& f : flags_before) f = static_cast<std::uint8_t>(rng() % 16u);
         // the definition
         std::vector<double> want_load(9 * static_cast<std::size_t>(n));
         std::vector<PairForce> want_chain(static_cast<std::size_t>(n));
@@ -804,7 +803,7 @@ TEST(PairLanes, FinishSlotsWritesWhatEachSlotKindDefines) {
           const bool tail = sl.kind[s] == SlotLanes::tail, lane = sl.kind[s] == SlotLanes::lane;
           const int k = lane_of[us];
           const double F = nl.force[s];
-          double* l = want_load.data() + 9 * us;  // (force, torque on i, torque on j)
+          double* l = want_load.data() + 9 * us;
           if (lane)
             for (int c = 0; c < 9; ++c) l[c] = out[c][k];
           else if (tail)
@@ -841,31 +840,18 @@ TEST(PairLanes, FinishSlotsWritesWhatEachSlotKindDefines) {
                                       std::to_string(share) + (direct ? ", direct sum" : ", per slot") +
                                       (stream ? ", streamed" : "");
             // (one slot past the block; aligned as the engine's loads, which streaming stores need)
-            using Column = std::vector<double, CacheLineAllocator<double>>;
-            Column force(3 * static_cast<std::size_t>(n) + 3, -7.0), torque_i = force, torque_j = force;
+            std::vector<double, CacheLineAllocator<double>> load(9 * static_cast<std::size_t>(n) + 9, -7.0);
             std::vector<PairForce, CacheLineAllocator<PairForce>> chain(static_cast<std::size_t>(n) + 1,
                                                                         PairForce{-7.0, -7.0, true});
             std::vector<std::uint8_t> flags = flags_before;
             std::vector<ContactEnergy> energy(PairBlock::capacity);
             int event_slot[PairBlock::capacity], complete_slot[PairBlock::capacity];
-            SlotResults r{force.data(), torque_i.data(), torque_j.data(), chain.data(), flags.data(), event_slot,
-                          complete_slot};
+            SlotResults r{load.data(), chain.data(), flags.data(), event_slot, complete_slot};
             r.stream_loads = stream;
             ContactEnergy sum = start;
             finish_slots(b, g, nl, sl, n, direct ? &sum : nullptr, energy.data(), r, isa);
-            for (int s = 0; s <= n; ++s) {
-              const std::size_t us = static_cast<std::size_t>(s);
-              const bool past = s == n, clear = !past && (want_flags[us] & PairState::springs_clear) != 0;
-              const Column* got[3] = {&force, &torque_i, &torque_j};
-              for (int v = 0; v < 3; ++v)
-                for (int c = 0; c < 3; ++c) {
-                  const double x = (*got[v])[3 * us + static_cast<std::size_t>(c)];
-                  const std::string at = where + ", slot " + std::to_string(s) + ", vector " + std::to_string(v);
-                  if (past) ASSERT_EQ(x, -7.0) << at;  // (nothing past the block)
-                  else if (v > 0 && clear) ASSERT_TRUE(x == -7.0 || (x == 0.0 && !std::signbit(x))) << at;
-                  else ASSERT_EQ(std::memcmp(&x, &want_load[9 * us + static_cast<std::size_t>(3 * v + c)], sizeof x), 0) << at;
-                }
-            }
+            ASSERT_EQ(std::memcmp(load.data(), want_load.data(), want_load.size() * sizeof(double)), 0) << where;
+            for (std::size_t c = want_load.size(); c < load.size(); ++c) ASSERT_EQ(load[c], -7.0) << where;
             for (int s = 0; s <= n; ++s) {
               const PairForce& want = s < n ? want_chain[static_cast<std::size_t>(s)] : PairForce{-7.0, -7.0, true};
               const PairForce& got = chain[static_cast<std::size_t>(s)];

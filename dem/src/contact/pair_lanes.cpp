@@ -569,26 +569,24 @@ template <bool DirectSum>
                                                      ContactEnergy* per_slot, SlotResults& out) {
   ContactEnergy acc = DirectSum ? *sum : ContactEnergy{};
   int lanes = 0, n_events = 0, n_complete = 0;
+  double* load = out.load;
   std::uint8_t* flags = out.flags;
-  double *__restrict force = out.force, *__restrict torque_i = out.torque_i, *__restrict torque_j = out.torque_j;
   for (int s = 0; s < size; ++s) {  // (slot by slot: not a lane loop)
     const double kind = sl.kind[s];
     const bool tail = kind == SlotLanes::tail, lane = kind == SlotLanes::lane, booked = tail || lane;
     const int k = lane ? lanes : 0;
     lanes += lane ? 1 : 0;
     const double F = n.force[s];
-    double *__restrict f = force + 3 * s, *__restrict ti = torque_i + 3 * s, *__restrict tj = torque_j + 3 * s;
-    f[0] = lane ? b.fx[k] : (tail ? F * g.nx[s] : 0.0);
-    f[1] = lane ? b.fy[k] : (tail ? F * g.ny[s] : 0.0);
-    f[2] = lane ? b.fz[k] : (tail ? F * g.nz[s] : 0.0);
-    // (a tail's torques too, zeros, which the sums do not read: skipped by a branch here, the pass
-    // took 18 % more instructions on the AVX2 path)
-    ti[0] = lane ? b.tix[k] : 0.0;
-    ti[1] = lane ? b.tiy[k] : 0.0;
-    ti[2] = lane ? b.tiz[k] : 0.0;
-    tj[0] = lane ? b.tjx[k] : 0.0;
-    tj[1] = lane ? b.tjy[k] : 0.0;
-    tj[2] = lane ? b.tjz[k] : 0.0;
+    double* l = load + 9 * s;
+    l[0] = lane ? b.fx[k] : (tail ? F * g.nx[s] : 0.0);
+    l[1] = lane ? b.fy[k] : (tail ? F * g.ny[s] : 0.0);
+    l[2] = lane ? b.fz[k] : (tail ? F * g.nz[s] : 0.0);
+    l[3] = lane ? b.tix[k] : 0.0;
+    l[4] = lane ? b.tiy[k] : 0.0;
+    l[5] = lane ? b.tiz[k] : 0.0;
+    l[6] = lane ? b.tjx[k] : 0.0;
+    l[7] = lane ? b.tjy[k] : 0.0;
+    l[8] = lane ? b.tjz[k] : 0.0;
     out.chain[s] = PairForce{lane ? b.normal_force[k] : (tail ? F : 0.0), lane ? b.sliding_force[k] : 0.0, lane};
     const ContactEnergy e{booked ? n.energy[s] : 0.0,
                           lane ? b.stored_sliding[k] : 0.0,
@@ -677,6 +675,39 @@ static_assert(PairBlock::body_fields == 8, "a motion record is eight doubles, on
   else if (left >= 8) _mm512_storeu_si512(to, x);
   else if (left > 0) _mm512_mask_storeu_epi64(to, static_cast<__mmask8>((1u << left) - 1u), x);
 }
+// Eight slots' records of nine doubles (the first eight of slot r in row[r], the ninth in
+// ninth[r]) stored one after the other, `slots` of them: as nine vectors of consecutive memory,
+// each from two rows and one ninth by lane shifts (valignq). Output m holds doubles 8m … 8m + 7,
+// i.e. the last m − 1 of row m − 1, ninth[m − 1], the first 8 − m of row m.
+[[gnu::target("arch=x86-64-v4"), gnu::always_inline]] inline void store_nine_per_slot(const __m512d row_pd[8],
+                                                                                   __m512d ninth_pd, int slots,
+                                                                                   double* to, bool stream) {
+  const __mmask8 all = 0xFF;
+  __m512i row[8];
+  for (int r = 0; r < 8; ++r) row[r] = _mm512_castpd_si512(row_pd[r]);
+  const __m512i ninth = _mm512_castpd_si512(ninth_pd);
+  const int n = 9 * slots;  // words to write
+  store_words(to, n, row[0], stream);
+  for (int m = 1; m < 8; ++m) {
+    const __m512i t = _mm512_maskz_permutexvar_epi64(all, _mm512_set1_epi64(m - 1), ninth);  // ninth[m − 1] everywhere
+    const __m512i lead = _mm512_maskz_alignr_epi64(all, row[m], t, 7);  // ninth[m − 1], row m's first seven
+    // (valignq by 9 − m: the last m − 1 of row m − 1, then `lead`; m = 1: `lead` itself)
+    __m512i x = lead;
+    switch (m) {
+      case 2: x = _mm512_maskz_alignr_epi64(all, lead, row[1], 7); break;
+      case 3: x = _mm512_maskz_alignr_epi64(all, lead, row[2], 6); break;
+      case 4: x = _mm512_maskz_alignr_epi64(all, lead, row[3], 5); break;
+      case 5: x = _mm512_maskz_alignr_epi64(all, lead, row[4], 4); break;
+      case 6: x = _mm512_maskz_alignr_epi64(all, lead, row[5], 3); break;
+      case 7: x = _mm512_maskz_alignr_epi64(all, lead, row[6], 2); break;
+      default: break;
+    }
+    store_words(to + 8 * m, n - 8 * m, x, stream);
+  }
+  // output 8: row 7's last seven, ninth[7]
+  const __m512i last = _mm512_maskz_permutexvar_epi64(all, _mm512_set1_epi64(7), ninth);
+  store_words(to + 64, n - 64, _mm512_maskz_alignr_epi64(all, last, row[7], 1), stream);
+}
 // Eight slots' records of three words (a, b, c per slot) one after the other, `slots` of them:
 // three vectors of consecutive memory by two-source permutes.
 [[gnu::target("arch=x86-64-v4"), gnu::always_inline]] inline void store_three_per_slot(__m512d a, __m512d b, __m512d c,
@@ -696,19 +727,17 @@ static_assert(PairBlock::body_fields == 8, "a motion record is eight doubles, on
 
 // Pass (c) eight slots at a time, the energies summed into *sum (a block without complete
 // slots): each result as eight slots' values — a lane slot's expanded from the lanes, a tail's
-// selected — then permuted into the slots' records of three (the force, the two torques, the
-// force-chain record) or transposed (the energies), and stored as whole vectors (four scatters
-// per group had cost ≈ 3 % of the FE row); the energies added slot after slot, as slot by slot.
-// A group of tails only stores no torques (its flags get springs_clear: the sums read none).
+// selected — then transposed into the slots' records (loads, energies) and stored as whole
+// vectors (loads, force-chain records: four scatters per group had cost ≈ 3 % of the FE row);
+// the energies added slot after slot, as slot by slot.
 [[gnu::target("arch=x86-64-v4")]] void finish_direct_avx512(const PairBlock& b, const PairGeometry& g,
                                                             const NormalLanes& n, const SlotLanes& sl, int size,
                                                             ContactEnergy& sum, SlotResults& out) {
   static_assert(sizeof(ContactEnergy) == 9 * sizeof(double), "ContactEnergy is its nine fields");
   static_assert(sizeof(PairForce) == 3 * sizeof(double) && offsetof(PairForce, in_contact) == 2 * sizeof(double),
                 "a force-chain record is three words: normal, sliding, in contact");
-  // (streaming stores need the records 64-byte aligned: eight slots' are 3 cache lines from there)
-  auto aligned = [](const void* p) { return reinterpret_cast<std::uintptr_t>(p) % 64 == 0; };
-  const bool stream = out.stream_loads && aligned(out.force) && aligned(out.torque_i) && aligned(out.torque_j);
+  // (streaming stores need the records 64-byte aligned: eight slots' are 9 cache lines from there)
+  const bool stream = out.stream_loads && reinterpret_cast<std::uintptr_t>(out.load) % 64 == 0;
   const bool stream_chain = out.stream_loads && reinterpret_cast<std::uintptr_t>(out.chain) % 64 == 0;
   double acc_in[9];
   std::memcpy(acc_in, &sum, sizeof acc_in);
@@ -731,17 +760,19 @@ static_assert(PairBlock::body_fields == 8, "a motion record is eight doubles, on
 #define MADEM_AT(x) _mm512_maskz_loadu_pd(valid, (x) + s)
 #define MADEM_FROM_LANES(other, x) _mm512_mask_expand_pd((other), lane, _mm512_maskz_loadu_pd(in, (x) + k))
     const __m512d F = MADEM_AT(n.force);
-    store_three_per_slot(MADEM_FROM_LANES(_mm512_maskz_mul_pd(tail, F, MADEM_AT(g.nx)), b.fx),
-                         MADEM_FROM_LANES(_mm512_maskz_mul_pd(tail, F, MADEM_AT(g.ny)), b.fy),
-                         MADEM_FROM_LANES(_mm512_maskz_mul_pd(tail, F, MADEM_AT(g.nz)), b.fz), slots,
-                         out.force + 3 * s, stream);
-    if (tail != valid) {  // (a group of tails only: their torques, zero, not stored — springs_clear)
-      store_three_per_slot(MADEM_FROM_LANES(zero, b.tix), MADEM_FROM_LANES(zero, b.tiy), MADEM_FROM_LANES(zero, b.tiz),
-                           slots, out.torque_i + 3 * s, stream);
-      store_three_per_slot(MADEM_FROM_LANES(zero, b.tjx), MADEM_FROM_LANES(zero, b.tjy), MADEM_FROM_LANES(zero, b.tjz),
-                           slots, out.torque_j + 3 * s, stream);
-    }
+    __m512d load[8];
+    load[0] = MADEM_FROM_LANES(_mm512_maskz_mul_pd(tail, F, MADEM_AT(g.nx)), b.fx);
+    load[1] = MADEM_FROM_LANES(_mm512_maskz_mul_pd(tail, F, MADEM_AT(g.ny)), b.fy);
+    load[2] = MADEM_FROM_LANES(_mm512_maskz_mul_pd(tail, F, MADEM_AT(g.nz)), b.fz);
+    load[3] = MADEM_FROM_LANES(zero, b.tix);
+    load[4] = MADEM_FROM_LANES(zero, b.tiy);
+    load[5] = MADEM_FROM_LANES(zero, b.tiz);
+    load[6] = MADEM_FROM_LANES(zero, b.tjx);
+    load[7] = MADEM_FROM_LANES(zero, b.tjy);
+    const __m512d tjz = MADEM_FROM_LANES(zero, b.tjz);
     __m512d row[8];
+    transpose8(load, row);
+    store_nine_per_slot(row, tjz, slots, out.load + 9 * s, stream);
     const __m512d normal = MADEM_FROM_LANES(_mm512_maskz_mov_pd(tail, F), b.normal_force);
     const __m512d contact = _mm512_castsi512_pd(_mm512_maskz_set1_epi64(lane, 1));  // (the bool, its padding zero)
     store_three_per_slot(normal, MADEM_FROM_LANES(zero, b.sliding_force), contact, slots,

@@ -235,28 +235,13 @@ class Engine {
     std::vector<LawCache> law_cache;
   };
   RebuildSpare rebuild_spare_;
-  // What the pairs apply to their two particles this step, aligned with pairs, as three arrays
-  // (a block's records at a cache line): the force on i, the torques on i and on j. A pair whose
-  // flags have PairState::springs_clear after the pair loop (a tail this step: finish_slots) has
-  // no torques, and they are not stored: the sums read none (the van der Waals tail's, ≈ 40 % of
-  // the FE table's pairs: 48 of their 72 bytes neither written nor read).
-  struct PairLoads {
-    std::vector<Vec3, CacheLineAllocator<Vec3>> force_on_i_nN, torque_on_i_aJ, torque_on_j_aJ;
-    std::size_t size() const { return force_on_i_nN.size(); }
-    void assign(std::size_t n) {
-      for (auto* a : {&force_on_i_nN, &torque_on_i_aJ, &torque_on_j_aJ}) a->assign(n, Vec3::Zero());
-    }
-    void set(std::size_t q, const Vec3& force_on_i, const Vec3& torque_on_i, const Vec3& torque_on_j) {
-      force_on_i_nN[q] = force_on_i;
-      torque_on_i_aJ[q] = torque_on_i;
-      torque_on_j_aJ[q] = torque_on_j;
-    }
-    void clear(std::size_t q) { set(q, Vec3::Zero(), Vec3::Zero(), Vec3::Zero()); }
+  struct PairLoad {  // what a pair applies to its two particles this step
+    Vec3 force_on_i_nN = Vec3::Zero(), torque_on_i_aJ = Vec3::Zero(), torque_on_j_aJ = Vec3::Zero();
   };
   struct WallLoad {  // what a wall applies to a particle this step
     Vec3 force_on_i_nN = Vec3::Zero(), torque_on_i_aJ = Vec3::Zero();
   };
-  PairLoads pair_loads_;
+  std::vector<PairLoad, CacheLineAllocator<PairLoad>> pair_loads_;  // aligned with pairs (a block's: a cache line)
   static bool loads_past_caches(std::size_t n_pairs);  // whether the pair loop writes them past the caches
   PairForces pair_forces_;  // (a block's records at a cache line: see loads_past_caches)
   // The particles as the lanes read them: per particle x, y, z, R for the geometry lanes

@@ -202,29 +202,23 @@ void unpack_contact_springs(const PairBlock& b, const SlotLanes& sl, std::size_t
 /// Where pass (c) of the pair loop writes a block's per-slot results (each array at the block's
 /// first pair) and lists the slots it leaves to the caller.
 struct SlotResults {
-  // the engine's pair loads, per slot three doubles each: the force on i, the torque on i, the
-  // torque on j. A slot whose flags have PairState::springs_clear after the pass (a tail, or a
-  // slot the pass does not book that had it before) has no torques: they may be left unwritten,
-  // and the force sums read none (Engine::sum_particle_loads).
-  double* force;
-  double* torque_i;
-  double* torque_j;
+  double* load;          // per slot nine doubles: force on i, torque on i, torque on j (the engine's pair loads)
   PairForce* chain;      // per slot its force-chain record
   std::uint8_t* flags;   // per slot the pair state's flags (PairState::Flag)
   int* event_slot;       // out: the lane slots with an event (a bond, an f_n sign or a stick/slip switch), ascending
   int* complete_slot;    // out: the slots of kind SlotLanes::complete, ascending (their results the caller's)
   int n_events = 0, n_complete = 0;
-  // the loads and `chain` written past the caches (streaming stores: AVX-512, each where 64-byte
+  // `load` and `chain` written past the caches (streaming stores: AVX-512, each where 64-byte
   // aligned; the same values)
   bool stream_loads = false;
 };
 /// Pass (c) per slot: loads, force-chain records, energies and flags of the tail, out-of-range and
 /// lane slots — a lane slot's from its lane of `b` (the lanes hold the block's lane slots in slot
-/// order), a tail slot's F·n (its torques, zero, not written by the AVX-512 pass in a group of
-/// tails) and its normal record, an out-of-range slot's zeros — and the lists of SlotResults. The energies (ContactEnergy's fields, a slot without a contribution zeros) go
+/// order), a tail slot's F·n and its normal record, an out-of-range slot's zeros — and the lists of
+/// SlotResults. The energies (ContactEnergy's fields, a slot without a contribution zeros) go
 /// into `*sum` in slot order if `sum` is set — only for a block without complete slots — else
-/// into `per_slot[s]`. The flags: a tail slot has a previous step, f_n's sign and springs_clear,
-/// a lane slot also its bond and stick/slip (no springs_clear); the others' untouched. AVX-512 does eight slots at a time (the
+/// into `per_slot[s]`. The flags: a tail slot has a previous step and f_n's sign, a lane slot
+/// also its bond and stick/slip; the others' untouched. AVX-512 does eight slots at a time (the
 /// direct sum), the other sets and the per-slot energies slot by slot: the same values.
 void finish_slots(const PairBlock& b, const PairGeometry& g, const NormalLanes& n, const SlotLanes& sl, int size,
                   ContactEnergy* sum, ContactEnergy* per_slot, SlotResults& out, LaneIsa isa = best_lane_isa());

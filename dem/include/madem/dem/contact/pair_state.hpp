@@ -24,8 +24,7 @@ struct PairState {
   // tail slot, whose springs the booking pass has just released; every other writer of the flags
   // (set_normal, a lane or complete slot's finish, new slots) leaves it clear. The booking pass
   // then skips reading those slots' springs (the van der Waals tail's, ≈ 40 % of the FE table's
-  // pairs: 56 bytes each that no other pass reads), and the force sums its torques, zero, which
-  // the pair loop does not store (Engine::PairLoads). Not part of any history (get_normal ignores it).
+  // pairs: 56 bytes each that no other pass reads). Not part of any history (get_normal ignores it).
   enum Flag : std::uint8_t { bonded = 1, slipping = 2, compressive = 4, has_previous = 8, springs_clear = 16 };
   enum Field : int {
     // springs: Mindlin elastic force, rolling displacement, twist angle, and their stored energies
