@@ -703,8 +703,25 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
     return g;
   };
   // (a) geometry, live slots, the normal law
+  // the block's columns that the passes after the geometry first read — the live lanes' stored
+  // energies, the law's columns — fetched into the cache as the geometry lanes go (one line per
+  // column per group of eight slots, AVX-512): 64 000 particles 0.91–0.93 of the time without,
+  // 4000 about 0.97 (bench/RESULTS.md 2026-12-25, evening); the springs and normal records
+  // as well were slower (the L1 overflows)
+  static_assert(3 + TableColumns::lane_fields.size() <= BlockPrefetch::max_columns &&
+                    3 + JkrColumns::fields <= BlockPrefetch::max_columns,
+                "the prefetch list holds the stored energies and the law's columns");
+  thread_local BlockPrefetch prefetch;
+  prefetch.n = 0;
+  auto fetch = [&](const double* column) { prefetch.column[prefetch.n++] = column; };
+  for (PairState::Field f : {PairState::stored_sliding, PairState::stored_rolling, PairState::stored_twisting})
+    fetch(state.block(f, q0));
+  if (table)
+    for (TableColumns::Field f : TableColumns::lane_fields) fetch(table_columns_.block(f, q0));
+  else if (jkr_lanes_)
+    for (int f = 0; f < JkrColumns::fields; ++f) fetch(jkr_columns_.block(static_cast<JkrColumns::Field>(f), q0));
   run_geometry_lanes(pair, size, packed_bodies_.data(), box_.length_x_nm, box_.length_y_nm, neighbors_.range_nm(),
-                     slots.geometry);
+                     slots.geometry, &prefetch);
   run_live_lanes(state, q0, size, geo, sl);
   auto through_law = [&](int s) {  // the law itself (the tabulated and JKR laws on a cache from their columns or R*)
     try {

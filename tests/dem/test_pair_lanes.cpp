@@ -363,7 +363,7 @@ TEST(PairLanes, EveryInstructionSetGivesTheBaselineBits) {
     if (!lane_isa_available(isa)) continue;
     PairGeometry g;
     std::fill(std::begin(g.nx), std::end(g.nx), -7.0);  // (the slots past n must stay as they were)
-    run_geometry_lanes(pairs.data(), n, bodies.data(), box.length_x_nm, box.length_y_nm, range, g, isa);
+    run_geometry_lanes(pairs.data(), n, bodies.data(), box.length_x_nm, box.length_y_nm, range, g, nullptr, isa);
     for (int s = n; s < PairBlock::capacity; ++s) ASSERT_EQ(g.nx[s], -7.0) << lane_isa_name(isa) << ", slot " << s;
     for (int s = 0; s < n; ++s) {
       const std::uint32_t i = pairs[static_cast<std::size_t>(s)].i, j = pairs[static_cast<std::size_t>(s)].j;

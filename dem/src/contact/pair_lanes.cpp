@@ -183,9 +183,12 @@ inline double minimum_image(double d, double L) {
 }
 [[gnu::target("arch=x86-64-v4")]] void geometry_avx512(const PairIndex* pairs, int size, const double* b,
                                                        double length_x, double length_y, double range,
-                                                       PairGeometry& g) {
+                                                       PairGeometry& g, const BlockPrefetch* prefetch) {
   static_assert(sizeof(PairIndex) == 8, "a pair is one 64-bit word (i low, j high)");
+  const int n_prefetch = prefetch ? prefetch->n : 0;
   for (int s = 0; s < size; s += 8) {
+    // (into L1: into L2 only, _MM_HINT_T1, it gained less than half as much)
+    for (int f = 0; f < n_prefetch; ++f) _mm_prefetch(reinterpret_cast<const char*>(prefetch->column[f] + s), _MM_HINT_T0);
     const __mmask8 valid = static_cast<__mmask8>(size - s >= 8 ? 0xFF : (1u << (size - s)) - 1u);
     // (the slots past the block's end: body 0 for both, their results not stored)
     const __m512i p = _mm512_maskz_loadu_epi64(valid, pairs + s);
@@ -212,12 +215,12 @@ inline double minimum_image(double d, double L) {
 // of the jump and the piece test of PairInterpolator::evaluate, and the piece's cubics
 // (PairInterpolator::piece_value) with the scales F_s/Δ_s and F_s·Δ_s recomputed as the context
 // computes them (the piece's base from its lower end: table::BlendedPiece::base_of); every branch a
-// select, but for the bond events' losses, read for the slots with an event only (26 of the 29
-// columns read per slot).
+// select, but for the bond events' losses, read for the slots with an event only (27 of the 30
+// columns read per slot: TableColumns::lane_fields).
 // `Unbonded`: for a block none of whose pairs was bonded (the van der Waals tail blocks of the
 // contacts-first list): the lanes as if none bonds this step either, without the columns only a
 // bond reads (the contact-radius cubic and scale, the retraction jump, pull-off and the bond
-// events' losses: 18 of the 29 columns read). Returns how many filled pairs bond (δ ≥ jump-in); if
+// events' losses: 18 of the 30 columns read). Returns how many filled pairs bond (δ ≥ jump-in); if
 // any did, the caller runs the full lanes (whose outputs are then the law's); if none, the outputs
 // are the full lanes' (the same operations on the values they select for an unbonded pair).
 template <bool Unbonded>
@@ -943,8 +946,8 @@ const char* lane_isa_name(LaneIsa isa) {
 }
 
 void run_geometry_lanes(const PairIndex* pairs, int size, const double* bodies, double length_x, double length_y,
-                        double range, PairGeometry& g, LaneIsa isa) {
-  if (isa == LaneIsa::avx512) geometry_avx512(pairs, size, bodies, length_x, length_y, range, g);
+                        double range, PairGeometry& g, const BlockPrefetch* prefetch, LaneIsa isa) {
+  if (isa == LaneIsa::avx512) geometry_avx512(pairs, size, bodies, length_x, length_y, range, g, prefetch);
   else MADEM_VARIANT(geometry_lanes)(pairs, size, bodies, length_x, length_y, range, g);
 }
 

@@ -98,8 +98,17 @@ struct PairGeometry {
 };
 /// `pairs`: the block's `size` pairs; `bodies`: per particle x, y, z, R (pack_bodies). AVX-512
 /// reads each body as one 256-bit load (the other sets element by element).
+/// `prefetch`: columns of the block (each at its first slot) that the passes after this one
+/// read, fetched into the cache as the lanes go, a line per column for each eight slots
+/// (AVX-512 only; a hint: no value changes).
+struct BlockPrefetch {
+  static constexpr int max_columns = 32;
+  const double* column[max_columns] = {};
+  int n = 0;
+};
 void run_geometry_lanes(const PairIndex* pairs, int size, const double* bodies, double length_x, double length_y,
-                        double range, PairGeometry& g, LaneIsa isa = best_lane_isa());
+                        double range, PairGeometry& g, const BlockPrefetch* prefetch = nullptr,
+                        LaneIsa isa = best_lane_isa());
 /// Particles [first, end) as run_geometry_lanes reads them: `bodies[4k … 4k + 3]` = x, y, z of
 /// `position` (xyz triples) and `radius[k]`.
 void pack_bodies(const double* position, const double* radius, std::size_t first, std::size_t end, double* bodies);

@@ -32,6 +32,11 @@ struct TableColumns {
     t,  // the blending weight across the radius bracket
     fields
   };
+  /// The columns the table lanes read for every slot (all but `t` and the bond events' losses).
+  static constexpr std::array<Field, 27> lane_fields = {
+      radius, approach_scale, force_scale, radius_scale, x_jump_loading, x_jump_retraction, max_approach,
+      cutoff, jump_in, pull_off, pull_off_force, zero_load_radius, lo, hi, key, y0, y1, y2, y3, e0, e1, e2, e3,
+      a0, a1, a2, a3};
   BlockColumns<fields> d;  // (blocks of PairBlock::capacity slots: the lanes read a block's fields at `first`)
   // the radius bracket and the intervals of the last lookup, one per bracketing radius (read
   // only when a piece is built: plain columns)
