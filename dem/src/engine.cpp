@@ -723,6 +723,12 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
   run_geometry_lanes(pair, size, packed_bodies_.data(), box_.length_x_nm, box_.length_y_nm, neighbors_.range_nm(),
                      slots.geometry, &prefetch);
   run_live_lanes(state, q0, size, geo, sl);
+  // the booking pass's normal records, fetched while the normal law's lanes compute (64 000
+  // particles 0.94–0.96; fetched with the columns above, or with the springs too, no gain)
+  prefetch.n = 0;
+  for (PairState::Field f : {PairState::previous_approach, PairState::previous_force, PairState::previous_energy})
+    fetch(state.block(f, q0));
+  prefetch_columns(prefetch, size);
   auto through_law = [&](int s) {  // the law itself (the tabulated and JKR laws on a cache from their columns or R*)
     try {
       const std::size_t q = q0 + static_cast<std::size_t>(s);

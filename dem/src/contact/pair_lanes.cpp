@@ -951,6 +951,11 @@ void run_geometry_lanes(const PairIndex* pairs, int size, const double* bodies, 
   else MADEM_VARIANT(geometry_lanes)(pairs, size, bodies, length_x, length_y, range, g);
 }
 
+void prefetch_columns(const BlockPrefetch& prefetch, int size) {
+  for (int f = 0; f < prefetch.n; ++f)
+    for (int s = 0; s < size; s += 8) __builtin_prefetch(prefetch.column[f] + s, 0, 3);
+}
+
 void pack_bodies(const double* position, const double* radius, std::size_t first, std::size_t end, double* bodies) {
   for (std::size_t k = first; k < end; ++k) {
     bodies[4 * k] = position[3 * k];

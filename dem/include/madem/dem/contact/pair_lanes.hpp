@@ -109,6 +109,9 @@ struct BlockPrefetch {
 void run_geometry_lanes(const PairIndex* pairs, int size, const double* bodies, double length_x, double length_y,
                         double range, PairGeometry& g, const BlockPrefetch* prefetch = nullptr,
                         LaneIsa isa = best_lane_isa());
+/// The columns of `prefetch` for slots [0, size) fetched into the cache (a line per column for
+/// each eight slots), all at once.
+void prefetch_columns(const BlockPrefetch& prefetch, int size);
 /// Particles [first, end) as run_geometry_lanes reads them: `bodies[4k … 4k + 3]` = x, y, z of
 /// `position` (xyz triples) and `radius[k]`.
 void pack_bodies(const double* position, const double* radius, std::size_t first, std::size_t end, double* bodies);
