@@ -705,9 +705,9 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
   // (a) geometry, live slots, the normal law
   // the block's columns that the passes after the geometry first read — the live lanes' stored
   // energies, the law's columns — fetched into the cache as the geometry lanes go (one line per
-  // column per group of eight slots, AVX-512): 64 000 particles 0.91–0.93 of the time without,
-  // 4000 about 0.97 (bench/RESULTS.md 2026-12-25, evening); the springs and normal records
-  // as well were slower (the L1 overflows)
+  // column per group of eight slots, AVX-512): 64 000 particles 0.87 of the time without, 4000
+  // the same within the noise (bench/RESULTS.md 2026-12-25, evening); the springs as well were
+  // slower (the L1 overflows), the normal records as well no faster (they follow below)
   static_assert(3 + TableColumns::lane_fields.size() <= BlockPrefetch::max_columns &&
                     3 + JkrColumns::fields <= BlockPrefetch::max_columns,
                 "the prefetch list holds the stored energies and the law's columns");
@@ -724,7 +724,7 @@ void Engine::pair_block_lanes(std::ptrdiff_t first, int size, detail::FirstError
                      slots.geometry, &prefetch);
   run_live_lanes(state, q0, size, geo, sl);
   // the booking pass's normal records, fetched while the normal law's lanes compute (64 000
-  // particles 0.94–0.96; fetched with the columns above, or with the springs too, no gain)
+  // particles 0.94 of the time without; the springs fetched here as well, no gain)
   prefetch.n = 0;
   for (PairState::Field f : {PairState::previous_approach, PairState::previous_force, PairState::previous_energy})
     fetch(state.block(f, q0));

@@ -365,6 +365,21 @@ TEST(PairLanes, EveryInstructionSetGivesTheBaselineBits) {
     std::fill(std::begin(g.nx), std::end(g.nx), -7.0);  // (the slots past n must stay as they were)
     run_geometry_lanes(pairs.data(), n, bodies.data(), box.length_x_nm, box.length_y_nm, range, g, nullptr, isa);
     for (int s = n; s < PairBlock::capacity; ++s) ASSERT_EQ(g.nx[s], -7.0) << lane_isa_name(isa) << ", slot " << s;
+    {  // with columns to prefetch (a hint: the same geometry, nothing else written)
+      std::vector<double> column(PairBlock::capacity, 3.0);
+      BlockPrefetch prefetch;
+      for (; prefetch.n < BlockPrefetch::max_columns; ++prefetch.n) prefetch.column[prefetch.n] = column.data();
+      PairGeometry h;
+      std::fill(std::begin(h.nx), std::end(h.nx), -7.0);
+      run_geometry_lanes(pairs.data(), n, bodies.data(), box.length_x_nm, box.length_y_nm, range, h, &prefetch, isa);
+      prefetch_columns(prefetch, n);
+      for (const auto field : {&PairGeometry::nx, &PairGeometry::ny, &PairGeometry::nz, &PairGeometry::approach,
+                               &PairGeometry::distance2, &PairGeometry::reach2})
+        ASSERT_EQ(std::memcmp(g.*field, h.*field, static_cast<std::size_t>(n) * sizeof(double)), 0)
+            << lane_isa_name(isa) << ": the geometry with prefetches";
+      for (int s = n; s < PairBlock::capacity; ++s) ASSERT_EQ(h.nx[s], -7.0) << lane_isa_name(isa) << ", slot " << s;
+      ASSERT_TRUE(std::all_of(column.begin(), column.end(), [](double entry) { return entry == 3.0; }));
+    }
     for (int s = 0; s < n; ++s) {
       const std::uint32_t i = pairs[static_cast<std::size_t>(s)].i, j = pairs[static_cast<std::size_t>(s)].j;
       const Vec3 d = box.separation(x[i], x[j]);
