@@ -181,14 +181,17 @@ inline double minimum_image(double d, double L) {
       _mm512_maskz_roundscale_pd(0xFF, _mm512_div_pd(shifted, length), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
   return _mm512_mask_sub_pd(shifted, far, shifted, _mm512_mul_pd(length, q));
 }
+// The line at slot s of each column of `p` fetched into L1 (a hint; into L2 only, _MM_HINT_T1,
+// the geometry lanes' prefetches gained less than half as much).
+[[gnu::always_inline]] inline void prefetch_slot(const BlockPrefetch& p, int s) {
+  for (int f = 0; f < p.n; ++f) _mm_prefetch(reinterpret_cast<const char*>(p.column[f] + s), _MM_HINT_T0);
+}
 [[gnu::target("arch=x86-64-v4")]] void geometry_avx512(const PairIndex* pairs, int size, const double* b,
                                                        double length_x, double length_y, double range,
                                                        PairGeometry& g, const BlockPrefetch* prefetch) {
   static_assert(sizeof(PairIndex) == 8, "a pair is one 64-bit word (i low, j high)");
-  const int n_prefetch = prefetch ? prefetch->n : 0;
   for (int s = 0; s < size; s += 8) {
-    // (into L1: into L2 only, _MM_HINT_T1, it gained less than half as much)
-    for (int f = 0; f < n_prefetch; ++f) _mm_prefetch(reinterpret_cast<const char*>(prefetch->column[f] + s), _MM_HINT_T0);
+    if (prefetch) prefetch_slot(*prefetch, s);
     const __mmask8 valid = static_cast<__mmask8>(size - s >= 8 ? 0xFF : (1u << (size - s)) - 1u);
     // (the slots past the block's end: body 0 for both, their results not stored)
     const __m512i p = _mm512_maskz_loadu_epi64(valid, pairs + s);
@@ -952,8 +955,7 @@ void run_geometry_lanes(const PairIndex* pairs, int size, const double* bodies, 
 }
 
 void prefetch_columns(const BlockPrefetch& prefetch, int size) {
-  for (int f = 0; f < prefetch.n; ++f)
-    for (int s = 0; s < size; s += 8) __builtin_prefetch(prefetch.column[f] + s, 0, 3);
+  for (int s = 0; s < size; s += 8) prefetch_slot(prefetch, s);
 }
 
 void pack_bodies(const double* position, const double* radius, std::size_t first, std::size_t end, double* bodies) {
