@@ -3,7 +3,8 @@
 #   bench/run.sh dem      our DEM (analytic JKR, a JKR table, the FE table) vs LAMMPS pair granular on the default
 #                         4000-particle packing, 1 and 2 threads / MPI ranks, alternating runs (3 rounds)
 #   bench/run.sh scaling  cost per particle-step at 4k, 16k, 32k, 64k, 256k particles (tiled packing), 1 and 2 threads,
-#                         ours (FE table) beside LAMMPS (JKR, `replicate`d) on the same particles
+#                         ours (FE table) beside LAMMPS (JKR, `replicate`d) on the same particles, ROUNDS rounds
+#                         through every size; each size also relative to the same round's 4k run
 #   bench/run.sh threads  the FE row per phase on 1 thread (core 0, core 1) and 2 threads, beside two independent
 #                         1-thread runs at once (what the two cores give to work that shares nothing)
 #   (dem and threads also print madem-core-latency before and after: a cache line's round trip between
@@ -18,7 +19,7 @@
 #                         the neighbour list and the rest of the step, for the JKR and FE-table modes
 #   bench/run.sh fe       fe_contact: the w = 7 w0 table family on 1 rank, on 2 ranks (radii over ranks) and on
 #                         2 ranks sharing each radius' cells, and the time of each radius
-# Environment: STEPS (default 2000), ROUNDS (3), BENCH_BUILD (build-bench).
+# Environment: STEPS (default 2000), ROUNDS (3), BENCH_BUILD (build-bench), THREADS (scaling: 1 2).
 set -euo pipefail
 what=${1:-dem}
 repo=$(cd "$(dirname "$0")/.." && pwd)
@@ -141,25 +142,50 @@ case "$what" in
     cat latency.txt
     ;;
   scaling)
-    # Ours (FE table) and LAMMPS (its JKR, as in `dem`) on the same tiled packing, alternating
-    # per size and thread count: LAMMPS tiles the exported packing with `replicate`, the copies
-    # we tile (madem-bench --tile), so both codes see the same particles.
+    # Ours (FE table) and LAMMPS (its JKR, as in `dem`) on the same tiled packing: LAMMPS tiles
+    # the exported packing with `replicate`, the copies we tile (madem-bench --tile), so both
+    # codes see the same particles. ROUNDS rounds, each going through every size and thread
+    # count with both codes, so that a size's cost is also taken relative to the 4000-particle
+    # run of the same round (the VM's periods move single figures by up to 2x; a ratio within a
+    # round is what the flat-scaling line is judged on). THREADS: the thread counts (1 2).
     "$bdir/dem/madem-dem" export jkr.yaml --overwrite > /dev/null
     lammps_input
-    echo "| particles | threads | ours, particle-steps/s | ours, µs per particle-step | LAMMPS, µs per particle-step | ours / LAMMPS | our breakdown |"
-    echo "|---|---|---|---|---|---|---|"
-    for k in 1x1 2x2 4x2 4x4 8x8; do  # copies in x × y of the 4000-particle packing
+    sizes="1x1 2x2 4x2 4x4 8x8"  # copies in x × y of the 4000-particle packing
+    for k in $sizes; do
       sed "s/^read_data packing.data\$/read_data packing.data\nreplicate ${k%x*} ${k#*x} 1/" in.bench > "in.scale_$k"
-      for t in 1 2; do
-        line=$(ours tabulated $t ${k%x*} ${k#*x})
-        echo "$line" >> log.txt
-        n=$(echo "$line" | sed -n 's/^dem: \([0-9]*\) particles.*/\1/p')
-        r=$(echo "$line" | rate)
-        br=$(echo "$line" | cut -d'|' -f2)
-        l=$(lammps $t "in.scale_$k" | tee -a log.txt | rate)
-        awk -v n=$n -v t=$t -v r=$r -v l=$l -v b="$br" 'BEGIN { printf "| %d | %d | %.3g | %.3f | %.3f | %.2f | %s |\n", n, t, r, 1e6 / r, 1e6 / l, r / l, b }'
+    done
+    : > scaling.txt
+    for r in $(seq 1 "$rounds"); do
+      for k in $sizes; do
+        for t in ${THREADS:-1 2}; do
+          line=$(ours tabulated $t ${k%x*} ${k#*x})
+          echo "$line" >> log.txt
+          echo "$r $k $t ours $(echo "$line" | rate) $(echo "$line" | cut -d'|' -f2 | tr -s ' ' '_')" >> scaling.txt
+          echo "$r $k $t lammps $(lammps $t "in.scale_$k" | tee -a log.txt | rate) -" >> scaling.txt
+        done
       done
     done
+    /usr/bin/python3 - scaling.txt "$rounds" "$steps" <<'PY'
+import statistics, sys
+rows = [l.split() for l in open(sys.argv[1])]
+n_of = {"1x1": 4000, "2x2": 16000, "4x2": 32000, "4x4": 64000, "8x8": 256000}
+cost, ratio, parts = {}, {}, {}
+for r, k, t, code, rate, br in rows:
+    us = 1e6 / float(rate)  # µs per particle-step
+    cost.setdefault((k, t, code), []).append(us)
+    ratio.setdefault((k, t, code), {})[r] = us
+    if code == "ours": parts.setdefault((k, t), br.replace("_", " ").strip())
+def rel(k, t, code):  # a size's cost over the same round's 4000-particle cost, median over rounds
+    own, base = ratio[(k, t, code)], ratio[("1x1", t, code)]
+    return statistics.median(own[r] / base[r] for r in own if r in base)
+print("| particles | threads | ours, µs per particle-step | ours / ours at 4000 (same round) | LAMMPS, µs per particle-step | LAMMPS / LAMMPS at 4000 | LAMMPS / ours | our breakdown (last round) |")
+print("|---|---|---|---|---|---|---|---|")
+for t in sorted({t for _, _, t, *_ in rows}):
+    for k in sorted({k for _, k, *_ in rows}, key=n_of.get):
+        o, l = statistics.median(cost[(k, t, "ours")]), statistics.median(cost[(k, t, "lammps")])
+        print(f"| {n_of[k]} | {t} | {o:.3f} | {rel(k, t, 'ours'):.2f} | {l:.3f} | {rel(k, t, 'lammps'):.2f} | {l / o:.2f} | {parts[(k, t)]} |")
+print(f"(medians of {sys.argv[2]} rounds of {sys.argv[3]} steps, every size and thread count with both codes in each round; details: log.txt, scaling.txt)")
+PY
     ;;
   lookup)
     "$bdir/bench/madem-bench" lookup tabulated.yaml
