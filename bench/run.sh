@@ -174,7 +174,7 @@ for r, k, t, code, rate, br in rows:
     us = 1e6 / float(rate)  # µs per particle-step
     cost.setdefault((k, t, code), []).append(us)
     ratio.setdefault((k, t, code), {})[r] = us
-    if code == "ours": parts.setdefault((k, t), br.replace("_", " ").strip())
+    if code == "ours": parts[(k, t)] = br.replace("_", " ").strip()  # (the last round's)
 def rel(k, t, code):  # a size's cost over the same round's 4000-particle cost, median over rounds
     own, base = ratio[(k, t, code)], ratio[("1x1", t, code)]
     return statistics.median(own[r] / base[r] for r in own if r in base)
