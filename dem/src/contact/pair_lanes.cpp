@@ -929,8 +929,18 @@ void require_block(std::size_t first, int size) {
 LaneIsa best_lane_isa() {
   static const LaneIsa best = [] {
     __builtin_cpu_init();
-    if (__builtin_cpu_supports("x86-64-v4")) return LaneIsa::avx512;
-    if (__builtin_cpu_supports("x86-64-v3")) return LaneIsa::avx2;
+#if defined(__clang__)  // (clang 14 knows features, not the levels' names, nor f16c and movbe: a CPU
+                        // with AVX2, FMA and BMI2 has those)
+    const bool v3 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi") &&
+                    __builtin_cpu_supports("bmi2");
+    const bool v4 = v3 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+                    __builtin_cpu_supports("avx512cd") && __builtin_cpu_supports("avx512dq") &&
+                    __builtin_cpu_supports("avx512vl");
+#else
+    const bool v4 = __builtin_cpu_supports("x86-64-v4"), v3 = __builtin_cpu_supports("x86-64-v3");
+#endif
+    if (v4) return LaneIsa::avx512;
+    if (v3) return LaneIsa::avx2;
     return LaneIsa::baseline;
   }();
   return best;

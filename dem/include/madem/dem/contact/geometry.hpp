@@ -34,8 +34,11 @@ struct ContactGeometry {
 /// not work-consistent (the tangential force's power on the particles is
 /// F_t·[v_t − (ℓi ωi + ℓj ωj) × n]). Default: the lever arms in both, so the friction springs'
 /// energy bookkeeping matches the work done on the particles.
+/// The velocities are held by value: a wall's own motion is built where its bodies are made
+/// (Engine::plane_bodies), and references to it outlived it (found by clang's
+/// -Wreturn-stack-address, 2026-12-25).
 struct ContactBodies {
-  const Vec3 &v_i, &v_j, &w_i, &w_j;
+  Vec3 v_i, v_j, w_i, w_j;
   double radius_i, radius_j, mass_i, mass_j;
   bool lammps_slip = false;
 };
