@@ -1,6 +1,11 @@
 // YAML validation: one bad fixture per error kind, each with its code and file:line:column;
 // all errors of a file reported together; defaults filled into the resolved configuration.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
 
 #include "madem/config/schema.hpp"
 #include "madem/table/analytic_table.hpp"
@@ -65,6 +70,62 @@ TEST(Config, AllErrorsOfAFileAtOnce) {
   EXPECT_TRUE(e.has(ErrorCode::invalid_choice));
   EXPECT_TRUE(e.has(ErrorCode::unknown_key));
   EXPECT_TRUE(e.has(ErrorCode::out_of_range));
+}
+
+#if defined(__SANITIZE_ADDRESS__)
+#define MADEM_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define MADEM_TEST_ASAN 1
+#endif
+#endif
+// yaml-cpp 0.7's LoadAll never returns on a ',' outside a flow collection: it appends null
+// documents until memory runs out (jbeder/yaml-cpp#1040; a 693-byte config took 24 GB, found by
+// fuzzing the validation pass). The loader must answer with a syntax error at the comma. Each
+// case runs in a child process with an alarm (and, without a sanitizer, a 1 GiB address
+// space), so that a regression fails here instead of exhausting the machine.
+TEST(Config, StrayCommaIsASyntaxErrorNotAnEndlessLoad) {
+  struct Case {
+    const char* text;
+    int line, column;
+    const char* what;
+  };
+  const Case cases[] = {{",", 1, 1, "YAML syntax: unexpected ','"},
+                        {"# a comment\n,version: 1\n", 2, 1, "YAML syntax: unexpected ','"},
+                        {"\n,\n", 2, 1, "YAML syntax: unexpected ','"},
+                        {",,", 1, 1, "YAML syntax: unexpected ','"},
+                        {"version: 1\n---\n,", 3, 1, "a second YAML document"},
+                        {"version: 1\n---\nversion: 2\n", 3, 1, "a second YAML document"}};
+  for (const Case& c : cases) {
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+#if !defined(MADEM_TEST_ASAN)
+      const rlimit space{1ul << 30, 1ul << 30};
+      setrlimit(RLIMIT_AS, &space);
+#endif
+      alarm(20);
+      try {
+        (void)Document::load_string(c.text, "stray.yaml", table::analytic_table_schema());
+        _exit(2);  // accepted
+      } catch (const ConfigError& e) {
+        const Diagnostic& d = e.diagnostics().front();
+        _exit(d.code == ErrorCode::syntax && d.line == c.line && d.column == c.column &&
+                      d.message.find(c.what) != std::string::npos
+                  ? 0
+                  : 3);
+      } catch (...) {
+        _exit(4);  // (std::bad_alloc: the endless load under the address-space bound)
+      }
+    }
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
+        << "'" << c.text << "': "
+        << (WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
+                                : "exit " + std::to_string(WEXITSTATUS(status)) +
+                                      " (2 accepted, 3 another error or place, 4 another exception)");
+  }
 }
 
 TEST(Config, MissingFile) {

@@ -6,6 +6,9 @@
 #include <set>
 #include <sstream>
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
 namespace madem::config {
 
 const char* error_code_name(ErrorCode c) {
@@ -343,19 +346,65 @@ class Validator {
   }
 };
 
+// Where the first two documents of a YAML stream start (their root node's mark), from the
+// parser's events. yaml-cpp 0.7's LoadAll never returns on a ',' outside a flow collection: each
+// call yields a null document without consuming the token, and the list grows until memory runs
+// out (jbeder/yaml-cpp#1040; fixed upstream in #1319, after Debian 12's 0.7.0). So the stream is
+// read here at most two documents far, and a document that starts where the one before it did
+// is that stuck token.
+struct DocumentStarts : YAML::EventHandler {
+  struct Start {
+    YAML::Mark document, root;
+  };
+  std::vector<Start> starts;
+  bool at_root = false;
+  void OnDocumentStart(const YAML::Mark& m) override {
+    starts.push_back({m, m});
+    at_root = true;
+  }
+  void OnDocumentEnd() override {}
+  void root(const YAML::Mark& m) {
+    if (at_root) starts.back().root = m;
+    at_root = false;
+  }
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { root(m); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { root(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override { root(m); }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    root(m);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    root(m);
+  }
+  void OnMapEnd() override {}
+};
+
 }  // namespace
 
 Document Document::load_string(const std::string& text, const std::string& name, const Schema& root, bool collect) {
   Document d;
   d.file_ = name;
   try {
-    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    if (docs.size() > 1) {  // a second document would be silently ignored
-      const YAML::Mark m = docs[1].Mark();
-      throw ConfigError({{ErrorCode::syntax, name, m.line >= 0 ? m.line + 1 : 0, m.column >= 0 ? m.column + 1 : 0,
-                          "a second YAML document ('---'): a configuration is one document"}});
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentStarts docs;
+    for (int k = 0; k < 2 && parser.HandleNextDocument(docs); ++k) {
     }
-    d.root_ = docs.empty() ? YAML::Node() : docs[0];
+    auto at = [&](const YAML::Mark& m, const std::string& why) {
+      return ConfigError({{ErrorCode::syntax, name, m.line >= 0 ? m.line + 1 : 0, m.column >= 0 ? m.column + 1 : 0, why}});
+    };
+    if (docs.starts.size() > 1) {
+      const YAML::Mark m = docs.starts[1].root;
+      if (docs.starts[1].document.pos == docs.starts[0].document.pos) {  // (the parser made no progress)
+        const std::string token = m.pos >= 0 && static_cast<std::size_t>(m.pos) < text.size()
+                                      ? "'" + std::string(1, text[static_cast<std::size_t>(m.pos)]) + "'"
+                                      : "this";
+        throw at(m, "YAML syntax: unexpected " + token + " (a ',' separates the entries of a [list] or {mapping} only)");
+      }
+      throw at(m, "a second YAML document ('---'): a configuration is one document");  // (it would be ignored)
+    }
+    d.root_ = YAML::Load(text);  // (the first document only: one pass of the parser)
   } catch (const YAML::ParserException& e) {
     throw ConfigError({{ErrorCode::syntax, name, e.mark.line + 1, e.mark.column + 1, "YAML syntax: " + e.msg}});
   }
