@@ -456,7 +456,8 @@ TEST(ContactModel, TailPathGivesEvaluatesBits) {
   // the shipped FE table (Sauer–Li: an attractive tail before jump-in) and a JKR table (none)
   const auto fe = std::make_shared<const table::TableInterpolator>(
       table::read_table(std::string(MADEM_SOURCE_DIR) + "/tables/silica_fe_w7.h5"), "silica_fe_w7.h5");
-  for (const auto& [name, interpolator] : {std::pair{"FE table", fe}, std::pair{"JKR table", test::silica_interpolator(table::AnalyticLaw::jkr)}}) {
+  for (const auto& [law, interpolator] : {std::pair{"FE table", fe}, std::pair{"JKR table", test::silica_interpolator(table::AnalyticLaw::jkr)}}) {
+    const char* const name = law;  // (the lambdas below use it: clang 14 captures no structured binding)
     ContactModelSpec spec = test::silica_spec("tabulated", 0.3, 0.05);
     spec.normal.table = interpolator;
     const ContactModel m(spec);

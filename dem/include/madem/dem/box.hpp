@@ -43,12 +43,14 @@ struct Box {
   /// x −= L·floor(x/L). For 0 ≤ x < L nothing moves: the double below L is at most
   /// L(1 − 2⁻⁵³), so x/L rounds below 1 and floor gives 0 — that test first, without the
   /// division (the same results everywhere).
+  /// A NaN x stays NaN, its image count as it was (a NaN, or a count beyond an int, converted to
+  /// int would be undefined behaviour: UBSan, 2026-12-25).
   static void wrap_axis(double& x, int& image, double L) {
     if (x >= 0.0 && x < L) return;
     const double f = std::floor(x / L);
     if (f != 0.0) {
       x -= f * L;
-      image += static_cast<int>(f);
+      if (std::fabs(f) <= 2147483647.0) image += static_cast<int>(f);
     }
   }
 };
