@@ -169,20 +169,18 @@ case "$what" in
 import statistics, sys
 rows = [l.split() for l in open(sys.argv[1])]
 n_of = {"1x1": 4000, "2x2": 16000, "4x2": 32000, "4x4": 64000, "8x8": 256000}
-cost, ratio, parts = {}, {}, {}
+cost, parts = {}, {}  # cost[(size, threads, code)][round]: µs per particle-step
 for r, k, t, code, rate, br in rows:
-    us = 1e6 / float(rate)  # µs per particle-step
-    cost.setdefault((k, t, code), []).append(us)
-    ratio.setdefault((k, t, code), {})[r] = us
+    cost.setdefault((k, t, code), {})[r] = 1e6 / float(rate)
     if code == "ours": parts[(k, t)] = br.replace("_", " ").strip()  # (the last round's)
 def rel(k, t, code):  # a size's cost over the same round's 4000-particle cost, median over rounds
-    own, base = ratio[(k, t, code)], ratio[("1x1", t, code)]
+    own, base = cost[(k, t, code)], cost[("1x1", t, code)]
     return statistics.median(own[r] / base[r] for r in own if r in base)
 print("| particles | threads | ours, µs per particle-step | ours / ours at 4000 (same round) | LAMMPS, µs per particle-step | LAMMPS / LAMMPS at 4000 | LAMMPS / ours | our breakdown (last round) |")
 print("|---|---|---|---|---|---|---|---|")
 for t in sorted({t for _, _, t, *_ in rows}):
     for k in sorted({k for _, k, *_ in rows}, key=n_of.get):
-        o, l = statistics.median(cost[(k, t, "ours")]), statistics.median(cost[(k, t, "lammps")])
+        o, l = (statistics.median(cost[(k, t, code)].values()) for code in ("ours", "lammps"))
         print(f"| {n_of[k]} | {t} | {o:.3f} | {rel(k, t, 'ours'):.2f} | {l:.3f} | {rel(k, t, 'lammps'):.2f} | {l / o:.2f} | {parts[(k, t)]} |")
 print(f"(medians of {sys.argv[2]} rounds of {sys.argv[3]} steps, every size and thread count with both codes in each round; details: log.txt, scaling.txt)")
 PY

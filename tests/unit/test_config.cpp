@@ -5,8 +5,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <csignal>
-
 #include "madem/config/schema.hpp"
 #include "madem/table/analytic_table.hpp"
 

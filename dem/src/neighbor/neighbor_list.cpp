@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "madem/dem/parallel.hpp"
 
@@ -112,8 +113,8 @@ void NeighborList::build(const Particles& p, const Box& box) {
     // range order are the list sorted by (i, j), whatever the number of threads
 #pragma omp parallel if (static_cast<std::ptrdiff_t>(n) > light_parallel_min)
     {
-      const int t = thread_and_team().first, n_threads = thread_and_team().second;  // (not a structured binding:
-      // clang 14 does not let the `single` region below refer to one)
+      const std::pair<int, int> team = thread_and_team();  // (not a structured binding: clang 14 does not
+      const int t = team.first, n_threads = team.second;   // let the `single` region below refer to one)
 #pragma omp single
       {
         found_.resize(static_cast<std::size_t>(n_threads));

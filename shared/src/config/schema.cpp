@@ -385,15 +385,15 @@ struct DocumentStarts : YAML::EventHandler {
 Document Document::load_string(const std::string& text, const std::string& name, const Schema& root, bool collect) {
   Document d;
   d.file_ = name;
+  auto at = [&](const YAML::Mark& m, const std::string& why) {  // a syntax error at a mark (0-based; −1: unknown)
+    return ConfigError({{ErrorCode::syntax, name, m.line >= 0 ? m.line + 1 : 0, m.column >= 0 ? m.column + 1 : 0, why}});
+  };
   try {
     std::istringstream in(text);
     YAML::Parser parser(in);
     DocumentStarts docs;
     for (int k = 0; k < 2 && parser.HandleNextDocument(docs); ++k) {
     }
-    auto at = [&](const YAML::Mark& m, const std::string& why) {
-      return ConfigError({{ErrorCode::syntax, name, m.line >= 0 ? m.line + 1 : 0, m.column >= 0 ? m.column + 1 : 0, why}});
-    };
     if (docs.starts.size() > 1) {
       const YAML::Mark m = docs.starts[1].root;
       if (docs.starts[1].document.pos == docs.starts[0].document.pos) {  // (the parser made no progress)
@@ -406,7 +406,7 @@ Document Document::load_string(const std::string& text, const std::string& name,
     }
     d.root_ = YAML::Load(text);  // (the first document only: one pass of the parser)
   } catch (const YAML::ParserException& e) {
-    throw ConfigError({{ErrorCode::syntax, name, e.mark.line + 1, e.mark.column + 1, "YAML syntax: " + e.msg}});
+    throw at(e.mark, "YAML syntax: " + e.msg);
   }
   if (!d.root_.IsMap())
     throw ConfigError({{ErrorCode::wrong_type, name, 1, 1, "the file must be a YAML mapping of sections"}});
