@@ -14,6 +14,7 @@
 #include "madem/dem/config/protocol_settings.hpp"
 #include "madem/dem/config/run_config.hpp"
 #include "madem/dem/io/packing_io.hpp"
+#include "madem/dem/protocols/indent_progress.hpp"
 #include "madem/dem/protocols/protocols.hpp"
 #include "madem/error.hpp"
 #include "madem/units.hpp"
@@ -227,6 +228,30 @@ TEST(Protocols, IndentWithdrawalEndsAtItsLimit) {
   EXPECT_NE(held_line.find("withdrawal stopped at its limit"), std::string::npos) << held_line;
   EXPECT_LE(stopped, -1.0);
   EXPECT_GT(stopped, -1.0 - 2.0 * 1e-3 * 2.0) << "within one step at 2 m/s of the limit";
+}
+
+// The progress line's withdrawal estimate (protocols/indent_progress.hpp): 0 at the turn, 0.9 back
+// at the first-contact height, the rest linear to the limit (or x / (x + depth at the turn)
+// without one); it only grows along the withdrawal and stays below 1 until the cycle has ended.
+// (It used to be the time since the turn over the loading time, capped at 1: a withdrawal longer
+// than the loading showed "100 %, ETA 0 s" for the rest of it.)
+TEST(Protocols, WithdrawalProgressGrowsAndStaysBelowOne) {
+  EXPECT_DOUBLE_EQ(withdrawal_fraction(9.0, 9.0, 30.0), 0.0);
+  EXPECT_DOUBLE_EQ(withdrawal_fraction(9.0, 4.5, 30.0), 0.45);
+  EXPECT_DOUBLE_EQ(withdrawal_fraction(9.0, 0.0, 30.0), 0.9);
+  EXPECT_DOUBLE_EQ(withdrawal_fraction(9.0, -15.0, 30.0), 0.95);
+  EXPECT_DOUBLE_EQ(withdrawal_fraction(9.0, -9.0, 0.0), 0.95);
+  EXPECT_LT(withdrawal_fraction(9.0, -30.0, 30.0), 1.0);
+  EXPECT_LT(withdrawal_fraction(9.0, -1e6, 0.0), 1.0);
+  for (const double limit : {0.0, 1.0, 30.0}) {
+    double before = -1.0;
+    for (double depth = 9.0; depth >= -40.0; depth -= 0.01) {
+      const double f = withdrawal_fraction(9.0, depth, limit);
+      ASSERT_GE(f, before) << "limit " << limit << ", depth " << depth;
+      ASSERT_LT(f, 1.0);
+      before = f;
+    }
+  }
 }
 
 // Diameter distributions of `prepare`: sample mean and standard deviation of 20000 draws

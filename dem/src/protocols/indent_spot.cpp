@@ -7,6 +7,7 @@
 
 #include "../io/array_io.hpp"
 #include "madem/dem/io/snapshot_io.hpp"
+#include "madem/dem/protocols/indent_progress.hpp"
 #include "madem/error.hpp"
 #include "madem/io/output_claim.hpp"
 #include "madem/table/table_io.hpp"
@@ -399,7 +400,6 @@ double IndentSpot::fraction_done() const {
   const SpotState& st = state_;
   if (st.finished) return 1.0;
   double f = 0.0;
-  const double t = e_.time_ns();
   if (st.phase == Phase::loading) {
     // at constant speed time ∝ depth, and depth ∝ load^(2/3) for a Hertz-like response
     const double load = e_.indenter()->force_on_indenter_nN.z();
@@ -409,9 +409,9 @@ double IndentSpot::fraction_done() const {
     f = 0.5 * std::clamp(g, 0.0, 1.0);
   } else if (st.phase == Phase::holding) {
     f = 0.5;
-  } else {  // withdrawal takes about as long as the loading did
-    const double loading_time = std::max(st.turn_time_ns - st.cycle_start_ns, 1e-30);
-    f = 0.5 + 0.5 * std::min(1.0, (t - st.turn_time_ns) / loading_time);
+  } else {  // measured along the withdrawal path (protocols/indent_progress.hpp)
+    const double depth = st.z_contact_nm - e_.indenter()->center_nm.z();
+    f = 0.5 + 0.5 * withdrawal_fraction(st.cycle_max_depth_nm, depth, s_.max_withdrawal_nm);
   }
   return (static_cast<double>(st.cycle - 1) + f) / static_cast<double>(s_.cycles);
 }
@@ -530,3 +530,15 @@ void IndentSpot::write_outputs(const Provenance& prov, const SpotDescription& wh
 }
 
 }  // namespace madem::dem::indent_detail
+
+namespace madem::dem {
+
+double withdrawal_fraction(double depth_at_turn_nm, double depth_nm, double limit_nm) {
+  const double back = std::max(depth_at_turn_nm, 1e-9);  // the way back to first-contact height
+  if (depth_nm >= 0.0) return 0.9 * std::clamp((back - depth_nm) / back, 0.0, 1.0);
+  const double x = -depth_nm;  // stretch above first contact
+  const double beyond = limit_nm > 0.0 ? std::min(x / limit_nm, 1.0) : x / (x + back);
+  return std::min(0.9 + 0.1 * beyond, 0.999);
+}
+
+}  // namespace madem::dem
