@@ -208,7 +208,7 @@ PairBlock random_block(std::mt19937_64& rng, int lanes, int particles) {
   for (int k = 0; k < lanes; ++k) {
     b.i[k] = static_cast<std::int32_t>(rng() % static_cast<unsigned>(particles));
     b.j[k] = static_cast<std::int32_t>((b.i[k] + 1 + rng() % 7) % particles);
-    Vec3 n(u(rng), u(rng), u(rng));
+    Vec3 n = test::random_vec3(u, rng);
     n.normalize();
     b.nx[k] = n.x();
     b.ny[k] = n.y();
@@ -347,9 +347,11 @@ TEST(PairLanes, EveryInstructionSetGivesTheBaselineBits) {
   // geometry: pairs of a 100 × 80 nm periodic box, some positions far outside it
   const Box box{100.0, 80.0};
   std::vector<Vec3> x(particles);
-  for (int k = 0; k < particles; ++k)
-    x[static_cast<std::size_t>(k)] = Vec3(k % 5 == 0 ? 350.0 * u(rng) : 50.0 * (u(rng) + 1.0),
-                                          k % 7 == 0 ? 250.0 * u(rng) : 40.0 * (u(rng) + 1.0), 30.0 * u(rng));
+  for (int k = 0; k < particles; ++k) {  // (the draws in a stated order: z, y, x)
+    const double z = 30.0 * u(rng);
+    const double y = k % 7 == 0 ? 250.0 * u(rng) : 40.0 * (u(rng) + 1.0);
+    x[static_cast<std::size_t>(k)] = Vec3(k % 5 == 0 ? 350.0 * u(rng) : 50.0 * (u(rng) + 1.0), y, z);
+  }
   std::vector<PairIndex> pairs;
   for (std::uint32_t a = 0; a < static_cast<std::uint32_t>(particles) && pairs.size() < PairBlock::capacity; ++a)
     pairs.push_back({a, (a * 13 + 5) % static_cast<std::uint32_t>(particles) == a
@@ -555,8 +557,8 @@ TEST(PairLanes, SlotLanesGiveTheBaselineBitsOnEveryInstructionSet) {
     h.compressive = u(rng) < 0.5;
     h.slipping = u(rng) < 0.3;
     const bool springs = u(rng) < 0.5;
-    h.sliding_force = Vec3(u(rng), u(rng), u(rng));
-    h.rolling_displacement = Vec3(u(rng), u(rng), u(rng));
+    h.sliding_force = test::random_vec3(u, rng);
+    h.rolling_displacement = test::random_vec3(u, rng);
     h.twist_angle = u(rng);
     if (u(rng) < 0.15) {  // springs of zeros, one −0.0 (a tail's springs become +0.0 even so)
       h.sliding_force = h.rolling_displacement = Vec3::Zero();

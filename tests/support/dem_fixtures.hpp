@@ -39,6 +39,14 @@ inline dem::ContactModelSpec silica_spec(const std::string& normal, double mu_s 
   return s;
 }
 
+/// A vector of three draws of `u`, made in a stated order (z, y, x) on every compiler: as a
+/// constructor's arguments their order is the compiler's (g++ right to left, clang left to right).
+template <class Distribution, class Generator>
+dem::Vec3 random_vec3(Distribution& u, Generator& rng) {
+  const double z = u(rng), y = u(rng), x = u(rng);
+  return dem::Vec3(x, y, z);
+}
+
 /// Random non-overlapping polydisperse spheres (diameter 20 ± 4.8 nm) in a periodic box.
 inline dem::Particles random_packing(std::size_t n, double lx, double ly, double lz, unsigned seed,
                                      double min_gap_nm = 0.5) {
@@ -48,7 +56,8 @@ inline dem::Particles random_packing(std::size_t n, double lx, double ly, double
   dem::Box box{lx, ly};
   std::size_t attempts = 0;
   while (p.size() < n && attempts++ < 200000) {
-    const dem::Vec3 x(ux(rng), uy(rng), 12.5 + uz(rng));
+    const double z = uz(rng), y = uy(rng), x_ = ux(rng);  // (in this order on every compiler, as random_vec3)
+    const dem::Vec3 x(x_, y, 12.5 + z);
     const double r = ur(rng);
     bool ok = true;
     for (std::size_t k = 0; k < p.size() && ok; ++k)

@@ -117,7 +117,10 @@ Particles insert_particles(const std::vector<double>& diameters, double lx, doub
   for (std::size_t k = 0; k < n; ++k) {
     bool placed = false;
     for (int attempt = 0; attempt < 10000 && !placed; ++attempt) {
-      const Vec3 x(lx * u(), ly * u(), z0 + radius[k] + (height - 2 * radius[k]) * u());
+      // the draws in a stated order (z, y, x), not as a constructor's arguments, whose order
+      // of evaluation C++ leaves to the compiler (g++ and clang gave different packings)
+      const double uz = u(), uy = u(), ux = u();
+      const Vec3 x(lx * ux, ly * uy, z0 + radius[k] + (height - 2 * radius[k]) * uz);
       const int cx = std::min(nx - 1, static_cast<int>(x.x() / (lx / nx)));
       const int cy = std::min(ny - 1, static_cast<int>(x.y() / (ly / ny)));
       const int cz = std::min(nz - 1, std::max(0, static_cast<int>((x.z() - z0) / (height / nz))));
