@@ -35,8 +35,13 @@ struct Contacts {
   }
 };
 
+#if defined(__clang__)  // (clang: no per-function optimize attribute, a loop pragma instead)
+#define LANE_LOOP _Pragma("clang loop vectorize(disable)")
+#define LANE_TARGET
+#else
 #define LANE_LOOP
 #define LANE_TARGET __attribute__((optimize("no-tree-vectorize")))
+#endif
 #define LANE_FUNCTION kernel_scalar
 #include "lane_ceiling_body.inc"
 #undef LANE_LOOP
@@ -53,7 +58,11 @@ struct Contacts {
 #include "lane_ceiling_body.inc"
 #undef LANE_TARGET
 #undef LANE_FUNCTION
+#if defined(__clang__)  // (clang 14's target attribute has no prefer-vector-width; it is a flag there)
+#define LANE_TARGET __attribute__((target("avx512f,avx512dq,avx512vl")))
+#else
 #define LANE_TARGET __attribute__((target("avx512f,avx512dq,avx512vl,prefer-vector-width=512")))
+#endif
 #define LANE_FUNCTION kernel_avx512
 #include "lane_ceiling_body.inc"
 

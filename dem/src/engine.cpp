@@ -1064,7 +1064,7 @@ void Engine::evaluate_walls() {
   scratch_.wall_events.resize(static_cast<std::size_t>(n_particle_blocks));
   const bool any_wall = substrate_ || top_wall_ || indenter_;
   const bool substrate_lanes = substrate_ && settings_.lane_kernel && substrate_->model->lane_laws().has_value();
-  enum : int { substrate = 0, top = 1, tip = 2 };  // (the walls' order in a particle's sum)
+  enum : int { w_substrate = 0, w_top = 1, w_tip = 2 };  // (the walls' order in a particle's sum)
   if (walls_carrying_stale_) refresh_wall_carrying();
   std::array<std::vector<std::uint8_t>, 3>& carrying = wall_carrying_;
 #pragma omp parallel for schedule(static) if (n > heavy_parallel_min && any_wall)
@@ -1085,9 +1085,9 @@ void Engine::evaluate_walls() {
         n_listed[w] += near(k) || carrying[w][k] ? 1 : 0;
       }
     };
-    if (substrate_) list(substrate, [&](std::ptrdiff_t k) { return plane_near(*substrate_, k); });
-    if (top_wall_) list(top, [&](std::ptrdiff_t k) { return plane_near(*top_wall_, k); });
-    if (indenter_) list(tip, [&](std::ptrdiff_t k) { return indenter_near(k); });
+    if (substrate_) list(w_substrate, [&](std::ptrdiff_t k) { return plane_near(*substrate_, k); });
+    if (top_wall_) list(w_top, [&](std::ptrdiff_t k) { return plane_near(*top_wall_, k); });
+    if (indenter_) list(w_tip, [&](std::ptrdiff_t k) { return indenter_near(k); });
     int next[3] = {0, 0, 0};  // each list's first particle not yet taken
     auto head = [&](int w) { return next[w] < n_listed[w] ? listed[w][next[w]] : end; };
     auto carried = [&](int w, std::ptrdiff_t k) {  // (after the wall evaluated k)
@@ -1098,45 +1098,45 @@ void Engine::evaluate_walls() {
     // plane_contact_lanes sets each entry it hands out)
     thread_local std::optional<ContactResult> substrate_result[PairBlock::capacity];
     int run_first = 0, run_end = 0;
-    for (std::ptrdiff_t k; (k = std::min({head(substrate), head(top), head(tip)})) < end;) try {
+    for (std::ptrdiff_t k; (k = std::min({head(w_substrate), head(w_top), head(w_tip)})) < end;) try {
       WallLoad& load = wall_loads_[k];  // the walls' sum, in the order substrate, top wall, indenter
       auto account = [&](int w, const ContactResult& r) {
         load.force_on_i_nN += r.force_on_i_nN;
         load.torque_on_i_aJ += r.torque_on_i_aJ;
         energy += r;
-        if (w == tip) reaction.indenter -= r.force_on_i_nN;
-        else (w == substrate ? reaction.substrate : reaction.top) -= r.force_on_i_nN.z();
+        if (w == w_tip) reaction.indenter -= r.force_on_i_nN;
+        else (w == w_substrate ? reaction.substrate : reaction.top) -= r.force_on_i_nN.z();
         if (r.has_event()) append_events(r, p_.id[k], -1 - w, events);
       };
-      if (head(substrate) == k) {
-        const int c = next[substrate]++;
+      if (head(w_substrate) == k) {
+        const int c = next[w_substrate]++;
         if (substrate_lanes) {
           if (c == run_end) {
             run_first = c;
-            run_end = std::min(n_listed[substrate], c + PairBlock::capacity);
-            plane_contact_lanes(*substrate_, listed[substrate] + c, run_end - c, substrate_result, wall_error);
+            run_end = std::min(n_listed[w_substrate], c + PairBlock::capacity);
+            plane_contact_lanes(*substrate_, listed[w_substrate] + c, run_end - c, substrate_result, wall_error);
           }
-          if (const auto& r = substrate_result[c - run_first]) account(substrate, *r);
+          if (const auto& r = substrate_result[c - run_first]) account(w_substrate, *r);
         } else if (const auto r = plane_contact(*substrate_, k)) {
-          account(substrate, *r);
+          account(w_substrate, *r);
         }
-        carried(substrate, k);
+        carried(w_substrate, k);
       }
-      if (head(top) == k) {
-        ++next[top];
-        if (const auto r = plane_contact(*top_wall_, k)) account(top, *r);
-        carried(top, k);
+      if (head(w_top) == k) {
+        ++next[w_top];
+        if (const auto r = plane_contact(*top_wall_, k)) account(w_top, *r);
+        carried(w_top, k);
       }
-      if (head(tip) == k) {
-        ++next[tip];
-        if (const auto r = indenter_contact(k)) account(tip, *r);
-        carried(tip, k);
+      if (head(w_tip) == k) {
+        ++next[w_tip];
+        if (const auto r = indenter_contact(k)) account(w_tip, *r);
+        carried(w_tip, k);
       }
     } catch (...) {
       wall_error.capture(k);
-      for (int w : {substrate, top, tip})  // (the particle's remaining walls are skipped, as its sum is)
+      for (int w : {w_substrate, w_top, w_tip})  // (the particle's remaining walls are skipped, as its sum is)
         if (head(w) == k) ++next[w];
-      for (int w : {substrate, top, tip})  // (a history the throwing law may have changed)
+      for (int w : {w_substrate, w_top, w_tip})  // (a history the throwing law may have changed)
         if (!carrying[w].empty()) carried(w, k);
     }
     scratch_.wall_energy[static_cast<std::size_t>(b)] = energy;

@@ -701,6 +701,7 @@ TEST(Engine, IndenterMeetsExactlyTheParticlesWithinItsRange) {
     met += was_met ? 1 : 0;
     EXPECT_EQ(was_met, inside) << "particle " << k << " at " << (d.norm() / (R + R_tip + range) - 1.0);
   }
+  EXPECT_EQ(met, within);
   EXPECT_GT(within, 20);  // both sides are sampled
   EXPECT_LT(within, n - 20);
   // Straight above and below the tip, where the test decides by the height alone (its first

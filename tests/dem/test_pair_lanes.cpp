@@ -708,7 +708,7 @@ TEST(PairLanes, PackAndUnpackMoveExactlyTheContactSlots) {
         g.nx[s] = u(rng), g.ny[s] = u(rng), g.nz[s] = u(rng), g.approach[s] = u(rng);
         nl.force[s] = u(rng), nl.contact_radius[s] = u(rng), nl.pull_off_force[s] = u(rng);
         sl.was_compressive[s] = u(rng) < 0.5 ? 1.0 : 0.0, sl.was_slipping[s] = u(rng) < 0.5 ? 1.0 : 0.0;
-        const SlotLanes::Kind other = rng() % 3u == 0 ? SlotLanes::out : (rng() % 2u ? SlotLanes::tail : SlotLanes::complete);
+        const double other = rng() % 3u == 0 ? SlotLanes::out : (rng() % 2u ? SlotLanes::tail : SlotLanes::complete);
         sl.kind[s] = u(rng) < share ? static_cast<double>(SlotLanes::lane) : static_cast<double>(other);
       }
       std::vector<int> want_slot;
@@ -790,7 +790,7 @@ TEST(PairLanes, FinishSlotsWritesWhatEachSlotKindDefines) {
           nl.force[s] = u(rng), nl.energy[s] = u(rng), nl.bonded[s] = bit();
           nl.event[s] = static_cast<double>(static_cast<int>(rng() % 3u) - 1);
           sl.was_compressive[s] = bit(), sl.was_slipping[s] = bit(), sl.hysteresis[s] = u(rng);
-          SlotLanes::Kind kind = rng() % 2u ? SlotLanes::out : SlotLanes::tail;
+          double kind = rng() % 2u ? SlotLanes::out : SlotLanes::tail;
           if (with_complete && rng() % 4u == 0) kind = SlotLanes::complete;
           if (u(rng) * 0.5 + 0.5 < share) kind = SlotLanes::lane;
           sl.kind[s] = static_cast<double>(kind);

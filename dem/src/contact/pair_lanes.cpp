@@ -21,6 +21,14 @@
 #include "madem/dem/box.hpp"
 #include "madem/dem/contact/spring_kernels.hpp"
 
+// The lanes' columns do not alias: g++'s `ivdep` lets it vectorise loops it would otherwise
+// version or skip; clang has no such pragma (its vectoriser decides alone).
+#if defined(__clang__)
+#define MADEM_IVDEP
+#else
+#define MADEM_IVDEP _Pragma("GCC ivdep")
+#endif
+
 namespace madem::dem {
 namespace {
 using namespace kernels;
@@ -43,7 +51,7 @@ template <bool MarshallRolling, bool Damped, bool Plane>
   const int size = padded_lanes(b.lanes);  // (lanes past b.lanes: copies of the last, results not read)
   using Field = PairBlock::BodyField;
   const auto &bi = b.body_i, &bj = b.body_j;  // (filled by body_lanes)
-#pragma GCC ivdep
+MADEM_IVDEP
   for (int s = 0; s < size; ++s) {  // (baseline: scalar, its std::fma are glibc calls: x86-64 has no FMA)
     const Lane3 n{b.nx[s], b.ny[s], b.nz[s]};
     const double R = b.radius[s], a = b.contact_radius[s], F = b.force[s], F_po = b.pull_off_force[s];
@@ -126,7 +134,7 @@ inline double minimum_image(double d, double L) {
 [[gnu::always_inline]] inline void geometry_lanes(const PairIndex* __restrict pairs, int size,
                                                   const double* __restrict b, double length_x, double length_y,
                                                   double range, PairGeometry& g) {
-#pragma GCC ivdep
+MADEM_IVDEP
   for (int s = 0; s < size; ++s) {  // (AVX-512: geometry_avx512)
     const std::uint32_t i = pairs[s].i, j = pairs[s].j;
     const double dx = minimum_image(b[4 * i] - b[4 * j], length_x);
@@ -246,14 +254,14 @@ template <bool Unbonded>
   const double *__restrict a0 = c.block(C::a0, first), *__restrict a1 = c.block(C::a1, first);
   const double *__restrict a2 = c.block(C::a2, first), *__restrict a3 = c.block(C::a3, first);
   int bonding = 0;
-#pragma GCC ivdep
+MADEM_IVDEP
   for (int s = 0; s < size; ++s) {
     const double delta = approach[s];
     bool bonded;
     BondStep bond{};
     if constexpr (Unbonded) {
       // (table_bond_step's formed; an unfilled slot's columns are zeros, and the lanes mark it)
-      bonding += (radius[s] != 0.0) & (delta >= jump_in[s]) ? 1 : 0;
+      bonding += ((radius[s] != 0.0) & (delta >= jump_in[s])) ? 1 : 0;
       bonded = false;
     } else {
       bond = table_bond_step(was_bonded[s] != 0.0, delta, pull_off[s], jump_in[s]);
@@ -326,7 +334,7 @@ template <bool Unbonded>
   const double *__restrict loss_off = c.block(J::pull_off_loss, first);
   const double *__restrict loss_in = c.block(J::jump_in_loss, first);
   const double *__restrict pof = c.block(J::pull_off_force, first), *__restrict zl = c.block(J::zero_load_radius, first);
-#pragma GCC ivdep
+MADEM_IVDEP
   for (int s = 0; s < size; ++s) {
     const double delta = approach[s];
     const BondStep bond = jkr_bond_step(was_bonded[s] != 0.0, delta, pod[s]);
@@ -372,10 +380,10 @@ template <bool Unbonded>
   using P = PairState;
   const double *__restrict ss = state.block(P::stored_sliding, first);
   const double *__restrict sr = state.block(P::stored_rolling, first), *__restrict st = state.block(P::stored_twisting, first);
-#pragma GCC ivdep
+MADEM_IVDEP
   for (int s = 0; s < size; ++s) {
     const bool has_state = (out.was_bonded[s] != 0.0) | (ss[s] != 0.0) | (sr[s] != 0.0) | (st[s] != 0.0);
-    out.live[s] = (g.distance2[s] < g.reach2[s]) | has_state ? 1.0 : 0.0;
+    out.live[s] = ((g.distance2[s] < g.reach2[s]) | has_state) ? 1.0 : 0.0;
   }
 }
 
@@ -394,7 +402,7 @@ template <bool Unbonded>
   double *__restrict ry = state.block(P::rolling_y, first), *__restrict rz = state.block(P::rolling_z, first);
   double* __restrict tw = state.block(P::twist, first);
   const double lanes_on = contact_lanes ? 1.0 : 0.0;  // (a lane value: see PairBlock's switches)
-#pragma GCC ivdep
+MADEM_IVDEP
   for (int s = 0; s < size; ++s) {
     const bool live = out.live[s] != 0.0, in_contact = n.in_contact[s] != 0.0, event = n.event[s] != 0.0;
     const bool no_springs = (ss[s] == 0.0) & (sr[s] == 0.0) & (st[s] == 0.0);
@@ -406,7 +414,7 @@ template <bool Unbonded>
     // bond_event_work: a tail slot has no event (0)
     const double work = 0.5 * (pf[s] + F) * (delta - pa[s]);
     const double dissipated = work - (E - pe[s]);
-    out.hysteresis[s] = lane & event & (out.had_previous[s] != 0.0) ? dissipated : 0.0;
+    out.hysteresis[s] = (lane & event & (out.had_previous[s] != 0.0)) ? dissipated : 0.0;
     pa[s] = booked ? delta : pa[s];
     pf[s] = booked ? F : pf[s];
     pe[s] = booked ? E : pe[s];
@@ -833,7 +841,7 @@ static_assert(PairBlock::body_fields == 8, "a motion record is eight doubles, on
 
 [[gnu::always_inline]] inline int left_by_lanes(const SlotLanes& sl, const NormalLanes& n, int size) {
   int left = 0;
-  for (int s = 0; s < size; ++s) left += (sl.live[s] != 0.0) & (n.fixup[s] != 0.0) ? 1 : 0;
+  for (int s = 0; s < size; ++s) left += ((sl.live[s] != 0.0) & (n.fixup[s] != 0.0)) ? 1 : 0;
   return left;
 }
 
@@ -841,7 +849,7 @@ static_assert(PairBlock::body_fields == 8, "a motion record is eight doubles, on
   int n = 0;
   // (a complete slot is live, so the second test changes no count; with it GCC 12 vectorises the
   // loop for the baseline's SSE2 too, bench/run.sh lanes)
-  for (int s = 0; s < size; ++s) n += (sl.kind[s] == SlotLanes::complete) & (sl.live[s] != 0.0) ? 1 : 0;
+  for (int s = 0; s < size; ++s) n += ((sl.kind[s] == SlotLanes::complete) & (sl.live[s] != 0.0)) ? 1 : 0;
   return n;
 }
 

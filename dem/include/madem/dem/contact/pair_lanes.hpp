@@ -169,7 +169,8 @@ void run_jkr_lanes(const JkrColumns& c, std::size_t first, int size, const doubl
 /// What the pair loop knows of each slot of a block besides its geometry and normal response.
 struct SlotLanes {
   static constexpr int capacity = PairBlock::capacity;
-  enum Kind { out = 0, tail = 1, lane = 2, complete = 3 };  // as lane values
+  // the kinds, as lane values (doubles: compared with the kind column without a conversion)
+  static constexpr double out = 0.0, tail = 1.0, lane = 2.0, complete = 3.0;
   double live[capacity];  // within the reach or carrying state: the law acts (1/0)
   // the pair's flags before this step (1/0)
   double was_bonded[capacity], had_previous[capacity], was_compressive[capacity], was_slipping[capacity];
