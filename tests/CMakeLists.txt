@@ -65,6 +65,11 @@ add_test(NAME io.table_bit_flips COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE
                                          $<TARGET_FILE:madem-table> ${PROJECT_SOURCE_DIR}/tables/silica_fe_w7.h5
                                          ${CMAKE_CURRENT_BINARY_DIR}/table_bit_flips)
 set_tests_properties(io.table_bit_flips PROPERTIES LABELS "unit;io;table;reliability" PASS_REGULAR_EXPRESSION "; 0 failed")
+# scripts/same_results.py (CI's g++/clang bits check) on constructed folders: provenance aside, any
+# difference fails
+add_test(NAME io.same_results COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/io/check_same_results.py
+                                      ${PROJECT_SOURCE_DIR}/scripts/same_results.py ${CMAKE_CURRENT_BINARY_DIR}/same_results)
+set_tests_properties(io.same_results PROPERTIES LABELS "unit;io" PASS_REGULAR_EXPRESSION "10 passed, 0 failed")
 
 if(MADEM_HAVE_FE_CONTACT)
   madem_add_gtest(NAME test_fe_table_exchange SOURCES io/test_fe_table_exchange.cpp LIBS madem_shared LABELS "unit;io;fe")
