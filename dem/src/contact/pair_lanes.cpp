@@ -21,10 +21,11 @@
 #include "madem/dem/box.hpp"
 #include "madem/dem/contact/spring_kernels.hpp"
 
-// The lanes' columns do not alias: g++'s `ivdep` lets it vectorise loops it would otherwise
-// version or skip; clang has no such pragma (its vectoriser decides alone).
+// The lanes' columns do not alias: g++'s `ivdep` and clang's `assume_safety` let the compilers
+// vectorise loops they would otherwise version or skip (clang without it: the FE row's pair loop
+// 2.5× slower). The loops are element-wise, so the bits are those of the scalar loop.
 #if defined(__clang__)
-#define MADEM_IVDEP
+#define MADEM_IVDEP _Pragma("clang loop vectorize(assume_safety)")
 #else
 #define MADEM_IVDEP _Pragma("GCC ivdep")
 #endif

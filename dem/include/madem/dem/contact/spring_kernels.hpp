@@ -12,7 +12,12 @@
 // cancellations (a × a = 0, pure rolling without slip) survive. The functions are inlined into
 // the lane kernels, where `fma` is one instruction (x86-64-v3, v4). A flag a lane loop carries
 // is a double (1/0): GCC 12 does not vectorise a loop whose inlined result struct holds a bool.
+// Every function here is always inlined (MADEM_KERNEL): GCC's `flatten` on the lane kernels
+// inlines them anyway, clang 14's leaves the larger ones out of line, a scalar call per lane
+// (3.3× slower pair loop).
 #include <cmath>
+
+#define MADEM_KERNEL [[gnu::always_inline]] inline
 
 namespace madem::dem::kernels {
 
@@ -21,30 +26,30 @@ struct Lane3 {
   double x, y, z;
 };
 /// a·b = (a_x b_x + a_y b_y) + a_z b_z, each addition a fused multiply-add (one rounding)
-inline double dot(Lane3 a, Lane3 b) { return std::fma(a.z, b.z, std::fma(a.y, b.y, a.x * b.x)); }
-inline Lane3 scaled(Lane3 a, double s) { return {a.x * s, a.y * s, a.z * s}; }
-inline Lane3 plus(Lane3 a, Lane3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-inline Lane3 minus(Lane3 a, Lane3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+MADEM_KERNEL double dot(Lane3 a, Lane3 b) { return std::fma(a.z, b.z, std::fma(a.y, b.y, a.x * b.x)); }
+MADEM_KERNEL Lane3 scaled(Lane3 a, double s) { return {a.x * s, a.y * s, a.z * s}; }
+MADEM_KERNEL Lane3 plus(Lane3 a, Lane3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+MADEM_KERNEL Lane3 minus(Lane3 a, Lane3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 /// a + s b, fused
-inline Lane3 plus_scaled(Lane3 a, Lane3 b, double s) {
+MADEM_KERNEL Lane3 plus_scaled(Lane3 a, Lane3 b, double s) {
   return {std::fma(b.x, s, a.x), std::fma(b.y, s, a.y), std::fma(b.z, s, a.z)};
 }
 /// a − s b, fused
-inline Lane3 minus_scaled(Lane3 a, Lane3 b, double s) {
+MADEM_KERNEL Lane3 minus_scaled(Lane3 a, Lane3 b, double s) {
   return {std::fma(-b.x, s, a.x), std::fma(-b.y, s, a.y), std::fma(-b.z, s, a.z)};
 }
 /// a × b, not fused: a fused difference of products keeps one product's rounding error, so
 /// a × a would not vanish nor a × b be −(b × a) exactly
-inline Lane3 cross(Lane3 a, Lane3 b) {
+MADEM_KERNEL Lane3 cross(Lane3 a, Lane3 b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 /// c ? a : b, per component (a select of whole values is control flow to GCC's vectoriser).
-inline Lane3 select(bool c, Lane3 a, Lane3 b) { return {c ? a.x : b.x, c ? a.y : b.y, c ? a.z : b.z}; }
+MADEM_KERNEL Lane3 select(bool c, Lane3 a, Lane3 b) { return {c ? a.x : b.x, c ? a.y : b.y, c ? a.z : b.z}; }
 
 /// A history vector rotated onto the plane normal to n, its length restored (Luding 2008,
 /// Granular Matter 10:235, eq. 17): t = v − (v·n) n, scaled by √(|v|²/|t|²); an unloaded spring
 /// (v = 0) or one along n stays zero.
-inline Lane3 rotate_onto_plane(Lane3 v, Lane3 n) {
+MADEM_KERNEL Lane3 rotate_onto_plane(Lane3 v, Lane3 n) {
   const double len2 = dot(v, v);
   const Lane3 t = minus_scaled(v, n, dot(v, n));
   const double lt2 = dot(t, t);
@@ -65,7 +70,7 @@ struct SlidingStep {
   double load_ratio;    // |F| / f_crit (1 while slipping; 0 without a limit)
   double slipping;      // capped this step (1/0)
 };
-inline SlidingStep sliding_spring_step(Lane3 history, double stored_before, Lane3 n, Lane3 ds,
+MADEM_KERNEL SlidingStep sliding_spring_step(Lane3 history, double stored_before, Lane3 n, Lane3 ds,
                                        double k, double f_crit) {
   const Lane3 f_old = rotate_onto_plane(history, n);
   Lane3 f = minus_scaled(f_old, ds, k);
@@ -94,7 +99,7 @@ struct RollingStep {
   Lane3 force;         // elastic rolling force −k ξ (capped)
   double stored, dissipated;
 };
-inline RollingStep rolling_spring_step(Lane3 history, double stored_before, Lane3 n, Lane3 ds,
+MADEM_KERNEL RollingStep rolling_spring_step(Lane3 history, double stored_before, Lane3 n, Lane3 ds,
                                        double k, double k_prev, double f_crit) {
   const Lane3 xi_old = rotate_onto_plane(history, n);
   Lane3 xi = plus(xi_old, ds);
@@ -120,7 +125,7 @@ inline RollingStep rolling_spring_step(Lane3 history, double stored_before, Lane
 struct TwistingStep {
   double angle, moment, stored, dissipated;
 };
-inline TwistingStep twisting_spring_step(double angle_before, double stored_before, double d_angle, double k,
+MADEM_KERNEL TwistingStep twisting_spring_step(double angle_before, double stored_before, double d_angle, double k,
                                          double m_crit) {
   TwistingStep r;
   double th = angle_before + d_angle;
@@ -163,7 +168,7 @@ struct MindlinStep {
 };
 // (always inlined: left out of line, GCC 12 calls it from the lane kernels, its std::fma calls
 // then libm's, and the contact kernels are not vectorised)
-[[gnu::always_inline]] inline MindlinStep mindlin_step(Lane3 history, double stored_before, Lane3 n, Lane3 slip,
+MADEM_KERNEL MindlinStep mindlin_step(Lane3 history, double stored_before, Lane3 n, Lane3 slip,
                                 double dt, double lever_i, double lever_j, double shear_modulus, double a,
                                 double mu_s, double fn0, double eta_t, ContactLoad load) {
   const double k = 8.0 * shear_modulus * a;
@@ -190,7 +195,7 @@ struct RollingLawStep {
   double stored, dissipated, damping;
   ContactLoad load;
 };
-inline RollingLawStep rolling_law_step(Lane3 history, double stored_before, Lane3 n,
+MADEM_KERNEL RollingLawStep rolling_law_step(Lane3 history, double stored_before, Lane3 n,
                                        Lane3 rolling_velocity, double dt, double radius, double k,
                                        double k_prev, double f_crit, double gamma, ContactLoad load) {
   const bool acts = k > 0.0;
@@ -215,7 +220,7 @@ struct TwistingLawStep {
   double angle, stored, dissipated, damping;
   ContactLoad load;
 };
-inline TwistingLawStep twisting_law_step(double angle_before, double stored_before, Lane3 n, double twist_rate,
+MADEM_KERNEL TwistingLawStep twisting_law_step(double angle_before, double stored_before, Lane3 n, double twist_rate,
                                          double dt, double shear_modulus, double a, double mu_s, double mu_t_given,
                                          double fn0, double damping_ratio, double eta_n, ContactLoad load) {
   const double k = 0.5 * 8.0 * shear_modulus * a * a * a;
@@ -248,7 +253,7 @@ struct Kinematics {
   double effective_mass, normal_velocity, lever_i, lever_j, twist_rate;
   Lane3 slip_velocity, rolling_velocity;
 };
-inline Kinematics contact_kinematics(Lane3 n, double approach, double radius, Lane3 v_i, Lane3 v_j,
+MADEM_KERNEL Kinematics contact_kinematics(Lane3 n, double approach, double radius, Lane3 v_i, Lane3 v_j,
                                      Lane3 w_i, Lane3 w_j, double radius_i, double radius_j,
                                      double mass_i, double mass_j, bool plane, bool rigid_j, bool lammps_slip) {
   Kinematics k;
@@ -268,7 +273,7 @@ inline Kinematics contact_kinematics(Lane3 n, double approach, double radius, La
 }
 
 /// Marshall's adhesive rolling stiffness k_R = 4 F_C (a/a0)^{3/2} (0 without a zero-load radius).
-inline double marshall_rolling_stiffness(double pull_off_force, double a, double a0) {
+MADEM_KERNEL double marshall_rolling_stiffness(double pull_off_force, double a, double a0) {
   return a0 > 0.0 ? 4.0 * pull_off_force * std::pow(a / a0, 1.5) : 0.0;
 }
 /// Marshall rolling as a rolling spring on ξ (MarshallRolling): k = k_R/R*, limit k_R ξ_crit/R*,
@@ -277,7 +282,7 @@ inline double marshall_rolling_stiffness(double pull_off_force, double a, double
 struct RollingSpring {
   double k, k_prev, f_crit;
 };
-inline RollingSpring marshall_rolling_spring(double k_R, double radius, Lane3 xi_old, double stored_before,
+MADEM_KERNEL RollingSpring marshall_rolling_spring(double k_R, double radius, Lane3 xi_old, double stored_before,
                                              double critical_displacement) {
   const double xi2 = dot(xi_old, xi_old);
   return {k_R / radius, xi2 > 0.0 ? 2.0 * stored_before / xi2 : k_R / radius, k_R * critical_displacement / radius};
@@ -297,12 +302,12 @@ namespace madem::dem::kernels {
 constexpr double sign_switch_band = 0.05, slip_band = 0.05;
 /// (Flags as bool, or as 1/0 doubles in lanes: GCC 12 vectorises no select yielding a bool.)
 template <class Flag>
-inline Flag compressive_record(double normal_force, double pull_off_force, Flag was_compressive) {
+MADEM_KERNEL Flag compressive_record(double normal_force, double pull_off_force, Flag was_compressive) {
   const double band = sign_switch_band * pull_off_force;
   return normal_force > band ? Flag(1) : (normal_force < -band ? Flag(0) : was_compressive);
 }
 template <class Flag>
-inline Flag slipping_record(bool capped, Flag was_slipping, double load_ratio) {
+MADEM_KERNEL Flag slipping_record(bool capped, Flag was_slipping, double load_ratio) {
   return capped || (was_slipping != Flag(0) && load_ratio > 1.0 - slip_band) ? Flag(1) : Flag(0);
 }
 
@@ -315,7 +320,7 @@ namespace madem::dem::kernels {
 struct NormalDamping {
   double eta, force, dissipated;
 };
-inline NormalDamping normal_damping(double coefficient, double effective_mass, double a, double normal_velocity,
+MADEM_KERNEL NormalDamping normal_damping(double coefficient, double effective_mass, double a, double normal_velocity,
                                     double dt) {
   const bool on = coefficient != 0.0;
   NormalDamping d;
@@ -327,7 +332,7 @@ inline NormalDamping normal_damping(double coefficient, double effective_mass, d
 
 /// The scale of the friction limits: F_n0 = |F_ne + 2F_po| for cohesive laws (Thornton 1991;
 /// Marshall 2009 eq. 43), |F_n| otherwise.
-inline double friction_scale(bool cohesive, double elastic_force, double pull_off_force, double normal_force) {
+MADEM_KERNEL double friction_scale(bool cohesive, double elastic_force, double pull_off_force, double normal_force) {
   return cohesive ? std::fabs(elastic_force + 2.0 * pull_off_force) : std::fabs(normal_force);
 }
 
