@@ -9,17 +9,7 @@ cd "$(dirname "$0")/.."
 BUILD_DIR=${BUILD_DIR:-build}
 CLANG_BUILD_DIR=${CLANG_BUILD_DIR:-build-clang}
 [ -x "$BUILD_DIR/dem/madem-dem" ] || { echo "check-clang: no g++ build in $BUILD_DIR — run scripts/quickstart.sh first" >&2; exit 1; }
-SUDO=""
-if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
-missing=()
-for p in clang libomp-dev; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "check-clang: installing ${missing[*]}"
-  $SUDO apt-get update -q
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
-fi
+scripts/install-deps.sh clang libomp-dev
 CC=clang CXX=clang++ cmake -S . -B "$CLANG_BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DMADEM_WERROR=ON -DMADEM_BUILD_FE_CONTACT=OFF
 cmake --build "$CLANG_BUILD_DIR" -j "$(nproc)"
 ctest --test-dir "$CLANG_BUILD_DIR" --output-on-failure -j "$(nproc)" -LE "slow|slurm"  # (Slurm: the g++ run has it)

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages MADEM needs (run as root, or it uses sudo).
+# Installs the Debian 12 packages MADEM needs (run as root, or it uses sudo); with arguments,
+# those packages instead (scripts/check-clang.sh: clang libomp-dev).
 set -euo pipefail
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
@@ -16,6 +17,7 @@ PACKAGES=(
   python3 python3-numpy python3-h5py python3-matplotlib python3-yaml
   snakemake                          # campaigns (pipelines/)
 )
+if [ $# -gt 0 ]; then PACKAGES=("$@"); fi
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

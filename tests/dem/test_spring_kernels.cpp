@@ -12,17 +12,12 @@
 
 #include "madem/dem/contact/friction_laws.hpp"
 #include "madem/dem/contact/spring_kernels.hpp"
+#include "support/dem_fixtures.hpp"
 
 using namespace madem::dem;
 using kernels::Lane3;
 
 namespace {
-
-// Three draws in a stated order (z, y, x): as a constructor's arguments the order is the compiler's.
-Vec3 draw3(std::uniform_real_distribution<double>& u, std::mt19937_64& rng) {
-  const double z = u(rng), y = u(rng), x = u(rng);
-  return Vec3(x, y, z);
-}
 
 // Random contacts: unit normal, spring histories partly off the current tangent plane (as
 // after the normal turned), slip/rolling/twist increments, stiffnesses and limits that cap
@@ -36,7 +31,7 @@ struct Contacts {
     for (auto* v : {&nx, &ny, &nz, &hx, &hy, &hz, &stored, &dsx, &dsy, &dsz, &k, &k_prev, &f_crit, &angle, &d_angle})
       v->resize(n);
     for (std::size_t q = 0; q < n; ++q) {
-      Vec3 nv = draw3(u, rng);
+      Vec3 nv = madem::test::random_vec3(u, rng);
       nv.normalize();
       nx[q] = nv.x(); ny[q] = nv.y(); nz[q] = nv.z();
       const bool unloaded = q % 7 == 0;  // some springs start empty
@@ -156,7 +151,7 @@ TEST(SpringKernels, RotationOntoThePlaneKeepsLengthAndLeavesNoNormalPart) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int trial = 0; trial < 1000; ++trial) {
-    Vec3 nv = draw3(u, rng);
+    Vec3 nv = madem::test::random_vec3(u, rng);
     nv.normalize();
     const Lane3 n{nv.x(), nv.y(), nv.z()}, v{u(rng), u(rng), u(rng)};
     const Lane3 t = kernels::rotate_onto_plane(v, n);
