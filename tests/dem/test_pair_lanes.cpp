@@ -663,7 +663,7 @@ TEST(PairLanes, SlotCountsAreThePlainCounts) {
   for (int s = 0; s < PairBlock::capacity; ++s) {
     sl.live[s] = rng() % 4u != 0 ? 1.0 : 0.0;
     nl.fixup[s] = rng() % 5u == 0 ? 1.0 : 0.0;
-    sl.kind[s] = sl.live[s] == 0.0 ? static_cast<double>(SlotLanes::out) : static_cast<double>(1u + rng() % 3u);
+    sl.kind[s] = sl.live[s] == 0.0 ? SlotLanes::out : static_cast<double>(1u + rng() % 3u);
   }
   for (int n = 0; n <= PairBlock::capacity; ++n) {
     int left = 0, complete = 0;
@@ -709,7 +709,7 @@ TEST(PairLanes, PackAndUnpackMoveExactlyTheContactSlots) {
         nl.force[s] = u(rng), nl.contact_radius[s] = u(rng), nl.pull_off_force[s] = u(rng);
         sl.was_compressive[s] = u(rng) < 0.5 ? 1.0 : 0.0, sl.was_slipping[s] = u(rng) < 0.5 ? 1.0 : 0.0;
         const double other = rng() % 3u == 0 ? SlotLanes::out : (rng() % 2u ? SlotLanes::tail : SlotLanes::complete);
-        sl.kind[s] = u(rng) < share ? static_cast<double>(SlotLanes::lane) : static_cast<double>(other);
+        sl.kind[s] = u(rng) < share ? SlotLanes::lane : other;
       }
       std::vector<int> want_slot;
       for (int s = 0; s < n; ++s)
@@ -793,7 +793,7 @@ TEST(PairLanes, FinishSlotsWritesWhatEachSlotKindDefines) {
           double kind = rng() % 2u ? SlotLanes::out : SlotLanes::tail;
           if (with_complete && rng() % 4u == 0) kind = SlotLanes::complete;
           if (u(rng) * 0.5 + 0.5 < share) kind = SlotLanes::lane;
-          sl.kind[s] = static_cast<double>(kind);
+          sl.kind[s] = kind;
           if (kind == SlotLanes::lane) lane_of[static_cast<std::size_t>(s)] = lanes++;
         }
         double* out[] = {b.fx, b.fy, b.fz, b.tix, b.tiy, b.tiz, b.tjx, b.tjy, b.tjz, b.normal_force, b.sliding_force,

@@ -71,7 +71,7 @@ struct SlidingStep {
   double slipping;      // capped this step (1/0)
 };
 MADEM_KERNEL SlidingStep sliding_spring_step(Lane3 history, double stored_before, Lane3 n, Lane3 ds,
-                                       double k, double f_crit) {
+                                             double k, double f_crit) {
   const Lane3 f_old = rotate_onto_plane(history, n);
   Lane3 f = minus_scaled(f_old, ds, k);
   double mag2 = dot(f, f);
@@ -100,7 +100,7 @@ struct RollingStep {
   double stored, dissipated;
 };
 MADEM_KERNEL RollingStep rolling_spring_step(Lane3 history, double stored_before, Lane3 n, Lane3 ds,
-                                       double k, double k_prev, double f_crit) {
+                                             double k, double k_prev, double f_crit) {
   const Lane3 xi_old = rotate_onto_plane(history, n);
   Lane3 xi = plus(xi_old, ds);
   Lane3 f = scaled(xi, -k);
@@ -126,7 +126,7 @@ struct TwistingStep {
   double angle, moment, stored, dissipated;
 };
 MADEM_KERNEL TwistingStep twisting_spring_step(double angle_before, double stored_before, double d_angle, double k,
-                                         double m_crit) {
+                                               double m_crit) {
   TwistingStep r;
   double th = angle_before + d_angle;
   double m = -k * th;
@@ -169,8 +169,8 @@ struct MindlinStep {
 // (always inlined: left out of line, GCC 12 calls it from the lane kernels, its std::fma calls
 // then libm's, and the contact kernels are not vectorised)
 MADEM_KERNEL MindlinStep mindlin_step(Lane3 history, double stored_before, Lane3 n, Lane3 slip,
-                                double dt, double lever_i, double lever_j, double shear_modulus, double a,
-                                double mu_s, double fn0, double eta_t, ContactLoad load) {
+                                      double dt, double lever_i, double lever_j, double shear_modulus, double a,
+                                      double mu_s, double fn0, double eta_t, ContactLoad load) {
   const double k = 8.0 * shear_modulus * a;
   MindlinStep r;
   r.spring = sliding_spring_step(history, stored_before, n, scaled(slip, dt), k, mu_s * fn0);
@@ -196,8 +196,8 @@ struct RollingLawStep {
   ContactLoad load;
 };
 MADEM_KERNEL RollingLawStep rolling_law_step(Lane3 history, double stored_before, Lane3 n,
-                                       Lane3 rolling_velocity, double dt, double radius, double k,
-                                       double k_prev, double f_crit, double gamma, ContactLoad load) {
+                                             Lane3 rolling_velocity, double dt, double radius, double k,
+                                             double k_prev, double f_crit, double gamma, ContactLoad load) {
   const bool acts = k > 0.0;
   const RollingStep s = rolling_spring_step(history, stored_before, n, scaled(rolling_velocity, dt), k, k_prev, f_crit);
   const bool damped = gamma != 0.0;
@@ -221,8 +221,9 @@ struct TwistingLawStep {
   ContactLoad load;
 };
 MADEM_KERNEL TwistingLawStep twisting_law_step(double angle_before, double stored_before, Lane3 n, double twist_rate,
-                                         double dt, double shear_modulus, double a, double mu_s, double mu_t_given,
-                                         double fn0, double damping_ratio, double eta_n, ContactLoad load) {
+                                               double dt, double shear_modulus, double a, double mu_s,
+                                               double mu_t_given, double fn0, double damping_ratio, double eta_n,
+                                               ContactLoad load) {
   const double k = 0.5 * 8.0 * shear_modulus * a * a * a;
   const bool acts = k > 0.0;
   const double mu_t = mu_t_given >= 0.0 ? mu_t_given : 2.0 / 3.0 * a * mu_s;
@@ -254,8 +255,8 @@ struct Kinematics {
   Lane3 slip_velocity, rolling_velocity;
 };
 MADEM_KERNEL Kinematics contact_kinematics(Lane3 n, double approach, double radius, Lane3 v_i, Lane3 v_j,
-                                     Lane3 w_i, Lane3 w_j, double radius_i, double radius_j,
-                                     double mass_i, double mass_j, bool plane, bool rigid_j, bool lammps_slip) {
+                                           Lane3 w_i, Lane3 w_j, double radius_i, double radius_j,
+                                           double mass_i, double mass_j, bool plane, bool rigid_j, bool lammps_slip) {
   Kinematics k;
   k.effective_mass = rigid_j ? mass_i : mass_i * mass_j / (mass_i + mass_j);
   const Lane3 v_rel = minus(v_i, v_j);
@@ -283,7 +284,7 @@ struct RollingSpring {
   double k, k_prev, f_crit;
 };
 MADEM_KERNEL RollingSpring marshall_rolling_spring(double k_R, double radius, Lane3 xi_old, double stored_before,
-                                             double critical_displacement) {
+                                                   double critical_displacement) {
   const double xi2 = dot(xi_old, xi_old);
   return {k_R / radius, xi2 > 0.0 ? 2.0 * stored_before / xi2 : k_R / radius, k_R * critical_displacement / radius};
 }
@@ -321,7 +322,7 @@ struct NormalDamping {
   double eta, force, dissipated;
 };
 MADEM_KERNEL NormalDamping normal_damping(double coefficient, double effective_mass, double a, double normal_velocity,
-                                    double dt) {
+                                          double dt) {
   const bool on = coefficient != 0.0;
   NormalDamping d;
   d.eta = on ? coefficient * effective_mass * a : 0.0;
