@@ -327,11 +327,10 @@ int run_indent(const RunConfig& rc, const ProtocolOptions& opt) {
       if (opt.stop_after_steps > 0 && ++steps_run >= opt.stop_after_steps) stop_as_if_killed("indent", steps_run);
       if (e.step_count() % 64 == 0) {
         const SpotState& s = spot.state();
-        const double depth = std::isnan(s.z_contact_nm) ? 0.0 : s.z_contact_nm - e.indenter()->center_nm.z();
         std::ostringstream extra;
         const double rate = (e.time_ns() - sim_start) / std::max(progress.elapsed_s() - wall_start, 1e-9);
         extra << "location " << loc + 1 << "/" << n_loc << ", cycle " << s.cycle << " " << phase_name(s.phase) << ", depth "
-              << depth << " nm, load " << e.indenter()->force_on_indenter_nN.z() << " nN, " << rate << " ns/s";
+              << spot.depth_nm() << " nm, load " << e.indenter()->force_on_indenter_nN.z() << " nN, " << rate << " ns/s";
         progress.update((static_cast<double>(loc) + spot.fraction_done()) / static_cast<double>(n_loc), extra.str());
       }
     }

@@ -313,7 +313,7 @@ bool IndentSpot::advance() {
   const double load = e_.indenter()->force_on_indenter_nN.z();
   const bool touching = indenter_in_contact(e_);
   if (std::isnan(st.z_contact_nm) && touching) st.z_contact_nm = z;
-  const double depth = std::isnan(st.z_contact_nm) ? 0.0 : st.z_contact_nm - z;
+  const double depth = depth_nm();
   st.cycle_max_depth_nm = std::max(st.cycle_max_depth_nm, depth);
   st.cycle_max_load_nN = std::max(st.cycle_max_load_nN, load);
 
@@ -396,6 +396,10 @@ bool IndentSpot::advance() {
   return false;
 }
 
+double IndentSpot::depth_nm() const {
+  return std::isnan(state_.z_contact_nm) ? 0.0 : state_.z_contact_nm - e_.indenter()->center_nm.z();
+}
+
 double IndentSpot::fraction_done() const {
   const SpotState& st = state_;
   if (st.finished) return 1.0;
@@ -404,14 +408,12 @@ double IndentSpot::fraction_done() const {
     // at constant speed time ∝ depth, and depth ∝ load^(2/3) for a Hertz-like response
     const double load = e_.indenter()->force_on_indenter_nN.z();
     double g = std::cbrt(std::pow(std::max(load, 0.0) / s_.max_load_nN, 2.0));
-    if (s_.max_depth_nm > 0 && !std::isnan(st.z_contact_nm))
-      g = std::max(g, (st.z_contact_nm - e_.indenter()->center_nm.z()) / s_.max_depth_nm);
+    if (s_.max_depth_nm > 0) g = std::max(g, depth_nm() / s_.max_depth_nm);
     f = 0.5 * std::clamp(g, 0.0, 1.0);
   } else if (st.phase == Phase::holding) {
     f = 0.5;
   } else {  // measured along the withdrawal path (protocols/indent_progress.hpp)
-    const double depth = st.z_contact_nm - e_.indenter()->center_nm.z();
-    f = 0.5 + 0.5 * withdrawal_fraction(st.cycle_max_depth_nm, depth, s_.max_withdrawal_nm);
+    f = 0.5 + 0.5 * withdrawal_fraction(st.cycle_max_depth_nm, depth_nm(), s_.max_withdrawal_nm);
   }
   return (static_cast<double>(st.cycle - 1) + f) / static_cast<double>(s_.cycles);
 }

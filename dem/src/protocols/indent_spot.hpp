@@ -115,6 +115,8 @@ class IndentSpot {
   const SpotState& state() const { return state_; }
   /// Estimated fraction of this location's run done, in [0, 1] (progress line).
   double fraction_done() const;
+  /// The indenter's depth now (see the definitions above; 0 before first contact).
+  double depth_nm() const;
   /// Writes load_curve.csv, energy.csv, bond_events.csv, snapshots.csv, summary.txt and
   /// indent.h5 into the output directory (each atomically).
   void write_outputs(const Provenance& prov, const SpotDescription& where) const;
